@@ -1,0 +1,1 @@
+//! reflex-nav: the Millán & Torras (1992) reinforcement connectionist path-finder.
