@@ -1,0 +1,551 @@
+//! Reads bags: a bare `.mcap` file, or a rosbag2 bag directory (`metadata.yaml` and the
+//! files it lists; without `metadata.yaml`, every `.mcap` in it in split order).
+//!
+//! The data section is walked record by record (no index needed), so files that were never
+//! finished (a killed recorder) read up to their last complete chunk. Messages of a chunk are
+//! released only after the whole chunk decoded and its CRC matched. Damage (truncation, bad
+//! CRC, garbage) is reported as a [`Damage`] that names the file, the byte offset and the
+//! record; reading goes on with the next file, and the caller knows the result is partial.
+
+use std::collections::{BTreeMap, VecDeque};
+use std::fs::File;
+use std::io::{BufReader, Read};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use mcap::records::{Record, op};
+
+use super::metadata_yaml::{self, BagMetadata, MetadataError};
+use super::qos_profile::{self, QosProfile};
+
+/// A topic (an MCAP channel with its schema) as found in a file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReadTopic {
+    pub topic: String,
+    /// Schema name: `pkg/msg/Type` in ros2 bags.
+    pub type_name: String,
+    /// `ros2msg`, `ros2idl`, ... (empty when the channel has no schema).
+    pub schema_encoding: String,
+    pub schema_text: String,
+    /// `cdr` in ros2 bags.
+    pub message_encoding: String,
+    pub offered_qos: Vec<QosProfile>,
+    /// Why `offered_qos_profiles` could not be read, if it could not.
+    pub qos_error: Option<String>,
+}
+
+/// One message, in file order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BagMessage {
+    pub topic: Arc<ReadTopic>,
+    /// Receive time, ns since the epoch.
+    pub log_time: u64,
+    pub publish_time: u64,
+    pub sequence: u32,
+    /// The serialised message (CDR with its 4-byte encapsulation header).
+    pub data: Vec<u8>,
+}
+
+/// Where and how a file is damaged. What precedes it was read; the rest of that file was
+/// skipped (unless `skipped_rest` is false: a single bad record inside an intact file).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "{file}: byte {offset} (record {record}): {what}; {messages_before} messages before it were read{}",
+    if *.skipped_rest { ", the rest of this file is skipped" } else { "" }
+)]
+pub struct Damage {
+    pub file: PathBuf,
+    /// Offset of the damaged top-level record (or of the end of the file).
+    pub offset: u64,
+    /// Index of that top-level record in the file (the magic is not counted).
+    pub record: u64,
+    pub what: String,
+    /// Messages read from this file before the damage.
+    pub messages_before: u64,
+    pub skipped_rest: bool,
+}
+
+/// Why a bag could not be opened at all.
+#[derive(Debug, thiserror::Error)]
+pub enum OpenError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Metadata(#[from] MetadataError),
+    #[error("{path}: not an MCAP file (bad magic at byte 0)")]
+    NotMcap { path: PathBuf },
+    #[error("{path}: bag directory has neither metadata.yaml nor .mcap files")]
+    Empty { path: PathBuf },
+}
+
+/// An opened bag: which files to read, and the metadata if it had some.
+#[derive(Debug, Clone)]
+pub struct BagReader {
+    path: PathBuf,
+    files: Vec<PathBuf>,
+    metadata: Option<BagMetadata>,
+}
+
+/// Everything read from a bag.
+#[derive(Debug, Clone)]
+pub struct ReadOutcome {
+    pub messages: Vec<BagMessage>,
+    /// Every topic seen, in order of appearance (topics with no message included).
+    pub topics: Vec<Arc<ReadTopic>>,
+    pub damage: Vec<Damage>,
+}
+
+impl ReadOutcome {
+    /// True if something could not be read: the messages are only what came before it.
+    pub fn is_partial(&self) -> bool {
+        !self.damage.is_empty()
+    }
+}
+
+impl BagReader {
+    /// Opens a bare `.mcap` file or a bag directory.
+    pub fn open(path: &Path) -> Result<BagReader, OpenError> {
+        let io = |source| OpenError::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let meta = std::fs::metadata(path).map_err(io)?;
+        if !meta.is_dir() {
+            check_magic(path)?;
+            return Ok(BagReader {
+                path: path.to_path_buf(),
+                files: vec![path.to_path_buf()],
+                metadata: None,
+            });
+        }
+        if path.join(metadata_yaml::FILE_NAME).exists() {
+            let metadata = BagMetadata::load(path)?;
+            // rosbag2 lists paths relative to the bag directory (older versions prefixed
+            // the directory name); like rosbag2 and rosbags, take the file name.
+            let files = metadata
+                .relative_file_paths
+                .iter()
+                .map(|p| {
+                    let name = Path::new(p)
+                        .file_name()
+                        .map_or_else(|| p.into(), PathBuf::from);
+                    path.join(name)
+                })
+                .collect();
+            return Ok(BagReader {
+                path: path.to_path_buf(),
+                files,
+                metadata: Some(metadata),
+            });
+        }
+        let mut files: Vec<PathBuf> = std::fs::read_dir(path)
+            .map_err(io)?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "mcap"))
+            .collect();
+        if files.is_empty() {
+            return Err(OpenError::Empty {
+                path: path.to_path_buf(),
+            });
+        }
+        files.sort_by_key(|p| split_order(p));
+        Ok(BagReader {
+            path: path.to_path_buf(),
+            files,
+            metadata: None,
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The storage files, in reading order.
+    pub fn files(&self) -> &[PathBuf] {
+        &self.files
+    }
+
+    /// `metadata.yaml`, if the bag is a directory that has one.
+    pub fn metadata(&self) -> Option<&BagMetadata> {
+        self.metadata.as_ref()
+    }
+
+    /// Streams the messages in file order; a damaged file yields one `Err(Damage)` and the
+    /// stream goes on with the next file.
+    pub fn messages(&self) -> Messages {
+        Messages {
+            files: self.files.clone().into(),
+            scan: None,
+            queue: VecDeque::new(),
+            topics: Vec::new(),
+        }
+    }
+
+    /// Reads the whole bag into memory.
+    pub fn read_all(&self) -> ReadOutcome {
+        let mut it = self.messages();
+        let mut messages = Vec::new();
+        let mut damage = Vec::new();
+        for item in it.by_ref() {
+            match item {
+                Ok(m) => messages.push(m),
+                Err(d) => damage.push(d),
+            }
+        }
+        ReadOutcome {
+            messages,
+            topics: it.topics,
+            damage,
+        }
+    }
+}
+
+/// `name_12.mcap` sorts after `name_2.mcap`.
+fn split_order(p: &Path) -> (String, u64, String) {
+    let stem = p
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    match stem.rsplit_once('_') {
+        Some((head, n)) if n.parse::<u64>().is_ok() => {
+            (head.to_string(), n.parse().unwrap_or(0), stem.clone())
+        }
+        _ => (stem.clone(), 0, stem),
+    }
+}
+
+fn check_magic(path: &Path) -> Result<(), OpenError> {
+    let mut f = File::open(path).map_err(|source| OpenError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut magic = [0u8; 8];
+    let ok = f.read_exact(&mut magic).is_ok() && magic == mcap::MAGIC;
+    if ok {
+        Ok(())
+    } else {
+        Err(OpenError::NotMcap {
+            path: path.to_path_buf(),
+        })
+    }
+}
+
+/// Iterator over the messages of a bag (see [`BagReader::messages`]).
+pub struct Messages {
+    files: VecDeque<PathBuf>,
+    scan: Option<FileScan>,
+    queue: VecDeque<Result<BagMessage, Damage>>,
+    topics: Vec<Arc<ReadTopic>>,
+}
+
+impl Messages {
+    /// Topics seen so far (all of them once the iterator is exhausted).
+    pub fn topics(&self) -> &[Arc<ReadTopic>] {
+        &self.topics
+    }
+}
+
+impl Iterator for Messages {
+    type Item = Result<BagMessage, Damage>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        loop {
+            if let Some(item) = self.queue.pop_front() {
+                return Some(item);
+            }
+            match &mut self.scan {
+                Some(scan) => {
+                    if !scan.step(&mut self.queue, &mut self.topics) {
+                        self.scan = None;
+                    }
+                }
+                None => {
+                    let file = self.files.pop_front()?;
+                    match FileScan::open(&file) {
+                        Ok(scan) => self.scan = Some(scan),
+                        Err(d) => self.queue.push_back(Err(d)),
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Largest record we accept (a chunk of a sane writer is a few MiB; rosbag2's default is
+/// under 1 MiB). Guards against allocating garbage lengths.
+const MAX_RECORD: u64 = 1 << 30;
+
+/// Reading state of one file.
+struct FileScan {
+    path: PathBuf,
+    input: BufReader<File>,
+    len: u64,
+    offset: u64,
+    record: u64,
+    messages: u64,
+    schemas: BTreeMap<u16, (String, String, String)>,
+    channels: BTreeMap<u16, Arc<ReadTopic>>,
+}
+
+impl FileScan {
+    fn open(path: &Path) -> Result<FileScan, Damage> {
+        let damage = |what: String| Damage {
+            file: path.to_path_buf(),
+            offset: 0,
+            record: 0,
+            what,
+            messages_before: 0,
+            skipped_rest: true,
+        };
+        let f = File::open(path).map_err(|e| damage(format!("cannot open: {e}")))?;
+        let len = f
+            .metadata()
+            .map_err(|e| damage(format!("cannot stat: {e}")))?
+            .len();
+        let mut input = BufReader::with_capacity(1 << 20, f);
+        let mut magic = [0u8; 8];
+        if input.read_exact(&mut magic).is_err() || magic != mcap::MAGIC {
+            return Err(damage("not an MCAP file (bad magic)".to_string()));
+        }
+        Ok(FileScan {
+            path: path.to_path_buf(),
+            input,
+            len,
+            offset: 8,
+            record: 0,
+            messages: 0,
+            schemas: BTreeMap::new(),
+            channels: BTreeMap::new(),
+        })
+    }
+
+    fn damage(&self, what: String, skipped_rest: bool) -> Damage {
+        Damage {
+            file: self.path.clone(),
+            offset: self.offset,
+            record: self.record,
+            what,
+            messages_before: self.messages,
+            skipped_rest,
+        }
+    }
+
+    /// Reads one top-level record, queueing its messages (or a damage). False at the end.
+    fn step(
+        &mut self,
+        queue: &mut VecDeque<Result<BagMessage, Damage>>,
+        topics: &mut Vec<Arc<ReadTopic>>,
+    ) -> bool {
+        let remaining = self.len - self.offset;
+        if remaining == 0 {
+            let d = self.damage(
+                format!(
+                    "file ends after {} complete records without a data-end record: \
+                     the writer did not finish it (killed, or still writing)",
+                    self.record
+                ),
+                true,
+            );
+            queue.push_back(Err(d));
+            return false;
+        }
+        let mut head = [0u8; 9];
+        if remaining < 9 || self.input.read_exact(&mut head).is_err() {
+            let d = self.damage(
+                format!("truncated record header ({remaining} bytes left, 9 needed)"),
+                true,
+            );
+            queue.push_back(Err(d));
+            return false;
+        }
+        let opcode = head[0];
+        let mut len_bytes = [0u8; 8];
+        len_bytes.copy_from_slice(&head[1..]);
+        let body_len = u64::from_le_bytes(len_bytes);
+        if body_len > remaining - 9 {
+            let d = self.damage(
+                format!(
+                    "truncated {} record: it claims {body_len} bytes, the file has {} left",
+                    opcode_name(opcode),
+                    remaining - 9
+                ),
+                true,
+            );
+            queue.push_back(Err(d));
+            return false;
+        }
+        if body_len > MAX_RECORD {
+            let d = self.damage(
+                format!(
+                    "{} record of {body_len} bytes is implausibly large",
+                    opcode_name(opcode)
+                ),
+                true,
+            );
+            queue.push_back(Err(d));
+            return false;
+        }
+        let mut body = vec![0u8; body_len as usize];
+        if let Err(e) = self.input.read_exact(&mut body) {
+            let d = self.damage(format!("read error: {e}"), true);
+            queue.push_back(Err(d));
+            return false;
+        }
+        let go_on = match opcode {
+            op::DATA_END | op::FOOTER => false,
+            op::SCHEMA | op::CHANNEL | op::MESSAGE => {
+                let mut out = Vec::new();
+                match mcap::parse_record(opcode, &body)
+                    .map_err(|e| e.to_string())
+                    .and_then(|r| self.absorb(r, &mut out, topics))
+                {
+                    Ok(()) => {
+                        self.messages += out.len() as u64;
+                        queue.extend(out.into_iter().map(Ok));
+                    }
+                    Err(what) => {
+                        queue.push_back(Err(self
+                            .damage(format!("bad {} record: {what}", opcode_name(opcode)), false)));
+                    }
+                }
+                true
+            }
+            op::CHUNK => match self.read_chunk(&body, topics) {
+                Ok(out) => {
+                    self.messages += out.len() as u64;
+                    queue.extend(out.into_iter().map(Ok));
+                    true
+                }
+                Err(what) => {
+                    // A chunk whose length was intact but whose content is not: skip just it.
+                    queue.push_back(Err(self.damage(format!("bad chunk: {what}"), false)));
+                    true
+                }
+            },
+            // Indexes, attachments, metadata, statistics, private records: not needed.
+            _ => true,
+        };
+        self.offset += 9 + body_len;
+        self.record += 1;
+        go_on
+    }
+
+    /// Decodes a whole chunk; its messages are returned only if all of it is sound.
+    fn read_chunk(
+        &mut self,
+        body: &[u8],
+        topics: &mut Vec<Arc<ReadTopic>>,
+    ) -> Result<Vec<BagMessage>, String> {
+        let Record::Chunk { header, data } =
+            mcap::parse_record(op::CHUNK, body).map_err(|e| e.to_string())?
+        else {
+            return Err("not a chunk".to_string());
+        };
+        if header.uncompressed_size > MAX_RECORD {
+            return Err(format!(
+                "uncompressed size {} is implausibly large",
+                header.uncompressed_size
+            ));
+        }
+        let mut out = Vec::new();
+        let reader = mcap::read::ChunkReader::new(header, &data).map_err(|e| e.to_string())?;
+        for record in reader {
+            let record = record.map_err(|e| e.to_string())?;
+            self.absorb(record, &mut out, topics)?;
+        }
+        Ok(out)
+    }
+
+    /// Takes in one schema, channel or message record.
+    fn absorb(
+        &mut self,
+        record: Record<'_>,
+        out: &mut Vec<BagMessage>,
+        topics: &mut Vec<Arc<ReadTopic>>,
+    ) -> Result<(), String> {
+        match record {
+            Record::Schema { header, data } => {
+                let text = String::from_utf8_lossy(&data).into_owned();
+                self.schemas
+                    .insert(header.id, (header.name, header.encoding, text));
+            }
+            Record::Channel(ch) => {
+                if self.channels.contains_key(&ch.id) {
+                    return Ok(());
+                }
+                let (type_name, schema_encoding, schema_text) =
+                    match ch.schema_id {
+                        0 => Default::default(),
+                        id => self.schemas.get(&id).cloned().ok_or_else(|| {
+                            format!("channel {} uses unknown schema {id}", ch.topic)
+                        })?,
+                    };
+                let (offered_qos, qos_error) = match ch.metadata.get("offered_qos_profiles") {
+                    None => (Vec::new(), None),
+                    Some(text) => match qos_profile::parse_rosbag2_string(text) {
+                        Ok(q) => (q, None),
+                        Err(e) => (Vec::new(), Some(e.to_string())),
+                    },
+                };
+                let topic = ReadTopic {
+                    topic: ch.topic,
+                    type_name,
+                    schema_encoding,
+                    schema_text,
+                    message_encoding: ch.message_encoding,
+                    offered_qos,
+                    qos_error,
+                };
+                // The same topic in the next split file is the same topic.
+                let topic = match topics.iter().find(|t| ***t == topic) {
+                    Some(t) => t.clone(),
+                    None => {
+                        let t = Arc::new(topic);
+                        topics.push(t.clone());
+                        t
+                    }
+                };
+                self.channels.insert(ch.id, topic);
+            }
+            Record::Message { header, data } => {
+                let topic = self
+                    .channels
+                    .get(&header.channel_id)
+                    .ok_or_else(|| format!("message on unknown channel {}", header.channel_id))?;
+                out.push(BagMessage {
+                    topic: topic.clone(),
+                    log_time: header.log_time,
+                    publish_time: header.publish_time,
+                    sequence: header.sequence,
+                    data: data.into_owned(),
+                });
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+fn opcode_name(opcode: u8) -> String {
+    match opcode {
+        op::HEADER => "header".into(),
+        op::FOOTER => "footer".into(),
+        op::SCHEMA => "schema".into(),
+        op::CHANNEL => "channel".into(),
+        op::MESSAGE => "message".into(),
+        op::CHUNK => "chunk".into(),
+        op::MESSAGE_INDEX => "message index".into(),
+        op::CHUNK_INDEX => "chunk index".into(),
+        op::ATTACHMENT => "attachment".into(),
+        op::ATTACHMENT_INDEX => "attachment index".into(),
+        op::STATISTICS => "statistics".into(),
+        op::METADATA => "metadata".into(),
+        op::METADATA_INDEX => "metadata index".into(),
+        op::SUMMARY_OFFSET => "summary offset".into(),
+        op::DATA_END => "data end".into(),
+        other => format!("opcode 0x{other:02x}"),
+    }
+}
