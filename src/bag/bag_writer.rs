@@ -303,10 +303,10 @@ fn run(
             d.saturating_duration_since(Instant::now()).min(idle)
         });
         let cmd = rx.recv_timeout(timeout);
-        if failed.is_none() {
-            if let Err(e) = sync_topics(&mut bag, &mut topics, &shared) {
-                failed = Some(e);
-            }
+        if failed.is_none()
+            && let Err(e) = sync_topics(&mut bag, &mut topics, &shared)
+        {
+            failed = Some(e);
         }
         let mut flush_reply = None;
         let mut close = false;

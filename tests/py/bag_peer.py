@@ -87,7 +87,8 @@ def read_mcap(path, linear):
         else:
             reader = make_reader(f, decoder_factories=[DecoderFactory()])
         try:
-            for schema, channel, message, decoded in reader.iter_decoded_messages():
+            # In file order: time ordering would load everything before yielding anything.
+            for schema, channel, message, decoded in reader.iter_decoded_messages(log_time_order=False):
                 out["topics"][channel.topic] = {
                     "type": schema.name,
                     "qos": channel.metadata.get("offered_qos_profiles"),
