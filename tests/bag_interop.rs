@@ -275,16 +275,21 @@ fn we_read_bags_written_by_rosbags_v8_and_v9() {
 }
 
 #[test]
-fn we_read_mcap_files_written_by_mcap_ros2_support() {
-    let tmp = tempfile::tempdir().unwrap();
-    let file = tmp.path().join("from_mcap_ros2.mcap");
-    let expected = peer_messages(&bag_peer(&["write-mcap", file.to_str().unwrap(), "400"]));
-    assert_eq!(expected.len(), 800);
-    let topics = check_we_read(&file, &expected);
-    // mcap_ros2's writer records no QoS: none is reported, and none made up.
-    assert!(
-        topics
-            .iter()
-            .all(|t| t.offered_qos.is_empty() && t.qos_error.is_none())
-    );
+fn we_read_mcap_files_written_by_mcap_ros2_support_zstd_lz4_and_plain() {
+    for compression in ["zstd", "lz4", "none"] {
+        let tmp = tempfile::tempdir().unwrap();
+        let file = tmp
+            .path()
+            .join(format!("from_mcap_ros2_{compression}.mcap"));
+        let args = ["write-mcap", file.to_str().unwrap(), "400", compression];
+        let expected = peer_messages(&bag_peer(&args));
+        assert_eq!(expected.len(), 800);
+        let topics = check_we_read(&file, &expected);
+        // mcap_ros2's writer records no QoS: none is reported, and none made up.
+        assert!(
+            topics
+                .iter()
+                .all(|t| t.offered_qos.is_empty() && t.qos_error.is_none())
+        );
+    }
 }

@@ -239,6 +239,27 @@ rosbag2_bagfile_information:
     }
 
     #[test]
+    fn reads_a_humble_version_5_document() {
+        let humble = JAZZY
+            .replace("version: 8", "version: 5")
+            .replace("  custom_data: ~\n  ros_distro: jazzy\n", "")
+            .replace(
+                "        type_description_hash: RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18\n",
+                "",
+            );
+        assert!(!humble.contains("ros_distro") && !humble.contains("type_description_hash"));
+        let m = BagMetadata::parse(&humble, Path::new("metadata.yaml")).unwrap();
+        assert_eq!(m.version, 5);
+        assert_eq!(m.custom_data, None);
+        assert_eq!(
+            m.topics_with_message_count[0]
+                .topic_metadata
+                .type_description_hash,
+            ""
+        );
+    }
+
+    #[test]
     fn written_document_reads_back() {
         let mut m = BagMetadata::parse(JAZZY, Path::new("m")).unwrap();
         m.custom_data = Some(BTreeMap::from([("k".to_string(), "v".to_string())]));

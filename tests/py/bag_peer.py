@@ -10,7 +10,7 @@ Usage:
   bag_peer.py read-rosbags PATH            (bag directory or bare .mcap, via AnyReader)
   bag_peer.py read-mcap FILE [--linear]    (mcap + mcap_ros2 decoder; --linear for unfinished files)
   bag_peer.py write-rosbags DIR VERSION N  (rosbag2 bag directory, MCAP storage)
-  bag_peer.py write-mcap FILE N            (bare .mcap via mcap_ros2.writer)
+  bag_peer.py write-mcap FILE N [zstd|lz4|none]  (bare .mcap via mcap_ros2.writer)
 """
 
 import dataclasses
@@ -167,7 +167,8 @@ def build(store, typ, value):
     return cls(**fields)
 
 
-def write_mcap(path, n):
+def write_mcap(path, n, compression):
+    from mcap.writer import CompressionType
     from mcap_ros2.writer import Writer
 
     defs = {
@@ -176,7 +177,8 @@ def write_mcap(path, n):
     }
     out = {"messages": []}
     with open(path, "wb") as f:
-        writer = Writer(f)
+        kind = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
+        writer = Writer(f, chunk_size=8192, compression=kind[compression])
         schemas = {typ: writer.register_msgdef(typ, text) for typ, text in defs.items()}
         for i in range(n):
             for topic, (typ, value) in sample(i).items():
@@ -207,7 +209,7 @@ def main(argv):
     elif cmd == "write-rosbags":
         out = write_rosbags(argv[2], int(argv[3]), int(argv[4]))
     elif cmd == "write-mcap":
-        out = write_mcap(argv[2], int(argv[3]))
+        out = write_mcap(argv[2], int(argv[3]), argv[4] if len(argv) > 4 else "zstd")
     else:
         raise SystemExit(f"unknown command {cmd}")
     json.dump(out, sys.stdout)

@@ -1,0 +1,143 @@
+//! Writer behaviour without Python peers: validation, finalisation on drop, determinism,
+//! topics added while logging, reading a bag directory without metadata.yaml.
+
+mod common;
+
+use common::test_msgs::{self, STRING};
+use reflex_nav::bag::metadata_yaml::BagMetadata;
+use reflex_nav::bag::{
+    AddTopicError, BagCreateError, BagDirWriter, BagReader, BagWriter, BagWriterOptions,
+    QosProfile, TopicSpec,
+};
+
+fn spec(topic: &str, type_name: &str) -> TopicSpec {
+    TopicSpec {
+        topic: topic.to_string(),
+        type_name: type_name.to_string(),
+        schema_text: test_msgs::string_def(),
+        offered_qos: vec![QosProfile::reliable(10)],
+    }
+}
+
+#[test]
+fn topics_and_directories_are_validated() {
+    let tmp = tempfile::tempdir().unwrap();
+    let bag = BagWriter::create(&tmp.path().join("v"), BagWriterOptions::default()).unwrap();
+    assert_eq!(
+        bag.add_topic(spec("chatter", STRING)).unwrap_err(),
+        AddTopicError::BadTopic("chatter".into())
+    );
+    for bad in [
+        "std_msgs/String",
+        "std_msgs/srv/String",
+        "std_msgs//String",
+        "a/msg/B-C",
+    ] {
+        assert!(
+            matches!(
+                bag.add_topic(spec("/t", bad)),
+                Err(AddTopicError::BadType { .. })
+            ),
+            "{bad}"
+        );
+    }
+    bag.add_topic(spec("/t", STRING)).unwrap();
+    assert_eq!(
+        bag.add_topic(spec("/t", STRING)).unwrap_err(),
+        AddTopicError::Duplicate("/t".into())
+    );
+    drop(bag);
+    // rosbag2 refuses to write into an existing bag; so do we, naming it.
+    let err = BagWriter::create(&tmp.path().join("v"), BagWriterOptions::default()).unwrap_err();
+    assert!(matches!(err, BagCreateError::Exists { .. }), "{err}");
+    assert!(err.to_string().contains("/v"), "{err}");
+}
+
+#[test]
+fn dropping_the_writer_finalises_the_bag() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("dropped");
+    {
+        let bag = BagWriter::create(&dir, BagWriterOptions::default()).unwrap();
+        let a = bag.add_topic(spec("/a", STRING)).unwrap();
+        for i in 0..1000u64 {
+            assert!(bag.write(&a, i, i, test_msgs::encode_string(&i.to_string())));
+        }
+        // A topic added mid-run, from another thread's sender.
+        let sender = bag.sender();
+        let b = std::thread::spawn(move || {
+            let b = sender.add_topic(spec("/b", STRING)).unwrap();
+            assert!(sender.write(&b, 5000, 5000, test_msgs::encode_string("late")));
+        });
+        b.join().unwrap();
+    }
+    let got = BagReader::open(&dir).unwrap().read_all();
+    assert!(!got.is_partial(), "{:?}", got.damage);
+    assert_eq!(got.messages.len(), 1001);
+    assert_eq!(got.messages[1000].topic.topic, "/b");
+    let m = BagMetadata::load(&dir).unwrap();
+    assert_eq!(m.message_count, 1001);
+    assert_eq!(m.starting_time.nanoseconds_since_epoch, 0);
+    assert_eq!(m.duration.nanoseconds, 5000);
+    assert_eq!(
+        m.custom_data.unwrap()["reflex_nav.dropped_messages"],
+        "0".to_string()
+    );
+}
+
+/// The synchronous writer's files depend only on what is written (no clock in them).
+#[test]
+fn same_messages_make_identical_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let write = |parent: &str| {
+        let options = BagWriterOptions {
+            chunk_bytes: 4096,
+            max_file_bytes: Some(64 * 1024),
+            ..BagWriterOptions::default()
+        };
+        let mut bag = BagDirWriter::create(&tmp.path().join(parent).join("same"), options).unwrap();
+        let t = bag.add_topic(spec("/t", STRING)).unwrap();
+        for i in 0..20_000u64 {
+            let text = format!("{i} {}", i * 7919 % 1013);
+            bag.write(t, i, i, &test_msgs::encode_string(&text))
+                .unwrap();
+        }
+        bag.close().unwrap()
+    };
+    let (one, two) = (write("a"), write("b"));
+    assert!(one.files.len() > 1);
+    assert_eq!(one.files.len(), two.files.len());
+    for (a, b) in one.files.iter().zip(&two.files) {
+        assert!(
+            std::fs::read(a).unwrap() == std::fs::read(b).unwrap(),
+            "{a:?} != {b:?}"
+        );
+    }
+}
+
+#[test]
+fn a_directory_without_metadata_reads_its_files_in_split_order() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("split");
+    let options = BagWriterOptions {
+        chunk_bytes: 1024,
+        max_file_bytes: Some(4 * 1024),
+        ..BagWriterOptions::default()
+    };
+    let mut bag = BagDirWriter::create(&dir, options).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    for i in 0..3000u64 {
+        let text = format!("{i:05} {}", i * 2654435761 % 100_003);
+        bag.write(t, i, i, &test_msgs::encode_string(&text))
+            .unwrap();
+    }
+    let summary = bag.close().unwrap();
+    assert!(summary.files.len() > 10, "{} files", summary.files.len());
+    std::fs::remove_file(dir.join("metadata.yaml")).unwrap();
+    let reader = BagReader::open(&dir).unwrap();
+    assert_eq!(reader.files(), summary.files.as_slice());
+    let got = reader.read_all();
+    assert!(!got.is_partial());
+    let times: Vec<u64> = got.messages.iter().map(|m| m.log_time).collect();
+    assert_eq!(times, (0..3000).collect::<Vec<_>>());
+}
