@@ -1,1 +1,20 @@
-//! reflex-nav: the Millán & Torras (1992) reinforcement connectionist path-finder.
+//! reflex-nav: the reinforcement connectionist path-finder of Millán & Torras (1992),
+//! "A Reinforcement Connectionist Approach to Robot Path Finding in Non-Maze-Like
+//! Environments", as a pure core (no ROS, no MCAP, no I/O but files the caller names).
+//!
+//! Read with `shared/SPEC.md` §2: the equation numbers in the docs are the paper's.
+
+pub mod agent;
+pub mod config;
+pub mod critic;
+pub mod encoding;
+pub mod geometry;
+pub mod model;
+pub mod network;
+pub mod output;
+pub mod reinforcement;
+pub mod rng;
+pub mod simulator;
+pub mod trainer;
+pub mod version;
+pub mod workspace;

@@ -1,0 +1,237 @@
+//! The path-finder as one plain struct (§4, Fig. 3): step generator, critic, the chosen
+//! version of the AS rule, and the learning state (traces ĥ, bt, et). No I/O, no clock;
+//! randomness is passed in.
+
+use crate::config::{Constants, LearningConstants};
+use crate::critic::{Critic, INPUTS};
+use crate::encoding::{Signals, encode};
+use crate::geometry::{Circle, Point};
+use crate::network::{Activity, StepGenerator, Traces, Units};
+use crate::output::displacement;
+use crate::reinforcement::StepOutcome;
+use crate::rng::Rng;
+use crate::version::{Baseline, Version};
+
+/// The learning state that is not weights: reset when the networks are reinitialised.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearningState {
+    /// eq. 20: ĥ, the trace of |h| (ĥ(0) = h_hat_initial, D8).
+    pub h_hat: f64,
+    /// eq. 18: bt, the long-term trace of z.
+    pub bt: f64,
+    /// z of the previous step of this path (short-term baseline); 0 at a path's start.
+    pub prev_z: f64,
+    /// eq. 25: Hebbian traces.
+    pub traces: Traces,
+    /// The last heuristic reinforcement h(t) (for logs).
+    pub last_h: f64,
+}
+
+impl LearningState {
+    pub fn new(l: &LearningConstants) -> LearningState {
+        LearningState {
+            h_hat: l.h_hat_initial,
+            bt: 0.0,
+            prev_z: 0.0,
+            traces: Traces::default(),
+            last_h: 0.0,
+        }
+    }
+}
+
+/// One decision of the path-finder: what it perceived and the step it chose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Decision {
+    /// X(t).
+    pub signals: Signals,
+    /// Y(t) = (Δx, Δy) relative to the SPV.
+    pub output: [f64; 2],
+    /// The step in the room's frame (eqs. 3–4).
+    pub displacement: Point,
+    /// robot + displacement.
+    pub target: Point,
+    /// ẑ(X(t)), the critic's prediction (the baseline of versions 4 and 5).
+    pub z_hat: f64,
+    /// Everything the learning rule needs about this forward pass.
+    pub activity: Activity,
+}
+
+/// The path-finder: step generator + critic + version + learning state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Agent {
+    pub generator: StepGenerator,
+    pub critic: Critic,
+    pub version: Version,
+    pub constants: Constants,
+    pub state: LearningState,
+}
+
+impl Agent {
+    /// A fresh §5.1 path-finder: step-generator weights zero, critic weights random (D10).
+    pub fn fresh(version: Version, constants: Constants, rng: &mut Rng) -> Agent {
+        let l = &constants.learning;
+        Agent {
+            generator: StepGenerator::zeros(),
+            critic: Critic::random(l.critic_hidden_units, l.critic_init_range, rng),
+            version,
+            constants,
+            state: LearningState::new(l),
+        }
+    }
+
+    /// Reinitialises both networks and the learning state, as Fig. 5 does after
+    /// `limit_of_iterations` alternations.
+    pub fn reinitialise(&mut self, rng: &mut Rng) {
+        *self = Agent::fresh(self.version, self.constants, rng);
+    }
+
+    /// σ(t): k_σ·ĥ(t) for baselines 2–5 (eq. 19), k_σ·(1 − ẑ(t)) for baseline 1 (eq. 19′),
+    /// floored at σ_min (D8).
+    pub fn sigma(&self, z_hat: f64) -> f64 {
+        let l = &self.constants.learning;
+        let s = match self.version.baseline {
+            Baseline::Null => l.k_sigma * (1.0 - z_hat),
+            _ => l.k_sigma * self.state.h_hat,
+        };
+        s.max(l.sigma_min)
+    }
+
+    /// The last heuristic reinforcement h(t).
+    pub fn last_heuristic_reinforcement(&self) -> f64 {
+        self.state.last_h
+    }
+
+    /// A decision for the robot at `robot` heading for `goal` among `obstacles`.
+    pub fn act(
+        &self,
+        robot: Point,
+        goal: Point,
+        obstacles: &[Circle],
+        units: Units,
+        rng: &mut Rng,
+    ) -> Decision {
+        let signals = encode(robot, goal, obstacles, &self.constants.signals);
+        self.act_on(signals, robot, goal, units, rng)
+    }
+
+    /// A decision from already computed signals (the noise experiment perturbs them).
+    pub fn act_on(
+        &self,
+        signals: Signals,
+        robot: Point,
+        goal: Point,
+        units: Units,
+        rng: &mut Rng,
+    ) -> Decision {
+        let x = inputs(&signals);
+        let z_hat = self.critic.predict(&x);
+        let sigma = self.sigma(z_hat);
+        let activity = self
+            .generator
+            .forward(x, units, sigma, self.constants.learning.beta, rng);
+        let output = activity.s;
+        let d = displacement(output, robot, goal, &self.constants.signals);
+        Decision {
+            signals,
+            output,
+            displacement: d,
+            target: robot + d,
+            z_hat,
+            activity,
+        }
+    }
+
+    /// The deterministic step generator's decision (no randomness is drawn).
+    pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
+        // Deterministic units never touch the generator; any seed will do.
+        let mut unused = crate::rng::seeded(0);
+        self.act(robot, goal, obstacles, Units::Deterministic, &mut unused)
+    }
+
+    /// A stochastic decision, exploring around the deterministic one (eq. 9).
+    pub fn explore(
+        &self,
+        robot: Point,
+        goal: Point,
+        obstacles: &[Circle],
+        rng: &mut Rng,
+    ) -> Decision {
+        self.act(robot, goal, obstacles, Units::Stochastic, rng)
+    }
+
+    /// Learns from the reinforcement `outcome.z` that followed `decision`.
+    ///
+    /// h(t) = z(t) − b(t−1) (eqs. 14, 17, D9); the step generator's changes Δw = α·h·e(t−1)
+    /// (eq. 11) are applied at once (`delayed` = None) or added to `delayed` for the end of
+    /// the path (§4.2); ĥ follows eq. 20, bt eq. 18; the critic takes one step of eq. 15 on
+    /// (X(t−1), z(t)) whatever the phase (D10). Returns h(t).
+    pub fn learn(
+        &mut self,
+        decision: &Decision,
+        outcome: &StepOutcome,
+        delayed: Option<&mut StepGenerator>,
+    ) -> f64 {
+        let z = outcome.z;
+        let l = self.constants.learning;
+        let b = match self.version.baseline {
+            Baseline::Null => 0.0,
+            Baseline::ShortTerm => self.state.prev_z,
+            Baseline::LongTerm => self.state.bt,
+            Baseline::Predicted => decision.z_hat,
+            Baseline::HeuristicPredicted => {
+                if z == -1.0 {
+                    0.0
+                } else {
+                    decision.z_hat
+                }
+            }
+        };
+        let h = z - b;
+        let rule = self.version.eligibility;
+        match delayed {
+            Some(acc) => self.generator.accumulate_changes(
+                &decision.activity,
+                h,
+                rule,
+                l.alpha,
+                l.alpha_hidden,
+                l.beta,
+                &mut self.state.traces,
+                l.gamma,
+                acc,
+            ),
+            None => {
+                let mut delta = self.generator.zeroed_like();
+                self.generator.accumulate_changes(
+                    &decision.activity,
+                    h,
+                    rule,
+                    l.alpha,
+                    l.alpha_hidden,
+                    l.beta,
+                    &mut self.state.traces,
+                    l.gamma,
+                    &mut delta,
+                );
+                self.generator.add(&delta);
+            }
+        }
+        self.state.h_hat = l.xi * h.abs() + (1.0 - l.xi) * self.state.h_hat;
+        self.state.bt = l.lambda * z + (1.0 - l.lambda) * self.state.bt;
+        self.state.prev_z = z;
+        self.state.last_h = h;
+        self.critic
+            .train(&decision.activity.x, z, l.critic_epsilon, l.critic_eta);
+        h
+    }
+
+    /// Marks the start of a new path (the short-term baseline has no previous step).
+    pub fn begin_path(&mut self) {
+        self.state.prev_z = 0.0;
+    }
+}
+
+/// The networks' inputs: X(t) and the constant 1 of the thresholds.
+pub fn inputs(s: &Signals) -> [f64; INPUTS] {
+    [s.ia, s.r[0], s.r[1], s.r[2], s.r[3], 1.0]
+}

@@ -1,0 +1,83 @@
+//! Command-line front end: argument parsing and the thin glue from arguments to the core.
+
+mod encode;
+mod run;
+mod train;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use reflex_nav::config::Constants;
+use reflex_nav::geometry::Point;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// reflex-nav: learned reactive navigation (Millán & Torras 1992) for ROS 2.
+#[derive(Parser, Debug)]
+#[command(name = "reflex-nav", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Encode scenes read as JSON Lines on stdin into the five input signals (and z).
+    Encode(encode::EncodeArgs),
+    /// Train a path-finder on a workspace and write a model file.
+    Train(train::TrainArgs),
+    /// Run a model from a start and print its path.
+    Run(run::RunArgs),
+}
+
+pub fn run(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        Command::Encode(a) => encode::main(a),
+        Command::Train(a) => train::main(a),
+        Command::Run(a) => run::main(a),
+    }
+}
+
+/// Parses `X,Y`.
+pub fn parse_point(s: &str) -> Result<Point, String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("`{s}`: expected X,Y"))?;
+    let x: f64 = x.trim().parse().map_err(|_| format!("`{s}`: bad X"))?;
+    let y: f64 = y.trim().parse().map_err(|_| format!("`{s}`: bad Y"))?;
+    if !(x.is_finite() && y.is_finite()) {
+        return Err(format!("`{s}`: coordinates must be finite"));
+    }
+    Ok(Point::new(x, y))
+}
+
+/// The constants from `--constants FILE`, or the paper's.
+pub fn load_constants(path: Option<&Path>) -> Result<Constants> {
+    match path {
+        Some(p) => Constants::load(p).context("loading constants"),
+        None => Ok(Constants::paper()),
+    }
+}
+
+/// Checks that a point lies inside the workspace's room and outside its obstacles.
+pub fn check_start(ws: &reflex_nav::workspace::Workspace, p: Point, what: &str) -> Result<()> {
+    if !ws.room.contains(p) {
+        bail!("{what} ({}, {}) is outside the room", p.x, p.y);
+    }
+    if let Some(i) = ws.obstacles.iter().position(|o| o.contains(p)) {
+        bail!("{what} ({}, {}) is inside obstacle {i}", p.x, p.y);
+    }
+    Ok(())
+}
+
+/// `--out` default directory creation.
+pub fn ensure_parent(path: &Path) -> Result<()> {
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).with_context(|| format!("creating {}", d.display()))?;
+    }
+    Ok(())
+}
+
+#[allow(dead_code)]
+pub fn default_model() -> PathBuf {
+    PathBuf::from(reflex_nav::model::SHIPPED_MODEL)
+}

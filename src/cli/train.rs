@@ -1,0 +1,156 @@
+//! `reflex-nav train`: §5.1's single-start search (`--start`) or §5.2's incremental training.
+
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use reflex_nav::geometry::Point;
+use reflex_nav::model::{Model, TrainingRecord};
+use reflex_nav::network::Principle;
+use reflex_nav::rng::seeded;
+use reflex_nav::trainer::{IncrementalOptions, Progress, train_incremental, train_single_start};
+use reflex_nav::version::Version;
+use reflex_nav::workspace::Workspace;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct TrainArgs {
+    /// Workspace file (YAML).
+    #[arg(long, default_value = "config/workspaces/paper.yaml")]
+    workspace: PathBuf,
+    /// AS-rule version B,E (baseline eq. 17, eligibility eq. 24).
+    #[arg(long, default_value = "4,5")]
+    version: Version,
+    /// Seed of the run's generator.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// §5.1: learn a stable qo-path from this start only (two-layer step generator).
+    #[arg(long, value_parser = super::parse_point, allow_hyphen_values = true)]
+    start: Option<Point>,
+    /// §5.2.2: hidden-layer principle, EH or MF.
+    #[arg(long, default_value = "eh", value_parser = ["eh", "mf"])]
+    principle: String,
+    /// §5.2: stop after the two-layer phase (Fig. 6's first path-finder).
+    #[arg(long)]
+    first_phase_only: bool,
+    /// Constants file (default: the paper's).
+    #[arg(long)]
+    constants: Option<PathBuf>,
+    /// Where to write the model.
+    #[arg(long)]
+    out: PathBuf,
+    /// Print the training statistics as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+struct Bar(ProgressBar);
+impl Progress for Bar {
+    fn message(&mut self, msg: &str) {
+        self.0.set_message(msg.to_string());
+    }
+    fn steps(&mut self, total: u64) {
+        self.0.set_position(total);
+    }
+}
+
+pub fn main(a: TrainArgs) -> Result<ExitCode> {
+    let constants = super::load_constants(a.constants.as_deref())?;
+    let ws = Workspace::load(&a.workspace).context("loading workspace")?;
+    let mut rng = seeded(a.seed);
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let (agent, record, ok) = match a.start {
+        Some(start) => {
+            super::check_start(&ws, start, "start")?;
+            let (agent, stats) = train_single_start(&ws, start, a.version, constants, &mut rng);
+            if !a.json {
+                eprintln!(
+                    "stable qo-path from ({}, {}): {} after {} steps, {} paths, {} reinitialisations",
+                    start.x,
+                    start.y,
+                    if stats.success { "found" } else { "NOT found" },
+                    stats.steps,
+                    stats.paths,
+                    stats.reinitialisations
+                );
+            } else {
+                println!("{}", serde_json::to_string(&stats)?);
+            }
+            let ok = stats.success;
+            let rec = TrainingRecord {
+                command,
+                workspace: ws.name.clone(),
+                kind: "single-start".into(),
+                single: Some(stats),
+                incremental: None,
+            };
+            (agent, rec, ok)
+        }
+        None => {
+            let bar = ProgressBar::new_spinner();
+            bar.set_style(
+                ProgressStyle::with_template("{spinner} {elapsed} {pos} steps  {msg}")
+                    .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+            );
+            if !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+                bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+            }
+            let mut progress = Bar(bar);
+            let principle = if a.principle == "mf" {
+                Principle::ModularFunctionality
+            } else {
+                Principle::ExtensionHomogeneity
+            };
+            let opts = IncrementalOptions {
+                principle,
+                first_phase_only: a.first_phase_only,
+            };
+            let (agent, stats) =
+                train_incremental(&ws, a.version, constants, opts, &mut rng, &mut progress);
+            progress.0.finish_and_clear();
+            if a.json {
+                println!("{}", serde_json::to_string(&stats)?);
+            } else {
+                eprintln!(
+                    "incremental training: {} steps (phase 1: {}), qo-paths from {} of {} training starts",
+                    stats.total_steps,
+                    stats.phase1_steps,
+                    stats.qo_starts,
+                    stats.starts.len()
+                );
+                for s in &stats.starts {
+                    eprintln!(
+                        "  ({:>4.1}, {:>4.1}) phase {} {:<10} {:>7} steps  qo {:<5} length {:.3} clearance {:.3}",
+                        s.start[0],
+                        s.start[1],
+                        s.phase,
+                        if s.obstructed { "obstructed" } else { "clear" },
+                        s.steps,
+                        s.qo,
+                        s.length,
+                        s.min_clearance
+                    );
+                }
+            }
+            let ok = stats.qo_starts > 0;
+            let rec = TrainingRecord {
+                command,
+                workspace: ws.name.clone(),
+                kind: "incremental".into(),
+                single: None,
+                incremental: Some(stats),
+            };
+            (agent, rec, ok)
+        }
+    };
+    super::ensure_parent(&a.out)?;
+    Model::from_agent(&agent, a.seed, record).save(&a.out)?;
+    if !a.json {
+        eprintln!("model written to {}", a.out.display());
+    }
+    Ok(if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}

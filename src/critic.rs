@@ -1,0 +1,166 @@
+//! The critic (§4.3, eq. 15, read as SPEC.md D10): a 5–4–1 network that predicts the
+//! reinforcement ẑ that will follow the stimulus X, trained on-line by backpropagation with
+//! momentum after every step.
+
+use crate::rng::Rng;
+use rand::RngExt;
+use serde::{Deserialize, Serialize};
+
+/// Inputs of the networks: the five signals plus a constant 1 for the thresholds.
+pub const INPUTS: usize = 6;
+
+/// The critic's weights V and its last changes ΔV (for the momentum term of eq. 15).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Critic {
+    /// Input (and threshold) → hidden weights, one row per hidden unit.
+    pub hidden: Vec<[f64; INPUTS]>,
+    /// Hidden → output weights, with the output's threshold last.
+    pub output: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub momentum: Option<CriticMomentum>,
+}
+
+/// ΔV(t−1) of eq. 15.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CriticMomentum {
+    pub hidden: Vec<[f64; INPUTS]>,
+    pub output: Vec<f64>,
+}
+
+/// Logistic hidden units.
+pub fn logistic(x: f64) -> f64 {
+    1.0 / (1.0 + (-x).exp())
+}
+
+/// Bipolar output in (−1, 1): 2/(1 + e^{−x}) − 1.
+pub fn bipolar(x: f64) -> f64 {
+    2.0 / (1.0 + (-x).exp()) - 1.0
+}
+
+impl Critic {
+    /// A critic of `n` hidden units with weights from U(−range, range).
+    pub fn random(n: usize, range: f64, rng: &mut Rng) -> Critic {
+        let mut w = || rng.random_range(-range..range);
+        let hidden = (0..n).map(|_| std::array::from_fn(|_| w())).collect();
+        let output = (0..=n).map(|_| w()).collect();
+        Critic {
+            hidden,
+            output,
+            momentum: None,
+        }
+    }
+
+    fn hidden_activity(&self, x: &[f64; INPUTS], s: &mut [f64]) {
+        for (sj, v) in s.iter_mut().zip(&self.hidden) {
+            let net: f64 = v.iter().zip(x).map(|(a, b)| a * b).sum();
+            *sj = logistic(net);
+        }
+    }
+
+    fn output_of(&self, s: &[f64]) -> f64 {
+        let n = self.hidden.len();
+        let net: f64 = s[..n]
+            .iter()
+            .zip(&self.output)
+            .map(|(a, b)| a * b)
+            .sum::<f64>()
+            + self.output[n];
+        bipolar(net)
+    }
+
+    /// ẑ(X): the predicted reinforcement for the inputs `x` (bias input last).
+    pub fn predict(&self, x: &[f64; INPUTS]) -> f64 {
+        let mut s = [0.0; crate::config::MAX_UNITS];
+        self.hidden_activity(x, &mut s);
+        self.output_of(&s)
+    }
+
+    /// eq. 15: one on-line backpropagation step towards `z` for the inputs `x`, with
+    /// learning rate `epsilon` and momentum `eta`. Returns the prediction before the step.
+    pub fn train(&mut self, x: &[f64; INPUTS], z: f64, epsilon: f64, eta: f64) -> f64 {
+        let n = self.hidden.len();
+        let mut s = [0.0; crate::config::MAX_UNITS];
+        self.hidden_activity(x, &mut s);
+        let z_hat = self.output_of(&s);
+        // E = (z − ẑ)²/2; ẑ = 2σ(net) − 1 so dẑ/dnet = (1 − ẑ²)/2.
+        let delta_out = (z - z_hat) * 0.5 * (1.0 - z_hat * z_hat);
+        let m = self.momentum.get_or_insert_with(|| CriticMomentum {
+            hidden: vec![[0.0; INPUTS]; n],
+            output: vec![0.0; n + 1],
+        });
+        for j in 0..n {
+            let delta_h = delta_out * self.output[j] * s[j] * (1.0 - s[j]);
+            for k in 0..INPUTS {
+                let dv = epsilon * delta_h * x[k] + eta * m.hidden[j][k];
+                m.hidden[j][k] = dv;
+                self.hidden[j][k] += dv;
+            }
+        }
+        for j in 0..=n {
+            let input = if j < n { s[j] } else { 1.0 };
+            let dv = epsilon * delta_out * input + eta * m.output[j];
+            m.output[j] = dv;
+            self.output[j] += dv;
+        }
+        z_hat
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::seeded;
+
+    #[test]
+    fn one_step_matches_hand_derived_gradient() {
+        // One hidden unit, all weights 0.5: hand-compute the eq. 15 step.
+        let mut c = Critic {
+            hidden: vec![[0.5; INPUTS]],
+            output: vec![0.5, 0.5],
+            momentum: None,
+        };
+        let x = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        let s = logistic(1.0);
+        let zh = bipolar(0.5 * s + 0.5);
+        let d_out = (1.0 - zh) * 0.5 * (1.0 - zh * zh);
+        let d_h = d_out * 0.5 * s * (1.0 - s);
+        let before = c.train(&x, 1.0, 0.5, 0.5);
+        assert_eq!(before, zh);
+        assert!((c.output[0] - (0.5 + 0.5 * d_out * s)).abs() < 1e-15);
+        assert!((c.output[1] - (0.5 + 0.5 * d_out)).abs() < 1e-15);
+        assert!((c.hidden[0][0] - (0.5 + 0.5 * d_h)).abs() < 1e-15);
+        assert_eq!(c.hidden[0][1], 0.5);
+        // Second step: momentum adds η·ΔV(t−1).
+        let prev = c.momentum.clone().map(|m| m.output[1]).unwrap_or(0.0);
+        let w_before = c.output[1];
+        let zh2 = c.predict(&x);
+        let d_out2 = (1.0 - zh2) * 0.5 * (1.0 - zh2 * zh2);
+        c.train(&x, 1.0, 0.5, 0.5);
+        assert!((c.output[1] - (w_before + 0.5 * d_out2 + 0.5 * prev)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn learns_a_constant_target() {
+        let mut rng = seeded(7);
+        let mut c = Critic::random(4, 0.5, &mut rng);
+        let x = [0.3, 0.1, 0.0, 0.0, 0.2, 1.0];
+        for _ in 0..200 {
+            c.train(&x, -0.6, 0.5, 0.5);
+        }
+        assert!((c.predict(&x) + 0.6).abs() < 1e-3);
+    }
+
+    #[test]
+    fn random_weights_lie_in_range_and_depend_on_seed() {
+        let a = Critic::random(4, 0.5, &mut seeded(1));
+        let b = Critic::random(4, 0.5, &mut seeded(2));
+        assert_ne!(a, b);
+        assert!(
+            a.hidden
+                .iter()
+                .flatten()
+                .chain(&a.output)
+                .all(|w| w.abs() < 0.5)
+        );
+    }
+}

@@ -1,0 +1,180 @@
+//! The five input signals of the path-finder (§3.1, eq. 2 and Appendix A, eqs. 28–40),
+//! read as SPEC.md D1–D4.
+//!
+//! The robot perceives the goal's attraction `ia` and one repulsion per quadrant around the
+//! shortest path vector (SPV, robot → goal). Each obstacle contributes one repulsion
+//! intensity (eq. 39) to the quadrant of its centre (D1); a quadrant's intensities are summed
+//! and squashed onto [0, 1) (eq. 40 with D3). Walls are not part of the encoding (D4).
+
+use crate::config::SignalConstants;
+use crate::geometry::{Circle, Point, cross};
+use serde::{Deserialize, Serialize};
+
+/// The input pattern X = (ia, r¹, r², r³, r⁴), every signal in [0, 1].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Signals {
+    /// eq. 2: intensity of the goal's attraction.
+    pub ia: f64,
+    /// eq. 40: repulsion of quadrants 1–4 (counter-clockwise from the SPV, D1).
+    pub r: [f64; 4],
+}
+
+impl Signals {
+    /// (ia, r¹, r², r³, r⁴): the order of the networks' inputs.
+    pub fn as_array(&self) -> [f64; 5] {
+        [self.ia, self.r[0], self.r[1], self.r[2], self.r[3]]
+    }
+
+    /// The inverse of [`Signals::as_array`].
+    pub fn from_array(x: [f64; 5]) -> Signals {
+        Signals {
+            ia: x[0],
+            r: [x[1], x[2], x[3], x[4]],
+        }
+    }
+}
+
+/// The three repulsion factors of one obstacle (eqs. 32–34) and where it lies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObstacleFactors {
+    /// eq. 32: distance from the obstacle's edge to the SPV (after `limit`).
+    pub ra: f64,
+    /// eq. 33: distance from the robot to the conflict point (after `limit`).
+    pub rb: f64,
+    /// eq. 34: penetration of the SPV into the obstacle.
+    pub rc: f64,
+    /// D1: quadrant of the obstacle's centre, 0-based (0 = quadrant 1).
+    pub quadrant: usize,
+    /// The robot is inside the obstacle (eq. 40's collision case).
+    pub inside: bool,
+}
+
+/// eq. 2: ia(x) = exp(−k_att·x).
+pub fn attraction(distance: f64, k: &SignalConstants) -> f64 {
+    (-k.k_att * distance).exp()
+}
+
+/// eq. 31: box₁ clamps onto [0, 1].
+fn box1(x: f64) -> f64 {
+    if x > 1.0 {
+        1.0
+    } else if x < 0.0 {
+        0.0
+    } else {
+        x
+    }
+}
+
+/// eq. 38: distances beyond the perception range are magnified by k_pa so that far
+/// obstacles repel almost nothing.
+pub fn limit(x: f64, k: &SignalConstants) -> f64 {
+    if x > k.perception_range {
+        k.k_pa * x
+    } else {
+        x
+    }
+}
+
+/// D1: the quadrant (0-based) of `v`, a vector from the robot, counter-clockwise from the
+/// SPV direction `spv`. Quadrant 1 is φ ∈ [0°, 90°); a vector exactly ahead (or a zero
+/// vector) is in quadrant 1.
+pub fn quadrant(spv: Point, v: Point) -> usize {
+    let u = spv.dot(&v); // ∝ cos φ
+    let w = cross(spv, v); // ∝ sin φ
+    if u > 0.0 && w >= 0.0 {
+        0
+    } else if u <= 0.0 && w > 0.0 {
+        1
+    } else if u < 0.0 && w <= 0.0 {
+        2
+    } else if u >= 0.0 && w < 0.0 {
+        3
+    } else {
+        0 // u == 0 and w == 0: the centre is at the robot (or the robot is at the goal)
+    }
+}
+
+/// eqs. 28–38: the repulsion factors of `obstacle` for the robot at `robot` heading to `goal`.
+pub fn obstacle_factors(
+    robot: Point,
+    goal: Point,
+    obstacle: &Circle,
+    k: &SignalConstants,
+) -> ObstacleFactors {
+    let o = obstacle.center;
+    let radius = obstacle.radius;
+    let spv = goal - robot;
+    let len2 = spv.norm_squared();
+    // eq. 30: the SPV point nearest to the centre (p_c = 0 when the robot is at the goal).
+    let pc = if len2 > 0.0 {
+        box1(-((o.x - robot.x) * (robot.x - goal.x) + (o.y - robot.y) * (robot.y - goal.y)) / len2)
+    } else {
+        0.0
+    };
+    // eq. 28
+    let c = robot * (1.0 - pc) + goal * pc;
+    let d_oc = (o - c).norm();
+    let d_ac = (robot - c).norm();
+    // eq. 35 (box₂)
+    let ra = if d_oc < radius {
+        0.0
+    } else {
+        limit(d_oc - radius, k)
+    };
+    // eq. 36 (box₃): when the SPV enters the disc the conflict point is where it enters.
+    let rb = if d_oc > radius {
+        limit(d_ac, k)
+    } else {
+        limit(d_ac - (radius * radius - d_oc * d_oc).sqrt(), k)
+    };
+    // eq. 37 (box₄)
+    let rc = if d_oc > radius { 0.0 } else { radius - d_oc };
+    ObstacleFactors {
+        ra,
+        rb,
+        rc,
+        quadrant: quadrant(spv, o - robot),
+        inside: obstacle.contains(robot),
+    }
+}
+
+/// eq. 39 with D2: ir = exp(−(k_ra·r_a + k_rb·r_b)) + 1/(1 + exp(−k_rc·r_c)) − 1/2.
+pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
+    (-(k.k_ra * ra + k.k_rb * rb)).exp() + 1.0 / (1.0 + (-k.k_rc * rc).exp()) - 0.5
+}
+
+/// eq. 40 with D3: rⁱ = 2/(1 + exp(−k_rep·x)) − 1 (0 for an empty quadrant).
+pub fn squash(x: f64, k: &SignalConstants) -> f64 {
+    2.0 / (1.0 + (-k.k_rep * x).exp()) - 1.0
+}
+
+/// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`.
+pub fn encode(robot: Point, goal: Point, obstacles: &[Circle], k: &SignalConstants) -> Signals {
+    encode_factors(
+        attraction((goal - robot).norm(), k),
+        obstacles
+            .iter()
+            .map(|o| obstacle_factors(robot, goal, o, k)),
+        k,
+    )
+}
+
+/// eqs. 39–40 over precomputed factors; lets the noise experiment (Fig. 10, D13) perturb
+/// r_a, r_b, r_c and ia before they are combined.
+pub fn encode_factors(
+    ia: f64,
+    factors: impl IntoIterator<Item = ObstacleFactors>,
+    k: &SignalConstants,
+) -> Signals {
+    let mut sum = [0.0f64; 4];
+    let mut inside = [false; 4];
+    for f in factors {
+        sum[f.quadrant] += intensity(f.ra, f.rb, f.rc, k);
+        inside[f.quadrant] |= f.inside;
+    }
+    let mut r = [0.0; 4];
+    for q in 0..4 {
+        r[q] = if inside[q] { 1.0 } else { squash(sum[q], k) };
+    }
+    Signals { ia, r }
+}

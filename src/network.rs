@@ -1,0 +1,388 @@
+//! The step generator (§4.1, §5.2.2): stochastic and deterministic real-valued units
+//! (eqs. 7–10), the AS rule's weight changes (eq. 11) with the five eligibility factors
+//! (eq. 24), and the hidden layer under the EH and MF principles (eqs. 26–27, SPEC.md D12).
+//!
+//! Inputs are X = (ia, r¹, r², r³, r⁴) plus a constant 1 whose weights are the thresholds θ
+//! (D8). Outputs are y₁ = Δx, y₂ = Δy (D5).
+
+use crate::config::MAX_UNITS;
+use crate::critic::{INPUTS, logistic};
+use crate::rng::Rng;
+use crate::version::Eligibility;
+use rand::RngExt;
+use rand_distr::StandardNormal;
+use serde::{Deserialize, Serialize};
+
+/// Output units: Δx and Δy.
+pub const OUTPUTS: usize = 2;
+
+/// How the hidden layer of the second step generator learns (§5.2.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Principle {
+    /// Extension and homogeneity: hidden units are stochastic/deterministic units of the
+    /// outputs' kind, trained by the same AS rule.
+    #[serde(rename = "EH")]
+    ExtensionHomogeneity,
+    /// Modular and functionality: deterministic logistic hidden units trained by Anderson's
+    /// approximate gradient (eqs. 26–27).
+    #[serde(rename = "MF")]
+    ModularFunctionality,
+}
+
+/// Stochastic units explore (eq. 9); deterministic ones take a = μ (§4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Units {
+    Stochastic,
+    Deterministic,
+}
+
+/// The hidden layer: input → hidden and hidden → output weights.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HiddenLayer {
+    pub principle: Principle,
+    /// Input (and threshold) → hidden weights, one row per hidden unit.
+    pub input: Vec<[f64; INPUTS]>,
+    /// Hidden → output weights, one row per output unit.
+    pub output: [Vec<f64>; OUTPUTS],
+}
+
+/// The step generator's weights. With a hidden layer, `direct` (input → output, thresholds
+/// included) comes from the first path-finder and stays frozen (D12).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StepGenerator {
+    /// Input (and threshold) → output weights, one row per output unit.
+    pub direct: [[f64; INPUTS]; OUTPUTS],
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hidden: Option<HiddenLayer>,
+}
+
+/// What one forward pass did: everything the eligibility factors need (e(t−1) of eq. 11).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Activity {
+    pub units: Units,
+    /// σ(t) used by the stochastic units.
+    pub sigma: f64,
+    /// Inputs s_k (bias last).
+    pub x: [f64; INPUTS],
+    pub hidden_count: usize,
+    pub hidden_mu: [f64; MAX_UNITS],
+    pub hidden_a: [f64; MAX_UNITS],
+    pub hidden_s: [f64; MAX_UNITS],
+    /// eq. 7: μ_i.
+    pub mu: [f64; OUTPUTS],
+    /// eq. 9: a_i.
+    pub a: [f64; OUTPUTS],
+    /// eq. 10: s_i = y_i.
+    pub s: [f64; OUTPUTS],
+}
+
+/// eq. 10: f(a) = 2/(1 + e^{−βa}) − 1.
+pub fn output_function(a: f64, beta: f64) -> f64 {
+    2.0 / (1.0 + (-beta * a).exp()) - 1.0
+}
+
+/// The per-unit part of the eligibility e_ij = s_j·factor (eq. 24, rules 1, 3, 4, 5); rule 2
+/// is a per-weight trace and is handled by [`Traces`].
+pub fn eligibility_factor(
+    rule: Eligibility,
+    s: f64,
+    mu: f64,
+    a: f64,
+    sigma: f64,
+    beta: f64,
+) -> f64 {
+    match rule {
+        Eligibility::Hebbian | Eligibility::HebbianTrace => s,
+        Eligibility::Discrepancy => s - output_function(mu, beta),
+        Eligibility::Gullapalli => (a - mu) / sigma,
+        Eligibility::Williams => (a - mu) / (sigma * sigma),
+    }
+}
+
+/// eq. 25: the per-weight traces et_ij of the Hebbian rule (eligibility 2).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Traces {
+    pub direct: [[f64; INPUTS]; OUTPUTS],
+    pub hidden_input: Vec<[f64; INPUTS]>,
+    pub hidden_output: [Vec<f64>; OUTPUTS],
+}
+
+impl StepGenerator {
+    /// The two-layer step generator of §5.1, all weights zero.
+    pub fn zeros() -> StepGenerator {
+        StepGenerator {
+            direct: [[0.0; INPUTS]; OUTPUTS],
+            hidden: None,
+        }
+    }
+
+    /// The second step generator (§5.2.2): `first`'s direct weights, frozen, plus `n` hidden
+    /// units with input weights from U(−range, range) and hidden → output weights at 0, so
+    /// that it starts out behaving exactly like `first`.
+    pub fn with_hidden(
+        first: &StepGenerator,
+        principle: Principle,
+        n: usize,
+        range: f64,
+        rng: &mut Rng,
+    ) -> StepGenerator {
+        let input = (0..n)
+            .map(|_| std::array::from_fn(|_| rng.random_range(-range..range)))
+            .collect();
+        StepGenerator {
+            direct: first.direct,
+            hidden: Some(HiddenLayer {
+                principle,
+                input,
+                output: [vec![0.0; n], vec![0.0; n]],
+            }),
+        }
+    }
+
+    /// The same shape with every weight zero (an accumulator of delayed changes).
+    pub fn zeroed_like(&self) -> StepGenerator {
+        StepGenerator {
+            direct: [[0.0; INPUTS]; OUTPUTS],
+            hidden: self.hidden.as_ref().map(|h| HiddenLayer {
+                principle: h.principle,
+                input: vec![[0.0; INPUTS]; h.input.len()],
+                output: [vec![0.0; h.input.len()], vec![0.0; h.input.len()]],
+            }),
+        }
+    }
+
+    /// Adds `delta` (same shape) to the weights.
+    pub fn add(&mut self, delta: &StepGenerator) {
+        for (w, d) in self
+            .direct
+            .iter_mut()
+            .flatten()
+            .zip(delta.direct.iter().flatten())
+        {
+            *w += d;
+        }
+        if let (Some(h), Some(dh)) = (self.hidden.as_mut(), delta.hidden.as_ref()) {
+            for (w, d) in h.input.iter_mut().flatten().zip(dh.input.iter().flatten()) {
+                *w += d;
+            }
+            for i in 0..OUTPUTS {
+                for (w, d) in h.output[i].iter_mut().zip(&dh.output[i]) {
+                    *w += d;
+                }
+            }
+        }
+    }
+
+    /// Number of hidden units (0 for the two-layer generator).
+    pub fn hidden_count(&self) -> usize {
+        self.hidden.as_ref().map_or(0, |h| h.input.len())
+    }
+
+    /// Every weight, for checks (finite) and statistics.
+    pub fn weights(&self) -> impl Iterator<Item = f64> + '_ {
+        let h = self.hidden.iter().flat_map(|h| {
+            h.input
+                .iter()
+                .flatten()
+                .chain(h.output.iter().flatten())
+                .copied()
+        });
+        self.direct.iter().flatten().copied().chain(h)
+    }
+
+    /// eqs. 7–10: one forward pass. Stochastic units draw a = N(μ, σ) from `rng`; EH hidden
+    /// units are stochastic too, MF hidden units are deterministic logistic units.
+    pub fn forward(
+        &self,
+        x: [f64; INPUTS],
+        units: Units,
+        sigma: f64,
+        beta: f64,
+        rng: &mut Rng,
+    ) -> Activity {
+        let mut act = Activity {
+            units,
+            sigma,
+            x,
+            hidden_count: 0,
+            hidden_mu: [0.0; MAX_UNITS],
+            hidden_a: [0.0; MAX_UNITS],
+            hidden_s: [0.0; MAX_UNITS],
+            mu: [0.0; OUTPUTS],
+            a: [0.0; OUTPUTS],
+            s: [0.0; OUTPUTS],
+        };
+        let mut draw = |mu: f64| match units {
+            Units::Stochastic => mu + sigma * rng.sample::<f64, _>(StandardNormal),
+            Units::Deterministic => mu,
+        };
+        if let Some(h) = &self.hidden {
+            act.hidden_count = h.input.len();
+            for (j, w) in h.input.iter().enumerate() {
+                let mu = dot(w, &x);
+                act.hidden_mu[j] = mu;
+                match h.principle {
+                    Principle::ExtensionHomogeneity => {
+                        let a = draw(mu);
+                        act.hidden_a[j] = a;
+                        act.hidden_s[j] = output_function(a, beta);
+                    }
+                    Principle::ModularFunctionality => {
+                        act.hidden_a[j] = mu;
+                        act.hidden_s[j] = logistic(mu);
+                    }
+                }
+            }
+        }
+        for i in 0..OUTPUTS {
+            let mut mu = dot(&self.direct[i], &x);
+            if let Some(h) = &self.hidden {
+                mu += h.output[i]
+                    .iter()
+                    .zip(&act.hidden_s[..act.hidden_count])
+                    .map(|(w, s)| w * s)
+                    .sum::<f64>();
+            }
+            let a = draw(mu);
+            act.mu[i] = mu;
+            act.a[i] = a;
+            act.s[i] = output_function(a, beta);
+        }
+        act
+    }
+
+    /// eq. 11 (and eqs. 26–27 for MF): the weight changes Δw = α·h·e(t−1) for the activity
+    /// `act` and heuristic reinforcement `h`, added to `delta` (same shape as `self`).
+    ///
+    /// Deterministic units always use the Hebbian eligibility (§5.1, D11). With a hidden
+    /// layer the direct weights are frozen and get no change.
+    #[allow(clippy::too_many_arguments)]
+    pub fn accumulate_changes(
+        &self,
+        act: &Activity,
+        h: f64,
+        rule: Eligibility,
+        alpha: f64,
+        alpha_hidden: f64,
+        beta: f64,
+        traces: &mut Traces,
+        gamma: f64,
+        delta: &mut StepGenerator,
+    ) {
+        let rule = match act.units {
+            Units::Deterministic => Eligibility::Hebbian,
+            Units::Stochastic => rule,
+        };
+        let trace = rule == Eligibility::HebbianTrace;
+        let out_factor: [f64; OUTPUTS] = std::array::from_fn(|i| {
+            eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
+        });
+        let n = act.hidden_count;
+        if trace {
+            update_trace(&mut traces.direct, &act.x, &act.s, gamma);
+        }
+        match (&self.hidden, delta.hidden.as_mut()) {
+            (None, _) => {
+                for i in 0..OUTPUTS {
+                    for k in 0..INPUTS {
+                        let e = if trace {
+                            traces.direct[i][k]
+                        } else {
+                            act.x[k] * out_factor[i]
+                        };
+                        delta.direct[i][k] += alpha * h * e;
+                    }
+                }
+            }
+            (Some(layer), Some(dl)) => {
+                let hs = &act.hidden_s[..n];
+                if trace {
+                    if traces.hidden_output[0].len() != n {
+                        traces.hidden_output = [vec![0.0; n], vec![0.0; n]];
+                        traces.hidden_input = vec![[0.0; INPUTS]; n];
+                    }
+                    for i in 0..OUTPUTS {
+                        for j in 0..n {
+                            traces.hidden_output[i][j] = gamma * hs[j] * act.s[i]
+                                + (1.0 - gamma) * traces.hidden_output[i][j];
+                        }
+                    }
+                }
+                // Hidden → output weights: the AS rule with s_j the hidden outputs.
+                // e_ij / s_j is what eq. 27 needs; it is `out_factor` except for the trace.
+                let e_over_s = |i: usize, j: usize| -> f64 {
+                    if trace {
+                        traces.hidden_output[i][j] / hs[j]
+                    } else {
+                        out_factor[i]
+                    }
+                };
+                match layer.principle {
+                    Principle::ModularFunctionality => {
+                        // eq. 27 with w_ij(t−1), then eq. 26.
+                        for j in 0..n {
+                            let back: f64 = (0..OUTPUTS)
+                                .map(|i| h * e_over_s(i, j) * layer.output[i][j])
+                                .sum();
+                            let delta_j = back * hs[j] * (1.0 - hs[j]);
+                            for k in 0..INPUTS {
+                                dl.input[j][k] += alpha_hidden * delta_j * act.x[k];
+                            }
+                        }
+                    }
+                    Principle::ExtensionHomogeneity => {
+                        let mu = &act.hidden_mu[..n];
+                        let a = &act.hidden_a[..n];
+                        if trace {
+                            for j in 0..n {
+                                for k in 0..INPUTS {
+                                    traces.hidden_input[j][k] = gamma * act.x[k] * hs[j]
+                                        + (1.0 - gamma) * traces.hidden_input[j][k];
+                                }
+                            }
+                        }
+                        for j in 0..n {
+                            let f = eligibility_factor(rule, hs[j], mu[j], a[j], act.sigma, beta);
+                            for k in 0..INPUTS {
+                                let e = if trace {
+                                    traces.hidden_input[j][k]
+                                } else {
+                                    act.x[k] * f
+                                };
+                                dl.input[j][k] += alpha * h * e;
+                            }
+                        }
+                    }
+                }
+                for i in 0..OUTPUTS {
+                    for j in 0..n {
+                        let e = if trace {
+                            traces.hidden_output[i][j]
+                        } else {
+                            hs[j] * out_factor[i]
+                        };
+                        dl.output[i][j] += alpha * h * e;
+                    }
+                }
+            }
+            (Some(_), None) => {}
+        }
+    }
+}
+
+fn update_trace(
+    t: &mut [[f64; INPUTS]; OUTPUTS],
+    x: &[f64; INPUTS],
+    s: &[f64; OUTPUTS],
+    gamma: f64,
+) {
+    for i in 0..OUTPUTS {
+        for k in 0..INPUTS {
+            t[i][k] = gamma * x[k] * s[i] + (1.0 - gamma) * t[i][k];
+        }
+    }
+}
+
+fn dot(w: &[f64; INPUTS], x: &[f64; INPUTS]) -> f64 {
+    w.iter().zip(x).map(|(a, b)| a * b).sum()
+}

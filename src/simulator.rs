@@ -1,0 +1,194 @@
+//! Paths of the point robot in a workspace (§5): the loop "perceive, step, reinforce, learn"
+//! until the goal, a collision, or `max_path_steps` (D11). Moving obstacles and a moving goal
+//! advance by their velocity after every step (Fig. 14).
+
+use crate::agent::{Agent, Decision};
+use crate::config::PathCriteria;
+use crate::encoding::Signals;
+use crate::geometry::{Circle, Point};
+use crate::network::{StepGenerator, Units};
+use crate::reinforcement::{StepOutcome, reinforce};
+use crate::rng::Rng;
+use crate::workspace::Workspace;
+use serde::{Deserialize, Serialize};
+
+/// How a path ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome {
+    Goal,
+    Collision,
+    Timeout,
+}
+
+/// When the step generator learns along a path (§4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Learning {
+    /// After every step (the stochastic phase).
+    Immediate,
+    /// Summed over the path, applied at its end if it is not a qo-path (the deterministic
+    /// phase). The critic still learns after every step.
+    Delayed,
+    /// No learning at all (verification, evaluation, `run`).
+    Off,
+}
+
+/// A perturbation of what the robot perceives (Fig. 10, D13), applied at every step.
+pub trait Perception {
+    fn perceive(&mut self, robot: Point, goal: Point, obstacles: &[Circle]) -> Signals;
+}
+
+/// A finished path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PathResult {
+    pub outcome: Outcome,
+    pub steps: usize,
+    /// Sum of the step lengths.
+    pub length: f64,
+    /// The smallest step clearance (0 on collision).
+    pub min_clearance: f64,
+    /// Start–goal distance d of eqs. 12–13 (the goal at the start).
+    pub start_distance: f64,
+    /// Visited points, start first (empty unless recorded).
+    #[serde(default)]
+    pub points: Vec<Point>,
+}
+
+impl PathResult {
+    /// eq. 12 (D7): reached the goal, length < k_acc_length·d and clearance > k_acc_clear.
+    pub fn acceptable(&self, c: &PathCriteria) -> bool {
+        self.outcome == Outcome::Goal
+            && self.length < c.k_acc_length * self.start_distance
+            && self.min_clearance > c.k_acc_clear
+    }
+
+    /// eq. 13 (D7): reached the goal, length < k_qo_length·d and clearance > k_qo_clear.
+    pub fn qo(&self, c: &PathCriteria) -> bool {
+        self.outcome == Outcome::Goal
+            && self.length < c.k_qo_length * self.start_distance
+            && self.min_clearance > c.k_qo_clear
+    }
+}
+
+/// Options of one path.
+#[derive(Clone, Copy, Debug)]
+pub struct PathOptions {
+    pub units: Units,
+    pub learning: Learning,
+    /// Keep the visited points.
+    pub record: bool,
+    pub max_steps: usize,
+}
+
+/// One step as it happened, for callers that watch a path (logs, figures).
+pub struct StepRecord<'a> {
+    pub from: Point,
+    pub decision: &'a Decision,
+    pub outcome: &'a StepOutcome,
+    pub h: Option<f64>,
+}
+
+/// Generates one path from `start` (§5), learning as `opts.learning` says. With
+/// [`Learning::Delayed`] the summed changes are returned for the caller to apply.
+pub fn generate_path(
+    agent: &mut Agent,
+    ws: &Workspace,
+    start: Point,
+    opts: PathOptions,
+    rng: &mut Rng,
+) -> (PathResult, Option<StepGenerator>) {
+    generate_path_with(agent, ws, start, opts, rng, None, &mut |_| {})
+}
+
+/// [`generate_path`] with an optional perception perturbation and a per-step observer.
+pub fn generate_path_with(
+    agent: &mut Agent,
+    ws: &Workspace,
+    start: Point,
+    opts: PathOptions,
+    rng: &mut Rng,
+    mut perception: Option<&mut dyn Perception>,
+    observe: &mut dyn FnMut(StepRecord<'_>),
+) -> (PathResult, Option<StepGenerator>) {
+    let k = agent.constants.signals;
+    let dynamic = ws.is_dynamic();
+    let mut obstacles = ws.obstacles.clone();
+    let mut goal = ws.goal;
+    let mut delayed = match opts.learning {
+        Learning::Delayed => Some(agent.generator.zeroed_like()),
+        _ => None,
+    };
+    let mut robot = start;
+    let mut result = PathResult {
+        outcome: Outcome::Timeout,
+        steps: 0,
+        length: 0.0,
+        min_clearance: f64::INFINITY,
+        start_distance: (ws.goal - start).norm(),
+        points: Vec::new(),
+    };
+    if opts.record {
+        result.points.push(start);
+    }
+    agent.begin_path();
+    while result.steps < opts.max_steps {
+        let decision = match perception.as_deref_mut() {
+            Some(p) => {
+                let s = p.perceive(robot, goal, &obstacles);
+                agent.act_on(s, robot, goal, opts.units, rng)
+            }
+            None => agent.act(robot, goal, &obstacles, opts.units, rng),
+        };
+        let to = decision.target;
+        if dynamic {
+            for o in obstacles.iter_mut() {
+                o.center += o.velocity;
+            }
+            goal += ws.goal_velocity;
+        }
+        let outcome = reinforce(robot, to, goal, &obstacles, &ws.room, &k);
+        let h = match opts.learning {
+            Learning::Immediate => Some(agent.learn(&decision, &outcome, None)),
+            Learning::Delayed => Some(agent.learn(&decision, &outcome, delayed.as_mut())),
+            Learning::Off => None,
+        };
+        observe(StepRecord {
+            from: robot,
+            decision: &decision,
+            outcome: &outcome,
+            h,
+        });
+        result.steps += 1;
+        result.length += (to - robot).norm();
+        result.min_clearance = result.min_clearance.min(outcome.clearance);
+        robot = to;
+        if opts.record {
+            result.points.push(robot);
+        }
+        if outcome.collision {
+            result.outcome = Outcome::Collision;
+            break;
+        }
+        if outcome.goal_reached {
+            result.outcome = Outcome::Goal;
+            break;
+        }
+    }
+    if result.steps == 0 {
+        result.min_clearance = 0.0;
+    }
+    (result, delayed)
+}
+
+/// A deterministic path with no learning (what `reflex-nav run` prints).
+pub fn run_path(agent: &Agent, ws: &Workspace, start: Point, max_steps: usize) -> PathResult {
+    let mut a = agent.clone();
+    let mut rng = crate::rng::seeded(0);
+    let opts = PathOptions {
+        units: Units::Deterministic,
+        learning: Learning::Off,
+        record: true,
+        max_steps,
+    };
+    generate_path(&mut a, ws, start, opts, &mut rng).0
+}

@@ -1,0 +1,393 @@
+//! Training: the strategy for discovering a stable qo-path (§4.2, Fig. 5, SPEC.md D11) and
+//! the incremental multi-start training of §5.2.
+
+use crate::agent::Agent;
+use crate::config::{Constants, PathCriteria};
+use crate::geometry::Point;
+use crate::network::{Principle, StepGenerator, Units};
+use crate::rng::Rng;
+use crate::simulator::{Learning, PathOptions, PathResult, generate_path};
+use crate::workspace::Workspace;
+use serde::{Deserialize, Serialize};
+
+/// The counts of one run of Fig. 5 (what Tables 3 and 4 report).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RunStats {
+    /// Every robot step of every path, through all reinitialisations (Table 3).
+    pub steps: u64,
+    pub paths: u64,
+    pub stochastic_paths: u64,
+    pub deterministic_paths: u64,
+    /// Times both networks were reinitialised (Table 4).
+    pub reinitialisations: u32,
+    /// Deterministic/stochastic phase alternations, in all.
+    pub alternations: u32,
+    /// Alternations whose stochastic phase found no acceptable path (D11).
+    pub failed_stochastic_phases: u32,
+    /// A stable qo-path was found within the step budget.
+    pub success: bool,
+}
+
+impl RunStats {
+    fn add_path(&mut self, p: &PathResult, units: Units) {
+        self.steps += p.steps as u64;
+        self.paths += 1;
+        match units {
+            Units::Stochastic => self.stochastic_paths += 1,
+            Units::Deterministic => self.deterministic_paths += 1,
+        }
+    }
+
+    fn absorb(&mut self, o: &RunStats) {
+        self.steps += o.steps;
+        self.paths += o.paths;
+        self.stochastic_paths += o.stochastic_paths;
+        self.deterministic_paths += o.deterministic_paths;
+        self.reinitialisations += o.reinitialisations;
+        self.alternations += o.alternations;
+        self.failed_stochastic_phases += o.failed_stochastic_phases;
+    }
+}
+
+/// What to do when `limit_of_iterations` alternations found no qo-path.
+pub enum Reinit<'a> {
+    /// §5.1: zero step generator, fresh random critic.
+    Fresh,
+    /// §5.2: go back to the path-finder as it was when this start's learning began.
+    Restore(&'a Agent),
+}
+
+/// The per-start settings of Fig. 5.
+#[derive(Clone, Copy, Debug)]
+pub struct Task {
+    pub start: Point,
+    pub criteria: PathCriteria,
+    /// Acceptable paths that end a stochastic phase.
+    pub enough_experience: usize,
+    /// Step budget of this task.
+    pub max_steps: u64,
+}
+
+fn path_opts(agent: &Agent, units: Units, learning: Learning) -> PathOptions {
+    PathOptions {
+        units,
+        learning,
+        record: false,
+        max_steps: agent.constants.strategy.max_path_steps,
+    }
+}
+
+/// The deterministic phase (§4.2): deterministic units, delayed learning, until a qo-path,
+/// a path of `max_path_steps` steps or `max_deterministic_paths` paths without a qo-path.
+/// Returns true when a qo-path was generated (the weights then stay as they are).
+pub fn deterministic_phase(
+    agent: &mut Agent,
+    ws: &Workspace,
+    task: &Task,
+    stats: &mut RunStats,
+    rng: &mut Rng,
+) -> bool {
+    let st = agent.constants.strategy;
+    for _ in 0..st.max_deterministic_paths {
+        if stats.steps >= task.max_steps {
+            return false;
+        }
+        let opts = path_opts(agent, Units::Deterministic, Learning::Delayed);
+        let (path, delta) = generate_path(agent, ws, task.start, opts, rng);
+        stats.add_path(&path, Units::Deterministic);
+        if path.qo(&task.criteria) {
+            return true;
+        }
+        if let Some(d) = delta {
+            agent.generator.add(&d);
+        }
+        if path.steps >= st.max_path_steps {
+            return false;
+        }
+    }
+    false
+}
+
+/// The stochastic phase: stochastic units, immediate learning, until `enough_experience`
+/// acceptable paths; false when `max_stochastic_paths` paths in a row were not acceptable.
+fn stochastic_phase(
+    agent: &mut Agent,
+    ws: &Workspace,
+    task: &Task,
+    stats: &mut RunStats,
+    rng: &mut Rng,
+) -> bool {
+    let st = agent.constants.strategy;
+    let mut acceptable = 0;
+    let mut since_acceptable = 0;
+    while stats.steps < task.max_steps {
+        let opts = path_opts(agent, Units::Stochastic, Learning::Immediate);
+        let (path, _) = generate_path(agent, ws, task.start, opts, rng);
+        stats.add_path(&path, Units::Stochastic);
+        if path.acceptable(&task.criteria) {
+            acceptable += 1;
+            since_acceptable = 0;
+            if acceptable >= task.enough_experience {
+                return true;
+            }
+        } else {
+            since_acceptable += 1;
+            if since_acceptable >= st.max_stochastic_paths {
+                return false;
+            }
+        }
+    }
+    false
+}
+
+/// Fig. 5: `discover_stable_qo-path` from `task.start`. On success the agent's deterministic
+/// step generator produces a qo-path from the start.
+pub fn discover_stable_qo_path(
+    agent: &mut Agent,
+    ws: &Workspace,
+    task: &Task,
+    reinit: Reinit<'_>,
+    rng: &mut Rng,
+) -> RunStats {
+    let mut stats = RunStats::default();
+    let limit = agent.constants.strategy.limit_of_iterations;
+    let mut first = true;
+    while stats.steps < task.max_steps {
+        if !first {
+            match reinit {
+                Reinit::Fresh => agent.reinitialise(rng),
+                Reinit::Restore(snapshot) => *agent = snapshot.clone(),
+            }
+            stats.reinitialisations += 1;
+        }
+        first = false;
+        for _ in 0..limit {
+            stats.alternations += 1;
+            if !stochastic_phase(agent, ws, task, &mut stats, rng) {
+                stats.failed_stochastic_phases += 1;
+                continue;
+            }
+            if deterministic_phase(agent, ws, task, &mut stats, rng) {
+                stats.success = true;
+                return stats;
+            }
+        }
+    }
+    stats
+}
+
+/// The §5.1 experiment: a fresh path-finder of `version` learns a stable qo-path from `start`.
+pub fn train_single_start(
+    ws: &Workspace,
+    start: Point,
+    version: crate::version::Version,
+    constants: Constants,
+    rng: &mut Rng,
+) -> (Agent, RunStats) {
+    let mut agent = Agent::fresh(version, constants, rng);
+    let task = Task {
+        start,
+        criteria: constants.criteria,
+        enough_experience: constants.strategy.enough_experience,
+        max_steps: constants.strategy.max_run_steps,
+    };
+    let stats = discover_stable_qo_path(&mut agent, ws, &task, Reinit::Fresh, rng);
+    (agent, stats)
+}
+
+/// One training start of §5.2 and what became of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StartReport {
+    pub start: [f64; 2],
+    pub obstructed: bool,
+    /// 1: the two-layer phase; 2: the hidden-layer phase.
+    pub phase: u8,
+    /// Steps spent on this start's own learning (Fig. 5 from it).
+    pub steps: u64,
+    /// The final path-finder produces a qo-path from it (verification, not counted).
+    pub qo: bool,
+    pub length: f64,
+    pub min_clearance: f64,
+    pub outcome: crate::simulator::Outcome,
+}
+
+/// What the incremental training did (saved in the model file).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct IncrementalStats {
+    /// Steps of the first phase (Fig. 6: the paper's is 515).
+    pub phase1_steps: u64,
+    /// Steps of both phases (Fig. 9: the paper's is 77,315).
+    pub total_steps: u64,
+    pub reinitialisations: u32,
+    pub recovery_rounds: u32,
+    pub starts: Vec<StartReport>,
+    /// Training starts from which the final path-finder produces qo-paths.
+    pub qo_starts: usize,
+    pub budget_exhausted: bool,
+}
+
+/// Options of the incremental training.
+#[derive(Clone, Copy, Debug)]
+pub struct IncrementalOptions {
+    pub principle: Principle,
+    /// Skip the hidden-layer phase (Fig. 6's first path-finder only).
+    pub first_phase_only: bool,
+}
+
+/// The criteria of §5.2 for `start`: k_qo_length 1.05 when unobstructed, 1.15 otherwise.
+pub fn start_criteria(ws: &Workspace, start: Point, c: &Constants) -> PathCriteria {
+    let mut crit = c.criteria;
+    crit.k_qo_length = if ws.obstructed(start, c.criteria.k_qo_clear) {
+        c.incremental.k_qo_length_obstructed
+    } else {
+        c.incremental.k_qo_length_unobstructed
+    };
+    crit
+}
+
+/// Verifies a start: a deterministic path without learning, judged by the qo-criterion. Its
+/// steps are not counted (§5.2).
+pub fn verify(agent: &Agent, ws: &Workspace, start: Point) -> PathResult {
+    crate::simulator::run_path(agent, ws, start, agent.constants.strategy.max_path_steps)
+}
+
+/// Progress of a long training, for a progress bar.
+pub trait Progress {
+    fn message(&mut self, _msg: &str) {}
+    fn steps(&mut self, _total: u64) {}
+}
+
+/// No progress display.
+pub struct Quiet;
+impl Progress for Quiet {}
+
+/// §5.2: incremental training over the workspace's training starts. Phase 1: the two-layer
+/// path-finder on the unobstructed starts (enough experience = strategy.enough_experience);
+/// phase 2: the hidden-layer path-finder (D12) on the obstructed ones (enough experience =
+/// 3), recovering all previous starts after each new one. k_σ = 1.0 throughout.
+pub fn train_incremental(
+    ws: &Workspace,
+    version: crate::version::Version,
+    constants: Constants,
+    opts: IncrementalOptions,
+    rng: &mut Rng,
+    progress: &mut dyn Progress,
+) -> (Agent, IncrementalStats) {
+    let mut c = constants;
+    c.learning.k_sigma = c.incremental.k_sigma;
+    let mut agent = Agent::fresh(version, c, rng);
+    let mut stats = IncrementalStats::default();
+    let budget = c.incremental.max_run_steps;
+    let (unobstructed, obstructed): (Vec<Point>, Vec<Point>) = ws
+        .training_starts
+        .iter()
+        .partition(|s| !ws.obstructed(**s, c.criteria.k_qo_clear));
+    let mut learned: Vec<Point> = Vec::new();
+    let mut total = RunStats::default();
+    let mut per_start: Vec<(Point, u8, u64)> = Vec::new();
+    for (phase, starts) in [(1u8, &unobstructed), (2u8, &obstructed)] {
+        if phase == 2 {
+            stats.phase1_steps = total.steps;
+            if opts.first_phase_only || starts.is_empty() {
+                break;
+            }
+            let l = c.learning;
+            agent.generator = StepGenerator::with_hidden(
+                &agent.generator,
+                opts.principle,
+                l.hidden_units,
+                l.hidden_init_range,
+                rng,
+            );
+        }
+        let experience = if phase == 1 {
+            c.strategy.enough_experience
+        } else {
+            c.incremental.enough_experience
+        };
+        for &start in starts.iter() {
+            progress.message(&format!(
+                "phase {phase}: start ({:.1}, {:.1})",
+                start.x, start.y
+            ));
+            let before = total.steps;
+            let task = |s: Point, total: &RunStats| Task {
+                start: s,
+                criteria: start_criteria(ws, s, &c),
+                enough_experience: experience,
+                max_steps: budget.saturating_sub(total.steps),
+            };
+            let t = task(start, &total);
+            let crit = t.criteria;
+            if !verify(&agent, ws, start).qo(&crit) {
+                let snapshot = agent.clone();
+                let run =
+                    discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
+                total.absorb(&run);
+            }
+            learned.push(start);
+            progress.steps(total.steps);
+            // Recover the previous starts with deterministic units (§5.2).
+            for _round in 0..c.incremental.max_recovery_rounds {
+                let failing: Vec<Point> = learned
+                    .iter()
+                    .copied()
+                    .filter(|s| {
+                        let cr = start_criteria(ws, *s, &c);
+                        !verify(&agent, ws, *s).qo(&cr)
+                    })
+                    .collect();
+                if failing.is_empty() || total.steps >= budget {
+                    break;
+                }
+                stats.recovery_rounds += 1;
+                for s in failing {
+                    let t = task(s, &total);
+                    let mut run = RunStats::default();
+                    if !deterministic_phase(&mut agent, ws, &t, &mut run, rng) {
+                        let snapshot = agent.clone();
+                        let t = task(s, &total);
+                        let more = discover_stable_qo_path(
+                            &mut agent,
+                            ws,
+                            &Task {
+                                max_steps: t.max_steps.saturating_sub(run.steps),
+                                ..t
+                            },
+                            Reinit::Restore(&snapshot),
+                            rng,
+                        );
+                        run.absorb(&more);
+                    }
+                    total.absorb(&run);
+                    progress.steps(total.steps);
+                }
+            }
+            per_start.push((start, phase, total.steps - before));
+            if total.steps >= budget {
+                stats.budget_exhausted = true;
+            }
+        }
+    }
+    if opts.first_phase_only || obstructed.is_empty() {
+        stats.phase1_steps = total.steps;
+    }
+    stats.total_steps = total.steps;
+    stats.reinitialisations = total.reinitialisations;
+    for (start, phase, steps) in per_start {
+        let crit = start_criteria(ws, start, &c);
+        let p = verify(&agent, ws, start);
+        stats.starts.push(StartReport {
+            start: [start.x, start.y],
+            obstructed: ws.obstructed(start, c.criteria.k_qo_clear),
+            phase,
+            steps,
+            qo: p.qo(&crit),
+            length: p.length,
+            min_clearance: p.min_clearance,
+            outcome: p.outcome,
+        });
+    }
+    stats.qo_starts = stats.starts.iter().filter(|s| s.qo).count();
+    (agent, stats)
+}
