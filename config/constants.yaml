@@ -45,5 +45,6 @@ incremental:             # §5.2: overrides for the incremental multi-start trai
   k_qo_length_unobstructed: 1.05
   k_qo_length_obstructed: 1.15
   enough_experience: 3
-  max_recovery_rounds: 30      # rounds of "recover the previous starts" per new start
-  max_run_steps: 20000000
+  max_recovery_rounds: 10      # rounds of "recover the previous starts" per new start
+  max_start_steps: 400000      # budget of Fig. 5 from one new start
+  max_run_steps: 5000000       # budget of the whole incremental training

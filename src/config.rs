@@ -123,6 +123,8 @@ pub struct IncrementalConstants {
     pub enough_experience: usize,
     /// Rounds of "recover the previous starts" allowed after each new start.
     pub max_recovery_rounds: usize,
+    /// Step budget of the learning from one new start (Fig. 5 from it).
+    pub max_start_steps: u64,
     /// Step budget of the whole incremental training.
     pub max_run_steps: u64,
 }

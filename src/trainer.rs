@@ -223,6 +223,8 @@ pub struct IncrementalStats {
     pub starts: Vec<StartReport>,
     /// Training starts from which the final path-finder produces qo-paths.
     pub qo_starts: usize,
+    /// Starts after which the path-finder mastered fewer starts and was restored.
+    pub reverted_starts: u32,
     pub budget_exhausted: bool,
 }
 
@@ -249,6 +251,14 @@ pub fn start_criteria(ws: &Workspace, start: Point, c: &Constants) -> PathCriter
 /// steps are not counted (§5.2).
 pub fn verify(agent: &Agent, ws: &Workspace, start: Point) -> PathResult {
     crate::simulator::run_path(agent, ws, start, agent.constants.strategy.max_path_steps)
+}
+
+/// How many of `starts` the deterministic path-finder solves with a qo-path.
+fn count_qo(agent: &Agent, ws: &Workspace, starts: &[Point], c: &Constants) -> usize {
+    starts
+        .iter()
+        .filter(|s| verify(agent, ws, **s).qo(&start_criteria(ws, **s, c)))
+        .count()
 }
 
 /// Progress of a long training, for a progress bar.
@@ -315,27 +325,25 @@ pub fn train_incremental(
                 start: s,
                 criteria: start_criteria(ws, s, &c),
                 enough_experience: experience,
-                max_steps: budget.saturating_sub(total.steps),
+                max_steps: budget
+                    .saturating_sub(total.steps)
+                    .min(c.incremental.max_start_steps),
             };
-            let t = task(start, &total);
-            let crit = t.criteria;
-            if !verify(&agent, ws, start).qo(&crit) {
-                let snapshot = agent.clone();
-                let run =
-                    discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
+            let snapshot = agent.clone();
+            let qo_before = count_qo(&agent, ws, &learned, &c);
+            if !verify(&agent, ws, start).qo(&start_criteria(ws, start, &c)) {
+                let t = task(start, &total);
+                let run = discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
                 total.absorb(&run);
             }
             learned.push(start);
             progress.steps(total.steps);
-            // Recover the previous starts with deterministic units (§5.2).
+            // Recover the previous starts "using directly deterministic units" (§5.2).
             for _round in 0..c.incremental.max_recovery_rounds {
                 let failing: Vec<Point> = learned
                     .iter()
                     .copied()
-                    .filter(|s| {
-                        let cr = start_criteria(ws, *s, &c);
-                        !verify(&agent, ws, *s).qo(&cr)
-                    })
+                    .filter(|s| !verify(&agent, ws, *s).qo(&start_criteria(ws, *s, &c)))
                     .collect();
                 if failing.is_empty() || total.steps >= budget {
                     break;
@@ -344,24 +352,16 @@ pub fn train_incremental(
                 for s in failing {
                     let t = task(s, &total);
                     let mut run = RunStats::default();
-                    if !deterministic_phase(&mut agent, ws, &t, &mut run, rng) {
-                        let snapshot = agent.clone();
-                        let t = task(s, &total);
-                        let more = discover_stable_qo_path(
-                            &mut agent,
-                            ws,
-                            &Task {
-                                max_steps: t.max_steps.saturating_sub(run.steps),
-                                ..t
-                            },
-                            Reinit::Restore(&snapshot),
-                            rng,
-                        );
-                        run.absorb(&more);
-                    }
+                    deterministic_phase(&mut agent, ws, &t, &mut run, rng);
                     total.absorb(&run);
                     progress.steps(total.steps);
                 }
+            }
+            // Keep a path-finder at least as good as before this start (§4.2's remedy for
+            // bad states): if the starts it masters dropped, go back to the snapshot.
+            if count_qo(&agent, ws, &learned, &c) < qo_before {
+                agent = snapshot;
+                stats.reverted_starts += 1;
             }
             per_start.push((start, phase, total.steps - before));
             if total.steps >= budget {
