@@ -333,7 +333,8 @@ pub fn train_incremental(
             let qo_before = count_qo(&agent, ws, &learned, &c);
             if !verify(&agent, ws, start).qo(&start_criteria(ws, start, &c)) {
                 let t = task(start, &total);
-                let run = discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
+                let run =
+                    discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
                 total.absorb(&run);
             }
             learned.push(start);

@@ -58,7 +58,10 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
     let constants = super::load_constants(a.constants.as_deref())?;
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;
     let mut rng = seeded(a.seed);
-    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let command = std::iter::once("reflex-nav".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
     let (agent, record, ok) = match a.start {
         Some(start) => {
             super::check_start(&ws, start, "start")?;

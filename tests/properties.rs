@@ -1,0 +1,93 @@
+//! Property tests of the encoding (issue: "all signals in [0, 1]; mirroring the scene about
+//! the SPV swaps r¹↔r⁴ and r²↔r³; rigid motions change nothing; obstacle order changes nothing").
+
+use proptest::prelude::*;
+use reflex_nav::config::Constants;
+use reflex_nav::encoding::encode;
+use reflex_nav::geometry::{Circle, Point};
+
+fn point() -> impl Strategy<Value = Point> {
+    (-10.0f64..10.0, -10.0f64..10.0).prop_map(|(x, y)| Point::new(x, y))
+}
+
+fn obstacles() -> impl Strategy<Value = Vec<Circle>> {
+    prop::collection::vec((point(), 0.05f64..2.0), 0..12).prop_map(|v| {
+        v.into_iter()
+            .map(|(c, r)| Circle::new(c.x, c.y, r))
+            .collect()
+    })
+}
+
+/// True when no obstacle centre lies (numerically) on a quadrant boundary, where a rigid
+/// motion's rounding may legitimately move it to the neighbouring quadrant.
+fn off_boundaries(robot: Point, goal: Point, obs: &[Circle]) -> bool {
+    let spv = goal - robot;
+    let n = spv.norm();
+    n > 1e-3
+        && obs.iter().all(|o| {
+            let v = o.center - robot;
+            let m = v.norm();
+            m > 1e-3
+                && (spv.dot(&v) / (n * m)).abs() > 1e-6
+                && ((spv.x * v.y - spv.y * v.x) / (n * m)).abs() > 1e-6
+        })
+}
+
+fn close(a: [f64; 5], b: [f64; 5]) -> bool {
+    a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= 1e-9)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn signals_lie_in_unit_interval(robot in point(), goal in point(), obs in obstacles()) {
+        let s = encode(robot, goal, &obs, &Constants::paper().signals);
+        for v in s.as_array() {
+            prop_assert!((0.0..=1.0).contains(&v), "{v}");
+        }
+    }
+
+    #[test]
+    fn mirroring_about_the_spv_swaps_quadrants(robot in point(), goal in point(), obs in obstacles()) {
+        prop_assume!(off_boundaries(robot, goal, &obs));
+        let k = Constants::paper().signals;
+        // Reflect every point about the line robot→goal.
+        let u = (goal - robot).normalize();
+        let reflect = |p: Point| {
+            let d = p - robot;
+            robot + u * (2.0 * d.dot(&u)) - d
+        };
+        let mirrored: Vec<Circle> = obs.iter().map(|o| Circle { center: reflect(o.center), ..*o }).collect();
+        let a = encode(robot, goal, &obs, &k);
+        let b = encode(robot, goal, &mirrored, &k);
+        prop_assert!(close(b.as_array(), [a.ia, a.r[3], a.r[2], a.r[1], a.r[0]]), "{a:?} {b:?}");
+    }
+
+    #[test]
+    fn rigid_motions_change_nothing(robot in point(), goal in point(), obs in obstacles(),
+                                    angle in 0.0f64..std::f64::consts::TAU, shift in point()) {
+        prop_assume!(off_boundaries(robot, goal, &obs));
+        let k = Constants::paper().signals;
+        let rot = nalgebra::Rotation2::new(angle);
+        let m = |p: Point| rot * p + shift;
+        let moved: Vec<Circle> = obs.iter().map(|o| Circle { center: m(o.center), ..*o }).collect();
+        let a = encode(robot, goal, &obs, &k);
+        let b = encode(m(robot), m(goal), &moved, &k);
+        prop_assert!(close(a.as_array(), b.as_array()), "{a:?} {b:?}");
+    }
+
+    #[test]
+    fn obstacle_order_changes_nothing(robot in point(), goal in point(), mut obs in obstacles(), seed in any::<u64>()) {
+        let k = Constants::paper().signals;
+        let a = encode(robot, goal, &obs, &k);
+        // A seeded Fisher–Yates permutation.
+        let mut s = seed;
+        for i in (1..obs.len()).rev() {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            obs.swap(i, (s >> 33) as usize % (i + 1));
+        }
+        let b = encode(robot, goal, &obs, &k);
+        prop_assert!(close(a.as_array(), b.as_array()));
+    }
+}
