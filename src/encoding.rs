@@ -56,13 +56,7 @@ pub fn attraction(distance: f64, k: &SignalConstants) -> f64 {
 
 /// eq. 31: box₁ clamps onto [0, 1].
 fn box1(x: f64) -> f64 {
-    if x > 1.0 {
-        1.0
-    } else if x < 0.0 {
-        0.0
-    } else {
-        x
-    }
+    x.clamp(0.0, 1.0)
 }
 
 /// eq. 38: distances beyond the perception range are magnified by k_pa so that far

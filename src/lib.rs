@@ -4,6 +4,9 @@
 //!
 //! Read with `shared/SPEC.md` §2: the equation numbers in the docs are the paper's.
 
+// Index loops keep the paper's subscripts (i outputs, j hidden, k inputs) visible.
+#![allow(clippy::needless_range_loop)]
+
 pub mod agent;
 pub mod config;
 pub mod critic;

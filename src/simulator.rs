@@ -131,14 +131,15 @@ pub fn generate_path_with(
         result.points.push(start);
     }
     agent.begin_path();
+    // X(t+1) is the encoding that the reinforcement of step t already computed.
+    let mut perceived: Option<Signals> = None;
     while result.steps < opts.max_steps {
-        let decision = match perception.as_deref_mut() {
-            Some(p) => {
-                let s = p.perceive(robot, goal, &obstacles);
-                agent.act_on(s, robot, goal, opts.units, rng)
-            }
-            None => agent.act(robot, goal, &obstacles, opts.units, rng),
+        let signals = match (perception.as_deref_mut(), perceived) {
+            (Some(p), _) => p.perceive(robot, goal, &obstacles),
+            (None, Some(s)) => s,
+            (None, None) => crate::encoding::encode(robot, goal, &obstacles, &k),
         };
+        let decision = agent.act_on(signals, robot, goal, opts.units, rng);
         let to = decision.target;
         if dynamic {
             for o in obstacles.iter_mut() {
@@ -162,6 +163,7 @@ pub fn generate_path_with(
         result.length += (to - robot).norm();
         result.min_clearance = result.min_clearance.min(outcome.clearance);
         robot = to;
+        perceived = Some(outcome.signals);
         if opts.record {
             result.points.push(robot);
         }

@@ -1,6 +1,8 @@
 //! One test per equation of the paper, with values worked out by hand (or by a few lines of
 //! independent arithmetic, quoted in the comments), so that a wrong equation fails here.
 
+#![allow(clippy::needless_range_loop)]
+
 use reflex_nav::agent::{Agent, Decision};
 use reflex_nav::config::Constants;
 use reflex_nav::critic::Critic;
@@ -447,11 +449,7 @@ fn eqs26_27_mf_hidden_units_follow_andersons_approximate_gradient() {
     let h = -0.4;
     let d = changes(&g, &a, h, Eligibility::Williams, &mut Traces::default());
     assert_eq!(d.direct, [[0.0; 6]; 2], "D12: direct weights are frozen");
-    let layer = g
-        .hidden
-        .as_ref()
-        .map(|l| l.clone())
-        .unwrap_or_else(|| unreachable!());
+    let layer = g.hidden.clone().unwrap_or_else(|| unreachable!());
     let dl = d.hidden.unwrap_or_else(|| unreachable!());
     let f = [(a.a[0] - a.mu[0]) / 0.0625, (a.a[1] - a.mu[1]) / 0.0625];
     for j in 0..2 {
