@@ -15,6 +15,7 @@ pub mod geometry;
 pub mod model;
 pub mod network;
 pub mod output;
+pub mod planner;
 pub mod reinforcement;
 pub mod rng;
 pub mod simulator;

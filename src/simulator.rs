@@ -7,6 +7,7 @@ use crate::config::PathCriteria;
 use crate::encoding::Signals;
 use crate::geometry::{Circle, Point};
 use crate::network::{StepGenerator, Units};
+use crate::planner::Subgoals;
 use crate::reinforcement::{StepOutcome, reinforce};
 use crate::rng::Rng;
 use crate::workspace::Workspace;
@@ -107,7 +108,35 @@ pub fn generate_path_with(
     start: Point,
     opts: PathOptions,
     rng: &mut Rng,
+    perception: Option<&mut dyn Perception>,
+    observe: &mut dyn FnMut(StepRecord<'_>),
+) -> (PathResult, Option<StepGenerator>) {
+    path_loop(agent, ws, start, opts, rng, perception, None, observe)
+}
+
+/// The hybrid of §6: the path-finder heads for the planner's waypoints in turn (the last is
+/// the workspace's goal); the path ends only at the goal itself.
+pub fn generate_path_with_subgoals(
+    agent: &mut Agent,
+    ws: &Workspace,
+    start: Point,
+    opts: PathOptions,
+    rng: &mut Rng,
+    subgoals: &mut Subgoals,
+    observe: &mut dyn FnMut(StepRecord<'_>),
+) -> (PathResult, Option<StepGenerator>) {
+    path_loop(agent, ws, start, opts, rng, None, Some(subgoals), observe)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn path_loop(
+    agent: &mut Agent,
+    ws: &Workspace,
+    start: Point,
+    opts: PathOptions,
+    rng: &mut Rng,
     mut perception: Option<&mut dyn Perception>,
+    mut subgoals: Option<&mut Subgoals>,
     observe: &mut dyn FnMut(StepRecord<'_>),
 ) -> (PathResult, Option<StepGenerator>) {
     let k = agent.constants.signals;
@@ -134,12 +163,27 @@ pub fn generate_path_with(
     // X(t+1) is the encoding that the reinforcement of step t already computed.
     let mut perceived: Option<Signals> = None;
     while result.steps < opts.max_steps {
-        let signals = match (perception.as_deref_mut(), perceived) {
-            (Some(p), _) => p.perceive(robot, goal, &obstacles),
-            (None, Some(s)) => s,
-            (None, None) => crate::encoding::encode(robot, goal, &obstacles, &k),
+        // The path-finder's goal: the current subgoal, or the goal. A new subgoal makes the
+        // previous step's encoding stale.
+        let (target_goal, final_goal) = match subgoals.as_deref_mut() {
+            Some(sg) => {
+                let before = sg.index;
+                let g = sg.current(robot).unwrap_or(goal);
+                if sg.index != before {
+                    perceived = None;
+                }
+                // The last waypoint is the goal itself (which may move, Fig. 14B).
+                let last = sg.index + 1 >= sg.waypoints.len();
+                (if last { goal } else { g }, last)
+            }
+            None => (goal, true),
         };
-        let decision = agent.act_on(signals, robot, goal, opts.units, rng);
+        let signals = match (perception.as_deref_mut(), perceived) {
+            (Some(p), _) => p.perceive(robot, target_goal, &obstacles),
+            (None, Some(s)) => s,
+            (None, None) => crate::encoding::encode(robot, target_goal, &obstacles, &k),
+        };
+        let decision = agent.act_on(signals, robot, target_goal, opts.units, rng);
         let to = decision.target;
         if dynamic {
             for o in obstacles.iter_mut() {
@@ -147,7 +191,7 @@ pub fn generate_path_with(
             }
             goal += ws.goal_velocity;
         }
-        let outcome = reinforce(robot, to, goal, &obstacles, &ws.room, &k);
+        let outcome = reinforce(robot, to, target_goal, &obstacles, &ws.room, &k);
         let h = match opts.learning {
             Learning::Immediate => Some(agent.learn(&decision, &outcome, None)),
             Learning::Delayed => Some(agent.learn(&decision, &outcome, delayed.as_mut())),
@@ -171,7 +215,7 @@ pub fn generate_path_with(
             result.outcome = Outcome::Collision;
             break;
         }
-        if outcome.goal_reached {
+        if outcome.goal_reached && final_goal {
             result.outcome = Outcome::Goal;
             break;
         }
