@@ -22,3 +22,4 @@ pub mod simulator;
 pub mod trainer;
 pub mod version;
 pub mod workspace;
+pub mod world;
