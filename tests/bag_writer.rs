@@ -133,6 +133,10 @@ fn a_directory_without_metadata_reads_its_files_in_split_order() {
     }
     let summary = bag.close().unwrap();
     assert!(summary.files.len() > 10, "{} files", summary.files.len());
+    // Pointing at metadata.yaml opens its bag.
+    let via_yaml = BagReader::open(&dir.join("metadata.yaml")).unwrap();
+    assert_eq!(via_yaml.files(), summary.files.as_slice());
+    assert_eq!(via_yaml.metadata().unwrap().message_count, 3000);
     std::fs::remove_file(dir.join("metadata.yaml")).unwrap();
     let reader = BagReader::open(&dir).unwrap();
     assert_eq!(reader.files(), summary.files.as_slice());

@@ -106,8 +106,20 @@ impl ReadOutcome {
 }
 
 impl BagReader {
-    /// Opens a bare `.mcap` file or a bag directory.
+    /// Opens a bare `.mcap` file or a bag directory (or its `metadata.yaml`).
     pub fn open(path: &Path) -> Result<BagReader, OpenError> {
+        if path
+            .file_name()
+            .is_some_and(|n| n == metadata_yaml::FILE_NAME)
+            && let Some(dir) = path.parent()
+        {
+            let dir = if dir.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                dir
+            };
+            return Self::open(dir);
+        }
         let io = |source| OpenError::Io {
             path: path.to_path_buf(),
             source,
