@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use mcap::records::{Record, op};
+use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use super::metadata_yaml::{self, BagMetadata, MetadataError};
 use super::qos_profile::{self, QosProfile};
@@ -451,7 +452,7 @@ impl FileScan {
         body: &[u8],
         topics: &mut Vec<Arc<ReadTopic>>,
     ) -> Result<Vec<BagMessage>, String> {
-        let Record::Chunk { header, data } =
+        let Record::Chunk { header, .. } =
             mcap::parse_record(op::CHUNK, body).map_err(|e| e.to_string())?
         else {
             return Err("not a chunk".to_string());
@@ -462,11 +463,36 @@ impl FileScan {
                 header.uncompressed_size
             ));
         }
+        // Decompress and check the CRC of the whole chunk before parsing any record in it,
+        // so that garbage never reaches the record parser.
+        let options = LinearReaderOptions::default()
+            .with_skip_start_magic(true)
+            .with_skip_end_magic(true)
+            .with_prevalidate_chunk_crcs(true)
+            .with_record_length_limit(MAX_RECORD as usize);
+        let mut reader = LinearReader::new_with_options(options);
+        let buf = reader.insert(9 + body.len());
+        buf[0] = op::CHUNK;
+        buf[1..9].copy_from_slice(&(body.len() as u64).to_le_bytes());
+        buf[9..].copy_from_slice(body);
+        reader.notify_read(9 + body.len());
         let mut out = Vec::new();
-        let reader = mcap::read::ChunkReader::new(header, &data).map_err(|e| e.to_string())?;
-        for record in reader {
-            let record = record.map_err(|e| e.to_string())?;
-            self.absorb(record, &mut out, topics)?;
+        loop {
+            let record = match reader.next_event() {
+                None => break,
+                Some(Err(e)) => return Err(e.to_string()),
+                Some(Ok(LinearReadEvent::ReadRequest(_))) => None,
+                Some(Ok(LinearReadEvent::Record { opcode, data })) => Some(
+                    mcap::parse_record(opcode, data)
+                        .map(Record::into_owned)
+                        .map_err(|e| e.to_string())?,
+                ),
+            };
+            match record {
+                // The whole chunk was given: a request for more is the end of it.
+                None => reader.notify_read(0),
+                Some(record) => self.absorb(record, &mut out, topics)?,
+            }
         }
         Ok(out)
     }
