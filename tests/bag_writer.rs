@@ -145,3 +145,46 @@ fn a_directory_without_metadata_reads_its_files_in_split_order() {
     let times: Vec<u64> = got.messages.iter().map(|m| m.log_time).collect();
     assert_eq!(times, (0..3000).collect::<Vec<_>>());
 }
+
+/// A full disk (the next split file is /dev/full) stops the writer, not the caller: writes
+/// keep returning at once and are counted as dropped, the error is reported, and the files
+/// finished before stay whole.
+#[test]
+fn a_failing_disk_is_reported_and_never_blocks() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("full");
+    let options = BagWriterOptions {
+        chunk_bytes: 1024,
+        max_file_bytes: Some(8 * 1024),
+        ..BagWriterOptions::default()
+    };
+    let bag = BagWriter::create(&dir, options).unwrap();
+    std::os::unix::fs::symlink("/dev/full", dir.join("full_1.mcap")).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    let mut accepted = 0u64;
+    for i in 0..20_000u64 {
+        let text = format!("{i:06} {}", i * 2654435761 % 1_000_003);
+        if bag.write(&t, i, i, test_msgs::encode_string(&text)) {
+            accepted += 1;
+        }
+        if i % 1000 == 0 {
+            bag.flush();
+        }
+    }
+    bag.flush();
+    let stats = bag.stats();
+    let error = stats.error.clone().expect("the disk error is reported");
+    assert!(error.contains("full_1.mcap"), "{error}");
+    assert!(stats.dropped_writer_stopped > 0);
+    assert_eq!(stats.enqueued, accepted);
+    let err = bag.close().unwrap_err();
+    assert!(err.to_string().contains("full_1.mcap"), "{err}");
+    // The first file was finished before the split: all of it reads, without damage.
+    let first = BagReader::open(&dir.join("full_0.mcap"))
+        .unwrap()
+        .read_all();
+    assert!(!first.is_partial(), "{:?}", first.damage);
+    let times: Vec<u64> = first.messages.iter().map(|m| m.log_time).collect();
+    assert!(!times.is_empty());
+    assert_eq!(times, (0..times.len() as u64).collect::<Vec<_>>());
+}
