@@ -52,7 +52,46 @@ fn log_bag(dir: &std::path::Path) -> Duration {
     start.elapsed()
 }
 
+/// Paces 200,000 writes at 100,000 messages/s (a spin between calls) and prints the
+/// distribution of the `write` call's duration and the drops: the control loop's view.
+fn latency_at_100k_per_second() {
+    let tmp = tempfile::tempdir().unwrap();
+    let bag = BagWriter::create(&tmp.path().join("paced"), BagWriterOptions::default()).unwrap();
+    let topic = bag.add_topic(spec("/step")).unwrap();
+    let payloads: Vec<Vec<u8>> = (0..1000).map(payload).collect();
+    let n = 200_000usize;
+    let mut calls = Vec::with_capacity(n);
+    let start = Instant::now();
+    for i in 0..n {
+        let due = start + Duration::from_micros(10 * i as u64);
+        while Instant::now() < due {
+            std::hint::spin_loop();
+        }
+        let p = payloads[i % payloads.len()].clone();
+        let t0 = Instant::now();
+        black_box(bag.write(&topic, i as u64, i as u64, p));
+        calls.push(t0.elapsed());
+    }
+    let elapsed = start.elapsed();
+    let stats = bag.stats();
+    let summary = bag.close().unwrap();
+    calls.sort();
+    let q = |f: f64| calls[((calls.len() - 1) as f64 * f) as usize];
+    eprintln!(
+        "paced logging: {n} messages in {elapsed:.2?} ({:.0}/s), dropped {}, written {}; \
+         write call p50 {:?} p99 {:?} p99.9 {:?} max {:?}",
+        n as f64 / elapsed.as_secs_f64(),
+        stats.dropped(),
+        summary.message_count,
+        q(0.5),
+        q(0.99),
+        q(0.999),
+        calls[calls.len() - 1]
+    );
+}
+
 fn bench(c: &mut Criterion) {
+    latency_at_100k_per_second();
     let mut g = c.benchmark_group("bag");
     g.sample_size(10);
     g.throughput(Throughput::Elements(MESSAGES));

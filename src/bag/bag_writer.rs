@@ -12,7 +12,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crossbeam_channel::{Receiver, RecvTimeoutError, Sender, TrySendError};
+use crossbeam_channel::{Receiver, RecvTimeoutError, Sender, TryRecvError, TrySendError};
 
 use super::bag_dir_writer::{
     AddTopicError, BagCreateError, BagDirWriter, BagSummary, BagWriteError, BagWriterOptions,
@@ -288,6 +288,10 @@ impl Drop for BagWriter {
     }
 }
 
+/// How long the writer thread sleeps when the queue is empty (bounds the delay of a
+/// `close`/`flush`, and how much the queue holds at 100 kHz: 200 messages).
+const POLL: Duration = Duration::from_millis(2);
+
 /// The writer thread: drain the queue into the bag, finish chunks on time.
 fn run(
     mut bag: BagDirWriter,
@@ -296,13 +300,21 @@ fn run(
 ) -> Result<BagSummary, BagWriteError> {
     let mut topics: Vec<Arc<TopicEntry>> = Vec::new();
     let mut failed: Option<BagWriteError> = None;
-    let idle = Duration::from_millis(500);
     let mut published_chunks = 0;
     loop {
-        let timeout = bag.flush_deadline().map_or(idle, |d| {
-            d.saturating_duration_since(Instant::now()).min(idle)
-        });
-        let cmd = rx.recv_timeout(timeout);
+        // Poll rather than block: a writer blocked in `recv` must be woken by the sender,
+        // a system call on the caller's thread; a push into a polled queue is not.
+        let cmd = match rx.try_recv() {
+            Ok(cmd) => Ok(cmd),
+            Err(TryRecvError::Disconnected) => Err(RecvTimeoutError::Disconnected),
+            Err(TryRecvError::Empty) => {
+                let until_flush = bag
+                    .flush_deadline()
+                    .map_or(POLL, |d| d.saturating_duration_since(Instant::now()));
+                std::thread::sleep(until_flush.min(POLL));
+                Err(RecvTimeoutError::Timeout)
+            }
+        };
         if failed.is_none()
             && let Err(e) = sync_topics(&mut bag, &mut topics, &shared)
         {
