@@ -567,11 +567,8 @@ impl BagDirWriter {
                     message_count: c.total(),
                 })
                 .collect(),
-            custom_data: if self.custom_data.is_empty() {
-                None
-            } else {
-                Some(self.custom_data.clone())
-            },
+            // An empty map rather than null: a YAML map is what every reader decodes.
+            custom_data: Some(self.custom_data.clone()),
             ros_distro: self.options.ros_distro.clone(),
         }
     }
