@@ -110,6 +110,12 @@ fn sigkill_leaves_every_flushed_chunk_readable() {
     child.wait().unwrap();
 
     // Ours: every message reported as flushed, as an unbroken prefix; damage reported.
+    let file = dir.join("killed_0.mcap");
+    assert_eq!(
+        BagReader::open(&file).unwrap().message_count_hint(),
+        None,
+        "no summary"
+    );
     let got = BagReader::open(&dir).unwrap().read_all();
     assert!(got.is_partial(), "a killed file has no data-end record");
     let damage = &got.damage[0];
@@ -126,7 +132,6 @@ fn sigkill_leaves_every_flushed_chunk_readable() {
     assert_eq!(m.relative_file_paths, vec!["killed_0.mcap".to_string()]);
 
     // mcap (linear reading, as an unfinished file needs) sees the same messages.
-    let file = dir.join("killed_0.mcap");
     let py = bag_peer(&["read-mcap", file.to_str().unwrap(), "--linear"]);
     let py_texts: Vec<String> = peer_messages(&py)
         .iter()

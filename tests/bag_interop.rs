@@ -285,6 +285,8 @@ fn we_read_mcap_files_written_by_mcap_ros2_support_zstd_lz4_and_plain() {
         let expected = peer_messages(&bag_peer(&args));
         assert_eq!(expected.len(), 800);
         let topics = check_we_read(&file, &expected);
+        let hint = BagReader::open(&file).unwrap().message_count_hint();
+        assert_eq!(hint, Some(800), "from the file's summary statistics");
         // mcap_ros2's writer records no QoS: none is reported, and none made up.
         assert!(
             topics

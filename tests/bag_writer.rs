@@ -140,6 +140,8 @@ fn a_directory_without_metadata_reads_its_files_in_split_order() {
     std::fs::remove_file(dir.join("metadata.yaml")).unwrap();
     let reader = BagReader::open(&dir).unwrap();
     assert_eq!(reader.files(), summary.files.as_slice());
+    // Without metadata.yaml, the count comes from each file's summary statistics.
+    assert_eq!(reader.message_count_hint(), Some(3000));
     let got = reader.read_all();
     assert!(!got.is_partial());
     let times: Vec<u64> = got.messages.iter().map(|m| m.log_time).collect();

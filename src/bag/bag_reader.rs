@@ -186,6 +186,16 @@ impl BagReader {
         self.metadata.as_ref()
     }
 
+    /// How many messages the bag says it holds, without reading it: from `metadata.yaml`,
+    /// else from each file's summary statistics. `None` if a file has no summary (it was
+    /// never finished). For progress displays; the reading itself is what counts.
+    pub fn message_count_hint(&self) -> Option<u64> {
+        if let Some(m) = &self.metadata {
+            return Some(m.message_count);
+        }
+        self.files.iter().map(|f| summary_message_count(f)).sum()
+    }
+
     /// Streams the messages in file order; a damaged file yields one `Err(Damage)` and the
     /// stream goes on with the next file.
     pub fn messages(&self) -> Messages {
@@ -214,6 +224,45 @@ impl BagReader {
             damage,
         }
     }
+}
+
+/// The message count of a finished file's Statistics record (footer, then summary section).
+fn summary_message_count(path: &Path) -> Option<u64> {
+    use std::io::{Seek, SeekFrom};
+    let mut f = File::open(path).ok()?;
+    let len = f.metadata().ok()?.len();
+    // Footer record (9 + 20 bytes) then the end magic (8).
+    let mut tail = [0u8; 37];
+    f.seek(SeekFrom::Start(len.checked_sub(37)?)).ok()?;
+    f.read_exact(&mut tail).ok()?;
+    if tail[29..] != *mcap::MAGIC || tail[0] != op::FOOTER {
+        return None;
+    }
+    let Ok(Record::Footer(footer)) = mcap::parse_record(op::FOOTER, &tail[9..29]) else {
+        return None;
+    };
+    let end = len - 37;
+    if footer.summary_start == 0 || footer.summary_start >= end {
+        return None;
+    }
+    let mut summary = vec![0u8; usize::try_from(end - footer.summary_start).ok()?];
+    f.seek(SeekFrom::Start(footer.summary_start)).ok()?;
+    f.read_exact(&mut summary).ok()?;
+    let mut at = 0usize;
+    while at + 9 <= summary.len() {
+        let opcode = summary[at];
+        let body_len =
+            usize::try_from(u64::from_le_bytes(summary[at + 1..at + 9].try_into().ok()?)).ok()?;
+        let body = summary.get(at + 9..at.checked_add(9)?.checked_add(body_len)?)?;
+        if opcode == op::STATISTICS {
+            return match mcap::parse_record(opcode, body) {
+                Ok(Record::Statistics(s)) => Some(s.message_count),
+                _ => None,
+            };
+        }
+        at += 9 + body_len;
+    }
+    None
 }
 
 /// `name_12.mcap` sorts after `name_2.mcap`.
