@@ -173,6 +173,12 @@ fn our_bags_decode_in_rosbags_and_mcap_ros2_with_agreeing_metadata() {
         let last = got.iter().map(|m| m.2).max().unwrap();
         assert_eq!(info.starting_time.nanoseconds_since_epoch, first, "{name}");
         assert_eq!(info.duration.nanoseconds, last - first, "{name}");
+        // rosbags reads each bare file too, from its own summary.
+        let rb_file = peer_messages(&bag_peer(&[
+            "read-rosbags",
+            dir.join(name).to_str().unwrap(),
+        ]));
+        assert_eq!(sorted(rb_file), sorted(got.clone()), "{name}");
         via_mcap.extend(got);
     }
     assert_eq!(sorted(via_mcap), sorted(written.clone()));
