@@ -129,6 +129,11 @@ fn sigkill_leaves_every_flushed_chunk_readable() {
     // metadata.yaml survived whole, and claims no more than the file holds.
     let m = BagMetadata::load(&dir).unwrap();
     assert!(m.message_count <= texts.len() as u64);
+    let said = got.disagreements_with(&m);
+    assert!(
+        said.is_empty() == (m.message_count == texts.len() as u64),
+        "{said:?}"
+    );
     assert_eq!(m.relative_file_paths, vec!["killed_0.mcap".to_string()]);
 
     // mcap (linear reading, as an unfinished file needs) sees the same messages.

@@ -184,6 +184,7 @@ fn our_bags_decode_in_rosbags_and_mcap_ros2_with_agreeing_metadata() {
     assert_eq!(sorted(via_mcap), sorted(written.clone()));
 
     // metadata.yaml against the whole bag.
+    assert_eq!(ours.disagreements_with(&metadata), Vec::<String>::new());
     let first = written.iter().map(|m| m.2).min().unwrap();
     let last = written.iter().map(|m| m.2).max().unwrap();
     assert_eq!(metadata.message_count, written.len() as u64);

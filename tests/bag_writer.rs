@@ -137,6 +137,31 @@ fn a_directory_without_metadata_reads_its_files_in_split_order() {
     let via_yaml = BagReader::open(&dir.join("metadata.yaml")).unwrap();
     assert_eq!(via_yaml.files(), summary.files.as_slice());
     assert_eq!(via_yaml.metadata().unwrap().message_count, 3000);
+    // A split file gone: the others read, the gap is reported by name, and metadata.yaml
+    // no longer agrees.
+    let gone = summary.files[3].clone();
+    let saved = std::fs::read(&gone).unwrap();
+    std::fs::remove_file(&gone).unwrap();
+    let partial = BagReader::open(&dir).unwrap().read_all();
+    assert_eq!(partial.damage.len(), 1);
+    assert_eq!(partial.damage[0].file, gone);
+    assert!(
+        partial.damage[0].to_string().contains("cannot open"),
+        "{}",
+        partial.damage[0]
+    );
+    let m = BagMetadata::load(&dir).unwrap();
+    assert_eq!(
+        m.files[3].message_count + partial.messages.len() as u64,
+        3000
+    );
+    let said = partial.disagreements_with(&m);
+    assert!(
+        said.iter().any(|d| d.starts_with("message_count")),
+        "{said:?}"
+    );
+    assert!(said.iter().any(|d| d.starts_with("topic /t")), "{said:?}");
+    std::fs::write(&gone, saved).unwrap();
     std::fs::remove_file(dir.join("metadata.yaml")).unwrap();
     let reader = BagReader::open(&dir).unwrap();
     assert_eq!(reader.files(), summary.files.as_slice());

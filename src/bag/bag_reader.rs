@@ -104,6 +104,54 @@ impl ReadOutcome {
     pub fn is_partial(&self) -> bool {
         !self.damage.is_empty()
     }
+
+    /// Where `metadata.yaml` disagrees with what was read (total and per-topic counts,
+    /// start time, duration); empty when they agree.
+    pub fn disagreements_with(&self, metadata: &BagMetadata) -> Vec<String> {
+        let mut out = Vec::new();
+        let read = self.messages.len() as u64;
+        if metadata.message_count != read {
+            out.push(format!(
+                "message_count: metadata.yaml says {}, the files hold {read}",
+                metadata.message_count
+            ));
+        }
+        let mut counts: BTreeMap<&str, u64> = BTreeMap::new();
+        for m in &self.messages {
+            *counts.entry(m.topic.topic.as_str()).or_insert(0) += 1;
+        }
+        for t in &metadata.topics_with_message_count {
+            let name = t.topic_metadata.name.as_str();
+            let n = counts.remove(name).unwrap_or(0);
+            if n != t.message_count {
+                out.push(format!(
+                    "topic {name}: metadata.yaml says {} messages, the files hold {n}",
+                    t.message_count
+                ));
+            }
+        }
+        for (name, n) in counts {
+            out.push(format!("topic {name}: {n} messages, not in metadata.yaml"));
+        }
+        let first = self.messages.iter().map(|m| m.log_time).min();
+        let last = self.messages.iter().map(|m| m.log_time).max();
+        if let (Some(first), Some(last)) = (first, last) {
+            if metadata.starting_time.nanoseconds_since_epoch != first {
+                out.push(format!(
+                    "starting_time: metadata.yaml says {}, the first message is at {first}",
+                    metadata.starting_time.nanoseconds_since_epoch
+                ));
+            }
+            if metadata.duration.nanoseconds != last - first {
+                out.push(format!(
+                    "duration: metadata.yaml says {} ns, the messages span {} ns",
+                    metadata.duration.nanoseconds,
+                    last - first
+                ));
+            }
+        }
+        out
+    }
 }
 
 impl BagReader {
