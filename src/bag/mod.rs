@@ -7,6 +7,30 @@
 //! - [`BagReader`]: bare `.mcap` files and bag directories, with damage reports.
 //! - [`recover`]: rewrites the readable part of a damaged bag into a clean one.
 
+//!
+//! ```
+//! use reflex_nav::bag::{cdr::CdrWriter, BagReader, BagWriter, BagWriterOptions, QosProfile, TopicSpec};
+//!
+//! let dir = std::env::temp_dir().join(format!("reflex_nav_doc_{}", std::process::id()));
+//! let bag = BagWriter::create(&dir, BagWriterOptions::default())?;
+//! let chatter = bag.add_topic(TopicSpec {
+//!     topic: "/chatter".into(),
+//!     type_name: "std_msgs/msg/String".into(),
+//!     schema_text: "string data\n".into(),
+//!     offered_qos: vec![QosProfile::reliable(10)],
+//! })?;
+//! let t = 1_700_000_000_000_000_000;
+//! assert!(bag.write(&chatter, t, t, CdrWriter::new().string("hello").finish()));
+//! assert_eq!(bag.close()?.message_count, 1);
+//!
+//! let read = BagReader::open(&dir)?.read_all();
+//! assert!(!read.is_partial());
+//! assert_eq!(read.messages[0].topic.type_name, "std_msgs/msg/String");
+//! assert_eq!(read.messages[0].data, [0, 1, 0, 0, 6, 0, 0, 0, b'h', b'e', b'l', b'l', b'o', 0]);
+//! # std::fs::remove_dir_all(&dir)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
 pub mod bag_dir_writer;
 pub mod bag_reader;
 pub mod bag_recover;
