@@ -215,3 +215,41 @@ fn a_failing_disk_is_reported_and_never_blocks() {
     assert!(!times.is_empty());
     assert_eq!(times, (0..times.len() as u64).collect::<Vec<_>>());
 }
+
+#[test]
+fn file_order_is_kept_and_log_time_order_is_stable() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("order");
+    let mut bag = BagDirWriter::create(&dir, BagWriterOptions::default()).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    let times = [30u64, 10, 20, 10, 5];
+    for (i, time) in times.iter().enumerate() {
+        bag.write(t, *time, 0, &test_msgs::encode_string(&i.to_string()))
+            .unwrap();
+    }
+    let m = bag.close().unwrap().metadata;
+    assert_eq!(m.starting_time.nanoseconds_since_epoch, 5);
+    assert_eq!(m.duration.nanoseconds, 25);
+    let mut got = BagReader::open(&dir).unwrap().read_all();
+    let order = |got: &reflex_nav::bag::ReadOutcome| -> Vec<(u64, String)> {
+        got.messages
+            .iter()
+            .map(|m| {
+                let v = test_msgs::decode_plain(STRING, &m.data).unwrap();
+                (m.log_time, v["data"].as_str().unwrap().to_string())
+            })
+            .collect()
+    };
+    let file_order: Vec<(u64, String)> = times
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (*t, i.to_string()))
+        .collect();
+    assert_eq!(order(&got), file_order);
+    got.sort_by_log_time();
+    let by_time: Vec<(u64, String)> = [(5, "4"), (10, "1"), (10, "3"), (20, "2"), (30, "0")]
+        .iter()
+        .map(|(t, s)| (*t, s.to_string()))
+        .collect();
+    assert_eq!(order(&got), by_time);
+}

@@ -105,6 +105,13 @@ impl ReadOutcome {
         !self.damage.is_empty()
     }
 
+    /// Puts the messages in log-time order, as `ros2 bag play` plays them (stable: messages
+    /// with equal times keep their file order). File order, the default, is the order the
+    /// recorder handled them in.
+    pub fn sort_by_log_time(&mut self) {
+        self.messages.sort_by_key(|m| m.log_time);
+    }
+
     /// Where `metadata.yaml` disagrees with what was read (total and per-topic counts,
     /// start time, duration); empty when they agree.
     pub fn disagreements_with(&self, metadata: &BagMetadata) -> Vec<String> {
