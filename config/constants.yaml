@@ -34,6 +34,7 @@ criteria:                # eqs. 12-13 (D7)
   k_qo_length: 1.15
   k_qo_clear: 0.2
 strategy:                # Fig. 5 (D11)
+  version: "4,5"               # AS-rule version B,E (eqs. 17, 24) unless --version says otherwise
   max_path_steps: 500          # a path ends after this many steps
   max_deterministic_paths: 500 # deterministic phase: paths without a qo-path
   max_stochastic_paths: 100    # stochastic phase: paths without an acceptable one => failed alternation

@@ -94,6 +94,8 @@ pub struct PathCriteria {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StrategyConstants {
+    /// The AS-rule version B,E used when none is given on the command line (paper's best: 4,5).
+    pub version: crate::version::Version,
     /// A path ends after this many steps (paper: 500).
     pub max_path_steps: usize,
     /// The deterministic phase ends after this many paths without a qo-path (paper: 500).

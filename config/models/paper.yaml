@@ -190,6 +190,7 @@ constants:
     k_qo_length: 1.15
     k_qo_clear: 0.2
   strategy:
+    version: 4,5
     max_path_steps: 500
     max_deterministic_paths: 500
     max_stochastic_paths: 100

@@ -18,9 +18,10 @@ pub struct TrainArgs {
     /// Workspace file (YAML).
     #[arg(long, default_value = "config/workspaces/paper.yaml")]
     workspace: PathBuf,
-    /// AS-rule version B,E (baseline eq. 17, eligibility eq. 24).
-    #[arg(long, default_value = "4,5")]
-    version: Version,
+    /// AS-rule version B,E (baseline eq. 17, eligibility eq. 24); default: the constants
+    /// file's `strategy.version` (4,5).
+    #[arg(long)]
+    version: Option<Version>,
     /// Seed of the run's generator.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -57,6 +58,7 @@ impl Progress for Bar {
 pub fn main(a: TrainArgs) -> Result<ExitCode> {
     let constants = super::load_constants(a.constants.as_deref())?;
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;
+    let version = a.version.unwrap_or(constants.strategy.version);
     let mut rng = seeded(a.seed);
     let command = std::iter::once("reflex-nav".to_string())
         .chain(std::env::args().skip(1))
@@ -65,7 +67,7 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
     let (agent, record, ok) = match a.start {
         Some(start) => {
             super::check_start(&ws, start, "start")?;
-            let (agent, stats) = train_single_start(&ws, start, a.version, constants, &mut rng);
+            let (agent, stats) = train_single_start(&ws, start, version, constants, &mut rng);
             if !a.json {
                 eprintln!(
                     "stable qo-path from ({}, {}): {} after {} steps, {} paths, {} reinitialisations",
@@ -109,7 +111,7 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
                 first_phase_only: a.first_phase_only,
             };
             let (agent, stats) =
-                train_incremental(&ws, a.version, constants, opts, &mut rng, &mut progress);
+                train_incremental(&ws, version, constants, opts, &mut rng, &mut progress);
             progress.0.finish_and_clear();
             if a.json {
                 println!("{}", serde_json::to_string(&stats)?);
