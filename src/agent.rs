@@ -188,33 +188,26 @@ impl Agent {
         };
         let h = z - b;
         let rule = self.version.eligibility;
-        match delayed {
-            Some(acc) => self.generator.accumulate_changes(
-                &decision.activity,
-                h,
-                rule,
-                l.alpha,
-                l.alpha_hidden,
-                l.beta,
-                &mut self.state.traces,
-                l.gamma,
-                acc,
-            ),
-            None => {
-                let mut delta = self.generator.zeroed_like();
-                self.generator.accumulate_changes(
-                    &decision.activity,
-                    h,
-                    rule,
-                    l.alpha,
-                    l.alpha_hidden,
-                    l.beta,
-                    &mut self.state.traces,
-                    l.gamma,
-                    &mut delta,
-                );
-                self.generator.add(&delta);
-            }
+        // Immediate learning adds this step's changes at once; delayed learning adds them to
+        // the path's sum.
+        let mut own = None;
+        let acc = match delayed {
+            Some(acc) => acc,
+            None => own.insert(self.generator.zeroed_like()),
+        };
+        self.generator.accumulate_changes(
+            &decision.activity,
+            h,
+            rule,
+            l.alpha,
+            l.alpha_hidden,
+            l.beta,
+            &mut self.state.traces,
+            l.gamma,
+            acc,
+        );
+        if let Some(delta) = own {
+            self.generator.add(&delta);
         }
         self.state.h_hat = l.xi * h.abs() + (1.0 - l.xi) * self.state.h_hat;
         self.state.bt = l.lambda * z + (1.0 - l.lambda) * self.state.bt;
