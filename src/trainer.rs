@@ -206,6 +206,12 @@ pub struct StartReport {
     pub steps: u64,
     /// The final path-finder produces a qo-path from it (verification, not counted).
     pub qo: bool,
+    /// It produced one right after its own learning and recovery of the previous starts.
+    #[serde(default)]
+    pub learned_qo: bool,
+    /// Learning it cost more previous starts than it gained, so it was undone.
+    #[serde(default)]
+    pub reverted: bool,
     pub length: f64,
     pub min_clearance: f64,
     pub outcome: crate::simulator::Outcome,
@@ -294,7 +300,7 @@ pub fn train_incremental(
         .partition(|s| !ws.obstructed(**s, c.criteria.k_qo_clear));
     let mut learned: Vec<Point> = Vec::new();
     let mut total = RunStats::default();
-    let mut per_start: Vec<(Point, u8, u64)> = Vec::new();
+    let mut per_start: Vec<(Point, u8, u64, bool, bool)> = Vec::new();
     for (phase, starts) in [(1u8, &unobstructed), (2u8, &obstructed)] {
         if phase == 2 {
             stats.phase1_steps = total.steps;
@@ -360,11 +366,13 @@ pub fn train_incremental(
             }
             // Keep a path-finder at least as good as before this start (§4.2's remedy for
             // bad states): if the starts it masters dropped, go back to the snapshot.
-            if count_qo(&agent, ws, &learned, &c) < qo_before {
+            let learned_qo = verify(&agent, ws, start).qo(&start_criteria(ws, start, &c));
+            let reverted = count_qo(&agent, ws, &learned, &c) < qo_before;
+            if reverted {
                 agent = snapshot;
                 stats.reverted_starts += 1;
             }
-            per_start.push((start, phase, total.steps - before));
+            per_start.push((start, phase, total.steps - before, learned_qo, reverted));
             if total.steps >= budget {
                 stats.budget_exhausted = true;
             }
@@ -375,7 +383,7 @@ pub fn train_incremental(
     }
     stats.total_steps = total.steps;
     stats.reinitialisations = total.reinitialisations;
-    for (start, phase, steps) in per_start {
+    for (start, phase, steps, learned_qo, reverted) in per_start {
         let crit = start_criteria(ws, start, &c);
         let p = verify(&agent, ws, start);
         stats.starts.push(StartReport {
@@ -384,6 +392,8 @@ pub fn train_incremental(
             phase,
             steps,
             qo: p.qo(&crit),
+            learned_qo,
+            reverted,
             length: p.length,
             min_clearance: p.min_clearance,
             outcome: p.outcome,
