@@ -3,7 +3,7 @@
 //! randomness is passed in.
 
 use crate::config::{Constants, LearningConstants};
-use crate::critic::{Critic, INPUTS};
+use crate::critic::{Critic, CriticActivity, INPUTS};
 use crate::encoding::{Signals, encode};
 use crate::geometry::{Circle, Point};
 use crate::network::{Activity, StepGenerator, Traces, Units};
@@ -52,6 +52,8 @@ pub struct Decision {
     pub target: Point,
     /// ẑ(X(t)), the critic's prediction (the baseline of versions 4 and 5).
     pub z_hat: f64,
+    /// The critic's evaluation of X(t), reused by its training step after the move.
+    pub critic: CriticActivity,
     /// Everything the learning rule needs about this forward pass.
     pub activity: Activity,
 }
@@ -124,7 +126,8 @@ impl Agent {
         rng: &mut Rng,
     ) -> Decision {
         let x = inputs(&signals);
-        let z_hat = self.critic.predict(&x);
+        let critic = self.critic.evaluate(&x);
+        let z_hat = critic.z_hat;
         let sigma = self.sigma(z_hat);
         let activity = self
             .generator
@@ -137,6 +140,7 @@ impl Agent {
             displacement: d,
             target: robot + d,
             z_hat,
+            critic,
             activity,
         }
     }
@@ -159,7 +163,8 @@ impl Agent {
         self.act(robot, goal, obstacles, Units::Stochastic, rng)
     }
 
-    /// Learns from the reinforcement `outcome.z` that followed `decision`.
+    /// Learns from the reinforcement `outcome.z` that followed `decision`, which must come
+    /// from this agent's last `act` (no learning in between: e(t−1) and ẑ belong to it).
     ///
     /// h(t) = z(t) − b(t−1) (eqs. 14, 17, D9); the step generator's changes Δw = α·h·e(t−1)
     /// (eq. 11) are applied at once (`delayed` = None) or added to `delayed` for the end of
@@ -213,8 +218,13 @@ impl Agent {
         self.state.bt = l.lambda * z + (1.0 - l.lambda) * self.state.bt;
         self.state.prev_z = z;
         self.state.last_h = h;
-        self.critic
-            .train(&decision.activity.x, z, l.critic_epsilon, l.critic_eta);
+        self.critic.train_from(
+            &decision.activity.x,
+            &decision.critic,
+            z,
+            l.critic_epsilon,
+            l.critic_eta,
+        );
         h
     }
 

@@ -289,14 +289,14 @@ impl Constants {
             return bad(
                 "learning.critic_hidden_units",
                 l.critic_hidden_units.to_string(),
-                "must be at most 16",
+                "must be at most 8 (MAX_UNITS)",
             );
         }
         if l.hidden_units > MAX_UNITS {
             return bad(
                 "learning.hidden_units",
                 l.hidden_units.to_string(),
-                "must be at most 16",
+                "must be at most 8 (MAX_UNITS)",
             );
         }
         if c.k_qo_length > c.k_acc_length {
@@ -321,4 +321,4 @@ impl Constants {
 }
 
 /// Largest hidden layer the fixed-size networks hold.
-pub const MAX_UNITS: usize = 16;
+pub const MAX_UNITS: usize = 8;

@@ -27,6 +27,13 @@ pub struct CriticMomentum {
     pub output: Vec<f64>,
 }
 
+/// One evaluation of the critic: its hidden outputs and its prediction ẑ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CriticActivity {
+    pub hidden: [f64; crate::config::MAX_UNITS],
+    pub z_hat: f64,
+}
+
 /// Logistic hidden units.
 pub fn logistic(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
@@ -68,20 +75,41 @@ impl Critic {
         bipolar(net)
     }
 
+    /// The hidden units' outputs and ẑ(X) for the inputs `x` (bias input last).
+    pub fn evaluate(&self, x: &[f64; INPUTS]) -> CriticActivity {
+        let mut hidden = [0.0; crate::config::MAX_UNITS];
+        self.hidden_activity(x, &mut hidden);
+        CriticActivity {
+            hidden,
+            z_hat: self.output_of(&hidden),
+        }
+    }
+
     /// ẑ(X): the predicted reinforcement for the inputs `x` (bias input last).
     pub fn predict(&self, x: &[f64; INPUTS]) -> f64 {
-        let mut s = [0.0; crate::config::MAX_UNITS];
-        self.hidden_activity(x, &mut s);
-        self.output_of(&s)
+        self.evaluate(x).z_hat
     }
 
     /// eq. 15: one on-line backpropagation step towards `z` for the inputs `x`, with
     /// learning rate `epsilon` and momentum `eta`. Returns the prediction before the step.
     pub fn train(&mut self, x: &[f64; INPUTS], z: f64, epsilon: f64, eta: f64) -> f64 {
+        let act = self.evaluate(x);
+        self.train_from(x, &act, z, epsilon, eta)
+    }
+
+    /// [`Critic::train`] from the activity of an [`Critic::evaluate`] of `x` by these same
+    /// weights (the agent evaluates once per step and trains after the step).
+    pub fn train_from(
+        &mut self,
+        x: &[f64; INPUTS],
+        act: &CriticActivity,
+        z: f64,
+        epsilon: f64,
+        eta: f64,
+    ) -> f64 {
         let n = self.hidden.len();
-        let mut s = [0.0; crate::config::MAX_UNITS];
-        self.hidden_activity(x, &mut s);
-        let z_hat = self.output_of(&s);
+        let s = &act.hidden;
+        let z_hat = act.z_hat;
         // E = (z − ẑ)²/2; ẑ = 2σ(net) − 1 so dẑ/dnet = (1 − ẑ²)/2.
         let delta_out = (z - z_hat) * 0.5 * (1.0 - z_hat * z_hat);
         let m = self.momentum.get_or_insert_with(|| CriticMomentum {

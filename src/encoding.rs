@@ -134,11 +134,20 @@ pub fn obstacle_factors(
 
 /// eq. 39 with D2: ir = exp(−(k_ra·r_a + k_rb·r_b)) + 1/(1 + exp(−k_rc·r_c)) − 1/2.
 pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
-    (-(k.k_ra * ra + k.k_rb * rb)).exp() + 1.0 / (1.0 + (-k.k_rc * rc).exp()) - 0.5
+    // With no penetration the logistic term is exactly ½ (1/(1 + e⁰)); skip its exp.
+    let penetration = if rc == 0.0 {
+        0.5
+    } else {
+        1.0 / (1.0 + (-k.k_rc * rc).exp())
+    };
+    (-(k.k_ra * ra + k.k_rb * rb)).exp() + penetration - 0.5
 }
 
 /// eq. 40 with D3: rⁱ = 2/(1 + exp(−k_rep·x)) − 1 (0 for an empty quadrant).
 pub fn squash(x: f64, k: &SignalConstants) -> f64 {
+    if x == 0.0 {
+        return 0.0; // exactly 2/(1 + e⁰) − 1
+    }
     2.0 / (1.0 + (-k.k_rep * x).exp()) - 1.0
 }
 

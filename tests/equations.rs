@@ -508,9 +508,10 @@ fn d12_hidden_layer_starts_out_behaving_like_the_first_generator() {
     }
 }
 
-fn decision_with(z_hat: f64) -> Decision {
+fn decision_with(agent: &Agent, z_hat: f64) -> Decision {
     let a = activity(Units::Stochastic);
     Decision {
+        critic: agent.critic.evaluate(&a.x),
         signals: Signals::from_array([0.5, 0.2, 0.0, 0.3, 0.0]),
         output: a.s,
         displacement: Point::new(0.1, 0.0),
@@ -541,7 +542,7 @@ fn eq17_d9_the_five_baselines() {
         let mut agent = Agent::fresh(v, c, &mut seeded(1));
         agent.state.prev_z = 0.3;
         agent.state.bt = -0.2;
-        let d = decision_with(0.45);
+        let d = decision_with(&agent, 0.45);
         let h = agent.learn(&d, &outcome(0.5), None);
         let expect = match b {
             Baseline::Null => 0.5,
@@ -561,7 +562,7 @@ fn eq17_d9_the_five_baselines() {
     };
     let mut agent = Agent::fresh(v, c, &mut seeded(1));
     assert_eq!(
-        agent.learn(&decision_with(-0.9), &outcome(-1.0), None),
+        agent.learn(&decision_with(&agent, -0.9), &outcome(-1.0), None),
         -1.0
     );
     let v = Version {
@@ -570,7 +571,7 @@ fn eq17_d9_the_five_baselines() {
     };
     let mut agent = Agent::fresh(v, c, &mut seeded(1));
     assert!(close(
-        agent.learn(&decision_with(-0.9), &outcome(-1.0), None),
+        agent.learn(&decision_with(&agent, -0.9), &outcome(-1.0), None),
         -0.1
     ));
 }
@@ -583,7 +584,7 @@ fn eqs19_20_d8_sigma() {
         close(agent.sigma(0.9), 2.0 * 0.5),
         "σ = k_σ·ĥ(0) with ĥ(0) = 0.5"
     );
-    agent.learn(&decision_with(0.45), &outcome(0.5), None);
+    agent.learn(&decision_with(&agent, 0.45), &outcome(0.5), None);
     // eq. 20: ĥ = ξ·|h| + (1 − ξ)·ĥ = 0.75·0.05 + 0.25·0.5
     assert!(close(agent.state.h_hat, 0.75 * 0.05 + 0.25 * 0.5));
     assert!(close(agent.sigma(0.0), 2.0 * agent.state.h_hat));
@@ -603,7 +604,7 @@ fn d10_critic_learns_after_every_step_on_the_previous_input() {
     let c = k();
     let mut agent = Agent::fresh(Version::BEST, c, &mut seeded(1));
     let before = agent.critic.clone();
-    let d = decision_with(0.0);
+    let d = decision_with(&agent, 0.0);
     agent.learn(&d, &outcome(0.5), None);
     let mut expected: Critic = before;
     expected.train(&d.activity.x, 0.5, 0.5, 0.5);
@@ -616,7 +617,7 @@ fn delayed_learning_accumulates_without_touching_the_weights() {
     let mut agent = Agent::fresh(Version::BEST, c, &mut seeded(1));
     let before = agent.generator.clone();
     let mut acc = agent.generator.zeroed_like();
-    let d = decision_with(0.2);
+    let d = decision_with(&agent, 0.2);
     agent.learn(&d, &outcome(0.5), Some(&mut acc));
     agent.learn(&d, &outcome(0.5), Some(&mut acc));
     assert_eq!(agent.generator, before);
