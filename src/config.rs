@@ -94,6 +94,8 @@ pub struct PathCriteria {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StrategyConstants {
+    /// The AS-rule version B,E used when none is given on the command line (paper's best: 4,5).
+    pub version: crate::version::Version,
     /// A path ends after this many steps (paper: 500).
     pub max_path_steps: usize,
     /// The deterministic phase ends after this many paths without a qo-path (paper: 500).
@@ -287,14 +289,14 @@ impl Constants {
             return bad(
                 "learning.critic_hidden_units",
                 l.critic_hidden_units.to_string(),
-                "must be at most 16",
+                "must be at most 8 (MAX_UNITS)",
             );
         }
         if l.hidden_units > MAX_UNITS {
             return bad(
                 "learning.hidden_units",
                 l.hidden_units.to_string(),
-                "must be at most 16",
+                "must be at most 8 (MAX_UNITS)",
             );
         }
         if c.k_qo_length > c.k_acc_length {
@@ -319,4 +321,4 @@ impl Constants {
 }
 
 /// Largest hidden layer the fixed-size networks hold.
-pub const MAX_UNITS: usize = 16;
+pub const MAX_UNITS: usize = 8;
