@@ -226,6 +226,8 @@ pub struct BagDirWriter {
     metadata_written: Option<Instant>,
     custom_data: BTreeMap<String, String>,
     chunks_flushed: u64,
+    /// Something `metadata.yaml` shows changed since it was last written.
+    metadata_dirty: bool,
 }
 
 impl BagDirWriter {
@@ -264,6 +266,7 @@ impl BagDirWriter {
             metadata_written: None,
             custom_data,
             chunks_flushed: 0,
+            metadata_dirty: true,
         };
         w.open_next_file()?;
         Ok(w)
@@ -276,6 +279,7 @@ impl BagDirWriter {
     /// Sets one `custom_data` entry of `metadata.yaml` (written at the next rewrite).
     pub fn set_custom_data(&mut self, key: &str, value: &str) {
         self.custom_data.insert(key.to_string(), value.to_string());
+        self.metadata_dirty = true;
     }
 
     /// Adds a topic; returns its index for [`Self::write`].
@@ -287,10 +291,13 @@ impl BagDirWriter {
         self.topics.push(spec);
         self.sequences.push(0);
         let index = self.topics.len() - 1;
-        // The channel goes into the file now, so a topic without messages is still listed
-        // by readers of the bare .mcap (as rosbag2 does).
-        self.channel(index)
-            .map_err(|_| AddTopicError::Closed(self.topics[index].topic.clone()))?;
+        // The channel goes into the file now, so that a topic without messages is still
+        // listed by readers of the bare .mcap (as rosbag2 does), and into metadata.yaml now,
+        // so that a crash soon after still lists it.
+        let name = self.topics[index].topic.clone();
+        let closed = |_| AddTopicError::Closed(name.clone());
+        self.channel(index).map_err(closed)?;
+        self.store_metadata().map_err(closed)?;
         Ok(index)
     }
 
@@ -418,7 +425,7 @@ impl BagDirWriter {
         let due = self
             .metadata_written
             .is_none_or(|t| now.duration_since(t) >= self.options.metadata_interval);
-        if due {
+        if due && self.metadata_dirty {
             self.store_metadata()?;
         }
         Ok(())
@@ -438,6 +445,7 @@ impl BagDirWriter {
         file.pending_bytes = 0;
         file.pending_since = None;
         self.chunks_flushed += 1;
+        self.metadata_dirty = true;
         let size = std::fs::metadata(&file.path)
             .map_err(|source| BagWriteError::Io {
                 path: file.path.clone(),
@@ -576,6 +584,7 @@ impl BagDirWriter {
     fn store_metadata(&mut self) -> Result<(), BagWriteError> {
         self.metadata().store(&self.dir)?;
         self.metadata_written = Some(Instant::now());
+        self.metadata_dirty = false;
         Ok(())
     }
 
