@@ -198,12 +198,17 @@ fn a_failing_disk_is_reported_and_never_blocks() {
             bag.flush();
         }
     }
+    // A topic added after the failure: its messages are counted as dropped too.
+    let late = bag.add_topic(spec("/late", STRING)).unwrap();
+    assert!(bag.write(&late, 1, 1, test_msgs::encode_string("late")));
     bag.flush();
     let stats = bag.stats();
+    assert_eq!(stats.topics[1].topic, "/late");
+    assert_eq!((stats.topics[1].dropped, stats.topics[1].written), (1, 0));
     let error = stats.error.clone().expect("the disk error is reported");
     assert!(error.contains("full_1.mcap"), "{error}");
     assert!(stats.dropped_writer_stopped > 0);
-    assert_eq!(stats.enqueued, accepted);
+    assert_eq!(stats.enqueued, accepted + 1);
     let err = bag.close().unwrap_err();
     assert!(err.to_string().contains("full_1.mcap"), "{err}");
     // The first file was finished before the split: all of it reads, without damage.

@@ -100,8 +100,8 @@ pub enum AddTopicError {
     BadType { topic: String, type_name: String },
     #[error("topic `{0}` was already added")]
     Duplicate(String),
-    #[error("topic `{0}`: the bag writer has stopped")]
-    Closed(String),
+    #[error("topic `{topic}`: cannot be written: {error}")]
+    Write { topic: String, error: String },
 }
 
 /// Why writing failed (the bag up to the last flushed chunk stays readable).
@@ -121,6 +121,8 @@ pub enum BagWriteError {
     Metadata(#[from] MetadataError),
     #[error("message for topic index {0}, which was never added")]
     UnknownTopic(usize),
+    #[error(transparent)]
+    Topic(#[from] AddTopicError),
     #[error("the bag writer thread panicked")]
     Panicked,
 }
@@ -294,10 +296,13 @@ impl BagDirWriter {
         // The channel goes into the file now, so that a topic without messages is still
         // listed by readers of the bare .mcap (as rosbag2 does), and into metadata.yaml now,
         // so that a crash soon after still lists it.
-        let name = self.topics[index].topic.clone();
-        let closed = |_| AddTopicError::Closed(name.clone());
-        self.channel(index).map_err(closed)?;
-        self.store_metadata().map_err(closed)?;
+        let topic = self.topics[index].topic.clone();
+        let failed = |e: BagWriteError| AddTopicError::Write {
+            topic: topic.clone(),
+            error: e.to_string(),
+        };
+        self.channel(index).map_err(failed)?;
+        self.store_metadata().map_err(failed)?;
         Ok(index)
     }
 

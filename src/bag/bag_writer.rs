@@ -315,11 +315,7 @@ fn run(
                 Err(RecvTimeoutError::Timeout)
             }
         };
-        if failed.is_none()
-            && let Err(e) = sync_topics(&mut bag, &mut topics, &shared)
-        {
-            failed = Some(e);
-        }
+        sync_topics(&mut bag, &mut topics, &shared, &mut failed);
         let mut flush_reply = None;
         let mut close = false;
         match cmd {
@@ -386,22 +382,26 @@ fn run(
     }
 }
 
-/// Adds topics registered since the last turn (so topics without messages are recorded too).
+/// Takes in topics registered since the last turn (so topics without messages are recorded
+/// too). After a failure they are only tracked, to count their messages as dropped.
 fn sync_topics(
     bag: &mut BagDirWriter,
     topics: &mut Vec<Arc<TopicEntry>>,
     shared: &Shared,
-) -> Result<(), BagWriteError> {
+    failed: &mut Option<BagWriteError>,
+) {
     if shared.topic_count.load(Ordering::Acquire) == topics.len() {
-        return Ok(());
+        return;
     }
     let all = shared.topics.lock().unwrap_or_else(PoisonError::into_inner);
     for entry in &all[topics.len()..] {
-        bag.add_topic(entry.spec.clone())
-            .map_err(|_| BagWriteError::UnknownTopic(topics.len()))?;
+        if failed.is_none()
+            && let Err(e) = bag.add_topic(entry.spec.clone())
+        {
+            *failed = Some(e.into());
+        }
         topics.push(entry.clone());
     }
-    Ok(())
 }
 
 fn publish_counts(bag: &BagDirWriter, topics: &[Arc<TopicEntry>], shared: &Shared) {
