@@ -6,9 +6,10 @@
 //! is off) and flush every finished chunk to the OS at once, so after a SIGKILL every chunk
 //! finished before it is on disk and readable. A chunk is finished when it holds
 //! `chunk_bytes` of uncompressed records or its oldest message is `chunk_interval` old.
-//! `metadata.yaml` is rewritten atomically (at most once per `metadata_interval`, and at
-//! every new file and at close) with the counts of what is already flushed, so it never
-//! claims more than the files hold.
+//! `chunk_interval` applies when [`BagDirWriter::tick`] is called (the writer thread does).
+//! `metadata.yaml` is rewritten atomically (when a topic is added, at every new file, at
+//! close, otherwise at most once per `metadata_interval` if something changed) with the
+//! counts of what is already flushed, so it never claims more than the files hold.
 
 use std::collections::BTreeMap;
 use std::fs::File;
