@@ -8,7 +8,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod agent;
-/// MCAP / rosbag2 adapter (not used by the core modules).
+// MCAP / rosbag2 adapter: not used by the core modules.
 pub mod bag;
 pub mod config;
 pub mod critic;
