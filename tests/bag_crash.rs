@@ -223,6 +223,21 @@ fn truncated_and_corrupt_files_say_where_and_keep_the_rest() {
     let py = peer_messages(&bag_peer(&["read-mcap", cut.to_str().unwrap(), "--linear"]));
     assert_eq!(py.len(), texts.len());
 
+    // A zero-filled tail after chunk 5 (what a machine crash can leave): reported there.
+    let zeroed = tmp.path().join("zeroed.mcap");
+    let mut tail = bytes[..c5].to_vec();
+    tail.extend(std::iter::repeat_n(0u8, 4096));
+    std::fs::write(&zeroed, &tail).unwrap();
+    let got = BagReader::open(&zeroed).unwrap().read_all();
+    assert_eq!(got.messages.len() as u64, chunks[4].2 - T0 + 1);
+    assert_eq!(got.damage.len(), 1);
+    assert_eq!(got.damage[0].offset, c5 as u64);
+    assert!(
+        got.damage[0].to_string().contains("opcode 0x00"),
+        "{}",
+        got.damage[0]
+    );
+
     // Flip a byte inside chunk 3's compressed data: only chunk 3 is lost.
     let flipped = tmp.path().join("flipped.mcap");
     let mut bad = bytes.clone();

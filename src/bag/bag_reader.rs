@@ -494,6 +494,15 @@ impl FileScan {
             queue.push_back(Err(d));
             return false;
         }
+        if opcode == 0 {
+            // Reserved in MCAP; what a zero-filled tail (a crash of the machine) looks like.
+            let d = self.damage(
+                "invalid record opcode 0x00 (zeroed or garbage data)".to_string(),
+                true,
+            );
+            queue.push_back(Err(d));
+            return false;
+        }
         if body_len > MAX_RECORD {
             let d = self.damage(
                 format!(
