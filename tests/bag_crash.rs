@@ -45,12 +45,11 @@ fn child_writer(dir: &Path) -> ! {
     let mut stdout = std::io::stdout();
     // Bounded: the parent kills us long before this ends.
     for i in 0..50_000_000u64 {
-        let _ = bag.write(
-            &topic,
-            T0 + i * 1000,
-            T0 + i * 1000,
-            test_msgs::encode_string(&text(i)),
-        );
+        // A refused message is offered again, so the log has no gaps to confuse the check.
+        let t = T0 + i * 1000;
+        while !bag.write(&topic, t, t, test_msgs::encode_string(&text(i))) {
+            std::thread::yield_now();
+        }
         if i % 64 == 0 {
             std::thread::sleep(std::time::Duration::from_micros(200));
             let written = bag.stats().written;
@@ -135,6 +134,11 @@ fn sigkill_leaves_every_flushed_chunk_readable() {
         "{said:?}"
     );
     assert_eq!(m.relative_file_paths, vec!["killed_0.mcap".to_string()]);
+    let custom = m.custom_data.clone().unwrap_or_default();
+    assert_eq!(
+        custom.get(reflex_nav::bag::DROPPED_KEY).map(String::as_str),
+        Some("0")
+    );
 
     // mcap (linear reading, as an unfinished file needs) sees the same messages.
     let py = bag_peer(&["read-mcap", file.to_str().unwrap(), "--linear"]);

@@ -288,6 +288,13 @@ impl Drop for BagWriter {
     }
 }
 
+/// `custom_data` key of `metadata.yaml` with the number of messages dropped.
+pub const DROPPED_KEY: &str = "reflex_nav.dropped_messages";
+
+fn total_dropped(shared: &Shared) -> u64 {
+    shared.dropped_full.load(Ordering::Relaxed) + shared.dropped_stopped.load(Ordering::Relaxed)
+}
+
 /// How long the writer thread sleeps when the queue is empty (bounds the delay of a
 /// `close`/`flush`, and how much the queue holds at 100 kHz: 200 messages).
 const POLL: Duration = Duration::from_millis(2);
@@ -301,6 +308,8 @@ fn run(
     let mut topics: Vec<Arc<TopicEntry>> = Vec::new();
     let mut failed: Option<BagWriteError> = None;
     let mut published_chunks = 0;
+    let mut published_dropped = 0;
+    bag.set_custom_data(DROPPED_KEY, "0");
     loop {
         // Poll rather than block: a writer blocked in `recv` must be woken by the sender,
         // a system call on the caller's thread; a push into a polled queue is not.
@@ -350,6 +359,12 @@ fn run(
             if bag.chunks_flushed() != published_chunks {
                 published_chunks = bag.chunks_flushed();
                 publish_counts(&bag, &topics, &shared);
+                // Keep metadata.yaml's drop count current, for a bag that is never closed.
+                let dropped = total_dropped(&shared);
+                if dropped != published_dropped {
+                    published_dropped = dropped;
+                    bag.set_custom_data(DROPPED_KEY, &dropped.to_string());
+                }
             }
         }
         if let Some(e) = &failed {
@@ -365,14 +380,21 @@ fn run(
             break;
         }
     }
-    // Queue is closed for us; count what is still in it as dropped.
+    // Other senders may still have raced messages in behind the close: count them, then
+    // close the queue (later writes see it closed and count themselves).
+    for cmd in rx.try_iter() {
+        if let Command::Message { topic, .. } = cmd
+            && let Some(t) = topics.get(topic)
+        {
+            t.dropped.fetch_add(1, Ordering::Relaxed);
+            shared.dropped_stopped.fetch_add(1, Ordering::Relaxed);
+        }
+    }
     drop(rx);
     match failed {
         Some(e) => Err(e),
         None => {
-            let dropped = shared.dropped_full.load(Ordering::Relaxed)
-                + shared.dropped_stopped.load(Ordering::Relaxed);
-            bag.set_custom_data("reflex_nav.dropped_messages", &dropped.to_string());
+            bag.set_custom_data(DROPPED_KEY, &total_dropped(&shared).to_string());
             let summary = bag.close()?;
             for (t, (_, n)) in topics.iter().zip(&summary.topics) {
                 t.written.store(*n, Ordering::Relaxed);

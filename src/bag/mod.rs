@@ -45,5 +45,5 @@ pub use bag_dir_writer::{
 };
 pub use bag_reader::{BagMessage, BagReader, Damage, OpenError, ReadOutcome, ReadTopic};
 pub use bag_recover::{RecoverError, RecoverReport, recover};
-pub use bag_writer::{BagSender, BagWriter, TopicHandle, TopicStats, WriterStats};
+pub use bag_writer::{BagSender, BagWriter, DROPPED_KEY, TopicHandle, TopicStats, WriterStats};
 pub use qos_profile::QosProfile;
