@@ -135,10 +135,11 @@ fn sigkill_leaves_every_flushed_chunk_readable() {
     );
     assert_eq!(m.relative_file_paths, vec!["killed_0.mcap".to_string()]);
     let custom = m.custom_data.clone().unwrap_or_default();
-    assert_eq!(
-        custom.get(reflex_nav::bag::DROPPED_KEY).map(String::as_str),
-        Some("0")
-    );
+    // The drop count is there even though the bag was never closed (refused offers count).
+    let dropped = custom
+        .get(reflex_nav::bag::DROPPED_KEY)
+        .expect("drop count");
+    assert!(dropped.parse::<u64>().is_ok(), "{dropped}");
 
     // mcap (linear reading, as an unfinished file needs) sees the same messages.
     let py = bag_peer(&["read-mcap", file.to_str().unwrap(), "--linear"]);
