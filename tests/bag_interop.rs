@@ -10,7 +10,7 @@ use common::test_msgs::{self, Header, PATH, POSE_STAMPED, STRING};
 use common::{bag_peer, peer_messages};
 use reflex_nav::bag::metadata_yaml::BagMetadata;
 use reflex_nav::bag::qos_profile::{Durability, Reliability};
-use reflex_nav::bag::{BagReader, BagWriter, BagWriterOptions, QosProfile, TopicSpec};
+use reflex_nav::bag::{BagReader, BagWriter, BagWriterOptions, QosProfile, TopicSpec, recover};
 
 type Msg = (String, String, u64, serde_json::Value);
 
@@ -238,15 +238,21 @@ fn check_we_read(path: &Path, expected: &[Msg]) -> Vec<std::sync::Arc<reflex_nav
 }
 
 #[test]
-fn we_read_bags_written_by_rosbags_v8_and_v9() {
-    for version in ["8", "9"] {
+fn we_read_bags_written_by_rosbags_v8_v9_mcap_and_sqlite3() {
+    for (version, storage) in [
+        ("8", "mcap"),
+        ("9", "mcap"),
+        ("8", "sqlite3"),
+        ("9", "sqlite3"),
+    ] {
         let tmp = tempfile::tempdir().unwrap();
-        let dir = tmp.path().join(format!("rosbags_v{version}"));
+        let dir = tmp.path().join(format!("rosbags_v{version}_{storage}"));
         let expected = peer_messages(&bag_peer(&[
             "write-rosbags",
             dir.to_str().unwrap(),
             version,
             "300",
+            storage,
         ]));
         assert_eq!(expected.len(), 600);
         let topics = check_we_read(&dir, &expected);
@@ -275,9 +281,19 @@ fn we_read_bags_written_by_rosbags_v8_and_v9() {
             t.topic_metadata.offered_qos().unwrap(),
             vec![QosProfile::best_effort(5)]
         );
+        assert_eq!(m.storage_identifier, storage);
         // The bare storage file inside reads the same.
         let file = dir.join(&m.relative_file_paths[0]);
         check_we_read(&file, &expected);
+        if storage == "sqlite3" {
+            // Converted to MCAP by recover(), it decodes in mcap-ros2-support.
+            let converted = tmp.path().join("converted");
+            let report = recover(&dir, &converted, BagWriterOptions::default()).unwrap();
+            assert!(report.damage.is_empty());
+            let file = &report.summary.files[0];
+            let got = peer_messages(&bag_peer(&["read-mcap", file.to_str().unwrap()]));
+            assert_eq!(sorted(got), sorted(expected.clone()));
+        }
     }
 }
 

@@ -258,3 +258,73 @@ fn file_order_is_kept_and_log_time_order_is_stable() {
         .collect();
     assert_eq!(order(&got), by_time);
 }
+
+/// A database laid out as Humble's rosbag2 writes it (no message_definitions table), and
+/// the same database damaged.
+#[test]
+fn humble_sqlite3_bags_read_and_damage_is_reported() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("humble_0.db3");
+    let conn = rusqlite::Connection::open(&file).unwrap();
+    conn.execute_batch(
+        "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);
+         INSERT INTO schema VALUES (3, 'humble');
+         CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,
+           serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);
+         CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL,
+           timestamp INTEGER NOT NULL, data BLOB NOT NULL);",
+    )
+    .unwrap();
+    let qos = reflex_nav::bag::qos_profile::to_rosbag2_string(&[QosProfile::best_effort(5)]);
+    conn.execute(
+        "INSERT INTO topics VALUES (1, '/chatter', 'std_msgs/msg/String', 'cdr', ?1)",
+        [&qos],
+    )
+    .unwrap();
+    let n = 20_000u64;
+    let tx = conn.unchecked_transaction().unwrap();
+    for i in 0..n {
+        let data = test_msgs::encode_string(&format!("{i} {}", "w".repeat((i % 50) as usize)));
+        tx.execute(
+            "INSERT INTO messages(topic_id, timestamp, data) VALUES (1, ?1, ?2)",
+            rusqlite::params![i as i64 * 10, data],
+        )
+        .unwrap();
+    }
+    tx.commit().unwrap();
+    drop(conn);
+
+    let got = BagReader::open(&file).unwrap().read_all();
+    assert!(!got.is_partial(), "{:?}", got.damage);
+    assert_eq!(got.messages.len() as u64, n);
+    let t = &got.messages[0].topic;
+    assert_eq!(
+        (t.topic.as_str(), t.type_name.as_str()),
+        ("/chatter", STRING)
+    );
+    assert_eq!(t.schema_text, "", "Humble databases carry no definitions");
+    assert_eq!(t.offered_qos, vec![QosProfile::best_effort(5)]);
+    for (i, m) in got.messages.iter().enumerate() {
+        assert_eq!(m.log_time, i as u64 * 10);
+        let v = test_msgs::decode_plain(STRING, &m.data).unwrap();
+        assert!(v["data"].as_str().unwrap().starts_with(&format!("{i} ")));
+    }
+
+    // Cut to a third: SQLite finds the image malformed (it reads no row of a truncated
+    // database); the error names the file, and anything returned is an unbroken prefix.
+    let bytes = std::fs::read(&file).unwrap();
+    let cut = tmp.path().join("cut_0.db3");
+    std::fs::write(&cut, &bytes[..bytes.len() / 3]).unwrap();
+    let got = BagReader::open(&cut).unwrap().read_all();
+    assert!(got.is_partial());
+    let d = got.damage.last().unwrap();
+    assert_eq!(d.file, cut);
+    assert!(
+        d.to_string().contains("cut_0.db3") && d.to_string().contains("SQLite"),
+        "{d}"
+    );
+    assert!((got.messages.len() as u64) < n);
+    for (i, m) in got.messages.iter().enumerate() {
+        assert_eq!(m.log_time, i as u64 * 10, "an unbroken prefix");
+    }
+}

@@ -18,6 +18,7 @@ use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use super::metadata_yaml::{self, BagMetadata, MetadataError};
 use super::qos_profile::{self, QosProfile};
+use super::sqlite3_storage::{self, Sqlite3Scan};
 
 /// A topic (an MCAP channel with its schema) as found in a file.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,21 +50,71 @@ pub struct BagMessage {
 
 /// Where and how a file is damaged. What precedes it was read; the rest of that file was
 /// skipped (unless `skipped_rest` is false: a single bad record inside an intact file).
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error(
-    "{file}: byte {offset} (record {record}): {what}; {messages_before} messages before it were read{}",
-    if *.skipped_rest { ", the rest of this file is skipped" } else { "" }
-)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Damage {
     pub file: PathBuf,
-    /// Offset of the damaged top-level record (or of the end of the file).
+    /// MCAP: offset of the damaged top-level record (or of the end of the file).
+    /// SQLite (`.db3`): 0, the database has no byte positions of its own.
     pub offset: u64,
-    /// Index of that top-level record in the file (the magic is not counted).
+    /// MCAP: index of that top-level record in the file (the magic is not counted).
+    /// SQLite: the last message row id read before the damage.
     pub record: u64,
     pub what: String,
     /// Messages read from this file before the damage.
     pub messages_before: u64,
     pub skipped_rest: bool,
+}
+
+impl Damage {
+    fn is_sqlite(&self) -> bool {
+        self.file.extension().is_some_and(|e| e == "db3")
+    }
+}
+
+impl std::fmt::Display for Damage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.is_sqlite() {
+            write!(
+                f,
+                "{}: after message row {}",
+                self.file.display(),
+                self.record
+            )?;
+        } else {
+            write!(
+                f,
+                "{}: byte {} (record {})",
+                self.file.display(),
+                self.offset,
+                self.record
+            )?;
+        }
+        write!(
+            f,
+            ": {}; {} messages before it were read{}",
+            self.what,
+            self.messages_before,
+            if self.skipped_rest {
+                ", the rest of this file is skipped"
+            } else {
+                ""
+            }
+        )
+    }
+}
+
+impl std::error::Error for Damage {}
+
+/// The same topic seen again (in the next split file) is the same `Arc`.
+pub(super) fn intern(topics: &mut Vec<Arc<ReadTopic>>, topic: ReadTopic) -> Arc<ReadTopic> {
+    match topics.iter().find(|t| ***t == topic) {
+        Some(t) => t.clone(),
+        None => {
+            let t = Arc::new(topic);
+            topics.push(t.clone());
+            t
+        }
+    }
 }
 
 /// Why a bag could not be opened at all.
@@ -78,8 +129,10 @@ pub enum OpenError {
     Metadata(#[from] MetadataError),
     #[error("{path}: not an MCAP file (bad magic at byte 0)")]
     NotMcap { path: PathBuf },
-    #[error("{path}: bag directory has neither metadata.yaml nor .mcap files")]
+    #[error("{path}: bag directory has neither metadata.yaml nor .mcap/.db3 files")]
     Empty { path: PathBuf },
+    #[error("{path}: not a SQLite 3 database (bad header at byte 0)")]
+    NotSqlite { path: PathBuf },
 }
 
 /// An opened bag: which files to read, and the metadata if it had some.
@@ -182,7 +235,11 @@ impl BagReader {
         };
         let meta = std::fs::metadata(path).map_err(io)?;
         if !meta.is_dir() {
-            check_magic(path)?;
+            if is_db3(path) {
+                sqlite3_storage::check_header(path)?;
+            } else {
+                check_magic(path)?;
+            }
             return Ok(BagReader {
                 path: path.to_path_buf(),
                 files: vec![path.to_path_buf()],
@@ -212,7 +269,7 @@ impl BagReader {
         let mut files: Vec<PathBuf> = std::fs::read_dir(path)
             .map_err(io)?
             .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "mcap"))
+            .filter(|p| p.extension().is_some_and(|e| e == "mcap" || e == "db3"))
             .collect();
         if files.is_empty() {
             return Err(OpenError::Empty {
@@ -353,7 +410,7 @@ fn check_magic(path: &Path) -> Result<(), OpenError> {
 /// Iterator over the messages of a bag (see [`BagReader::messages`]).
 pub struct Messages {
     files: VecDeque<PathBuf>,
-    scan: Option<FileScan>,
+    scan: Option<Scan>,
     queue: VecDeque<Result<BagMessage, Damage>>,
     topics: Vec<Arc<ReadTopic>>,
 }
@@ -375,13 +432,22 @@ impl Iterator for Messages {
             }
             match &mut self.scan {
                 Some(scan) => {
-                    if !scan.step(&mut self.queue, &mut self.topics) {
+                    let more = match scan {
+                        Scan::Mcap(s) => s.step(&mut self.queue, &mut self.topics),
+                        Scan::Sqlite(s) => s.step(&mut self.queue),
+                    };
+                    if !more {
                         self.scan = None;
                     }
                 }
                 None => {
                     let file = self.files.pop_front()?;
-                    match FileScan::open(&file) {
+                    let opened = if is_db3(&file) {
+                        Sqlite3Scan::open(&file, &mut self.topics).map(Scan::Sqlite)
+                    } else {
+                        FileScan::open(&file).map(Scan::Mcap)
+                    };
+                    match opened {
                         Ok(scan) => self.scan = Some(scan),
                         Err(d) => self.queue.push_back(Err(d)),
                     }
@@ -389,6 +455,16 @@ impl Iterator for Messages {
             }
         }
     }
+}
+
+/// The reading state of one storage file.
+enum Scan {
+    Mcap(FileScan),
+    Sqlite(Sqlite3Scan),
+}
+
+fn is_db3(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e == "db3")
 }
 
 /// Largest record we accept (a chunk of a sane writer is a few MiB; rosbag2's default is
@@ -650,16 +726,7 @@ impl FileScan {
                     offered_qos,
                     qos_error,
                 };
-                // The same topic in the next split file is the same topic.
-                let topic = match topics.iter().find(|t| ***t == topic) {
-                    Some(t) => t.clone(),
-                    None => {
-                        let t = Arc::new(topic);
-                        topics.push(t.clone());
-                        t
-                    }
-                };
-                self.channels.insert(ch.id, topic);
+                self.channels.insert(ch.id, intern(topics, topic));
             }
             Record::Message { header, data } => {
                 let topic = self

@@ -2,7 +2,7 @@
 //! files of a bag directory): what we write and what we accept.
 //!
 //! We write version 8 (rosbag2 Jazzy; read by `ros2 bag info` from Humble on, and by
-//! `rosbags`). We read versions 4..=9; keys that later versions add are ignored, since a
+//! `rosbags`). We read versions 4..=9, storage `mcap` or `sqlite3` (Humble's default); keys that later versions add are ignored, since a
 //! bag written by a newer tool must still open (so no `deny_unknown_fields` here: this is a
 //! foreign file format, not our configuration).
 
@@ -110,7 +110,7 @@ pub enum MetadataError {
         "{path}: rosbag2 metadata version {version} is not supported (4..={NEWEST_READ_VERSION})"
     )]
     Version { path: PathBuf, version: u32 },
-    #[error("{path}: storage `{storage}` is not supported (only mcap)")]
+    #[error("{path}: storage `{storage}` is not supported (only mcap and sqlite3)")]
     Storage { path: PathBuf, storage: String },
     #[error(
         "{path}: compression mode `{mode}` is not supported (only none; MCAP chunks carry their own)"
@@ -132,7 +132,7 @@ impl BagMetadata {
                 version: m.version,
             });
         }
-        if m.storage_identifier != "mcap" {
+        if m.storage_identifier != "mcap" && m.storage_identifier != "sqlite3" {
             return Err(MetadataError::Storage {
                 path: path.to_path_buf(),
                 storage: m.storage_identifier,
@@ -273,8 +273,8 @@ rosbag2_bagfile_information:
         let err = BagMetadata::parse(&newer, Path::new("/x/metadata.yaml")).unwrap_err();
         assert!(err.to_string().contains("/x/metadata.yaml"), "{err}");
         assert!(err.to_string().contains("version 10"), "{err}");
-        let sqlite = JAZZY.replace("storage_identifier: mcap", "storage_identifier: sqlite3");
-        let err = BagMetadata::parse(&sqlite, Path::new("m")).unwrap_err();
+        let other = JAZZY.replace("storage_identifier: mcap", "storage_identifier: hdf5");
+        let err = BagMetadata::parse(&other, Path::new("m")).unwrap_err();
         assert!(matches!(err, MetadataError::Storage { .. }), "{err}");
     }
 }

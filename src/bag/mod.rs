@@ -4,7 +4,8 @@
 //!
 //! - [`BagWriter`]: non-blocking logging (bounded queue, writer thread, drop counting).
 //! - [`BagDirWriter`]: the same bag layout written synchronously (offline tools).
-//! - [`BagReader`]: bare `.mcap` files and bag directories, with damage reports.
+//! - [`BagReader`]: bare `.mcap` files and bag directories (MCAP, or rosbag2's older
+//!   SQLite `.db3` storage), with damage reports.
 //! - [`recover`]: rewrites the readable part of a damaged bag into a clean one.
 
 //!
@@ -38,6 +39,7 @@ pub mod bag_writer;
 pub mod cdr;
 pub mod metadata_yaml;
 pub mod qos_profile;
+mod sqlite3_storage;
 
 pub use bag_dir_writer::{
     AddTopicError, BagCreateError, BagDirWriter, BagSummary, BagWriteError, BagWriterOptions,

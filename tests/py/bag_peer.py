@@ -9,7 +9,7 @@ comparisons are exact.
 Usage:
   bag_peer.py read-rosbags PATH            (bag directory or bare .mcap, via AnyReader)
   bag_peer.py read-mcap FILE [--linear]    (mcap + mcap_ros2 decoder; --linear for unfinished files)
-  bag_peer.py write-rosbags DIR VERSION N  (rosbag2 bag directory, MCAP storage)
+  bag_peer.py write-rosbags DIR VERSION N [mcap|sqlite3]  (rosbag2 bag directory)
   bag_peer.py write-mcap FILE N [zstd|lz4|none]  (bare .mcap via mcap_ros2.writer)
 """
 
@@ -124,7 +124,7 @@ def sample(i):
     }
 
 
-def write_rosbags(path, version, n):
+def write_rosbags(path, version, n, storage):
     from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
     from rosbags.rosbag2 import StoragePlugin, Writer
     from rosbags.typesys import Stores, get_typestore
@@ -138,7 +138,8 @@ def write_rosbags(path, version, n):
                      inf, inf, QosLiveliness.AUTOMATIC, inf, False),
     }
     out = {"messages": []}
-    with Writer(Path(path), version=version, storage_plugin=StoragePlugin.MCAP) as writer:
+    plugin = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}[storage]
+    with Writer(Path(path), version=version, storage_plugin=plugin) as writer:
         conns = {}
         for topic, (typ, _) in sample(0).items():
             conns[topic] = writer.add_connection(topic, typ, typestore=store, offered_qos_profiles=[qos[topic]])
@@ -207,7 +208,7 @@ def main(argv):
     elif cmd == "read-mcap":
         out = read_mcap(argv[2], "--linear" in argv[3:])
     elif cmd == "write-rosbags":
-        out = write_rosbags(argv[2], int(argv[3]), int(argv[4]))
+        out = write_rosbags(argv[2], int(argv[3]), int(argv[4]), argv[5] if len(argv) > 5 else "mcap")
     elif cmd == "write-mcap":
         out = write_mcap(argv[2], int(argv[3]), argv[4] if len(argv) > 4 else "zstd")
     else:
