@@ -1,0 +1,7 @@
+//! The ROS 2 side of reflex-nav: messages, their schemas, the node's pure logic and its
+//! DDS task. Only `ros::dds` talks to ros2-client; everything else is plain data and
+//! functions, testable without a network.
+
+pub mod messages;
+pub mod msg_def;
+pub mod schema;
