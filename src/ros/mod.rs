@@ -4,4 +4,5 @@
 
 pub mod messages;
 pub mod msg_def;
+pub mod params;
 pub mod schema;

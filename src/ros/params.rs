@@ -1,0 +1,528 @@
+//! The node's ROS 2 parameters: their table (name, type, default, description, read-only),
+//! one validated struct, and the `--params-file` YAML layout (`reflex_nav: ros__parameters:`).
+//!
+//! Every way a parameter is set — file, `-p name:=value`, the parameter services at run
+//! time — goes through [`NodeParams::set`], so a bad value is refused with the same reason
+//! everywhere. Distances are metres, rates hertz, times seconds.
+
+use crate::geometry::Room;
+use crate::model::SHIPPED_MODEL;
+use crate::version::Version;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// A parameter value as ROS 2 types it (rcl_interfaces/msg/ParameterValue).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamValue {
+    Bool(bool),
+    Integer(i64),
+    Double(f64),
+    String(String),
+    DoubleArray(Vec<f64>),
+}
+
+impl ParamValue {
+    /// rcl_interfaces/msg/ParameterType of this value.
+    pub fn type_id(&self) -> u8 {
+        match self {
+            ParamValue::Bool(_) => 1,
+            ParamValue::Integer(_) => 2,
+            ParamValue::Double(_) => 3,
+            ParamValue::String(_) => 4,
+            ParamValue::DoubleArray(_) => 8,
+        }
+    }
+
+    fn type_name(&self) -> &'static str {
+        match self {
+            ParamValue::Bool(_) => "bool",
+            ParamValue::Integer(_) => "integer",
+            ParamValue::Double(_) => "double",
+            ParamValue::String(_) => "string",
+            ParamValue::DoubleArray(_) => "double array",
+        }
+    }
+
+    /// From a YAML value (params file, or `-p name:=value` read as YAML like ROS does).
+    pub fn from_yaml(v: &serde_yaml::Value) -> Result<ParamValue, String> {
+        use serde_yaml::Value as Y;
+        match v {
+            Y::Bool(b) => Ok(ParamValue::Bool(*b)),
+            Y::Number(n) => {
+                if let Some(i) = n.as_i64() {
+                    Ok(ParamValue::Integer(i))
+                } else if let Some(f) = n.as_f64() {
+                    Ok(ParamValue::Double(f))
+                } else {
+                    Err(format!("number {n} is out of range"))
+                }
+            }
+            Y::String(s) => Ok(ParamValue::String(s.clone())),
+            Y::Sequence(items) => items
+                .iter()
+                .map(|i| match i {
+                    Y::Number(n) => n.as_f64().ok_or_else(|| format!("bad number {n}")),
+                    other => Err(format!("array items must be numbers, got {other:?}")),
+                })
+                .collect::<Result<Vec<f64>, String>>()
+                .map(ParamValue::DoubleArray),
+            Y::Null => Ok(ParamValue::String(String::new())),
+            other => Err(format!("unsupported parameter value {other:?}")),
+        }
+    }
+
+    /// Parses the text of `-p name:=value`.
+    pub fn from_arg(text: &str) -> Result<ParamValue, String> {
+        let v: serde_yaml::Value =
+            serde_yaml::from_str(text).map_err(|e| format!("cannot read `{text}`: {e}"))?;
+        ParamValue::from_yaml(&v)
+    }
+}
+
+/// How the robot is driven from a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drive {
+    /// vx, vy = step / period in the robot frame.
+    Holonomic,
+    /// v, ω steering towards the step's target.
+    Differential,
+}
+
+/// Which on-the-wire service mapping the node's services answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MappingChoice {
+    /// From `RMW_IMPLEMENTATION` (rmw_cyclonedds_cpp => cyclonedds; otherwise both).
+    Auto,
+    /// rmw_fastrtps: request id outside the body ("Enhanced").
+    FastRtps,
+    /// rmw_cyclonedds: a client id and sequence number in front of every body.
+    CycloneDds,
+    /// Each request answered in the mapping it came in.
+    Both,
+}
+
+/// All parameters, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NodeParams {
+    pub model_path: PathBuf,
+    pub save_model_path: PathBuf,
+    pub frame_id: String,
+    pub base_frame_id: String,
+    pub units_per_metre: f64,
+    pub control_rate_hz: f64,
+    pub max_speed: f64,
+    pub max_angular_speed: f64,
+    pub drive: Drive,
+    pub cmd_vel_stamped: bool,
+    pub pose_timeout_s: f64,
+    pub require_obstacles: bool,
+    pub obstacles_timeout_s: f64,
+    pub learning: bool,
+    /// None: the model's version.
+    pub version: Option<Version>,
+    pub seed: u64,
+    pub subgoal_tolerance: f64,
+    pub stuck_timeout_s: f64,
+    pub log_path: Option<PathBuf>,
+    /// The room (m), whose walls count in the step clearance and collisions (D6).
+    pub room: Room,
+    pub service_mapping: MappingChoice,
+    pub use_sim_time: bool,
+}
+
+/// One row of the parameter table.
+#[derive(Debug, Clone, Copy)]
+pub struct ParamSpec {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub read_only: bool,
+    /// Constraint text for `describe`.
+    pub constraints: &'static str,
+}
+
+/// The parameter table, in listing order.
+pub const SPECS: &[ParamSpec] = &[
+    ParamSpec { name: "model_path", description: "Model file (YAML) whose step generator drives the robot", read_only: true, constraints: "a readable reflex-nav model file" },
+    ParamSpec { name: "save_model_path", description: "Where ~/save_model writes the current model (empty: beside model_path, .learned.yaml)", read_only: false, constraints: "a writable file path" },
+    ParamSpec { name: "frame_id", description: "Frame of poses, goals, plans and obstacles; other frames are rejected", read_only: false, constraints: "non-empty" },
+    ParamSpec { name: "base_frame_id", description: "Frame of cmd_vel when stamped (the robot's base)", read_only: false, constraints: "non-empty" },
+    ParamSpec { name: "units_per_metre", description: "Model workspace units per metre", read_only: false, constraints: "> 0" },
+    ParamSpec { name: "control_rate_hz", description: "Most steps per second; also the watchdog rate", read_only: true, constraints: "> 0, <= 1000" },
+    ParamSpec { name: "max_speed", description: "Cap on the linear speed (m/s)", read_only: false, constraints: "> 0" },
+    ParamSpec { name: "max_angular_speed", description: "Cap on the angular speed of differential drive (rad/s)", read_only: false, constraints: "> 0" },
+    ParamSpec { name: "drive", description: "holonomic (vx, vy) or differential (v, omega)", read_only: false, constraints: "holonomic | differential" },
+    ParamSpec { name: "cmd_vel_stamped", description: "Publish geometry_msgs/TwistStamped instead of Twist", read_only: true, constraints: "bool" },
+    ParamSpec { name: "pose_timeout_s", description: "A pose older than this stops the robot", read_only: false, constraints: "> 0" },
+    ParamSpec { name: "require_obstacles", description: "Stop until an obstacle message has arrived", read_only: false, constraints: "bool" },
+    ParamSpec { name: "obstacles_timeout_s", description: "Obstacles older than this stop the robot (0: any age)", read_only: false, constraints: ">= 0" },
+    ParamSpec { name: "learning", description: "On-line learning (same as ~/set_learning)", read_only: false, constraints: "bool" },
+    ParamSpec { name: "version", description: "Learning-rule version B,E (Table 3); empty: the model's", read_only: true, constraints: "B,E with B, E in 1..=5, or empty" },
+    ParamSpec { name: "seed", description: "Seed of the stochastic units", read_only: true, constraints: ">= 0" },
+    ParamSpec { name: "subgoal_tolerance", description: "Distance (m) within which a plan waypoint counts as reached", read_only: false, constraints: "> 0" },
+    ParamSpec { name: "stuck_timeout_s", description: "No progress for this long is reported as stuck (0: never)", read_only: false, constraints: ">= 0" },
+    ParamSpec { name: "log_path", description: "MCAP log of inputs and steps (empty: none)", read_only: true, constraints: "a writable path or empty" },
+    ParamSpec { name: "room", description: "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions", read_only: false, constraints: "4 finite numbers, x0 < x1, y0 < y1" },
+    ParamSpec { name: "service_mapping", description: "Service wire mapping: auto (from RMW_IMPLEMENTATION), fastrtps, cyclonedds or both", read_only: true, constraints: "auto | fastrtps | cyclonedds | both" },
+    ParamSpec { name: "use_sim_time", description: "Use /clock (not supported: must be false)", read_only: true, constraints: "false" },
+];
+
+/// Looks a parameter up in the table.
+pub fn spec(name: &str) -> Option<&'static ParamSpec> {
+    SPECS.iter().find(|s| s.name == name)
+}
+
+/// Why a parameter was not set.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    #[error("no parameter `{0}`")]
+    Unknown(String),
+    #[error("parameter `{0}` is read-only")]
+    ReadOnly(String),
+    #[error("parameter `{name}` is {expected}, got {got}")]
+    WrongType { name: String, expected: &'static str, got: &'static str },
+    #[error("parameter `{name}`: {reason}")]
+    Invalid { name: String, reason: String },
+}
+
+/// Why a `--params-file` could not be applied.
+#[derive(Debug, thiserror::Error)]
+pub enum ParamsFileError {
+    #[error("cannot read params file {path}: {source}")]
+    Io { path: PathBuf, #[source] source: std::io::Error },
+    #[error("{path}: not a ROS 2 parameter file: {message}")]
+    Layout { path: PathBuf, message: String },
+    #[error("{path}: key `{section}.ros__parameters.{key}`: {reason}")]
+    Key { path: PathBuf, section: String, key: String, reason: String },
+}
+
+/// One node's section of a params file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSection {
+    ros__parameters: BTreeMap<String, serde_yaml::Value>,
+}
+
+impl Default for NodeParams {
+    fn default() -> Self {
+        NodeParams {
+            model_path: PathBuf::from(SHIPPED_MODEL),
+            save_model_path: PathBuf::new(),
+            frame_id: "map".into(),
+            base_frame_id: "base_link".into(),
+            units_per_metre: 1.0,
+            control_rate_hz: 20.0,
+            max_speed: 0.5,
+            max_angular_speed: 1.5,
+            drive: Drive::Holonomic,
+            cmd_vel_stamped: false,
+            pose_timeout_s: 0.5,
+            require_obstacles: true,
+            obstacles_timeout_s: 0.0,
+            learning: false,
+            version: None,
+            seed: 0,
+            subgoal_tolerance: 0.3,
+            stuck_timeout_s: 10.0,
+            log_path: None,
+            room: Room::PAPER,
+            service_mapping: MappingChoice::Auto,
+            use_sim_time: false,
+        }
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::Invalid { name: name.into(), reason: format!("must be a finite number > 0, got {v}") })
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::Invalid { name: name.into(), reason: format!("must be a finite number >= 0, got {v}") })
+    }
+}
+
+impl NodeParams {
+    /// The value of a parameter.
+    pub fn get(&self, name: &str) -> Option<ParamValue> {
+        use ParamValue as V;
+        let path = |p: &Path| V::String(p.display().to_string());
+        Some(match name {
+            "model_path" => path(&self.model_path),
+            "save_model_path" => path(&self.save_model_path),
+            "frame_id" => V::String(self.frame_id.clone()),
+            "base_frame_id" => V::String(self.base_frame_id.clone()),
+            "units_per_metre" => V::Double(self.units_per_metre),
+            "control_rate_hz" => V::Double(self.control_rate_hz),
+            "max_speed" => V::Double(self.max_speed),
+            "max_angular_speed" => V::Double(self.max_angular_speed),
+            "drive" => V::String(match self.drive {
+                Drive::Holonomic => "holonomic".into(),
+                Drive::Differential => "differential".into(),
+            }),
+            "cmd_vel_stamped" => V::Bool(self.cmd_vel_stamped),
+            "pose_timeout_s" => V::Double(self.pose_timeout_s),
+            "require_obstacles" => V::Bool(self.require_obstacles),
+            "obstacles_timeout_s" => V::Double(self.obstacles_timeout_s),
+            "learning" => V::Bool(self.learning),
+            "version" => V::String(self.version.map(|v| v.to_string()).unwrap_or_default()),
+            "seed" => V::Integer(i64::try_from(self.seed).unwrap_or(i64::MAX)),
+            "subgoal_tolerance" => V::Double(self.subgoal_tolerance),
+            "stuck_timeout_s" => V::Double(self.stuck_timeout_s),
+            "log_path" => V::String(self.log_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default()),
+            "room" => V::DoubleArray(vec![self.room.x0, self.room.y0, self.room.x1, self.room.y1]),
+            "service_mapping" => V::String(
+                match self.service_mapping {
+                    MappingChoice::Auto => "auto",
+                    MappingChoice::FastRtps => "fastrtps",
+                    MappingChoice::CycloneDds => "cyclonedds",
+                    MappingChoice::Both => "both",
+                }
+                .into(),
+            ),
+            "use_sim_time" => V::Bool(self.use_sim_time),
+            _ => return None,
+        })
+    }
+
+    /// Sets a parameter after checking its type and value. `at_run_time` refuses read-only
+    /// parameters (they can be given at start-up only).
+    pub fn set(&mut self, name: &str, value: &ParamValue, at_run_time: bool) -> Result<(), ParamError> {
+        let spec = spec(name).ok_or_else(|| ParamError::Unknown(name.into()))?;
+        if at_run_time && spec.read_only {
+            return Err(ParamError::ReadOnly(name.into()));
+        }
+        let wrong = |expected: &'static str| ParamError::WrongType { name: name.into(), expected, got: value.type_name() };
+        let invalid = |reason: String| ParamError::Invalid { name: name.into(), reason };
+        let double = || match value {
+            ParamValue::Double(d) => Ok(*d),
+            ParamValue::Integer(i) => Ok(*i as f64),
+            _ => Err(wrong("double")),
+        };
+        let boolean = || match value {
+            ParamValue::Bool(b) => Ok(*b),
+            _ => Err(wrong("bool")),
+        };
+        let string = || match value {
+            ParamValue::String(s) => Ok(s.clone()),
+            _ => Err(wrong("string")),
+        };
+        let frame = || {
+            let s = string()?;
+            let s = s.trim_start_matches('/').to_string();
+            if s.is_empty() { Err(invalid("must not be empty".into())) } else { Ok(s) }
+        };
+        let mut next = self.clone();
+        match name {
+            "model_path" => {
+                let s = string()?;
+                if s.is_empty() {
+                    return Err(invalid("must not be empty".into()));
+                }
+                next.model_path = PathBuf::from(s);
+            }
+            "save_model_path" => next.save_model_path = PathBuf::from(string()?),
+            "frame_id" => next.frame_id = frame()?,
+            "base_frame_id" => next.base_frame_id = frame()?,
+            "units_per_metre" => next.units_per_metre = positive(name, double()?)?,
+            "control_rate_hz" => {
+                let r = positive(name, double()?)?;
+                if r > 1000.0 {
+                    return Err(invalid(format!("must be <= 1000, got {r}")));
+                }
+                next.control_rate_hz = r;
+            }
+            "max_speed" => next.max_speed = positive(name, double()?)?,
+            "max_angular_speed" => next.max_angular_speed = positive(name, double()?)?,
+            "drive" => {
+                next.drive = match string()?.as_str() {
+                    "holonomic" => Drive::Holonomic,
+                    "differential" => Drive::Differential,
+                    other => return Err(invalid(format!("must be holonomic or differential, got `{other}`"))),
+                }
+            }
+            "cmd_vel_stamped" => next.cmd_vel_stamped = boolean()?,
+            "pose_timeout_s" => next.pose_timeout_s = positive(name, double()?)?,
+            "require_obstacles" => next.require_obstacles = boolean()?,
+            "obstacles_timeout_s" => next.obstacles_timeout_s = non_negative(name, double()?)?,
+            "learning" => next.learning = boolean()?,
+            "version" => {
+                let s = string()?;
+                next.version = if s.trim().is_empty() {
+                    None
+                } else {
+                    Some(s.parse::<Version>().map_err(|e| invalid(e.to_string()))?)
+                };
+            }
+            "seed" => {
+                next.seed = match value {
+                    ParamValue::Integer(i) if *i >= 0 => *i as u64,
+                    ParamValue::Integer(i) => return Err(invalid(format!("must be >= 0, got {i}"))),
+                    _ => return Err(wrong("integer")),
+                }
+            }
+            "subgoal_tolerance" => next.subgoal_tolerance = positive(name, double()?)?,
+            "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, double()?)?,
+            "log_path" => {
+                let s = string()?;
+                next.log_path = if s.is_empty() { None } else { Some(PathBuf::from(s)) };
+            }
+            "room" => {
+                let v = match value {
+                    ParamValue::DoubleArray(v) => v.clone(),
+                    _ => return Err(wrong("double array")),
+                };
+                match v.as_slice() {
+                    [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
+                        next.room = Room { x0: *x0, y0: *y0, x1: *x1, y1: *y1 };
+                    }
+                    _ => return Err(invalid(format!("must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"))),
+                }
+            }
+            "service_mapping" => {
+                next.service_mapping = match string()?.as_str() {
+                    "auto" => MappingChoice::Auto,
+                    "fastrtps" => MappingChoice::FastRtps,
+                    "cyclonedds" => MappingChoice::CycloneDds,
+                    "both" => MappingChoice::Both,
+                    other => return Err(invalid(format!("must be auto, fastrtps, cyclonedds or both, got `{other}`"))),
+                }
+            }
+            "use_sim_time" => {
+                if boolean()? {
+                    return Err(invalid("simulated time is not supported".into()));
+                }
+            }
+            _ => return Err(ParamError::Unknown(name.into())),
+        }
+        *self = next;
+        Ok(())
+    }
+
+    /// Applies the sections of a ROS 2 params file that address this node: `/**`, `**`,
+    /// the node's name, or its fully qualified name. Wildcard sections come first, so a
+    /// section naming the node wins.
+    pub fn apply_file(&mut self, path: &Path, node_name: &str, fq_name: &str) -> Result<(), ParamsFileError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ParamsFileError::Io { path: path.into(), source })?;
+        self.apply_file_text(&text, path, node_name, fq_name)
+    }
+
+    /// [`apply_file`](Self::apply_file) on text already read.
+    pub fn apply_file_text(&mut self, text: &str, path: &Path, node_name: &str, fq_name: &str) -> Result<(), ParamsFileError> {
+        let layout = |message: String| ParamsFileError::Layout { path: path.into(), message };
+        let top: BTreeMap<String, serde_yaml::Value> = serde_yaml::from_str(text).map_err(|e| layout(e.to_string()))?;
+        let fq_trim = fq_name.trim_start_matches('/');
+        let mut sections: Vec<(&String, &serde_yaml::Value)> = top
+            .iter()
+            .filter(|(k, _)| {
+                let k = k.trim_start_matches('/');
+                k == "**" || k == node_name || k == fq_trim
+            })
+            .collect();
+        sections.sort_by_key(|(k, _)| !k.contains("**"));
+        for (section, value) in sections {
+            let raw: RawSection = serde_yaml::from_value(value.clone())
+                .map_err(|e| layout(format!("section `{section}`: {e}")))?;
+            for (key, v) in &raw.ros__parameters {
+                let key_err = |reason: String| ParamsFileError::Key { path: path.into(), section: section.clone(), key: key.clone(), reason };
+                let pv = ParamValue::from_yaml(v).map_err(key_err)?;
+                self.set(key, &pv, false).map_err(|e| key_err(e.to_string()))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The path ~/save_model writes to.
+    pub fn effective_save_path(&self) -> PathBuf {
+        if !self.save_model_path.as_os_str().is_empty() {
+            return self.save_model_path.clone();
+        }
+        let stem = self.model_path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "model".into());
+        self.model_path.with_file_name(format!("{stem}.learned.yaml"))
+    }
+
+    /// The room in model workspace units.
+    pub fn room_units(&self) -> Room {
+        let u = self.units_per_metre;
+        Room { x0: self.room.x0 * u, y0: self.room.y0 * u, x1: self.room.x1 * u, y1: self.room.y1 * u }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_spec_has_a_value_and_round_trips() {
+        let p = NodeParams::default();
+        for s in SPECS {
+            let v = p.get(s.name).unwrap_or_else(|| panic!("{}", s.name));
+            let mut q = p.clone();
+            if s.name == "model_path" {
+                continue;
+            }
+            q.set(s.name, &v, false).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+            assert_eq!(q, p, "{}", s.name);
+        }
+    }
+
+    #[test]
+    fn bad_values_are_refused_with_a_reason_and_leave_the_params_alone() {
+        let mut p = NodeParams::default();
+        let before = p.clone();
+        let e = p.set("max_speed", &ParamValue::Double(-1.0), true).unwrap_err();
+        assert!(e.to_string().contains("> 0"), "{e}");
+        let e = p.set("max_speed", &ParamValue::String("fast".into()), true).unwrap_err();
+        assert_eq!(e, ParamError::WrongType { name: "max_speed".into(), expected: "double", got: "string" });
+        let e = p.set("drive", &ParamValue::String("tank".into()), true).unwrap_err();
+        assert!(e.to_string().contains("holonomic or differential"));
+        let e = p.set("room", &ParamValue::DoubleArray(vec![0.0, 0.0, -1.0, 5.0]), true).unwrap_err();
+        assert!(matches!(e, ParamError::Invalid { .. }));
+        assert_eq!(p.set("nope", &ParamValue::Bool(true), true), Err(ParamError::Unknown("nope".into())));
+        assert_eq!(p.set("seed", &ParamValue::Integer(3), true), Err(ParamError::ReadOnly("seed".into())));
+        assert_eq!(p, before);
+        p.set("seed", &ParamValue::Integer(3), false).unwrap();
+        assert_eq!(p.seed, 3);
+        p.set("max_speed", &ParamValue::Integer(2), true).unwrap();
+        assert_eq!(p.max_speed, 2.0);
+    }
+
+    #[test]
+    fn params_file_sections_apply_in_order_and_name_the_bad_key() {
+        let text = "/**:\n  ros__parameters:\n    frame_id: odom\n    max_speed: 0.2\nreflex_nav:\n  ros__parameters:\n    max_speed: 0.7\n    drive: differential\nother_node:\n  ros__parameters:\n    bogus: 1\n";
+        let mut p = NodeParams::default();
+        p.apply_file_text(text, Path::new("f.yaml"), "reflex_nav", "/reflex_nav").unwrap();
+        assert_eq!(p.frame_id, "odom");
+        assert_eq!(p.max_speed, 0.7);
+        assert_eq!(p.drive, Drive::Differential);
+
+        let bad = "reflex_nav:\n  ros__parameters:\n    max_sped: 0.7\n";
+        let e = NodeParams::default().apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav").unwrap_err();
+        assert_eq!(e.to_string(), "f.yaml: key `reflex_nav.ros__parameters.max_sped`: no parameter `max_sped`");
+        let bad = "reflex_nav:\n  parameters:\n    max_speed: 0.7\n";
+        let e = NodeParams::default().apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav").unwrap_err();
+        assert!(matches!(e, ParamsFileError::Layout { .. }), "{e}");
+    }
+
+    #[test]
+    fn shipped_params_file_is_valid() {
+        let mut p = NodeParams::default();
+        p.apply_file(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/config/reflex_nav.yaml")), "reflex_nav", "/reflex_nav").unwrap();
+        assert_eq!(p.frame_id, "map");
+    }
+
+    #[test]
+    fn arg_values_are_read_as_yaml() {
+        assert_eq!(ParamValue::from_arg("0.5"), Ok(ParamValue::Double(0.5)));
+        assert_eq!(ParamValue::from_arg("3"), Ok(ParamValue::Integer(3)));
+        assert_eq!(ParamValue::from_arg("true"), Ok(ParamValue::Bool(true)));
+        assert_eq!(ParamValue::from_arg("map"), Ok(ParamValue::String("map".into())));
+        assert_eq!(ParamValue::from_arg("[0, 0, 5.5, 5]"), Ok(ParamValue::DoubleArray(vec![0.0, 0.0, 5.5, 5.0])));
+    }
+}
