@@ -2,7 +2,9 @@
 //! DDS task. Only `ros::dds` talks to ros2-client; everything else is plain data and
 //! functions, testable without a network.
 
+pub mod adapters;
 pub mod messages;
 pub mod msg_def;
+pub mod node_logic;
 pub mod params;
 pub mod schema;

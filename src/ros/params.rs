@@ -143,28 +143,138 @@ pub struct ParamSpec {
 
 /// The parameter table, in listing order.
 pub const SPECS: &[ParamSpec] = &[
-    ParamSpec { name: "model_path", description: "Model file (YAML) whose step generator drives the robot", read_only: true, constraints: "a readable reflex-nav model file" },
-    ParamSpec { name: "save_model_path", description: "Where ~/save_model writes the current model (empty: beside model_path, .learned.yaml)", read_only: false, constraints: "a writable file path" },
-    ParamSpec { name: "frame_id", description: "Frame of poses, goals, plans and obstacles; other frames are rejected", read_only: false, constraints: "non-empty" },
-    ParamSpec { name: "base_frame_id", description: "Frame of cmd_vel when stamped (the robot's base)", read_only: false, constraints: "non-empty" },
-    ParamSpec { name: "units_per_metre", description: "Model workspace units per metre", read_only: false, constraints: "> 0" },
-    ParamSpec { name: "control_rate_hz", description: "Most steps per second; also the watchdog rate", read_only: true, constraints: "> 0, <= 1000" },
-    ParamSpec { name: "max_speed", description: "Cap on the linear speed (m/s)", read_only: false, constraints: "> 0" },
-    ParamSpec { name: "max_angular_speed", description: "Cap on the angular speed of differential drive (rad/s)", read_only: false, constraints: "> 0" },
-    ParamSpec { name: "drive", description: "holonomic (vx, vy) or differential (v, omega)", read_only: false, constraints: "holonomic | differential" },
-    ParamSpec { name: "cmd_vel_stamped", description: "Publish geometry_msgs/TwistStamped instead of Twist", read_only: true, constraints: "bool" },
-    ParamSpec { name: "pose_timeout_s", description: "A pose older than this stops the robot", read_only: false, constraints: "> 0" },
-    ParamSpec { name: "require_obstacles", description: "Stop until an obstacle message has arrived", read_only: false, constraints: "bool" },
-    ParamSpec { name: "obstacles_timeout_s", description: "Obstacles older than this stop the robot (0: any age)", read_only: false, constraints: ">= 0" },
-    ParamSpec { name: "learning", description: "On-line learning (same as ~/set_learning)", read_only: false, constraints: "bool" },
-    ParamSpec { name: "version", description: "Learning-rule version B,E (Table 3); empty: the model's", read_only: true, constraints: "B,E with B, E in 1..=5, or empty" },
-    ParamSpec { name: "seed", description: "Seed of the stochastic units", read_only: true, constraints: ">= 0" },
-    ParamSpec { name: "subgoal_tolerance", description: "Distance (m) within which a plan waypoint counts as reached", read_only: false, constraints: "> 0" },
-    ParamSpec { name: "stuck_timeout_s", description: "No progress for this long is reported as stuck (0: never)", read_only: false, constraints: ">= 0" },
-    ParamSpec { name: "log_path", description: "MCAP log of inputs and steps (empty: none)", read_only: true, constraints: "a writable path or empty" },
-    ParamSpec { name: "room", description: "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions", read_only: false, constraints: "4 finite numbers, x0 < x1, y0 < y1" },
-    ParamSpec { name: "service_mapping", description: "Service wire mapping: auto (from RMW_IMPLEMENTATION), fastrtps, cyclonedds or both", read_only: true, constraints: "auto | fastrtps | cyclonedds | both" },
-    ParamSpec { name: "use_sim_time", description: "Use /clock (not supported: must be false)", read_only: true, constraints: "false" },
+    ParamSpec {
+        name: "model_path",
+        description: "Model file (YAML) whose step generator drives the robot",
+        read_only: true,
+        constraints: "a readable reflex-nav model file",
+    },
+    ParamSpec {
+        name: "save_model_path",
+        description: "Where ~/save_model writes the current model (empty: beside model_path, .learned.yaml)",
+        read_only: false,
+        constraints: "a writable file path",
+    },
+    ParamSpec {
+        name: "frame_id",
+        description: "Frame of poses, goals, plans and obstacles; other frames are rejected",
+        read_only: false,
+        constraints: "non-empty",
+    },
+    ParamSpec {
+        name: "base_frame_id",
+        description: "Frame of cmd_vel when stamped (the robot's base)",
+        read_only: false,
+        constraints: "non-empty",
+    },
+    ParamSpec {
+        name: "units_per_metre",
+        description: "Model workspace units per metre",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "control_rate_hz",
+        description: "Most steps per second; also the watchdog rate",
+        read_only: true,
+        constraints: "> 0, <= 1000",
+    },
+    ParamSpec {
+        name: "max_speed",
+        description: "Cap on the linear speed (m/s)",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "max_angular_speed",
+        description: "Cap on the angular speed of differential drive (rad/s)",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "drive",
+        description: "holonomic (vx, vy) or differential (v, omega)",
+        read_only: false,
+        constraints: "holonomic | differential",
+    },
+    ParamSpec {
+        name: "cmd_vel_stamped",
+        description: "Publish geometry_msgs/TwistStamped instead of Twist",
+        read_only: true,
+        constraints: "bool",
+    },
+    ParamSpec {
+        name: "pose_timeout_s",
+        description: "A pose older than this stops the robot",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "require_obstacles",
+        description: "Stop until an obstacle message has arrived",
+        read_only: false,
+        constraints: "bool",
+    },
+    ParamSpec {
+        name: "obstacles_timeout_s",
+        description: "Obstacles older than this stop the robot (0: any age)",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "learning",
+        description: "On-line learning (same as ~/set_learning)",
+        read_only: false,
+        constraints: "bool",
+    },
+    ParamSpec {
+        name: "version",
+        description: "Learning-rule version B,E (Table 3); empty: the model's",
+        read_only: true,
+        constraints: "B,E with B, E in 1..=5, or empty",
+    },
+    ParamSpec {
+        name: "seed",
+        description: "Seed of the stochastic units",
+        read_only: true,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "subgoal_tolerance",
+        description: "Distance (m) within which a plan waypoint counts as reached",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "stuck_timeout_s",
+        description: "No progress for this long is reported as stuck (0: never)",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "log_path",
+        description: "MCAP log of inputs and steps (empty: none)",
+        read_only: true,
+        constraints: "a writable path or empty",
+    },
+    ParamSpec {
+        name: "room",
+        description: "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions",
+        read_only: false,
+        constraints: "4 finite numbers, x0 < x1, y0 < y1",
+    },
+    ParamSpec {
+        name: "service_mapping",
+        description: "Service wire mapping: auto (from RMW_IMPLEMENTATION), fastrtps, cyclonedds or both",
+        read_only: true,
+        constraints: "auto | fastrtps | cyclonedds | both",
+    },
+    ParamSpec {
+        name: "use_sim_time",
+        description: "Use /clock (not supported: must be false)",
+        read_only: true,
+        constraints: "false",
+    },
 ];
 
 /// Looks a parameter up in the table.
@@ -180,7 +290,11 @@ pub enum ParamError {
     #[error("parameter `{0}` is read-only")]
     ReadOnly(String),
     #[error("parameter `{name}` is {expected}, got {got}")]
-    WrongType { name: String, expected: &'static str, got: &'static str },
+    WrongType {
+        name: String,
+        expected: &'static str,
+        got: &'static str,
+    },
     #[error("parameter `{name}`: {reason}")]
     Invalid { name: String, reason: String },
 }
@@ -189,18 +303,28 @@ pub enum ParamError {
 #[derive(Debug, thiserror::Error)]
 pub enum ParamsFileError {
     #[error("cannot read params file {path}: {source}")]
-    Io { path: PathBuf, #[source] source: std::io::Error },
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
     #[error("{path}: not a ROS 2 parameter file: {message}")]
     Layout { path: PathBuf, message: String },
     #[error("{path}: key `{section}.ros__parameters.{key}`: {reason}")]
-    Key { path: PathBuf, section: String, key: String, reason: String },
+    Key {
+        path: PathBuf,
+        section: String,
+        key: String,
+        reason: String,
+    },
 }
 
 /// One node's section of a params file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSection {
-    ros__parameters: BTreeMap<String, serde_yaml::Value>,
+    #[serde(rename = "ros__parameters")]
+    parameters: BTreeMap<String, serde_yaml::Value>,
 }
 
 impl Default for NodeParams {
@@ -236,7 +360,10 @@ fn positive(name: &str, v: f64) -> Result<f64, ParamError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(ParamError::Invalid { name: name.into(), reason: format!("must be a finite number > 0, got {v}") })
+        Err(ParamError::Invalid {
+            name: name.into(),
+            reason: format!("must be a finite number > 0, got {v}"),
+        })
     }
 }
 
@@ -244,7 +371,10 @@ fn non_negative(name: &str, v: f64) -> Result<f64, ParamError> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
-        Err(ParamError::Invalid { name: name.into(), reason: format!("must be a finite number >= 0, got {v}") })
+        Err(ParamError::Invalid {
+            name: name.into(),
+            reason: format!("must be a finite number >= 0, got {v}"),
+        })
     }
 }
 
@@ -275,7 +405,12 @@ impl NodeParams {
             "seed" => V::Integer(i64::try_from(self.seed).unwrap_or(i64::MAX)),
             "subgoal_tolerance" => V::Double(self.subgoal_tolerance),
             "stuck_timeout_s" => V::Double(self.stuck_timeout_s),
-            "log_path" => V::String(self.log_path.as_ref().map(|p| p.display().to_string()).unwrap_or_default()),
+            "log_path" => V::String(
+                self.log_path
+                    .as_ref()
+                    .map(|p| p.display().to_string())
+                    .unwrap_or_default(),
+            ),
             "room" => V::DoubleArray(vec![self.room.x0, self.room.y0, self.room.x1, self.room.y1]),
             "service_mapping" => V::String(
                 match self.service_mapping {
@@ -293,13 +428,25 @@ impl NodeParams {
 
     /// Sets a parameter after checking its type and value. `at_run_time` refuses read-only
     /// parameters (they can be given at start-up only).
-    pub fn set(&mut self, name: &str, value: &ParamValue, at_run_time: bool) -> Result<(), ParamError> {
+    pub fn set(
+        &mut self,
+        name: &str,
+        value: &ParamValue,
+        at_run_time: bool,
+    ) -> Result<(), ParamError> {
         let spec = spec(name).ok_or_else(|| ParamError::Unknown(name.into()))?;
         if at_run_time && spec.read_only {
             return Err(ParamError::ReadOnly(name.into()));
         }
-        let wrong = |expected: &'static str| ParamError::WrongType { name: name.into(), expected, got: value.type_name() };
-        let invalid = |reason: String| ParamError::Invalid { name: name.into(), reason };
+        let wrong = |expected: &'static str| ParamError::WrongType {
+            name: name.into(),
+            expected,
+            got: value.type_name(),
+        };
+        let invalid = |reason: String| ParamError::Invalid {
+            name: name.into(),
+            reason,
+        };
         let double = || match value {
             ParamValue::Double(d) => Ok(*d),
             ParamValue::Integer(i) => Ok(*i as f64),
@@ -316,7 +463,11 @@ impl NodeParams {
         let frame = || {
             let s = string()?;
             let s = s.trim_start_matches('/').to_string();
-            if s.is_empty() { Err(invalid("must not be empty".into())) } else { Ok(s) }
+            if s.is_empty() {
+                Err(invalid("must not be empty".into()))
+            } else {
+                Ok(s)
+            }
         };
         let mut next = self.clone();
         match name {
@@ -344,7 +495,11 @@ impl NodeParams {
                 next.drive = match string()?.as_str() {
                     "holonomic" => Drive::Holonomic,
                     "differential" => Drive::Differential,
-                    other => return Err(invalid(format!("must be holonomic or differential, got `{other}`"))),
+                    other => {
+                        return Err(invalid(format!(
+                            "must be holonomic or differential, got `{other}`"
+                        )));
+                    }
                 }
             }
             "cmd_vel_stamped" => next.cmd_vel_stamped = boolean()?,
@@ -363,7 +518,9 @@ impl NodeParams {
             "seed" => {
                 next.seed = match value {
                     ParamValue::Integer(i) if *i >= 0 => *i as u64,
-                    ParamValue::Integer(i) => return Err(invalid(format!("must be >= 0, got {i}"))),
+                    ParamValue::Integer(i) => {
+                        return Err(invalid(format!("must be >= 0, got {i}")));
+                    }
                     _ => return Err(wrong("integer")),
                 }
             }
@@ -371,7 +528,11 @@ impl NodeParams {
             "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, double()?)?,
             "log_path" => {
                 let s = string()?;
-                next.log_path = if s.is_empty() { None } else { Some(PathBuf::from(s)) };
+                next.log_path = if s.is_empty() {
+                    None
+                } else {
+                    Some(PathBuf::from(s))
+                };
             }
             "room" => {
                 let v = match value {
@@ -380,9 +541,18 @@ impl NodeParams {
                 };
                 match v.as_slice() {
                     [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
-                        next.room = Room { x0: *x0, y0: *y0, x1: *x1, y1: *y1 };
+                        next.room = Room {
+                            x0: *x0,
+                            y0: *y0,
+                            x1: *x1,
+                            y1: *y1,
+                        };
                     }
-                    _ => return Err(invalid(format!("must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"))),
+                    _ => {
+                        return Err(invalid(format!(
+                            "must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"
+                        )));
+                    }
                 }
             }
             "service_mapping" => {
@@ -391,7 +561,11 @@ impl NodeParams {
                     "fastrtps" => MappingChoice::FastRtps,
                     "cyclonedds" => MappingChoice::CycloneDds,
                     "both" => MappingChoice::Both,
-                    other => return Err(invalid(format!("must be auto, fastrtps, cyclonedds or both, got `{other}`"))),
+                    other => {
+                        return Err(invalid(format!(
+                            "must be auto, fastrtps, cyclonedds or both, got `{other}`"
+                        )));
+                    }
                 }
             }
             "use_sim_time" => {
@@ -408,15 +582,33 @@ impl NodeParams {
     /// Applies the sections of a ROS 2 params file that address this node: `/**`, `**`,
     /// the node's name, or its fully qualified name. Wildcard sections come first, so a
     /// section naming the node wins.
-    pub fn apply_file(&mut self, path: &Path, node_name: &str, fq_name: &str) -> Result<(), ParamsFileError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ParamsFileError::Io { path: path.into(), source })?;
+    pub fn apply_file(
+        &mut self,
+        path: &Path,
+        node_name: &str,
+        fq_name: &str,
+    ) -> Result<(), ParamsFileError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ParamsFileError::Io {
+            path: path.into(),
+            source,
+        })?;
         self.apply_file_text(&text, path, node_name, fq_name)
     }
 
     /// [`apply_file`](Self::apply_file) on text already read.
-    pub fn apply_file_text(&mut self, text: &str, path: &Path, node_name: &str, fq_name: &str) -> Result<(), ParamsFileError> {
-        let layout = |message: String| ParamsFileError::Layout { path: path.into(), message };
-        let top: BTreeMap<String, serde_yaml::Value> = serde_yaml::from_str(text).map_err(|e| layout(e.to_string()))?;
+    pub fn apply_file_text(
+        &mut self,
+        text: &str,
+        path: &Path,
+        node_name: &str,
+        fq_name: &str,
+    ) -> Result<(), ParamsFileError> {
+        let layout = |message: String| ParamsFileError::Layout {
+            path: path.into(),
+            message,
+        };
+        let top: BTreeMap<String, serde_yaml::Value> =
+            serde_yaml::from_str(text).map_err(|e| layout(e.to_string()))?;
         let fq_trim = fq_name.trim_start_matches('/');
         let mut sections: Vec<(&String, &serde_yaml::Value)> = top
             .iter()
@@ -429,10 +621,16 @@ impl NodeParams {
         for (section, value) in sections {
             let raw: RawSection = serde_yaml::from_value(value.clone())
                 .map_err(|e| layout(format!("section `{section}`: {e}")))?;
-            for (key, v) in &raw.ros__parameters {
-                let key_err = |reason: String| ParamsFileError::Key { path: path.into(), section: section.clone(), key: key.clone(), reason };
+            for (key, v) in &raw.parameters {
+                let key_err = |reason: String| ParamsFileError::Key {
+                    path: path.into(),
+                    section: section.clone(),
+                    key: key.clone(),
+                    reason,
+                };
                 let pv = ParamValue::from_yaml(v).map_err(key_err)?;
-                self.set(key, &pv, false).map_err(|e| key_err(e.to_string()))?;
+                self.set(key, &pv, false)
+                    .map_err(|e| key_err(e.to_string()))?;
             }
         }
         Ok(())
@@ -443,14 +641,24 @@ impl NodeParams {
         if !self.save_model_path.as_os_str().is_empty() {
             return self.save_model_path.clone();
         }
-        let stem = self.model_path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "model".into());
-        self.model_path.with_file_name(format!("{stem}.learned.yaml"))
+        let stem = self
+            .model_path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "model".into());
+        self.model_path
+            .with_file_name(format!("{stem}.learned.yaml"))
     }
 
     /// The room in model workspace units.
     pub fn room_units(&self) -> Room {
         let u = self.units_per_metre;
-        Room { x0: self.room.x0 * u, y0: self.room.y0 * u, x1: self.room.x1 * u, y1: self.room.y1 * u }
+        Room {
+            x0: self.room.x0 * u,
+            y0: self.room.y0 * u,
+            x1: self.room.x1 * u,
+            y1: self.room.y1 * u,
+        }
     }
 }
 
@@ -467,7 +675,8 @@ mod tests {
             if s.name == "model_path" {
                 continue;
             }
-            q.set(s.name, &v, false).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+            q.set(s.name, &v, false)
+                .unwrap_or_else(|e| panic!("{}: {e}", s.name));
             assert_eq!(q, p, "{}", s.name);
         }
     }
@@ -476,16 +685,41 @@ mod tests {
     fn bad_values_are_refused_with_a_reason_and_leave_the_params_alone() {
         let mut p = NodeParams::default();
         let before = p.clone();
-        let e = p.set("max_speed", &ParamValue::Double(-1.0), true).unwrap_err();
+        let e = p
+            .set("max_speed", &ParamValue::Double(-1.0), true)
+            .unwrap_err();
         assert!(e.to_string().contains("> 0"), "{e}");
-        let e = p.set("max_speed", &ParamValue::String("fast".into()), true).unwrap_err();
-        assert_eq!(e, ParamError::WrongType { name: "max_speed".into(), expected: "double", got: "string" });
-        let e = p.set("drive", &ParamValue::String("tank".into()), true).unwrap_err();
+        let e = p
+            .set("max_speed", &ParamValue::String("fast".into()), true)
+            .unwrap_err();
+        assert_eq!(
+            e,
+            ParamError::WrongType {
+                name: "max_speed".into(),
+                expected: "double",
+                got: "string"
+            }
+        );
+        let e = p
+            .set("drive", &ParamValue::String("tank".into()), true)
+            .unwrap_err();
         assert!(e.to_string().contains("holonomic or differential"));
-        let e = p.set("room", &ParamValue::DoubleArray(vec![0.0, 0.0, -1.0, 5.0]), true).unwrap_err();
+        let e = p
+            .set(
+                "room",
+                &ParamValue::DoubleArray(vec![0.0, 0.0, -1.0, 5.0]),
+                true,
+            )
+            .unwrap_err();
         assert!(matches!(e, ParamError::Invalid { .. }));
-        assert_eq!(p.set("nope", &ParamValue::Bool(true), true), Err(ParamError::Unknown("nope".into())));
-        assert_eq!(p.set("seed", &ParamValue::Integer(3), true), Err(ParamError::ReadOnly("seed".into())));
+        assert_eq!(
+            p.set("nope", &ParamValue::Bool(true), true),
+            Err(ParamError::Unknown("nope".into()))
+        );
+        assert_eq!(
+            p.set("seed", &ParamValue::Integer(3), true),
+            Err(ParamError::ReadOnly("seed".into()))
+        );
         assert_eq!(p, before);
         p.set("seed", &ParamValue::Integer(3), false).unwrap();
         assert_eq!(p.seed, 3);
@@ -497,23 +731,39 @@ mod tests {
     fn params_file_sections_apply_in_order_and_name_the_bad_key() {
         let text = "/**:\n  ros__parameters:\n    frame_id: odom\n    max_speed: 0.2\nreflex_nav:\n  ros__parameters:\n    max_speed: 0.7\n    drive: differential\nother_node:\n  ros__parameters:\n    bogus: 1\n";
         let mut p = NodeParams::default();
-        p.apply_file_text(text, Path::new("f.yaml"), "reflex_nav", "/reflex_nav").unwrap();
+        p.apply_file_text(text, Path::new("f.yaml"), "reflex_nav", "/reflex_nav")
+            .unwrap();
         assert_eq!(p.frame_id, "odom");
         assert_eq!(p.max_speed, 0.7);
         assert_eq!(p.drive, Drive::Differential);
 
         let bad = "reflex_nav:\n  ros__parameters:\n    max_sped: 0.7\n";
-        let e = NodeParams::default().apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav").unwrap_err();
-        assert_eq!(e.to_string(), "f.yaml: key `reflex_nav.ros__parameters.max_sped`: no parameter `max_sped`");
+        let e = NodeParams::default()
+            .apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav")
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "f.yaml: key `reflex_nav.ros__parameters.max_sped`: no parameter `max_sped`"
+        );
         let bad = "reflex_nav:\n  parameters:\n    max_speed: 0.7\n";
-        let e = NodeParams::default().apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav").unwrap_err();
+        let e = NodeParams::default()
+            .apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav")
+            .unwrap_err();
         assert!(matches!(e, ParamsFileError::Layout { .. }), "{e}");
     }
 
     #[test]
     fn shipped_params_file_is_valid() {
         let mut p = NodeParams::default();
-        p.apply_file(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/config/reflex_nav.yaml")), "reflex_nav", "/reflex_nav").unwrap();
+        p.apply_file(
+            Path::new(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/config/reflex_nav.yaml"
+            )),
+            "reflex_nav",
+            "/reflex_nav",
+        )
+        .unwrap();
         assert_eq!(p.frame_id, "map");
     }
 
@@ -522,7 +772,13 @@ mod tests {
         assert_eq!(ParamValue::from_arg("0.5"), Ok(ParamValue::Double(0.5)));
         assert_eq!(ParamValue::from_arg("3"), Ok(ParamValue::Integer(3)));
         assert_eq!(ParamValue::from_arg("true"), Ok(ParamValue::Bool(true)));
-        assert_eq!(ParamValue::from_arg("map"), Ok(ParamValue::String("map".into())));
-        assert_eq!(ParamValue::from_arg("[0, 0, 5.5, 5]"), Ok(ParamValue::DoubleArray(vec![0.0, 0.0, 5.5, 5.0])));
+        assert_eq!(
+            ParamValue::from_arg("map"),
+            Ok(ParamValue::String("map".into()))
+        );
+        assert_eq!(
+            ParamValue::from_arg("[0, 0, 5.5, 5]"),
+            Ok(ParamValue::DoubleArray(vec![0.0, 0.0, 5.5, 5.0]))
+        );
     }
 }

@@ -1,0 +1,565 @@
+//! The node's behaviour without DDS: messages in, step commands and twists out.
+//!
+//! [`NodeLogic`] holds the last good inputs (goal or plan, pose, obstacles), the path-finder
+//! ([`Agent`]) and the mode. The DDS task feeds it messages and calls [`NodeLogic::tick`] on
+//! every new pose and on a watchdog timer at `control_rate_hz`; at most one command goes
+//! out per control period. Time is passed in (seconds), so tests are exact.
+//!
+//! Each step: the five signals of the robot's situation (eqs. 2, 28–40), the step from the
+//! deterministic units (or the stochastic ones while learning, eqs. 7–10), the step's
+//! reinforcement once the next pose shows where the robot went (eqs. 5–6, D6), and while
+//! learning the AS rule (eq. 11) and the critic (eq. 15) on it.
+
+use super::adapters::{self, InputError, PoseUnits};
+use super::messages::{self as m, LearningEvent, StepCommand, Twist};
+use super::params::{Drive, NodeParams, ParamError, ParamValue};
+use crate::agent::{Agent, Decision};
+use crate::geometry::{Circle, Point};
+use crate::model::Model;
+use crate::reinforcement::reinforce;
+use crate::rng::{self, Rng};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// Shortest interval between two reports of rejected messages on one topic (s).
+pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
+
+/// What one tick publishes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Output {
+    pub step: StepCommand,
+    /// In the robot's base frame; zero whenever the robot must not move.
+    pub twist: Twist,
+    /// Set on ticks that learned from the previous step.
+    pub learning: Option<LearningEvent>,
+}
+
+/// A message that was not used, and whether to report it now (throttled per topic).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rejection {
+    pub topic: &'static str,
+    pub error: InputError,
+    /// Messages rejected on this topic so far.
+    pub count: u64,
+    pub report: bool,
+}
+
+impl std::fmt::Display for Rejection {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "rejected a `{}` message: {} ({} rejected so far)",
+            self.topic, self.error, self.count
+        )
+    }
+}
+
+#[derive(Debug, Clone)]
+struct Plan {
+    /// Waypoints in metres; the last is the goal.
+    waypoints: Vec<Point>,
+    index: usize,
+}
+
+#[derive(Debug, Clone)]
+struct Received<T> {
+    value: T,
+    at: f64,
+}
+
+/// The previous step, kept until the next pose tells where it led.
+#[derive(Debug, Clone)]
+struct Previous {
+    /// Workspace units.
+    from: Point,
+    goal: Point,
+    decision: Decision,
+    learning: bool,
+}
+
+#[derive(Debug, Clone, Default)]
+struct RejectCount {
+    count: u64,
+    last_report: Option<f64>,
+}
+
+/// The pure node.
+#[derive(Debug, Clone)]
+pub struct NodeLogic {
+    params: NodeParams,
+    model: Model,
+    agent: Agent,
+    rng: Rng,
+    plan: Option<Plan>,
+    /// Metres.
+    pose: Option<Received<PoseUnits>>,
+    /// Metres.
+    obstacles: Option<Received<Vec<Circle>>>,
+    pose_seq: u64,
+    used_pose_seq: u64,
+    last_output_at: Option<f64>,
+    previous: Option<Previous>,
+    /// Set by a collision while learning; cleared by a new goal.
+    halted: Option<String>,
+    goal_reached: bool,
+    /// (best distance to the subgoal in metres, when it was reached).
+    progress: Option<(f64, f64)>,
+    rejections: BTreeMap<&'static str, RejectCount>,
+    learning_steps: u64,
+    last_z: f64,
+}
+
+impl NodeLogic {
+    /// A node driving `model` with `params` (whose `version`, when set, replaces the model's
+    /// learning-rule version).
+    pub fn new(params: NodeParams, model: Model) -> NodeLogic {
+        let mut agent = model.to_agent();
+        if let Some(v) = params.version {
+            agent.version = v;
+        }
+        let rng = rng::seeded(params.seed);
+        NodeLogic {
+            params,
+            model,
+            agent,
+            rng,
+            plan: None,
+            pose: None,
+            obstacles: None,
+            pose_seq: 0,
+            used_pose_seq: 0,
+            last_output_at: None,
+            previous: None,
+            halted: None,
+            goal_reached: false,
+            progress: None,
+            rejections: BTreeMap::new(),
+            learning_steps: 0,
+            last_z: 0.0,
+        }
+    }
+
+    pub fn params(&self) -> &NodeParams {
+        &self.params
+    }
+
+    pub fn agent(&self) -> &Agent {
+        &self.agent
+    }
+
+    pub fn learning(&self) -> bool {
+        self.params.learning
+    }
+
+    /// Messages rejected so far on `topic`.
+    pub fn rejected(&self, topic: &str) -> u64 {
+        self.rejections.get(topic).map_or(0, |r| r.count)
+    }
+
+    fn reject(&mut self, topic: &'static str, error: InputError, now: f64) -> Rejection {
+        let r = self.rejections.entry(topic).or_default();
+        r.count += 1;
+        let report = r
+            .last_report
+            .is_none_or(|t| now - t >= REJECT_REPORT_PERIOD_S);
+        if report {
+            r.last_report = Some(now);
+        }
+        Rejection {
+            topic,
+            error,
+            count: r.count,
+            report,
+        }
+    }
+
+    fn set_plan(&mut self, waypoints: Vec<Point>) {
+        self.plan = Some(Plan {
+            waypoints,
+            index: 0,
+        });
+        self.halted = None;
+        self.goal_reached = false;
+        self.progress = None;
+        self.previous = None;
+    }
+
+    /// `goal_pose`: a new goal replaces the goal or plan.
+    pub fn on_goal(&mut self, msg: &m::PoseStamped, now: f64) -> Result<(), Rejection> {
+        match adapters::pose_stamped(msg, &self.params.frame_id, 1.0, "goal") {
+            Ok(g) => {
+                self.set_plan(vec![g.position]);
+                Ok(())
+            }
+            Err(e) => Err(self.reject("goal_pose", e, now)),
+        }
+    }
+
+    /// `plan`: waypoints followed in order as subgoals; the last is the goal.
+    pub fn on_plan(&mut self, msg: &m::Path, now: f64) -> Result<(), Rejection> {
+        match adapters::plan(msg, &self.params.frame_id, 1.0) {
+            Ok(w) => {
+                self.set_plan(w);
+                Ok(())
+            }
+            Err(e) => Err(self.reject("plan", e, now)),
+        }
+    }
+
+    fn set_pose(&mut self, p: PoseUnits, now: f64) {
+        self.pose = Some(Received { value: p, at: now });
+        self.pose_seq += 1;
+    }
+
+    /// `pose`.
+    pub fn on_pose(&mut self, msg: &m::PoseStamped, now: f64) -> Result<(), Rejection> {
+        match adapters::pose_stamped(msg, &self.params.frame_id, 1.0, "pose") {
+            Ok(p) => {
+                self.set_pose(p, now);
+                Ok(())
+            }
+            Err(e) => Err(self.reject("pose", e, now)),
+        }
+    }
+
+    /// `odom`: its pose, like `pose`.
+    pub fn on_odom(&mut self, msg: &m::Odometry, now: f64) -> Result<(), Rejection> {
+        match adapters::odometry(msg, &self.params.frame_id, 1.0) {
+            Ok(p) => {
+                self.set_pose(p, now);
+                Ok(())
+            }
+            Err(e) => Err(self.reject("odom", e, now)),
+        }
+    }
+
+    /// `obstacles`: replaces the obstacle set.
+    pub fn on_obstacles(
+        &mut self,
+        msg: &m::CircleObstacleArray,
+        now: f64,
+    ) -> Result<(), Rejection> {
+        match adapters::obstacles(msg, &self.params.frame_id, 1.0) {
+            Ok(o) => {
+                self.obstacles = Some(Received { value: o, at: now });
+                Ok(())
+            }
+            Err(e) => Err(self.reject("obstacles", e, now)),
+        }
+    }
+
+    /// `~/set_learning`: stochastic units and on-line learning on, or back to the
+    /// deterministic units (with the weights learned so far). Returns what changed.
+    pub fn set_learning(&mut self, on: bool) -> String {
+        let was = self.params.learning;
+        self.params.learning = on;
+        self.previous = None;
+        match (was, on) {
+            (false, true) => {
+                self.learning_steps = 0;
+                format!(
+                    "learning on (version {}, stochastic units)",
+                    self.agent.version
+                )
+            }
+            (true, false) => format!(
+                "learning off after {} steps; deterministic units",
+                self.learning_steps
+            ),
+            (_, true) => "learning was already on".into(),
+            (_, false) => "learning was already off".into(),
+        }
+    }
+
+    /// Sets a parameter at run time (the parameter services). Side effects: `learning` as
+    /// ~/set_learning; a new `frame_id` drops inputs given in the old frame.
+    pub fn set_param(&mut self, name: &str, value: &ParamValue) -> Result<(), ParamError> {
+        let old_frame = self.params.frame_id.clone();
+        let was_learning = self.params.learning;
+        self.params.set(name, value, true)?;
+        if self.params.learning != was_learning {
+            let on = self.params.learning;
+            self.params.learning = was_learning;
+            self.set_learning(on);
+        }
+        if self.params.frame_id != old_frame {
+            self.plan = None;
+            self.pose = None;
+            self.obstacles = None;
+            self.previous = None;
+        }
+        Ok(())
+    }
+
+    /// `~/save_model`: writes the current weights atomically; returns the path.
+    pub fn save_model(&self) -> Result<PathBuf, String> {
+        let path = self.params.effective_save_path();
+        let mut training = self.model.training.clone();
+        training.command = format!("{} + reflex-nav node on-line learning", training.command);
+        let model = Model::from_agent(&self.agent, self.model.seed, training);
+        model.save(&path).map_err(|e| e.to_string())?;
+        Ok(path)
+    }
+
+    fn period(&self) -> f64 {
+        1.0 / self.params.control_rate_hz
+    }
+
+    /// One control tick at time `now` (s). Returns what to publish, if anything: at most
+    /// one output per control period; a step only for a pose not used before.
+    pub fn tick(&mut self, now: f64) -> Option<Output> {
+        self.plan.as_ref()?;
+        if let Some(t) = self.last_output_at
+            && now - t < 0.9 * self.period()
+        {
+            return None;
+        }
+        let out = self.decide_output(now)?;
+        self.last_output_at = Some(now);
+        Some(out)
+    }
+
+    fn stopped(&self, now: f64, mode: u8, reason: String) -> Output {
+        let mut step = self.base_step(now);
+        step.mode = mode;
+        step.reason = reason;
+        Output {
+            step,
+            twist: Twist::default(),
+            learning: None,
+        }
+    }
+
+    fn base_step(&self, now: f64) -> StepCommand {
+        let stamp = self
+            .pose
+            .as_ref()
+            .map_or_else(|| m::Time::from_secs_f64(now), |p| p.value.stamp);
+        let mut step = StepCommand {
+            header: m::Header {
+                stamp,
+                frame_id: self.params.frame_id.clone(),
+            },
+            reinforcement: self.last_z,
+            ..Default::default()
+        };
+        if let Some(p) = &self.plan {
+            step.subgoal = adapters::to_point(p.waypoints[p.index], 1.0);
+            step.subgoal_index = p.index as u32;
+            step.subgoal_count = p.waypoints.len() as u32;
+        }
+        if let Some(p) = &self.pose {
+            step.target = adapters::to_point(p.value.position, 1.0);
+        }
+        step
+    }
+
+    fn decide_output(&mut self, now: f64) -> Option<Output> {
+        if let Some(reason) = &self.halted {
+            return Some(self.stopped(now, StepCommand::MODE_STOPPED, reason.clone()));
+        }
+        let Some(pose) = self.pose.clone() else {
+            return Some(self.stopped(
+                now,
+                StepCommand::MODE_STOPPED,
+                "no pose yet on `pose` or `odom`".into(),
+            ));
+        };
+        let age = now - pose.at;
+        if age > self.params.pose_timeout_s {
+            self.previous = None;
+            return Some(self.stopped(
+                now,
+                StepCommand::MODE_STOPPED,
+                format!(
+                    "pose is {age:.3} s old (pose_timeout_s {})",
+                    self.params.pose_timeout_s
+                ),
+            ));
+        }
+        let obstacles_m: Vec<Circle> = match &self.obstacles {
+            None if self.params.require_obstacles => {
+                return Some(self.stopped(
+                    now,
+                    StepCommand::MODE_STOPPED,
+                    "no obstacle message yet on `obstacles`".into(),
+                ));
+            }
+            None => Vec::new(),
+            Some(o) => {
+                let oage = now - o.at;
+                if self.params.obstacles_timeout_s > 0.0 && oage > self.params.obstacles_timeout_s {
+                    return Some(self.stopped(
+                        now,
+                        StepCommand::MODE_STOPPED,
+                        format!(
+                            "obstacles are {oage:.3} s old (obstacles_timeout_s {})",
+                            self.params.obstacles_timeout_s
+                        ),
+                    ));
+                }
+                o.value.clone()
+            }
+        };
+        if self.pose_seq == self.used_pose_seq {
+            return None;
+        }
+        self.used_pose_seq = self.pose_seq;
+
+        let u = self.params.units_per_metre;
+        let robot = pose.value.position * u;
+        let obstacles: Vec<Circle> = obstacles_m
+            .iter()
+            .map(|c| Circle {
+                center: c.center * u,
+                radius: c.radius * u,
+                velocity: c.velocity * u,
+            })
+            .collect();
+        let room = self.params.room_units();
+        let k = self.agent.constants.signals;
+
+        // Reinforcement of the previous step, seen from where the robot is now (eqs. 5-6).
+        let mut learning_event = None;
+        if let Some(prev) = self.previous.take() {
+            let outcome = reinforce(prev.from, robot, prev.goal, &obstacles, &room, &k);
+            self.last_z = outcome.z;
+            if prev.learning && self.params.learning {
+                self.agent.learn(&prev.decision, &outcome, None);
+                self.learning_steps += 1;
+                learning_event = Some(LearningEvent {
+                    header: m::Header {
+                        stamp: pose.value.stamp,
+                        frame_id: self.params.frame_id.clone(),
+                    },
+                    step_index: self.learning_steps,
+                    start: adapters::to_point(prev.from, u),
+                    end: adapters::to_point(robot, u),
+                    signals: prev.decision.signals.as_array(),
+                    output: prev.decision.output,
+                    reinforcement: outcome.z,
+                    prediction: prev.decision.z_hat,
+                    heuristic_reinforcement: self.agent.last_heuristic_reinforcement(),
+                    sigma: self.agent.sigma(prev.decision.z_hat),
+                    clearance: outcome.clearance / u,
+                    collision: outcome.collision,
+                    goal_reached: outcome.goal_reached,
+                });
+                if outcome.collision {
+                    let reason = "collision while learning: stopped until a new goal".to_string();
+                    self.halted = Some(reason.clone());
+                    let mut out = self.stopped(now, StepCommand::MODE_STOPPED, reason);
+                    out.learning = learning_event;
+                    return Some(out);
+                }
+            }
+        }
+
+        // Goal and subgoals.
+        let plan = self.plan.as_mut()?;
+        let goal = plan.waypoints[plan.waypoints.len() - 1] * u;
+        if self.goal_reached || (goal - robot).norm() < k.goal_epsilon {
+            self.goal_reached = true;
+            let mut out = self.stopped(
+                now,
+                StepCommand::MODE_GOAL_REACHED,
+                "within goal_epsilon of the goal".into(),
+            );
+            out.learning = learning_event;
+            return Some(out);
+        }
+        let tol = self.params.subgoal_tolerance * u;
+        while plan.index + 1 < plan.waypoints.len()
+            && (plan.waypoints[plan.index] * u - robot).norm() < tol
+        {
+            plan.index += 1;
+            self.progress = None;
+        }
+        let subgoal = plan.waypoints[plan.index] * u;
+        let plan_index = plan.index;
+
+        // No progress towards the subgoal for stuck_timeout_s.
+        let dist_m = (subgoal - robot).norm() / u;
+        let min_progress_m = 0.1 * self.params.subgoal_tolerance;
+        let stuck_for = match self.progress {
+            Some((best, since)) if dist_m > best - min_progress_m => now - since,
+            _ => {
+                self.progress = Some((dist_m, now));
+                0.0
+            }
+        };
+
+        let learning = self.params.learning;
+        let decision = if learning {
+            self.agent
+                .explore(robot, subgoal, &obstacles, &mut self.rng)
+        } else {
+            self.agent.decide(robot, subgoal, &obstacles)
+        };
+        self.previous = Some(Previous {
+            from: robot,
+            goal: subgoal,
+            decision,
+            learning,
+        });
+
+        let mut step = self.base_step(now);
+        step.header.stamp = pose.value.stamp;
+        step.target = adapters::to_point(decision.target, u);
+        step.displacement = adapters::to_vector(decision.displacement, u);
+        step.signals = decision.signals.as_array();
+        step.output = decision.output;
+        step.mode = if learning {
+            StepCommand::MODE_LEARNING
+        } else {
+            StepCommand::MODE_DETERMINISTIC
+        };
+        if self.params.stuck_timeout_s > 0.0 && stuck_for >= self.params.stuck_timeout_s {
+            step.mode = StepCommand::MODE_STUCK;
+            step.reason = format!(
+                "no progress towards subgoal {} for {stuck_for:.1} s (stuck_timeout_s {})",
+                plan_index, self.params.stuck_timeout_s
+            );
+        }
+        let twist = self.twist(decision.displacement / u, pose.value.yaw);
+        Some(Output {
+            step,
+            twist,
+            learning: learning_event,
+        })
+    }
+
+    /// The twist that makes the step (m) in one control period, in the robot frame.
+    fn twist(&self, step_m: Point, yaw: f64) -> Twist {
+        let period = self.period();
+        let mut t = Twist::default();
+        match self.params.drive {
+            Drive::Holonomic => {
+                let mut v = step_m / period;
+                let speed = v.norm();
+                if speed > self.params.max_speed {
+                    v *= self.params.max_speed / speed;
+                }
+                let (s, c) = yaw.sin_cos();
+                t.linear.x = c * v.x + s * v.y;
+                t.linear.y = -s * v.x + c * v.y;
+            }
+            Drive::Differential => {
+                let heading = step_m.y.atan2(step_m.x);
+                let alpha = wrap_angle(heading - yaw);
+                let w = self.params.max_angular_speed;
+                t.angular.z = (alpha / period).clamp(-w, w);
+                let v = step_m.norm() / period * alpha.cos().max(0.0);
+                t.linear.x = v.min(self.params.max_speed);
+            }
+        }
+        t
+    }
+}
+
+/// Angle in (-π, π].
+pub fn wrap_angle(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let r = a.rem_euclid(t);
+    if r > std::f64::consts::PI { r - t } else { r }
+}

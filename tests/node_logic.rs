@@ -1,0 +1,513 @@
+//! The node's logic without DDS: inputs in, step commands and twists out (SPEC §4, issue 4
+//! items 4-7). Times are given explicitly, so nothing here depends on the clock.
+
+use reflex_nav::agent::Agent;
+use reflex_nav::config::Constants;
+use reflex_nav::encoding::encode;
+use reflex_nav::geometry::{Circle, Point};
+use reflex_nav::model::{Model, TrainingRecord};
+use reflex_nav::rng;
+use reflex_nav::ros::adapters::InputError;
+use reflex_nav::ros::messages::*;
+use reflex_nav::ros::node_logic::{NodeLogic, Output, REJECT_REPORT_PERIOD_S};
+use reflex_nav::ros::params::{Drive, NodeParams, ParamError, ParamValue};
+use reflex_nav::version::Version;
+
+/// A model whose deterministic units step forward along the SPV (threshold weight of y1 > 0)
+/// and a little to the left.
+fn model() -> Model {
+    let mut r = rng::seeded(7);
+    let mut agent = Agent::fresh(Version::BEST, Constants::paper(), &mut r);
+    agent.generator.direct[0][5] = 2.0;
+    agent.generator.direct[1][5] = 0.3;
+    Model::from_agent(&agent, 7, TrainingRecord::default())
+}
+
+fn header(frame: &str, sec: i32) -> Header {
+    Header {
+        stamp: Time { sec, nanosec: 0 },
+        frame_id: frame.into(),
+    }
+}
+
+fn pose(x: f64, y: f64, yaw: f64) -> PoseStamped {
+    let mut p = PoseStamped {
+        header: header("map", 100),
+        ..Default::default()
+    };
+    p.pose.position = reflex_nav::ros::messages::Point { x, y, z: 0.0 };
+    p.pose.orientation = Quaternion::from_yaw(yaw);
+    p
+}
+
+fn obstacles(list: &[(f64, f64, f64)]) -> CircleObstacleArray {
+    CircleObstacleArray {
+        header: header("map", 100),
+        obstacles: list
+            .iter()
+            .map(|&(x, y, r)| CircleObstacle {
+                center: reflex_nav::ros::messages::Point { x, y, z: 0.0 },
+                radius: r,
+                velocity: Vector3::default(),
+            })
+            .collect(),
+    }
+}
+
+const PAPER_OBSTACLES: [(f64, f64, f64); 3] =
+    [(3.0, 6.0, 0.75), (6.0, 6.0, 0.75), (6.0, 3.0, 0.75)];
+
+fn node(params: NodeParams) -> NodeLogic {
+    NodeLogic::new(params, model())
+}
+
+/// A node with the paper's obstacles and goal (8, 8), at time 0.
+fn ready(params: NodeParams) -> NodeLogic {
+    let mut n = node(params);
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+    n.on_obstacles(&obstacles(&PAPER_OBSTACLES), 0.0).unwrap();
+    n
+}
+
+fn step_at(n: &mut NodeLogic, x: f64, y: f64, yaw: f64, t: f64) -> Output {
+    n.on_pose(&pose(x, y, yaw), t).unwrap();
+    n.tick(t).expect("an output")
+}
+
+#[test]
+fn deterministic_step_matches_the_core_in_metres_with_units_per_metre() {
+    let params = NodeParams {
+        units_per_metre: 2.0,
+        max_speed: 100.0,
+        ..Default::default()
+    };
+    let mut n = ready(params);
+    let out = step_at(&mut n, 1.5, 1.5, 0.0, 0.0);
+    assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
+    assert_eq!(out.step.header.frame_id, "map");
+    assert_eq!(
+        out.step.header.stamp,
+        Time {
+            sec: 100,
+            nanosec: 0
+        }
+    );
+    // The core, in workspace units (metres * 2).
+    let m = model();
+    let agent = m.to_agent();
+    let obs: Vec<Circle> = PAPER_OBSTACLES
+        .iter()
+        .map(|&(x, y, r)| Circle::new(2.0 * x, 2.0 * y, 2.0 * r))
+        .collect();
+    let robot = Point::new(3.0, 3.0);
+    let goal = Point::new(16.0, 16.0);
+    let d = agent.decide(robot, goal, &obs);
+    assert_eq!(
+        out.step.signals,
+        encode(robot, goal, &obs, &m.constants.signals).as_array()
+    );
+    assert_eq!(out.step.output, d.output);
+    assert_eq!(out.step.displacement.x, d.displacement.x / 2.0);
+    assert_eq!(out.step.displacement.y, d.displacement.y / 2.0);
+    assert_eq!(out.step.target.x, d.target.x / 2.0);
+    assert_eq!(out.step.subgoal.x, 8.0);
+    assert_eq!((out.step.subgoal_index, out.step.subgoal_count), (0, 1));
+    // Holonomic twist = step / period, robot facing +x.
+    let period = 1.0 / n.params().control_rate_hz;
+    assert!((out.twist.linear.x - out.step.displacement.x / period).abs() < 1e-12);
+    assert!((out.twist.linear.y - out.step.displacement.y / period).abs() < 1e-12);
+    assert_eq!(out.twist.angular.z, 0.0);
+}
+
+#[test]
+fn holonomic_twist_is_in_the_robot_frame_and_capped() {
+    let mut n = ready(NodeParams {
+        max_speed: 0.1,
+        ..Default::default()
+    });
+    let out = step_at(&mut n, 3.0, 3.0, std::f64::consts::FRAC_PI_2, 0.0);
+    let d = out.step.displacement;
+    let speed = (out.twist.linear.x.powi(2) + out.twist.linear.y.powi(2)).sqrt();
+    assert!((speed - 0.1).abs() < 1e-12, "capped at max_speed: {speed}");
+    // Facing +y: world +x is the robot's -y, world +y the robot's +x.
+    let scale = 0.1 / (d.x.powi(2) + d.y.powi(2)).sqrt();
+    assert!((out.twist.linear.x - d.y * scale).abs() < 1e-12);
+    assert!((out.twist.linear.y + d.x * scale).abs() < 1e-12);
+}
+
+#[test]
+fn differential_drive_turns_towards_the_target_before_driving() {
+    let params = NodeParams {
+        drive: Drive::Differential,
+        max_angular_speed: 1.0,
+        ..Default::default()
+    };
+    let mut n = ready(params);
+    // Facing away from the goal: turn at the cap, no forward motion.
+    let out = step_at(&mut n, 3.0, 3.0, -3.0 * std::f64::consts::FRAC_PI_4, 0.0);
+    assert_eq!(out.twist.linear.x, 0.0);
+    assert_eq!(out.twist.angular.z.abs(), 1.0);
+    // Facing the step: forward, small turn.
+    let d = out.step.displacement;
+    let heading = d.y.atan2(d.x);
+    let out = step_at(&mut n, 3.0, 3.0, heading, 1.0);
+    assert!(out.twist.linear.x > 0.0 && out.twist.linear.x <= 0.5);
+    assert!(out.twist.angular.z.abs() < 1e-9);
+}
+
+#[test]
+fn stale_pose_missing_obstacles_and_missing_pose_stop_the_robot() {
+    let mut n = node(NodeParams::default());
+    assert_eq!(n.tick(0.0), None, "no goal: nothing to say");
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+    let out = n.tick(0.0).unwrap();
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(out.step.reason.contains("no pose"), "{}", out.step.reason);
+    n.on_pose(&pose(3.0, 3.0, 0.0), 1.0).unwrap();
+    let out = n.tick(1.0).unwrap();
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(
+        out.step.reason.contains("no obstacle message"),
+        "{}",
+        out.step.reason
+    );
+    assert_eq!(out.twist, Twist::default());
+    n.on_obstacles(&obstacles(&PAPER_OBSTACLES), 1.0).unwrap();
+    let out = n.tick(1.1).unwrap();
+    assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
+    // The pose gets older than pose_timeout_s (0.5 s): zero twist, stopped, with the age.
+    let out = n.tick(1.7).unwrap();
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(
+        out.step.reason.contains("pose is 0.700 s old"),
+        "{}",
+        out.step.reason
+    );
+    assert_eq!(out.twist, Twist::default());
+}
+
+#[test]
+fn obstacles_are_optional_when_not_required_and_can_expire() {
+    let mut n = node(NodeParams {
+        require_obstacles: false,
+        obstacles_timeout_s: 1.0,
+        ..Default::default()
+    });
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+    assert_eq!(
+        step_at(&mut n, 3.0, 3.0, 0.0, 0.0).step.mode,
+        StepCommand::MODE_DETERMINISTIC
+    );
+    n.on_obstacles(&obstacles(&PAPER_OBSTACLES), 0.5).unwrap();
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 2.0);
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(
+        out.step.reason.contains("obstacles are 1.500 s old"),
+        "{}",
+        out.step.reason
+    );
+}
+
+#[test]
+fn one_output_per_control_period_and_each_pose_used_once() {
+    let mut n = ready(NodeParams {
+        control_rate_hz: 10.0,
+        ..Default::default()
+    });
+    step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
+    n.on_pose(&pose(3.1, 3.0, 0.0), 0.05).unwrap();
+    assert_eq!(n.tick(0.05), None, "within the period");
+    let out = n.tick(0.1).expect("the pending pose at the next tick");
+    assert!(out.step.target.x > 3.1);
+    assert_eq!(n.tick(0.2), None, "no new pose, pose still fresh");
+}
+
+#[test]
+fn bad_messages_are_rejected_counted_and_the_last_good_state_kept() {
+    let mut n = ready(NodeParams::default());
+    let good = step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
+
+    let mut nan = pose(f64::NAN, 3.0, 0.0);
+    let r = n.on_pose(&nan, 0.1).unwrap_err();
+    assert_eq!(r.topic, "pose");
+    assert!(matches!(r.error, InputError::NotFinite { .. }));
+    assert_eq!((r.count, r.report), (1, true));
+    nan.pose.position.x = f64::INFINITY;
+    let r = n.on_pose(&nan, 0.2).unwrap_err();
+    assert_eq!((r.count, r.report), (2, false), "reports are throttled");
+    let r = n.on_pose(&nan, 0.1 + REJECT_REPORT_PERIOD_S).unwrap_err();
+    assert_eq!((r.count, r.report), (3, true));
+
+    let mut foreign = pose(4.0, 4.0, 0.0);
+    foreign.header.frame_id = "odom".into();
+    let r = n.on_pose(&foreign, 0.3).unwrap_err();
+    assert_eq!(
+        r.error,
+        InputError::ForeignFrame {
+            got: "odom".into(),
+            expected: "map".into()
+        }
+    );
+    foreign.header.frame_id.clear();
+    assert!(matches!(
+        n.on_goal(&foreign, 0.3).unwrap_err().error,
+        InputError::EmptyFrame { .. }
+    ));
+
+    let r = n
+        .on_obstacles(&obstacles(&[(5.0, 5.0, -0.5)]), 0.3)
+        .unwrap_err();
+    assert!(matches!(r.error, InputError::BadRadius { index: 0, .. }));
+    assert!(n.on_obstacles(&obstacles(&[(5.0, 5.0, 0.0)]), 0.3).is_err());
+    assert!(
+        n.on_obstacles(&obstacles(&[(f64::NAN, 5.0, 1.0)]), 0.3)
+            .is_err()
+    );
+    assert_eq!(n.rejected("pose"), 4);
+    assert_eq!(n.rejected("obstacles"), 3);
+    assert_eq!(n.rejected("goal_pose"), 1);
+
+    // Same pose again: same step as before, so goal, pose and obstacles were kept.
+    let again = step_at(&mut n, 3.0, 3.0, 0.0, 0.4);
+    assert_eq!(again.step.signals, good.step.signals);
+    assert_eq!(again.step.displacement, good.step.displacement);
+    assert_eq!(again.step.subgoal, good.step.subgoal);
+}
+
+#[test]
+fn goal_reached_gives_a_zero_twist_until_a_new_goal() {
+    let mut n = ready(NodeParams::default());
+    let out = step_at(&mut n, 7.99, 8.0, 0.0, 0.0);
+    assert_eq!(out.step.mode, StepCommand::MODE_GOAL_REACHED);
+    assert_eq!(out.twist, Twist::default());
+    let out = step_at(&mut n, 7.0, 8.0, 0.0, 1.0);
+    assert_eq!(
+        out.step.mode,
+        StepCommand::MODE_GOAL_REACHED,
+        "stays reached"
+    );
+    n.on_goal(&pose(2.0, 8.0, 0.0), 1.5).unwrap();
+    assert_eq!(
+        step_at(&mut n, 7.0, 8.0, 0.0, 2.0).step.mode,
+        StepCommand::MODE_DETERMINISTIC
+    );
+}
+
+#[test]
+fn plan_waypoints_are_subgoals_in_order_and_a_goal_replaces_the_plan() {
+    let mut n = node(NodeParams::default());
+    n.on_obstacles(&obstacles(&PAPER_OBSTACLES), 0.0).unwrap();
+    let plan = Path {
+        header: header("map", 100),
+        poses: vec![
+            pose(3.0, 5.0, 0.0),
+            pose(4.5, 7.5, 0.0),
+            pose(8.0, 8.0, 0.0),
+        ],
+    };
+    n.on_plan(&plan, 0.0).unwrap();
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
+    assert_eq!((out.step.subgoal_index, out.step.subgoal_count), (0, 3));
+    assert_eq!((out.step.subgoal.x, out.step.subgoal.y), (3.0, 5.0));
+    // Within subgoal_tolerance (0.3 m) of waypoint 0: on to waypoint 1.
+    let out = step_at(&mut n, 3.0, 4.8, 0.0, 1.0);
+    assert_eq!(out.step.subgoal_index, 1);
+    assert_eq!((out.step.subgoal.x, out.step.subgoal.y), (4.5, 7.5));
+    // The step heads for the subgoal, not the final goal: the SPV points at (4.5, 7.5).
+    let d = out.step.displacement;
+    let spv = (1.5f64, 2.7f64);
+    let cos = (d.x * spv.0 + d.y * spv.1)
+        / ((d.x * d.x + d.y * d.y).sqrt() * (spv.0 * spv.0 + spv.1 * spv.1).sqrt());
+    assert!(cos > 0.9, "{cos}");
+    n.on_goal(&pose(1.0, 9.0, 0.0), 1.5).unwrap();
+    let out = step_at(&mut n, 3.0, 4.8, 0.0, 2.0);
+    assert_eq!((out.step.subgoal_index, out.step.subgoal_count), (0, 1));
+    assert_eq!((out.step.subgoal.x, out.step.subgoal.y), (1.0, 9.0));
+    // An empty plan is rejected and the goal kept.
+    let empty = Path {
+        header: header("map", 100),
+        poses: vec![],
+    };
+    assert_eq!(
+        n.on_plan(&empty, 2.5).unwrap_err().error,
+        InputError::EmptyPlan
+    );
+    assert_eq!(step_at(&mut n, 3.0, 4.8, 0.0, 3.0).step.subgoal.x, 1.0);
+}
+
+#[test]
+fn no_progress_for_stuck_timeout_is_reported_as_stuck() {
+    let mut n = ready(NodeParams {
+        stuck_timeout_s: 2.0,
+        ..Default::default()
+    });
+    for i in 0..5 {
+        let out = step_at(&mut n, 3.0, 3.0, 0.0, i as f64 * 0.4);
+        assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC, "tick {i}");
+    }
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 2.0);
+    assert_eq!(out.step.mode, StepCommand::MODE_STUCK);
+    assert!(
+        out.step
+            .reason
+            .contains("no progress towards subgoal 0 for 2.0 s"),
+        "{}",
+        out.step.reason
+    );
+    assert_ne!(out.twist, Twist::default(), "still stepping");
+    // Progress clears it.
+    let out = step_at(&mut n, 4.0, 4.0, 0.0, 2.4);
+    assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
+}
+
+#[test]
+fn learning_updates_the_weights_from_live_reinforcement_and_is_deterministic() {
+    let run = || {
+        let mut n = ready(NodeParams {
+            seed: 11,
+            ..Default::default()
+        });
+        assert!(n.set_learning(true).contains("learning on"));
+        let before = n.agent().generator.clone();
+        let mut outs = Vec::new();
+        let mut p = Point::new(3.0, 3.0);
+        for i in 0..6 {
+            let out = step_at(&mut n, p.x, p.y, 0.0, i as f64 * 0.1);
+            assert_eq!(out.step.mode, StepCommand::MODE_LEARNING);
+            assert_eq!(
+                out.learning.is_some(),
+                i > 0,
+                "a learning event for each step seen through"
+            );
+            p = Point::new(out.step.target.x, out.step.target.y);
+            outs.push(out);
+        }
+        let ev = outs[1].learning.clone().unwrap();
+        assert_eq!((ev.start.x, ev.start.y), (3.0, 3.0));
+        assert_eq!(
+            (ev.end.x, ev.end.y),
+            (outs[0].step.target.x, outs[0].step.target.y)
+        );
+        assert!(ev.reinforcement > -1.0 && ev.reinforcement <= 1.0);
+        assert_eq!(outs[1].step.reinforcement, ev.reinforcement);
+        assert_ne!(
+            n.agent().generator,
+            before,
+            "the AS rule changed the weights"
+        );
+        (outs, n.agent().clone())
+    };
+    let (a, agent_a) = run();
+    let (b, agent_b) = run();
+    assert_eq!(a, b, "same inputs and seed: same outputs bit for bit");
+    assert_eq!(agent_a, agent_b);
+}
+
+#[test]
+fn switching_learning_off_uses_the_learned_deterministic_units() {
+    let mut n = ready(NodeParams::default());
+    n.set_learning(true);
+    let mut p = Point::new(3.0, 3.0);
+    for i in 0..4 {
+        let out = step_at(&mut n, p.x, p.y, 0.0, i as f64 * 0.1);
+        p = Point::new(out.step.target.x, out.step.target.y);
+    }
+    assert!(n.set_learning(false).contains("learning off after 3 steps"));
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 1.0);
+    assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
+    let learned = n.agent().decide(
+        Point::new(3.0, 3.0),
+        Point::new(8.0, 8.0),
+        &[
+            Circle::new(3.0, 6.0, 0.75),
+            Circle::new(6.0, 6.0, 0.75),
+            Circle::new(6.0, 3.0, 0.75),
+        ],
+    );
+    assert_eq!(out.step.output, learned.output);
+    assert_ne!(
+        out.step.output,
+        model()
+            .to_agent()
+            .decide(Point::new(3.0, 3.0), Point::new(8.0, 8.0), &[])
+            .output
+    );
+}
+
+#[test]
+fn a_collision_while_learning_stops_the_robot_until_a_new_goal() {
+    let mut n = ready(NodeParams::default());
+    n.set_learning(true);
+    step_at(&mut n, 6.0, 1.0, 0.0, 0.0);
+    // The robot ends up inside obstacle (6, 3): collision.
+    let out = step_at(&mut n, 6.0, 2.5, 0.0, 0.1);
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(out.step.reason.contains("collision"), "{}", out.step.reason);
+    assert_eq!(out.twist, Twist::default());
+    assert!(out.learning.unwrap().collision);
+    let out = step_at(&mut n, 6.0, 1.0, 0.0, 0.2);
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED, "until a new goal");
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.25).unwrap();
+    assert_eq!(
+        step_at(&mut n, 6.0, 1.0, 0.0, 0.3).step.mode,
+        StepCommand::MODE_LEARNING
+    );
+}
+
+#[test]
+fn save_model_writes_a_loadable_model_and_a_failure_leaves_the_old_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("learned.yaml");
+    let mut params = NodeParams::default();
+    params
+        .set(
+            "save_model_path",
+            &ParamValue::String(path.display().to_string()),
+            true,
+        )
+        .unwrap();
+    let mut n = ready(params);
+    n.set_learning(true);
+    step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
+    step_at(&mut n, 3.05, 3.05, 0.0, 0.1);
+    assert_eq!(n.save_model().unwrap(), path);
+    let saved = Model::load(&path).unwrap();
+    assert_eq!(saved.generator, n.agent().generator);
+    let before = std::fs::read(&path).unwrap();
+    let bad = dir.path().join("missing-dir").join("x.yaml");
+    n.set_param(
+        "save_model_path",
+        &ParamValue::String(bad.display().to_string()),
+    )
+    .unwrap();
+    let e = n.save_model().unwrap_err();
+    assert!(e.contains("missing-dir"), "{e}");
+    assert_eq!(std::fs::read(&path).unwrap(), before);
+}
+
+#[test]
+fn run_time_parameters_are_validated_and_read_only_ones_refused() {
+    let mut n = ready(NodeParams::default());
+    assert_eq!(
+        n.set_param("seed", &ParamValue::Integer(5)),
+        Err(ParamError::ReadOnly("seed".into()))
+    );
+    assert!(
+        n.set_param("max_speed", &ParamValue::Double(f64::NAN))
+            .is_err()
+    );
+    n.set_param("learning", &ParamValue::Bool(true)).unwrap();
+    assert!(n.learning());
+    assert_eq!(
+        step_at(&mut n, 3.0, 3.0, 0.0, 0.0).step.mode,
+        StepCommand::MODE_LEARNING
+    );
+    // A new frame drops what came in the old one.
+    n.set_param("frame_id", &ParamValue::String("odom".into()))
+        .unwrap();
+    assert_eq!(n.tick(1.0), None, "no goal in frame odom yet");
+    let mut p = pose(3.0, 3.0, 0.0);
+    assert!(n.on_pose(&p, 1.0).is_err(), "map is now foreign");
+    p.header.frame_id = "odom".into();
+    n.on_pose(&p, 1.0).unwrap();
+}
