@@ -7,4 +7,5 @@ pub mod messages;
 pub mod msg_def;
 pub mod node_logic;
 pub mod params;
+pub mod ros_args;
 pub mod schema;
