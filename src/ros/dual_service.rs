@@ -11,13 +11,13 @@
 //! body used, at most 3 bytes of CDR padding left); if both would, the inline QoS decides
 //! (present: Enhanced). A mapping can also be forced.
 
+use futures::{Stream, StreamExt};
 use ros2_client::dds::rustdds::{
-    self, GUID, QosPolicies, RepresentationIdentifier, SampleIdentity, SequenceNumber, TopicKind,
-    WriteOptionsBuilder, Timestamp,
+    self, GUID, QosPolicies, RepresentationIdentifier, SampleIdentity, SequenceNumber, Timestamp,
+    TopicKind, WriteOptionsBuilder,
     no_key::{self, DeserializedCacheChange},
     serialization,
 };
-use futures::{Stream, StreamExt};
 use serde::{Serialize, de::DeserializeOwned};
 use std::marker::PhantomData;
 
@@ -78,7 +78,10 @@ pub struct RawDecoder;
 #[error("raw body: {0}")]
 pub struct RawError(String);
 
-const ENCODINGS: [RepresentationIdentifier; 2] = [RepresentationIdentifier::CDR_LE, RepresentationIdentifier::CDR_BE];
+const ENCODINGS: [RepresentationIdentifier; 2] = [
+    RepresentationIdentifier::CDR_LE,
+    RepresentationIdentifier::CDR_BE,
+];
 
 impl no_key::DeserializerAdapter<RawBody> for RawAdapter {
     type Error = RawError;
@@ -98,8 +101,15 @@ impl no_key::DefaultDecoder<RawBody> for RawAdapter {
 
 impl<'de> no_key::Decode<'de, RawBody> for RawDecoder {
     type Error = RawError;
-    fn decode_bytes(self, input: &'de [u8], encoding: RepresentationIdentifier) -> Result<RawBody, RawError> {
-        Ok(RawBody { bytes: input.to_vec(), encoding })
+    fn decode_bytes(
+        self,
+        input: &'de [u8],
+        encoding: RepresentationIdentifier,
+    ) -> Result<RawBody, RawError> {
+        Ok(RawBody {
+            bytes: input.to_vec(),
+            encoding,
+        })
     }
 }
 
@@ -114,8 +124,12 @@ impl no_key::SerializerAdapter<RawBody> for RawAdapter {
 }
 
 /// Decodes `bytes` as exactly one `T` (trailing CDR padding of up to 3 bytes allowed).
-fn decode_exact<T: DeserializeOwned>(bytes: &[u8], encoding: RepresentationIdentifier) -> Result<T, String> {
-    let (v, used) = serialization::deserialize_from_cdr_with_rep_id::<T>(bytes, encoding).map_err(|e| e.to_string())?;
+fn decode_exact<T: DeserializeOwned>(
+    bytes: &[u8],
+    encoding: RepresentationIdentifier,
+) -> Result<T, String> {
+    let (v, used) = serialization::deserialize_from_cdr_with_rep_id::<T>(bytes, encoding)
+        .map_err(|e| e.to_string())?;
     let left = bytes.len().saturating_sub(used);
     if left > 3 || bytes[used.min(bytes.len())..].iter().any(|b| *b != 0) {
         return Err(format!("{left} bytes left over"));
@@ -131,7 +145,9 @@ pub fn decode_request<Req: DeserializeOwned>(
     own: SampleIdentity,
     mappings: Mappings,
 ) -> Result<(Req, ReplyTo), DecodeError> {
-    if body.encoding != RepresentationIdentifier::CDR_LE && body.encoding != RepresentationIdentifier::CDR_BE {
+    if body.encoding != RepresentationIdentifier::CDR_LE
+        && body.encoding != RepresentationIdentifier::CDR_BE
+    {
         return Err(DecodeError::Encoding(body.encoding));
     }
     let enhanced = || -> Result<(Req, ReplyTo), String> {
@@ -157,7 +173,10 @@ pub fn decode_request<Req: DeserializeOwned>(
         header.copy_from_slice(&body.bytes[..CYCLONE_HEADER_LEN]);
         Ok((req, ReplyTo::Cyclone(header)))
     };
-    let undecodable = |detail: String| DecodeError::Undecodable { len: body.bytes.len(), detail };
+    let undecodable = |detail: String| DecodeError::Undecodable {
+        len: body.bytes.len(),
+        detail,
+    };
     match mappings {
         Mappings::Enhanced => enhanced().map_err(|e| undecodable(format!("fastrtps: {e}"))),
         Mappings::Cyclone => cyclone().map_err(|e| undecodable(format!("cyclonedds: {e}"))),
@@ -171,8 +190,12 @@ pub fn decode_request<Req: DeserializeOwned>(
 }
 
 /// The reply body (and related sample identity to send with it) for `to`.
-pub fn encode_reply<Resp: Serialize>(to: &ReplyTo, resp: &Resp) -> Result<(Vec<u8>, Option<SampleIdentity>), String> {
-    let body = serialization::to_vec::<Resp, byteorder::LittleEndian>(resp).map_err(|e| e.to_string())?;
+pub fn encode_reply<Resp: Serialize>(
+    to: &ReplyTo,
+    resp: &Resp,
+) -> Result<(Vec<u8>, Option<SampleIdentity>), String> {
+    let body =
+        serialization::to_vec::<Resp, byteorder::LittleEndian>(resp).map_err(|e| e.to_string())?;
     Ok(match to {
         ReplyTo::Enhanced(id) => (body, Some(*id)),
         ReplyTo::Cyclone(header) => {
@@ -207,7 +230,10 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
         qos: &QosPolicies,
         mappings: Mappings,
     ) -> Result<Self, ServiceError> {
-        let err = |e: &dyn std::fmt::Display| ServiceError::Create { service: name.into(), message: e.to_string() };
+        let err = |e: &dyn std::fmt::Display| ServiceError::Create {
+            service: name.into(),
+            message: e.to_string(),
+        };
         let rq = participant
             .create_topic(
                 format!("rq{name}Request"),
@@ -230,7 +256,13 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
         let writer = publisher
             .create_datawriter_no_key::<RawBody, RawAdapter>(&rr, Some(qos.clone()))
             .map_err(|e| err(&e))?;
-        Ok(DualServer { name: name.into(), mappings, reader, writer, _types: PhantomData })
+        Ok(DualServer {
+            name: name.into(),
+            mappings,
+            reader,
+            writer,
+            _types: PhantomData,
+        })
     }
 
     pub fn name(&self) -> &str {
@@ -238,13 +270,18 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
     }
 
     fn decode(&self, dcc: DeserializedCacheChange<RawBody>) -> Incoming<Req> {
-        let own = SampleIdentity { writer_guid: dcc.writer_guid(), sequence_number: dcc.sequence_number };
+        let own = SampleIdentity {
+            writer_guid: dcc.writer_guid(),
+            sequence_number: dcc.sequence_number,
+        };
         let related = dcc.related_sample_identity();
         decode_request::<Req>(&dcc.into_value(), related, own, self.mappings)
     }
 
     /// Requests as they come.
-    pub fn requests(&self) -> impl Stream<Item = Incoming<Req>> + futures::stream::FusedStream + '_ {
+    pub fn requests(
+        &self,
+    ) -> impl Stream<Item = Incoming<Req>> + futures::stream::FusedStream + '_ {
         self.reader.as_async_stream().map(move |r| match r {
             Ok(dcc) => self.decode(dcc),
             Err(e) => Err(DecodeError::Read(e.to_string())),
@@ -253,14 +290,23 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
 
     /// Sends the reply to one request.
     pub fn reply(&self, to: &ReplyTo, resp: &Resp) -> Result<(), ServiceError> {
-        let err = |message: String| ServiceError::Reply { service: self.name.clone(), message };
+        let err = |message: String| ServiceError::Reply {
+            service: self.name.clone(),
+            message,
+        };
         let (bytes, related) = encode_reply(to, resp).map_err(err)?;
         let mut opts = WriteOptionsBuilder::new().source_timestamp(Timestamp::now());
         if let Some(id) = related {
             opts = opts.related_sample_identity(id);
         }
         self.writer
-            .write_with_options(RawBody { bytes, encoding: RepresentationIdentifier::CDR_LE }, opts.build())
+            .write_with_options(
+                RawBody {
+                    bytes,
+                    encoding: RepresentationIdentifier::CDR_LE,
+                },
+                opts.build(),
+            )
             .map(|_| ())
             .map_err(|e| err(e.to_string()))
     }
@@ -283,7 +329,10 @@ mod tests {
     }
 
     fn body(bytes: Vec<u8>) -> RawBody {
-        RawBody { bytes, encoding: RepresentationIdentifier::CDR_LE }
+        RawBody {
+            bytes,
+            encoding: RepresentationIdentifier::CDR_LE,
+        }
     }
 
     #[test]
@@ -291,38 +340,57 @@ mod tests {
         let header = [1, 2, 3, 4, 5, 6, 7, 8, 9, 0, 0, 0, 0, 0, 0, 0];
         let mut cyc = header.to_vec();
         cyc.extend(le(&SetBoolRequest { data: true }));
-        let (r, to) = decode_request::<SetBoolRequest>(&body(cyc), None, id(3), Mappings::Both).unwrap();
+        let (r, to) =
+            decode_request::<SetBoolRequest>(&body(cyc), None, id(3), Mappings::Both).unwrap();
         assert!(r.data);
         assert_eq!(to, ReplyTo::Cyclone(header));
 
         let plain = le(&SetBoolRequest { data: true });
-        let (r, to) = decode_request::<SetBoolRequest>(&body(plain.clone()), None, id(3), Mappings::Both).unwrap();
+        let (r, to) =
+            decode_request::<SetBoolRequest>(&body(plain.clone()), None, id(3), Mappings::Both)
+                .unwrap();
         assert!(r.data);
         assert_eq!(to, ReplyTo::Enhanced(id(3)));
 
         // rmw_fastrtps names the client's reply reader, with an unknown sequence number.
-        let related = SampleIdentity { writer_guid: GUID::from_bytes([9; 16]), sequence_number: SequenceNumber::UNKNOWN };
-        let (_, to) = decode_request::<SetBoolRequest>(&body(plain), Some(related), id(4), Mappings::Both).unwrap();
+        let related = SampleIdentity {
+            writer_guid: GUID::from_bytes([9; 16]),
+            sequence_number: SequenceNumber::UNKNOWN,
+        };
+        let (_, to) =
+            decode_request::<SetBoolRequest>(&body(plain), Some(related), id(4), Mappings::Both)
+                .unwrap();
         assert_eq!(
             to,
-            ReplyTo::Enhanced(SampleIdentity { writer_guid: GUID::from_bytes([9; 16]), sequence_number: SequenceNumber::from(4) })
+            ReplyTo::Enhanced(SampleIdentity {
+                writer_guid: GUID::from_bytes([9; 16]),
+                sequence_number: SequenceNumber::from(4)
+            })
         );
     }
 
     #[test]
     fn a_forced_mapping_refuses_the_other_and_garbage_is_an_error() {
         let plain = le(&TriggerRequest::default());
-        assert!(decode_request::<TriggerRequest>(&body(plain), None, id(1), Mappings::Cyclone).is_err());
+        assert!(
+            decode_request::<TriggerRequest>(&body(plain), None, id(1), Mappings::Cyclone).is_err()
+        );
         let mut cyc = vec![0xAB; 16];
         cyc.extend(le(&SetBoolRequest { data: false }));
-        assert!(decode_request::<SetBoolRequest>(&body(cyc), None, id(1), Mappings::Enhanced).is_err());
-        let e = decode_request::<SetBoolRequest>(&body(vec![5; 40]), None, id(1), Mappings::Both).unwrap_err();
+        assert!(
+            decode_request::<SetBoolRequest>(&body(cyc), None, id(1), Mappings::Enhanced).is_err()
+        );
+        let e = decode_request::<SetBoolRequest>(&body(vec![5; 40]), None, id(1), Mappings::Both)
+            .unwrap_err();
         assert!(matches!(e, DecodeError::Undecodable { len: 40, .. }));
     }
 
     #[test]
     fn replies_echo_the_cyclone_header_or_carry_the_identity() {
-        let resp = SuccessResponse { success: true, message: "ok".into() };
+        let resp = SuccessResponse {
+            success: true,
+            message: "ok".into(),
+        };
         let (b, rel) = encode_reply(&ReplyTo::Cyclone([3; 16]), &resp).unwrap();
         assert_eq!(&b[..16], &[3; 16]);
         assert_eq!(&b[16..], &le(&resp)[..]);

@@ -3,6 +3,7 @@
 //! functions, testable without a network.
 
 pub mod adapters;
+pub mod dds;
 pub mod dual_service;
 pub mod messages;
 pub mod msg_def;

@@ -2,7 +2,8 @@
 //!
 //! The schema of a type is its `.msg` text followed, for each message type it depends on
 //! (recursively, each once, depth first in field order), by a line of 80 `=`, a line
-//! `MSG: pkg/msg/Type` and that type's text — what rosbag2 writes and what `rosbags`,
+//! `MSG: pkg/Type` (rosbag2 leaves out the `msg/`; both Python readers accept either) and
+//! that type's text — what rosbag2 writes and what `rosbags`,
 //! `mcap-ros2-support` and Foxglove decode.
 
 use thiserror::Error;
@@ -39,7 +40,7 @@ pub fn ros2msg_schema(type_name: &str) -> Result<String, SchemaError> {
         out.push_str(&"=".repeat(80));
         out.push('\n');
         out.push_str("MSG: ");
-        out.push_str(&dep);
+        out.push_str(&dep.replacen("/msg/", "/", 1));
         out.push('\n');
         out.push_str(&with_newline(text));
     }
@@ -89,11 +90,11 @@ mod tests {
         assert_eq!(
             msg_lines,
             vec![
-                "MSG: std_msgs/msg/Header",
-                "MSG: builtin_interfaces/msg/Time",
-                "MSG: geometry_msgs/msg/Pose",
-                "MSG: geometry_msgs/msg/Point",
-                "MSG: geometry_msgs/msg/Quaternion",
+                "MSG: std_msgs/Header",
+                "MSG: builtin_interfaces/Time",
+                "MSG: geometry_msgs/Pose",
+                "MSG: geometry_msgs/Point",
+                "MSG: geometry_msgs/Quaternion",
             ]
         );
         assert!(s.starts_with("std_msgs/Header header\nPose pose\n"));
@@ -104,6 +105,23 @@ mod tests {
                 assert_eq!(lines[i - 1], "=".repeat(80));
             }
         }
+    }
+
+    #[test]
+    fn pose_stamped_schema_is_what_rosbag2_writes() {
+        let sep = "=".repeat(80);
+        let want = format!(
+            "std_msgs/Header header\nPose pose\n\
+             {sep}\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n\
+             {sep}\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n\
+             {sep}\nMSG: geometry_msgs/Pose\nPoint position\nQuaternion orientation\n\
+             {sep}\nMSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n\
+             {sep}\nMSG: geometry_msgs/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n"
+        );
+        assert_eq!(
+            ros2msg_schema("geometry_msgs/msg/PoseStamped").unwrap(),
+            want
+        );
     }
 
     #[test]

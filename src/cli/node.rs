@@ -1,0 +1,90 @@
+//! `reflex-nav node`: the ROS 2 node (SPEC §4). Reads `--ros-args`, `ROS_DOMAIN_ID` and
+//! `RMW_IMPLEMENTATION`, loads the model, and runs `ros::dds` until SIGINT or SIGTERM.
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use reflex_nav::model::Model;
+use reflex_nav::ros::dds::{self, NodeSetup};
+use reflex_nav::ros::node_logic::NodeLogic;
+use reflex_nav::ros::params::NodeParams;
+use reflex_nav::ros::ros_args::{self, Names};
+use ros2_client::log::LogLevel;
+use std::process::ExitCode;
+
+/// Default node name (SPEC §1).
+pub const NODE_NAME: &str = "reflex_nav";
+
+#[derive(Args, Debug)]
+pub struct NodeArgs {
+    /// ROS arguments: --ros-args [-r from:=to] [-p name:=value] [--params-file FILE]
+    /// [-r __node:=NAME] [-r __ns:=/NS] [--log-level LEVEL]
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        value_name = "ROS_ARGS"
+    )]
+    pub ros_args: Vec<String>,
+}
+
+/// The node's parameters and names from its arguments: defaults, then each params file,
+/// then each `-p`, in order.
+pub fn configure(args: &[String]) -> Result<(Names, NodeParams, LogLevel)> {
+    let ra = ros_args::parse(args).context("reading --ros-args")?;
+    let names = Names::new(&ra, NODE_NAME).context("node name")?;
+    let mut params = NodeParams::default();
+    for f in &ra.params_files {
+        params.apply_file(f, &names.node, &names.fully_qualified_node())?;
+    }
+    for (name, value) in &ra.params {
+        params
+            .set(name, value, false)
+            .with_context(|| format!("-p {name}"))?;
+    }
+    let level = match &ra.log_level {
+        None => LogLevel::Info,
+        Some(s) => dds::parse_log_level(s).with_context(|| {
+            format!("--log-level `{s}`: expected debug, info, warn, error or fatal")
+        })?,
+    };
+    Ok((names, params, level))
+}
+
+/// `ROS_DOMAIN_ID`, 0 when unset (as rcl).
+pub fn domain_id() -> Result<u16> {
+    match std::env::var("ROS_DOMAIN_ID") {
+        Err(_) => Ok(0),
+        Ok(s) if s.trim().is_empty() => Ok(0),
+        Ok(s) => {
+            let id: u16 = s
+                .trim()
+                .parse()
+                .with_context(|| format!("ROS_DOMAIN_ID `{s}` is not a number"))?;
+            if id > 232 {
+                bail!("ROS_DOMAIN_ID {id} is out of range 0..=232");
+            }
+            Ok(id)
+        }
+    }
+}
+
+pub fn main(a: NodeArgs) -> Result<ExitCode> {
+    let (names, params, log_level) = configure(&a.ros_args)?;
+    let domain_id = domain_id()?;
+    let model = Model::load(&params.model_path).context("loading model_path")?;
+    let logic = NodeLogic::new(params, model);
+    let (tx, rx) = smol::channel::bounded::<()>(1);
+    ctrlc::set_handler(move || {
+        let _ = tx.try_send(());
+    })
+    .context("installing the SIGINT/SIGTERM handler")?;
+    dds::run(
+        NodeSetup {
+            names,
+            domain_id,
+            log_level,
+        },
+        logic,
+        rx,
+    )?;
+    Ok(ExitCode::SUCCESS)
+}

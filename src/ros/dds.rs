@@ -1,0 +1,595 @@
+//! The thin DDS task of `reflex-nav node`: ros2-client subscriptions and publishers on the
+//! names and QoS of SPEC §4, the node's services (dual mapping, `ros::dual_service`), the
+//! standard parameter services, /rosout, and a watchdog timer. Every message goes to
+//! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
+
+use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError};
+use super::messages::{
+    CircleObstacleArray, Header, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest,
+    StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
+};
+use super::node_logic::{NodeLogic, Output, Rejection};
+use super::params::{MappingChoice, ParamValue, SPECS, spec};
+use super::ros_args::{Names, RosArgsError};
+use futures::{FutureExt, StreamExt};
+use ros2_client::dds::rustdds::QosPolicies;
+use ros2_client::log::LogLevel;
+use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
+use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
+use ros2_client::rcl_interfaces as rcl;
+use ros2_client::{
+    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
+    Subscription, rosout,
+};
+use std::time::{Duration, SystemTime, UNIX_EPOCH};
+
+/// Why the node could not start or had to stop.
+#[derive(Debug, thiserror::Error)]
+pub enum NodeError {
+    #[error("DDS: {0}")]
+    Dds(String),
+    #[error(transparent)]
+    Name(#[from] RosArgsError),
+    #[error(transparent)]
+    Service(#[from] ServiceError),
+}
+
+fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> NodeError + '_ {
+    move |e| NodeError::Dds(format!("{what}: {e}"))
+}
+
+/// What the node needs besides its logic.
+#[derive(Debug, Clone)]
+pub struct NodeSetup {
+    pub names: Names,
+    pub domain_id: u16,
+    /// Least severe level printed and sent to /rosout.
+    pub log_level: LogLevel,
+}
+
+/// The service mappings for a choice, reading `RMW_IMPLEMENTATION` for `auto`.
+pub fn mappings_for(choice: MappingChoice, rmw_implementation: Option<&str>) -> Mappings {
+    match choice {
+        MappingChoice::FastRtps => Mappings::Enhanced,
+        MappingChoice::CycloneDds => Mappings::Cyclone,
+        MappingChoice::Both => Mappings::Both,
+        MappingChoice::Auto => match rmw_implementation {
+            Some("rmw_cyclonedds_cpp") => Mappings::Cyclone,
+            Some(s) if s.starts_with("rmw_fastrtps") => Mappings::Enhanced,
+            _ => Mappings::Both,
+        },
+    }
+}
+
+/// Parses `--log-level`.
+pub fn parse_log_level(s: &str) -> Option<LogLevel> {
+    Some(match s.to_ascii_lowercase().as_str() {
+        "debug" => LogLevel::Debug,
+        "info" => LogLevel::Info,
+        "warn" | "warning" => LogLevel::Warn,
+        "error" => LogLevel::Error,
+        "fatal" => LogLevel::Fatal,
+        _ => return None,
+    })
+}
+
+fn now_s() -> f64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64())
+}
+
+fn reliable(depth: usize) -> QosProfile {
+    QosProfile::subscription_default()
+        .reliability_reliable(WhenFull::DEFAULT)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth })
+}
+
+fn best_effort(depth: usize) -> QosProfile {
+    QosProfile::subscription_default()
+        .reliability_best_effort()
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth })
+}
+
+/// Terminal and /rosout logging, filtered by level.
+struct Logger {
+    handle: ros2_client::NodeLoggingHandle,
+    name: String,
+    min: LogLevel,
+}
+
+impl Logger {
+    fn log(&self, level: LogLevel, msg: &str) {
+        if (level as u8) < (self.min as u8) {
+            return;
+        }
+        let tag = match level {
+            LogLevel::Fatal => "FATAL",
+            LogLevel::Error => "ERROR",
+            LogLevel::Warn => "WARN",
+            LogLevel::Info => "INFO",
+            LogLevel::Debug => "DEBUG",
+        };
+        eprintln!("[{tag}] [{:.6}] [{}]: {msg}", now_s(), self.name);
+        rosout!(self.handle, level, "{}", msg);
+    }
+    fn info(&self, msg: &str) {
+        self.log(LogLevel::Info, msg);
+    }
+    fn warn(&self, msg: &str) {
+        self.log(LogLevel::Warn, msg);
+    }
+}
+
+enum CmdVel {
+    Plain(Publisher<Twist>),
+    Stamped(Publisher<TwistStamped>),
+}
+
+struct Outputs {
+    step: Publisher<StepCommand>,
+    cmd_vel: CmdVel,
+}
+
+impl Outputs {
+    fn publish(&self, out: Output, base_frame: &str, log: &Logger) {
+        let stamp = out.step.header.stamp;
+        let r = match &self.cmd_vel {
+            CmdVel::Plain(p) => p.publish(out.twist).map_err(|e| e.to_string()),
+            CmdVel::Stamped(p) => p
+                .publish(TwistStamped {
+                    header: Header {
+                        stamp,
+                        frame_id: base_frame.into(),
+                    },
+                    twist: out.twist,
+                })
+                .map_err(|e| e.to_string()),
+        };
+        if let Err(e) = r {
+            log.warn(&format!("cannot publish cmd_vel: {e}"));
+        }
+        if let Err(e) = self.step.publish(out.step) {
+            log.warn(&format!("cannot publish step: {e}"));
+        }
+    }
+}
+
+fn topic<M: RosMessage>(
+    node: &mut Node,
+    names: &Names,
+    name: &str,
+    qos: &QosProfile,
+) -> Result<ros2_client::dds::rustdds::Topic, NodeError> {
+    let resolved = names.resolve(name)?;
+    let n = Name::parse(&resolved).map_err(dds(&resolved))?;
+    node.create_topic(&n, MessageTypeName::new(M::PACKAGE, M::NAME), qos)
+        .map_err(dds(&resolved))
+}
+
+fn subscribe<M: RosMessage>(
+    node: &mut Node,
+    names: &Names,
+    name: &str,
+    qos: QosProfile,
+) -> Result<Subscription<M>, NodeError> {
+    let t = topic::<M>(node, names, name, &qos)?;
+    node.create_subscription::<M>(&t, Some(qos))
+        .map_err(dds(name))
+}
+
+fn advertise<M: RosMessage>(
+    node: &mut Node,
+    names: &Names,
+    name: &str,
+    qos: QosProfile,
+) -> Result<Publisher<M>, NodeError> {
+    let t = topic::<M>(node, names, name, &qos)?;
+    node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
+}
+
+/// The node's services: its own two and the six standard parameter services.
+struct Services {
+    set_learning: DualServer<SetBoolRequest, SuccessResponse>,
+    save_model: DualServer<TriggerRequest, SuccessResponse>,
+    list: DualServer<rcl::ListParametersRequest, rcl::ListParametersResponse>,
+    get: DualServer<rcl::GetParametersRequest, rcl::GetParametersResponse>,
+    get_types: DualServer<rcl::GetParameterTypesRequest, rcl::GetParameterTypesResponse>,
+    set: DualServer<rcl::SetParametersRequest, rcl::SetParametersResponse>,
+    set_atomically: DualServer<rcl::SetParametersRequest, rcl::SetParametersAtomicallyResponse>,
+    describe: DualServer<rcl::DescribeParametersRequest, rcl::DescribeParametersResponse>,
+}
+
+impl Services {
+    fn new(ctx: &Context, names: &Names, mappings: Mappings) -> Result<Services, NodeError> {
+        let dp = ctx.domain_participant();
+        let qos: QosPolicies = (&reliable(10)).into();
+        let publisher = dp
+            .create_publisher(&qos)
+            .map_err(dds("service publisher"))?;
+        let subscriber = dp
+            .create_subscriber(&qos)
+            .map_err(dds("service subscriber"))?;
+        macro_rules! server {
+            ($name:literal, $pkg:literal, $ty:literal) => {
+                DualServer::new(
+                    &dp,
+                    &publisher,
+                    &subscriber,
+                    &names.resolve($name)?,
+                    $pkg,
+                    $ty,
+                    &qos,
+                    mappings,
+                )?
+            };
+        }
+        Ok(Services {
+            set_learning: server!("~/set_learning", "std_srvs", "SetBool"),
+            save_model: server!("~/save_model", "std_srvs", "Trigger"),
+            list: server!("~/list_parameters", "rcl_interfaces", "ListParameters"),
+            get: server!("~/get_parameters", "rcl_interfaces", "GetParameters"),
+            get_types: server!(
+                "~/get_parameter_types",
+                "rcl_interfaces",
+                "GetParameterTypes"
+            ),
+            set: server!("~/set_parameters", "rcl_interfaces", "SetParameters"),
+            set_atomically: server!(
+                "~/set_parameters_atomically",
+                "rcl_interfaces",
+                "SetParametersAtomically"
+            ),
+            describe: server!(
+                "~/describe_parameters",
+                "rcl_interfaces",
+                "DescribeParameters"
+            ),
+        })
+    }
+}
+
+/// A parameter value from the wire.
+pub fn from_raw(v: &raw::ParameterValue) -> Result<ParamValue, String> {
+    Ok(match rparams::ParameterValue::from(v.clone()) {
+        rparams::ParameterValue::Boolean(b) => ParamValue::Bool(b),
+        rparams::ParameterValue::Integer(i) => ParamValue::Integer(i),
+        rparams::ParameterValue::Double(d) => ParamValue::Double(d),
+        rparams::ParameterValue::String(s) => ParamValue::String(s),
+        rparams::ParameterValue::DoubleArray(a) => ParamValue::DoubleArray(a),
+        rparams::ParameterValue::IntegerArray(a) => {
+            ParamValue::DoubleArray(a.into_iter().map(|i| i as f64).collect())
+        }
+        rparams::ParameterValue::NotSet => return Err("cannot unset a parameter".into()),
+        other => {
+            return Err(format!(
+                "unsupported parameter type {:?}",
+                other.to_parameter_type()
+            ));
+        }
+    })
+}
+
+/// A parameter value for the wire.
+pub fn to_raw(v: &ParamValue) -> raw::ParameterValue {
+    let r = match v {
+        ParamValue::Bool(b) => rparams::ParameterValue::Boolean(*b),
+        ParamValue::Integer(i) => rparams::ParameterValue::Integer(*i),
+        ParamValue::Double(d) => rparams::ParameterValue::Double(*d),
+        ParamValue::String(s) => rparams::ParameterValue::String(s.clone()),
+        ParamValue::DoubleArray(a) => rparams::ParameterValue::DoubleArray(a.clone()),
+    };
+    r.into()
+}
+
+fn param_type(v: &ParamValue) -> ParameterType {
+    match v {
+        ParamValue::Bool(_) => ParameterType::Bool,
+        ParamValue::Integer(_) => ParameterType::Integer,
+        ParamValue::Double(_) => ParameterType::Double,
+        ParamValue::String(_) => ParameterType::String,
+        ParamValue::DoubleArray(_) => ParameterType::DoubleArray,
+    }
+}
+
+/// Applies a SetParameters request to `logic`, one result per parameter.
+fn set_each(logic: &mut NodeLogic, params: &[raw::Parameter]) -> Vec<raw::SetParametersResult> {
+    params
+        .iter()
+        .map(|p| {
+            let r = from_raw(&p.value)
+                .and_then(|v| logic.set_param(&p.name, &v).map_err(|e| e.to_string()));
+            raw::SetParametersResult {
+                successful: r.is_ok(),
+                reason: r.err().unwrap_or_default(),
+            }
+        })
+        .collect()
+}
+
+fn describe(logic: &NodeLogic, name: &str) -> raw::ParameterDescriptor {
+    match (spec(name), logic.params().get(name)) {
+        (Some(s), Some(v)) => ParameterDescriptor {
+            name: name.into(),
+            param_type: param_type(&v),
+            description: s.description.into(),
+            additional_constraints: s.constraints.into(),
+            read_only: s.read_only,
+            dynamic_typing: false,
+            range: rparams::NumericRange::NotSpecified,
+        }
+        .into(),
+        _ => ParameterDescriptor::unknown(name).into(),
+    }
+}
+
+fn reply<Req, Resp: serde::Serialize + 'static>(
+    server: &DualServer<Req, Resp>,
+    to: &ReplyTo,
+    resp: Resp,
+    log: &Logger,
+) where
+    Req: serde::de::DeserializeOwned + 'static,
+{
+    if let Err(e) = server.reply(to, &resp) {
+        log.warn(&e.to_string());
+    }
+}
+
+fn bad_request<T>(server: &str, r: Incoming<T>, log: &Logger) -> Option<(T, ReplyTo)> {
+    match r {
+        Ok(x) => Some(x),
+        Err(e) => {
+            log.warn(&format!("ignored a request on {server}: {e}"));
+            None
+        }
+    }
+}
+
+/// Runs the node until `shutdown` yields; then publishes a zero twist and returns.
+pub fn run(
+    setup: NodeSetup,
+    mut logic: NodeLogic,
+    shutdown: smol::channel::Receiver<()>,
+) -> Result<(), NodeError> {
+    let names = &setup.names;
+    let ctx = Context::with_options(ContextOptions::new().domain_id(setup.domain_id))
+        .map_err(dds("context"))?;
+    let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;
+    let mut node = ctx
+        .new_node(
+            node_name,
+            NodeOptions::new()
+                .enable_rosout(true)
+                .start_parameter_services(false),
+        )
+        .map_err(dds("node"))?;
+    let log = Logger {
+        handle: node.logging_handle(),
+        name: names.fully_qualified_node(),
+        min: setup.log_level,
+    };
+
+    let goal_sub = subscribe::<PoseStamped>(&mut node, names, "goal_pose", reliable(5))?;
+    let odom_sub = subscribe::<Odometry>(&mut node, names, "odom", best_effort(5))?;
+    let pose_sub = subscribe::<PoseStamped>(&mut node, names, "pose", best_effort(5))?;
+    let obstacles_sub =
+        subscribe::<CircleObstacleArray>(&mut node, names, "obstacles", best_effort(5))?;
+    let plan_sub = subscribe::<Path>(&mut node, names, "plan", reliable(1))?;
+    let outputs = Outputs {
+        step: advertise::<StepCommand>(&mut node, names, "step", reliable(10))?,
+        cmd_vel: if logic.params().cmd_vel_stamped {
+            CmdVel::Stamped(advertise::<TwistStamped>(
+                &mut node,
+                names,
+                "cmd_vel",
+                reliable(10),
+            )?)
+        } else {
+            CmdVel::Plain(advertise::<Twist>(
+                &mut node,
+                names,
+                "cmd_vel",
+                reliable(10),
+            )?)
+        },
+    };
+    let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
+    let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
+    let services = Services::new(&ctx, names, mappings)?;
+    let spinner = node.spinner().map_err(dds("spinner"))?;
+    smol::spawn(spinner.spin()).detach();
+
+    log.info(&format!(
+        "started on domain {}: model {}, frame {}, {} Hz, drive {:?}, service mapping {:?}, learning {}",
+        setup.domain_id,
+        logic.params().model_path.display(),
+        logic.params().frame_id,
+        logic.params().control_rate_hz,
+        logic.params().drive,
+        mappings,
+        logic.learning()
+    ));
+
+    let period = Duration::from_secs_f64(1.0 / logic.params().control_rate_hz);
+    let rejected = |r: Rejection, log: &Logger| {
+        if r.report {
+            log.warn(&r.to_string());
+        }
+    };
+    smol::block_on(async {
+        let goal_s = goal_sub.async_stream();
+        let odom_s = odom_sub.async_stream();
+        let pose_s = pose_sub.async_stream();
+        let obstacles_s = obstacles_sub.async_stream();
+        let plan_s = plan_sub.async_stream();
+        let set_learning_s = services.set_learning.requests();
+        let save_model_s = services.save_model.requests();
+        let list_s = services.list.requests();
+        let get_s = services.get.requests();
+        let get_types_s = services.get_types.requests();
+        let set_s = services.set.requests();
+        let set_atomically_s = services.set_atomically.requests();
+        let describe_s = services.describe.requests();
+        let mut timer = StreamExt::fuse(smol::Timer::interval(period));
+        let stop = shutdown.recv().fuse();
+        futures::pin_mut!(
+            goal_s,
+            odom_s,
+            pose_s,
+            obstacles_s,
+            plan_s,
+            set_learning_s,
+            save_model_s,
+            list_s,
+            get_s,
+            get_types_s,
+            set_s,
+            set_atomically_s,
+            describe_s,
+            stop
+        );
+        loop {
+            let mut ticked = false;
+            futures::select! {
+                m = goal_s.select_next_some() => match m {
+                    Ok((msg, _)) => match logic.on_goal(&msg, now_s()) {
+                        Ok(()) => log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y)),
+                        Err(r) => rejected(r, &log),
+                    },
+                    Err(e) => log.warn(&format!("unreadable goal_pose message: {e}")),
+                },
+                m = plan_s.select_next_some() => match m {
+                    Ok((msg, _)) => match logic.on_plan(&msg, now_s()) {
+                        Ok(()) => log.info(&format!("new plan of {} waypoints", msg.poses.len())),
+                        Err(r) => rejected(r, &log),
+                    },
+                    Err(e) => log.warn(&format!("unreadable plan message: {e}")),
+                },
+                m = pose_s.select_next_some() => match m {
+                    Ok((msg, _)) => match logic.on_pose(&msg, now_s()) {
+                        Ok(()) => ticked = true,
+                        Err(r) => rejected(r, &log),
+                    },
+                    Err(e) => log.warn(&format!("unreadable pose message: {e}")),
+                },
+                m = odom_s.select_next_some() => match m {
+                    Ok((msg, _)) => match logic.on_odom(&msg, now_s()) {
+                        Ok(()) => ticked = true,
+                        Err(r) => rejected(r, &log),
+                    },
+                    Err(e) => log.warn(&format!("unreadable odom message: {e}")),
+                },
+                m = obstacles_s.select_next_some() => match m {
+                    Ok((msg, _)) => if let Err(r) = logic.on_obstacles(&msg, now_s()) { rejected(r, &log) },
+                    Err(e) => log.warn(&format!("unreadable obstacles message: {e}")),
+                },
+                _ = timer.select_next_some() => ticked = true,
+                r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, &log) {
+                    let message = logic.set_learning(req.data);
+                    log.info(&format!("~/set_learning {}: {message}", req.data));
+                    reply(&services.set_learning, &to, SuccessResponse { success: true, message }, &log);
+                },
+                r = save_model_s.select_next_some() => if let Some((_, to)) = bad_request("save_model", r, &log) {
+                    let resp = match logic.save_model() {
+                        Ok(p) => {
+                            log.info(&format!("~/save_model wrote {}", p.display()));
+                            SuccessResponse { success: true, message: p.display().to_string() }
+                        }
+                        Err(e) => {
+                            log.warn(&format!("~/save_model failed: {e}"));
+                            SuccessResponse { success: false, message: e }
+                        }
+                    };
+                    reply(&services.save_model, &to, resp, &log);
+                },
+                r = list_s.select_next_some() => if let Some((req, to)) = bad_request("list_parameters", r, &log) {
+                    let names: Vec<String> = SPECS
+                        .iter()
+                        .map(|s| s.name.to_string())
+                        .filter(|n| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n.starts_with(p.as_str())))
+                        .collect();
+                    let result = rcl::ListParametersResult { names, prefixes: vec![] };
+                    reply(&services.list, &to, rcl::ListParametersResponse { result }, &log);
+                },
+                r = get_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameters", r, &log) {
+                    let values = req
+                        .names
+                        .iter()
+                        .map(|n| logic.params().get(n).map_or_else(|| rparams::ParameterValue::NotSet.into(), |v| to_raw(&v)))
+                        .collect();
+                    reply(&services.get, &to, rcl::GetParametersResponse { values }, &log);
+                },
+                r = get_types_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameter_types", r, &log) {
+                    let values = req.names.iter().map(|n| logic.params().get(n).map_or(0, |v| v.type_id())).collect();
+                    reply(&services.get_types, &to, rcl::GetParameterTypesResponse { values }, &log);
+                },
+                r = set_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters", r, &log) {
+                    let results = set_each(&mut logic, &req.parameter);
+                    for (p, r) in req.parameter.iter().zip(&results) {
+                        if r.successful {
+                            log.info(&format!("parameter {} set", p.name));
+                        } else {
+                            log.warn(&format!("parameter {} refused: {}", p.name, r.reason));
+                        }
+                    }
+                    reply(&services.set, &to, rcl::SetParametersResponse { results }, &log);
+                },
+                r = set_atomically_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters_atomically", r, &log) {
+                    let mut trial = logic.clone();
+                    let results = set_each(&mut trial, &req.parameter);
+                    let failed: Vec<String> = req
+                        .parameter
+                        .iter()
+                        .zip(&results)
+                        .filter(|(_, r)| !r.successful)
+                        .map(|(p, r)| format!("{}: {}", p.name, r.reason))
+                        .collect();
+                    let result = if failed.is_empty() {
+                        logic = trial;
+                        raw::SetParametersResult { successful: true, reason: String::new() }
+                    } else {
+                        raw::SetParametersResult { successful: false, reason: failed.join("; ") }
+                    };
+                    reply(&services.set_atomically, &to, rcl::SetParametersAtomicallyResponse { result }, &log);
+                },
+                r = describe_s.select_next_some() => if let Some((req, to)) = bad_request("describe_parameters", r, &log) {
+                    let values = req.names.iter().map(|n| describe(&logic, n)).collect();
+                    reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, &log);
+                },
+                _ = stop => break,
+            }
+            if ticked && let Some(out) = logic.tick(now_s()) {
+                let base = logic.params().base_frame_id.clone();
+                outputs.publish(out, &base, &log);
+            }
+        }
+    });
+
+    // Shut down: the robot stops first.
+    let mut step = StepCommand {
+        mode: StepCommand::MODE_STOPPED,
+        reason: "node shutting down".into(),
+        ..Default::default()
+    };
+    step.header.frame_id = logic.params().frame_id.clone();
+    let t = now_s();
+    step.header.stamp = super::messages::Time::from_secs_f64(t);
+    let base = logic.params().base_frame_id.clone();
+    outputs.publish(
+        Output {
+            step,
+            twist: Twist::default(),
+            learning: None,
+        },
+        &base,
+        &log,
+    );
+    log.info("shutting down: zero twist sent");
+    // Give the reliable writers a moment to deliver the zero twist.
+    std::thread::sleep(Duration::from_millis(200));
+    node.stop_spinner();
+    Ok(())
+}
