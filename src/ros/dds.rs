@@ -3,7 +3,7 @@
 //! standard parameter services, /rosout, and a watchdog timer. Every message goes to
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
-use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError};
+use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost};
 use super::messages::{
     CircleObstacleArray, Header, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest,
     StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
@@ -22,6 +22,33 @@ use ros2_client::{
     Subscription, rosout,
 };
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
+
+// ros2-client's services and clients want its `Message` marker on their types.
+macro_rules! ros2_message {
+    ($($t:ident),*) => { $(impl ros2_client::Message for super::messages::$t {})* };
+}
+ros2_message!(
+    Time,
+    Header,
+    Point,
+    Vector3,
+    Quaternion,
+    Pose,
+    PoseStamped,
+    PoseWithCovariance,
+    Twist,
+    TwistStamped,
+    TwistWithCovariance,
+    Odometry,
+    Path,
+    CircleObstacle,
+    CircleObstacleArray,
+    StepCommand,
+    LearningEvent,
+    SetBoolRequest,
+    SuccessResponse,
+    TriggerRequest
+);
 
 /// Why the node could not start or had to stop.
 #[derive(Debug, thiserror::Error)]
@@ -204,26 +231,11 @@ struct Services {
 
 impl Services {
     fn new(ctx: &Context, names: &Names, mappings: Mappings) -> Result<Services, NodeError> {
-        let dp = ctx.domain_participant();
         let qos: QosPolicies = (&reliable(10)).into();
-        let publisher = dp
-            .create_publisher(&qos)
-            .map_err(dds("service publisher"))?;
-        let subscriber = dp
-            .create_subscriber(&qos)
-            .map_err(dds("service subscriber"))?;
+        let host = ServiceHost::new(ctx.domain_participant(), &qos)?;
         macro_rules! server {
             ($name:literal, $pkg:literal, $ty:literal) => {
-                DualServer::new(
-                    &dp,
-                    &publisher,
-                    &subscriber,
-                    &names.resolve($name)?,
-                    $pkg,
-                    $ty,
-                    &qos,
-                    mappings,
-                )?
+                DualServer::new(&host, &names.resolve($name)?, $pkg, $ty, &qos, mappings)?
             };
         }
         Ok(Services {
@@ -578,17 +590,18 @@ pub fn run(
     let t = now_s();
     step.header.stamp = super::messages::Time::from_secs_f64(t);
     let base = logic.params().base_frame_id.clone();
-    outputs.publish(
-        Output {
-            step,
+    // Three times, 50 ms apart, then a pause: the reliable writers get the zero twist
+    // through even to a reader that matched late (ros2-client has no wait for acks).
+    for _ in 0..3 {
+        let out = Output {
+            step: step.clone(),
             twist: Twist::default(),
             learning: None,
-        },
-        &base,
-        &log,
-    );
+        };
+        outputs.publish(out, &base, &log);
+        std::thread::sleep(Duration::from_millis(50));
+    }
     log.info("shutting down: zero twist sent");
-    // Give the reliable writers a moment to deliver the zero twist.
     std::thread::sleep(Duration::from_millis(200));
     node.stop_spinner();
     Ok(())

@@ -11,7 +11,7 @@
 //! body used, at most 3 bytes of CDR padding left); if both would, the inline QoS decides
 //! (present: Enhanced). A mapping can also be forced.
 
-use futures::{Stream, StreamExt};
+use futures::StreamExt;
 use ros2_client::dds::rustdds::{
     self, GUID, QosPolicies, RepresentationIdentifier, SampleIdentity, SequenceNumber, Timestamp,
     TopicKind, WriteOptionsBuilder,
@@ -206,6 +206,33 @@ pub fn encode_reply<Resp: Serialize>(
     })
 }
 
+/// The DDS participant, publisher and subscriber that a node's services share.
+pub struct ServiceHost {
+    pub participant: rustdds::DomainParticipant,
+    pub publisher: rustdds::Publisher,
+    pub subscriber: rustdds::Subscriber,
+}
+
+impl ServiceHost {
+    /// A publisher and a subscriber with `qos` on `participant`.
+    pub fn new(
+        participant: rustdds::DomainParticipant,
+        qos: &QosPolicies,
+    ) -> Result<ServiceHost, ServiceError> {
+        let err = |e: &dyn std::fmt::Display| ServiceError::Create {
+            service: "(all)".into(),
+            message: e.to_string(),
+        };
+        let publisher = participant.create_publisher(qos).map_err(|e| err(&e))?;
+        let subscriber = participant.create_subscriber(qos).map_err(|e| err(&e))?;
+        Ok(ServiceHost {
+            participant,
+            publisher,
+            subscriber,
+        })
+    }
+}
+
 /// One service (`rq/<name>Request`, `rr/<name>Reply`) on raw readers and writers.
 pub struct DualServer<Req, Resp> {
     name: String,
@@ -221,9 +248,7 @@ pub type Incoming<Req> = Result<(Req, ReplyTo), DecodeError>;
 impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req, Resp> {
     /// A server for the absolute service `name` of type `pkg/srv/Type`.
     pub fn new(
-        participant: &rustdds::DomainParticipant,
-        publisher: &rustdds::Publisher,
-        subscriber: &rustdds::Subscriber,
+        host: &ServiceHost,
         name: &str,
         package: &str,
         type_name: &str,
@@ -234,7 +259,8 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
             service: name.into(),
             message: e.to_string(),
         };
-        let rq = participant
+        let rq = host
+            .participant
             .create_topic(
                 format!("rq{name}Request"),
                 format!("{package}::srv::dds_::{type_name}_Request_"),
@@ -242,7 +268,8 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
                 TopicKind::NoKey,
             )
             .map_err(|e| err(&e))?;
-        let rr = participant
+        let rr = host
+            .participant
             .create_topic(
                 format!("rr{name}Reply"),
                 format!("{package}::srv::dds_::{type_name}_Response_"),
@@ -250,10 +277,12 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
                 TopicKind::NoKey,
             )
             .map_err(|e| err(&e))?;
-        let reader = subscriber
+        let reader = host
+            .subscriber
             .create_simple_datareader_no_key::<RawBody, RawAdapter>(&rq, Some(qos.clone()))
             .map_err(|e| err(&e))?;
-        let writer = publisher
+        let writer = host
+            .publisher
             .create_datawriter_no_key::<RawBody, RawAdapter>(&rr, Some(qos.clone()))
             .map_err(|e| err(&e))?;
         Ok(DualServer {
@@ -279,9 +308,7 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
     }
 
     /// Requests as they come.
-    pub fn requests(
-        &self,
-    ) -> impl Stream<Item = Incoming<Req>> + futures::stream::FusedStream + '_ {
+    pub fn requests(&self) -> impl futures::stream::FusedStream<Item = Incoming<Req>> + '_ {
         self.reader.as_async_stream().map(move |r| match r {
             Ok(dcc) => self.decode(dcc),
             Err(e) => Err(DecodeError::Read(e.to_string())),

@@ -48,7 +48,7 @@ impl std::fmt::Display for Rejection {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "rejected a `{}` message: {} ({} rejected so far)",
+            "rejected a message on `{}`: {} ({} rejected so far)",
             self.topic, self.error, self.count
         )
     }

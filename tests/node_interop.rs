@@ -1,0 +1,494 @@
+//! `reflex-nav node` against independent peers on loopback DDS (issue 4, item 9):
+//! Eclipse Cyclone DDS through its Python binding (tests/py/node_peer.py, rmw_cyclonedds
+//! service mapping), and a ros2-client peer (rmw_fastrtps "Enhanced" mapping). Each test
+//! has its own ROS_DOMAIN_ID so that tests running at once do not hear each other.
+
+mod common;
+
+use common::node_proc::{NodeProc, trained_model};
+use futures::FutureExt;
+use reflex_nav::encoding::encode;
+use reflex_nav::geometry::{Circle, Point};
+use reflex_nav::model::Model;
+use reflex_nav::ros::messages::{SetBoolRequest, StepCommand, SuccessResponse, Twist};
+use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
+use ros2_client::rcl_interfaces as rcl;
+use ros2_client::{
+    Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, ServiceMapping,
+    ServiceTypeName,
+};
+use serde_json::Value;
+use std::time::Duration;
+
+fn paper_obstacles() -> Vec<Circle> {
+    vec![
+        Circle::new(3.0, 6.0, 0.75),
+        Circle::new(6.0, 6.0, 0.75),
+        Circle::new(6.0, 3.0, 0.75),
+    ]
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn pt(v: &Value) -> Point {
+    Point::new(f(&v[0]), f(&v[1]))
+}
+
+fn close(a: f64, b: f64, what: &str) {
+    assert!(
+        (a - b).abs() <= 1e-12 * (1.0 + b.abs()),
+        "{what}: {a} != {b}"
+    );
+}
+
+/// Checks a step the peer received against the core's deterministic step for the pose it
+/// sent, and the holonomic twist (20 Hz, max_speed cap, robot facing +x).
+fn check_step(step: &Value, model: &Model, goal: Point, max_speed: f64) {
+    let agent = model.to_agent();
+    let robot = pt(&step["sent"]);
+    let obs = paper_obstacles();
+    let want = agent.decide(robot, goal, &obs);
+    let signals = encode(robot, goal, &obs, &model.constants.signals).as_array();
+    assert_eq!(step["mode"], StepCommand::MODE_DETERMINISTIC, "{step}");
+    assert_eq!(step["frame"], "map");
+    for (i, s) in signals.iter().enumerate() {
+        close(f(&step["signals"][i]), *s, "signal");
+    }
+    close(f(&step["displacement"][0]), want.displacement.x, "dx");
+    close(f(&step["displacement"][1]), want.displacement.y, "dy");
+    close(f(&step["target"][0]), want.target.x, "target x");
+    close(f(&step["target"][1]), want.target.y, "target y");
+    let mut v = want.displacement * 20.0;
+    if v.norm() > max_speed {
+        v *= max_speed / v.norm();
+    }
+    let tw = &step["twist"];
+    close(f(&tw[0]), v.x, "twist vx");
+    close(f(&tw[1]), v.y, "twist vy");
+    assert_eq!(f(&tw[5]), 0.0);
+}
+
+#[test]
+fn cyclone_peer_gets_the_cores_steps_and_twists_for_goal_pose_obstacles_and_plan() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let model = Model::load(&model_path).unwrap();
+    let node = NodeProc::start(
+        61,
+        dir.path(),
+        &["-p", &format!("model_path:={}", model_path.display())],
+        &[],
+    );
+    let out = node.peer("drive", &["--steps", "6"]);
+    let steps = out["steps"].as_array().unwrap();
+    assert_eq!(steps.len(), 6);
+    for s in steps {
+        check_step(s, &model, Point::new(8.0, 8.0), 0.5);
+        assert_eq!(
+            (s["subgoal_index"].as_u64(), s["subgoal_count"].as_u64()),
+            (Some(0), Some(1))
+        );
+    }
+    // The robot follows the steps: it gets nearer the goal.
+    let d = |s: &Value| (pt(&s["sent"]) - Point::new(8.0, 8.0)).norm();
+    assert!(d(&steps[5]) < d(&steps[0]) - 1.0);
+    // The plan's first waypoint is the subgoal.
+    for s in out["plan_steps"].as_array().unwrap() {
+        assert_eq!(
+            (s["subgoal_index"].as_u64(), s["subgoal_count"].as_u64()),
+            (Some(0), Some(2))
+        );
+        check_step(s, &model, Point::new(2.0, 8.0), 0.5);
+    }
+}
+
+#[test]
+fn set_learning_and_save_model_over_the_cyclone_mapping() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let saved_path = dir.path().join("saved.yaml");
+    let node = NodeProc::start(
+        62,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            &format!("save_model_path:={}", saved_path.display()),
+        ],
+        &[],
+    );
+    let out = node.peer("services", &[]);
+    let modes = |k: &str| {
+        out[k]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["mode"].as_u64().unwrap())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(modes("before"), vec![0, 0]);
+    assert_eq!(modes("learning"), vec![1; 5]);
+    assert_eq!(modes("after"), vec![0, 0]);
+    assert_eq!(out["on"]["success"], true);
+    assert!(
+        out["on"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("learning on")
+    );
+    assert_eq!(out["saved"]["success"], true);
+    assert_eq!(out["saved"]["message"], saved_path.display().to_string());
+    assert_eq!(out["off"]["success"], true);
+    assert!(
+        out["off"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("learning off after 4 steps"),
+        "{}",
+        out["off"]
+    );
+    let saved = Model::load(&saved_path).expect("the saved model loads");
+    let original = Model::load(&model_path).unwrap();
+    assert_ne!(
+        saved.generator, original.generator,
+        "learning changed the weights"
+    );
+    // After learning off, the deterministic units use the learned weights.
+    let agent = saved.to_agent();
+    let last = &out["after"][0];
+    let want = agent.decide(pt(&last["sent"]), Point::new(8.0, 8.0), &paper_obstacles());
+    close(f(&last["output"][0]), want.output[0], "learned y1");
+}
+
+fn check_params(out: &Value, max_speed: f64) {
+    let names: Vec<&str> = out["names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    for n in reflex_nav::ros::params::SPECS {
+        assert!(names.contains(&n.name), "{} listed", n.name);
+    }
+    let got = &out["got"];
+    assert_eq!(got[0], serde_json::json!([max_speed, 3]));
+    assert_eq!(got[1], serde_json::json!(["map", 4]));
+    assert_eq!(got[2], serde_json::json!(["holonomic", 4]));
+    assert_eq!(got[3], serde_json::json!([false, 1]));
+    assert_eq!(got[4], serde_json::json!([0, 2]));
+    assert_eq!(got[5], serde_json::json!([[0.0, 0.0, 10.0, 10.0], 8]));
+    assert_eq!(got[6][1], 0, "unknown parameter: NOT_SET");
+    let set = out["set"].as_array().unwrap();
+    let ok: Vec<bool> = set
+        .iter()
+        .map(|r| r["successful"].as_bool().unwrap())
+        .collect();
+    assert_eq!(ok, vec![true, false, false, false, true, false]);
+    assert!(set[1]["reason"].as_str().unwrap().contains("> 0"));
+    assert!(set[2]["reason"].as_str().unwrap().contains("read-only"));
+    assert!(
+        set[3]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("holonomic or differential")
+    );
+    assert!(set[5]["reason"].as_str().unwrap().contains("string"));
+    assert_eq!(
+        out["after"],
+        serde_json::json!([[0.25, 3], ["differential", 4], [0, 2]])
+    );
+    assert_eq!(out["describe"][0]["read_only"], true);
+    assert_eq!(out["describe"][0]["type"], 2);
+    assert_eq!(out["describe"][1]["read_only"], false);
+}
+
+#[test]
+fn parameters_over_the_cyclone_mapping() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let node = NodeProc::start(
+        63,
+        dir.path(),
+        &["-p", &format!("model_path:={}", model_path.display())],
+        &[],
+    );
+    check_params(&node.peer("params", &[]), 0.5);
+}
+
+#[test]
+fn params_file_and_a_forced_cyclonedds_mapping() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let node = NodeProc::start(
+        64,
+        dir.path(),
+        &[
+            "--params-file",
+            "config/reflex_nav.yaml",
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            "max_speed:=0.3",
+        ],
+        &[("RMW_IMPLEMENTATION", "rmw_cyclonedds_cpp")],
+    );
+    check_params(&node.peer("params", &[]), 0.3);
+    assert!(
+        node.log_text().contains("service mapping Cyclone"),
+        "{}",
+        node.log_text()
+    );
+}
+
+#[test]
+fn bad_messages_are_rejected_with_reasons_on_rosout_and_the_node_survives() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let mut node = NodeProc::start(
+        65,
+        dir.path(),
+        &["-p", &format!("model_path:={}", model_path.display())],
+        &[],
+    );
+    let out = node.peer("bad", &[]);
+    assert_eq!(out["good"][0]["mode"], 0);
+    assert_eq!(
+        out["after"][0]["mode"], 0,
+        "still stepping after the bad messages"
+    );
+    // The last good goal and obstacles were kept: the same step as before.
+    assert_eq!(
+        out["after"][0]["displacement"],
+        out["good"][0]["displacement"]
+    );
+    let logs: Vec<String> = out["logs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["msg"].as_str().unwrap().to_string())
+        .collect();
+    let has = |s: &str| logs.iter().any(|l| l.contains(s));
+    for want in [
+        "on `pose`: pose position is not finite (1 rejected so far)",
+        "on `pose`: pose position is not finite (2 rejected so far)",
+        "on `pose`: frame `odom` is not the node's frame `map` (3 rejected so far)",
+        "on `goal_pose`: empty frame_id",
+        "on `obstacles`: obstacle 0: radius -1 must be > 0",
+        "on `obstacles`: obstacle 0: radius 0 must be > 0",
+        "on `obstacles`: obstacle 0 center is not finite",
+        "on `obstacles`: frame `base_link` is not the node's frame `map`",
+    ] {
+        assert!(has(want), "rosout lacks {want:?}: {logs:#?}");
+    }
+    assert!(
+        out["logs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|l| l["level"] == 30 && l["name"] == "reflex_nav")
+    );
+    assert!(node.alive());
+    assert!(node.log_text().contains("[WARN]"), "also on the terminal");
+}
+
+#[test]
+fn namespace_node_name_and_remapping() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let model = Model::load(&model_path).unwrap();
+    let node = NodeProc::start(
+        66,
+        dir.path(),
+        &[
+            "-r",
+            "__ns:=/robot1",
+            "-r",
+            "__node:=nav1",
+            "-r",
+            "cmd_vel:=/base/cmd_vel",
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+        ],
+        &[],
+    );
+    let out = node.peer(
+        "drive",
+        &[
+            "--ns",
+            "/robot1",
+            "--node",
+            "nav1",
+            "--cmd-vel",
+            "/base/cmd_vel",
+            "--steps",
+            "2",
+        ],
+    );
+    for s in out["steps"].as_array().unwrap() {
+        check_step(s, &model, Point::new(8.0, 8.0), 0.5);
+    }
+    let out = node.peer(
+        "services",
+        &[
+            "--ns",
+            "/robot1",
+            "--node",
+            "nav1",
+            "--cmd-vel",
+            "/base/cmd_vel",
+        ],
+    );
+    assert_eq!(out["on"]["success"], true);
+    let graph = node.peer("graph", &[]);
+    let nodes = graph["nodes"].as_array().unwrap();
+    assert!(
+        nodes.iter().any(|n| n["namespace"] == "/robot1"
+            && n["name"] == "nav1"
+            && n["readers"].as_u64() >= Some(5)),
+        "ros_discovery_info: {nodes:?}"
+    );
+}
+
+/// Waits for `fut` at most `secs` seconds.
+async fn within<T>(secs: u64, what: &str, fut: impl std::future::Future<Output = T>) -> T {
+    futures::select! {
+        v = fut.fuse() => v,
+        _ = FutureExt::fuse(smol::Timer::after(Duration::from_secs(secs))) => panic!("timed out: {what}"),
+    }
+}
+
+#[test]
+fn fastrtps_mapping_from_a_ros2_client_peer() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let _node = NodeProc::start(
+        67,
+        dir.path(),
+        &["-p", &format!("model_path:={}", model_path.display())],
+        &[],
+    );
+    let ctx = Context::with_options(ContextOptions::new().domain_id(67)).unwrap();
+    let mut node = ctx
+        .new_node(NodeName::new("/", "test_peer").unwrap(), NodeOptions::new())
+        .unwrap();
+    let qos = QosProfile::subscription_default()
+        .reliability_reliable(WhenFull::DEFAULT)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 10 });
+    let get = node
+        .create_client::<rcl::GetParametersRequest, rcl::GetParametersResponse>(
+            ServiceMapping::Enhanced,
+            &Name::new("/reflex_nav", "get_parameters").unwrap(),
+            &ServiceTypeName::new("rcl_interfaces", "GetParameters"),
+            qos.clone(),
+            qos.clone(),
+        )
+        .unwrap();
+    let set_learning = node
+        .create_client::<SetBoolRequest, SuccessResponse>(
+            ServiceMapping::Enhanced,
+            &Name::new("/reflex_nav", "set_learning").unwrap(),
+            &ServiceTypeName::new("std_srvs", "SetBool"),
+            qos.clone(),
+            qos.clone(),
+        )
+        .unwrap();
+    let cmd_topic = node
+        .create_topic(
+            &Name::new("/", "cmd_vel").unwrap(),
+            MessageTypeName::new("geometry_msgs", "Twist"),
+            &qos,
+        )
+        .unwrap();
+    let cmd_vel = node
+        .create_subscription::<Twist>(&cmd_topic, Some(qos.clone()))
+        .unwrap();
+    let spinner = node.spinner().unwrap();
+    smol::spawn(spinner.spin()).detach();
+    smol::block_on(async {
+        within(30, "get_parameters service", get.wait_for_service(&node)).await;
+        within(
+            30,
+            "set_learning service",
+            set_learning.wait_for_service(&node),
+        )
+        .await;
+        within(30, "cmd_vel publisher", cmd_vel.wait_for_publisher(&node)).await;
+        let req = rcl::GetParametersRequest {
+            names: vec!["frame_id".into(), "control_rate_hz".into()],
+        };
+        let resp = within(30, "get_parameters reply", get.async_call_service(req))
+            .await
+            .expect("reply");
+        let values: Vec<ros2_client::ParameterValue> =
+            resp.values.into_iter().map(Into::into).collect();
+        assert_eq!(
+            values,
+            vec![
+                ros2_client::ParameterValue::String("map".into()),
+                ros2_client::ParameterValue::Double(20.0)
+            ]
+        );
+        let resp = within(
+            30,
+            "set_learning reply",
+            set_learning.async_call_service(SetBoolRequest { data: true }),
+        )
+        .await
+        .expect("reply");
+        assert!(
+            resp.success && resp.message.contains("learning on"),
+            "{resp:?}"
+        );
+    });
+}
+
+#[test]
+fn sigterm_sends_a_zero_twist_and_exits_cleanly() {
+    use std::io::BufRead;
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let mut node = NodeProc::start(
+        68,
+        dir.path(),
+        &["-p", &format!("model_path:={}", model_path.display())],
+        &[],
+    );
+    let mut watcher = std::process::Command::new(common::pyenv::python())
+        .arg(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/node_peer.py"))
+        .arg("watch")
+        .env("ROS_DOMAIN_ID", "68")
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut lines = std::io::BufReader::new(watcher.stdout.take().unwrap()).lines();
+    let ready = lines.next().expect("a line").unwrap();
+    assert!(ready.contains("ready"), "{ready}");
+    // Half a second so that the node's side of discovery has matched the watcher too.
+    std::thread::sleep(Duration::from_millis(500));
+    assert_eq!(node.terminate(), Some(0), "{}", node.log_text());
+    let out: Value = serde_json::from_str(&lines.next().expect("the result").unwrap()).unwrap();
+    assert!(watcher.wait().unwrap().success());
+    let twists = out["twists"].as_array().unwrap();
+    assert!(
+        !twists.is_empty(),
+        "no twist at shutdown: {}",
+        node.log_text()
+    );
+    assert!(
+        twists
+            .iter()
+            .all(|t| t.as_array().unwrap().iter().all(|x| x == 0.0)),
+        "{twists:?}"
+    );
+    let steps = out["steps"].as_array().unwrap();
+    assert!(
+        steps
+            .iter()
+            .any(|s| s["mode"] == StepCommand::MODE_STOPPED && s["reason"] == "node shutting down")
+    );
+    assert!(node.log_text().contains("shutting down: zero twist sent"));
+}

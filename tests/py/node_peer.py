@@ -1,0 +1,641 @@
+"""Cyclone DDS peer for `reflex-nav node` tests: a stand-in for rclpy tools.
+
+Speaks ROS 2 wire names (rt/, rq/, rr/, pkg::msg::dds_::Type_) with plain Cyclone DDS types
+and, for services, the rmw_cyclonedds request header (client id, sequence number). Each
+scenario prints one JSON object on stdout; the Rust test decides what is right.
+
+usage: node_peer.py SCENARIO [--ns /ns] [--node name] [--cmd-vel topic] [--model PATH] ...
+"""
+
+import argparse
+import json
+import math
+import os
+import random
+import sys
+import time
+from dataclasses import dataclass, field
+
+from cyclonedds.core import Qos, Policy
+from cyclonedds.domain import DomainParticipant
+from cyclonedds.idl import IdlStruct
+import cyclonedds.idl.annotations as annotate
+from cyclonedds.idl.types import array, float64, int32, int64, sequence, uint8, uint32, uint64
+from cyclonedds.pub import DataWriter
+from cyclonedds.sub import DataReader
+from cyclonedds.topic import Topic
+from cyclonedds.util import duration
+
+TIMEOUT = 30.0
+
+
+def _t(name):
+    return name
+
+
+@dataclass
+@annotate.final
+class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
+    sec: int32 = 0
+    nanosec: uint32 = 0
+
+
+@dataclass
+@annotate.final
+class Header(IdlStruct, typename="std_msgs::msg::dds_::Header_"):
+    stamp: Time = field(default_factory=Time)
+    frame_id: str = ""
+
+
+@dataclass
+@annotate.final
+class Point(IdlStruct, typename="geometry_msgs::msg::dds_::Point_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+
+
+@dataclass
+@annotate.final
+class Vector3(IdlStruct, typename="geometry_msgs::msg::dds_::Vector3_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+
+
+@dataclass
+@annotate.final
+class Quaternion(IdlStruct, typename="geometry_msgs::msg::dds_::Quaternion_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+    w: float64 = 1.0
+
+
+@dataclass
+@annotate.final
+class Pose(IdlStruct, typename="geometry_msgs::msg::dds_::Pose_"):
+    position: Point = field(default_factory=Point)
+    orientation: Quaternion = field(default_factory=Quaternion)
+
+
+@dataclass
+@annotate.final
+class PoseStamped(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
+    header: Header = field(default_factory=Header)
+    pose: Pose = field(default_factory=Pose)
+
+
+@dataclass
+@annotate.final
+class Twist(IdlStruct, typename="geometry_msgs::msg::dds_::Twist_"):
+    linear: Vector3 = field(default_factory=Vector3)
+    angular: Vector3 = field(default_factory=Vector3)
+
+
+@dataclass
+@annotate.final
+class Path(IdlStruct, typename="nav_msgs::msg::dds_::Path_"):
+    header: Header = field(default_factory=Header)
+    poses: sequence[PoseStamped] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class CircleObstacle(IdlStruct, typename="reflex_nav_msgs::msg::dds_::CircleObstacle_"):
+    center: Point = field(default_factory=Point)
+    radius: float64 = 0.0
+    velocity: Vector3 = field(default_factory=Vector3)
+
+
+@dataclass
+@annotate.final
+class CircleObstacleArray(IdlStruct, typename="reflex_nav_msgs::msg::dds_::CircleObstacleArray_"):
+    header: Header = field(default_factory=Header)
+    obstacles: sequence[CircleObstacle] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class StepCommand(IdlStruct, typename="reflex_nav_msgs::msg::dds_::StepCommand_"):
+    header: Header = field(default_factory=Header)
+    target: Point = field(default_factory=Point)
+    displacement: Vector3 = field(default_factory=Vector3)
+    signals: array[float64, 5] = field(default_factory=lambda: [0.0] * 5)
+    output: array[float64, 2] = field(default_factory=lambda: [0.0] * 2)
+    subgoal: Point = field(default_factory=Point)
+    subgoal_index: uint32 = 0
+    subgoal_count: uint32 = 0
+    reinforcement: float64 = 0.0
+    mode: uint8 = 0
+    reason: str = ""
+
+
+@dataclass
+@annotate.final
+class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
+    stamp: Time = field(default_factory=Time)
+    level: uint8 = 0
+    name: str = ""
+    msg: str = ""
+    file: str = ""
+    function: str = ""
+    line: uint32 = 0
+
+
+@dataclass
+@annotate.final
+class Gid(IdlStruct, typename="rmw_dds_common::msg::dds_::Gid_"):
+    data: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+
+
+@dataclass
+@annotate.final
+class NodeEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::NodeEntitiesInfo_"):
+    node_namespace: str = ""
+    node_name: str = ""
+    reader_gid_seq: sequence[Gid] = field(default_factory=list)
+    writer_gid_seq: sequence[Gid] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class ParticipantEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_"):
+    gid: Gid = field(default_factory=Gid)
+    node_entities_info_seq: sequence[NodeEntitiesInfo] = field(default_factory=list)
+
+
+# --- services, with the rmw_cyclonedds header (uint64 client id, int64 sequence) in front ---
+
+@dataclass
+@annotate.final
+class SetBoolRequest(IdlStruct, typename="std_srvs::srv::dds_::SetBool_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    data: bool = False
+
+
+@dataclass
+@annotate.final
+class SetBoolResponse(IdlStruct, typename="std_srvs::srv::dds_::SetBool_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    success: bool = False
+    message: str = ""
+
+
+@dataclass
+@annotate.final
+class TriggerRequest(IdlStruct, typename="std_srvs::srv::dds_::Trigger_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    structure_needs_at_least_one_member: uint8 = 0
+
+
+@dataclass
+@annotate.final
+class TriggerResponse(IdlStruct, typename="std_srvs::srv::dds_::Trigger_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    success: bool = False
+    message: str = ""
+
+
+@dataclass
+@annotate.final
+class ParameterValue(IdlStruct, typename="rcl_interfaces::msg::dds_::ParameterValue_"):
+    type: uint8 = 0
+    bool_value: bool = False
+    integer_value: int64 = 0
+    double_value: float64 = 0.0
+    string_value: str = ""
+    byte_array_value: sequence[uint8] = field(default_factory=list)
+    bool_array_value: sequence[bool] = field(default_factory=list)
+    integer_array_value: sequence[int64] = field(default_factory=list)
+    double_array_value: sequence[float64] = field(default_factory=list)
+    string_array_value: sequence[str] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class Parameter(IdlStruct, typename="rcl_interfaces::msg::dds_::Parameter_"):
+    name: str = ""
+    value: ParameterValue = field(default_factory=ParameterValue)
+
+
+@dataclass
+@annotate.final
+class SetParametersResult(IdlStruct, typename="rcl_interfaces::msg::dds_::SetParametersResult_"):
+    successful: bool = False
+    reason: str = ""
+
+
+@dataclass
+@annotate.final
+class FloatingPointRange(IdlStruct, typename="rcl_interfaces::msg::dds_::FloatingPointRange_"):
+    from_value: float64 = 0.0
+    to_value: float64 = 0.0
+    step: float64 = 0.0
+
+
+@dataclass
+@annotate.final
+class IntegerRange(IdlStruct, typename="rcl_interfaces::msg::dds_::IntegerRange_"):
+    from_value: int64 = 0
+    to_value: int64 = 0
+    step: uint64 = 0
+
+
+@dataclass
+@annotate.final
+class ParameterDescriptor(IdlStruct, typename="rcl_interfaces::msg::dds_::ParameterDescriptor_"):
+    name: str = ""
+    type: uint8 = 0
+    description: str = ""
+    additional_constraints: str = ""
+    read_only: bool = False
+    dynamic_typing: bool = False
+    floating_point_range: sequence[FloatingPointRange, 1] = field(default_factory=list)
+    integer_range: sequence[IntegerRange, 1] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class GetParametersRequest(IdlStruct, typename="rcl_interfaces::srv::dds_::GetParameters_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    names: sequence[str] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class GetParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::GetParameters_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    values: sequence[ParameterValue] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class SetParametersRequest(IdlStruct, typename="rcl_interfaces::srv::dds_::SetParameters_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    parameters: sequence[Parameter] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class SetParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::SetParameters_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    results: sequence[SetParametersResult] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class ListParametersRequest(IdlStruct, typename="rcl_interfaces::srv::dds_::ListParameters_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    prefixes: sequence[str] = field(default_factory=list)
+    depth: uint64 = 0
+
+
+@dataclass
+@annotate.final
+class ListParametersResult(IdlStruct, typename="rcl_interfaces::msg::dds_::ListParametersResult_"):
+    names: sequence[str] = field(default_factory=list)
+    prefixes: sequence[str] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class ListParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::ListParameters_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    result: ListParametersResult = field(default_factory=ListParametersResult)
+
+
+@dataclass
+@annotate.final
+class DescribeParametersRequest(IdlStruct, typename="rcl_interfaces::srv::dds_::DescribeParameters_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    names: sequence[str] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class DescribeParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::DescribeParameters_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    values: sequence[ParameterDescriptor] = field(default_factory=list)
+
+
+RELIABLE = Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)), Policy.Durability.Volatile, Policy.History.KeepLast(10))
+BEST_EFFORT = Qos(Policy.Reliability.BestEffort, Policy.Durability.Volatile, Policy.History.KeepLast(5))
+LATCHED = Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)), Policy.Durability.TransientLocal, Policy.History.KeepLast(10))
+
+
+def join(ns, name):
+    if name.startswith("/"):
+        return name
+    return (ns.rstrip("/") + "/" + name) if ns != "/" else "/" + name
+
+
+def wait_until(pred, what, timeout=TIMEOUT):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if pred():
+            return
+        time.sleep(0.02)
+    raise SystemExit(json.dumps({"error": f"timeout waiting for {what}"}))
+
+
+class Peer:
+    def __init__(self, args):
+        self.args = args
+        self.dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+        self.ns = args.ns
+        self.node_fq = join(args.ns, args.node)
+        self.client_id = random.getrandbits(63) | 1
+        self.seq = 0
+        self._topics = {}
+
+    def topic(self, dds_name, cls):
+        key = (dds_name, cls.__name__)
+        if key not in self._topics:
+            self._topics[key] = Topic(self.dp, dds_name, cls)
+        return self._topics[key]
+
+    def writer(self, ros_name, cls, qos):
+        w = DataWriter(self.dp, self.topic("rt" + join(self.ns, ros_name), cls), qos=qos)
+        wait_until(lambda: len(w.get_matched_subscriptions()) > 0, f"a reader of {ros_name}")
+        return w
+
+    def reader(self, ros_name, cls, qos=RELIABLE):
+        r = DataReader(self.dp, self.topic("rt" + join(self.ns, ros_name), cls), qos=qos)
+        wait_until(lambda: len(r.get_matched_publications()) > 0, f"a writer of {ros_name}")
+        return r
+
+    def service(self, name, req_cls, resp_cls):
+        full = self.node_fq + "/" + name
+        w = DataWriter(self.dp, self.topic("rq" + full + "Request", req_cls), qos=RELIABLE)
+        r = DataReader(self.dp, self.topic("rr" + full + "Reply", resp_cls), qos=RELIABLE)
+        wait_until(lambda: len(w.get_matched_subscriptions()) > 0 and len(r.get_matched_publications()) > 0,
+                   f"service {full}")
+        return (w, r)
+
+    def call(self, svc, req):
+        w, r = svc
+        self.seq += 1
+        req.client = self.client_id
+        req.seq = self.seq
+        w.write(req)
+        end = time.monotonic() + TIMEOUT
+        while time.monotonic() < end:
+            for resp in r.take(N=10):
+                if resp.client == self.client_id and resp.seq == self.seq:
+                    return resp
+            time.sleep(0.01)
+        raise SystemExit(json.dumps({"error": f"no reply to {type(req).__name__}"}))
+
+
+def stamp():
+    t = time.time()
+    return Time(sec=int(t), nanosec=int((t - int(t)) * 1e9))
+
+
+def pose_msg(x, y, yaw=0.0, frame="map"):
+    return PoseStamped(header=Header(stamp=stamp(), frame_id=frame),
+                       pose=Pose(position=Point(x=x, y=y), orientation=Quaternion(z=math.sin(yaw / 2), w=math.cos(yaw / 2))))
+
+
+PAPER_OBSTACLES = [(3.0, 6.0, 0.75), (6.0, 6.0, 0.75), (6.0, 3.0, 0.75)]
+
+
+def obstacles_msg(obstacles, frame="map"):
+    return CircleObstacleArray(header=Header(stamp=stamp(), frame_id=frame),
+                               obstacles=[CircleObstacle(center=Point(x=x, y=y), radius=r) for (x, y, r) in obstacles])
+
+
+def step_json(s):
+    return {"mode": int(s.mode), "reason": s.reason, "target": [s.target.x, s.target.y],
+            "displacement": [s.displacement.x, s.displacement.y], "signals": list(s.signals),
+            "output": list(s.output), "subgoal": [s.subgoal.x, s.subgoal.y],
+            "subgoal_index": int(s.subgoal_index), "subgoal_count": int(s.subgoal_count),
+            "reinforcement": s.reinforcement, "frame": s.header.frame_id}
+
+
+def twist_json(t):
+    return [t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z]
+
+
+class Robot:
+    """Publishes poses; follows the node's steps (a perfect robot: next pose = step target)."""
+
+    def __init__(self, peer, cmd_vel="cmd_vel"):
+        self.peer = peer
+        self.steps = peer.reader("step", StepCommand)
+        self.twists = peer.reader(cmd_vel, Twist)
+        self.goal_w = peer.writer("goal_pose", PoseStamped, RELIABLE)
+        self.pose_w = peer.writer("pose", PoseStamped, RELIABLE)
+        self.obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
+
+    def exchange(self, pose, want=lambda s: True):
+        """Sends a pose; returns the first step (and its twist) that answers it."""
+        self.pose_w.write(pose)
+        end = time.monotonic() + TIMEOUT
+        while time.monotonic() < end:
+            for s in self.steps.take(N=20):
+                if want(s):
+                    # The twist of this step: the last one published with it (cmd_vel
+                    # and step are separate writers, so it may arrive just after).
+                    moving = s.mode in (0, 1, 4)
+                    tw = None
+                    end2 = time.monotonic() + TIMEOUT
+                    while time.monotonic() < end2:
+                        got = self.twists.take(N=50)
+                        if got:
+                            tw = got[-1]
+                        if tw is not None and (not moving or any(twist_json(tw))):
+                            break
+                        time.sleep(0.002)
+                    return s, tw
+            time.sleep(0.002)
+        raise SystemExit(json.dumps({"error": "no step for a pose"}))
+
+    def drive(self, start, n, mode=None, period=0.06):
+        out = []
+        x, y = start
+        for _ in range(n):
+            sent = [x, y]
+            s, tw = self.exchange(pose_msg(x, y), lambda s, sent=sent: s.mode != 2 or "pose" not in s.reason)
+            rec = step_json(s)
+            rec["sent"] = sent
+            rec["twist"] = twist_json(tw) if tw else None
+            out.append(rec)
+            if s.mode in (0, 1, 4):
+                x, y = s.target.x, s.target.y
+            time.sleep(period)
+        return out
+
+
+def scenario_drive(peer):
+    robot = Robot(peer, peer.args.cmd_vel)
+    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
+    robot.goal_w.write(pose_msg(8.0, 8.0))
+    time.sleep(0.3)
+    steps = robot.drive((3.0, 3.0), peer.args.steps)
+    # A plan: its first waypoint becomes the subgoal.
+    plan_w = peer.writer("plan", Path, RELIABLE)
+    plan_w.write(Path(header=Header(stamp=stamp(), frame_id="map"),
+                      poses=[pose_msg(2.0, 8.0), pose_msg(8.0, 8.0)]))
+    time.sleep(0.3)
+    plan_steps = robot.drive((3.0, 3.0), 2)
+    return {"steps": steps, "plan_steps": plan_steps}
+
+
+def scenario_services(peer):
+    robot = Robot(peer, peer.args.cmd_vel)
+    set_learning = peer.service("set_learning", SetBoolRequest, SetBoolResponse)
+    save_model = peer.service("save_model", TriggerRequest, TriggerResponse)
+    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
+    robot.goal_w.write(pose_msg(8.0, 8.0))
+    time.sleep(0.3)
+    before = robot.drive((3.0, 3.0), 2)
+    on = peer.call(set_learning, SetBoolRequest(data=True))
+    learning = robot.drive((3.0, 3.0), 5)
+    saved = peer.call(save_model, TriggerRequest())
+    off = peer.call(set_learning, SetBoolRequest(data=False))
+    after = robot.drive((3.0, 3.0), 2)
+    return {
+        "before": before, "learning": learning, "after": after,
+        "on": {"success": on.success, "message": on.message},
+        "saved": {"success": saved.success, "message": saved.message},
+        "off": {"success": off.success, "message": off.message},
+    }
+
+
+def pv(v):
+    if isinstance(v, bool):
+        return ParameterValue(type=1, bool_value=v)
+    if isinstance(v, int):
+        return ParameterValue(type=2, integer_value=v)
+    if isinstance(v, float):
+        return ParameterValue(type=3, double_value=v)
+    if isinstance(v, str):
+        return ParameterValue(type=4, string_value=v)
+    if isinstance(v, list):
+        return ParameterValue(type=8, double_array_value=v)
+    raise ValueError(v)
+
+
+def pv_json(v):
+    return {1: v.bool_value, 2: v.integer_value, 3: v.double_value, 4: v.string_value,
+            8: list(v.double_array_value)}.get(v.type, None), int(v.type)
+
+
+def scenario_params(peer):
+    lst = peer.service("list_parameters", ListParametersRequest, ListParametersResponse)
+    get = peer.service("get_parameters", GetParametersRequest, GetParametersResponse)
+    sets = peer.service("set_parameters", SetParametersRequest, SetParametersResponse)
+    desc = peer.service("describe_parameters", DescribeParametersRequest, DescribeParametersResponse)
+    names = list(peer.call(lst, ListParametersRequest()).result.names)
+    wanted = ["max_speed", "frame_id", "drive", "learning", "seed", "room", "nope"]
+    got = [pv_json(v) for v in peer.call(get, GetParametersRequest(names=wanted)).values]
+    results = peer.call(sets, SetParametersRequest(parameters=[
+        Parameter(name="max_speed", value=pv(0.25)),
+        Parameter(name="max_speed", value=pv(-1.0)),
+        Parameter(name="seed", value=pv(5)),
+        Parameter(name="drive", value=pv("tank")),
+        Parameter(name="drive", value=pv("differential")),
+        Parameter(name="frame_id", value=pv(3)),
+    ])).results
+    after = [pv_json(v) for v in peer.call(get, GetParametersRequest(names=["max_speed", "drive", "seed"])).values]
+    d = peer.call(desc, DescribeParametersRequest(names=["seed", "max_speed"])).values
+    return {
+        "names": names,
+        "got": got,
+        "set": [{"successful": r.successful, "reason": r.reason} for r in results],
+        "after": after,
+        "describe": [{"name": x.name, "type": int(x.type), "read_only": x.read_only,
+                      "description": x.description} for x in d],
+    }
+
+
+def scenario_bad(peer):
+    robot = Robot(peer, peer.args.cmd_vel)
+    rosout = DataReader(peer.dp, peer.topic("rt/rosout", Log), qos=LATCHED)
+    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
+    robot.goal_w.write(pose_msg(8.0, 8.0))
+    time.sleep(0.3)
+    good = robot.drive((3.0, 3.0), 1)
+    bad = [
+        ("pose", lambda: robot.pose_w.write(pose_msg(float("nan"), 3.0))),
+        ("pose", lambda: robot.pose_w.write(pose_msg(3.0, float("inf")))),
+        ("pose", lambda: robot.pose_w.write(pose_msg(3.0, 3.0, frame="odom"))),
+        ("goal_pose", lambda: robot.goal_w.write(pose_msg(1.0, 1.0, frame=""))),
+        ("obstacles", lambda: robot.obst_w.write(obstacles_msg([(5.0, 5.0, -1.0)]))),
+        ("obstacles", lambda: robot.obst_w.write(obstacles_msg([(5.0, 5.0, 0.0)]))),
+        ("obstacles", lambda: robot.obst_w.write(obstacles_msg([(float("nan"), 5.0, 1.0)]))),
+        ("obstacles", lambda: robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES, frame="base_link"))),
+    ]
+    for _, send in bad:
+        send()
+        time.sleep(1.05)  # past the node's report throttle, so each is reported
+    after = robot.drive((3.0, 3.0), 1)
+    logs = []
+    end = time.monotonic() + 3.0
+    while time.monotonic() < end:
+        for m in rosout.take(N=100):
+            logs.append({"level": int(m.level), "name": m.name, "msg": m.msg})
+        time.sleep(0.05)
+    return {"good": good, "after": after, "logs": logs}
+
+
+def scenario_graph(peer):
+    info = DataReader(peer.dp, peer.topic("ros_discovery_info", ParticipantEntitiesInfo), qos=LATCHED)
+    nodes = []
+    end = time.monotonic() + TIMEOUT
+    while time.monotonic() < end and not nodes:
+        for p in info.take(N=50):
+            for n in p.node_entities_info_seq:
+                nodes.append({"namespace": n.node_namespace, "name": n.node_name,
+                              "readers": len(n.reader_gid_seq), "writers": len(n.writer_gid_seq)})
+        time.sleep(0.05)
+    return {"nodes": nodes}
+
+
+def scenario_watch(peer):
+    """Prints {"ready": true} once matched, then collects cmd_vel and step until the node's
+    writers go away (the node exited) or TIMEOUT."""
+    twists = peer.reader(peer.args.cmd_vel, Twist)
+    steps = peer.reader("step", StepCommand)
+    print(json.dumps({"ready": True}), flush=True)
+    got_t, got_s = [], []
+    end = time.monotonic() + TIMEOUT
+    while time.monotonic() < end:
+        got_t += [twist_json(t) for t in twists.take(N=50) if isinstance(t, Twist)]
+        got_s += [step_json(s) for s in steps.take(N=50) if isinstance(s, StepCommand)]
+        if not twists.get_matched_publications() and not steps.get_matched_publications():
+            break
+        time.sleep(0.01)
+    return {"twists": got_t, "steps": got_s}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scenario")
+    ap.add_argument("--ns", default="/")
+    ap.add_argument("--node", default="reflex_nav")
+    ap.add_argument("--cmd-vel", default="cmd_vel")
+    ap.add_argument("--steps", type=int, default=5)
+    args = ap.parse_args()
+    peer = Peer(args)
+    result = globals()["scenario_" + args.scenario](peer)
+    json.dump(result, sys.stdout)
+    sys.stdout.write("\n")
+
+
+if __name__ == "__main__":
+    main()
