@@ -94,6 +94,8 @@ pub struct PathCriteria {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StrategyConstants {
+    /// The AS-rule version B,E used when none is given on the command line (paper's best: 4,5).
+    pub version: crate::version::Version,
     /// A path ends after this many steps (paper: 500).
     pub max_path_steps: usize,
     /// The deterministic phase ends after this many paths without a qo-path (paper: 500).
@@ -123,6 +125,8 @@ pub struct IncrementalConstants {
     pub enough_experience: usize,
     /// Rounds of "recover the previous starts" allowed after each new start.
     pub max_recovery_rounds: usize,
+    /// Step budget of the learning from one new start (Fig. 5 from it).
+    pub max_start_steps: u64,
     /// Step budget of the whole incremental training.
     pub max_run_steps: u64,
 }
@@ -285,14 +289,14 @@ impl Constants {
             return bad(
                 "learning.critic_hidden_units",
                 l.critic_hidden_units.to_string(),
-                "must be at most 16",
+                "must be at most 8 (MAX_UNITS)",
             );
         }
         if l.hidden_units > MAX_UNITS {
             return bad(
                 "learning.hidden_units",
                 l.hidden_units.to_string(),
-                "must be at most 16",
+                "must be at most 8 (MAX_UNITS)",
             );
         }
         if c.k_qo_length > c.k_acc_length {
@@ -317,4 +321,4 @@ impl Constants {
 }
 
 /// Largest hidden layer the fixed-size networks hold.
-pub const MAX_UNITS: usize = 16;
+pub const MAX_UNITS: usize = 8;

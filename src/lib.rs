@@ -4,6 +4,9 @@
 //!
 //! Read with `shared/SPEC.md` §2: the equation numbers in the docs are the paper's.
 
+// Index loops keep the paper's subscripts (i outputs, j hidden, k inputs) visible.
+#![allow(clippy::needless_range_loop)]
+
 pub mod agent;
 pub mod config;
 pub mod critic;
@@ -12,6 +15,7 @@ pub mod geometry;
 pub mod model;
 pub mod network;
 pub mod output;
+pub mod planner;
 pub mod reinforcement;
 pub mod rng;
 pub mod ros;
@@ -19,3 +23,4 @@ pub mod simulator;
 pub mod trainer;
 pub mod version;
 pub mod workspace;
+pub mod world;

@@ -206,6 +206,12 @@ pub struct StartReport {
     pub steps: u64,
     /// The final path-finder produces a qo-path from it (verification, not counted).
     pub qo: bool,
+    /// It produced one right after its own learning and recovery of the previous starts.
+    #[serde(default)]
+    pub learned_qo: bool,
+    /// Learning it cost more previous starts than it gained, so it was undone.
+    #[serde(default)]
+    pub reverted: bool,
     pub length: f64,
     pub min_clearance: f64,
     pub outcome: crate::simulator::Outcome,
@@ -223,6 +229,8 @@ pub struct IncrementalStats {
     pub starts: Vec<StartReport>,
     /// Training starts from which the final path-finder produces qo-paths.
     pub qo_starts: usize,
+    /// Starts after which the path-finder mastered fewer starts and was restored.
+    pub reverted_starts: u32,
     pub budget_exhausted: bool,
 }
 
@@ -249,6 +257,14 @@ pub fn start_criteria(ws: &Workspace, start: Point, c: &Constants) -> PathCriter
 /// steps are not counted (§5.2).
 pub fn verify(agent: &Agent, ws: &Workspace, start: Point) -> PathResult {
     crate::simulator::run_path(agent, ws, start, agent.constants.strategy.max_path_steps)
+}
+
+/// How many of `starts` the deterministic path-finder solves with a qo-path.
+fn count_qo(agent: &Agent, ws: &Workspace, starts: &[Point], c: &Constants) -> usize {
+    starts
+        .iter()
+        .filter(|s| verify(agent, ws, **s).qo(&start_criteria(ws, **s, c)))
+        .count()
 }
 
 /// Progress of a long training, for a progress bar.
@@ -284,7 +300,7 @@ pub fn train_incremental(
         .partition(|s| !ws.obstructed(**s, c.criteria.k_qo_clear));
     let mut learned: Vec<Point> = Vec::new();
     let mut total = RunStats::default();
-    let mut per_start: Vec<(Point, u8, u64)> = Vec::new();
+    let mut per_start: Vec<(Point, u8, u64, bool, bool)> = Vec::new();
     for (phase, starts) in [(1u8, &unobstructed), (2u8, &obstructed)] {
         if phase == 2 {
             stats.phase1_steps = total.steps;
@@ -315,27 +331,26 @@ pub fn train_incremental(
                 start: s,
                 criteria: start_criteria(ws, s, &c),
                 enough_experience: experience,
-                max_steps: budget.saturating_sub(total.steps),
+                max_steps: budget
+                    .saturating_sub(total.steps)
+                    .min(c.incremental.max_start_steps),
             };
-            let t = task(start, &total);
-            let crit = t.criteria;
-            if !verify(&agent, ws, start).qo(&crit) {
-                let snapshot = agent.clone();
+            let snapshot = agent.clone();
+            let qo_before = count_qo(&agent, ws, &learned, &c);
+            if !verify(&agent, ws, start).qo(&start_criteria(ws, start, &c)) {
+                let t = task(start, &total);
                 let run =
                     discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
                 total.absorb(&run);
             }
             learned.push(start);
             progress.steps(total.steps);
-            // Recover the previous starts with deterministic units (§5.2).
+            // Recover the previous starts "using directly deterministic units" (§5.2).
             for _round in 0..c.incremental.max_recovery_rounds {
                 let failing: Vec<Point> = learned
                     .iter()
                     .copied()
-                    .filter(|s| {
-                        let cr = start_criteria(ws, *s, &c);
-                        !verify(&agent, ws, *s).qo(&cr)
-                    })
+                    .filter(|s| !verify(&agent, ws, *s).qo(&start_criteria(ws, *s, &c)))
                     .collect();
                 if failing.is_empty() || total.steps >= budget {
                     break;
@@ -344,26 +359,20 @@ pub fn train_incremental(
                 for s in failing {
                     let t = task(s, &total);
                     let mut run = RunStats::default();
-                    if !deterministic_phase(&mut agent, ws, &t, &mut run, rng) {
-                        let snapshot = agent.clone();
-                        let t = task(s, &total);
-                        let more = discover_stable_qo_path(
-                            &mut agent,
-                            ws,
-                            &Task {
-                                max_steps: t.max_steps.saturating_sub(run.steps),
-                                ..t
-                            },
-                            Reinit::Restore(&snapshot),
-                            rng,
-                        );
-                        run.absorb(&more);
-                    }
+                    deterministic_phase(&mut agent, ws, &t, &mut run, rng);
                     total.absorb(&run);
                     progress.steps(total.steps);
                 }
             }
-            per_start.push((start, phase, total.steps - before));
+            // Keep a path-finder at least as good as before this start (§4.2's remedy for
+            // bad states): if the starts it masters dropped, go back to the snapshot.
+            let learned_qo = verify(&agent, ws, start).qo(&start_criteria(ws, start, &c));
+            let reverted = count_qo(&agent, ws, &learned, &c) < qo_before;
+            if reverted {
+                agent = snapshot;
+                stats.reverted_starts += 1;
+            }
+            per_start.push((start, phase, total.steps - before, learned_qo, reverted));
             if total.steps >= budget {
                 stats.budget_exhausted = true;
             }
@@ -374,7 +383,7 @@ pub fn train_incremental(
     }
     stats.total_steps = total.steps;
     stats.reinitialisations = total.reinitialisations;
-    for (start, phase, steps) in per_start {
+    for (start, phase, steps, learned_qo, reverted) in per_start {
         let crit = start_criteria(ws, start, &c);
         let p = verify(&agent, ws, start);
         stats.starts.push(StartReport {
@@ -383,6 +392,8 @@ pub fn train_incremental(
             phase,
             steps,
             qo: p.qo(&crit),
+            learned_qo,
+            reverted,
             length: p.length,
             min_clearance: p.min_clearance,
             outcome: p.outcome,
