@@ -208,13 +208,8 @@ fn check_params(out: &Value, max_speed: f64) {
 #[test]
 fn parameters_over_the_cyclone_mapping() {
     let dir = tempfile::tempdir().unwrap();
-    let model_path = trained_model(dir.path());
-    let node = NodeProc::start(
-        63,
-        dir.path(),
-        &["-p", &format!("model_path:={}", model_path.display())],
-        &[],
-    );
+    // The shipped model: model_path left at its default.
+    let node = NodeProc::start(63, dir.path(), &[], &[]);
     check_params(&node.peer("params", &[]), 0.5);
 }
 
@@ -246,13 +241,8 @@ fn params_file_and_a_forced_cyclonedds_mapping() {
 #[test]
 fn bad_messages_are_rejected_with_reasons_on_rosout_and_the_node_survives() {
     let dir = tempfile::tempdir().unwrap();
-    let model_path = trained_model(dir.path());
-    let mut node = NodeProc::start(
-        65,
-        dir.path(),
-        &["-p", &format!("model_path:={}", model_path.display())],
-        &[],
-    );
+    // The shipped model: model_path left at its default.
+    let mut node = NodeProc::start(65, dir.path(), &[], &[]);
     let out = node.peer("bad", &[]);
     assert_eq!(out["good"][0]["mode"], 0);
     assert_eq!(

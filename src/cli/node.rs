@@ -3,12 +3,13 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use reflex_nav::model::Model;
+use reflex_nav::model::{Model, SHIPPED_MODEL};
 use reflex_nav::ros::dds::{self, NodeSetup};
 use reflex_nav::ros::node_logic::NodeLogic;
 use reflex_nav::ros::params::NodeParams;
 use reflex_nav::ros::ros_args::{self, Names};
 use ros2_client::log::LogLevel;
+use std::path::Path;
 use std::process::ExitCode;
 
 /// Default node name (SPEC §1).
@@ -67,10 +68,22 @@ pub fn domain_id() -> Result<u16> {
     }
 }
 
+/// The shipped model, built in, for a `model_path` left at its default when the node runs
+/// outside the repository.
+const SHIPPED_MODEL_TEXT: &str = include_str!("../../config/models/paper.yaml");
+
+fn load_model(path: &Path) -> Result<Model> {
+    if path == Path::new(SHIPPED_MODEL) && !path.exists() {
+        return Model::from_yaml_str(SHIPPED_MODEL_TEXT, path)
+            .context("the built-in shipped model");
+    }
+    Model::load(path).context("loading model_path")
+}
+
 pub fn main(a: NodeArgs) -> Result<ExitCode> {
     let (names, params, log_level) = configure(&a.ros_args)?;
     let domain_id = domain_id()?;
-    let model = Model::load(&params.model_path).context("loading model_path")?;
+    let model = load_model(&params.model_path)?;
     let logic = NodeLogic::new(params, model);
     let (tx, rx) = smol::channel::bounded::<()>(1);
     ctrlc::set_handler(move || {

@@ -606,3 +606,51 @@ pub fn run(
     node.stop_spinner();
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn auto_mapping_follows_rmw_implementation() {
+        assert_eq!(
+            mappings_for(MappingChoice::Auto, Some("rmw_cyclonedds_cpp")),
+            Mappings::Cyclone
+        );
+        assert_eq!(
+            mappings_for(MappingChoice::Auto, Some("rmw_fastrtps_cpp")),
+            Mappings::Enhanced
+        );
+        assert_eq!(
+            mappings_for(MappingChoice::Auto, Some("rmw_fastrtps_dynamic_cpp")),
+            Mappings::Enhanced
+        );
+        assert_eq!(mappings_for(MappingChoice::Auto, None), Mappings::Both);
+        assert_eq!(
+            mappings_for(MappingChoice::CycloneDds, Some("rmw_fastrtps_cpp")),
+            Mappings::Cyclone
+        );
+    }
+
+    #[test]
+    fn parameter_values_round_trip_through_the_wire_type() {
+        for v in [
+            ParamValue::Bool(true),
+            ParamValue::Integer(-3),
+            ParamValue::Double(0.25),
+            ParamValue::String("map".into()),
+            ParamValue::DoubleArray(vec![0.0, 1.5]),
+        ] {
+            let raw = to_raw(&v);
+            assert_eq!(raw.ptype, v.type_id());
+            assert_eq!(from_raw(&raw), Ok(v));
+        }
+        let ints = to_raw_int_array(&[1, 2]);
+        assert_eq!(from_raw(&ints), Ok(ParamValue::DoubleArray(vec![1.0, 2.0])));
+        assert!(from_raw(&rparams::ParameterValue::NotSet.into()).is_err());
+    }
+
+    fn to_raw_int_array(a: &[i64]) -> raw::ParameterValue {
+        rparams::ParameterValue::IntegerArray(a.to_vec()).into()
+    }
+}
