@@ -20,6 +20,7 @@ pub mod output;
 pub mod planner;
 pub mod reinforcement;
 pub mod rng;
+pub mod ros;
 pub mod simulator;
 pub mod trainer;
 pub mod version;

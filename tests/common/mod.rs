@@ -1,6 +1,7 @@
 //! Shared test helpers.
 #![allow(dead_code)]
 
+pub mod node_proc;
 pub mod pyenv;
 pub mod test_msgs;
 

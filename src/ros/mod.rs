@@ -1,0 +1,13 @@
+//! The ROS 2 side of reflex-nav: messages, their schemas, the node's pure logic and its
+//! DDS task. Only `ros::dds` talks to ros2-client; everything else is plain data and
+//! functions, testable without a network.
+
+pub mod adapters;
+pub mod dds;
+pub mod dual_service;
+pub mod messages;
+pub mod msg_def;
+pub mod node_logic;
+pub mod params;
+pub mod ros_args;
+pub mod schema;
