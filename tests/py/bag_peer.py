@@ -34,14 +34,15 @@ def plain(v):
     if isinstance(v, dict):
         return {k: plain(x) for k, x in v.items()}
     if dataclasses.is_dataclass(v):
+        # ROS 2 field names start with a lower-case letter; constants (MODE_...) do not.
         return {
             f.name: plain(getattr(v, f.name))
             for f in dataclasses.fields(v)
-            if not f.name.startswith("_")
+            if f.name[0].islower()
         }
     slots = getattr(type(v), "__slots__", None)
     if slots:
-        return {s: plain(getattr(v, s)) for s in slots if not s.startswith("_")}
+        return {s: plain(getattr(v, s)) for s in slots if s[0].islower()}
     raise TypeError(f"cannot make {type(v)!r} plain")
 
 
