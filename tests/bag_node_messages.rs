@@ -49,7 +49,7 @@ fn point(i: u32, k: f64) -> Point {
     }
 }
 
-/// Adds the topic and returns a closure-free writer of one message.
+/// What was logged, in order, to compare with what the peers decode.
 struct Logged {
     expected: Vec<(String, String, u64, Value)>,
 }
