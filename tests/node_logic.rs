@@ -187,6 +187,26 @@ fn stale_pose_missing_obstacles_and_missing_pose_stop_the_robot() {
 }
 
 #[test]
+fn a_hold_without_new_poses_is_repeated_once_per_second_not_at_the_control_rate() {
+    let mut n = ready(NodeParams::default());
+    step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
+    let first = n.tick(0.6).expect("stale pose: stop");
+    assert_eq!(first.step.mode, StepCommand::MODE_STOPPED);
+    for i in 1..20 {
+        assert_eq!(n.tick(0.6 + 0.05 * i as f64), None, "tick {i}");
+    }
+    assert_eq!(
+        n.tick(1.6).expect("repeated").step.mode,
+        StepCommand::MODE_STOPPED
+    );
+    // A new pose is always answered.
+    assert_eq!(
+        step_at(&mut n, 3.0, 3.0, 0.0, 1.65).step.mode,
+        StepCommand::MODE_DETERMINISTIC
+    );
+}
+
+#[test]
 fn obstacles_are_optional_when_not_required_and_can_expire() {
     let mut n = node(NodeParams {
         require_obstacles: false,

@@ -24,6 +24,10 @@ use std::path::PathBuf;
 /// Shortest interval between two reports of rejected messages on one topic (s).
 pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
 
+/// While the robot is held (stopped, goal reached) and no new pose comes in, the same
+/// hold is repeated at most this often (s), not at the full control rate.
+pub const HOLD_REPEAT_PERIOD_S: f64 = 1.0;
+
 /// What one tick publishes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Output {
@@ -98,6 +102,8 @@ pub struct NodeLogic {
     pose_seq: u64,
     used_pose_seq: u64,
     last_output_at: Option<f64>,
+    /// The last hold published: (mode, reason without numbers, pose_seq, time).
+    last_hold: Option<(u8, String, u64, f64)>,
     previous: Option<Previous>,
     /// Set by a collision while learning; cleared by a new goal.
     halted: Option<String>,
@@ -129,6 +135,7 @@ impl NodeLogic {
             pose_seq: 0,
             used_pose_seq: 0,
             last_output_at: None,
+            last_hold: None,
             previous: None,
             halted: None,
             goal_reached: false,
@@ -314,7 +321,28 @@ impl NodeLogic {
         {
             return None;
         }
+        let seq = self.pose_seq;
         let out = self.decide_output(now)?;
+        let mode = out.step.mode;
+        if mode == StepCommand::MODE_STOPPED || mode == StepCommand::MODE_GOAL_REACHED {
+            let cause: String = out
+                .step
+                .reason
+                .chars()
+                .filter(|c| !c.is_ascii_digit() && *c != '.')
+                .collect();
+            if let Some((m, c, s, t)) = &self.last_hold
+                && *m == mode
+                && *c == cause
+                && *s == seq
+                && now - t < HOLD_REPEAT_PERIOD_S
+            {
+                return None;
+            }
+            self.last_hold = Some((mode, cause, seq, now));
+        } else {
+            self.last_hold = None;
+        }
         self.last_output_at = Some(now);
         Some(out)
     }

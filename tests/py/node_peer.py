@@ -623,6 +623,60 @@ def scenario_watch(peer):
     return {"twists": got_t, "steps": got_s}
 
 
+def scenario_latency(peer):
+    """Pose -> step latency: poses at --rate Hz with --obstacles obstacles; the receive time
+    is taken in a DDS listener callback, the send time just before the write."""
+    import threading
+    from cyclonedds.core import Listener
+
+    n_obs = peer.args.obstacles
+    obs = list(PAPER_OBSTACLES)
+    i = 0
+    while len(obs) < n_obs:
+        x, y = 0.25 + 0.3 * (i % 32), 0.25 + 0.3 * (i // 32)
+        i += 1
+        if math.hypot(x - 3.0, y - 3.0) > 1.0:
+            obs.append((x, y, 0.05))
+    obs = obs[:n_obs]
+    received = {}
+    signals = []
+    lock = threading.Lock()
+
+    def on_data(reader):
+        t = time.perf_counter_ns()
+        for s in reader.take(N=100):
+            if isinstance(s, StepCommand):
+                with lock:
+                    received.setdefault((s.header.stamp.sec, s.header.stamp.nanosec), t)
+                    if not signals and s.header.stamp.sec == 7:
+                        signals.extend(s.signals)
+
+    steps = DataReader(peer.dp, peer.topic("rt/step", StepCommand), qos=RELIABLE, listener=Listener(on_data_available=on_data))
+    wait_until(lambda: len(steps.get_matched_publications()) > 0, "a writer of step")
+    goal_w = peer.writer("goal_pose", PoseStamped, RELIABLE)
+    pose_w = peer.writer("pose", PoseStamped, RELIABLE)
+    obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
+    obst_w.write(obstacles_msg(obs))
+    goal_w.write(pose_msg(8.0, 8.0))
+    time.sleep(1.0)
+    print(json.dumps({"ready": True}), flush=True)
+    sent = {}
+    period = 1.0 / peer.args.rate
+    start = time.perf_counter()
+    for k in range(peer.args.poses):
+        target = start + k * period
+        while time.perf_counter() < target:
+            time.sleep(min(0.001, max(0.0, target - time.perf_counter())))
+        msg = pose_msg(3.0, 3.0)
+        msg.header.stamp = Time(sec=7, nanosec=k)
+        sent[(7, k)] = time.perf_counter_ns()
+        pose_w.write(msg)
+    time.sleep(0.5)
+    with lock:
+        lat = sorted((received[key] - t) / 1e6 for key, t in sent.items() if key in received)
+    return {"obstacles": n_obs, "sent": len(sent), "received": len(lat), "latencies_ms": lat, "signals": signals}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("scenario")
@@ -630,6 +684,9 @@ def main():
     ap.add_argument("--node", default="reflex_nav")
     ap.add_argument("--cmd-vel", default="cmd_vel")
     ap.add_argument("--steps", type=int, default=5)
+    ap.add_argument("--obstacles", type=int, default=3)
+    ap.add_argument("--poses", type=int, default=1000)
+    ap.add_argument("--rate", type=float, default=100.0)
     args = ap.parse_args()
     peer = Peer(args)
     result = globals()["scenario_" + args.scenario](peer)

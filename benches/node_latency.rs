@@ -1,0 +1,168 @@
+//! End-to-end latency of `reflex-nav node` over loopback DDS (issue 4, item 10): from a
+//! `pose` message to the `step` it causes, p50 / p99 / max, at 100 Hz input with 3 and 1,000
+//! obstacles; and the node process's CPU and resident memory, idle and busy.
+//!
+//! The peer is Eclipse Cyclone DDS through its Python binding (tests/py/node_peer.py
+//! `latency`, in the test venv): the send time is taken just before the write, the receive
+//! time in a DDS listener callback, so the numbers include the Python peer's own overhead
+//! and are an upper bound on the node's. Run: `cargo bench --bench node_latency` (~40 s).
+
+#[path = "../tests/common/pyenv.rs"]
+mod pyenv;
+
+use std::io::BufRead;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const DOMAIN: u16 = 97;
+
+/// (user + system CPU seconds, resident kB) of a process, from /proc.
+fn proc_usage(pid: u32) -> (f64, u64) {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
+    let after = stat.rsplit_once(')').map(|(_, r)| r).unwrap_or("");
+    let f: Vec<&str> = after.split_whitespace().collect();
+    let ticks: f64 = f.get(11).and_then(|u| u.parse::<f64>().ok()).unwrap_or(0.0)
+        + f.get(12).and_then(|s| s.parse::<f64>().ok()).unwrap_or(0.0);
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    let rss = status
+        .lines()
+        .find(|l| l.starts_with("VmRSS:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    (ticks / clock_ticks(), rss)
+}
+
+fn clock_ticks() -> f64 {
+    Command::new("getconf")
+        .arg("CLK_TCK")
+        .output()
+        .ok()
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or(100.0)
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    sorted[((sorted.len() as f64 - 1.0) * p).round() as usize]
+}
+
+fn main() {
+    let python = pyenv::python();
+    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/node_peer.py");
+    let mut node = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "node",
+            "--ros-args",
+            "-p",
+            "control_rate_hz:=1000.0",
+            "-p",
+            "pose_timeout_s:=5.0",
+            "-p",
+            "stuck_timeout_s:=0.0",
+            "--log-level",
+            "warn",
+        ])
+        .env("ROS_DOMAIN_ID", DOMAIN.to_string())
+        .stdin(Stdio::null())
+        .spawn()
+        .expect("start the node");
+    let pid = node.id();
+    std::thread::sleep(Duration::from_secs(2));
+    let (c0, _) = proc_usage(pid);
+    std::thread::sleep(Duration::from_secs(3));
+    let (c1, rss_idle) = proc_usage(pid);
+    let idle_cpu = 100.0 * (c1 - c0) / 3.0;
+
+    let mut rows = Vec::new();
+    for n in [3usize, 1000] {
+        let mut peer = Command::new(&python)
+            .arg(&script)
+            .args([
+                "latency",
+                "--obstacles",
+                &n.to_string(),
+                "--poses",
+                "1000",
+                "--rate",
+                "100",
+            ])
+            .env("ROS_DOMAIN_ID", DOMAIN.to_string())
+            .stdout(Stdio::piped())
+            .spawn()
+            .expect("start the peer");
+        let mut lines = std::io::BufReader::new(peer.stdout.take().expect("stdout")).lines();
+        let ready = lines.next().expect("ready line").expect("read");
+        assert!(ready.contains("ready"), "{ready}");
+        let (cpu0, _) = proc_usage(pid);
+        let t0 = Instant::now();
+        let mut rss_max = 0;
+        let result = loop {
+            // Sample RSS while the peer runs; its last line is the result.
+            rss_max = rss_max.max(proc_usage(pid).1);
+            if let Ok(Some(_)) = peer.try_wait() {
+                break lines.next().expect("result line").expect("read");
+            }
+            std::thread::sleep(Duration::from_millis(200));
+        };
+        let (cpu1, _) = proc_usage(pid);
+        let busy_cpu = 100.0 * (cpu1 - cpu0) / t0.elapsed().as_secs_f64();
+        let v: serde_json::Value = serde_json::from_str(&result).expect("peer JSON");
+        let mut lat: Vec<f64> = v["latencies_ms"]
+            .as_array()
+            .expect("latencies")
+            .iter()
+            .filter_map(|x| x.as_f64())
+            .collect();
+        lat.sort_by(f64::total_cmp);
+        rows.push(serde_json::json!({
+            "obstacles": n,
+            "sent": v["sent"],
+            "received": lat.len(),
+            "p50_ms": percentile(&lat, 0.5),
+            "p99_ms": percentile(&lat, 0.99),
+            "max_ms": lat.last().copied().unwrap_or(f64::NAN),
+            "busy_cpu_percent": busy_cpu,
+            "busy_rss_kb": rss_max,
+            "signals": v["signals"],
+        }));
+    }
+    let _ = Command::new("kill")
+        .arg("-TERM")
+        .arg(pid.to_string())
+        .status();
+    let _ = node.wait();
+
+    println!(
+        "reflex-nav node: pose -> step over loopback DDS, 100 Hz input, 1000 poses per row (Cyclone DDS Python peer)"
+    );
+    println!(
+        "| obstacles | received/sent | p50 ms | p99 ms | max ms | node CPU % | node RSS MiB |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- |");
+    for r in &rows {
+        println!(
+            "| {} | {}/{} | {:.3} | {:.3} | {:.3} | {:.1} | {:.1} |",
+            r["obstacles"],
+            r["received"],
+            r["sent"],
+            r["p50_ms"].as_f64().unwrap_or(f64::NAN),
+            r["p99_ms"].as_f64().unwrap_or(f64::NAN),
+            r["max_ms"].as_f64().unwrap_or(f64::NAN),
+            r["busy_cpu_percent"].as_f64().unwrap_or(f64::NAN),
+            r["busy_rss_kb"].as_f64().unwrap_or(f64::NAN) / 1024.0
+        );
+    }
+    println!(
+        "| idle | - | - | - | - | {idle_cpu:.1} | {:.1} |",
+        rss_idle as f64 / 1024.0
+    );
+    println!(
+        "{}",
+        serde_json::json!({"rows": rows, "idle_cpu_percent": idle_cpu, "idle_rss_kb": rss_idle})
+    );
+}
