@@ -150,6 +150,16 @@ fn set_learning_and_save_model_over_the_cyclone_mapping() {
         "{}",
         out["off"]
     );
+    // One learning event per learning step seen through, on ~/learning_events.
+    let events = out["events"].as_array().unwrap();
+    assert_eq!(events.len(), 4, "{events:?}");
+    for (i, e) in events.iter().enumerate() {
+        assert_eq!(e["step_index"], i as u64 + 1);
+        assert_eq!(e["start"], out["learning"][i]["sent"]);
+        assert_eq!(e["end"], out["learning"][i + 1]["sent"]);
+        assert_eq!(e["reinforcement"], out["learning"][i + 1]["reinforcement"]);
+        assert!(f(&e["sigma"]) > 0.0);
+    }
     let saved = Model::load(&saved_path).expect("the saved model loads");
     let original = Model::load(&model_path).unwrap();
     assert_ne!(

@@ -5,8 +5,8 @@
 
 use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost};
 use super::messages::{
-    CircleObstacleArray, Header, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest,
-    StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
+    CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
+    SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
 };
 use super::node_logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
@@ -158,6 +158,7 @@ enum CmdVel {
 struct Outputs {
     step: Publisher<StepCommand>,
     cmd_vel: CmdVel,
+    learning_events: Publisher<LearningEvent>,
 }
 
 impl Outputs {
@@ -180,6 +181,11 @@ impl Outputs {
         }
         if let Err(e) = self.step.publish(out.step) {
             log.warn(&format!("cannot publish step: {e}"));
+        }
+        if let Some(ev) = out.learning
+            && let Err(e) = self.learning_events.publish(ev)
+        {
+            log.warn(&format!("cannot publish a learning event: {e}"));
         }
     }
 }
@@ -407,6 +413,12 @@ pub fn run(
                 reliable(10),
             )?)
         },
+        learning_events: advertise::<LearningEvent>(
+            &mut node,
+            names,
+            "~/learning_events",
+            reliable(10),
+        )?,
     };
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());

@@ -253,7 +253,7 @@ pub const SPECS: &[ParamSpec] = &[
     },
     ParamSpec {
         name: "log_path",
-        description: "MCAP log of inputs and steps (empty: none)",
+        description: "MCAP log of inputs and steps (empty: none; not available in this build)",
         read_only: true,
         constraints: "a writable path or empty",
     },
@@ -528,11 +528,15 @@ impl NodeParams {
             "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, double()?)?,
             "log_path" => {
                 let s = string()?;
-                next.log_path = if s.is_empty() {
-                    None
-                } else {
-                    Some(PathBuf::from(s))
-                };
+                if !s.is_empty() {
+                    // Refused rather than ignored: the node's MCAP log needs the bag writer
+                    // (`reflex_nav::bag`), which this build does not wire in yet. Record
+                    // `step` and `~/learning_events` with `ros2 bag record` meanwhile.
+                    return Err(invalid(
+                        "MCAP logging from the node is not available in this build".into(),
+                    ));
+                }
+                next.log_path = None;
             }
             "room" => {
                 let v = match value {

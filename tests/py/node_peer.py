@@ -133,6 +133,24 @@ class StepCommand(IdlStruct, typename="reflex_nav_msgs::msg::dds_::StepCommand_"
 
 @dataclass
 @annotate.final
+class LearningEvent(IdlStruct, typename="reflex_nav_msgs::msg::dds_::LearningEvent_"):
+    header: Header = field(default_factory=Header)
+    step_index: uint64 = 0
+    start: Point = field(default_factory=Point)
+    end: Point = field(default_factory=Point)
+    signals: array[float64, 5] = field(default_factory=lambda: [0.0] * 5)
+    output: array[float64, 2] = field(default_factory=lambda: [0.0] * 2)
+    reinforcement: float64 = 0.0
+    prediction: float64 = 0.0
+    heuristic_reinforcement: float64 = 0.0
+    sigma: float64 = 0.0
+    clearance: float64 = 0.0
+    collision: bool = False
+    goal_reached: bool = False
+
+
+@dataclass
+@annotate.final
 class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
     stamp: Time = field(default_factory=Time)
     level: uint8 = 0
@@ -497,6 +515,8 @@ def scenario_drive(peer):
 
 def scenario_services(peer):
     robot = Robot(peer, peer.args.cmd_vel)
+    events = DataReader(peer.dp, peer.topic("rt" + peer.node_fq + "/learning_events", LearningEvent), qos=RELIABLE)
+    wait_until(lambda: len(events.get_matched_publications()) > 0, "a writer of learning_events")
     set_learning = peer.service("set_learning", SetBoolRequest, SetBoolResponse)
     save_model = peer.service("save_model", TriggerRequest, TriggerResponse)
     robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
@@ -508,7 +528,12 @@ def scenario_services(peer):
     saved = peer.call(save_model, TriggerRequest())
     off = peer.call(set_learning, SetBoolRequest(data=False))
     after = robot.drive((3.0, 3.0), 2)
+    time.sleep(0.2)
+    evs = [{"step_index": int(e.step_index), "start": [e.start.x, e.start.y], "end": [e.end.x, e.end.y],
+            "reinforcement": e.reinforcement, "sigma": e.sigma, "collision": e.collision}
+           for e in events.take(N=100) if isinstance(e, LearningEvent)]
     return {
+        "events": evs,
         "before": before, "learning": learning, "after": after,
         "on": {"success": on.success, "message": on.message},
         "saved": {"success": saved.success, "message": saved.message},
