@@ -280,6 +280,7 @@ fn bad_messages_are_rejected_with_reasons_on_rosout_and_the_node_survives() {
         "on `obstacles`: obstacle 0: radius 0 must be > 0",
         "on `obstacles`: obstacle 0 center is not finite",
         "on `obstacles`: frame `base_link` is not the node's frame `map`",
+        "on `pose`: cannot decode the message",
     ] {
         assert!(has(want), "rosout lacks {want:?}: {logs:#?}");
     }

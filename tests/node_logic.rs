@@ -295,6 +295,41 @@ fn bad_messages_are_rejected_counted_and_the_last_good_state_kept() {
 }
 
 #[test]
+fn extreme_but_finite_inputs_never_produce_a_non_finite_command() {
+    let mut n = ready(NodeParams::default());
+    for (i, obs) in [
+        vec![(3.0, 3.5, 1e300)],
+        vec![(3.0, 3.0, 0.5)],
+        vec![(1e300, -1e300, 1.0)],
+        vec![(3.0 + 1e-300, 3.0, 1e-300)],
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        n.on_obstacles(&obstacles(&obs), i as f64).unwrap();
+        let out = step_at(&mut n, 3.0, 3.0, 0.0, i as f64);
+        let t = out.twist;
+        assert!(
+            [t.linear.x, t.linear.y, t.angular.z]
+                .iter()
+                .all(|v| v.is_finite()),
+            "{obs:?}: {t:?}"
+        );
+        assert!(
+            out.step.signals.iter().all(|v| v.is_finite())
+                || out.step.mode == StepCommand::MODE_STOPPED
+        );
+        if out.step.mode == StepCommand::MODE_STOPPED {
+            assert_eq!(t, Twist::default());
+        }
+    }
+    let far = step_at(&mut n, 1e300, -1e300, 0.0, 10.0);
+    assert!(far.twist.linear.x.is_finite() && far.twist.linear.y.is_finite());
+    let r = n.on_unreadable("pose", "truncated".into(), 11.0);
+    assert_eq!(r.error, InputError::Unreadable("truncated".into()));
+}
+
+#[test]
 fn goal_reached_gives_a_zero_twist_until_a_new_goal() {
     let mut n = ready(NodeParams::default());
     let out = step_at(&mut n, 7.99, 8.0, 0.0, 0.0);

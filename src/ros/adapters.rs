@@ -27,6 +27,8 @@ pub enum InputError {
     BadRadius { index: usize, radius: String },
     #[error("plan has no poses")]
     EmptyPlan,
+    #[error("cannot decode the message: {0}")]
+    Unreadable(String),
 }
 
 /// Checks that `header` is in `frame` (a leading `/` is ignored on both, as tf2 does).

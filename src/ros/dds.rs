@@ -366,6 +366,34 @@ fn bad_request<T>(server: &str, r: Incoming<T>, log: &Logger) -> Option<(T, Repl
     }
 }
 
+/// One tick, with a last line of defence: should the core ever panic on some input, the
+/// robot is stopped and the node stays up (the input checks are meant to make this
+/// unreachable).
+fn guarded_tick(logic: &mut NodeLogic, log: &Logger) -> Option<Output> {
+    let now = now_s();
+    let before = logic.clone();
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| logic.tick(now))) {
+        Ok(out) => out,
+        Err(_) => {
+            *logic = before;
+            let reason = "internal error computing the step; holding still".to_string();
+            log.log(LogLevel::Error, &reason);
+            let mut step = StepCommand {
+                mode: StepCommand::MODE_STOPPED,
+                reason,
+                ..Default::default()
+            };
+            step.header.frame_id = logic.params().frame_id.clone();
+            step.header.stamp = super::messages::Time::from_secs_f64(now);
+            Some(Output {
+                step,
+                twist: Twist::default(),
+                learning: None,
+            })
+        }
+    }
+}
+
 /// Runs the node until `shutdown` yields; then publishes a zero twist and returns.
 pub fn run(
     setup: NodeSetup,
@@ -483,32 +511,32 @@ pub fn run(
                         Ok(()) => log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y)),
                         Err(r) => rejected(r, &log),
                     },
-                    Err(e) => log.warn(&format!("unreadable goal_pose message: {e}")),
+                    Err(e) => rejected(logic.on_unreadable("goal_pose", e.to_string(), now_s()), &log),
                 },
                 m = plan_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_plan(&msg, now_s()) {
                         Ok(()) => log.info(&format!("new plan of {} waypoints", msg.poses.len())),
                         Err(r) => rejected(r, &log),
                     },
-                    Err(e) => log.warn(&format!("unreadable plan message: {e}")),
+                    Err(e) => rejected(logic.on_unreadable("plan", e.to_string(), now_s()), &log),
                 },
                 m = pose_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_pose(&msg, now_s()) {
                         Ok(()) => ticked = true,
                         Err(r) => rejected(r, &log),
                     },
-                    Err(e) => log.warn(&format!("unreadable pose message: {e}")),
+                    Err(e) => rejected(logic.on_unreadable("pose", e.to_string(), now_s()), &log),
                 },
                 m = odom_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_odom(&msg, now_s()) {
                         Ok(()) => ticked = true,
                         Err(r) => rejected(r, &log),
                     },
-                    Err(e) => log.warn(&format!("unreadable odom message: {e}")),
+                    Err(e) => rejected(logic.on_unreadable("odom", e.to_string(), now_s()), &log),
                 },
                 m = obstacles_s.select_next_some() => match m {
                     Ok((msg, _)) => if let Err(r) = logic.on_obstacles(&msg, now_s()) { rejected(r, &log) },
-                    Err(e) => log.warn(&format!("unreadable obstacles message: {e}")),
+                    Err(e) => rejected(logic.on_unreadable("obstacles", e.to_string(), now_s()), &log),
                 },
                 _ = timer.select_next_some() => ticked = true,
                 r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, &log) {
@@ -585,7 +613,7 @@ pub fn run(
                 },
                 _ = stop => break,
             }
-            if ticked && let Some(out) = logic.tick(now_s()) {
+            if ticked && let Some(out) = guarded_tick(&mut logic, &log) {
                 let base = logic.params().base_frame_id.clone();
                 outputs.publish(out, &base, &log);
             }

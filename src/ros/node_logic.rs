@@ -240,6 +240,11 @@ impl NodeLogic {
         }
     }
 
+    /// A message on `topic` that did not even decode (wrong layout, truncated CDR).
+    pub fn on_unreadable(&mut self, topic: &'static str, error: String, now: f64) -> Rejection {
+        self.reject(topic, InputError::Unreadable(error), now)
+    }
+
     /// `obstacles`: replaces the obstacle set.
     pub fn on_obstacles(
         &mut self,
@@ -524,6 +529,26 @@ impl NodeLogic {
         } else {
             self.agent.decide(robot, subgoal, &obstacles)
         };
+        // Inputs that are finite but extreme (a radius of 1e300) can overflow the encoding;
+        // such a step is never sent.
+        let finite = decision
+            .signals
+            .as_array()
+            .iter()
+            .chain(&decision.output)
+            .all(|v| v.is_finite())
+            && decision
+                .displacement
+                .iter()
+                .chain(decision.target.iter())
+                .all(|v| v.is_finite());
+        if !finite {
+            return Some(self.stopped(
+                now,
+                StepCommand::MODE_STOPPED,
+                "the step is not finite (inputs out of range); holding still".into(),
+            ));
+        }
         self.previous = Some(Previous {
             from: robot,
             goal: subgoal,

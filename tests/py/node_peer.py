@@ -183,6 +183,13 @@ class ParticipantEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::Pa
     node_entities_info_seq: sequence[NodeEntitiesInfo] = field(default_factory=list)
 
 
+@dataclass
+@annotate.final
+class TruncatedPose(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
+    """Right type name, wrong layout: 4 bytes where a PoseStamped needs 60 and more."""
+    sec: int32 = 0
+
+
 # --- services, with the rmw_cyclonedds header (uint64 client id, int64 sequence) in front ---
 
 @dataclass
@@ -608,6 +615,12 @@ def scenario_bad(peer):
     for _, send in bad:
         send()
         time.sleep(1.05)  # past the node's report throttle, so each is reported
+    # A second participant, since one cannot hold two types under one topic name.
+    dp2 = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+    trunc = DataWriter(dp2, Topic(dp2, "rt" + join(peer.ns, "pose"), TruncatedPose), qos=RELIABLE)
+    wait_until(lambda: len(trunc.get_matched_subscriptions()) > 0, "a reader of pose for the truncated message")
+    trunc.write(TruncatedPose(sec=1))
+    time.sleep(1.05)
     after = robot.drive((3.0, 3.0), 1)
     logs = []
     end = time.monotonic() + 3.0
