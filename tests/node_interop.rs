@@ -105,6 +105,48 @@ fn cyclone_peer_gets_the_cores_steps_and_twists_for_goal_pose_obstacles_and_plan
 }
 
 #[test]
+fn differential_drive_from_odometry_with_twist_stamped() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let model = Model::load(&model_path).unwrap();
+    let node = NodeProc::start(
+        69,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            "drive:=differential",
+            "-p",
+            "cmd_vel_stamped:=true",
+        ],
+        &[],
+    );
+    let out = node.peer("drive", &["--odom", "--stamped", "--steps", "3"]);
+    let agent = model.to_agent();
+    for s in out["steps"].as_array().unwrap() {
+        let robot = pt(&s["sent"]);
+        let want = agent.decide(robot, Point::new(8.0, 8.0), &paper_obstacles());
+        close(f(&s["displacement"][0]), want.displacement.x, "dx");
+        close(f(&s["displacement"][1]), want.displacement.y, "dy");
+        // Robot facing +x (identity orientation): turn by the step's heading, drive by its
+        // projection, both per 1/20 s and capped (max_speed 0.5, max_angular_speed 1.5).
+        let alpha = want.displacement.y.atan2(want.displacement.x);
+        let w = (alpha * 20.0).clamp(-1.5, 1.5);
+        let v = (want.displacement.norm() * 20.0 * alpha.cos().max(0.0)).min(0.5);
+        let tw = &s["twist"];
+        close(f(&tw[0]), v, "v");
+        assert_eq!(f(&tw[1]), 0.0);
+        close(f(&tw[5]), w, "omega");
+    }
+    let frames = out["twist_frames"].as_array().unwrap();
+    assert!(
+        !frames.is_empty() && frames.iter().all(|f| f == "base_link"),
+        "{frames:?}"
+    );
+}
+
+#[test]
 fn set_learning_and_save_model_over_the_cyclone_mapping() {
     let dir = tempfile::tempdir().unwrap();
     let model_path = trained_model(dir.path());

@@ -95,6 +95,36 @@ class Twist(IdlStruct, typename="geometry_msgs::msg::dds_::Twist_"):
 
 @dataclass
 @annotate.final
+class TwistStamped(IdlStruct, typename="geometry_msgs::msg::dds_::TwistStamped_"):
+    header: Header = field(default_factory=Header)
+    twist: Twist = field(default_factory=Twist)
+
+
+@dataclass
+@annotate.final
+class PoseWithCovariance(IdlStruct, typename="geometry_msgs::msg::dds_::PoseWithCovariance_"):
+    pose: Pose = field(default_factory=Pose)
+    covariance: array[float64, 36] = field(default_factory=lambda: [0.0] * 36)
+
+
+@dataclass
+@annotate.final
+class TwistWithCovariance(IdlStruct, typename="geometry_msgs::msg::dds_::TwistWithCovariance_"):
+    twist: Twist = field(default_factory=Twist)
+    covariance: array[float64, 36] = field(default_factory=lambda: [0.0] * 36)
+
+
+@dataclass
+@annotate.final
+class Odometry(IdlStruct, typename="nav_msgs::msg::dds_::Odometry_"):
+    header: Header = field(default_factory=Header)
+    child_frame_id: str = ""
+    pose: PoseWithCovariance = field(default_factory=PoseWithCovariance)
+    twist: TwistWithCovariance = field(default_factory=TwistWithCovariance)
+
+
+@dataclass
+@annotate.final
 class Path(IdlStruct, typename="nav_msgs::msg::dds_::Path_"):
     header: Header = field(default_factory=Header)
     poses: sequence[PoseStamped] = field(default_factory=list)
@@ -452,6 +482,8 @@ def step_json(s):
 
 
 def twist_json(t):
+    if isinstance(t, TwistStamped):
+        t = t.twist
     return [t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z]
 
 
@@ -460,15 +492,26 @@ class Robot:
 
     def __init__(self, peer, cmd_vel="cmd_vel"):
         self.peer = peer
+        self.stamped = getattr(peer.args, "stamped", False)
+        self.odom = getattr(peer.args, "odom", False)
         self.steps = peer.reader("step", StepCommand)
-        self.twists = peer.reader(cmd_vel, Twist)
+        self.twists = peer.reader(cmd_vel, TwistStamped if self.stamped else Twist)
         self.goal_w = peer.writer("goal_pose", PoseStamped, RELIABLE)
-        self.pose_w = peer.writer("pose", PoseStamped, RELIABLE)
+        if self.odom:
+            self.odom_w = peer.writer("odom", Odometry, RELIABLE)
+        else:
+            self.pose_w = peer.writer("pose", PoseStamped, RELIABLE)
         self.obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
+        self.twist_frames = []
 
     def exchange(self, pose, want=lambda s: True):
-        """Sends a pose; returns the first step (and its twist) that answers it."""
-        self.pose_w.write(pose)
+        """Sends a pose (or the same as Odometry); returns the first step (and its twist)
+        that answers it."""
+        if self.odom:
+            self.odom_w.write(Odometry(header=pose.header, child_frame_id="base_link",
+                                       pose=PoseWithCovariance(pose=pose.pose)))
+        else:
+            self.pose_w.write(pose)
         end = time.monotonic() + TIMEOUT
         while time.monotonic() < end:
             for s in self.steps.take(N=20):
@@ -483,6 +526,8 @@ class Robot:
                         if got:
                             tw = got[-1]
                         if tw is not None and (not moving or any(twist_json(tw))):
+                            if isinstance(tw, TwistStamped):
+                                self.twist_frames.append(tw.header.frame_id)
                             break
                         time.sleep(0.002)
                     return s, tw
@@ -517,7 +562,7 @@ def scenario_drive(peer):
                       poses=[pose_msg(2.0, 8.0), pose_msg(8.0, 8.0)]))
     time.sleep(0.3)
     plan_steps = robot.drive((3.0, 3.0), 2)
-    return {"steps": steps, "plan_steps": plan_steps}
+    return {"steps": steps, "plan_steps": plan_steps, "twist_frames": robot.twist_frames}
 
 
 def scenario_services(peer):
@@ -723,6 +768,8 @@ def main():
     ap.add_argument("--cmd-vel", default="cmd_vel")
     ap.add_argument("--steps", type=int, default=5)
     ap.add_argument("--obstacles", type=int, default=3)
+    ap.add_argument("--stamped", action="store_true", help="cmd_vel is TwistStamped")
+    ap.add_argument("--odom", action="store_true", help="send poses as nav_msgs/Odometry on odom")
     ap.add_argument("--poses", type=int, default=1000)
     ap.add_argument("--rate", type=float, default=100.0)
     args = ap.parse_args()
