@@ -447,10 +447,16 @@ class Peer:
         req.seq = self.seq
         w.write(req)
         end = time.monotonic() + TIMEOUT
+        resend = time.monotonic() + 2.0
         while time.monotonic() < end:
             for resp in r.take(N=10):
                 if resp.client == self.client_id and resp.seq == self.seq:
                     return resp
+            if time.monotonic() > resend:
+                # The node's side of discovery may not have matched our request writer
+                # when we first wrote (volatile: lost). Write the same request again.
+                w.write(req)
+                resend = time.monotonic() + 2.0
             time.sleep(0.01)
         raise SystemExit(json.dumps({"error": f"no reply to {type(req).__name__}"}))
 
@@ -487,6 +493,28 @@ def twist_json(t):
     return [t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z]
 
 
+def prime(goal_w, obst_w, pose_w, steps, obstacles, goal=(8.0, 8.0)):
+    """Sends goal and obstacles until the node answers a pose with a real step.
+
+    Volatile topics lose what is written before both sides have matched, and the writer's
+    side may match first; so the first goal or obstacles can be lost (ROS2-WIRE.md)."""
+    end = time.monotonic() + TIMEOUT
+    while time.monotonic() < end:
+        obst_w.write(obstacles_msg(obstacles))
+        goal_w.write(pose_msg(*goal))
+        time.sleep(0.1)
+        pose_w.write(pose_msg(3.0, 3.0))
+        until = time.monotonic() + 0.5
+        while time.monotonic() < until:
+            got = [s for s in steps.take(N=50) if isinstance(s, StepCommand)]
+            if any(s.mode != 2 for s in got):
+                time.sleep(0.1)
+                steps.take(N=100)
+                return
+            time.sleep(0.01)
+    raise SystemExit(json.dumps({"error": "the node never stepped for goal, obstacles and pose"}))
+
+
 class Robot:
     """Publishes poses; follows the node's steps (a perfect robot: next pose = step target)."""
 
@@ -503,6 +531,17 @@ class Robot:
             self.pose_w = peer.writer("pose", PoseStamped, RELIABLE)
         self.obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
         self.twist_frames = []
+
+    def prime(self, obstacles=PAPER_OBSTACLES, goal=(8.0, 8.0)):
+        class OdomAsPose:
+            def __init__(self, robot):
+                self.robot = robot
+
+            def write(self, pose):
+                self.robot.odom_w.write(Odometry(header=pose.header, pose=PoseWithCovariance(pose=pose.pose)))
+
+        prime(self.goal_w, self.obst_w, OdomAsPose(self) if self.odom else self.pose_w, self.steps, obstacles, goal)
+        self.twists.take(N=100)
 
     def exchange(self, pose, want=lambda s: True):
         """Sends a pose (or the same as Odometry); returns the first step (and its twist)
@@ -552,15 +591,20 @@ class Robot:
 
 def scenario_drive(peer):
     robot = Robot(peer, peer.args.cmd_vel)
-    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
-    robot.goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(0.3)
+    robot.prime()
     steps = robot.drive((3.0, 3.0), peer.args.steps)
     # A plan: its first waypoint becomes the subgoal.
     plan_w = peer.writer("plan", Path, RELIABLE)
-    plan_w.write(Path(header=Header(stamp=stamp(), frame_id="map"),
-                      poses=[pose_msg(2.0, 8.0), pose_msg(8.0, 8.0)]))
-    time.sleep(0.3)
+    end = time.monotonic() + TIMEOUT
+    while True:
+        plan_w.write(Path(header=Header(stamp=stamp(), frame_id="map"),
+                          poses=[pose_msg(2.0, 8.0), pose_msg(8.0, 8.0)]))
+        time.sleep(0.2)
+        s, _ = robot.exchange(pose_msg(3.0, 3.0))
+        if s.subgoal_count == 2 or time.monotonic() > end:
+            break
+    time.sleep(0.1)
+    robot.steps.take(N=100)
     plan_steps = robot.drive((3.0, 3.0), 2)
     return {"steps": steps, "plan_steps": plan_steps, "twist_frames": robot.twist_frames}
 
@@ -571,9 +615,7 @@ def scenario_services(peer):
     wait_until(lambda: len(events.get_matched_publications()) > 0, "a writer of learning_events")
     set_learning = peer.service("set_learning", SetBoolRequest, SetBoolResponse)
     save_model = peer.service("save_model", TriggerRequest, TriggerResponse)
-    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
-    robot.goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(0.3)
+    robot.prime()
     before = robot.drive((3.0, 3.0), 2)
     on = peer.call(set_learning, SetBoolRequest(data=True))
     learning = robot.drive((3.0, 3.0), 5)
@@ -643,9 +685,7 @@ def scenario_params(peer):
 def scenario_bad(peer):
     robot = Robot(peer, peer.args.cmd_vel)
     rosout = DataReader(peer.dp, peer.topic("rt/rosout", Log), qos=LATCHED)
-    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
-    robot.goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(0.3)
+    robot.prime()
     good = robot.drive((3.0, 3.0), 1)
     bad = [
         ("pose", lambda: robot.pose_w.write(pose_msg(float("nan"), 3.0))),
@@ -739,9 +779,13 @@ def scenario_latency(peer):
     goal_w = peer.writer("goal_pose", PoseStamped, RELIABLE)
     pose_w = peer.writer("pose", PoseStamped, RELIABLE)
     obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
-    obst_w.write(obstacles_msg(obs))
-    goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(1.0)
+    probe = DataReader(peer.dp, peer.topic("rt/step", StepCommand), qos=RELIABLE)
+    wait_until(lambda: len(probe.get_matched_publications()) > 0, "a writer of step")
+    prime(goal_w, obst_w, pose_w, probe, obs)
+    time.sleep(0.5)
+    with lock:
+        received.clear()
+        signals.clear()
     print(json.dumps({"ready": True}), flush=True)
     sent = {}
     period = 1.0 / peer.args.rate
