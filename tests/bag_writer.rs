@@ -1,0 +1,260 @@
+//! Writer behaviour without Python peers: validation, finalisation on drop, determinism,
+//! topics added while logging, reading a bag directory without metadata.yaml.
+
+mod common;
+
+use common::test_msgs::{self, STRING};
+use reflex_nav::bag::metadata_yaml::BagMetadata;
+use reflex_nav::bag::{
+    AddTopicError, BagCreateError, BagDirWriter, BagReader, BagWriter, BagWriterOptions,
+    QosProfile, TopicSpec,
+};
+
+fn spec(topic: &str, type_name: &str) -> TopicSpec {
+    TopicSpec {
+        topic: topic.to_string(),
+        type_name: type_name.to_string(),
+        schema_text: test_msgs::string_def(),
+        offered_qos: vec![QosProfile::reliable(10)],
+    }
+}
+
+#[test]
+fn topics_and_directories_are_validated() {
+    let tmp = tempfile::tempdir().unwrap();
+    let bag = BagWriter::create(&tmp.path().join("v"), BagWriterOptions::default()).unwrap();
+    assert_eq!(
+        bag.add_topic(spec("chatter", STRING)).unwrap_err(),
+        AddTopicError::BadTopic("chatter".into())
+    );
+    for bad in [
+        "std_msgs/String",
+        "std_msgs/srv/String",
+        "std_msgs//String",
+        "a/msg/B-C",
+    ] {
+        assert!(
+            matches!(
+                bag.add_topic(spec("/t", bad)),
+                Err(AddTopicError::BadType { .. })
+            ),
+            "{bad}"
+        );
+    }
+    bag.add_topic(spec("/t", STRING)).unwrap();
+    assert_eq!(
+        bag.add_topic(spec("/t", STRING)).unwrap_err(),
+        AddTopicError::Duplicate("/t".into())
+    );
+    drop(bag);
+    // rosbag2 refuses to write into an existing bag; so do we, naming it.
+    let err = BagWriter::create(&tmp.path().join("v"), BagWriterOptions::default()).unwrap_err();
+    assert!(matches!(err, BagCreateError::Exists { .. }), "{err}");
+    assert!(err.to_string().contains("/v"), "{err}");
+}
+
+#[test]
+fn dropping_the_writer_finalises_the_bag() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("dropped");
+    {
+        let bag = BagWriter::create(&dir, BagWriterOptions::default()).unwrap();
+        let a = bag.add_topic(spec("/a", STRING)).unwrap();
+        for i in 0..1000u64 {
+            assert!(bag.write(&a, i, i, test_msgs::encode_string(&i.to_string())));
+        }
+        // A topic added mid-run, from another thread's sender.
+        let sender = bag.sender();
+        let b = std::thread::spawn(move || {
+            let b = sender.add_topic(spec("/b", STRING)).unwrap();
+            assert!(sender.write(&b, 5000, 5000, test_msgs::encode_string("late")));
+        });
+        b.join().unwrap();
+    }
+    let got = BagReader::open(&dir).unwrap().read_all();
+    assert!(!got.is_partial(), "{:?}", got.damage);
+    assert_eq!(got.messages.len(), 1001);
+    assert_eq!(got.messages[1000].topic.topic, "/b");
+    let m = BagMetadata::load(&dir).unwrap();
+    assert_eq!(m.message_count, 1001);
+    assert_eq!(m.starting_time.nanoseconds_since_epoch, 0);
+    assert_eq!(m.duration.nanoseconds, 5000);
+    assert_eq!(
+        m.custom_data.unwrap()["reflex_nav.dropped_messages"],
+        "0".to_string()
+    );
+}
+
+/// The synchronous writer's files depend only on what is written (no clock in them).
+#[test]
+fn same_messages_make_identical_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let write = |parent: &str| {
+        let options = BagWriterOptions {
+            chunk_bytes: 4096,
+            max_file_bytes: Some(64 * 1024),
+            ..BagWriterOptions::default()
+        };
+        let mut bag = BagDirWriter::create(&tmp.path().join(parent).join("same"), options).unwrap();
+        let t = bag.add_topic(spec("/t", STRING)).unwrap();
+        for i in 0..20_000u64 {
+            let text = format!("{i} {}", i * 7919 % 1013);
+            bag.write(t, i, i, &test_msgs::encode_string(&text))
+                .unwrap();
+        }
+        bag.close().unwrap()
+    };
+    let (one, two) = (write("a"), write("b"));
+    assert!(one.files.len() > 1);
+    assert_eq!(one.files.len(), two.files.len());
+    for (a, b) in one.files.iter().zip(&two.files) {
+        assert!(
+            std::fs::read(a).unwrap() == std::fs::read(b).unwrap(),
+            "{a:?} != {b:?}"
+        );
+    }
+}
+
+#[test]
+fn a_directory_without_metadata_reads_its_files_in_split_order() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("split");
+    let options = BagWriterOptions {
+        chunk_bytes: 1024,
+        max_file_bytes: Some(4 * 1024),
+        ..BagWriterOptions::default()
+    };
+    let mut bag = BagDirWriter::create(&dir, options).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    for i in 0..3000u64 {
+        let text = format!("{i:05} {}", i * 2654435761 % 100_003);
+        bag.write(t, i, i, &test_msgs::encode_string(&text))
+            .unwrap();
+    }
+    let summary = bag.close().unwrap();
+    assert!(summary.files.len() > 10, "{} files", summary.files.len());
+    // Pointing at metadata.yaml opens its bag.
+    let via_yaml = BagReader::open(&dir.join("metadata.yaml")).unwrap();
+    assert_eq!(via_yaml.files(), summary.files.as_slice());
+    assert_eq!(via_yaml.metadata().unwrap().message_count, 3000);
+    // A split file gone: the others read, the gap is reported by name, and metadata.yaml
+    // no longer agrees.
+    let gone = summary.files[3].clone();
+    let saved = std::fs::read(&gone).unwrap();
+    std::fs::remove_file(&gone).unwrap();
+    let partial = BagReader::open(&dir).unwrap().read_all();
+    assert_eq!(partial.damage.len(), 1);
+    assert_eq!(partial.damage[0].file, gone);
+    assert!(
+        partial.damage[0].to_string().contains("cannot open"),
+        "{}",
+        partial.damage[0]
+    );
+    let m = BagMetadata::load(&dir).unwrap();
+    assert_eq!(
+        m.files[3].message_count + partial.messages.len() as u64,
+        3000
+    );
+    let said = partial.disagreements_with(&m);
+    assert!(
+        said.iter().any(|d| d.starts_with("message_count")),
+        "{said:?}"
+    );
+    assert!(said.iter().any(|d| d.starts_with("topic /t")), "{said:?}");
+    std::fs::write(&gone, saved).unwrap();
+    std::fs::remove_file(dir.join("metadata.yaml")).unwrap();
+    let reader = BagReader::open(&dir).unwrap();
+    assert_eq!(reader.files(), summary.files.as_slice());
+    // Without metadata.yaml, the count comes from each file's summary statistics.
+    assert_eq!(reader.message_count_hint(), Some(3000));
+    let got = reader.read_all();
+    assert!(!got.is_partial());
+    let times: Vec<u64> = got.messages.iter().map(|m| m.log_time).collect();
+    assert_eq!(times, (0..3000).collect::<Vec<_>>());
+}
+
+/// A full disk (the next split file is /dev/full) stops the writer, not the caller: writes
+/// keep returning at once and are counted as dropped, the error is reported, and the files
+/// finished before stay whole.
+#[test]
+fn a_failing_disk_is_reported_and_never_blocks() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("full");
+    let options = BagWriterOptions {
+        chunk_bytes: 1024,
+        max_file_bytes: Some(8 * 1024),
+        ..BagWriterOptions::default()
+    };
+    let bag = BagWriter::create(&dir, options).unwrap();
+    std::os::unix::fs::symlink("/dev/full", dir.join("full_1.mcap")).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    let mut accepted = 0u64;
+    for i in 0..20_000u64 {
+        let text = format!("{i:06} {}", i * 2654435761 % 1_000_003);
+        if bag.write(&t, i, i, test_msgs::encode_string(&text)) {
+            accepted += 1;
+        }
+        if i % 1000 == 0 {
+            bag.flush();
+        }
+    }
+    // A topic added after the failure: its messages are counted as dropped too.
+    let late = bag.add_topic(spec("/late", STRING)).unwrap();
+    assert!(bag.write(&late, 1, 1, test_msgs::encode_string("late")));
+    bag.flush();
+    let stats = bag.stats();
+    assert_eq!(stats.topics[1].topic, "/late");
+    assert_eq!((stats.topics[1].dropped, stats.topics[1].written), (1, 0));
+    let error = stats.error.clone().expect("the disk error is reported");
+    assert!(error.contains("full_1.mcap"), "{error}");
+    assert!(stats.dropped_writer_stopped > 0);
+    assert_eq!(stats.enqueued, accepted + 1);
+    let err = bag.close().unwrap_err();
+    assert!(err.to_string().contains("full_1.mcap"), "{err}");
+    // The first file was finished before the split: all of it reads, without damage.
+    let first = BagReader::open(&dir.join("full_0.mcap"))
+        .unwrap()
+        .read_all();
+    assert!(!first.is_partial(), "{:?}", first.damage);
+    let times: Vec<u64> = first.messages.iter().map(|m| m.log_time).collect();
+    assert!(!times.is_empty());
+    assert_eq!(times, (0..times.len() as u64).collect::<Vec<_>>());
+}
+
+#[test]
+fn file_order_is_kept_and_log_time_order_is_stable() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("order");
+    let mut bag = BagDirWriter::create(&dir, BagWriterOptions::default()).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    let times = [30u64, 10, 20, 10, 5];
+    for (i, time) in times.iter().enumerate() {
+        bag.write(t, *time, 0, &test_msgs::encode_string(&i.to_string()))
+            .unwrap();
+    }
+    let m = bag.close().unwrap().metadata;
+    assert_eq!(m.starting_time.nanoseconds_since_epoch, 5);
+    assert_eq!(m.duration.nanoseconds, 25);
+    let mut got = BagReader::open(&dir).unwrap().read_all();
+    let order = |got: &reflex_nav::bag::ReadOutcome| -> Vec<(u64, String)> {
+        got.messages
+            .iter()
+            .map(|m| {
+                let v = test_msgs::decode_plain(STRING, &m.data).unwrap();
+                (m.log_time, v["data"].as_str().unwrap().to_string())
+            })
+            .collect()
+    };
+    let file_order: Vec<(u64, String)> = times
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (*t, i.to_string()))
+        .collect();
+    assert_eq!(order(&got), file_order);
+    got.sort_by_log_time();
+    let by_time: Vec<(u64, String)> = [(5, "4"), (10, "1"), (10, "3"), (20, "2"), (30, "0")]
+        .iter()
+        .map(|(t, s)| (*t, s.to_string()))
+        .collect();
+    assert_eq!(order(&got), by_time);
+}
