@@ -147,6 +147,103 @@ fn differential_drive_from_odometry_with_twist_stamped() {
 }
 
 #[test]
+fn log_path_writes_a_rosbag2_mcap_bag_that_rosbags_and_mcap_ros2_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let bag_dir = dir.path().join("log");
+    let mut node = NodeProc::start(
+        70,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            &format!("log_path:={}", bag_dir.display()),
+        ],
+        &[],
+    );
+    let out = node.peer("drive", &["--steps", "3"]);
+    assert_eq!(node.terminate(), Some(0), "{}", node.log_text());
+    assert!(
+        node.log_text().contains("messages, 0 dropped"),
+        "{}",
+        node.log_text()
+    );
+
+    // Our reader: the steps the peer got are in the bag, byte for byte the same values.
+    let read = reflex_nav::bag::BagReader::open(&bag_dir)
+        .unwrap()
+        .read_all();
+    assert!(!read.is_partial());
+    let steps: Vec<StepCommand> =
+        read.messages
+            .iter()
+            .filter(|m| m.topic.topic == "/step")
+            .map(|m| {
+                assert_eq!(m.topic.type_name, "reflex_nav_msgs/msg/StepCommand");
+                assert_eq!(&m.data[..4], &[0, 1, 0, 0]);
+                ros2_client::dds::rustdds::serialization::deserialize_from_cdr_with_rep_id::<
+                    StepCommand,
+                >(
+                    &m.data[4..],
+                    ros2_client::dds::rustdds::RepresentationIdentifier::CDR_LE,
+                )
+                .unwrap()
+                .0
+            })
+            .collect();
+    for s in out["steps"].as_array().unwrap() {
+        let t = pt(&s["target"]);
+        assert!(
+            steps
+                .iter()
+                .any(|b| b.target.x == t.x && b.target.y == t.y && b.mode == 0),
+            "step to {t:?} not in the bag"
+        );
+    }
+    assert!(steps.iter().any(|b| b.reason == "node shutting down"));
+
+    // Independent readers decode every topic from the schemas in the file.
+    let rb = common::bag_peer(&["read-rosbags", bag_dir.to_str().unwrap()]);
+    let topics = rb["topics"].as_object().unwrap();
+    for (t, ty) in [
+        ("/goal_pose", "geometry_msgs/msg/PoseStamped"),
+        ("/pose", "geometry_msgs/msg/PoseStamped"),
+        ("/obstacles", "reflex_nav_msgs/msg/CircleObstacleArray"),
+        ("/plan", "nav_msgs/msg/Path"),
+        ("/step", "reflex_nav_msgs/msg/StepCommand"),
+        ("/cmd_vel", "geometry_msgs/msg/Twist"),
+    ] {
+        assert_eq!(topics[t]["type"], ty, "{t}");
+        assert!(topics[t]["count"].as_u64() > Some(0), "{t}");
+    }
+    let decoded_steps = rb["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["topic"] == "/step")
+        .count();
+    assert_eq!(decoded_steps, steps.len());
+    let mcap_file = std::fs::read_dir(&bag_dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "mcap"))
+        .expect("an .mcap file");
+    let mc = common::bag_peer(&["read-mcap", mcap_file.to_str().unwrap()]);
+    let n = mc["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["topic"] == "/obstacles")
+        .count();
+    assert!(n > 0);
+    assert_eq!(
+        mc["messages"].as_array().unwrap().len(),
+        read.messages.len()
+    );
+}
+
+#[test]
 fn set_learning_and_save_model_over_the_cyclone_mapping() {
     let dir = tempfile::tempdir().unwrap();
     let model_path = trained_model(dir.path());

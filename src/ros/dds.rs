@@ -8,6 +8,7 @@ use super::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
 };
+use super::node_log::NodeLog;
 use super::node_logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use super::ros_args::{Names, RosArgsError};
@@ -59,6 +60,8 @@ pub enum NodeError {
     Name(#[from] RosArgsError),
     #[error(transparent)]
     Service(#[from] ServiceError),
+    #[error("{0}")]
+    Log(String),
 }
 
 fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> NodeError + '_ {
@@ -159,23 +162,54 @@ struct Outputs {
     step: Publisher<StepCommand>,
     cmd_vel: CmdVel,
     learning_events: Publisher<LearningEvent>,
+    /// The node's MCAP log (`log_path`), with the resolved topic names it logs under.
+    bag: Option<NodeLog>,
+    names: LogNames,
+}
+
+/// Fully qualified names of the logged topics.
+struct LogNames {
+    goal: String,
+    odom: String,
+    pose: String,
+    obstacles: String,
+    plan: String,
+    step: String,
+    cmd_vel: String,
+    learning_events: String,
 }
 
 impl Outputs {
+    /// Logs an input that passed the checks.
+    fn logged<M: RosMessage>(&self, topic: &str, msg: &M) {
+        if let Some(b) = &self.bag {
+            b.log(topic, msg);
+        }
+    }
+
     fn publish(&self, out: Output, base_frame: &str, log: &Logger) {
         let stamp = out.step.header.stamp;
         let r = match &self.cmd_vel {
-            CmdVel::Plain(p) => p.publish(out.twist).map_err(|e| e.to_string()),
-            CmdVel::Stamped(p) => p
-                .publish(TwistStamped {
+            CmdVel::Plain(p) => {
+                self.logged(&self.names.cmd_vel, &out.twist);
+                p.publish(out.twist).map_err(|e| e.to_string())
+            }
+            CmdVel::Stamped(p) => {
+                let msg = TwistStamped {
                     header: Header {
                         stamp,
                         frame_id: base_frame.into(),
                     },
                     twist: out.twist,
-                })
-                .map_err(|e| e.to_string()),
+                };
+                self.logged(&self.names.cmd_vel, &msg);
+                p.publish(msg).map_err(|e| e.to_string())
+            }
         };
+        self.logged(&self.names.step, &out.step);
+        if let Some(ev) = &out.learning {
+            self.logged(&self.names.learning_events, ev);
+        }
         if let Err(e) = r {
             log.warn(&format!("cannot publish cmd_vel: {e}"));
         }
@@ -366,6 +400,42 @@ fn bad_request<T>(server: &str, r: Incoming<T>, log: &Logger) -> Option<(T, Repl
     }
 }
 
+/// Opens the MCAP log at `path` with every topic the node reads or writes.
+fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<NodeLog, NodeError> {
+    use crate::bag::QosProfile as Q;
+    let custom: std::collections::BTreeMap<String, String> = SPECS
+        .iter()
+        .filter_map(|s| {
+            logic
+                .params()
+                .get(s.name)
+                .map(|v| (format!("reflex_nav.{}", s.name), format!("{v:?}")))
+        })
+        .collect();
+    let err = |e: super::node_log::NodeLogError| NodeError::Log(e.to_string());
+    let mut bag = NodeLog::create(path, custom).map_err(err)?;
+    bag.add::<PoseStamped>(&n.goal, Q::reliable(5))
+        .map_err(err)?;
+    bag.add::<Odometry>(&n.odom, Q::best_effort(5))
+        .map_err(err)?;
+    bag.add::<PoseStamped>(&n.pose, Q::best_effort(5))
+        .map_err(err)?;
+    bag.add::<CircleObstacleArray>(&n.obstacles, Q::best_effort(5))
+        .map_err(err)?;
+    bag.add::<Path>(&n.plan, Q::reliable(1)).map_err(err)?;
+    bag.add::<StepCommand>(&n.step, Q::reliable(10))
+        .map_err(err)?;
+    if logic.params().cmd_vel_stamped {
+        bag.add::<TwistStamped>(&n.cmd_vel, Q::reliable(10))
+            .map_err(err)?;
+    } else {
+        bag.add::<Twist>(&n.cmd_vel, Q::reliable(10)).map_err(err)?;
+    }
+    bag.add::<LearningEvent>(&n.learning_events, Q::reliable(10))
+        .map_err(err)?;
+    Ok(bag)
+}
+
 /// One tick, with a last line of defence: should the core ever panic on some input, the
 /// robot is stopped and the node stays up (the input checks are meant to make this
 /// unreachable).
@@ -424,7 +494,7 @@ pub fn run(
     let obstacles_sub =
         subscribe::<CircleObstacleArray>(&mut node, names, "obstacles", best_effort(5))?;
     let plan_sub = subscribe::<Path>(&mut node, names, "plan", reliable(1))?;
-    let outputs = Outputs {
+    let mut outputs = Outputs {
         step: advertise::<StepCommand>(&mut node, names, "step", reliable(10))?,
         cmd_vel: if logic.params().cmd_vel_stamped {
             CmdVel::Stamped(advertise::<TwistStamped>(
@@ -447,7 +517,21 @@ pub fn run(
             "~/learning_events",
             reliable(10),
         )?,
+        bag: None,
+        names: LogNames {
+            goal: names.resolve("goal_pose")?,
+            odom: names.resolve("odom")?,
+            pose: names.resolve("pose")?,
+            obstacles: names.resolve("obstacles")?,
+            plan: names.resolve("plan")?,
+            step: names.resolve("step")?,
+            cmd_vel: names.resolve("cmd_vel")?,
+            learning_events: names.resolve("~/learning_events")?,
+        },
     };
+    if let Some(path) = logic.params().log_path.clone() {
+        outputs.bag = Some(open_log(&path, &logic, &outputs.names)?);
+    }
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
     let services = Services::new(&ctx, names, mappings)?;
@@ -508,34 +592,49 @@ pub fn run(
             futures::select! {
                 m = goal_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_goal(&msg, now_s()) {
-                        Ok(()) => log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y)),
+                        Ok(()) => {
+                            outputs.logged(&outputs.names.goal, &msg);
+                            log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y))
+                        }
                         Err(r) => rejected(r, &log),
                     },
                     Err(e) => rejected(logic.on_unreadable("goal_pose", e.to_string(), now_s()), &log),
                 },
                 m = plan_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_plan(&msg, now_s()) {
-                        Ok(()) => log.info(&format!("new plan of {} waypoints", msg.poses.len())),
+                        Ok(()) => {
+                            outputs.logged(&outputs.names.plan, &msg);
+                            log.info(&format!("new plan of {} waypoints", msg.poses.len()))
+                        }
                         Err(r) => rejected(r, &log),
                     },
                     Err(e) => rejected(logic.on_unreadable("plan", e.to_string(), now_s()), &log),
                 },
                 m = pose_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_pose(&msg, now_s()) {
-                        Ok(()) => ticked = true,
+                        Ok(()) => {
+                            outputs.logged(&outputs.names.pose, &msg);
+                            ticked = true
+                        }
                         Err(r) => rejected(r, &log),
                     },
                     Err(e) => rejected(logic.on_unreadable("pose", e.to_string(), now_s()), &log),
                 },
                 m = odom_s.select_next_some() => match m {
                     Ok((msg, _)) => match logic.on_odom(&msg, now_s()) {
-                        Ok(()) => ticked = true,
+                        Ok(()) => {
+                            outputs.logged(&outputs.names.odom, &msg);
+                            ticked = true
+                        }
                         Err(r) => rejected(r, &log),
                     },
                     Err(e) => rejected(logic.on_unreadable("odom", e.to_string(), now_s()), &log),
                 },
                 m = obstacles_s.select_next_some() => match m {
-                    Ok((msg, _)) => if let Err(r) = logic.on_obstacles(&msg, now_s()) { rejected(r, &log) },
+                    Ok((msg, _)) => match logic.on_obstacles(&msg, now_s()) {
+                        Ok(()) => outputs.logged(&outputs.names.obstacles, &msg),
+                        Err(r) => rejected(r, &log),
+                    },
                     Err(e) => rejected(logic.on_unreadable("obstacles", e.to_string(), now_s()), &log),
                 },
                 _ = timer.select_next_some() => ticked = true,
@@ -643,6 +742,12 @@ pub fn run(
     }
     log.info("shutting down: zero twist sent");
     std::thread::sleep(Duration::from_millis(200));
+    if let Some(bag) = outputs.bag.take() {
+        match bag.close() {
+            Ok(summary) => log.info(&summary),
+            Err(e) => log.warn(&e),
+        }
+    }
     node.stop_spinner();
     Ok(())
 }

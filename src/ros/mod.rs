@@ -7,6 +7,7 @@ pub mod dds;
 pub mod dual_service;
 pub mod messages;
 pub mod msg_def;
+pub mod node_log;
 pub mod node_logic;
 pub mod params;
 pub mod ros_args;

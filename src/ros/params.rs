@@ -253,9 +253,9 @@ pub const SPECS: &[ParamSpec] = &[
     },
     ParamSpec {
         name: "log_path",
-        description: "MCAP log of inputs and steps (empty: none; not available in this build)",
+        description: "rosbag2 (MCAP) directory the node logs its inputs and outputs to (empty: none)",
         read_only: true,
-        constraints: "a writable path or empty",
+        constraints: "a directory that does not exist yet (or is empty), or empty",
     },
     ParamSpec {
         name: "room",
@@ -528,15 +528,11 @@ impl NodeParams {
             "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, double()?)?,
             "log_path" => {
                 let s = string()?;
-                if !s.is_empty() {
-                    // Refused rather than ignored: the node's MCAP log needs the bag writer
-                    // (`reflex_nav::bag`), which this build does not wire in yet. Record
-                    // `step` and `~/learning_events` with `ros2 bag record` meanwhile.
-                    return Err(invalid(
-                        "MCAP logging from the node is not available in this build".into(),
-                    ));
-                }
-                next.log_path = None;
+                next.log_path = if s.is_empty() {
+                    None
+                } else {
+                    Some(PathBuf::from(s))
+                };
             }
             "room" => {
                 let v = match value {
