@@ -11,6 +11,8 @@ use reflex_nav::encoding::encode;
 use reflex_nav::geometry::{Circle, Point};
 use reflex_nav::model::Model;
 use reflex_nav::ros::messages::{SetBoolRequest, StepCommand, SuccessResponse, Twist};
+use ros2_client::dds::rustdds::RepresentationIdentifier;
+use ros2_client::dds::rustdds::serialization::deserialize_from_cdr_with_rep_id as decode_cdr;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::rcl_interfaces as rcl;
 use ros2_client::{
@@ -18,6 +20,8 @@ use ros2_client::{
     ServiceTypeName,
 };
 use serde_json::Value;
+
+const CDR_LE: RepresentationIdentifier = RepresentationIdentifier::CDR_LE;
 use std::time::Duration;
 
 fn paper_obstacles() -> Vec<Circle> {
@@ -175,23 +179,16 @@ fn log_path_writes_a_rosbag2_mcap_bag_that_rosbags_and_mcap_ros2_read() {
         .unwrap()
         .read_all();
     assert!(!read.is_partial());
-    let steps: Vec<StepCommand> =
-        read.messages
-            .iter()
-            .filter(|m| m.topic.topic == "/step")
-            .map(|m| {
-                assert_eq!(m.topic.type_name, "reflex_nav_msgs/msg/StepCommand");
-                assert_eq!(&m.data[..4], &[0, 1, 0, 0]);
-                ros2_client::dds::rustdds::serialization::deserialize_from_cdr_with_rep_id::<
-                    StepCommand,
-                >(
-                    &m.data[4..],
-                    ros2_client::dds::rustdds::RepresentationIdentifier::CDR_LE,
-                )
-                .unwrap()
-                .0
-            })
-            .collect();
+    let steps: Vec<StepCommand> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/step")
+        .map(|m| {
+            assert_eq!(m.topic.type_name, "reflex_nav_msgs/msg/StepCommand");
+            assert_eq!(&m.data[..4], &[0, 1, 0, 0]);
+            decode_cdr::<StepCommand>(&m.data[4..], CDR_LE).unwrap().0
+        })
+        .collect();
     for s in out["steps"].as_array().unwrap() {
         let t = pt(&s["target"]);
         assert!(
@@ -391,7 +388,8 @@ fn params_file_and_a_forced_cyclonedds_mapping() {
 fn bad_messages_are_rejected_with_reasons_on_rosout_and_the_node_survives() {
     let dir = tempfile::tempdir().unwrap();
     // The shipped model: model_path left at its default.
-    let mut node = NodeProc::start(65, dir.path(), &[], &[]);
+    // (The scenario keeps the robot at one pose for over 10 s: no stuck report wanted.)
+    let mut node = NodeProc::start(65, dir.path(), &["-p", "stuck_timeout_s:=60.0"], &[]);
     let out = node.peer("bad", &[]);
     assert_eq!(out["good"][0]["mode"], 0);
     assert_eq!(

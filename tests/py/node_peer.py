@@ -684,8 +684,21 @@ def scenario_params(peer):
 
 def scenario_bad(peer):
     robot = Robot(peer, peer.args.cmd_vel)
-    rosout = DataReader(peer.dp, peer.topic("rt/rosout", Log), qos=LATCHED)
+    rosout_qos = Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)),
+                     Policy.Durability.TransientLocal, Policy.History.KeepLast(1000))
+    from cyclonedds.core import Listener
+    logs = []
+
+    def on_log(reader):
+        for m in reader.take(N=100):
+            if isinstance(m, Log):
+                logs.append({"level": int(m.level), "name": m.name, "msg": m.msg})
+
+    # Taken as they come (a listener), so that no history depth limits what we see.
+    rosout = DataReader(peer.dp, peer.topic("rt/rosout", Log), qos=rosout_qos, listener=Listener(on_data_available=on_log))
+    wait_until(lambda: len(rosout.get_matched_publications()) > 0, "the node's rosout writer")
     robot.prime()
+    time.sleep(0.5)  # both sides of every match settled before the first bad message
     good = robot.drive((3.0, 3.0), 1)
     bad = [
         ("pose", lambda: robot.pose_w.write(pose_msg(float("nan"), 3.0))),
@@ -704,16 +717,14 @@ def scenario_bad(peer):
     dp2 = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
     trunc = DataWriter(dp2, Topic(dp2, "rt" + join(peer.ns, "pose"), TruncatedPose), qos=RELIABLE)
     wait_until(lambda: len(trunc.get_matched_subscriptions()) > 0, "a reader of pose for the truncated message")
-    trunc.write(TruncatedPose(sec=1))
-    time.sleep(1.05)
+    # Several times: the node's side may match this new writer a little later (volatile).
+    for _ in range(6):
+        trunc.write(TruncatedPose(sec=1))
+        time.sleep(0.2)
+    time.sleep(0.5)
     after = robot.drive((3.0, 3.0), 1)
-    logs = []
-    end = time.monotonic() + 3.0
-    while time.monotonic() < end:
-        for m in rosout.take(N=100):
-            logs.append({"level": int(m.level), "name": m.name, "msg": m.msg})
-        time.sleep(0.05)
-    return {"good": good, "after": after, "logs": logs}
+    time.sleep(1.0)
+    return {"good": good, "after": after, "logs": list(logs)}
 
 
 def scenario_graph(peer):
