@@ -11,6 +11,8 @@ use reflex_nav::encoding::encode;
 use reflex_nav::geometry::{Circle, Point};
 use reflex_nav::model::Model;
 use reflex_nav::ros::messages::{SetBoolRequest, StepCommand, SuccessResponse, Twist};
+use ros2_client::dds::rustdds::RepresentationIdentifier;
+use ros2_client::dds::rustdds::serialization::deserialize_from_cdr_with_rep_id as decode_cdr;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::rcl_interfaces as rcl;
 use ros2_client::{
@@ -18,6 +20,8 @@ use ros2_client::{
     ServiceTypeName,
 };
 use serde_json::Value;
+
+const CDR_LE: RepresentationIdentifier = RepresentationIdentifier::CDR_LE;
 use std::time::Duration;
 
 fn paper_obstacles() -> Vec<Circle> {
@@ -105,6 +109,138 @@ fn cyclone_peer_gets_the_cores_steps_and_twists_for_goal_pose_obstacles_and_plan
 }
 
 #[test]
+fn differential_drive_from_odometry_with_twist_stamped() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let model = Model::load(&model_path).unwrap();
+    let node = NodeProc::start(
+        69,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            "drive:=differential",
+            "-p",
+            "cmd_vel_stamped:=true",
+        ],
+        &[],
+    );
+    let out = node.peer("drive", &["--odom", "--stamped", "--steps", "3"]);
+    let agent = model.to_agent();
+    for s in out["steps"].as_array().unwrap() {
+        let robot = pt(&s["sent"]);
+        let want = agent.decide(robot, Point::new(8.0, 8.0), &paper_obstacles());
+        close(f(&s["displacement"][0]), want.displacement.x, "dx");
+        close(f(&s["displacement"][1]), want.displacement.y, "dy");
+        // Robot facing +x (identity orientation): turn by the step's heading, drive by its
+        // projection, both per 1/20 s and capped (max_speed 0.5, max_angular_speed 1.5).
+        let alpha = want.displacement.y.atan2(want.displacement.x);
+        let w = (alpha * 20.0).clamp(-1.5, 1.5);
+        let v = (want.displacement.norm() * 20.0 * alpha.cos().max(0.0)).min(0.5);
+        let tw = &s["twist"];
+        close(f(&tw[0]), v, "v");
+        assert_eq!(f(&tw[1]), 0.0);
+        close(f(&tw[5]), w, "omega");
+    }
+    let frames = out["twist_frames"].as_array().unwrap();
+    assert!(
+        !frames.is_empty() && frames.iter().all(|f| f == "base_link"),
+        "{frames:?}"
+    );
+}
+
+#[test]
+fn log_path_writes_a_rosbag2_mcap_bag_that_rosbags_and_mcap_ros2_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let bag_dir = dir.path().join("log");
+    let mut node = NodeProc::start(
+        70,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            &format!("log_path:={}", bag_dir.display()),
+        ],
+        &[],
+    );
+    let out = node.peer("drive", &["--steps", "3"]);
+    assert_eq!(node.terminate(), Some(0), "{}", node.log_text());
+    assert!(
+        node.log_text().contains("messages, 0 dropped"),
+        "{}",
+        node.log_text()
+    );
+
+    // Our reader: the steps the peer got are in the bag, byte for byte the same values.
+    let read = reflex_nav::bag::BagReader::open(&bag_dir)
+        .unwrap()
+        .read_all();
+    assert!(!read.is_partial());
+    let steps: Vec<StepCommand> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/step")
+        .map(|m| {
+            assert_eq!(m.topic.type_name, "reflex_nav_msgs/msg/StepCommand");
+            assert_eq!(&m.data[..4], &[0, 1, 0, 0]);
+            decode_cdr::<StepCommand>(&m.data[4..], CDR_LE).unwrap().0
+        })
+        .collect();
+    for s in out["steps"].as_array().unwrap() {
+        let t = pt(&s["target"]);
+        assert!(
+            steps
+                .iter()
+                .any(|b| b.target.x == t.x && b.target.y == t.y && b.mode == 0),
+            "step to {t:?} not in the bag"
+        );
+    }
+    assert!(steps.iter().any(|b| b.reason == "node shutting down"));
+
+    // Independent readers decode every topic from the schemas in the file.
+    let rb = common::bag_peer(&["read-rosbags", bag_dir.to_str().unwrap()]);
+    let topics = rb["topics"].as_object().unwrap();
+    for (t, ty) in [
+        ("/goal_pose", "geometry_msgs/msg/PoseStamped"),
+        ("/pose", "geometry_msgs/msg/PoseStamped"),
+        ("/obstacles", "reflex_nav_msgs/msg/CircleObstacleArray"),
+        ("/plan", "nav_msgs/msg/Path"),
+        ("/step", "reflex_nav_msgs/msg/StepCommand"),
+        ("/cmd_vel", "geometry_msgs/msg/Twist"),
+    ] {
+        assert_eq!(topics[t]["type"], ty, "{t}");
+        assert!(topics[t]["count"].as_u64() > Some(0), "{t}");
+    }
+    let decoded_steps = rb["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["topic"] == "/step")
+        .count();
+    assert_eq!(decoded_steps, steps.len());
+    let mcap_file = std::fs::read_dir(&bag_dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "mcap"))
+        .expect("an .mcap file");
+    let mc = common::bag_peer(&["read-mcap", mcap_file.to_str().unwrap()]);
+    let n = mc["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["topic"] == "/obstacles")
+        .count();
+    assert!(n > 0);
+    assert_eq!(
+        mc["messages"].as_array().unwrap().len(),
+        read.messages.len()
+    );
+}
+
+#[test]
 fn set_learning_and_save_model_over_the_cyclone_mapping() {
     let dir = tempfile::tempdir().unwrap();
     let model_path = trained_model(dir.path());
@@ -150,6 +286,16 @@ fn set_learning_and_save_model_over_the_cyclone_mapping() {
         "{}",
         out["off"]
     );
+    // One learning event per learning step seen through, on ~/learning_events.
+    let events = out["events"].as_array().unwrap();
+    assert_eq!(events.len(), 4, "{events:?}");
+    for (i, e) in events.iter().enumerate() {
+        assert_eq!(e["step_index"], i as u64 + 1);
+        assert_eq!(e["start"], out["learning"][i]["sent"]);
+        assert_eq!(e["end"], out["learning"][i + 1]["sent"]);
+        assert_eq!(e["reinforcement"], out["learning"][i + 1]["reinforcement"]);
+        assert!(f(&e["sigma"]) > 0.0);
+    }
     let saved = Model::load(&saved_path).expect("the saved model loads");
     let original = Model::load(&model_path).unwrap();
     assert_ne!(
@@ -242,7 +388,8 @@ fn params_file_and_a_forced_cyclonedds_mapping() {
 fn bad_messages_are_rejected_with_reasons_on_rosout_and_the_node_survives() {
     let dir = tempfile::tempdir().unwrap();
     // The shipped model: model_path left at its default.
-    let mut node = NodeProc::start(65, dir.path(), &[], &[]);
+    // (The scenario keeps the robot at one pose for over 10 s: no stuck report wanted.)
+    let mut node = NodeProc::start(65, dir.path(), &["-p", "stuck_timeout_s:=60.0"], &[]);
     let out = node.peer("bad", &[]);
     assert_eq!(out["good"][0]["mode"], 0);
     assert_eq!(
@@ -270,6 +417,7 @@ fn bad_messages_are_rejected_with_reasons_on_rosout_and_the_node_survives() {
         "on `obstacles`: obstacle 0: radius 0 must be > 0",
         "on `obstacles`: obstacle 0 center is not finite",
         "on `obstacles`: frame `base_link` is not the node's frame `map`",
+        "on `pose`: cannot decode the message",
     ] {
         assert!(has(want), "rosout lacks {want:?}: {logs:#?}");
     }

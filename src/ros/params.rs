@@ -253,9 +253,9 @@ pub const SPECS: &[ParamSpec] = &[
     },
     ParamSpec {
         name: "log_path",
-        description: "MCAP log of inputs and steps (empty: none)",
+        description: "rosbag2 (MCAP) directory the node logs its inputs and outputs to (empty: none)",
         read_only: true,
-        constraints: "a writable path or empty",
+        constraints: "a directory that does not exist yet (or is empty), or empty",
     },
     ParamSpec {
         name: "room",

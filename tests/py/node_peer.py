@@ -95,6 +95,36 @@ class Twist(IdlStruct, typename="geometry_msgs::msg::dds_::Twist_"):
 
 @dataclass
 @annotate.final
+class TwistStamped(IdlStruct, typename="geometry_msgs::msg::dds_::TwistStamped_"):
+    header: Header = field(default_factory=Header)
+    twist: Twist = field(default_factory=Twist)
+
+
+@dataclass
+@annotate.final
+class PoseWithCovariance(IdlStruct, typename="geometry_msgs::msg::dds_::PoseWithCovariance_"):
+    pose: Pose = field(default_factory=Pose)
+    covariance: array[float64, 36] = field(default_factory=lambda: [0.0] * 36)
+
+
+@dataclass
+@annotate.final
+class TwistWithCovariance(IdlStruct, typename="geometry_msgs::msg::dds_::TwistWithCovariance_"):
+    twist: Twist = field(default_factory=Twist)
+    covariance: array[float64, 36] = field(default_factory=lambda: [0.0] * 36)
+
+
+@dataclass
+@annotate.final
+class Odometry(IdlStruct, typename="nav_msgs::msg::dds_::Odometry_"):
+    header: Header = field(default_factory=Header)
+    child_frame_id: str = ""
+    pose: PoseWithCovariance = field(default_factory=PoseWithCovariance)
+    twist: TwistWithCovariance = field(default_factory=TwistWithCovariance)
+
+
+@dataclass
+@annotate.final
 class Path(IdlStruct, typename="nav_msgs::msg::dds_::Path_"):
     header: Header = field(default_factory=Header)
     poses: sequence[PoseStamped] = field(default_factory=list)
@@ -133,6 +163,24 @@ class StepCommand(IdlStruct, typename="reflex_nav_msgs::msg::dds_::StepCommand_"
 
 @dataclass
 @annotate.final
+class LearningEvent(IdlStruct, typename="reflex_nav_msgs::msg::dds_::LearningEvent_"):
+    header: Header = field(default_factory=Header)
+    step_index: uint64 = 0
+    start: Point = field(default_factory=Point)
+    end: Point = field(default_factory=Point)
+    signals: array[float64, 5] = field(default_factory=lambda: [0.0] * 5)
+    output: array[float64, 2] = field(default_factory=lambda: [0.0] * 2)
+    reinforcement: float64 = 0.0
+    prediction: float64 = 0.0
+    heuristic_reinforcement: float64 = 0.0
+    sigma: float64 = 0.0
+    clearance: float64 = 0.0
+    collision: bool = False
+    goal_reached: bool = False
+
+
+@dataclass
+@annotate.final
 class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
     stamp: Time = field(default_factory=Time)
     level: uint8 = 0
@@ -163,6 +211,13 @@ class NodeEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::NodeEntit
 class ParticipantEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_"):
     gid: Gid = field(default_factory=Gid)
     node_entities_info_seq: sequence[NodeEntitiesInfo] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class TruncatedPose(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
+    """Right type name, wrong layout: 4 bytes where a PoseStamped needs 60 and more."""
+    sec: int32 = 0
 
 
 # --- services, with the rmw_cyclonedds header (uint64 client id, int64 sequence) in front ---
@@ -392,10 +447,16 @@ class Peer:
         req.seq = self.seq
         w.write(req)
         end = time.monotonic() + TIMEOUT
+        resend = time.monotonic() + 2.0
         while time.monotonic() < end:
             for resp in r.take(N=10):
                 if resp.client == self.client_id and resp.seq == self.seq:
                     return resp
+            if time.monotonic() > resend:
+                # The node's side of discovery may not have matched our request writer
+                # when we first wrote (volatile: lost). Write the same request again.
+                w.write(req)
+                resend = time.monotonic() + 2.0
             time.sleep(0.01)
         raise SystemExit(json.dumps({"error": f"no reply to {type(req).__name__}"}))
 
@@ -427,7 +488,31 @@ def step_json(s):
 
 
 def twist_json(t):
+    if isinstance(t, TwistStamped):
+        t = t.twist
     return [t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z]
+
+
+def prime(goal_w, obst_w, pose_w, steps, obstacles, goal=(8.0, 8.0)):
+    """Sends goal and obstacles until the node answers a pose with a real step.
+
+    Volatile topics lose what is written before both sides have matched, and the writer's
+    side may match first; so the first goal or obstacles can be lost (ROS2-WIRE.md)."""
+    end = time.monotonic() + TIMEOUT
+    while time.monotonic() < end:
+        obst_w.write(obstacles_msg(obstacles))
+        goal_w.write(pose_msg(*goal))
+        time.sleep(0.1)
+        pose_w.write(pose_msg(3.0, 3.0))
+        until = time.monotonic() + 0.5
+        while time.monotonic() < until:
+            got = [s for s in steps.take(N=50) if isinstance(s, StepCommand)]
+            if any(s.mode != 2 for s in got):
+                time.sleep(0.1)
+                steps.take(N=100)
+                return
+            time.sleep(0.01)
+    raise SystemExit(json.dumps({"error": "the node never stepped for goal, obstacles and pose"}))
 
 
 class Robot:
@@ -435,15 +520,37 @@ class Robot:
 
     def __init__(self, peer, cmd_vel="cmd_vel"):
         self.peer = peer
+        self.stamped = getattr(peer.args, "stamped", False)
+        self.odom = getattr(peer.args, "odom", False)
         self.steps = peer.reader("step", StepCommand)
-        self.twists = peer.reader(cmd_vel, Twist)
+        self.twists = peer.reader(cmd_vel, TwistStamped if self.stamped else Twist)
         self.goal_w = peer.writer("goal_pose", PoseStamped, RELIABLE)
-        self.pose_w = peer.writer("pose", PoseStamped, RELIABLE)
+        if self.odom:
+            self.odom_w = peer.writer("odom", Odometry, RELIABLE)
+        else:
+            self.pose_w = peer.writer("pose", PoseStamped, RELIABLE)
         self.obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
+        self.twist_frames = []
+
+    def prime(self, obstacles=PAPER_OBSTACLES, goal=(8.0, 8.0)):
+        class OdomAsPose:
+            def __init__(self, robot):
+                self.robot = robot
+
+            def write(self, pose):
+                self.robot.odom_w.write(Odometry(header=pose.header, pose=PoseWithCovariance(pose=pose.pose)))
+
+        prime(self.goal_w, self.obst_w, OdomAsPose(self) if self.odom else self.pose_w, self.steps, obstacles, goal)
+        self.twists.take(N=100)
 
     def exchange(self, pose, want=lambda s: True):
-        """Sends a pose; returns the first step (and its twist) that answers it."""
-        self.pose_w.write(pose)
+        """Sends a pose (or the same as Odometry); returns the first step (and its twist)
+        that answers it."""
+        if self.odom:
+            self.odom_w.write(Odometry(header=pose.header, child_frame_id="base_link",
+                                       pose=PoseWithCovariance(pose=pose.pose)))
+        else:
+            self.pose_w.write(pose)
         end = time.monotonic() + TIMEOUT
         while time.monotonic() < end:
             for s in self.steps.take(N=20):
@@ -458,6 +565,8 @@ class Robot:
                         if got:
                             tw = got[-1]
                         if tw is not None and (not moving or any(twist_json(tw))):
+                            if isinstance(tw, TwistStamped):
+                                self.twist_frames.append(tw.header.frame_id)
                             break
                         time.sleep(0.002)
                     return s, tw
@@ -482,33 +591,43 @@ class Robot:
 
 def scenario_drive(peer):
     robot = Robot(peer, peer.args.cmd_vel)
-    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
-    robot.goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(0.3)
+    robot.prime()
     steps = robot.drive((3.0, 3.0), peer.args.steps)
     # A plan: its first waypoint becomes the subgoal.
     plan_w = peer.writer("plan", Path, RELIABLE)
-    plan_w.write(Path(header=Header(stamp=stamp(), frame_id="map"),
-                      poses=[pose_msg(2.0, 8.0), pose_msg(8.0, 8.0)]))
-    time.sleep(0.3)
+    end = time.monotonic() + TIMEOUT
+    while True:
+        plan_w.write(Path(header=Header(stamp=stamp(), frame_id="map"),
+                          poses=[pose_msg(2.0, 8.0), pose_msg(8.0, 8.0)]))
+        time.sleep(0.2)
+        s, _ = robot.exchange(pose_msg(3.0, 3.0))
+        if s.subgoal_count == 2 or time.monotonic() > end:
+            break
+    time.sleep(0.1)
+    robot.steps.take(N=100)
     plan_steps = robot.drive((3.0, 3.0), 2)
-    return {"steps": steps, "plan_steps": plan_steps}
+    return {"steps": steps, "plan_steps": plan_steps, "twist_frames": robot.twist_frames}
 
 
 def scenario_services(peer):
     robot = Robot(peer, peer.args.cmd_vel)
+    events = DataReader(peer.dp, peer.topic("rt" + peer.node_fq + "/learning_events", LearningEvent), qos=RELIABLE)
+    wait_until(lambda: len(events.get_matched_publications()) > 0, "a writer of learning_events")
     set_learning = peer.service("set_learning", SetBoolRequest, SetBoolResponse)
     save_model = peer.service("save_model", TriggerRequest, TriggerResponse)
-    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
-    robot.goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(0.3)
+    robot.prime()
     before = robot.drive((3.0, 3.0), 2)
     on = peer.call(set_learning, SetBoolRequest(data=True))
     learning = robot.drive((3.0, 3.0), 5)
     saved = peer.call(save_model, TriggerRequest())
     off = peer.call(set_learning, SetBoolRequest(data=False))
     after = robot.drive((3.0, 3.0), 2)
+    time.sleep(0.2)
+    evs = [{"step_index": int(e.step_index), "start": [e.start.x, e.start.y], "end": [e.end.x, e.end.y],
+            "reinforcement": e.reinforcement, "sigma": e.sigma, "collision": e.collision}
+           for e in events.take(N=100) if isinstance(e, LearningEvent)]
     return {
+        "events": evs,
         "before": before, "learning": learning, "after": after,
         "on": {"success": on.success, "message": on.message},
         "saved": {"success": saved.success, "message": saved.message},
@@ -565,10 +684,21 @@ def scenario_params(peer):
 
 def scenario_bad(peer):
     robot = Robot(peer, peer.args.cmd_vel)
-    rosout = DataReader(peer.dp, peer.topic("rt/rosout", Log), qos=LATCHED)
-    robot.obst_w.write(obstacles_msg(PAPER_OBSTACLES))
-    robot.goal_w.write(pose_msg(8.0, 8.0))
-    time.sleep(0.3)
+    rosout_qos = Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)),
+                     Policy.Durability.TransientLocal, Policy.History.KeepLast(1000))
+    from cyclonedds.core import Listener
+    logs = []
+
+    def on_log(reader):
+        for m in reader.take(N=100):
+            if isinstance(m, Log):
+                logs.append({"level": int(m.level), "name": m.name, "msg": m.msg})
+
+    # Taken as they come (a listener), so that no history depth limits what we see.
+    rosout = DataReader(peer.dp, peer.topic("rt/rosout", Log), qos=rosout_qos, listener=Listener(on_data_available=on_log))
+    wait_until(lambda: len(rosout.get_matched_publications()) > 0, "the node's rosout writer")
+    robot.prime()
+    time.sleep(0.5)  # both sides of every match settled before the first bad message
     good = robot.drive((3.0, 3.0), 1)
     bad = [
         ("pose", lambda: robot.pose_w.write(pose_msg(float("nan"), 3.0))),
@@ -583,14 +713,18 @@ def scenario_bad(peer):
     for _, send in bad:
         send()
         time.sleep(1.05)  # past the node's report throttle, so each is reported
+    # A second participant, since one cannot hold two types under one topic name.
+    dp2 = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+    trunc = DataWriter(dp2, Topic(dp2, "rt" + join(peer.ns, "pose"), TruncatedPose), qos=RELIABLE)
+    wait_until(lambda: len(trunc.get_matched_subscriptions()) > 0, "a reader of pose for the truncated message")
+    # Several times: the node's side may match this new writer a little later (volatile).
+    for _ in range(6):
+        trunc.write(TruncatedPose(sec=1))
+        time.sleep(0.2)
+    time.sleep(0.5)
     after = robot.drive((3.0, 3.0), 1)
-    logs = []
-    end = time.monotonic() + 3.0
-    while time.monotonic() < end:
-        for m in rosout.take(N=100):
-            logs.append({"level": int(m.level), "name": m.name, "msg": m.msg})
-        time.sleep(0.05)
-    return {"good": good, "after": after, "logs": logs}
+    time.sleep(1.0)
+    return {"good": good, "after": after, "logs": list(logs)}
 
 
 def scenario_graph(peer):
@@ -623,6 +757,64 @@ def scenario_watch(peer):
     return {"twists": got_t, "steps": got_s}
 
 
+def scenario_latency(peer):
+    """Pose -> step latency: poses at --rate Hz with --obstacles obstacles; the receive time
+    is taken in a DDS listener callback, the send time just before the write."""
+    import threading
+    from cyclonedds.core import Listener
+
+    n_obs = peer.args.obstacles
+    obs = list(PAPER_OBSTACLES)
+    i = 0
+    while len(obs) < n_obs:
+        x, y = 0.25 + 0.3 * (i % 32), 0.25 + 0.3 * (i // 32)
+        i += 1
+        if math.hypot(x - 3.0, y - 3.0) > 1.0:
+            obs.append((x, y, 0.05))
+    obs = obs[:n_obs]
+    received = {}
+    signals = []
+    lock = threading.Lock()
+
+    def on_data(reader):
+        t = time.perf_counter_ns()
+        for s in reader.take(N=100):
+            if isinstance(s, StepCommand):
+                with lock:
+                    received.setdefault((s.header.stamp.sec, s.header.stamp.nanosec), t)
+                    if not signals and s.header.stamp.sec == 7:
+                        signals.extend(s.signals)
+
+    steps = DataReader(peer.dp, peer.topic("rt/step", StepCommand), qos=RELIABLE, listener=Listener(on_data_available=on_data))
+    wait_until(lambda: len(steps.get_matched_publications()) > 0, "a writer of step")
+    goal_w = peer.writer("goal_pose", PoseStamped, RELIABLE)
+    pose_w = peer.writer("pose", PoseStamped, RELIABLE)
+    obst_w = peer.writer("obstacles", CircleObstacleArray, RELIABLE)
+    probe = DataReader(peer.dp, peer.topic("rt/step", StepCommand), qos=RELIABLE)
+    wait_until(lambda: len(probe.get_matched_publications()) > 0, "a writer of step")
+    prime(goal_w, obst_w, pose_w, probe, obs)
+    time.sleep(0.5)
+    with lock:
+        received.clear()
+        signals.clear()
+    print(json.dumps({"ready": True}), flush=True)
+    sent = {}
+    period = 1.0 / peer.args.rate
+    start = time.perf_counter()
+    for k in range(peer.args.poses):
+        target = start + k * period
+        while time.perf_counter() < target:
+            time.sleep(min(0.001, max(0.0, target - time.perf_counter())))
+        msg = pose_msg(3.0, 3.0)
+        msg.header.stamp = Time(sec=7, nanosec=k)
+        sent[(7, k)] = time.perf_counter_ns()
+        pose_w.write(msg)
+    time.sleep(0.5)
+    with lock:
+        lat = sorted((received[key] - t) / 1e6 for key, t in sent.items() if key in received)
+    return {"obstacles": n_obs, "sent": len(sent), "received": len(lat), "latencies_ms": lat, "signals": signals}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("scenario")
@@ -630,6 +822,11 @@ def main():
     ap.add_argument("--node", default="reflex_nav")
     ap.add_argument("--cmd-vel", default="cmd_vel")
     ap.add_argument("--steps", type=int, default=5)
+    ap.add_argument("--obstacles", type=int, default=3)
+    ap.add_argument("--stamped", action="store_true", help="cmd_vel is TwistStamped")
+    ap.add_argument("--odom", action="store_true", help="send poses as nav_msgs/Odometry on odom")
+    ap.add_argument("--poses", type=int, default=1000)
+    ap.add_argument("--rate", type=float, default=100.0)
     args = ap.parse_args()
     peer = Peer(args)
     result = globals()["scenario_" + args.scenario](peer)
