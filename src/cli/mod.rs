@@ -1,6 +1,7 @@
 //! Command-line front end: argument parsing and the thin glue from arguments to the core.
 
 mod encode;
+mod experiment;
 mod run;
 mod train;
 
@@ -27,6 +28,8 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Run a model from a start and print its path.
     Run(run::RunArgs),
+    /// Reproduce a table or figure of the paper, or evaluate beyond it (SPEC.md §5).
+    Experiment(experiment::ExperimentArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode> {
@@ -34,6 +37,7 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Encode(a) => encode::main(a),
         Command::Train(a) => train::main(a),
         Command::Run(a) => run::main(a),
+        Command::Experiment(a) => experiment::main(a),
     }
 }
 

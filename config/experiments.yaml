@@ -1,0 +1,46 @@
+# Settings of `reflex-nav experiment` that the paper does not give (its figures show them
+# without numbers). The path-finder's own constants are in constants.yaml. Every key is required.
+map:
+  grid_step: 0.5            # situation-action arrows every grid_step units (Figs. 6B, 8, 9)
+  arrow_length: 0.45        # drawn length of a full-length step (perception range)
+  sample_step: 1.0          # grid of starts used for rates (goal / qo / collision), every 1 unit
+  min_start_clearance: 0.3  # starts closer than this to an obstacle's edge are skipped
+  min_goal_distance: 1.0    # starts closer than this to the goal are skipped
+table5:
+  pair: [[1.0, 5.0], [5.0, 1.0]]   # the symmetric pair of obstructed starts (§5.2.2)
+limit_sweep: [2, 4, 8]      # limit_of_iterations values tried on the paper's nine best cells (D11)
+noise:
+  amplitude: 0.2            # D13: q -> q (1 + nu), nu ~ U(-0.2, 0.2)
+generalization:
+  new_goal: [2.0, 8.5]                      # Fig. 11
+  extra_obstacles:                          # Fig. 12
+    - [8.0, 5.0, 0.5]
+    - [5.0, 8.2, 0.5]
+    - [1.8, 4.0, 0.5]
+    - [4.0, 1.8, 0.5]
+  both_goal: [8.5, 2.5]                     # Fig. 13: new goal ...
+  both_obstacles:                           # ... and more obstacles
+    - [8.0, 5.0, 0.5]
+    - [3.5, 8.0, 0.6]
+    - [2.0, 3.0, 0.5]
+  random_obstacles: [2, 4]   # --runs variants: this many extra obstacles (inclusive range)
+  random_radius: [0.4, 0.8]
+  relearn_steps: 100000      # budget of the "light additional learning phase" per workspace
+dynamic:
+  obstacle_velocity: [-0.05, 0.05]   # Fig. 14A: obstacles move north-west (units per step)
+  goal_start: [8.0, 8.0]             # Fig. 14B: the goal starts here ...
+  goal_velocity: [0.02, 0.02]        # ... and moves north-east, slower than goal_epsilon per step
+  random_speed: [0.01, 0.1]          # --runs variants: obstacle speed drawn from this range
+  random_goal_speed: [0.005, 0.045]  # --runs variants: goal speed (below goal_epsilon = 0.05)
+evaluate:
+  obstacles: [3, 12]         # obstacles per random workspace (inclusive)
+  radius: [0.3, 1.0]         # mixed radii
+  min_endpoint_clearance: 0.5 # start and goal at least this far from every obstacle's edge
+  min_start_goal: 3.0        # start-goal distance at least this
+  free_margin: 0.05          # non-maze-like: a path with this clearance must exist on the grid
+  grid: 0.1                  # resolution of the feasibility / shortest-path grid
+  max_draws: 1000            # draws per workspace before giving up
+potential_field:             # Khatib (1986) artificial potential field baseline
+  attraction: 1.0            # conic well: unit force towards the goal
+  repulsion: 0.25            # eta of F = eta (1/rho - 1/rho0) / rho^2
+  influence: 1.5             # rho0: obstacles farther than this (edge distance) do not repel

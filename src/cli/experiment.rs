@@ -1,0 +1,363 @@
+//! `reflex-nav experiment NAME`: reproduces a table or figure of the paper (SPEC.md §5), or
+//! `evaluate`s beyond it, and writes Markdown, CSV, SVG and JSON. `all` runs every one and
+//! writes docs/RESULTS.md.
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use reflex_nav::experiments::{self as ex, Params, Report, Settings};
+use reflex_nav::model::{Model, write_atomically};
+use reflex_nav::workspace::Workspace;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// The experiments, as named in SPEC.md §5 (plus `limits`, `evaluate` and `all`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Name {
+    /// Table 3: mean steps to a stable qo-path, 25 versions (§5.1).
+    Table3,
+    /// Table 4: mean reinitialisations.
+    Table4,
+    /// Tables 6-7: standard deviations and significance degrees (eq. 41).
+    Variance,
+    /// D11: the nine best versions with several limit_of_iterations.
+    Limits,
+    /// Table 5: EH vs MF on a symmetric pair of obstructed starts (§5.2.2).
+    Table5,
+    /// Fig. 6: the first path-finder (paths and situation-action map).
+    Fig6,
+    /// Fig. 8: the EH and MF path-finders.
+    Fig8,
+    /// Fig. 9: the final path-finder (shipped model, or --train).
+    Fig9,
+    /// Fig. 10: 20% noise on the input signals (A) and on the sensory inputs (B).
+    Noise,
+    /// Figs. 11-13: new goals, more obstacles, both.
+    Generalization,
+    /// Fig. 14: obstacles moving north-west; the goal moving north-east.
+    Dynamic,
+    /// Beyond the paper: random non-maze-like workspaces vs a Khatib potential field.
+    Evaluate,
+    /// Every experiment, and the RESULTS.md report.
+    All,
+}
+
+#[derive(Args, Debug)]
+pub struct ExperimentArgs {
+    /// Which experiment.
+    #[arg(value_enum)]
+    name: Name,
+    /// Repetitions (default: the paper's where it gives one, see --help of each).
+    #[arg(long)]
+    runs: Option<usize>,
+    /// Seed; run i of an experiment uses rng::derive_seed of it.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Directory for the Markdown, CSV, SVG and JSON files.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Print the result as JSON on stdout (otherwise Markdown).
+    #[arg(long)]
+    json: bool,
+    /// Workspace file (default: the paper's).
+    #[arg(long)]
+    workspace: Option<PathBuf>,
+    /// Constants file (default: the paper's).
+    #[arg(long)]
+    constants: Option<PathBuf>,
+    /// Experiment settings file (default: config/experiments.yaml as shipped).
+    #[arg(long)]
+    settings: Option<PathBuf>,
+    /// Trained path-finder for fig9, noise, generalization, dynamic and evaluate.
+    #[arg(long, default_value = reflex_nav::model::SHIPPED_MODEL)]
+    model: PathBuf,
+    /// fig9: train --runs path-finders (§5.2) instead of loading --model.
+    #[arg(long)]
+    train: bool,
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// `all`: where to write the report (default: RESULTS.md beside --out's directory).
+    #[arg(long)]
+    report: Option<PathBuf>,
+}
+
+const ORDER: [Name; 12] = [
+    Name::Table3,
+    Name::Table4,
+    Name::Variance,
+    Name::Limits,
+    Name::Table5,
+    Name::Fig6,
+    Name::Fig8,
+    Name::Fig9,
+    Name::Noise,
+    Name::Generalization,
+    Name::Dynamic,
+    Name::Evaluate,
+];
+
+fn name_str(n: Name) -> String {
+    n.to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default()
+}
+
+/// The default repetitions of each experiment.
+fn default_runs(n: Name) -> usize {
+    match n {
+        Name::Table3 | Name::Table4 | Name::Variance | Name::Limits => 20,
+        Name::Table5 | Name::Fig8 => 5,
+        Name::Fig6 => 20,
+        Name::Fig9 => 1,
+        Name::Noise => 20,
+        Name::Generalization => 20,
+        Name::Dynamic => 50,
+        Name::Evaluate => 200,
+        Name::All => 0,
+    }
+}
+
+fn bar(total: u64, what: &str) -> ProgressBar {
+    let b = ProgressBar::new(total);
+    b.set_style(
+        ProgressStyle::with_template("{prefix:>14} [{bar:30}] {pos}/{len} {elapsed}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    b.set_prefix(what.to_string());
+    if !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        b.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    b
+}
+
+/// Everything that the experiments share, computed once when `all` needs it twice.
+struct Cache {
+    table3: Option<ex::table3::Grid>,
+    principles: Option<ex::principles::Principles>,
+}
+
+struct Ctx {
+    params: Params,
+    model: Option<Model>,
+    model_path: PathBuf,
+    train: bool,
+}
+
+impl Ctx {
+    fn model(&self) -> Result<&Model> {
+        self.model
+            .as_ref()
+            .with_context(|| format!("loading model {}", self.model_path.display()))
+    }
+}
+
+fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Report>> {
+    let mut p = ctx.params.clone();
+    p.runs = runs;
+    if p.runs == 0 {
+        bail!("--runs must be at least 1");
+    }
+    let label = name_str(n);
+    let t3 = |cache: &mut Cache| -> ex::table3::Grid {
+        if let Some(g) = &cache.table3 {
+            if g.cells.first().map(|c| c.runs) == Some(p.runs) {
+                return g.clone();
+            }
+        }
+        let b = bar(25 * p.runs as u64, &label);
+        let g = ex::table3::run_table3(&p, &|k| b.inc(k));
+        b.finish_and_clear();
+        cache.table3 = Some(g.clone());
+        g
+    };
+    let pr = |cache: &mut Cache| -> ex::principles::Principles {
+        if let Some(x) = &cache.principles {
+            if x.runs == p.runs {
+                return x.clone();
+            }
+        }
+        let b = bar(2 * p.runs as u64, &label);
+        let x = ex::principles::run(&p, &|k| b.inc(k));
+        b.finish_and_clear();
+        cache.principles = Some(x.clone());
+        x
+    };
+    let with_bar = |total: u64, f: &dyn Fn(ex::Ticker<'_>) -> Report| -> Report {
+        let b = bar(total, &label);
+        let r = f(&|k| b.inc(k));
+        b.finish_and_clear();
+        r
+    };
+    let runs64 = p.runs as u64;
+    Ok(match n {
+        Name::Table3 => vec![ex::table3::table3_report(&t3(cache))],
+        Name::Table4 => vec![ex::table3::table4_report(&t3(cache))],
+        Name::Variance => vec![ex::table3::variance_report(&t3(cache))],
+        Name::Limits => {
+            let b = bar(9 * runs64 * p.settings.limit_sweep.len() as u64, &label);
+            let g = ex::table3::run_limit_sweep(&p, &|k| b.inc(k));
+            b.finish_and_clear();
+            vec![ex::table3::limits_report(&g)]
+        }
+        Name::Table5 => vec![ex::principles::table5_report(&pr(cache))],
+        Name::Fig8 => vec![ex::principles::fig8_report(&pr(cache), &p)],
+        Name::Fig6 => vec![with_bar(runs64, &|t| ex::maps::fig6(&p, t))],
+        Name::Fig9 => {
+            let model = if ctx.train { None } else { Some(ctx.model()?) };
+            vec![with_bar(runs64, &|t| ex::maps::fig9(&p, model, t))]
+        }
+        Name::Noise => {
+            let m = ctx.model()?;
+            vec![with_bar(3 * runs64, &|t| ex::noise::run(&p, m, t))]
+        }
+        Name::Generalization => {
+            let m = ctx.model()?;
+            vec![with_bar(3 * runs64 + 3, &|t| {
+                ex::generalization::run(&p, m, t)
+            })]
+        }
+        Name::Dynamic => {
+            let m = ctx.model()?;
+            vec![with_bar(2 * runs64, &|t| ex::dynamic::run(&p, m, t))]
+        }
+        Name::Evaluate => {
+            let m = ctx.model()?;
+            vec![with_bar(runs64, &|t| ex::evaluate::run(&p, m, t))]
+        }
+        Name::All => bail!("`all` is not a single experiment"),
+    })
+}
+
+fn write_file(dir: &Path, name: &str, contents: &str) -> Result<()> {
+    let path = dir.join(name);
+    write_atomically(&path, contents.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
+}
+
+fn write_report(dir: &Path, r: &Report) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    for f in &r.files {
+        write_file(dir, &f.name, &f.contents)?;
+    }
+    write_file(dir, &format!("{}.json", r.name), &format!("{:#}\n", r.json))?;
+    write_file(dir, &format!("{}.md", r.name), &r.markdown_in("."))?;
+    Ok(())
+}
+
+/// `dir` relative to the directory of `file`, when it lies below it.
+fn relative_dir(dir: &Path, file: &Path) -> String {
+    let base = file.parent().unwrap_or(Path::new(""));
+    match dir.strip_prefix(base) {
+        Ok(rel) if !rel.as_os_str().is_empty() => rel.display().to_string(),
+        Ok(_) => ".".into(),
+        Err(_) => std::fs::canonicalize(dir)
+            .unwrap_or_else(|_| dir.to_path_buf())
+            .display()
+            .to_string(),
+    }
+}
+
+pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
+    if let Some(n) = a.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .context("setting up the thread pool")?;
+    }
+    let constants = super::load_constants(a.constants.as_deref())?;
+    let workspace = match &a.workspace {
+        Some(p) => Workspace::load(p).context("loading workspace")?,
+        None => Workspace::paper(),
+    };
+    let settings = match &a.settings {
+        Some(p) => Settings::load(p).context("loading experiment settings")?,
+        None => Settings::default_file(),
+    };
+    let model = Model::load(&a.model).ok();
+    let ctx = Ctx {
+        params: Params {
+            runs: 0,
+            seed: a.seed,
+            constants,
+            workspace,
+            settings,
+        },
+        model,
+        model_path: a.model.clone(),
+        train: a.train,
+    };
+    let mut cache = Cache {
+        table3: None,
+        principles: None,
+    };
+    if a.name != Name::All {
+        let runs = a.runs.unwrap_or(default_runs(a.name));
+        let reports = run_one(a.name, &ctx, runs, &mut cache)?;
+        for r in &reports {
+            if let Some(dir) = &a.out {
+                write_report(dir, r)?;
+            }
+            if a.json {
+                println!("{}", r.json);
+            } else {
+                println!(
+                    "{}",
+                    r.markdown_in(a.out.as_deref().map_or(".", |d| d.to_str().unwrap_or(".")))
+                );
+            }
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    // `all`: every experiment, then the report.
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("docs/results"));
+    let report_path = a.report.clone().unwrap_or_else(|| {
+        out.parent()
+            .map_or_else(|| PathBuf::from("RESULTS.md"), |p| p.join("RESULTS.md"))
+    });
+    let mut sections = Vec::new();
+    let mut timings = Vec::new();
+    let mut json = serde_json::Map::new();
+    for n in ORDER {
+        let runs = a.runs.unwrap_or(default_runs(n));
+        let t = Instant::now();
+        let reports = run_one(n, &ctx, runs, &mut cache)?;
+        let secs = t.elapsed().as_secs_f64();
+        for r in reports {
+            write_report(&out, &r)?;
+            json.insert(r.name.clone(), r.json.clone());
+            sections.push((n, runs, r));
+        }
+        timings.push((n, secs));
+        eprintln!("{:>14}: done", name_str(n));
+    }
+    let rel = relative_dir(&out, &report_path);
+    let command = std::iter::once("reflex-nav".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let body: Vec<(String, usize, String)> = sections
+        .iter()
+        .map(|(n, runs, r)| (name_str(*n), *runs, r.markdown_in(&rel)))
+        .collect();
+    let md = ex::results::results_markdown(&command, &ctx.params, &body, &json);
+    if let Some(d) = report_path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d)?;
+    }
+    write_atomically(&report_path, md.as_bytes())
+        .with_context(|| format!("writing {}", report_path.display()))?;
+    // Timings go to stderr only: the report must regenerate to the same bytes.
+    for (n, s) in timings {
+        eprintln!("{:>14}: {s:.1} s", name_str(n));
+    }
+    if a.json {
+        println!("{}", serde_json::Value::Object(json));
+    }
+    eprintln!("report written to {}", report_path.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,288 @@
+//! Figs. 11–13 (§5.2.3): the trained path-finder in workspaces it never saw — a new goal,
+//! more obstacles, both — before and after a "light additional learning phase"; and the same
+//! three changes drawn at random `--runs` times, for rates.
+
+use super::maps::{Rates, behaviour_panels, circle, grid_rates, path_legend, valid_starts};
+use super::{OutFile, Params, Report, Ticker, par_runs};
+use crate::agent::Agent;
+use crate::geometry::{Circle, Point};
+use crate::model::Model;
+use crate::rng::Rng;
+use crate::simulator::run_path;
+use crate::svg::Figure;
+use crate::trainer::{Reinit, Task, discover_stable_qo_path, start_criteria};
+use crate::workspace::Workspace;
+use rand::RngExt;
+use serde::Serialize;
+use std::fmt::Write;
+
+/// The three kinds of change.
+pub const FAMILIES: [&str; 3] = ["new goal", "more obstacles", "new goal and more obstacles"];
+
+/// What the light additional learning did.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Relearning {
+    pub steps: u64,
+    pub qo_before: usize,
+    pub qo_after: usize,
+    pub starts: usize,
+    /// No start's learning helped, so the original path-finder was kept.
+    pub kept_original: bool,
+}
+
+fn qo_count(agent: &Agent, ws: &Workspace, starts: &[Point]) -> usize {
+    let max = agent.constants.strategy.max_path_steps;
+    starts
+        .iter()
+        .filter(|s| run_path(agent, ws, **s, max).qo(&start_criteria(ws, **s, &agent.constants)))
+        .count()
+}
+
+/// The "light additional learning phase": Fig. 5 from each start without a qo-path, in turn,
+/// starting from the trained path-finder (a reinitialisation restores it, as in §5.2), with
+/// an equal share of `budget` steps each; a start's learning is kept only when the
+/// path-finder then solves more of `starts` than before it.
+pub fn relearn(
+    agent: &Agent,
+    ws: &Workspace,
+    starts: &[Point],
+    budget: u64,
+    rng: &mut Rng,
+) -> (Agent, Relearning) {
+    let c = agent.constants;
+    let max = c.strategy.max_path_steps;
+    let before = qo_count(agent, ws, starts);
+    let failing: Vec<Point> = starts
+        .iter()
+        .copied()
+        .filter(|s| !run_path(agent, ws, *s, max).qo(&start_criteria(ws, *s, &c)))
+        .collect();
+    let share = budget / failing.len().max(1) as u64;
+    let mut a = agent.clone();
+    let mut steps = 0;
+    let mut mastered = before;
+    for s in failing {
+        if run_path(&a, ws, s, max).qo(&start_criteria(ws, s, &c)) {
+            continue;
+        }
+        let snapshot = a.clone();
+        let task = Task {
+            start: s,
+            criteria: start_criteria(ws, s, &c),
+            enough_experience: c.incremental.enough_experience,
+            max_steps: share,
+        };
+        let run = discover_stable_qo_path(&mut a, ws, &task, Reinit::Restore(&snapshot), rng);
+        steps += run.steps;
+        let now = qo_count(&a, ws, starts);
+        if now > mastered {
+            mastered = now;
+        } else {
+            a = snapshot;
+        }
+    }
+    let r = Relearning {
+        steps,
+        qo_before: before,
+        qo_after: mastered,
+        starts: starts.len(),
+        kept_original: mastered == before,
+    };
+    (a, r)
+}
+
+/// The fixed workspaces of Figs. 11, 12 and 13.
+pub fn scenarios(p: &Params) -> [Workspace; 3] {
+    let g = &p.settings.generalization;
+    let base = &p.workspace;
+    let mut a = base.clone();
+    a.name = "new goal".into();
+    a.goal = Point::new(g.new_goal[0], g.new_goal[1]);
+    let mut b = base.clone();
+    b.name = "more obstacles".into();
+    b.obstacles.extend(g.extra_obstacles.iter().map(circle));
+    let mut c = base.clone();
+    c.name = "new goal and more obstacles".into();
+    c.goal = Point::new(g.both_goal[0], g.both_goal[1]);
+    c.obstacles.extend(g.both_obstacles.iter().map(circle));
+    [a, b, c]
+}
+
+fn random_goal(ws: &Workspace, rng: &mut Rng) -> Point {
+    let r = ws.room;
+    for _ in 0..1000 {
+        let q = Point::new(
+            rng.random_range(r.x0 + 1.0..r.x1 - 1.0),
+            rng.random_range(r.y0 + 1.0..r.y1 - 1.0),
+        );
+        if ws
+            .obstacles
+            .iter()
+            .all(|o| (q - o.center).norm() - o.radius >= 0.5)
+        {
+            return q;
+        }
+    }
+    ws.goal
+}
+
+fn random_obstacles(ws: &Workspace, p: &Params, rng: &mut Rng) -> Vec<Circle> {
+    let g = &p.settings.generalization;
+    let n = rng.random_range(g.random_obstacles[0]..=g.random_obstacles[1]);
+    let r = ws.room;
+    let mut v = Vec::new();
+    while v.len() < n {
+        let rad = rng.random_range(g.random_radius[0]..g.random_radius[1]);
+        let c = Point::new(
+            rng.random_range(r.x0 + 1.0..r.x1 - 1.0),
+            rng.random_range(r.y0 + 1.0..r.y1 - 1.0),
+        );
+        if (c - ws.goal).norm() - rad >= 0.5 {
+            v.push(Circle::new(c.x, c.y, rad));
+        }
+    }
+    v
+}
+
+/// A random workspace of `family` (0: goal, 1: obstacles, 2: both).
+pub fn random_variant(p: &Params, family: usize, rng: &mut Rng) -> Workspace {
+    let mut ws = p.workspace.clone();
+    if family != 1 {
+        ws.goal = random_goal(&ws, rng);
+    }
+    if family != 0 {
+        let extra = random_obstacles(&ws, p, rng);
+        ws.obstacles.extend(extra);
+    }
+    ws
+}
+
+/// Figs. 11–13 and the random variants.
+pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
+    let agent = model.to_agent();
+    let budget = p.settings.generalization.relearn_steps;
+    let fixed: Vec<(Workspace, Rates, Relearning, Rates, Agent)> = {
+        use rayon::prelude::*;
+        scenarios(p)
+            .into_par_iter()
+            .enumerate()
+            .map(|(i, ws)| {
+                let mut ws = ws;
+                ws.training_starts = valid_starts(&ws, p);
+                let before = grid_rates(&agent, &ws, p);
+                let mut rng = p.rng(1300, i);
+                let (a2, rl) = relearn(&agent, &ws, &ws.training_starts, budget, &mut rng);
+                let after = grid_rates(&a2, &ws, p);
+                tick(1);
+                (ws, before, rl, after, a2)
+            })
+            .collect()
+    };
+    let mut files = Vec::new();
+    let mut md = String::from(
+        "The trained path-finder in changed workspaces (no learning), then after the light \
+         additional learning phase: Fig. 5 from each training start that lacks a qo-path, \
+         starting from the trained path-finder, kept only when it then solves more training \
+         starts. Rates from a grid of starts:\n\n| figure | workspace | when | ",
+    );
+    md.push_str(super::maps::RATES_HEADER);
+    md.push_str(" learning steps | training starts with a qo-path |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let mut json_fixed = Vec::new();
+    let mut csv =
+        String::from("figure,workspace,when,paths,goal,qo,acceptable,collision,timeout\n");
+    for (i, (ws, before, rl, after, a2)) in fixed.iter().enumerate() {
+        let fig = 11 + i;
+        let _ = writeln!(
+            md,
+            "| {fig} | {} | before | {} – | {} of {} |",
+            ws.name,
+            before.md_cells(),
+            rl.qo_before,
+            rl.starts
+        );
+        let _ = writeln!(
+            md,
+            "| {fig} | {} | after | {} {} | {} of {} |",
+            ws.name,
+            after.md_cells(),
+            rl.steps,
+            rl.qo_after,
+            rl.starts
+        );
+        for (when, r) in [("before", before), ("after", after)] {
+            let _ = writeln!(
+                csv,
+                "{fig},{},{when},{},{:.4},{:.4},{:.4},{:.4},{:.4}",
+                ws.name, r.paths, r.goal, r.qo, r.acceptable, r.collision, r.timeout
+            );
+        }
+        let starts = ws.training_starts.clone();
+        let (pa, pb, _) = behaviour_panels(&format!("Fig. {fig} before"), &agent, ws, &starts, p);
+        let (pc, _, _) = behaviour_panels(&format!("Fig. {fig} after"), a2, ws, &starts, p);
+        let mut f = Figure::new(format!(
+            "Fig. {fig}: {} (before and after light relearning)",
+            ws.name
+        ));
+        f.panels = vec![pa, pb, pc];
+        path_legend(&mut f);
+        files.push(OutFile {
+            name: format!("fig{fig}.svg"),
+            contents: f.render(),
+        });
+        json_fixed.push(
+            serde_json::json!({"figure": fig, "workspace": ws.name, "goal": [ws.goal.x, ws.goal.y],
+            "obstacles": ws.obstacles.len(), "before": before, "after": after, "relearning": rl}),
+        );
+    }
+    // Random variants: `runs` of each family, rates without learning.
+    let variants = par_runs(p, 1400, p.runs, tick, |_, rng| {
+        let r: Vec<Rates> = (0..3)
+            .map(|f| {
+                let ws = random_variant(p, f, rng);
+                grid_rates(&agent, &ws, p)
+            })
+            .collect();
+        tick(2);
+        r
+    });
+    let _ = write!(
+        md,
+        "\n{} random workspaces of each kind (goal anywhere at least 0.5 from the obstacles; {}–{} \
+         extra obstacles of radius {}–{}), no learning:\n\n| kind | {}\n|---|---|---|---|---|---|---|\n",
+        p.runs,
+        p.settings.generalization.random_obstacles[0],
+        p.settings.generalization.random_obstacles[1],
+        p.settings.generalization.random_radius[0],
+        p.settings.generalization.random_radius[1],
+        super::maps::RATES_HEADER
+    );
+    let base = grid_rates(&agent, &p.workspace, p);
+    let _ = writeln!(md, "| the training workspace | {}", base.md_cells());
+    let mut json_random = Vec::new();
+    for (f, name) in FAMILIES.iter().enumerate() {
+        let pooled = Rates::pool(&variants.iter().map(|v| v[f].clone()).collect::<Vec<_>>());
+        let _ = writeln!(md, "| {name} | {}", pooled.md_cells());
+        let _ = writeln!(
+            csv,
+            "random,{name},before,{},{:.4},{:.4},{:.4},{:.4},{:.4}",
+            pooled.paths,
+            pooled.goal,
+            pooled.qo,
+            pooled.acceptable,
+            pooled.collision,
+            pooled.timeout
+        );
+        json_random.push(serde_json::json!({"kind": name, "runs": p.runs, "rates": pooled}));
+    }
+    md.push_str("\n![Fig. 11]({dir}/fig11.svg)\n\n![Fig. 12]({dir}/fig12.svg)\n\n![Fig. 13]({dir}/fig13.svg)\n");
+    files.push(OutFile {
+        name: "generalization.csv".into(),
+        contents: csv,
+    });
+    Report {
+        name: "generalization".into(),
+        json: serde_json::json!({"fixed": json_fixed, "random": json_random, "training_workspace": base}),
+        markdown: md,
+        files,
+    }
+}

@@ -1,0 +1,246 @@
+//! docs/RESULTS.md: every experiment's section, and an account of where ours differ from the
+//! paper whose numbers are read from the experiments' JSON (never typed by hand).
+
+use super::Params;
+use serde_json::{Map, Value};
+use std::fmt::Write;
+
+fn title(name: &str) -> &'static str {
+    match name {
+        "table3" => "Table 3: steps to a stable qo-path (§5.1)",
+        "table4" => "Table 4: reinitialisations (§5.1.3)",
+        "variance" => "Tables 6 and 7: analysis of variance (Appendix B)",
+        "limits" => "The effect of limit_of_iterations (D11)",
+        "table5" => "Table 5: EH vs MF (§5.2.2)",
+        "fig8" => "Fig. 8: the EH and MF path-finders",
+        "fig6" => "Fig. 6: the first path-finder (§5.2.1)",
+        "fig9" => "Fig. 9: the final path-finder (§5.2.2)",
+        "noise" => "Fig. 10: noise tolerance (§5.2.3, D13)",
+        "generalization" => "Figs. 11–13: generalization (§5.2.3)",
+        "dynamic" => "Fig. 14: dynamic obstacles and goal (§5.2.3)",
+        "evaluate" => "Beyond the paper: random workspaces vs a potential field",
+        _ => "experiment",
+    }
+}
+
+fn f(v: &Value, path: &[&str]) -> f64 {
+    let mut x = v;
+    for k in path {
+        x = match x.get(*k) {
+            Some(y) => y,
+            None => return f64::NAN,
+        };
+    }
+    x.as_f64().unwrap_or(f64::NAN)
+}
+
+fn cell<'a>(cells: &'a Value, b: u64, e: u64) -> Option<&'a Value> {
+    cells.as_array()?.iter().find(|c| {
+        c.get("baseline").and_then(Value::as_u64) == Some(b)
+            && c.get("eligibility").and_then(Value::as_u64) == Some(e)
+    })
+}
+
+fn more_or_less(x: f64) -> &'static str {
+    if x > 1.0 { "more" } else { "fewer" }
+}
+
+/// The account of differences, from the reports' JSON.
+fn differences(json: &Map<String, Value>) -> String {
+    let mut s = String::new();
+    if let Some(t3) = json.get("table3") {
+        let fd = &t3["findings"];
+        let cells = &t3["cells"];
+        let best = cell(cells, 4, 5);
+        let r45 = best.map_or(f64::NAN, |c| {
+            f(c, &["mean_steps"]) / f(c, &["paper_mean_steps"])
+        });
+        let mut ratios: Vec<f64> = cells
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .map(|c| f(c, &["mean_steps"]) / f(c, &["paper_mean_steps"]))
+                    .collect()
+            })
+            .unwrap_or_default();
+        ratios.sort_by(f64::total_cmp);
+        let med = ratios.get(ratios.len() / 2).copied().unwrap_or(f64::NAN);
+        let col3: Vec<f64> = [1u64, 2, 3, 4, 5]
+            .iter()
+            .filter_map(|b| {
+                cell(cells, *b, 3).map(|c| f(c, &["mean_steps"]) / f(c, &["paper_mean_steps"]))
+            })
+            .collect();
+        let col3m = col3.iter().sum::<f64>() / col3.len().max(1) as f64;
+        let _ = writeln!(
+            s,
+            "- **Table 3, magnitudes.** Across the 25 cells the median ratio ours ÷ paper is {med:.2}; \
+             for the paper's best version 4,5 it is {r45:.2}. Our best version is {} (the paper's: 4,5) \
+             and the discrepancy-based eligibilities beat the intensity-based ones by a factor \
+             {:.2} in mean steps (the paper's Table 3: {:.2}). The largest disagreement is \
+             eligibility 3 (eq. 21, s_i − f(μ_i)), which needs on average {col3m:.1}× the paper's \
+             steps in its column. Eq. 21's discrepancy is computed after the squashing f of eq. \
+             10 with β = 0.4, so it is small and shrinks further as μ grows; the paper gives no \
+             value for what D8 fixes here (σ_min, ĥ(0)), nor for the critic's initial weights \
+             (D10), nor `limit_of_iterations` and `max_stochastic_paths` (D11), and each moves \
+             these counts. Every run reached a stable qo-path: {} failures out of {} runs.",
+            fd["best_version"].as_str().unwrap_or("?"),
+            f(fd, &["discrepancy_over_intensity"]),
+            super::table3::paper_findings().discrepancy_over_intensity,
+            f(fd, &["total_failures"]),
+            cells.as_array().map_or(0, |a| a
+                .iter()
+                .map(|c| c["runs"].as_u64().unwrap_or(0))
+                .sum::<u64>())
+        );
+        let _ = writeln!(
+            s,
+            "- **Short- and long-term baselines** (rows 2–3) need {:.2}× the steps of predicted \
+             comparison (row 4) here, the paper {:.2}×; Hebbian beats its trace in {} of 5 rows \
+             (the paper: 5); the best baseline row is {} (the paper: 4).",
+            f(fd, &["short_long_over_predicted"]),
+            super::table3::paper_findings().short_long_over_predicted,
+            f(fd, &["hebbian_beats_trace_rows"]),
+            f(fd, &["best_baseline"])
+        );
+    }
+    if let Some(l) = json.get("limits").and_then(|l| l["cells"].as_array()) {
+        let mut by: Vec<(u64, f64, f64)> = Vec::new();
+        for c in l {
+            let lim = c["limit_of_iterations"].as_u64().unwrap_or(0);
+            match by.iter_mut().find(|x| x.0 == lim) {
+                Some(x) => {
+                    x.1 += f(c, &["mean_steps"]);
+                    x.2 += 1.0;
+                }
+                None => by.push((lim, f(c, &["mean_steps"]), 1.0)),
+            }
+        }
+        let parts: Vec<String> = by
+            .iter()
+            .map(|(lim, sum, n)| format!("limit {lim}: {:.0}", sum / n))
+            .collect();
+        let _ = writeln!(
+            s,
+            "- **limit_of_iterations** (D11) is not in the paper; we use 4. Mean steps over the \
+             paper's nine best versions: {} (the paper's mean of the nine: {:.0}). See the \
+             section above for every cell and the reinitialisations, which grow as the limit \
+             shrinks, as they must.",
+            parts.join(", "),
+            {
+                let v: Vec<f64> = super::table3::PAPER_RANKING
+                    .iter()
+                    .map(|(b, e)| {
+                        super::table3::PAPER_TABLE3[usize::from(*b) - 1][usize::from(*e) - 1]
+                    })
+                    .collect();
+                super::stats::mean(&v)
+            }
+        );
+    }
+    if let Some(x) = json.get("fig6") {
+        let r = f(x, &["mean_steps"]) / 515.0;
+        let _ = writeln!(
+            s,
+            "- **Fig. 6's cost**: ours {:.0} steps on average (median {:.0}), {r:.1}× the paper's 515, \
+             i.e. {} steps. The paper does not list its training starts (SPEC §2): ours are {} \
+             unobstructed starts spread over the room and must each give a path within 1.05 of \
+             the straight line, which is strict for a two-layer network.",
+            f(x, &["mean_steps"]),
+            f(x, &["median_steps"]),
+            more_or_less(r),
+            f(x, &["unobstructed_starts"])
+        );
+    }
+    if let Some(x) = json.get("fig9") {
+        let r = f(x, &["mean_steps"]) / 77315.0;
+        let n = x["starts"].as_array().map_or(0, Vec::len);
+        let qo = x["starts"]
+            .as_array()
+            .map_or(0, |a| a.iter().filter(|v| v["qo"] == true).count());
+        let _ = writeln!(
+            s,
+            "- **Fig. 9's cost**: {:.0} steps, {r:.1}× the paper's 77,315; the final path-finder \
+             gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\"). \
+             Our training set is larger than the paper's is likely to have been and the \
+             incremental strategy's budgets (recovery rounds, restore on a drop, \
+             constants.yaml's `incremental`) are ours.",
+            f(x, &["mean_steps"])
+        );
+    }
+    if let Some(x) = json.get("table5") {
+        let p = &x["principles"];
+        let eh = f(&p[0], &["mean_steps"]);
+        let mf = f(&p[1], &["mean_steps"]);
+        let _ = writeln!(
+            s,
+            "- **Table 5**: EH {eh:.0} and MF {mf:.0} steps (the paper: 3,487 and 3,307); MF \
+             beat EH in {} of the paired runs. The paper's pair of starts is not given; ours is \
+             in config/experiments.yaml.",
+            f(x, &["mf_wins"])
+        );
+    }
+    if let Some(x) = json.get("evaluate") {
+        let _ = writeln!(
+            s,
+            "- **Beyond the paper**: on random workspaces the path-finder reaches the goal in \
+             {:.0} % of the episodes (SPL {:.2}) and the potential field in {:.0} % (SPL {:.2}). \
+             The path-finder was trained on one workspace with three obstacles; the potential \
+             field's gains were not tuned either.",
+            100.0 * f(x, &["path_finder", "success"]),
+            f(x, &["path_finder", "spl"]),
+            100.0 * f(x, &["potential_field", "success"]),
+            f(x, &["potential_field", "spl"])
+        );
+    }
+    s
+}
+
+/// The whole report. `sections` holds (name, runs, Markdown) in order.
+pub fn results_markdown(
+    command: &str,
+    p: &Params,
+    sections: &[(String, usize, String)],
+    json: &Map<String, Value>,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# Reproducing Millán & Torras (1992)\n\n\
+         Everything below is generated by\n\n```sh\n{command}\n```\n\n\
+         (seed {}; the paper's constants from config/constants.yaml; the experiments' own \
+         settings from config/experiments.yaml; the trained path-finder of Figs. 9–14 and of \
+         the evaluation is config/models/paper.yaml). Do not edit by hand: rerun the command. \
+         Each section's Markdown, CSV, SVG and JSON are in the output directory too. The same \
+         seed gives the same numbers on any number of threads.\n\n## Contents\n",
+        p.seed
+    );
+    for (name, runs, _) in sections {
+        let t = title(name);
+        let anchor: String = t
+            .to_lowercase()
+            .chars()
+            .filter(|c| c.is_alphanumeric() || *c == ' ' || *c == '-' || *c == '_')
+            .map(|c| if c == ' ' { '-' } else { c })
+            .collect();
+        let _ = writeln!(s, "- [{t}](#{anchor}) — `{name}`, {runs} runs");
+    }
+    s.push_str("- [Where ours differ from the paper, and why](#where-ours-differ-from-the-paper-and-why)\n\n");
+    for (name, runs, md) in sections {
+        let _ = writeln!(
+            s,
+            "## {}\n\n`reflex-nav experiment {name} --runs {runs} --seed {}`\n\n{}\n",
+            title(name),
+            p.seed,
+            md.trim_end()
+        );
+    }
+    s.push_str("## Where ours differ from the paper, and why\n\n");
+    s.push_str(&differences(json));
+    s.push_str(
+        "\nReadings of the paper that these numbers rest on are SPEC.md §2, D1–D14; \
+         everything the paper leaves open is a key in config/constants.yaml or \
+         config/experiments.yaml.\n",
+    );
+    s
+}

@@ -1,0 +1,196 @@
+//! The experiments' own settings (`config/experiments.yaml`): what the paper's figures show
+//! without numbers (goals, added obstacles, velocities, grids) and the baseline's gains.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The shipped settings, as read by [`Settings::default_file`].
+pub const EXPERIMENTS_YAML: &str = include_str!("../../config/experiments.yaml");
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapSettings {
+    pub grid_step: f64,
+    pub arrow_length: f64,
+    pub sample_step: f64,
+    pub min_start_clearance: f64,
+    pub min_goal_distance: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Table5Settings {
+    pub pair: [[f64; 2]; 2],
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseSettings {
+    pub amplitude: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneralizationSettings {
+    pub new_goal: [f64; 2],
+    pub extra_obstacles: Vec<[f64; 3]>,
+    pub both_goal: [f64; 2],
+    pub both_obstacles: Vec<[f64; 3]>,
+    pub random_obstacles: [usize; 2],
+    pub random_radius: [f64; 2],
+    pub relearn_steps: u64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DynamicSettings {
+    pub obstacle_velocity: [f64; 2],
+    pub goal_start: [f64; 2],
+    pub goal_velocity: [f64; 2],
+    pub random_speed: [f64; 2],
+    pub random_goal_speed: [f64; 2],
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvaluateSettings {
+    pub obstacles: [usize; 2],
+    pub radius: [f64; 2],
+    pub min_endpoint_clearance: f64,
+    pub min_start_goal: f64,
+    pub free_margin: f64,
+    pub grid: f64,
+    pub max_draws: usize,
+}
+
+/// Gains of the Khatib potential-field baseline.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PotentialFieldSettings {
+    pub attraction: f64,
+    pub repulsion: f64,
+    pub influence: f64,
+}
+
+/// Every setting of the experiments.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Settings {
+    pub map: MapSettings,
+    pub table5: Table5Settings,
+    pub limit_sweep: Vec<usize>,
+    pub noise: NoiseSettings,
+    pub generalization: GeneralizationSettings,
+    pub dynamic: DynamicSettings,
+    pub evaluate: EvaluateSettings,
+    pub potential_field: PotentialFieldSettings,
+}
+
+/// Why an experiments file was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum SettingsError {
+    #[error("cannot read {origin}: {source}")]
+    Io {
+        origin: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{origin}: {message}")]
+    Parse { origin: String, message: String },
+    #[error("{origin}: `{key}`: {reason}")]
+    Invalid {
+        origin: String,
+        key: &'static str,
+        reason: &'static str,
+    },
+}
+
+impl Settings {
+    /// `config/experiments.yaml` as shipped.
+    pub fn default_file() -> Settings {
+        match Settings::from_yaml_str(EXPERIMENTS_YAML, "config/experiments.yaml") {
+            Ok(s) => s,
+            Err(e) => panic!("embedded config/experiments.yaml is invalid: {e}"),
+        }
+    }
+
+    pub fn load(path: &Path) -> Result<Settings, SettingsError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| SettingsError::Io {
+            origin: origin.clone(),
+            source,
+        })?;
+        Settings::from_yaml_str(&text, &origin)
+    }
+
+    pub fn from_yaml_str(text: &str, origin: &str) -> Result<Settings, SettingsError> {
+        let s: Settings = serde_yaml::from_str(text).map_err(|e| SettingsError::Parse {
+            origin: origin.to_string(),
+            message: e.to_string(),
+        })?;
+        s.validate(origin)?;
+        Ok(s)
+    }
+
+    fn validate(&self, origin: &str) -> Result<(), SettingsError> {
+        let bad = |key: &'static str, reason: &'static str| {
+            Err(SettingsError::Invalid {
+                origin: origin.to_string(),
+                key,
+                reason,
+            })
+        };
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        let m = &self.map;
+        for (k, v) in [
+            ("map.grid_step", m.grid_step),
+            ("map.arrow_length", m.arrow_length),
+            ("map.sample_step", m.sample_step),
+            ("evaluate.grid", self.evaluate.grid),
+            (
+                "potential_field.attraction",
+                self.potential_field.attraction,
+            ),
+            ("potential_field.influence", self.potential_field.influence),
+        ] {
+            if !pos(v) {
+                return bad(k, "must be a finite number > 0");
+            }
+        }
+        if !(self.noise.amplitude.is_finite() && (0.0..1.0).contains(&self.noise.amplitude)) {
+            return bad("noise.amplitude", "must lie in [0, 1)");
+        }
+        if self.limit_sweep.is_empty() || self.limit_sweep.contains(&0) {
+            return bad("limit_sweep", "needs at least one value, each >= 1");
+        }
+        let g = &self.generalization;
+        if g.random_obstacles[0] > g.random_obstacles[1] {
+            return bad("generalization.random_obstacles", "needs min <= max");
+        }
+        if !(pos(g.random_radius[0]) && g.random_radius[0] < g.random_radius[1]) {
+            return bad("generalization.random_radius", "needs 0 < min < max");
+        }
+        let d = &self.dynamic;
+        if !(d.random_speed[0] >= 0.0 && d.random_speed[0] < d.random_speed[1]) {
+            return bad("dynamic.random_speed", "needs 0 <= min < max");
+        }
+        if !(d.random_goal_speed[0] >= 0.0 && d.random_goal_speed[0] < d.random_goal_speed[1]) {
+            return bad("dynamic.random_goal_speed", "needs 0 <= min < max");
+        }
+        let e = &self.evaluate;
+        if e.obstacles[0] > e.obstacles[1] {
+            return bad("evaluate.obstacles", "needs min <= max");
+        }
+        if !(pos(e.radius[0]) && e.radius[0] < e.radius[1]) {
+            return bad("evaluate.radius", "needs 0 < min < max");
+        }
+        if e.max_draws == 0 {
+            return bad("evaluate.max_draws", "must be at least 1");
+        }
+        let extra = g.extra_obstacles.iter().chain(&g.both_obstacles);
+        if extra.into_iter().any(|o| !pos(o[2])) {
+            return bad("generalization obstacles", "radii must be > 0");
+        }
+        Ok(())
+    }
+}
