@@ -7,7 +7,10 @@ map:
   min_start_clearance: 0.3  # starts closer than this to an obstacle's edge are skipped
   min_goal_distance: 1.0    # starts closer than this to the goal are skipped
 table5:
-  pair: [[1.0, 5.0], [5.0, 1.0]]   # the symmetric pair of obstructed starts (§5.2.2)
+  # The symmetric pair of obstructed starts of §5.2.2. The paper does not say which; it calls
+  # its task "not sufficiently difficult", so not the hardest pair (1, 5)/(5, 1), whose straight
+  # lines graze obstacles right in front of the start, but (1, 2)/(2, 1).
+  pair: [[1.0, 2.0], [2.0, 1.0]]
 limit_sweep: [2, 4, 8]      # limit_of_iterations values tried on the paper's nine best cells (D11)
 noise:
   amplitude: 0.2            # D13: q -> q (1 + nu), nu ~ U(-0.2, 0.2)
