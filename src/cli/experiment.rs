@@ -162,10 +162,12 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
     }
     let label = name_str(n);
     let t3 = |cache: &mut Cache| -> ex::table3::Grid {
-        if let Some(g) = &cache.table3 {
-            if g.cells.first().map(|c| c.runs) == Some(p.runs) {
-                return g.clone();
-            }
+        if let Some(g) = cache
+            .table3
+            .as_ref()
+            .filter(|g| g.cells.first().map(|c| c.runs) == Some(p.runs))
+        {
+            return g.clone();
         }
         let b = bar(25 * p.runs as u64, &label);
         let g = ex::table3::run_table3(&p, &|k| b.inc(k));
@@ -174,10 +176,8 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
         g
     };
     let pr = |cache: &mut Cache| -> ex::principles::Principles {
-        if let Some(x) = &cache.principles {
-            if x.runs == p.runs {
-                return x.clone();
-            }
+        if let Some(x) = cache.principles.as_ref().filter(|x| x.runs == p.runs) {
+            return x.clone();
         }
         let b = bar(2 * p.runs as u64, &label);
         let x = ex::principles::run(&p, &|k| b.inc(k));

@@ -34,15 +34,11 @@ fn f(v: &Value, path: &[&str]) -> f64 {
     x.as_f64().unwrap_or(f64::NAN)
 }
 
-fn cell<'a>(cells: &'a Value, b: u64, e: u64) -> Option<&'a Value> {
+fn cell(cells: &Value, b: u64, e: u64) -> Option<&Value> {
     cells.as_array()?.iter().find(|c| {
         c.get("baseline").and_then(Value::as_u64) == Some(b)
             && c.get("eligibility").and_then(Value::as_u64) == Some(e)
     })
-}
-
-fn more_or_less(x: f64) -> &'static str {
-    if x > 1.0 { "more" } else { "fewer" }
 }
 
 /// The account of differences, from the reports' JSON.
@@ -79,10 +75,11 @@ fn differences(json: &Map<String, Value>) -> String {
              and the discrepancy-based eligibilities beat the intensity-based ones by a factor \
              {:.2} in mean steps (the paper's Table 3: {:.2}). The largest disagreement is \
              eligibility 3 (eq. 21, s_i − f(μ_i)), which needs on average {col3m:.1}× the paper's \
-             steps in its column. Eq. 21's discrepancy is computed after the squashing f of eq. \
-             10 with β = 0.4, so it is small and shrinks further as μ grows; the paper gives no \
-             value for what D8 fixes here (σ_min, ĥ(0)), nor for the critic's initial weights \
-             (D10), nor `limit_of_iterations` and `max_stochastic_paths` (D11), and each moves \
+             steps in its column. A likely cause: with β = 0.4, s_i − f(μ_i) ≈ (β/2)(a_i − μ_i), \
+             about 0.2·σ times a standard normal, while rules 4 and 5 scale (a_i − μ_i) up by 1/σ \
+             and 1/σ²; once σ is small, rule 3 barely moves the weights. Beyond that, the paper \
+             gives no value for what D8 fixes (σ_min, ĥ(0)), for the critic's initial weights \
+             (D10), or for `limit_of_iterations` and `max_stochastic_paths` (D11), and each moves \
              these counts. Every run reached a stable qo-path: {} failures out of {} runs.",
             fd["best_version"].as_str().unwrap_or("?"),
             f(fd, &["discrepancy_over_intensity"]),
@@ -105,28 +102,40 @@ fn differences(json: &Map<String, Value>) -> String {
         );
     }
     if let Some(l) = json.get("limits").and_then(|l| l["cells"].as_array()) {
-        let mut by: Vec<(u64, f64, f64)> = Vec::new();
+        let mut by: Vec<(u64, f64, f64, f64)> = Vec::new();
         for c in l {
             let lim = c["limit_of_iterations"].as_u64().unwrap_or(0);
+            let (st, re) = (f(c, &["mean_steps"]), f(c, &["mean_reinits"]));
             match by.iter_mut().find(|x| x.0 == lim) {
                 Some(x) => {
-                    x.1 += f(c, &["mean_steps"]);
-                    x.2 += 1.0;
+                    x.1 += st;
+                    x.2 += re;
+                    x.3 += 1.0;
                 }
-                None => by.push((lim, f(c, &["mean_steps"]), 1.0)),
+                None => by.push((lim, st, re, 1.0)),
             }
         }
         let parts: Vec<String> = by
             .iter()
-            .map(|(lim, sum, n)| format!("limit {lim}: {:.0}", sum / n))
+            .map(|(lim, st, re, n)| {
+                format!(
+                    "limit {lim}: {:.0} steps, {:.1} reinitialisations",
+                    st / n,
+                    re / n
+                )
+            })
             .collect();
+        let best = by
+            .iter()
+            .min_by(|a, b| (a.1 / a.3).total_cmp(&(b.1 / b.3)))
+            .map_or(0, |x| x.0);
         let _ = writeln!(
             s,
             "- **limit_of_iterations** (D11) is not in the paper; we use 4. Mean steps over the \
-             paper's nine best versions: {} (the paper's mean of the nine: {:.0}). See the \
-             section above for every cell and the reinitialisations, which grow as the limit \
-             shrinks, as they must.",
-            parts.join(", "),
+             paper's nine best versions: {} (the paper's mean of the nine: {:.0}); the fewest \
+             steps come with limit {best}. A small limit restarts from scratch sooner; a large \
+             one keeps alternating phases around a poor weight state (§4.2).",
+            parts.join("; "),
             {
                 let v: Vec<f64> = super::table3::PAPER_RANKING
                     .iter()
@@ -142,13 +151,14 @@ fn differences(json: &Map<String, Value>) -> String {
         let r = f(x, &["mean_steps"]) / 515.0;
         let _ = writeln!(
             s,
-            "- **Fig. 6's cost**: ours {:.0} steps on average (median {:.0}), {r:.1}× the paper's 515, \
-             i.e. {} steps. The paper does not list its training starts (SPEC §2): ours are {} \
-             unobstructed starts spread over the room and must each give a path within 1.05 of \
-             the straight line, which is strict for a two-layer network.",
+            "- **Fig. 6's cost**: ours {:.0} steps on average (median {:.0}), {r:.1}× the paper's \
+             515 (the median is {:.1}×). The paper does not list its training starts (SPEC §2): \
+             ours are {} unobstructed starts spread over the room, each of which must give a path \
+             within 1.05 of the straight line; a few runs need many reinitialisations and \
+             dominate the mean.",
             f(x, &["mean_steps"]),
             f(x, &["median_steps"]),
-            more_or_less(r),
+            f(x, &["median_steps"]) / 515.0,
             f(x, &["unobstructed_starts"])
         );
     }
@@ -162,9 +172,9 @@ fn differences(json: &Map<String, Value>) -> String {
             s,
             "- **Fig. 9's cost**: {:.0} steps, {r:.1}× the paper's 77,315; the final path-finder \
              gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\"). \
-             Our training set is larger than the paper's is likely to have been and the \
-             incremental strategy's budgets (recovery rounds, restore on a drop, \
-             constants.yaml's `incremental`) are ours.",
+             The paper gives neither its training starts nor the incremental strategy's budgets \
+             (recovery rounds, restoring on a drop, constants.yaml's `incremental`); ours are \
+             our choices.",
             f(x, &["mean_steps"])
         );
     }
@@ -172,12 +182,19 @@ fn differences(json: &Map<String, Value>) -> String {
         let p = &x["principles"];
         let eh = f(&p[0], &["mean_steps"]);
         let mf = f(&p[1], &["mean_steps"]);
+        let runs = f(&p[0], &["runs"]);
         let _ = writeln!(
             s,
             "- **Table 5**: EH {eh:.0} and MF {mf:.0} steps (the paper: 3,487 and 3,307); MF \
-             beat EH in {} of the paired runs. The paper's pair of starts is not given; ours is \
-             in config/experiments.yaml.",
-            f(x, &["mf_wins"])
+             needed fewer steps than EH in {} of {runs} paired runs, as in the paper, but our \
+             counts are far larger and at the end only {:.0} % (EH) and {:.0} % (MF) of the \
+             pair's starts have a qo-path. We count every step of the hidden-layer phase, \
+             including the recovery of the unobstructed starts, within constants.yaml's \
+             `incremental` budgets; the paper's pair of starts and budgets are not given (ours \
+             are in config/experiments.yaml).",
+            f(x, &["mf_wins"]),
+            100.0 * f(&p[0], &["pair_qo_rate"]),
+            100.0 * f(&p[1], &["pair_qo_rate"])
         );
     }
     if let Some(x) = json.get("evaluate") {
@@ -223,7 +240,7 @@ pub fn results_markdown(
             .filter(|c| c.is_alphanumeric() || *c == ' ' || *c == '-' || *c == '_')
             .map(|c| if c == ' ' { '-' } else { c })
             .collect();
-        let _ = writeln!(s, "- [{t}](#{anchor}) — `{name}`, {runs} runs");
+        let _ = writeln!(s, "- [{t}](#{anchor}) — `{name}`, runs: {runs}");
     }
     s.push_str("- [Where ours differ from the paper, and why](#where-ours-differ-from-the-paper-and-why)\n\n");
     for (name, runs, md) in sections {
