@@ -14,7 +14,6 @@ use crate::svg::{Figure, Panel, colour};
 use crate::trainer::{
     IncrementalOptions, IncrementalStats, Quiet, start_criteria, train_incremental,
 };
-use crate::version::Version;
 use crate::workspace::Workspace;
 use serde::Serialize;
 use std::fmt::Write;
@@ -265,7 +264,7 @@ pub fn path_legend(f: &mut Figure) {
 fn first_pathfinder(p: &Params, rng: &mut crate::rng::Rng) -> (Agent, IncrementalStats) {
     train_incremental(
         &p.workspace,
-        Version::BEST,
+        p.constants.strategy.version,
         p.constants,
         IncrementalOptions {
             principle: Principle::ExtensionHomogeneity,
@@ -309,12 +308,15 @@ pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
     path_legend(&mut f);
     let mean_cost = mean(&costs);
     let mut md = format!(
-        "The first path-finder (no hidden layer, version 4,5, k_σ = 1.0) trained incrementally \
+        "The first path-finder (no hidden layer, version {}, k_σ = {}) trained incrementally \
          on the {n_unob} unobstructed training starts until it produces a qo-path (k_qo_length \
-         1.05) from each, {} runs.\n\n\
+         {}) from each, {} runs.\n\n\
          | | paper | ours (mean) | ours (median) | ratio (mean) |\n|---|---|---|---|---|\n\
          | steps | 515 | {} | {} | {} |\n\
          | unobstructed starts with a qo-path | all | {:.1} of {n_unob} | | |\n\n",
+        p.constants.strategy.version,
+        p.constants.incremental.k_sigma,
+        p.constants.incremental.k_qo_length_unobstructed,
         p.runs,
         fmt_num(mean_cost, 0),
         fmt_num(median, 0),
@@ -359,7 +361,7 @@ pub fn fig9(p: &Params, model: Option<&Model>, tick: Ticker<'_>) -> Report {
             let runs = par_runs(p, 900, p.runs, tick, |_, rng| {
                 train_incremental(
                     ws,
-                    Version::BEST,
+                    p.constants.strategy.version,
                     p.constants,
                     IncrementalOptions {
                         principle: Principle::ExtensionHomogeneity,

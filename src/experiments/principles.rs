@@ -14,7 +14,6 @@ use crate::geometry::Point;
 use crate::network::Principle;
 use crate::svg::Figure;
 use crate::trainer::{IncrementalOptions, IncrementalStats, Quiet, train_incremental};
-use crate::version::Version;
 use crate::workspace::Workspace;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -97,7 +96,7 @@ pub fn run(p: &Params, tick: Ticker<'_>) -> Principles {
             let mut rng = p.rng(500, *i);
             let r = train_incremental(
                 &ws,
-                Version::BEST,
+                p.constants.strategy.version,
                 p.constants,
                 IncrementalOptions {
                     principle: *principle,
