@@ -6,6 +6,10 @@ map:
   sample_step: 1.0          # grid of starts used for rates (goal / qo / collision), every 1 unit
   min_start_clearance: 0.3  # starts closer than this to an obstacle's edge are skipped
   min_goal_distance: 1.0    # starts closer than this to the goal are skipped
+table3:
+  # Step budget of one §5.1 run (Tables 3, 4, 6, 7 and the limit sweep). The paper lets every
+  # run go on until it finds a stable qo-path; this only stops a run that never would.
+  max_run_steps: 30000000
 table5:
   # The symmetric pair of obstructed starts of §5.2.2. The paper does not say which; it calls
   # its task "not sufficiently difficult", so not the hardest pair (1, 5)/(5, 1), whose straight

@@ -131,10 +131,13 @@ fn differences(json: &Map<String, Value>) -> String {
             .map_or(0, |x| x.0);
         let _ = writeln!(
             s,
-            "- **limit_of_iterations** (D11) is not in the paper; we use 4. Mean steps over the \
+            "- **limit_of_iterations** (D11) is not in the paper; Table 3 uses {}. Mean steps over the \
              paper's nine best versions: {} (the paper's mean of the nine: {:.0}); the fewest \
              steps come with limit {best}. A small limit restarts from scratch sooner; a large \
              one keeps alternating phases around a poor weight state (§4.2).",
+            json.get("table3")
+                .and_then(|t| t["limit_of_iterations"].as_u64())
+                .map_or("the configured value".to_string(), |l| l.to_string()),
             parts.join("; "),
             {
                 let v: Vec<f64> = super::table3::PAPER_RANKING

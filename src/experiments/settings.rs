@@ -19,6 +19,13 @@ pub struct MapSettings {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+pub struct Table3Settings {
+    /// Step budget of one §5.1 run (replaces strategy.max_run_steps there).
+    pub max_run_steps: u64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Table5Settings {
     pub pair: [[f64; 2]; 2],
 }
@@ -77,6 +84,7 @@ pub struct PotentialFieldSettings {
 #[serde(deny_unknown_fields)]
 pub struct Settings {
     pub map: MapSettings,
+    pub table3: Table3Settings,
     pub table5: Table5Settings,
     pub limit_sweep: Vec<usize>,
     pub noise: NoiseSettings,
@@ -160,6 +168,9 @@ impl Settings {
         if !(self.noise.amplitude.is_finite() && (0.0..1.0).contains(&self.noise.amplitude)) {
             return bad("noise.amplitude", "must lie in [0, 1)");
         }
+        if self.table3.max_run_steps == 0 {
+            return bad("table3.max_run_steps", "must be at least 1");
+        }
         if self.limit_sweep.is_empty() || self.limit_sweep.contains(&0) {
             return bad("limit_sweep", "needs at least one value, each >= 1");
         }
@@ -192,5 +203,33 @@ impl Settings {
             return bad("generalization obstacles", "radii must be > 0");
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shipped_file_parses_and_errors_name_the_key() {
+        let s = Settings::default_file();
+        assert_eq!(s.limit_sweep, vec![2, 4, 8]);
+        let unknown = EXPERIMENTS_YAML.replace("limit_sweep:", "limit_swep:");
+        let e = Settings::from_yaml_str(&unknown, "x.yaml")
+            .err()
+            .map(|e| e.to_string());
+        assert!(
+            e.as_deref()
+                .is_some_and(|m| m.contains("x.yaml") && m.contains("limit_swep")),
+            "{e:?}"
+        );
+        let bad = EXPERIMENTS_YAML.replace("amplitude: 0.2", "amplitude: 1.5");
+        let e = Settings::from_yaml_str(&bad, "y.yaml")
+            .err()
+            .map(|e| e.to_string());
+        assert!(
+            e.as_deref().is_some_and(|m| m.contains("noise.amplitude")),
+            "{e:?}"
+        );
     }
 }

@@ -19,6 +19,21 @@ pub fn std_dev(xs: &[f64]) -> f64 {
     (xs.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / xs.len() as f64).sqrt()
 }
 
+/// The sample median (NaN for no samples).
+pub fn median(xs: &[f64]) -> f64 {
+    if xs.is_empty() {
+        return f64::NAN;
+    }
+    let mut v = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
 /// Φ(x), the standard normal distribution function.
 pub fn normal_cdf(x: f64) -> f64 {
     0.5 * libm::erfc(-x / std::f64::consts::SQRT_2)
@@ -58,18 +73,25 @@ mod tests {
     fn std_divides_by_n() {
         assert_eq!(std_dev(&[1.0, 3.0]), 1.0);
         assert_eq!(mean(&[1.0, 3.0]), 2.0);
+        assert_eq!(median(&[5.0, 1.0, 3.0]), 3.0);
+        assert_eq!(median(&[4.0, 1.0, 3.0, 10.0]), 3.5);
     }
 
-    /// Eq. 41 applied to the paper's own Tables 3 and 6 (n = 20) gives its Table 7.
+    /// Eq. 41 applied to the paper's own Tables 3 and 6 (n = 20) gives its Table 7: exactly
+    /// when u is rounded to two decimals, as reading a printed normal table does
+    /// (Φ(0.85) = 80.23 %), and within 0.2 points without rounding.
     #[test]
     fn paper_table7_follows_from_tables_3_and_6() {
-        // (mean, std) of v45, v15, v55 from Tables 3 and 6.
+        // (mean, std) of v45, v15, v55 from Tables 3 and 6; Table 7's entries.
         let v45 = (8473.0, 8655.0);
         let v15 = (10457.0, 5249.0);
         let v55 = (17907.0, 10948.0);
-        let s = |a: (f64, f64), b: (f64, f64)| significance(a.0, a.1, 20, b.0, b.1, 20);
-        assert!((s(v45, v15) - 0.8023).abs() < 0.0005, "{}", s(v45, v15));
-        assert!((s(v45, v55) - 0.9984).abs() < 0.0005, "{}", s(v45, v55));
-        assert!((s(v15, v55) - 0.9962).abs() < 0.0005, "{}", s(v15, v55));
+        for (a, b, paper) in [(v45, v15, 0.8023), (v45, v55, 0.9984), (v15, v55, 0.9962)] {
+            let u = discriminant(a.0, a.1, 20, b.0, b.1, 20);
+            let table = normal_cdf(-(u * 100.0).round() / 100.0);
+            assert!((table - paper).abs() < 0.00005, "{table} vs {paper}");
+            let exact = significance(a.0, a.1, 20, b.0, b.1, 20);
+            assert!((exact - paper).abs() < 0.002, "{exact} vs {paper}");
+        }
     }
 }

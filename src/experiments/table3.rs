@@ -2,7 +2,7 @@
 //! steps), Table 4 (mean reinitialisations), Appendix B's Table 6 (standard deviations) and
 //! Table 7 (significance degrees, eq. 41), and the effect of `limit_of_iterations` (D11).
 
-use super::stats::{mean, significance, std_dev};
+use super::stats::{mean, median, significance, std_dev};
 use super::{OutFile, Params, Report, Ticker, fmt_num, ratio};
 use crate::config::Constants;
 use crate::geometry::Point;
@@ -90,6 +90,8 @@ pub struct Cell {
     pub mean_steps: f64,
     /// Standard deviation with divisor n (Appendix B, eq. 41).
     pub std_steps: f64,
+    /// The median: the step counts are heavy-tailed, so it is steadier than the mean.
+    pub median_steps: f64,
     pub mean_reinits: f64,
     /// Runs that exhausted `strategy.max_run_steps` without a stable qo-path.
     pub failures: usize,
@@ -175,6 +177,7 @@ pub fn run_grid(p: &Params, versions: &[Version], c: Constants, tick: Ticker<'_>
                 runs: p.runs,
                 mean_steps: mean(&sf),
                 std_steps: std_dev(&sf),
+                median_steps: median(&sf),
                 mean_reinits: mean(&rf),
                 failures: runs.iter().filter(|r| !r.success).count(),
                 mean_paths: mean(&pf),
@@ -194,10 +197,17 @@ pub fn run_grid(p: &Params, versions: &[Version], c: Constants, tick: Ticker<'_>
     }
 }
 
-/// All 25 versions with the given constants.
+/// The constants of a §5.1 run: the experiment's step budget (settings `table3`).
+pub fn table3_constants(p: &Params) -> Constants {
+    let mut c = p.constants;
+    c.strategy.max_run_steps = p.settings.table3.max_run_steps;
+    c
+}
+
+/// All 25 versions.
 pub fn run_table3(p: &Params, tick: Ticker<'_>) -> Grid {
     let versions: Vec<Version> = Version::all().collect();
-    run_grid(p, &versions, p.constants, tick)
+    run_grid(p, &versions, table3_constants(p), tick)
 }
 
 fn paper9() -> Vec<Version> {
@@ -212,10 +222,14 @@ fn paper9() -> Vec<Version> {
 pub struct Findings {
     /// Mean of the discrepancy-based columns (3–5) over the mean of the intensity-based (1–2).
     pub discrepancy_over_intensity: f64,
+    /// The same with every cell's median instead of its mean.
+    pub discrepancy_over_intensity_median: f64,
     /// Rows where Hebbian (1) beats its trace (2).
     pub hebbian_beats_trace_rows: usize,
     /// Mean of rows 2–3 (short/long-term) over the mean of rows 4 (predicted).
     pub short_long_over_predicted: f64,
+    /// The same with every cell's median instead of its mean.
+    pub short_long_over_predicted_median: f64,
     /// The row whose mean is lowest (the paper: 4, predicted comparison).
     pub best_baseline: u8,
     /// The cell whose mean is lowest (the paper: 4,5).
@@ -231,6 +245,15 @@ pub fn findings(g: &Grid) -> Findings {
             .iter()
             .filter(|c| pred(c))
             .map(|c| c.mean_steps)
+            .collect();
+        mean(&v)
+    };
+    let md = |pred: &dyn Fn(&Cell) -> bool| {
+        let v: Vec<f64> = g
+            .cells
+            .iter()
+            .filter(|c| pred(c))
+            .map(|c| c.median_steps)
             .collect();
         mean(&v)
     };
@@ -263,8 +286,12 @@ pub fn findings(g: &Grid) -> Findings {
         .unwrap_or_default();
     Findings {
         discrepancy_over_intensity: disc / int,
+        discrepancy_over_intensity_median: md(&|c| c.eligibility >= 3)
+            / md(&|c| c.eligibility <= 2),
         hebbian_beats_trace_rows: hebb,
         short_long_over_predicted: sl / pr,
+        short_long_over_predicted_median: md(&|c| c.baseline == 2 || c.baseline == 3)
+            / md(&|c| c.baseline == 4),
         best_baseline,
         best_version: best,
         total_failures: g.cells.iter().map(|c| c.failures).sum(),
@@ -284,6 +311,7 @@ fn cells_json(g: &Grid) -> serde_json::Value {
                 "std_steps": c.std_steps,
                 "mean_reinits": c.mean_reinits,
                 "failures": c.failures,
+                "median_steps": c.median_steps,
                 "paper_mean_steps": c.paper_mean_steps,
                 "mean_paths": c.mean_paths,
                 "steps": c.steps,
@@ -340,12 +368,12 @@ fn paper6(b: u8, e: u8) -> Option<f64> {
 pub fn table3_report(g: &Grid) -> Report {
     let f = findings(g);
     let mut csv = String::from(
-        "baseline,eligibility,runs,paper_mean_steps,mean_steps,ratio,std_steps,mean_reinits,failures\n",
+        "baseline,eligibility,runs,paper_mean_steps,mean_steps,ratio,std_steps,median_steps,mean_reinits,failures\n",
     );
     for c in &g.cells {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{:.1},{:.3},{:.1},{:.2},{}",
+            "{},{},{},{},{:.1},{:.3},{:.1},{:.1},{:.2},{}",
             c.baseline,
             c.eligibility,
             c.runs,
@@ -353,6 +381,7 @@ pub fn table3_report(g: &Grid) -> Report {
             c.mean_steps,
             c.mean_steps / c.paper_mean_steps,
             c.std_steps,
+            c.median_steps,
             c.mean_reinits,
             c.failures
         );
@@ -369,20 +398,32 @@ pub fn table3_report(g: &Grid) -> Report {
         &|b, e| Some(PAPER_TABLE3[usize::from(b) - 1][usize::from(e) - 1]),
         0,
     ));
+    md.push_str(
+        "\nThe step counts are heavy-tailed (a few runs need many reinitialisations), so here \
+         are our **medians** beside the paper's means:\n\n",
+    );
+    md.push_str(&grid_markdown(
+        g,
+        &|c| c.median_steps,
+        &|b, e| Some(PAPER_TABLE3[usize::from(b) - 1][usize::from(e) - 1]),
+        0,
+    ));
     let _ = write!(
         md,
         "\nFailures (runs that spent {} steps without a stable qo-path): {}.\n\n\
          The paper's orderings, measured on our grid:\n\n\
-         - discrepancy-based eligibilities (3–5) vs intensity-based (1–2): mean steps ratio {:.2} (paper: {:.2}; below 1 = discrepancy better)\n\
+         - discrepancy-based eligibilities (3–5) vs intensity-based (1–2): mean steps ratio {:.2}, with medians {:.2} (paper: {:.2}; below 1 = discrepancy better)\n\
          - Hebbian (1) beats its trace (2) in {} of 5 rows (paper: 5 of 5)\n\
-         - short/long-term baselines (rows 2–3) vs predicted (row 4): ratio {:.2} (paper: {:.2})\n\
+         - short/long-term baselines (rows 2–3) vs predicted (row 4): ratio {:.2}, with medians {:.2} (paper: {:.2}; above 1 = predicted better)\n\
          - best baseline row: {} (paper: 4); best version: {} (paper: 4,5)\n",
         g.max_run_steps,
         f.total_failures,
         f.discrepancy_over_intensity,
+        f.discrepancy_over_intensity_median,
         paper_findings().discrepancy_over_intensity,
         f.hebbian_beats_trace_rows,
         f.short_long_over_predicted,
+        f.short_long_over_predicted_median,
         paper_findings().short_long_over_predicted,
         f.best_baseline,
         f.best_version
@@ -415,6 +456,7 @@ pub fn paper_findings() -> Findings {
                 runs: 20,
                 mean_steps: PAPER_TABLE3[usize::from(b) - 1][usize::from(e) - 1],
                 std_steps: f64::NAN,
+                median_steps: PAPER_TABLE3[usize::from(b) - 1][usize::from(e) - 1],
                 mean_reinits: f64::NAN,
                 failures: 0,
                 mean_paths: f64::NAN,
@@ -617,7 +659,7 @@ pub fn run_limit_sweep(p: &Params, tick: Ticker<'_>) -> Vec<Grid> {
         .limit_sweep
         .iter()
         .map(|&l| {
-            let mut c = p.constants;
+            let mut c = table3_constants(p);
             c.strategy.limit_of_iterations = l;
             run_grid(p, &versions, c, tick)
         })
