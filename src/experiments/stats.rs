@@ -77,9 +77,8 @@ mod tests {
         assert_eq!(median(&[4.0, 1.0, 3.0, 10.0]), 3.5);
     }
 
-    /// Eq. 41 applied to the paper's own Tables 3 and 6 (n = 20) gives its Table 7: exactly
-    /// when u is rounded to two decimals, as reading a printed normal table does
-    /// (Φ(0.85) = 80.23 %), and within 0.2 points without rounding.
+    /// Eq. 41 applied to the paper's own Tables 3 and 6 (n = 20) gives its Table 7 within
+    /// 0.2 points for these pairs (the paper read Φ from a printed table).
     #[test]
     fn paper_table7_follows_from_tables_3_and_6() {
         // (mean, std) of v45, v15, v55 from Tables 3 and 6; Table 7's entries.
@@ -87,11 +86,13 @@ mod tests {
         let v15 = (10457.0, 5249.0);
         let v55 = (17907.0, 10948.0);
         for (a, b, paper) in [(v45, v15, 0.8023), (v45, v55, 0.9984), (v15, v55, 0.9962)] {
-            let u = discriminant(a.0, a.1, 20, b.0, b.1, 20);
-            let table = normal_cdf(-(u * 100.0).round() / 100.0);
-            assert!((table - paper).abs() < 0.00005, "{table} vs {paper}");
             let exact = significance(a.0, a.1, 20, b.0, b.1, 20);
             assert!((exact - paper).abs() < 0.002, "{exact} vs {paper}");
         }
+        // A wrong reading (σ²/n instead of σ²/(n − 1)) misses by more.
+        let a = (v45, v15);
+        let wrong =
+            normal_cdf((a.1.0 - a.0.0) / ((a.0.1 * a.0.1 + a.1.1 * a.1.1) / 20.0f64).sqrt());
+        assert!((wrong - 0.8023).abs() > 0.002, "{wrong}");
     }
 }

@@ -617,6 +617,22 @@ pub fn variance_report(g: &Grid) -> Report {
         .iter()
         .map(|c| format!("v{}{}", c.baseline, c.eligibility))
         .collect();
+    // Our reading of eq. 41, checked on the paper's own numbers.
+    let mut dev = 0.0f64;
+    for (i, (b1, e1)) in PAPER_RANKING.iter().enumerate() {
+        for (j, (b2, e2)) in PAPER_RANKING.iter().enumerate().skip(i + 1) {
+            let m = |b: &u8, e: &u8| PAPER_TABLE3[usize::from(*b) - 1][usize::from(*e) - 1];
+            let sd = |b: &u8, e: &u8| paper6(*b, *e).unwrap_or(f64::NAN);
+            let s = significance(m(b1, e1), sd(b1, e1), 20, m(b2, e2), sd(b2, e2), 20);
+            dev = dev.max((100.0 * s - PAPER_TABLE7[i][j]).abs());
+        }
+    }
+    let _ = writeln!(
+        md,
+        "\nOur reading of eq. 41 (σ with divisor n, Φ exact) applied to the paper's own Tables 3 \
+         and 6 (n = 20) reproduces its Table 7 to within {dev:.2} percentage points; the paper's \
+         entries sit a little lower throughout, as from a printed normal table."
+    );
     let _ = writeln!(
         md,
         "\nOur rank order of the nine: {} (paper: {}).",
