@@ -347,3 +347,33 @@ fn cli_table3_json_and_all_regenerates_identically() {
         .replace("/t2/", "/t1/");
     assert_eq!(reports[0], same);
 }
+
+/// Bad arguments are refused with a message, not a panic.
+#[test]
+fn cli_refuses_bad_arguments() {
+    let exe = env!("CARGO_BIN_EXE_reflex-nav");
+    let out = Command::new(exe)
+        .args(["experiment", "table3", "--runs", "0"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--runs"));
+    let out = Command::new(exe)
+        .args([
+            "experiment",
+            "noise",
+            "--runs",
+            "1",
+            "--model",
+            "/nonexistent/model.yaml",
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/model.yaml"));
+    let out = Command::new(exe)
+        .args(["experiment", "table8"])
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+}

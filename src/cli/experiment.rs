@@ -48,7 +48,9 @@ pub struct ExperimentArgs {
     /// Which experiment.
     #[arg(value_enum)]
     name: Name,
-    /// Repetitions (default: the paper's where it gives one, see --help of each).
+    /// Repetitions [default: 20 for table3, table4, variance, limits, fig6, noise and
+    /// generalization; 5 for table5 and fig8 (the paper's); 1 for fig9; 50 for dynamic; 200
+    /// for evaluate].
     #[arg(long)]
     runs: Option<usize>,
     /// Seed; run i of an experiment uses rng::derive_seed of it.
@@ -141,16 +143,13 @@ struct Cache {
 
 struct Ctx {
     params: Params,
-    model: Option<Model>,
-    model_path: PathBuf,
+    model: Result<Model, String>,
     train: bool,
 }
 
 impl Ctx {
     fn model(&self) -> Result<&Model> {
-        self.model
-            .as_ref()
-            .with_context(|| format!("loading model {}", self.model_path.display()))
+        self.model.as_ref().map_err(|e| anyhow::anyhow!("{e}"))
     }
 }
 
@@ -276,7 +275,7 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
         Some(p) => Settings::load(p).context("loading experiment settings")?,
         None => Settings::default_file(),
     };
-    let model = Model::load(&a.model).ok();
+    let model = Model::load(&a.model).map_err(|e| e.to_string());
     let ctx = Ctx {
         params: Params {
             runs: 0,
@@ -286,7 +285,6 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
             settings,
         },
         model,
-        model_path: a.model.clone(),
         train: a.train,
     };
     let mut cache = Cache {
