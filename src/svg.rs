@@ -389,6 +389,105 @@ fn panel_svg(s: &mut String, p: &Panel, x0: f64, y0: f64) {
     }
 }
 
+/// A grouped bar chart on a log₁₀ axis (Table 3 beside the paper): one group per label, one
+/// bar per series. Values ≤ 0 or not finite are left out.
+pub fn log_bar_chart(
+    title: &str,
+    y_label: &str,
+    labels: &[String],
+    series: &[(&str, &str, Vec<f64>)],
+) -> String {
+    let (left, right, top, bottom) = (60.0, 14.0, 40.0, 60.0);
+    let group_w = 34.0;
+    let width = left + right + group_w * labels.len().max(1) as f64;
+    let height = 320.0;
+    let plot_h = height - top - bottom;
+    let vals = series
+        .iter()
+        .flat_map(|s| s.2.iter())
+        .filter(|v| v.is_finite() && **v > 0.0);
+    let (lo, hi) = vals.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+        (lo.min(*v), hi.max(*v))
+    });
+    let (lo, hi) = if hi > 0.0 {
+        (
+            lo.log10().floor(),
+            hi.log10().ceil().max(lo.log10().floor() + 1.0),
+        )
+    } else {
+        (0.0, 1.0)
+    };
+    let y = |v: f64| top + plot_h * (1.0 - (v.log10() - lo) / (hi - lo));
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}" font-family="sans-serif" font-size="11">"#
+    );
+    let _ = writeln!(
+        out,
+        r#"<rect width="100%" height="100%" fill="white"/><text x="{left}" y="20" font-size="14" font-weight="bold">{}</text>"#,
+        esc(title)
+    );
+    let mut e = lo as i32;
+    while f64::from(e) <= hi {
+        let yy = y(10f64.powi(e));
+        let _ = writeln!(
+            out,
+            r##"<line x1="{left}" y1="{yy:.1}" x2="{:.1}" y2="{yy:.1}" stroke="#dddddd"/><text x="{:.1}" y="{:.1}" text-anchor="end">1e{e}</text>"##,
+            width - right,
+            left - 4.0,
+            yy + 4.0
+        );
+        e += 1;
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="14" y="{:.1}" transform="rotate(-90 14 {:.1})" text-anchor="middle">{}</text>"#,
+        top + plot_h / 2.0,
+        top + plot_h / 2.0,
+        esc(y_label)
+    );
+    let bw = (group_w - 6.0) / series.len().max(1) as f64;
+    for (g, label) in labels.iter().enumerate() {
+        let gx = left + g as f64 * group_w + 3.0;
+        for (k, (_, c, v)) in series.iter().enumerate() {
+            if let Some(v) = v.get(g).filter(|v| v.is_finite() && **v > 0.0) {
+                let yy = y(*v);
+                let _ = writeln!(
+                    out,
+                    r#"<rect x="{:.1}" y="{yy:.1}" width="{:.1}" height="{:.1}" fill="{c}"><title>{} {}: {v:.0}</title></rect>"#,
+                    gx + k as f64 * bw,
+                    bw - 1.0,
+                    (top + plot_h - yy).max(0.0),
+                    esc(label),
+                    esc(series[k].0)
+                );
+            }
+        }
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+            gx + (group_w - 6.0) / 2.0,
+            top + plot_h + 14.0,
+            esc(label)
+        );
+    }
+    let mut lx = left;
+    for (name, c, _) in series {
+        let _ = writeln!(
+            out,
+            r#"<rect x="{lx:.1}" y="{:.1}" width="12" height="10" fill="{c}"/><text x="{:.1}" y="{:.1}">{}</text>"#,
+            height - 22.0,
+            lx + 16.0,
+            height - 13.0,
+            esc(name)
+        );
+        lx += 30.0 + 6.5 * name.chars().count() as f64;
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -420,5 +519,21 @@ mod tests {
         assert!(s.contains("t &lt;1&gt;"));
         // y is flipped: the goal (8, 8) is drawn above the start (3, 3).
         assert_eq!(s.matches("<polyline").count(), 1);
+    }
+
+    #[test]
+    fn bar_chart_draws_one_bar_per_positive_value() {
+        let labels = vec!["a".to_string(), "b".to_string()];
+        let s = log_bar_chart(
+            "t",
+            "y",
+            &labels,
+            &[
+                ("x", "#000", vec![10.0, 1000.0]),
+                ("z", "#111", vec![f64::NAN, 5.0]),
+            ],
+        );
+        assert_eq!(s.matches("<title>").count(), 3);
+        assert!(s.contains(">1e3<") && s.contains(">1e0<"));
     }
 }

@@ -428,6 +428,34 @@ pub fn table3_report(g: &Grid) -> Report {
         f.best_baseline,
         f.best_version
     );
+    let labels: Vec<String> = g
+        .cells
+        .iter()
+        .map(|c| format!("{},{}", c.baseline, c.eligibility))
+        .collect();
+    let chart = crate::svg::log_bar_chart(
+        "Table 3: mean steps to a stable qo-path, by version B,E",
+        "steps (log scale)",
+        &labels,
+        &[
+            (
+                "paper (mean)",
+                "#999999",
+                g.cells.iter().map(|c| c.paper_mean_steps).collect(),
+            ),
+            (
+                "ours (mean)",
+                crate::svg::colour::GOAL,
+                g.cells.iter().map(|c| c.mean_steps).collect(),
+            ),
+            (
+                "ours (median)",
+                crate::svg::colour::TIMEOUT,
+                g.cells.iter().map(|c| c.median_steps).collect(),
+            ),
+        ],
+    );
+    md.push_str("\n![Table 3]({dir}/table3.svg)\n");
     Report {
         name: "table3".into(),
         json: serde_json::json!({
@@ -439,10 +467,16 @@ pub fn table3_report(g: &Grid) -> Report {
             "findings": f,
         }),
         markdown: md,
-        files: vec![OutFile {
-            name: "table3.csv".into(),
-            contents: csv,
-        }],
+        files: vec![
+            OutFile {
+                name: "table3.csv".into(),
+                contents: csv,
+            },
+            OutFile {
+                name: "table3.svg".into(),
+                contents: chart,
+            },
+        ],
     }
 }
 
