@@ -324,6 +324,14 @@ pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
         mean(&qo)
     );
     let _ = writeln!(md, "![Fig. 6]({{dir}}/fig6.svg)");
+    let mut csv = String::from("run,paper_steps,steps,ratio,qo_starts,unobstructed_starts\n");
+    for (i, (c, q)) in costs.iter().zip(&qo).enumerate() {
+        let _ = writeln!(
+            csv,
+            "{i},{PAPER_FIG6_STEPS},{c},{},{q},{n_unob}",
+            ratio(*c, Some(PAPER_FIG6_STEPS))
+        );
+    }
     Report {
         name: "fig6".into(),
         json: serde_json::json!({
@@ -331,10 +339,16 @@ pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
             "median_steps": median, "steps": costs, "qo_starts": qo, "unobstructed_starts": n_unob,
         }),
         markdown: md,
-        files: vec![OutFile {
-            name: "fig6.svg".into(),
-            contents: f.render(),
-        }],
+        files: vec![
+            OutFile {
+                name: "fig6.svg".into(),
+                contents: f.render(),
+            },
+            OutFile {
+                name: "fig6.csv".into(),
+                contents: csv,
+            },
+        ],
     }
 }
 

@@ -589,7 +589,7 @@ pub fn variance_report(g: &Grid) -> Report {
         .map(|c| format!("v{}{}", c.baseline, c.eligibility))
         .collect();
     let mut sig = vec![vec![f64::NAN; nine.len()]; nine.len()];
-    let mut csv7 = String::from("sample1,sample2,paper_significance,significance\n");
+    let mut csv7 = String::from("sample1,sample2,paper_significance,significance,ratio\n");
     for (i, a) in nine.iter().enumerate() {
         for (j, b) in nine.iter().enumerate().skip(i + 1) {
             let s = significance(
@@ -603,11 +603,12 @@ pub fn variance_report(g: &Grid) -> Report {
             sig[i][j] = s;
             let _ = writeln!(
                 csv7,
-                "{},{},{:.4},{:.4}",
+                "{},{},{:.4},{:.4},{}",
                 names[i],
                 names[j],
                 PAPER_TABLE7[i][j] / 100.0,
-                s
+                s,
+                ratio(s, Some(PAPER_TABLE7[i][j] / 100.0))
             );
         }
     }
