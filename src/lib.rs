@@ -20,6 +20,7 @@ pub mod planner;
 pub mod potential_field;
 pub mod reinforcement;
 pub mod rng;
+pub mod ros;
 pub mod simulator;
 pub mod svg;
 pub mod trainer;

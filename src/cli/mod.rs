@@ -2,6 +2,7 @@
 
 mod encode;
 mod experiment;
+mod node;
 mod run;
 mod train;
 
@@ -30,6 +31,8 @@ pub enum Command {
     Run(run::RunArgs),
     /// Reproduce a table or figure of the paper, or evaluate beyond it (SPEC.md §5).
     Experiment(experiment::ExperimentArgs),
+    /// The ROS 2 node (SPEC §4): `reflex-nav node --ros-args ...`.
+    Node(node::NodeArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode> {
@@ -38,6 +41,7 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Train(a) => train::main(a),
         Command::Run(a) => run::main(a),
         Command::Experiment(a) => experiment::main(a),
+        Command::Node(a) => node::main(a),
     }
 }
 
