@@ -71,9 +71,10 @@ pub struct ExperimentArgs {
     /// Experiment settings file (default: config/experiments.yaml as shipped).
     #[arg(long)]
     settings: Option<PathBuf>,
-    /// Trained path-finder for fig9, noise, generalization, dynamic and evaluate.
-    #[arg(long, default_value = reflex_nav::model::SHIPPED_MODEL)]
-    model: PathBuf,
+    /// Trained path-finder for fig9, noise, generalization, dynamic and evaluate [default:
+    /// config/models/paper.yaml, or the copy built into the binary outside the repository].
+    #[arg(long)]
+    model: Option<PathBuf>,
     /// fig9: train --runs path-finders (§5.2) instead of loading --model.
     #[arg(long)]
     train: bool,
@@ -230,6 +231,29 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
     })
 }
 
+/// Writes a line to stdout; a closed pipe (`| head`) ends the output quietly.
+fn print_out(text: &str) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r.context("writing to stdout"),
+    }
+}
+
+/// The shipped model as built into the binary.
+const SHIPPED_MODEL_TEXT: &str = include_str!("../../config/models/paper.yaml");
+
+/// config/models/paper.yaml when run in the repository, else the built-in copy.
+fn shipped_model() -> Result<Model, String> {
+    let path = Path::new(reflex_nav::model::SHIPPED_MODEL);
+    if path.exists() {
+        Model::load(path).map_err(|e| e.to_string())
+    } else {
+        Model::from_yaml_str(SHIPPED_MODEL_TEXT, path).map_err(|e| e.to_string())
+    }
+}
+
 fn write_file(dir: &Path, name: &str, contents: &str) -> Result<()> {
     let path = dir.join(name);
     write_atomically(&path, contents.as_bytes())
@@ -275,7 +299,10 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
         Some(p) => Settings::load(p).context("loading experiment settings")?,
         None => Settings::default_file(),
     };
-    let model = Model::load(&a.model).map_err(|e| e.to_string());
+    let model = match &a.model {
+        Some(p) => Model::load(p).map_err(|e| e.to_string()),
+        None => shipped_model(),
+    };
     let ctx = Ctx {
         params: Params {
             runs: 0,
@@ -299,12 +326,10 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
                 write_report(dir, r)?;
             }
             if a.json {
-                println!("{}", r.json);
+                print_out(&r.json.to_string())?;
             } else {
-                println!(
-                    "{}",
-                    r.markdown_in(a.out.as_deref().map_or(".", |d| d.to_str().unwrap_or(".")))
-                );
+                let dir = a.out.as_deref().map_or(".", |d| d.to_str().unwrap_or("."));
+                print_out(&r.markdown_in(dir))?;
             }
         }
         return Ok(ExitCode::SUCCESS);
@@ -354,7 +379,7 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
         eprintln!("{:>14}: {s:.1} s", name_str(n));
     }
     if a.json {
-        println!("{}", serde_json::Value::Object(json));
+        print_out(&serde_json::Value::Object(json).to_string())?;
     }
     eprintln!("report written to {}", report_path.display());
     Ok(ExitCode::SUCCESS)
