@@ -189,13 +189,18 @@ fn differences(json: &Map<String, Value>) -> String {
         let _ = writeln!(
             s,
             "- **Table 5**: EH {eh:.0} and MF {mf:.0} steps (the paper: 3,487 and 3,307); MF \
-             needed fewer steps than EH in {} of {runs} paired runs, as in the paper, but our \
+             needed fewer steps than EH in {} of {runs} paired runs ({}), but our \
              counts are far larger and at the end only {:.0} % (EH) and {:.0} % (MF) of the \
              pair's starts have a qo-path. We count every step of the hidden-layer phase, \
              including the recovery of the unobstructed starts, within constants.yaml's \
              `incremental` budgets; the paper's pair of starts and budgets are not given (ours \
              are in config/experiments.yaml).",
             f(x, &["mf_wins"]),
+            if 2.0 * f(x, &["mf_wins"]) > runs {
+                "the paper's order"
+            } else {
+                "not the paper's order"
+            },
             100.0 * f(&p[0], &["pair_qo_rate"]),
             100.0 * f(&p[1], &["pair_qo_rate"])
         );
