@@ -534,6 +534,15 @@ fn fastrtps_mapping_from_a_ros2_client_peer() {
             qos.clone(),
         )
         .unwrap();
+    let set = node
+        .create_client::<rcl::SetParametersRequest, rcl::SetParametersResponse>(
+            ServiceMapping::Enhanced,
+            &Name::new("/reflex_nav", "set_parameters").unwrap(),
+            &ServiceTypeName::new("rcl_interfaces", "SetParameters"),
+            qos.clone(),
+            qos.clone(),
+        )
+        .unwrap();
     let cmd_topic = node
         .create_topic(
             &Name::new("/", "cmd_vel").unwrap(),
@@ -580,6 +589,33 @@ fn fastrtps_mapping_from_a_ros2_client_peer() {
         assert!(
             resp.success && resp.message.contains("learning on"),
             "{resp:?}"
+        );
+        within(30, "set_parameters service", set.wait_for_service(&node)).await;
+        let param =
+            |name: &str, v: ros2_client::ParameterValue| ros2_client::parameters::raw::Parameter {
+                name: name.into(),
+                value: v.into(),
+            };
+        let req = rcl::SetParametersRequest {
+            parameter: vec![
+                param("max_speed", ros2_client::ParameterValue::Double(0.2)),
+                param("units_per_metre", ros2_client::ParameterValue::Double(0.0)),
+                param("control_rate_hz", ros2_client::ParameterValue::Double(50.0)),
+            ],
+        };
+        let resp = within(30, "set_parameters reply", set.async_call_service(req))
+            .await
+            .expect("reply");
+        let results: Vec<(bool, String)> = resp
+            .results
+            .into_iter()
+            .map(|r| (r.successful, r.reason))
+            .collect();
+        assert_eq!(results[0], (true, String::new()));
+        assert!(!results[1].0 && results[1].1.contains("> 0"), "{results:?}");
+        assert!(
+            !results[2].0 && results[2].1.contains("read-only"),
+            "{results:?}"
         );
     });
 }
