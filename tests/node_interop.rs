@@ -346,6 +346,14 @@ fn check_params(out: &Value, max_speed: f64) {
         out["after"],
         serde_json::json!([[0.25, 3], ["differential", 4], [0, 2]])
     );
+    // One /parameter_events message for the accepted changes of the set request.
+    assert_eq!(
+        out["events"],
+        serde_json::json!([[
+            "/reflex_nav",
+            [["max_speed", [0.25, 3]], ["drive", ["differential", 4]]]
+        ]])
+    );
     assert_eq!(out["describe"][0]["read_only"], true);
     assert_eq!(out["describe"][0]["type"], 2);
     assert_eq!(out["describe"][1]["read_only"], false);

@@ -532,6 +532,36 @@ pub fn run(
     if let Some(path) = logic.params().log_path.clone() {
         outputs.bag = Some(open_log(&path, &logic, &outputs.names)?);
     }
+    let param_events = node
+        .create_publisher::<raw::ParameterEvent>(&ctx.get_parameter_events_topic(), None)
+        .map_err(dds("parameter_events"))?;
+    let fq_node = names.fully_qualified_node();
+    let param_event = |names: &[&str], logic: &NodeLogic, new: bool| {
+        let params: Vec<raw::Parameter> = names
+            .iter()
+            .filter_map(|n| {
+                logic.params().get(n).map(|v| raw::Parameter {
+                    name: n.to_string(),
+                    value: to_raw(&v),
+                })
+            })
+            .collect();
+        let (new_parameters, changed_parameters) = if new {
+            (params, vec![])
+        } else {
+            (vec![], params)
+        };
+        let ev = raw::ParameterEvent {
+            stamp: ros2_client::builtin_interfaces::Time::now(),
+            node: fq_node.clone(),
+            new_parameters,
+            changed_parameters,
+            deleted_parameters: vec![],
+        };
+        let _ = param_events.publish(ev);
+    };
+    let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
+    param_event(&all, &logic, true);
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
     let services = Services::new(&ctx, names, mappings)?;
@@ -679,6 +709,10 @@ pub fn run(
                 },
                 r = set_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters", r, &log) {
                     let results = set_each(&mut logic, &req.parameter);
+                    let changed: Vec<&str> = req.parameter.iter().zip(&results).filter(|(_, r)| r.successful).map(|(p, _)| p.name.as_str()).collect();
+                    if !changed.is_empty() {
+                        param_event(&changed, &logic, false);
+                    }
                     for (p, r) in req.parameter.iter().zip(&results) {
                         if r.successful {
                             log.info(&format!("parameter {} set", p.name));
@@ -700,6 +734,8 @@ pub fn run(
                         .collect();
                     let result = if failed.is_empty() {
                         logic = trial;
+                        let changed: Vec<&str> = req.parameter.iter().map(|p| p.name.as_str()).collect();
+                        param_event(&changed, &logic, false);
                         raw::SetParametersResult { successful: true, reason: String::new() }
                     } else {
                         raw::SetParametersResult { successful: false, reason: failed.join("; ") }

@@ -280,6 +280,16 @@ class Parameter(IdlStruct, typename="rcl_interfaces::msg::dds_::Parameter_"):
 
 @dataclass
 @annotate.final
+class ParameterEvent(IdlStruct, typename="rcl_interfaces::msg::dds_::ParameterEvent_"):
+    stamp: Time = field(default_factory=Time)
+    node: str = ""
+    new_parameters: sequence[Parameter] = field(default_factory=list)
+    changed_parameters: sequence[Parameter] = field(default_factory=list)
+    deleted_parameters: sequence[Parameter] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
 class SetParametersResult(IdlStruct, typename="rcl_interfaces::msg::dds_::SetParametersResult_"):
     successful: bool = False
     reason: str = ""
@@ -659,6 +669,11 @@ def scenario_params(peer):
     get = peer.service("get_parameters", GetParametersRequest, GetParametersResponse)
     sets = peer.service("set_parameters", SetParametersRequest, SetParametersResponse)
     desc = peer.service("describe_parameters", DescribeParametersRequest, DescribeParametersResponse)
+    events = DataReader(peer.dp, peer.topic("rt/parameter_events", ParameterEvent),
+                        qos=Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)),
+                                Policy.Durability.Volatile, Policy.History.KeepLast(100)))
+    wait_until(lambda: len(events.get_matched_publications()) > 0, "a writer of parameter_events")
+    time.sleep(0.3)
     names = list(peer.call(lst, ListParametersRequest()).result.names)
     wanted = ["max_speed", "frame_id", "drive", "learning", "seed", "room", "nope"]
     got = [pv_json(v) for v in peer.call(get, GetParametersRequest(names=wanted)).values]
@@ -672,11 +687,15 @@ def scenario_params(peer):
     ])).results
     after = [pv_json(v) for v in peer.call(get, GetParametersRequest(names=["max_speed", "drive", "seed"])).values]
     d = peer.call(desc, DescribeParametersRequest(names=["seed", "max_speed"])).values
+    time.sleep(0.3)
+    changed = [(e.node, [(p.name, pv_json(p.value)) for p in e.changed_parameters])
+               for e in events.take(N=100) if isinstance(e, ParameterEvent) and e.changed_parameters]
     return {
         "names": names,
         "got": got,
         "set": [{"successful": r.successful, "reason": r.reason} for r in results],
         "after": after,
+        "events": changed,
         "describe": [{"name": x.name, "type": int(x.type), "read_only": x.read_only,
                       "description": x.description} for x in d],
     }
