@@ -91,7 +91,8 @@ struct RejectCount {
 #[derive(Debug, Clone)]
 pub struct NodeLogic {
     params: NodeParams,
-    model: Model,
+    /// Shared: the logic is cloned for parameter trials and the panic guard.
+    model: std::sync::Arc<Model>,
     agent: Agent,
     rng: Rng,
     plan: Option<Plan>,
@@ -126,7 +127,7 @@ impl NodeLogic {
         let rng = rng::seeded(params.seed);
         NodeLogic {
             params,
-            model,
+            model: std::sync::Arc::new(model),
             agent,
             rng,
             plan: None,
