@@ -65,6 +65,7 @@ fn bench(c: &mut Criterion) {
             logic.on_goal(&pose(8.0, 8.0), 0.0).expect("goal");
             logic.on_obstacles(&obstacles(n), 0.0).expect("obstacles");
             let mut t = 0.0;
+            let mut flip = false;
             let name = if learning {
                 "learning"
             } else {
@@ -74,11 +75,8 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| {
                     t += 0.01;
                     // Alternate two poses so that each tick has a fresh pose and a step to learn from.
-                    let x = if (t * 100.0) as u64 % 2 == 0 {
-                        3.0
-                    } else {
-                        3.05
-                    };
+                    flip = !flip;
+                    let x = if flip { 3.0 } else { 3.05 };
                     logic.on_pose(&pose(x, 3.0), t).expect("pose");
                     black_box(logic.tick(t))
                 })
