@@ -145,11 +145,11 @@ pub struct Constants {
 /// Why a constants file was refused.
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
-    #[error("cannot read {origin}: {source}")]
+    #[error("cannot read {origin}: {error}")]
     Io {
         origin: String,
-        #[source]
-        source: std::io::Error,
+        /// The I/O error, in the message (not a `source()`, so that chains print it once).
+        error: std::io::Error,
     },
     #[error("{origin}: {message}")]
     Parse { origin: String, message: String },
@@ -185,9 +185,9 @@ impl Constants {
     /// Reads and validates a constants file.
     pub fn load(path: &Path) -> Result<Constants, ConfigError> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+        let text = std::fs::read_to_string(path).map_err(|error| ConfigError::Io {
             origin: origin.clone(),
-            source,
+            error,
         })?;
         Constants::from_yaml_str(&text, &origin)
     }

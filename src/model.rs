@@ -52,17 +52,17 @@ pub struct TrainingRecord {
 /// Why a model could not be saved or loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
-    #[error("cannot read model {path}: {source}")]
+    #[error("cannot read model {path}: {error}")]
     Read {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        /// The I/O error, in the message (not a `source()`, so that chains print it once).
+        error: std::io::Error,
     },
-    #[error("cannot write model {path}: {source}")]
+    #[error("cannot write model {path}: {error}")]
     Write {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        /// The I/O error, in the message (not a `source()`, so that chains print it once).
+        error: std::io::Error,
     },
     #[error("model {path} is not a valid model file (truncated or corrupt?): {message}")]
     Parse { path: PathBuf, message: String },
@@ -178,9 +178,9 @@ impl Model {
 
     /// Reads and checks a model file.
     pub fn load(path: &Path) -> Result<Model, ModelError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ModelError::Read {
+        let text = std::fs::read_to_string(path).map_err(|error| ModelError::Read {
             path: path.to_path_buf(),
-            source,
+            error,
         })?;
         Model::from_yaml_str(&text, path)
     }
@@ -189,11 +189,11 @@ impl Model {
     pub fn save(&self, path: &Path) -> Result<(), ModelError> {
         let text = self.to_yaml().map_err(|e| ModelError::Write {
             path: path.to_path_buf(),
-            source: std::io::Error::other(e),
+            error: std::io::Error::other(e),
         })?;
-        write_atomically(path, text.as_bytes()).map_err(|source| ModelError::Write {
+        write_atomically(path, text.as_bytes()).map_err(|error| ModelError::Write {
             path: path.to_path_buf(),
-            source,
+            error,
         })
     }
 }

@@ -49,11 +49,11 @@ pub struct Workspace {
 /// Why a workspace was refused.
 #[derive(Debug, thiserror::Error)]
 pub enum WorkspaceError {
-    #[error("cannot read {origin}: {source}")]
+    #[error("cannot read {origin}: {error}")]
     Io {
         origin: String,
-        #[source]
-        source: std::io::Error,
+        /// The I/O error, in the message (not a `source()`, so that chains print it once).
+        error: std::io::Error,
     },
     #[error("{origin}: {message}")]
     Parse { origin: String, message: String },
@@ -76,9 +76,9 @@ impl Workspace {
 
     pub fn load(path: &Path) -> Result<Workspace, WorkspaceError> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| WorkspaceError::Io {
+        let text = std::fs::read_to_string(path).map_err(|error| WorkspaceError::Io {
             origin: origin.clone(),
-            source,
+            error,
         })?;
         Workspace::from_yaml_str(&text, &origin)
     }
