@@ -34,6 +34,7 @@ criteria:                # eqs. 12-13 (D7)
   k_qo_length: 1.15
   k_qo_clear: 0.2
 strategy:                # Fig. 5 (D11)
+  version: "4,5"               # AS-rule version B,E (eqs. 17, 24) unless --version says otherwise
   max_path_steps: 500          # a path ends after this many steps
   max_deterministic_paths: 500 # deterministic phase: paths without a qo-path
   max_stochastic_paths: 100    # stochastic phase: paths without an acceptable one => failed alternation
@@ -45,5 +46,6 @@ incremental:             # §5.2: overrides for the incremental multi-start trai
   k_qo_length_unobstructed: 1.05
   k_qo_length_obstructed: 1.15
   enough_experience: 3
-  max_recovery_rounds: 30      # rounds of "recover the previous starts" per new start
-  max_run_steps: 20000000
+  max_recovery_rounds: 10      # rounds of "recover the previous starts" per new start
+  max_start_steps: 400000      # budget of Fig. 5 from one new start
+  max_run_steps: 5000000       # budget of the whole incremental training

@@ -94,6 +94,8 @@ pub struct PathCriteria {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StrategyConstants {
+    /// The AS-rule version B,E used when none is given on the command line (paper's best: 4,5).
+    pub version: crate::version::Version,
     /// A path ends after this many steps (paper: 500).
     pub max_path_steps: usize,
     /// The deterministic phase ends after this many paths without a qo-path (paper: 500).
@@ -123,6 +125,8 @@ pub struct IncrementalConstants {
     pub enough_experience: usize,
     /// Rounds of "recover the previous starts" allowed after each new start.
     pub max_recovery_rounds: usize,
+    /// Step budget of the learning from one new start (Fig. 5 from it).
+    pub max_start_steps: u64,
     /// Step budget of the whole incremental training.
     pub max_run_steps: u64,
 }
