@@ -21,6 +21,7 @@ pub mod rng;
 pub mod ros;
 pub mod simulator;
 pub mod trainer;
+pub mod trajectory_svg;
 pub mod version;
 pub mod workspace;
 pub mod world;

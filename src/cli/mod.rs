@@ -1,8 +1,10 @@
 //! Command-line front end: argument parsing and the thin glue from arguments to the core.
 
+mod demo;
 mod encode;
 mod node;
 mod run;
+mod sim;
 mod train;
 
 use anyhow::{Context, Result, bail};
@@ -30,6 +32,10 @@ pub enum Command {
     Run(run::RunArgs),
     /// The ROS 2 node (SPEC §4): `reflex-nav node --ros-args ...`.
     Node(node::NodeArgs),
+    /// A simulated robot world on the node's topics: `reflex-nav sim --workspace FILE`.
+    Sim(sim::SimArgs),
+    /// The node and the simulator on loopback DDS: figures and a table of what happened.
+    Demo(demo::DemoArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode> {
@@ -38,6 +44,8 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Train(a) => train::main(a),
         Command::Run(a) => run::main(a),
         Command::Node(a) => node::main(a),
+        Command::Sim(a) => sim::main(a),
+        Command::Demo(a) => demo::main(a),
     }
 }
 

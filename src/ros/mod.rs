@@ -4,6 +4,7 @@
 
 pub mod adapters;
 pub mod dds;
+pub mod demo;
 pub mod dual_service;
 pub mod messages;
 pub mod msg_def;
@@ -11,3 +12,6 @@ pub mod node_logic;
 pub mod params;
 pub mod ros_args;
 pub mod schema;
+pub mod sim_logic;
+pub mod sim_messages;
+pub mod sim_node;

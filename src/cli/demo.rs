@@ -1,0 +1,265 @@
+//! `reflex-nav demo`: the node and the simulator on loopback DDS, with no arguments and no
+//! ROS install: the shipped model drives the simulated robot in the paper's workspace from
+//! several starts; a table and SVG figures say what happened (SPEC §3).
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use reflex_nav::geometry::Point;
+use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::planner::PlannerParams;
+use reflex_nav::ros::demo::{DemoOptions, DemoReport, run_demo};
+use reflex_nav::simulator::Outcome;
+use reflex_nav::trajectory_svg::{Figure, FigurePath};
+use reflex_nav::workspace::Workspace;
+use ros2_client::log::LogLevel;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+const PAPER_YAML: &str = include_str!("../../config/workspaces/paper.yaml");
+const MAZE_YAML: &str = include_str!("../../config/workspaces/maze.yaml");
+const DYNAMIC_YAML: &str = include_str!("../../config/workspaces/dynamic.yaml");
+const SHIPPED_MODEL_YAML: &str = include_str!("../../config/models/paper.yaml");
+
+/// The paper's starts the demo shows by default: §5.1's (3, 3) and four of §5.2's.
+pub const DEFAULT_STARTS: [[f64; 2]; 5] =
+    [[3.0, 3.0], [1.0, 9.0], [9.0, 1.0], [2.0, 8.0], [4.5, 4.5]];
+
+#[derive(Args, Debug)]
+pub struct DemoArgs {
+    /// The maze-like workspace (config/workspaces/maze.yaml), reached through the global
+    /// planner's subgoals (§6 hybrid).
+    #[arg(long, conflicts_with = "dynamic")]
+    maze: bool,
+    /// Moving obstacles (Fig. 14A, config/workspaces/dynamic.yaml).
+    #[arg(long)]
+    dynamic: bool,
+    /// Switch the node to on-line learning (~/set_learning) first: stochastic units and
+    /// the AS rule with the critic; a collision stops the robot.
+    #[arg(long)]
+    learning: bool,
+    /// Another workspace file instead.
+    #[arg(long, conflicts_with_all = ["maze", "dynamic"])]
+    workspace: Option<PathBuf>,
+    /// Starts "X,Y;X,Y;..." (default: the paper's (3,3) (1,9) (9,1) (2,8) (4.5,4.5); the
+    /// workspace's training starts with --maze).
+    #[arg(long, allow_hyphen_values = true)]
+    starts: Option<String>,
+    /// Model file (default: the shipped model).
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Directory for the figures and the JSON summary.
+    #[arg(long, default_value = "target/demo")]
+    out: PathBuf,
+    /// The node's control rate (Hz).
+    #[arg(long, default_value_t = 50.0)]
+    rate: f64,
+    /// Steps before a path counts as a timeout.
+    #[arg(long, default_value_t = 500)]
+    max_steps: usize,
+    /// DDS domain (default: ROS_DOMAIN_ID, else 0).
+    #[arg(long)]
+    domain_id: Option<u16>,
+    /// Record the run as an MCAP bag in this directory (needs the bag layer).
+    #[arg(long)]
+    bag: Option<PathBuf>,
+    /// Print the node's and the simulator's info logs.
+    #[arg(long)]
+    verbose: bool,
+    /// Print the report as JSON instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_starts(s: &str) -> Result<Vec<Point>> {
+    s.split(';')
+        .filter(|t| !t.trim().is_empty())
+        .map(|t| super::parse_point(t.trim()).map_err(anyhow::Error::msg))
+        .collect()
+}
+
+fn load_model(path: Option<&Path>) -> Result<(Model, PathBuf)> {
+    let p = path.map_or_else(|| PathBuf::from(SHIPPED_MODEL), Path::to_path_buf);
+    if path.is_none() && !p.exists() {
+        // Run from outside the repository: the shipped model is built in.
+        let m = Model::from_yaml_str(SHIPPED_MODEL_YAML, &p).context("the built-in model")?;
+        return Ok((m, p));
+    }
+    Ok((Model::load(&p).context("loading the model")?, p))
+}
+
+/// The figure of a report.
+pub fn figure(title: &str, ws: &Workspace, r: &DemoReport) -> Figure {
+    let moved = ws.is_dynamic();
+    Figure {
+        title: title.into(),
+        room: ws.room,
+        obstacles: ws.obstacles.clone(),
+        obstacles_end: if moved {
+            r.episodes
+                .iter()
+                .flat_map(|e| e.obstacles_end.clone())
+                .collect()
+        } else {
+            vec![]
+        },
+        goal: ws.goal,
+        goal_end: (ws.goal_velocity != Point::zeros())
+            .then(|| r.episodes.last().map(|e| e.goal_end))
+            .flatten(),
+        paths: r
+            .episodes
+            .iter()
+            .map(|e| FigurePath {
+                points: e.path.clone(),
+                outcome: e.outcome,
+                collision_at: e.collision_at,
+                waypoints: if e.waypoints.len() > 1 {
+                    e.waypoints.clone()
+                } else {
+                    vec![]
+                },
+            })
+            .collect(),
+    }
+}
+
+fn outcome_name(o: Outcome) -> &'static str {
+    match o {
+        Outcome::Goal => "goal",
+        Outcome::Collision => "collision",
+        Outcome::Timeout => "timeout",
+    }
+}
+
+pub fn main(a: DemoArgs) -> Result<ExitCode> {
+    let (ws, name) = match (&a.workspace, a.maze, a.dynamic) {
+        (Some(p), _, _) => (
+            Workspace::load(p).context("loading workspace")?,
+            "workspace",
+        ),
+        (None, true, _) => (
+            Workspace::from_yaml_str(MAZE_YAML, "config/workspaces/maze.yaml")?,
+            "maze",
+        ),
+        (None, _, true) => (
+            Workspace::from_yaml_str(DYNAMIC_YAML, "config/workspaces/dynamic.yaml")?,
+            "dynamic",
+        ),
+        _ => (
+            Workspace::from_yaml_str(PAPER_YAML, "config/workspaces/paper.yaml")?,
+            "paper",
+        ),
+    };
+    let starts = match &a.starts {
+        Some(s) => parse_starts(s)?,
+        None if a.maze || a.workspace.is_some() => ws.training_starts.clone(),
+        None => DEFAULT_STARTS
+            .iter()
+            .map(|p| Point::new(p[0], p[1]))
+            .collect(),
+    };
+    if starts.is_empty() {
+        bail!("no starts: give --starts X,Y;X,Y");
+    }
+    for s in &starts {
+        super::check_start(&ws, *s, "start")?;
+    }
+    anyhow::ensure!(a.rate.is_finite() && a.rate > 0.0, "--rate must be > 0");
+    let (model, model_path) = load_model(a.model.as_deref())?;
+    let domain_id = match a.domain_id {
+        Some(d) => d,
+        None => super::node::domain_id()?,
+    };
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let mut o = DemoOptions::new(ws.clone(), starts, model, model_path);
+    o.domain_id = domain_id;
+    o.planner = a.maze.then(PlannerParams::default);
+    o.learning = a.learning;
+    o.control_rate_hz = a.rate;
+    o.max_steps = a.max_steps;
+    o.log_level = if a.verbose {
+        LogLevel::Info
+    } else {
+        LogLevel::Warn
+    };
+    o.save_model_path = Some(a.out.join("learned.yaml"));
+    o.bag_dir = a.bag.clone();
+    if !a.json {
+        eprintln!(
+            "reflex-nav demo: node + simulator on DDS domain {domain_id}, workspace {name}, {} start(s){}{} ...",
+            o.starts.len(),
+            if a.maze { ", planner subgoals" } else { "" },
+            if a.learning { ", on-line learning" } else { "" },
+        );
+    }
+    let r = run_demo(&o)?;
+
+    let title = format!(
+        "reflex-nav demo: {name} workspace, {}{}",
+        o.model_path.display(),
+        if a.learning { ", learning" } else { "" }
+    );
+    let svg_path = a.out.join(format!("{name}.svg"));
+    let fig = figure(&title, &ws, &r);
+    reflex_nav::model::write_atomically(&svg_path, fig.to_svg().as_bytes())
+        .with_context(|| format!("writing {}", svg_path.display()))?;
+    let json = serde_json::json!({
+        "workspace": name,
+        "learning": a.learning,
+        "learning_answer": r.learning_answer,
+        "episodes_s": r.episodes_s,
+        "total_s": r.total_s,
+        "figure": svg_path,
+        "episodes": r.episodes.iter().map(|e| serde_json::json!({
+            "start": [e.start.x, e.start.y],
+            "outcome": outcome_name(e.outcome),
+            "steps": e.steps,
+            "length": e.length,
+            "straight": e.straight,
+            "length_ratio": e.length_ratio(),
+            "min_clearance": e.min_clearance,
+            "waypoints": e.waypoints.len(),
+            "path": e.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+    });
+    let json_path = a.out.join(format!("{name}.json"));
+    reflex_nav::model::write_atomically(&json_path, format!("{json:#}\n").as_bytes())
+        .with_context(|| format!("writing {}", json_path.display()))?;
+
+    if a.json {
+        println!("{json}");
+    } else {
+        println!(
+            "{:<12} {:<10} {:>6} {:>9} {:>10} {:>10}",
+            "start", "outcome", "steps", "length", "length/d", "min clear"
+        );
+        for e in &r.episodes {
+            println!(
+                "{:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}",
+                format!("({}, {})", e.start.x, e.start.y),
+                outcome_name(e.outcome),
+                e.steps,
+                e.length,
+                e.length_ratio(),
+                e.min_clearance
+            );
+        }
+        let reached = r
+            .episodes
+            .iter()
+            .filter(|e| e.outcome == Outcome::Goal)
+            .count();
+        if let Some(ans) = &r.learning_answer {
+            println!("~/set_learning: {ans}");
+        }
+        println!(
+            "{reached}/{} reached the goal; episodes {:.2} s, total {:.2} s; figure {}, data {}",
+            r.episodes.len(),
+            r.episodes_s,
+            r.total_s,
+            svg_path.display(),
+            json_path.display()
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}

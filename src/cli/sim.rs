@@ -1,0 +1,160 @@
+//! `reflex-nav sim`: a simulated robot world on the node's topics (SPEC §3–4), configured by
+//! a workspace file; runs until SIGINT/SIGTERM, or until the episode ends with `--once`.
+
+use anyhow::{Context, Result};
+use clap::Args;
+use reflex_nav::geometry::Point;
+use reflex_nav::planner::PlannerParams;
+use reflex_nav::ros::dds::parse_log_level;
+use reflex_nav::ros::ros_args::{self, Names};
+use reflex_nav::ros::sim_logic::{SimLogic, SimMode, SimSettings};
+use reflex_nav::ros::sim_node::{RunLimits, SimError, SimNode, SimSetup, now_s};
+use reflex_nav::simulator::Outcome;
+use reflex_nav::workspace::Workspace;
+use reflex_nav::world::{Drive, World};
+use ros2_client::log::LogLevel;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Default node name of the simulator.
+pub const SIM_NAME: &str = "reflex_sim";
+
+/// Which topics carry the robot's pose.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PoseTopics {
+    Both,
+    Pose,
+    Odom,
+}
+
+#[derive(Args, Debug)]
+pub struct SimArgs {
+    /// Workspace file (YAML): room, goal, obstacles (with velocities), training starts.
+    #[arg(long, default_value = "config/workspaces/paper.yaml")]
+    workspace: PathBuf,
+    /// Start X,Y (default: the workspace's first training start).
+    #[arg(long, value_parser = super::parse_point, allow_hyphen_values = true)]
+    start: Option<Point>,
+    /// Goal X,Y (default: the workspace's).
+    #[arg(long, value_parser = super::parse_point, allow_hyphen_values = true)]
+    goal: Option<Point>,
+    /// step: move to each StepCommand's target (the paper's mode); cmd_vel: integrate Twist.
+    #[arg(long, default_value = "step")]
+    mode: SimMode,
+    /// cmd_vel mode: integration rate (Hz); step mode: how often the state is republished
+    /// while no step comes.
+    #[arg(long, default_value_t = 20.0)]
+    rate: f64,
+    /// How cmd_vel moves the robot: holonomic or differential.
+    #[arg(long, default_value = "holonomic")]
+    drive: Drive,
+    /// Seconds per step: obstacle and goal velocities in the workspace file are per step.
+    #[arg(long, default_value_t = 0.05)]
+    step_period: f64,
+    /// Plan around obstacles (A* + line of sight) and publish `plan` instead of `goal_pose`.
+    #[arg(long)]
+    plan: bool,
+    /// Publish /clock and stamp messages with the simulation time (for use_sim_time).
+    #[arg(long)]
+    clock: bool,
+    /// Which topics carry the pose (a node listening to both takes each as a new pose).
+    #[arg(long, value_enum, default_value_t = PoseTopics::Both)]
+    pose_topics: PoseTopics,
+    /// Goal-reached distance (default: the paper's goal_epsilon).
+    #[arg(long)]
+    goal_epsilon: Option<f64>,
+    /// End after the first episode (goal, collision or --max-steps); exit 0 at the goal.
+    #[arg(long)]
+    once: bool,
+    /// Steps before an episode counts as a timeout (with --once).
+    #[arg(long, default_value_t = 500)]
+    max_steps: usize,
+    /// With --once: print the episode as JSON.
+    #[arg(long)]
+    json: bool,
+    /// ROS arguments: --ros-args [-r from:=to] [-r __node:=NAME] [-r __ns:=/NS] [--log-level L]
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        value_name = "ROS_ARGS"
+    )]
+    ros_args: Vec<String>,
+}
+
+pub fn main(a: SimArgs) -> Result<ExitCode> {
+    let ws = Workspace::load(&a.workspace).context("loading workspace")?;
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    anyhow::ensure!(positive(a.rate), "--rate must be > 0");
+    anyhow::ensure!(positive(a.step_period), "--step-period must be > 0");
+    let start = a
+        .start
+        .or_else(|| ws.training_starts.first().copied())
+        .context("no --start and the workspace has no training_starts")?;
+    super::check_start(&ws, start, "start")?;
+    let goal = a.goal.unwrap_or(ws.goal);
+    super::check_start(&ws, goal, "goal")?;
+    let ra = ros_args::parse(&a.ros_args).context("reading --ros-args")?;
+    let names = Names::new(&ra, SIM_NAME).context("node name")?;
+    let log_level = match &ra.log_level {
+        None => LogLevel::Info,
+        Some(s) => parse_log_level(s).with_context(|| format!("--log-level `{s}`"))?,
+    };
+    let eps = match a.goal_epsilon {
+        Some(e) => e,
+        None => reflex_nav::config::Constants::paper().signals.goal_epsilon,
+    };
+    anyhow::ensure!(positive(eps), "--goal-epsilon must be > 0");
+    let world = World::new(ws.clone(), start, a.drive, a.step_period, eps);
+    let settings = SimSettings {
+        mode: a.mode,
+        stamp_offset_s: if a.clock { 0.0 } else { now_s() },
+        planner: a.plan.then(PlannerParams::default),
+        ..SimSettings::default()
+    };
+    let mut logic = SimLogic::new(world, settings).context("planning")?;
+    logic.start_episode(start, goal).context("planning")?;
+    let sim = SimNode::new(SimSetup {
+        names,
+        domain_id: super::node::domain_id()?,
+        clock: a.clock,
+        publish_pose: a.pose_topics != PoseTopics::Odom,
+        publish_odom: a.pose_topics != PoseTopics::Pose,
+        log_level,
+    })?;
+    sim.info(&format!(
+        "workspace {} ({}), start ({:.3}, {:.3}), goal ({:.3}, {:.3}), mode {:?}, drive {:?}, {} waypoint(s)",
+        ws.name,
+        a.workspace.display(),
+        start.x,
+        start.y,
+        goal.x,
+        goal.y,
+        a.mode,
+        a.drive,
+        logic.waypoints().len()
+    ));
+    let (tx, rx) = smol::channel::bounded::<()>(1);
+    ctrlc::set_handler(move || {
+        let _ = tx.try_send(());
+    })
+    .context("installing the SIGINT/SIGTERM handler")?;
+    let limits = RunLimits {
+        end_on_outcome: a.once,
+        max_steps: if a.once { a.max_steps } else { usize::MAX },
+        rate_hz: a.rate,
+        idle_timeout_s: 0.0,
+    };
+    match sim.run(&mut logic, limits, &rx) {
+        Ok(()) | Err(SimError::Interrupted) => {}
+        Err(e) => return Err(e.into()),
+    }
+    let s = logic.finish();
+    if a.json {
+        println!("{}", serde_json::to_string(&s)?);
+    }
+    Ok(if s.outcome == Outcome::Goal || !a.once {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}

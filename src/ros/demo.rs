@@ -1,0 +1,214 @@
+//! The one-command demo: the node (its [`NodeLogic`] and DDS task, in a thread of this
+//! process) and the simulator ([`SimNode`]) on one DDS domain, talking only through the
+//! topics and services of SPEC §4, as a robot and the node would. One episode per start:
+//! the simulator puts the robot there, publishes the goal (or the planner's plan), and moves
+//! the robot by each `step` until the goal, a collision or the step limit.
+//!
+//! Recording an MCAP bag of the run is left to the bag layer (`src/bag/`, not on main yet):
+//! [`DemoOptions::bag_dir`] is the hook, refused for now with a clear error.
+
+use super::dds::{self, NodeSetup};
+use super::node_logic::NodeLogic;
+use super::params::NodeParams;
+use super::ros_args::{Names, RosArgs, RosArgsError};
+use super::sim_logic::{EpisodeSummary, SimLogic, SimMode, SimSettings};
+use super::sim_node::{RunLimits, SimError, SimNode, SimSetup};
+use crate::geometry::Point;
+use crate::model::Model;
+use crate::planner::{PlanError, PlannerParams};
+use crate::workspace::Workspace;
+use crate::world::{Drive, World};
+use ros2_client::log::LogLevel;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// Default node name of the demo's node (SPEC §1) and of its simulator.
+pub const NODE_NAME: &str = "reflex_nav";
+pub const SIM_NAME: &str = "reflex_sim";
+
+/// What the demo runs.
+#[derive(Debug, Clone)]
+pub struct DemoOptions {
+    pub workspace: Workspace,
+    pub starts: Vec<Point>,
+    pub model: Model,
+    /// Where the model came from (the node's `model_path`).
+    pub model_path: PathBuf,
+    pub domain_id: u16,
+    /// Reach the goal through the planner's waypoints (§6 hybrid).
+    pub planner: Option<PlannerParams>,
+    /// Switch the node to on-line learning (`~/set_learning`) before the first episode.
+    pub learning: bool,
+    pub control_rate_hz: f64,
+    pub max_steps: usize,
+    pub subgoal_tolerance: f64,
+    pub log_level: LogLevel,
+    /// The node's `save_model_path` (where `~/save_model` would write).
+    pub save_model_path: Option<PathBuf>,
+    /// Record the run as an MCAP bag here: needs the bag layer (not yet available).
+    pub bag_dir: Option<PathBuf>,
+}
+
+impl DemoOptions {
+    /// The paper's workspace from `starts` with `model`, deterministic, 50 Hz.
+    pub fn new(
+        workspace: Workspace,
+        starts: Vec<Point>,
+        model: Model,
+        model_path: PathBuf,
+    ) -> Self {
+        DemoOptions {
+            workspace,
+            starts,
+            model,
+            model_path,
+            domain_id: 0,
+            planner: None,
+            learning: false,
+            control_rate_hz: 50.0,
+            max_steps: 500,
+            subgoal_tolerance: 0.5,
+            log_level: LogLevel::Warn,
+            save_model_path: None,
+            bag_dir: None,
+        }
+    }
+}
+
+/// What happened.
+#[derive(Debug, Clone)]
+pub struct DemoReport {
+    pub episodes: Vec<EpisodeSummary>,
+    /// Wall time of the episodes (after the node and the simulator were up), s.
+    pub episodes_s: f64,
+    /// Wall time of the whole run, discovery and shutdown included, s.
+    pub total_s: f64,
+    /// The node's answer to `~/set_learning`.
+    pub learning_answer: Option<String>,
+}
+
+/// Why the demo could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum DemoError {
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error(transparent)]
+    Names(#[from] RosArgsError),
+    #[error("planner: {0}")]
+    Plan(#[from] PlanError),
+    #[error("the node stopped: {0}")]
+    Node(String),
+    #[error(
+        "recording an MCAP bag needs the bag layer (src/bag/), which this build does not have yet"
+    )]
+    NoBagLayer,
+    #[error("no starts given")]
+    NoStarts,
+}
+
+/// The node's parameters for the demo.
+pub fn node_params(o: &DemoOptions) -> NodeParams {
+    let mut p = NodeParams {
+        model_path: o.model_path.clone(),
+        frame_id: "map".into(),
+        control_rate_hz: o.control_rate_hz,
+        subgoal_tolerance: o.subgoal_tolerance,
+        room: o.workspace.room,
+        ..NodeParams::default()
+    };
+    if let Some(s) = &o.save_model_path {
+        p.save_model_path = s.clone();
+    }
+    p
+}
+
+/// Runs the demo: starts the node, then one episode per start, then stops the node.
+pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
+    if o.bag_dir.is_some() {
+        return Err(DemoError::NoBagLayer);
+    }
+    let first = *o.starts.first().ok_or(DemoError::NoStarts)?;
+    let t0 = Instant::now();
+    let (stop_node, node_rx) = smol::channel::bounded::<()>(1);
+    let setup = NodeSetup {
+        names: Names::new(&RosArgs::default(), NODE_NAME)?,
+        domain_id: o.domain_id,
+        log_level: o.log_level,
+    };
+    let logic = NodeLogic::new(node_params(o), o.model.clone());
+    let node = std::thread::Builder::new()
+        .name("reflex_nav node".into())
+        .spawn(move || dds::run(setup, logic, node_rx).map_err(|e| e.to_string()))
+        .map_err(|e| DemoError::Node(e.to_string()))?;
+
+    let result = run_episodes(o, first, t0);
+    let _ = stop_node.try_send(());
+    let node_result = node
+        .join()
+        .map_err(|_| DemoError::Node("the node's thread panicked".into()))?;
+    let (episodes, episodes_s, learning_answer) = match (result, node_result) {
+        (Ok(r), _) => r,
+        (Err(e), Ok(())) => return Err(e),
+        // The node's own error says more than the simulator's "no response".
+        (Err(_), Err(e)) => return Err(DemoError::Node(e)),
+    };
+    Ok(DemoReport {
+        episodes,
+        episodes_s,
+        total_s: t0.elapsed().as_secs_f64(),
+        learning_answer,
+    })
+}
+
+type Episodes = (Vec<EpisodeSummary>, f64, Option<String>);
+
+fn run_episodes(o: &DemoOptions, first: Point, _t0: Instant) -> Result<Episodes, DemoError> {
+    let (_never, stop) = smol::channel::bounded::<()>(1);
+    let mut sim = SimNode::new(SimSetup {
+        names: Names::new(&RosArgs::default(), SIM_NAME)?,
+        domain_id: o.domain_id,
+        clock: false,
+        publish_pose: true,
+        // The node takes every pose and odom message as a new pose: one source is enough.
+        publish_odom: false,
+        log_level: o.log_level,
+    })?;
+    let learning_answer = if o.learning {
+        let service = format!("/{NODE_NAME}/set_learning");
+        Some(sim.set_learning(&service, true, Duration::from_secs(20))?)
+    } else {
+        None
+    };
+    let period = 1.0 / o.control_rate_hz;
+    let world = World::new(
+        o.workspace.clone(),
+        first,
+        Drive::Holonomic,
+        period,
+        o.model.constants.signals.goal_epsilon,
+    );
+    let mut logic = SimLogic::new(
+        world,
+        SimSettings {
+            mode: SimMode::Step,
+            planner: o.planner,
+            ..SimSettings::default()
+        },
+    )?;
+    let limits = RunLimits {
+        end_on_outcome: true,
+        max_steps: o.max_steps,
+        rate_hz: 4.0,
+        idle_timeout_s: 15.0,
+    };
+    let t = Instant::now();
+    let mut episodes = Vec::with_capacity(o.starts.len());
+    for start in &o.starts {
+        // Every episode starts in the workspace as configured (moving obstacles too).
+        logic.world.workspace = o.workspace.clone();
+        logic.start_episode(*start, o.workspace.goal)?;
+        sim.run(&mut logic, limits, &stop)?;
+        episodes.push(logic.finish());
+    }
+    Ok((episodes, t.elapsed().as_secs_f64(), learning_answer))
+}

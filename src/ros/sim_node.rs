@@ -1,0 +1,449 @@
+//! The thin DDS task of `reflex-nav sim`: ros2-client publishers and subscriptions around
+//! [`SimLogic`]. Publishes `pose`, `odom`, `obstacles`, `goal_pose` or `plan`, and `/clock`
+//! when asked; subscribes `step`, `cmd_vel` and `goal_pose`. Collisions are logged on the
+//! terminal and on `/rosout`. Nothing here decides anything.
+//!
+//! QoS: the simulator's writers are reliable (a reliable writer matches the node's
+//! best-effort `pose`/`odom`/`obstacles` readers and also RViz's and `ros2 topic echo`'s
+//! reliable ones); `goal_pose` and `plan` are reliable, volatile, depth 5 and 1 (SPEC §4);
+//! the readers of `step` and `cmd_vel` are reliable, depth 10, as the node's writers.
+
+use super::messages::{
+    CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, StepCommand, Twist,
+};
+use super::ros_args::{Names, RosArgsError};
+use super::sim_logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
+use super::sim_messages::{Clock, SetBoolAnswer, SetBoolCall};
+use crate::simulator::Outcome;
+use crate::world::Event;
+use futures::{FutureExt, StreamExt};
+use ros2_client::log::LogLevel;
+use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
+use ros2_client::{
+    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
+    ServiceMapping, ServiceTypeName, Subscription, rosout,
+};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+/// Why the simulator could not start or had to stop.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    #[error("DDS: {0}")]
+    Dds(String),
+    #[error(transparent)]
+    Name(#[from] RosArgsError),
+    #[error("no response from the node for {0:.1} s (last word: {1})")]
+    NoResponse(f64, String),
+    #[error("interrupted")]
+    Interrupted,
+    #[error("service {0}: {1}")]
+    Service(String, String),
+}
+
+fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> SimError + '_ {
+    move |e| SimError::Dds(format!("{what}: {e}"))
+}
+
+/// Wall-clock seconds since the epoch.
+pub fn now_s() -> f64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64())
+}
+
+fn reliable(depth: usize) -> QosProfile {
+    QosProfile::subscription_default()
+        .reliability_reliable(WhenFull::DEFAULT)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth })
+}
+
+/// What the simulator needs besides its logic.
+#[derive(Debug, Clone)]
+pub struct SimSetup {
+    pub names: Names,
+    pub domain_id: u16,
+    /// Publish `/clock` (simulation time, for nodes with `use_sim_time`).
+    pub clock: bool,
+    /// Which of `pose` and `odom` carry the robot's pose (a node that listens to both
+    /// takes each as a new pose).
+    pub publish_pose: bool,
+    pub publish_odom: bool,
+    pub log_level: LogLevel,
+}
+
+/// How long a run lasts and how it paces itself.
+#[derive(Debug, Clone, Copy)]
+pub struct RunLimits {
+    /// End when the goal is reached or a collision happens (the demo); otherwise keep
+    /// publishing and wait for a new goal (`reflex-nav sim`).
+    pub end_on_outcome: bool,
+    /// End as a timeout after this many steps (or cmd_vel ticks).
+    pub max_steps: usize,
+    /// cmd_vel mode: integration rate; step mode: how often the state is published again
+    /// while no step comes (a heartbeat that also covers a lost best-effort message).
+    pub rate_hz: f64,
+    /// Give up when nothing moved the robot for this long (wall clock, s); 0: never.
+    pub idle_timeout_s: f64,
+}
+
+struct Logger {
+    handle: ros2_client::NodeLoggingHandle,
+    name: String,
+    min: LogLevel,
+}
+
+impl Logger {
+    fn log(&self, level: LogLevel, msg: &str) {
+        if (level as u8) < (self.min as u8) {
+            return;
+        }
+        let tag = match level {
+            LogLevel::Fatal => "FATAL",
+            LogLevel::Error => "ERROR",
+            LogLevel::Warn => "WARN",
+            LogLevel::Info => "INFO",
+            LogLevel::Debug => "DEBUG",
+        };
+        eprintln!("[{tag}] [{:.6}] [{}]: {msg}", now_s(), self.name);
+        rosout!(self.handle, level, "{}", msg);
+    }
+}
+
+/// The simulator's DDS side.
+pub struct SimNode {
+    _ctx: Context,
+    node: Node,
+    log: Logger,
+    setup: SimSetup,
+    pose: Publisher<PoseStamped>,
+    odom: Publisher<Odometry>,
+    obstacles: Publisher<CircleObstacleArray>,
+    goal: Publisher<PoseStamped>,
+    plan: Publisher<Path>,
+    clock: Option<Publisher<Clock>>,
+    step: Subscription<StepCommand>,
+    cmd_vel: Subscription<Twist>,
+    goal_in: Subscription<PoseStamped>,
+}
+
+fn topic<M: RosMessage>(
+    node: &mut Node,
+    names: &Names,
+    name: &str,
+    qos: &QosProfile,
+) -> Result<ros2_client::dds::rustdds::Topic, SimError> {
+    let resolved = names.resolve(name)?;
+    let n = Name::parse(&resolved).map_err(dds(&resolved))?;
+    node.create_topic(&n, MessageTypeName::new(M::PACKAGE, M::NAME), qos)
+        .map_err(dds(&resolved))
+}
+
+fn advertise<M: RosMessage>(
+    node: &mut Node,
+    names: &Names,
+    name: &str,
+    qos: QosProfile,
+) -> Result<Publisher<M>, SimError> {
+    let t = topic::<M>(node, names, name, &qos)?;
+    node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
+}
+
+fn subscribe<M: RosMessage>(
+    node: &mut Node,
+    names: &Names,
+    name: &str,
+    qos: QosProfile,
+) -> Result<Subscription<M>, SimError> {
+    let t = topic::<M>(node, names, name, &qos)?;
+    node.create_subscription::<M>(&t, Some(qos))
+        .map_err(dds(name))
+}
+
+fn publish<M: RosMessage>(p: &Publisher<M>, m: M, what: &str, log: &Logger) {
+    if let Err(e) = p.publish(m) {
+        log.log(LogLevel::Warn, &format!("cannot publish {what}: {e}"));
+    }
+}
+
+impl SimNode {
+    /// Joins the domain and creates the simulator's topics.
+    pub fn new(setup: SimSetup) -> Result<SimNode, SimError> {
+        let names = setup.names.clone();
+        let ctx = Context::with_options(ContextOptions::new().domain_id(setup.domain_id))
+            .map_err(dds("context"))?;
+        let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;
+        let mut node = ctx
+            .new_node(
+                node_name,
+                NodeOptions::new()
+                    .enable_rosout(true)
+                    .start_parameter_services(false),
+            )
+            .map_err(dds("node"))?;
+        let log = Logger {
+            handle: node.logging_handle(),
+            name: names.fully_qualified_node(),
+            min: setup.log_level,
+        };
+        let pose = advertise(&mut node, &names, "pose", reliable(5))?;
+        let odom = advertise(&mut node, &names, "odom", reliable(5))?;
+        let obstacles = advertise(&mut node, &names, "obstacles", reliable(5))?;
+        let goal = advertise(&mut node, &names, "goal_pose", reliable(5))?;
+        let plan = advertise(&mut node, &names, "plan", reliable(1))?;
+        let clock = if setup.clock {
+            Some(advertise(&mut node, &names, "/clock", reliable(1))?)
+        } else {
+            None
+        };
+        let step = subscribe(&mut node, &names, "step", reliable(10))?;
+        let cmd_vel = subscribe(&mut node, &names, "cmd_vel", reliable(10))?;
+        let goal_in = subscribe(&mut node, &names, "goal_pose", reliable(5))?;
+        let spinner = node.spinner().map_err(dds("spinner"))?;
+        smol::spawn(spinner.spin()).detach();
+        Ok(SimNode {
+            _ctx: ctx,
+            node,
+            log,
+            setup,
+            pose,
+            odom,
+            obstacles,
+            goal,
+            plan,
+            clock,
+            step,
+            cmd_vel,
+            goal_in,
+        })
+    }
+
+    /// Logs on the terminal and `/rosout`.
+    pub fn info(&self, msg: &str) {
+        self.log.log(LogLevel::Info, msg);
+    }
+
+    fn publish_state(&self, logic: &mut SimLogic) {
+        let s = logic.state_messages();
+        // Obstacles first: the node decides on the pose with the obstacles it has.
+        publish(&self.obstacles, s.obstacles, "obstacles", &self.log);
+        if let Some(c) = &self.clock {
+            publish(c, s.clock, "/clock", &self.log);
+        }
+        if self.setup.publish_pose {
+            publish(&self.pose, s.pose, "pose", &self.log);
+        }
+        if self.setup.publish_odom {
+            publish(&self.odom, s.odom, "odom", &self.log);
+        }
+    }
+
+    fn publish_goal(&self, logic: &SimLogic) {
+        if logic.settings().planner.is_some() {
+            publish(&self.plan, logic.plan_message(), "plan", &self.log);
+        } else {
+            publish(&self.goal, logic.goal_message(), "goal_pose", &self.log);
+        }
+    }
+
+    fn report_collision(&self, logic: &SimLogic, from: crate::geometry::Point) {
+        let why = match logic.summary().collision_at {
+            Some(to) => collision_cause(
+                from,
+                to,
+                logic.world.obstacles(),
+                &logic.world.workspace.room,
+            ),
+            None => "collision".into(),
+        };
+        self.log.log(
+            LogLevel::Warn,
+            &format!("COLLISION: {why}; the robot stops until a new goal"),
+        );
+    }
+
+    /// Runs the current episode of `logic` (its start and goal set): publishes the goal or
+    /// plan until the node follows it, the state after every motion, and moves the robot
+    /// by the node's steps or twists. Returns when the episode ends (`end_on_outcome`), at
+    /// `max_steps`, or when `stop` yields.
+    pub fn run(
+        &self,
+        logic: &mut SimLogic,
+        limits: RunLimits,
+        stop: &smol::channel::Receiver<()>,
+    ) -> Result<(), SimError> {
+        let mode = logic.settings().mode;
+        let tick = Duration::from_secs_f64(1.0 / limits.rate_hz);
+        let goal_every = Duration::from_millis(200);
+        smol::block_on(async {
+            let step_s = self.step.async_stream();
+            let cmd_s = self.cmd_vel.async_stream();
+            let goal_s = self.goal_in.async_stream();
+            let mut timer = StreamExt::fuse(smol::Timer::interval(tick));
+            let stop_f = stop.recv().fuse();
+            futures::pin_mut!(step_s, cmd_s, goal_s, stop_f);
+            let mut last_goal_pub: Option<Instant> = None;
+            let mut last_state_pub = Instant::now();
+            let mut last_motion = Instant::now();
+            let mut last_word = String::from("nothing yet");
+            let mut reported_outcome = false;
+            self.publish_goal(logic);
+            last_goal_pub.replace(Instant::now());
+            self.publish_state(logic);
+            loop {
+                let mut moved = false;
+                futures::select! {
+                    m = step_s.select_next_some() => match m {
+                        Ok((step, _)) => {
+                            let from = logic.world.position;
+                            match logic.on_step(&step) {
+                                StepVerdict::Applied(e) => {
+                                    moved = true;
+                                    if e == Event::Collision && !reported_outcome {
+                                        self.report_collision(logic, from);
+                                    }
+                                }
+                                StepVerdict::Halt { reason, .. } => last_word = reason,
+                                StepVerdict::Rejected(why) => {
+                                    self.log.log(LogLevel::Warn, &format!("ignored a step: {why}"));
+                                }
+                                StepVerdict::Stale | StepVerdict::OtherGoal | StepVerdict::NotDriving => {}
+                            }
+                        }
+                        Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable step message: {e}")),
+                    },
+                    m = cmd_s.select_next_some() => match m {
+                        Ok((t, _)) => {
+                            if mode == SimMode::CmdVel
+                                && let TwistVerdict::Rejected(why) = logic.on_twist(&t, now_s())
+                            {
+                                self.log.log(LogLevel::Warn, &format!("ignored cmd_vel: {why}"));
+                            }
+                        }
+                        Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable cmd_vel message: {e}")),
+                    },
+                    m = goal_s.select_next_some() => match m {
+                        Ok((g, _)) => match logic.on_goal(&g) {
+                            Ok(true) => {
+                                self.info(&format!("new goal ({:.3}, {:.3}) from goal_pose", g.pose.position.x, g.pose.position.y));
+                                reported_outcome = false;
+                                last_goal_pub = None;
+                                if logic.settings().planner.is_some() {
+                                    self.publish_goal(logic);
+                                    last_goal_pub = Some(Instant::now());
+                                }
+                            }
+                            Ok(false) => {}
+                            Err(why) => self.log.log(LogLevel::Warn, &format!("ignored a goal: {why}")),
+                        },
+                        Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable goal_pose message: {e}")),
+                    },
+                    _ = timer.select_next_some() => {
+                        if mode == SimMode::CmdVel {
+                            let from = logic.world.position;
+                            let was = logic.outcome();
+                            let e = logic.tick_cmd_vel(1.0 / limits.rate_hz, now_s());
+                            if was.is_none() && e == Event::Collision {
+                                self.report_collision(logic, from);
+                            }
+                            moved = was.is_none();
+                        } else if last_state_pub.elapsed() >= tick {
+                            self.publish_state(logic);
+                            last_state_pub = Instant::now();
+                        }
+                        if !logic.goal_confirmed()
+                            && last_goal_pub.is_some_and(|t| t.elapsed() >= goal_every)
+                        {
+                            self.publish_goal(logic);
+                            last_goal_pub = Some(Instant::now());
+                        }
+                    },
+                    _ = stop_f => return Err(SimError::Interrupted),
+                }
+                if moved {
+                    last_motion = Instant::now();
+                    if logic.goal_moved() && logic.settings().planner.is_none() {
+                        self.publish_goal(logic);
+                    }
+                    self.publish_state(logic);
+                    last_state_pub = Instant::now();
+                }
+                if let Some(o) = logic.outcome()
+                    && !reported_outcome
+                {
+                    reported_outcome = true;
+                    if o == Outcome::Goal {
+                        let s = logic.summary();
+                        self.info(&format!(
+                            "goal reached in {} steps, length {:.3} ({:.3} × the straight line), min clearance {:.3}",
+                            s.steps, s.length, s.length_ratio(), s.min_clearance
+                        ));
+                    }
+                    if limits.end_on_outcome {
+                        return Ok(());
+                    }
+                }
+                if logic.outcome().is_none() && logic.summary().steps >= limits.max_steps {
+                    if limits.end_on_outcome {
+                        return Ok(());
+                    }
+                }
+                let idle = last_motion.elapsed().as_secs_f64();
+                if limits.idle_timeout_s > 0.0
+                    && idle > limits.idle_timeout_s
+                    && logic.outcome().is_none()
+                {
+                    return Err(SimError::NoResponse(idle, last_word.clone()));
+                }
+            }
+        })
+    }
+
+    /// Calls a node's `~/set_learning` (std_srvs/SetBool) at `service` (e.g.
+    /// `/reflex_nav/set_learning`), rmw_fastrtps' mapping, waiting up to `timeout`.
+    pub fn set_learning(
+        &mut self,
+        service: &str,
+        on: bool,
+        timeout: Duration,
+    ) -> Result<String, SimError> {
+        let name = Name::parse(service).map_err(dds(service))?;
+        let client = self
+            .node
+            .create_client::<SetBoolCall, SetBoolAnswer>(
+                ServiceMapping::Enhanced,
+                &name,
+                &ServiceTypeName::new("std_srvs", "SetBool"),
+                reliable(10),
+                reliable(10),
+            )
+            .map_err(dds(service))?;
+        let svc = service.to_string();
+        smol::block_on(async {
+            let wait = async {
+                client.wait_for_service(&self.node).await;
+                // Discovery of the reply path lags the request path; retry until answered.
+                loop {
+                    let call = client.async_call_service(SetBoolCall { data: on });
+                    let t = smol::Timer::after(Duration::from_millis(500));
+                    futures::select! {
+                        r = call.fuse() => break r.map_err(|e| SimError::Service(svc.clone(), format!("{e:?}"))),
+                        _ = FutureExt::fuse(t) => continue,
+                    }
+                }
+            };
+            let t = smol::Timer::after(timeout);
+            futures::select! {
+                r = FutureExt::fuse(Box::pin(wait)) => r,
+                _ = FutureExt::fuse(t) => Err(SimError::Service(svc.clone(), "no answer".into())),
+            }
+        })
+        .and_then(|a| {
+            if a.success {
+                Ok(a.message)
+            } else {
+                Err(SimError::Service(service.into(), a.message))
+            }
+        })
+    }
+}
