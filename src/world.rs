@@ -164,6 +164,17 @@ impl World {
 
     /// Integrates a velocity command for `dt` seconds (exact for constant v and ω).
     pub fn integrate(&mut self, cmd: Velocity, dt: f64) -> Event {
+        let delta = self.displacement(cmd, dt);
+        self.heading = wrap(self.heading + cmd.wz * dt);
+        self.angular = cmd.wz;
+        self.advance_scene(dt);
+        let to = self.position + delta;
+        self.move_to(to, dt)
+    }
+
+    /// Where a velocity command held for `dt` seconds would move the robot (the world
+    /// frame displacement from its position; exact for constant v and ω).
+    pub fn displacement(&self, cmd: Velocity, dt: f64) -> Point {
         let vy = match self.drive {
             Drive::Holonomic => cmd.vy,
             Drive::Differential => 0.0,
@@ -171,7 +182,7 @@ impl World {
         let (s, c) = self.heading.sin_cos();
         let w = cmd.wz;
         // Body-frame velocity (vx, vy) rotating with the heading: closed form.
-        let delta = if w.abs() < 1e-9 {
+        if w.abs() < 1e-9 {
             Point::new(c * cmd.vx - s * vy, s * cmd.vx + c * vy) * dt
         } else {
             let h1 = self.heading + w * dt;
@@ -179,12 +190,7 @@ impl World {
             let ix = Point::new((s1 - s) / w, (c - c1) / w); // ∫ (cos, sin)
             let iy = Point::new((c1 - c) / w, (s1 - s) / w); // ∫ (−sin, cos)
             ix * cmd.vx + iy * vy
-        };
-        self.heading = wrap(self.heading + w * dt);
-        self.angular = w;
-        self.advance_scene(dt);
-        let to = self.position + delta;
-        self.move_to(to, dt)
+        }
     }
 
     /// Back to `start`, obstacles where they are, collision cleared.

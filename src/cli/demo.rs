@@ -37,6 +37,9 @@ pub struct DemoArgs {
     /// the AS rule with the critic; a collision stops the robot.
     #[arg(long)]
     learning: bool,
+    /// Run the starts this many times in turn (with --learning: learning goes on).
+    #[arg(long, default_value_t = 1)]
+    rounds: usize,
     /// Another workspace file instead.
     #[arg(long, conflicts_with_all = ["maze", "dynamic"])]
     workspace: Option<PathBuf>,
@@ -177,6 +180,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     o.learning = a.learning;
     o.control_rate_hz = a.rate;
     o.max_steps = a.max_steps;
+    o.rounds = a.rounds;
     o.log_level = if a.verbose {
         LogLevel::Info
     } else {
@@ -199,7 +203,12 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         o.model_path.display(),
         if a.learning { ", learning" } else { "" }
     );
-    let svg_path = a.out.join(format!("{name}.svg"));
+    let stem = if a.learning {
+        format!("{name}-learning")
+    } else {
+        name.to_string()
+    };
+    let svg_path = a.out.join(format!("{stem}.svg"));
     let fig = figure(&title, &ws, &r);
     reflex_nav::model::write_atomically(&svg_path, fig.to_svg().as_bytes())
         .with_context(|| format!("writing {}", svg_path.display()))?;
@@ -207,10 +216,12 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         "workspace": name,
         "learning": a.learning,
         "learning_answer": r.learning_answer,
+        "saved_model": r.saved_model,
         "episodes_s": r.episodes_s,
         "total_s": r.total_s,
         "figure": svg_path,
-        "episodes": r.episodes.iter().map(|e| serde_json::json!({
+        "episodes": r.episodes.iter().enumerate().map(|(i, e)| serde_json::json!({
+            "round": 1 + i / o.starts.len(),
             "start": [e.start.x, e.start.y],
             "outcome": outcome_name(e.outcome),
             "steps": e.steps,
@@ -222,7 +233,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             "path": e.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
     });
-    let json_path = a.out.join(format!("{name}.json"));
+    let json_path = a.out.join(format!("{stem}.json"));
     reflex_nav::model::write_atomically(&json_path, format!("{json:#}\n").as_bytes())
         .with_context(|| format!("writing {}", json_path.display()))?;
 
@@ -230,12 +241,13 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         println!("{json}");
     } else {
         println!(
-            "{:<12} {:<10} {:>6} {:>9} {:>10} {:>10}",
-            "start", "outcome", "steps", "length", "length/d", "min clear"
+            "{:<5} {:<12} {:<10} {:>6} {:>9} {:>10} {:>10}",
+            "round", "start", "outcome", "steps", "length", "length/d", "min clear"
         );
-        for e in &r.episodes {
+        for (i, e) in r.episodes.iter().enumerate() {
             println!(
-                "{:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}",
+                "{:<5} {:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}",
+                1 + i / o.starts.len(),
                 format!("({}, {})", e.start.x, e.start.y),
                 outcome_name(e.outcome),
                 e.steps,
@@ -251,6 +263,9 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             .count();
         if let Some(ans) = &r.learning_answer {
             println!("~/set_learning: {ans}");
+        }
+        if let Some(p) = &r.saved_model {
+            println!("~/save_model: wrote {p}");
         }
         println!(
             "{reached}/{} reached the goal; episodes {:.2} s, total {:.2} s; figure {}, data {}",

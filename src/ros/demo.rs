@@ -41,6 +41,8 @@ pub struct DemoOptions {
     pub learning: bool,
     pub control_rate_hz: f64,
     pub max_steps: usize,
+    /// Times the starts are run in turn (more than one shows on-line learning at work).
+    pub rounds: usize,
     pub subgoal_tolerance: f64,
     pub log_level: LogLevel,
     /// The node's `save_model_path` (where `~/save_model` would write).
@@ -67,6 +69,7 @@ impl DemoOptions {
             learning: false,
             control_rate_hz: 50.0,
             max_steps: 500,
+            rounds: 1,
             subgoal_tolerance: 0.5,
             log_level: LogLevel::Warn,
             save_model_path: None,
@@ -78,6 +81,7 @@ impl DemoOptions {
 /// What happened.
 #[derive(Debug, Clone)]
 pub struct DemoReport {
+    /// One per start and round, round after round.
     pub episodes: Vec<EpisodeSummary>,
     /// Wall time of the episodes (after the node and the simulator were up), s.
     pub episodes_s: f64,
@@ -85,6 +89,8 @@ pub struct DemoReport {
     pub total_s: f64,
     /// The node's answer to `~/set_learning`.
     pub learning_answer: Option<String>,
+    /// After learning: where `~/save_model` wrote the learned model.
+    pub saved_model: Option<String>,
 }
 
 /// Why the demo could not run.
@@ -146,7 +152,7 @@ pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
     let node_result = node
         .join()
         .map_err(|_| DemoError::Node("the node's thread panicked".into()))?;
-    let (episodes, episodes_s, learning_answer) = match (result, node_result) {
+    let (episodes, episodes_s, learning_answer, saved_model) = match (result, node_result) {
         (Ok(r), _) => r,
         (Err(e), Ok(())) => return Err(e),
         // The node's own error says more than the simulator's "no response".
@@ -157,10 +163,11 @@ pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
         episodes_s,
         total_s: t0.elapsed().as_secs_f64(),
         learning_answer,
+        saved_model,
     })
 }
 
-type Episodes = (Vec<EpisodeSummary>, f64, Option<String>);
+type Episodes = (Vec<EpisodeSummary>, f64, Option<String>, Option<String>);
 
 fn run_episodes(o: &DemoOptions, first: Point, _t0: Instant) -> Result<Episodes, DemoError> {
     let (_never, stop) = smol::channel::bounded::<()>(1);
@@ -203,12 +210,19 @@ fn run_episodes(o: &DemoOptions, first: Point, _t0: Instant) -> Result<Episodes,
     };
     let t = Instant::now();
     let mut episodes = Vec::with_capacity(o.starts.len());
-    for start in &o.starts {
+    for start in (0..o.rounds.max(1)).flat_map(|_| o.starts.iter()) {
         // Every episode starts in the workspace as configured (moving obstacles too).
         logic.world.workspace = o.workspace.clone();
         logic.start_episode(*start, o.workspace.goal)?;
         sim.run(&mut logic, limits, &stop)?;
         episodes.push(logic.finish());
     }
-    Ok((episodes, t.elapsed().as_secs_f64(), learning_answer))
+    let episodes_s = t.elapsed().as_secs_f64();
+    let saved_model = if o.learning {
+        let service = format!("/{NODE_NAME}/save_model");
+        Some(sim.save_model(&service, Duration::from_secs(20))?)
+    } else {
+        None
+    };
+    Ok((episodes, episodes_s, learning_answer, saved_model))
 }

@@ -88,6 +88,8 @@ pub enum StepVerdict {
     Rejected(String),
     /// In cmd_vel mode steps only confirm the goal; the twist moves the robot.
     NotDriving,
+    /// The episode has ended (goal or collision): nothing moves until a new one.
+    Ended,
 }
 
 /// What became of a `cmd_vel` message.
@@ -113,7 +115,7 @@ pub struct EpisodeSummary {
     pub outcome: Outcome,
     /// Steps applied (step mode) or control ticks integrated (cmd_vel mode).
     pub steps: usize,
-    /// Distance travelled.
+    /// Sum of the step lengths, the colliding one included (as `simulator::PathResult`).
     pub length: f64,
     /// Start–goal distance (the goal at the start).
     pub straight: f64,
@@ -184,7 +186,9 @@ pub struct SimLogic {
     waypoints: Vec<Point>,
     /// Goals published in this episode (the goal may move).
     episode_goals: Vec<Point>,
+    /// The stamp of the state published last, and whether a step may still move from it.
     last_stamp: Option<Time>,
+    published_stamp: Option<Time>,
     confirmed: bool,
     summary: EpisodeSummary,
     twist: Option<(Velocity, f64)>,
@@ -203,6 +207,7 @@ impl SimLogic {
             waypoints: vec![goal],
             episode_goals: vec![],
             last_stamp: None,
+            published_stamp: None,
             confirmed: false,
             summary: EpisodeSummary {
                 start,
@@ -336,14 +341,23 @@ impl SimLogic {
     }
 
     /// The messages of the current state; steps computed from them are the ones applied.
+    ///
+    /// After a collision the robot is shown where the colliding motion ended (inside the
+    /// obstacle or beyond the wall), as the paper's path ends: so the node, which judges
+    /// each step from the poses it sees (D6), sees the collision and learns from it.
     pub fn state_messages(&mut self) -> StateMessages {
         let header = self.header();
         self.last_stamp = Some(header.stamp);
+        self.published_stamp = Some(header.stamp);
         let w = &self.world;
+        let shown = match self.outcome {
+            Some(Outcome::Collision) => self.summary.collision_at.unwrap_or(w.position),
+            _ => w.position,
+        };
         let pose = m::Pose {
             position: m::Point {
-                x: w.position.x,
-                y: w.position.y,
+                x: shown.x,
+                y: shown.y,
                 z: 0.0,
             },
             orientation: Quaternion::from_yaw(w.heading),
@@ -452,6 +466,12 @@ impl SimLogic {
         }
     }
 
+    /// Whether `step` answers the state published last, for the current goal: the node
+    /// has seen it (and learnt from the step that led there).
+    pub fn answers_last_state(&self, step: &StepCommand) -> bool {
+        self.published_stamp == Some(step.header.stamp) && self.follows_current_goal(step)
+    }
+
     /// `step`: moves the robot to the target (step mode) if the step was computed from the
     /// last published state for the current goal.
     pub fn on_step(&mut self, step: &StepCommand) -> StepVerdict {
@@ -462,6 +482,9 @@ impl SimLogic {
             return StepVerdict::OtherGoal;
         }
         self.confirmed = true;
+        if self.outcome.is_some() {
+            return StepVerdict::Ended;
+        }
         match step.mode {
             StepCommand::MODE_DETERMINISTIC
             | StepCommand::MODE_LEARNING
@@ -482,13 +505,6 @@ impl SimLogic {
         let t = step.target;
         if !finite(&[t.x, t.y]) {
             return StepVerdict::Rejected("step target is not finite".into());
-        }
-        if self.outcome.is_some() {
-            return StepVerdict::Applied(match self.outcome {
-                Some(Outcome::Collision) => Event::Collision,
-                Some(Outcome::Goal) => Event::GoalReached,
-                _ => Event::Moving,
-            });
         }
         let target = Point::new(t.x, t.y);
         let event = self.world.step_to(target);
@@ -527,9 +543,13 @@ impl SimLogic {
             Some((v, at)) if now_wall_s - at <= self.settings.cmd_vel_timeout_s => v,
             _ => Velocity::default(),
         };
+        let attempted = self.world.position + self.world.displacement(cmd, dt);
         let event = self.world.integrate(cmd, dt);
-        // On a collision the robot stays where it was: that is where it is drawn.
-        let at = self.world.position;
+        let at = if event == Event::Collision {
+            attempted
+        } else {
+            self.world.position
+        };
         self.after_motion(event, at);
         event
     }
@@ -543,6 +563,8 @@ impl SimLogic {
         self.summary.goal_end = w.goal();
         match event {
             Event::Collision => {
+                // As the core's paths count it: the colliding step's length too.
+                self.summary.length += (target - w.position).norm();
                 self.summary.collision_at = Some(target);
                 self.outcome = Some(Outcome::Collision);
             }
@@ -683,8 +705,15 @@ mod tests {
         let sum = l.finish();
         assert_eq!(sum.outcome, Outcome::Collision);
         assert_eq!(sum.min_clearance, 0.0);
+        assert_eq!(sum.length, 3.0, "the colliding step counts, as in the core");
         assert_eq!(sum.collision_at, Some(Point::new(6.0, 3.0)));
         assert_eq!(sum.path, vec![Point::new(3.0, 3.0)], "the robot stayed");
+        // It is shown where the colliding step ended, so the node sees the collision.
+        let s = l.state_messages();
+        assert_eq!((s.pose.pose.position.x, s.pose.pose.position.y), (6.0, 3.0));
+        let after = step_for(&s, Point::new(7.0, 3.0), goal);
+        assert!(l.answers_last_state(&after));
+        assert_eq!(l.on_step(&after), StepVerdict::Ended);
         let why = collision_cause(
             Point::new(3.0, 3.0),
             Point::new(6.0, 3.0),

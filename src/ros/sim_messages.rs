@@ -1,6 +1,6 @@
 //! Messages only the simulator uses: rosgraph_msgs/msg/Clock for `/clock` (sim time), and
-//! the std_srvs/srv/SetBool request and response as ros2-client service types, so that the
-//! demo can call the node's `~/set_learning` through the same service interface as any
+//! std_srvs' SetBool and Trigger requests and responses as ros2-client service types, so
+//! that the demo can call the node's `~/set_learning` and `~/save_model` through the same service interface as any
 //! ROS 2 client.
 
 use super::messages::{RosMessage, Time};
@@ -24,7 +24,14 @@ pub struct SetBoolCall {
 }
 impl ros2_client::Message for SetBoolCall {}
 
-/// std_srvs/srv/SetBool response.
+/// std_srvs/srv/Trigger request: an empty structure, one `uint8` on the wire.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct TriggerCall {
+    pub structure_needs_at_least_one_member: u8,
+}
+impl ros2_client::Message for TriggerCall {}
+
+/// std_srvs/srv/SetBool and std_srvs/srv/Trigger response (the same fields).
 #[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct SetBoolAnswer {
     pub success: bool,

@@ -13,7 +13,7 @@ use super::messages::{
 };
 use super::ros_args::{Names, RosArgsError};
 use super::sim_logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
-use super::sim_messages::{Clock, SetBoolAnswer, SetBoolCall};
+use super::sim_messages::{Clock, SetBoolAnswer, SetBoolCall, TriggerCall};
 use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
@@ -287,6 +287,9 @@ impl SimNode {
             let mut last_motion = Instant::now();
             let mut last_word = String::from("nothing yet");
             let mut reported_outcome = false;
+            // Set when the episode ended: wait (briefly) for the node to see the last state.
+            let mut draining: Option<Instant> = None;
+            let drain_for = Duration::from_millis(500);
             self.publish_goal(logic);
             last_goal_pub.replace(Instant::now());
             self.publish_state(logic);
@@ -295,6 +298,10 @@ impl SimNode {
                 futures::select! {
                     m = step_s.select_next_some() => match m {
                         Ok((step, _)) => {
+                            if draining.is_some() && logic.answers_last_state(&step) {
+                                // The node has seen the end (and learnt from the last step).
+                                return Ok(());
+                            }
                             let from = logic.world.position;
                             match logic.on_step(&step) {
                                 StepVerdict::Applied(e) => {
@@ -307,7 +314,10 @@ impl SimNode {
                                 StepVerdict::Rejected(why) => {
                                     self.log.log(LogLevel::Warn, &format!("ignored a step: {why}"));
                                 }
-                                StepVerdict::Stale | StepVerdict::OtherGoal | StepVerdict::NotDriving => {}
+                                StepVerdict::Stale
+                                | StepVerdict::OtherGoal
+                                | StepVerdict::NotDriving
+                                | StepVerdict::Ended => {}
                             }
                         }
                         Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable step message: {e}")),
@@ -347,7 +357,9 @@ impl SimNode {
                                 self.report_collision(logic, from);
                             }
                             moved = was.is_none();
-                        } else if last_state_pub.elapsed() >= tick {
+                        } else if draining.is_some_and(|t| t.elapsed() >= drain_for) {
+                            return Ok(());
+                        } else if draining.is_none() && last_state_pub.elapsed() >= tick {
                             self.publish_state(logic);
                             last_state_pub = Instant::now();
                         }
@@ -380,13 +392,14 @@ impl SimNode {
                         ));
                     }
                     if limits.end_on_outcome {
-                        return Ok(());
+                        draining = Some(Instant::now());
                     }
                 }
-                if logic.outcome().is_none() && logic.summary().steps >= limits.max_steps {
-                    if limits.end_on_outcome {
-                        return Ok(());
-                    }
+                if limits.end_on_outcome
+                    && logic.outcome().is_none()
+                    && logic.summary().steps >= limits.max_steps
+                {
+                    return Ok(());
                 }
                 let idle = last_motion.elapsed().as_secs_f64();
                 if limits.idle_timeout_s > 0.0
@@ -399,51 +412,87 @@ impl SimNode {
         })
     }
 
-    /// Calls a node's `~/set_learning` (std_srvs/SetBool) at `service` (e.g.
-    /// `/reflex_nav/set_learning`), rmw_fastrtps' mapping, waiting up to `timeout`.
-    pub fn set_learning(
+    /// Calls a node's service (`service`, e.g. `/reflex_nav/set_learning`, of type
+    /// `pkg/srv/ty`) in rmw_fastrtps' mapping, waiting up to `timeout` for the answer.
+    pub fn call<Req, Resp>(
         &mut self,
         service: &str,
-        on: bool,
+        (pkg, ty): (&str, &str),
+        request: Req,
         timeout: Duration,
-    ) -> Result<String, SimError> {
+    ) -> Result<Resp, SimError>
+    where
+        Req: ros2_client::Message + Clone + 'static,
+        Resp: ros2_client::Message + 'static,
+    {
         let name = Name::parse(service).map_err(dds(service))?;
         let client = self
             .node
-            .create_client::<SetBoolCall, SetBoolAnswer>(
+            .create_client::<Req, Resp>(
                 ServiceMapping::Enhanced,
                 &name,
-                &ServiceTypeName::new("std_srvs", "SetBool"),
+                &ServiceTypeName::new(pkg, ty),
                 reliable(10),
                 reliable(10),
             )
             .map_err(dds(service))?;
         let svc = service.to_string();
         smol::block_on(async {
-            let wait = async {
+            let answer = async {
                 client.wait_for_service(&self.node).await;
-                // Discovery of the reply path lags the request path; retry until answered.
+                // The reply path may be discovered after the request path: ask again until
+                // answered (the node's services are idempotent).
                 loop {
-                    let call = client.async_call_service(SetBoolCall { data: on });
-                    let t = smol::Timer::after(Duration::from_millis(500));
+                    let call = client.async_call_service(request.clone());
+                    let retry = smol::Timer::after(Duration::from_millis(500));
                     futures::select! {
-                        r = call.fuse() => break r.map_err(|e| SimError::Service(svc.clone(), format!("{e:?}"))),
-                        _ = FutureExt::fuse(t) => continue,
+                        r = Box::pin(call).fuse() => {
+                            break r.map_err(|e| SimError::Service(svc.clone(), format!("{e:?}")));
+                        }
+                        _ = FutureExt::fuse(retry) => continue,
                     }
                 }
             };
-            let t = smol::Timer::after(timeout);
+            let give_up = smol::Timer::after(timeout);
             futures::select! {
-                r = FutureExt::fuse(Box::pin(wait)) => r,
-                _ = FutureExt::fuse(t) => Err(SimError::Service(svc.clone(), "no answer".into())),
+                r = Box::pin(answer).fuse() => r,
+                _ = FutureExt::fuse(give_up) => Err(SimError::Service(svc.clone(), format!("no answer within {timeout:?}"))),
             }
         })
-        .and_then(|a| {
-            if a.success {
-                Ok(a.message)
-            } else {
-                Err(SimError::Service(service.into(), a.message))
-            }
-        })
+    }
+
+    /// `~/set_learning` (std_srvs/SetBool) of the node at `service`.
+    pub fn set_learning(
+        &mut self,
+        service: &str,
+        on: bool,
+        timeout: Duration,
+    ) -> Result<String, SimError> {
+        let a: SetBoolAnswer = self.call(
+            service,
+            ("std_srvs", "SetBool"),
+            SetBoolCall { data: on },
+            timeout,
+        )?;
+        if a.success {
+            Ok(a.message)
+        } else {
+            Err(SimError::Service(service.into(), a.message))
+        }
+    }
+
+    /// `~/save_model` (std_srvs/Trigger) of the node at `service`: the path it wrote.
+    pub fn save_model(&mut self, service: &str, timeout: Duration) -> Result<String, SimError> {
+        let a: SetBoolAnswer = self.call(
+            service,
+            ("std_srvs", "Trigger"),
+            TriggerCall::default(),
+            timeout,
+        )?;
+        if a.success {
+            Ok(a.message)
+        } else {
+            Err(SimError::Service(service.into(), a.message))
+        }
     }
 }

@@ -1,0 +1,212 @@
+//! The demo end to end: the node (NodeLogic + its DDS task) and the simulator on one DDS
+//! domain per test, talking only through SPEC §4's topics and services. Each test has its
+//! own ROS_DOMAIN_ID (140–149) so that tests running at once do not hear each other.
+
+use reflex_nav::geometry::Point;
+use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::network::Units;
+use reflex_nav::planner::{PlannerParams, Subgoals, plan};
+use reflex_nav::rng::seeded;
+use reflex_nav::ros::demo::{DemoOptions, run_demo};
+use reflex_nav::simulator::{
+    Learning, Outcome, PathOptions, generate_path_with_subgoals, run_path,
+};
+use reflex_nav::workspace::Workspace;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn shipped() -> (Model, PathBuf) {
+    let p = root().join(SHIPPED_MODEL);
+    (Model::load(&p).unwrap_or_else(|e| panic!("{e}")), p)
+}
+
+fn workspace(name: &str) -> Workspace {
+    Workspace::load(&root().join(format!("config/workspaces/{name}.yaml")))
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The paper's training starts that the shipped model solves.
+const STARTS: [[f64; 2]; 8] = [
+    [3.0, 3.0],
+    [1.0, 9.0],
+    [9.0, 1.0],
+    [2.0, 8.0],
+    [8.0, 2.0],
+    [4.5, 4.5],
+    [1.0, 2.0],
+    [2.0, 1.0],
+];
+
+#[test]
+fn over_dds_the_shipped_model_reaches_the_goal_from_the_paper_starts_as_the_core_does() {
+    let (model, path) = shipped();
+    let ws = Workspace::paper();
+    let starts: Vec<Point> = STARTS.iter().map(|p| Point::new(p[0], p[1])).collect();
+    let mut o = DemoOptions::new(ws.clone(), starts.clone(), model.clone(), path);
+    o.domain_id = 140;
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.episodes.len(), starts.len());
+    let agent = model.to_agent();
+    for (e, s) in r.episodes.iter().zip(&starts) {
+        assert_eq!(e.start, *s);
+        assert_eq!(e.outcome, Outcome::Goal, "from {s:?}: {e:?}");
+        assert_eq!(e.collision_at, None);
+        assert!(e.min_clearance > 0.0, "from {s:?}: {}", e.min_clearance);
+        assert!((e.path.last().copied().unwrap_or(*s) - ws.goal).norm() < 0.05);
+        // Messages carry f64 exactly and stale steps are never applied: the path over DDS
+        // is the pure simulator's, point for point.
+        let core = run_path(&agent, &ws, *s, 500);
+        assert_eq!(e.path, core.points, "from {s:?}");
+        assert_eq!(e.steps, core.steps);
+        assert_eq!(e.length, core.length);
+        assert_eq!(e.min_clearance, core.min_clearance);
+        assert_eq!(e.straight, core.start_distance);
+    }
+}
+
+#[test]
+fn over_dds_the_hybrid_solves_the_maze_with_the_planners_subgoals() {
+    let (model, path) = shipped();
+    let ws = workspace("maze");
+    let mut o = DemoOptions::new(ws.clone(), ws.training_starts.clone(), model.clone(), path);
+    o.domain_id = 141;
+    o.planner = Some(PlannerParams::default());
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    let agent = model.to_agent();
+    for (e, s) in r.episodes.iter().zip(&ws.training_starts) {
+        assert_eq!(e.outcome, Outcome::Goal, "from {s:?}: {e:?}");
+        assert!(e.waypoints.len() >= 2, "the cup forces a detour");
+        assert_eq!(e.waypoints.last().copied(), Some(ws.goal));
+        assert!(e.min_clearance > 0.2, "{}", e.min_clearance);
+        // The reflexes alone are trapped from the same start.
+        assert_ne!(run_path(&agent, &ws, *s, 500).outcome, Outcome::Goal);
+        // And the node's subgoal following is the core's hybrid, step for step.
+        let w = plan(
+            &ws.room,
+            &ws.obstacles,
+            *s,
+            ws.goal,
+            &PlannerParams::default(),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(e.waypoints, w);
+        let mut sg = Subgoals::new(w, o.subgoal_tolerance);
+        let opts = PathOptions {
+            units: Units::Deterministic,
+            learning: Learning::Off,
+            record: true,
+            max_steps: 500,
+        };
+        let (core, _) = generate_path_with_subgoals(
+            &mut agent.clone(),
+            &ws,
+            *s,
+            opts,
+            &mut seeded(0),
+            &mut sg,
+            &mut |_| {},
+        );
+        assert_eq!(e.path, core.points, "from {s:?}");
+    }
+}
+
+#[test]
+fn on_line_learning_is_switched_on_over_the_service_and_the_learned_model_is_saved() {
+    let (model, path) = shipped();
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let saved = dir.path().join("learned.yaml");
+    let starts = vec![Point::new(3.0, 3.0), Point::new(1.0, 9.0)];
+    let mut o = DemoOptions::new(Workspace::paper(), starts, model.clone(), path);
+    o.domain_id = 142;
+    o.learning = true;
+    o.save_model_path = Some(saved.clone());
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    let answer = r.learning_answer.unwrap_or_default();
+    assert!(answer.starts_with("learning on"), "{answer}");
+    assert_eq!(r.saved_model.as_deref(), Some(saved.to_str().unwrap_or("")));
+    assert_eq!(r.episodes.len(), 2);
+    assert!(r.episodes.iter().all(|e| e.steps > 0));
+    // The stochastic units moved the robot off the deterministic path...
+    let agent = model.to_agent();
+    let det = run_path(&agent, &Workspace::paper(), Point::new(3.0, 3.0), 500);
+    assert_ne!(r.episodes[0].path, det.points);
+    // ...and the AS rule changed the weights the node saved.
+    let learned = Model::load(&saved).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(learned.constants, model.constants);
+    assert_ne!(learned.generator, model.generator);
+    assert_ne!(learned.critic, model.critic);
+}
+
+#[test]
+fn moving_obstacles_move_on_the_topic_and_in_the_figure_data() {
+    let (model, path) = shipped();
+    let ws = workspace("dynamic");
+    let starts = vec![Point::new(1.0, 9.0), Point::new(3.0, 3.0)];
+    let mut o = DemoOptions::new(ws.clone(), starts, model, path);
+    o.domain_id = 143;
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    for e in &r.episodes {
+        assert_eq!(e.outcome, Outcome::Goal, "{e:?}");
+        // Each obstacle moved by its velocity once per step (Fig. 14A).
+        for (a, b) in e.obstacles_start.iter().zip(&e.obstacles_end) {
+            let moved = b.center - a.center;
+            let want = a.velocity * e.steps as f64;
+            assert!((moved - want).norm() < 1e-9, "{moved:?} vs {want:?}");
+        }
+        // Every episode starts from the configured workspace.
+        assert_eq!(e.obstacles_start, ws.obstacles);
+    }
+}
+
+#[test]
+fn the_demo_command_prints_the_table_and_writes_figures() {
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let out = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .args(["demo", "--domain-id", "144", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // The default starts, each a row of the table, all at the goal.
+    for s in ["(3, 3)", "(1, 9)", "(9, 1)", "(2, 8)", "(4.5, 4.5)"] {
+        let row = stdout
+            .lines()
+            .find(|l| l.contains(s))
+            .unwrap_or_else(|| panic!("no row for {s}:\n{stdout}"));
+        assert!(row.contains(" goal "), "{row}");
+    }
+    assert!(stdout.contains("5/5 reached the goal"), "{stdout}");
+    let svg =
+        std::fs::read_to_string(dir.path().join("paper.svg")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(svg.matches("<polyline").count(), 5, "one path per start");
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("paper.json")).unwrap_or_else(|e| panic!("{e}")),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let eps = json["episodes"].as_array().cloned().unwrap_or_default();
+    assert_eq!(eps.len(), 5);
+    assert!(eps.iter().all(|e| e["outcome"] == "goal"));
+}
+
+#[test]
+fn a_bag_is_refused_until_the_bag_layer_exists() {
+    let (model, path) = shipped();
+    let mut o = DemoOptions::new(Workspace::paper(), vec![Point::new(3.0, 3.0)], model, path);
+    o.domain_id = 145;
+    o.bag_dir = Some(PathBuf::from("target/never"));
+    let e = run_demo(&o)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.contains("bag layer"), "{e}");
+}
