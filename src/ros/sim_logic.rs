@@ -753,9 +753,10 @@ mod tests {
         assert_eq!(sum.steps, 2);
         assert!((sum.length - 0.99).abs() < 1e-12);
         assert!((sum.length_ratio() - 0.99).abs() < 1e-12);
-        // Clearance: the wall at y = 10 is 2 away, the obstacle at (6, 6) is farther.
+        // Clearance: the obstacle at (6, 6) is √5 − 0.75 from (7, 8), nearer than the wall.
+        let want = 5f64.sqrt() - 0.75;
         assert!(
-            (sum.min_clearance - 2.0).abs() < 1e-12,
+            (sum.min_clearance - want).abs() < 1e-12,
             "{}",
             sum.min_clearance
         );
