@@ -9,11 +9,12 @@
 //! the readers of `step` and `cmd_vel` are reliable, depth 10, as the node's writers.
 
 use super::messages::{
-    CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, StepCommand, Twist,
+    CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
+    SuccessResponse, TriggerRequest, Twist,
 };
 use super::ros_args::{Names, RosArgsError};
 use super::sim_logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
-use super::sim_messages::{Clock, SetBoolAnswer, SetBoolCall, TriggerCall};
+use super::sim_messages::Clock;
 use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
@@ -468,10 +469,10 @@ impl SimNode {
         on: bool,
         timeout: Duration,
     ) -> Result<String, SimError> {
-        let a: SetBoolAnswer = self.call(
+        let a: SuccessResponse = self.call(
             service,
             ("std_srvs", "SetBool"),
-            SetBoolCall { data: on },
+            SetBoolRequest { data: on },
             timeout,
         )?;
         if a.success {
@@ -483,10 +484,10 @@ impl SimNode {
 
     /// `~/save_model` (std_srvs/Trigger) of the node at `service`: the path it wrote.
     pub fn save_model(&mut self, service: &str, timeout: Duration) -> Result<String, SimError> {
-        let a: SetBoolAnswer = self.call(
+        let a: SuccessResponse = self.call(
             service,
             ("std_srvs", "Trigger"),
-            TriggerCall::default(),
+            TriggerRequest::default(),
             timeout,
         )?;
         if a.success {
