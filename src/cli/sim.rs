@@ -41,10 +41,11 @@ pub struct SimArgs {
     /// step: move to each StepCommand's target (the paper's mode); cmd_vel: integrate Twist.
     #[arg(long, default_value = "step")]
     mode: SimMode,
-    /// cmd_vel mode: integration rate (Hz); step mode: how often the state is republished
-    /// while no step comes.
-    #[arg(long, default_value_t = 20.0)]
-    rate: f64,
+    /// cmd_vel mode: integration and publishing rate (Hz, default 20); step mode: how often
+    /// the state is published again while no step comes (default 4: well inside the node's
+    /// pose_timeout_s, and slower than it answers, so a state is rarely answered twice).
+    #[arg(long)]
+    rate: Option<f64>,
     /// How cmd_vel moves the robot: holonomic or differential.
     #[arg(long, default_value = "holonomic")]
     drive: Drive,
@@ -84,7 +85,11 @@ pub struct SimArgs {
 pub fn main(a: SimArgs) -> Result<ExitCode> {
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;
     let positive = |v: f64| v.is_finite() && v > 0.0;
-    anyhow::ensure!(positive(a.rate), "--rate must be > 0");
+    let rate = a.rate.unwrap_or(match a.mode {
+        SimMode::Step => 4.0,
+        SimMode::CmdVel => 20.0,
+    });
+    anyhow::ensure!(positive(rate), "--rate must be > 0");
     anyhow::ensure!(positive(a.step_period), "--step-period must be > 0");
     let start = a
         .start
@@ -141,7 +146,7 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     let limits = RunLimits {
         end_on_outcome: a.once,
         max_steps: if a.once { a.max_steps } else { usize::MAX },
-        rate_hz: a.rate,
+        rate_hz: rate,
         idle_timeout_s: 0.0,
     };
     match sim.run(&mut logic, limits, &rx) {
