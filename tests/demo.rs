@@ -1,6 +1,6 @@
 //! The demo end to end: the node (NodeLogic + its DDS task) and the simulator on one DDS
 //! domain per test, talking only through SPEC §4's topics and services. Each test has its
-//! own ROS_DOMAIN_ID (140–149) so that tests running at once do not hear each other.
+//! own ROS_DOMAIN_ID (140–145) so that tests running at once do not hear each other.
 
 use reflex_nav::geometry::Point;
 use reflex_nav::model::{Model, SHIPPED_MODEL};

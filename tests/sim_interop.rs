@@ -1,7 +1,7 @@
 //! `reflex-nav sim` as its users run it: a process on a DDS domain, driven by an
 //! independent Cyclone DDS client (tests/py/sim_peer.py, in the node's place), and by
 //! `reflex-nav node` in another process, by steps and by cmd_vel (holonomic and
-//! differential drive). Each test has its own ROS_DOMAIN_ID (146–149).
+//! differential drive). Each test has its own ROS_DOMAIN_ID (146–150).
 
 #[path = "common/pyenv.rs"]
 mod pyenv;
@@ -102,35 +102,78 @@ fn points(v: &Value) -> Vec<Point> {
         .unwrap_or_default()
 }
 
+/// Runs tests/py/sim_peer.py SCENARIO against the running simulator `sim`; returns the
+/// peer's JSON and the simulator's output.
+fn peer(scenario: &str, domain: u16, sim: Proc) -> (Value, Output) {
+    let python = pyenv::python();
+    let peer = Command::new(&python)
+        .arg(root().join("tests/py/sim_peer.py"))
+        .arg(scenario)
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .output()
+        .unwrap_or_else(|e| panic!("run sim_peer.py: {e}"));
+    let text = String::from_utf8_lossy(&peer.stdout).to_string();
+    let out = finish(sim, 30);
+    assert!(
+        peer.status.success(),
+        "peer: {text}\n{}\nsim: {}",
+        String::from_utf8_lossy(&peer.stderr),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let p = serde_json::from_str(text.trim()).unwrap_or_else(|e| panic!("{e}: {text}"));
+    (p, out)
+}
+
+fn sim_process(domain: u16, args: &[&str]) -> Proc {
+    let child = reflex_nav(domain, args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("start reflex-nav sim: {e}"));
+    Proc(Some(child))
+}
+
+#[test]
+fn a_collision_is_shown_reported_on_rosout_and_ends_the_motion() {
+    let domain = 150;
+    let sim = sim_process(domain, &["sim", "--once", "--json", "--start", "3,3"]);
+    let (p, out) = peer("collide", domain, sim);
+    assert_eq!(point(&p["start"]), Point::new(3.0, 3.0));
+    // The robot is shown where the colliding step ended, inside the obstacle.
+    assert_eq!(point(&p["hit"]), Point::new(6.0, 3.0));
+    assert_eq!(p["log"]["name"], "reflex_sim");
+    assert_eq!(p["log"]["level"], 30, "WARN");
+    let msg = p["log"]["msg"].as_str().unwrap_or("");
+    assert!(msg.contains("enters obstacle 2 at (6.000, 3.000)"), "{msg}");
+    // The step after the collision moved nothing.
+    assert!(
+        points(&p["after"])
+            .iter()
+            .all(|q| *q == Point::new(6.0, 3.0)),
+        "{p}"
+    );
+    let e: Value = serde_json::from_str(String::from_utf8_lossy(&out.stdout).trim())
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(e["outcome"], "collision");
+    assert_eq!(point(&e["collision_at"]), Point::new(6.0, 3.0));
+    assert_eq!(e["min_clearance"], 0.0);
+    assert!(
+        !out.status.success(),
+        "exit status 1 when the goal was not reached"
+    );
+}
+
 #[test]
 fn an_independent_cyclone_client_drives_the_simulator_step_by_step() {
-    let python = pyenv::python();
     let domain = 146;
-    let sim = reflex_nav(
+    let sim = sim_process(
         domain,
         &[
             "sim", "--once", "--json", "--start", "1,9", "--clock", "--rate", "20",
         ],
-    )
-    .stdout(Stdio::piped())
-    .stderr(Stdio::piped())
-    .spawn()
-    .unwrap_or_else(|e| panic!("start reflex-nav sim: {e}"));
-    let sim = Proc(Some(sim));
-    let peer = Command::new(&python)
-        .arg(root().join("tests/py/sim_peer.py"))
-        .env("ROS_DOMAIN_ID", domain.to_string())
-        .output()
-        .unwrap_or_else(|e| panic!("run sim_peer.py: {e}"));
-    let text = String::from_utf8_lossy(&peer.stdout);
-    let out = finish(sim, 30);
-    let sim_err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        peer.status.success(),
-        "peer: {text}\n{}\nsim: {sim_err}",
-        String::from_utf8_lossy(&peer.stderr)
     );
-    let p: Value = serde_json::from_str(text.trim()).unwrap_or_else(|e| panic!("{e}: {text}"));
+    let (p, out) = peer("drive", domain, sim);
+    let sim_err = String::from_utf8_lossy(&out.stderr);
 
     // What the simulator published: the workspace's goal and obstacles, in `map`.
     assert_eq!(point(&p["goal"]), Point::new(8.0, 8.0));

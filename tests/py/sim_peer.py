@@ -2,10 +2,13 @@
 
 Written apart from the Rust code, from the ROS 2 wire conventions only (rt/ topics,
 pkg::msg::dds_::Type_ names, final CDR types). It reads the simulator's goal, obstacles,
-pose and /clock, drives the robot straight at the goal by StepCommand messages (0.5 units
-a step), re-sends one step late to see that it is ignored, and prints one JSON object.
+pose and /clock, and prints one JSON object. Scenarios:
 
-usage: sim_peer.py   (ROS_DOMAIN_ID from the environment)
+  drive    drives the robot straight at the goal by StepCommand messages (0.5 units a
+           step) and re-sends one step late, to see that it is ignored;
+  collide  steps into the obstacle at (6, 3) and reads the report on /rosout.
+
+usage: sim_peer.py drive|collide   (ROS_DOMAIN_ID from the environment)
 """
 
 import json
@@ -115,6 +118,18 @@ class StepCommand(IdlStruct, typename="reflex_nav_msgs::msg::dds_::StepCommand_"
 
 @dataclass
 @annotate.final
+class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
+    stamp: Time = field(default_factory=Time)
+    level: uint8 = 0
+    name: str = ""
+    msg: str = ""
+    file: str = ""
+    function: str = ""
+    line: uint32 = 0
+
+
+@dataclass
+@annotate.final
 class Clock(IdlStruct, typename="rosgraph_msgs::msg::dds_::Clock_"):
     clock: Time = field(default_factory=Time)
 
@@ -137,49 +152,71 @@ def wait_until(pred, what):
     fail(f"timeout waiting for {what}")
 
 
+def samples(reader, cls, n=50):
+    """Data samples only (a writer that goes away leaves an InvalidSample behind)."""
+    return [x for x in reader.take(N=n) if isinstance(x, cls)]
+
+
 def stamp_key(t):
     return (int(t.sec), int(t.nanosec))
 
 
-def main():
-    dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+class Sim:
+    """The simulator's topics, seen from the node's place."""
 
-    def reader(name, cls):
-        r = DataReader(dp, Topic(dp, "rt/" + name, cls), qos=RELIABLE)
-        wait_until(lambda: len(r.get_matched_publications()) > 0, f"a writer of {name}")
-        return r
+    def __init__(self):
+        dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
 
-    poses = reader("pose", PoseStamped)
-    obstacles = reader("obstacles", CircleObstacleArray)
-    goals = reader("goal_pose", PoseStamped)
-    clocks = reader("clock", Clock)
-    step_w = DataWriter(dp, Topic(dp, "rt/step", StepCommand), qos=RELIABLE)
-    wait_until(lambda: len(step_w.get_matched_subscriptions()) > 0, "a reader of step")
+        def reader(name, cls, wait=True):
+            r = DataReader(dp, Topic(dp, "rt/" + name, cls), qos=RELIABLE)
+            if wait:
+                wait_until(lambda: len(r.get_matched_publications()) > 0, f"a writer of {name}")
+            return r
 
-    goal = []
-    wait_until(lambda: goal.extend(goals.take(N=10)) or goal, "goal_pose")
-    g = goal[-1].pose.position
-    obst = []
-    wait_until(lambda: obst.extend(obstacles.take(N=10)) or obst, "obstacles")
-    seen_clock = []
+        self.rosout = reader("rosout", Log)
+        self.poses = reader("pose", PoseStamped)
+        self.obstacles = reader("obstacles", CircleObstacleArray)
+        self.goals = reader("goal_pose", PoseStamped)
+        # /clock only with `reflex-nav sim --clock`.
+        self.clocks = reader("clock", Clock, wait=False)
+        self.step_w = DataWriter(dp, Topic(dp, "rt/step", StepCommand), qos=RELIABLE)
+        wait_until(lambda: len(self.step_w.get_matched_subscriptions()) > 0, "a reader of step")
+        goal = []
+        wait_until(lambda: goal.extend(samples(self.goals, PoseStamped)) or goal, "goal_pose")
+        self.goal_msg = goal[-1]
+        obst = []
+        wait_until(lambda: obst.extend(samples(self.obstacles, CircleObstacleArray)) or obst, "obstacles")
+        self.obstacles_msg = obst[-1]
+        self.seen_clock = []
 
-    def next_pose(after):
+    def next_pose(self, after):
         """The first pose whose stamp differs from `after` (the simulator's next state)."""
         box = []
 
         def got():
-            seen_clock.extend(stamp_key(c.clock) for c in clocks.take(N=50))
-            for p in poses.take(N=50):
+            self.seen_clock.extend(stamp_key(c.clock) for c in samples(self.clocks, Clock))
+            for p in samples(self.poses, PoseStamped):
                 if after is None or stamp_key(p.header.stamp) != after:
                     box.append(p)
             return box
         wait_until(got, "a new pose")
         return box[-1]
 
-    pose = next_pose(None)
+    def step(self, pose, t):
+        """A step from `pose` to `t`, for the simulator's goal."""
+        g = self.goal_msg.pose.position
+        p = pose.pose.position
+        self.step_w.write(StepCommand(header=pose.header, target=Point(x=t[0], y=t[1]),
+                                      displacement=Vector3(x=t[0] - p.x, y=t[1] - p.y),
+                                      subgoal=Point(x=g.x, y=g.y), subgoal_index=0,
+                                      subgoal_count=1, mode=0))
+
+
+def drive(sim):
+    g = sim.goal_msg.pose.position
+    pose = sim.next_pose(None)
     start = [pose.pose.position.x, pose.pose.position.y]
     targets, observed, stamps = [], [], []
-    late = None
     while len(targets) < 60:
         p = pose.pose.position
         dx, dy = g.x - p.x, g.y - p.y
@@ -188,37 +225,59 @@ def main():
             break
         k = min(STEP, d) / d
         t = (p.x + k * dx, p.y + k * dy)
-        step = StepCommand(header=pose.header, target=Point(x=t[0], y=t[1]),
-                           displacement=Vector3(x=t[0] - p.x, y=t[1] - p.y),
-                           subgoal=Point(x=g.x, y=g.y), subgoal_index=0, subgoal_count=1, mode=0)
-        step_w.write(step)
+        sim.step(pose, t)
         targets.append(list(t))
         stamps.append(stamp_key(pose.header.stamp))
-        pose = next_pose(stamp_key(pose.header.stamp))
+        pose = sim.next_pose(stamp_key(pose.header.stamp))
         observed.append([pose.pose.position.x, pose.pose.position.y])
-        if len(targets) == 2 and late is None:
+        if len(targets) == 2:
             # The first step again, late: computed from a state that is gone.
-            old = StepCommand(header=Header(stamp=Time(sec=stamps[0][0], nanosec=stamps[0][1]),
-                                            frame_id="map"),
-                              target=Point(x=9.9, y=0.1), subgoal=Point(x=g.x, y=g.y),
-                              subgoal_index=0, subgoal_count=1, mode=0)
-            step_w.write(old)
-            late = True
+            old = PoseStamped(header=Header(stamp=Time(sec=stamps[0][0], nanosec=stamps[0][1]),
+                                            frame_id="map"))
+            sim.step(old, (9.9, 0.1))
     time.sleep(0.3)
-    after = [[p.pose.position.x, p.pose.position.y] for p in poses.take(N=100)]
-    seen_clock.extend(stamp_key(c.clock) for c in clocks.take(N=100))
-    print(json.dumps({
+    sim.seen_clock.extend(stamp_key(c.clock) for c in samples(sim.clocks, Clock, 100))
+    return {
         "goal": [g.x, g.y],
-        "frame": goal[-1].header.frame_id,
+        "frame": sim.goal_msg.header.frame_id,
         "obstacles": [[o.center.x, o.center.y, o.radius, o.velocity.x, o.velocity.y]
-                      for o in obst[-1].obstacles],
+                      for o in sim.obstacles_msg.obstacles],
         "start": start,
         "targets": targets,
         "observed": observed,
         "stamps": stamps,
-        "clock": seen_clock,
+        "clock": sim.seen_clock,
+    }
+
+
+def collide(sim):
+    pose = sim.next_pose(None)
+    start = [pose.pose.position.x, pose.pose.position.y]
+    sim.step(pose, (6.0, 3.0))
+    hit = sim.next_pose(stamp_key(pose.header.stamp))
+    logs = []
+
+    def reported():
+        logs.extend(l for l in samples(sim.rosout, Log) if "COLLISION" in l.msg)
+        return logs
+    wait_until(reported, "a collision report on /rosout")
+    # Steps after the collision do not move the robot (and this one ends the episode).
+    sim.step(hit, (3.0, 3.0))
+    time.sleep(0.3)
+    after = [[p.pose.position.x, p.pose.position.y] for p in samples(sim.poses, PoseStamped, 100)]
+    return {
+        "start": start,
+        "hit": [hit.pose.position.x, hit.pose.position.y],
+        "log": {"name": logs[0].name, "level": int(logs[0].level), "msg": logs[0].msg},
         "after": after,
-    }))
+    }
+
+
+def main():
+    scenario = sys.argv[1] if len(sys.argv) > 1 else "drive"
+    sim = Sim()
+    out = {"drive": drive, "collide": collide}[scenario](sim)
+    print(json.dumps(out))
 
 
 if __name__ == "__main__":
