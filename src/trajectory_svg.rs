@@ -1,6 +1,6 @@
 //! SVG figures of robot trajectories in a workspace, as the demo draws them: the room, the
 //! obstacles (where they started, and where they ended when they moved, Fig. 14), the goal
-//! (a square, as in the paper's figures), the planner's waypoints, and one polyline per path
+//! (a green square, as in the paper's figures; white where a moving goal ended), the planner's waypoints, and one polyline per path
 //! coloured by its outcome. Pure: the text is returned; the caller writes it.
 
 use crate::geometry::{Circle, Point, Room};
@@ -33,8 +33,8 @@ pub struct Figure {
     /// Where moving obstacles ended (empty for static ones).
     pub obstacles_end: Vec<Circle>,
     pub goal: Point,
-    /// Where a moving goal ended.
-    pub goal_end: Option<Point>,
+    /// Where a moving goal ended (one per path).
+    pub goal_ends: Vec<Point>,
     pub paths: Vec<FigurePath>,
 }
 
@@ -103,8 +103,8 @@ impl Figure {
                 self.y(p.y) - 5.0
             );
         };
-        if let Some(g) = self.goal_end {
-            square(&mut s, g, "#ffffff");
+        for g in &self.goal_ends {
+            square(&mut s, *g, "#ffffff");
         }
         for p in &self.paths {
             for q in &p.waypoints {
@@ -212,7 +212,7 @@ mod tests {
             obstacles: vec![Circle::new(3.0, 6.0, 0.75)],
             obstacles_end: vec![],
             goal: Point::new(8.0, 8.0),
-            goal_end: None,
+            goal_ends: vec![],
             paths: vec![FigurePath {
                 points: vec![Point::new(0.0, 0.0), Point::new(10.0, 10.0)],
                 outcome: Outcome::Collision,

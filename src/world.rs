@@ -116,7 +116,8 @@ impl World {
         self.time += dt;
     }
 
-    fn move_to(&mut self, to: Point, dt: f64) -> Event {
+    /// Moves to `to` unless the segment collides; `goal` is the goal that counts as reached.
+    fn move_to(&mut self, to: Point, dt: f64, goal: Point) -> Event {
         if self.collided {
             self.velocity = Point::zeros();
             self.angular = 0.0;
@@ -142,7 +143,7 @@ impl World {
                     self.velocity = (to - self.position) / dt;
                 }
                 self.position = to;
-                if (self.workspace.goal - to).norm() < self.goal_epsilon {
+                if (goal - to).norm() < self.goal_epsilon {
                     Event::GoalReached
                 } else {
                     Event::Moving
@@ -152,14 +153,23 @@ impl World {
     }
 
     /// The paper's simulation: the robot moves to the step's target in one step period;
-    /// obstacles and goal advance by one step.
+    /// obstacles and goal advance by one step. Collisions are judged against the obstacles
+    /// where they have moved to; the goal counts as reached within goal_ε of the goal the
+    /// step was decided for (where it was before it moved, as `simulator`'s paths judge it,
+    /// Fig. 14B) or of where it is now.
     pub fn step_to(&mut self, target: Point) -> Event {
         let d = target - self.position;
         if d.norm() > 0.0 {
             self.heading = d.y.atan2(d.x);
         }
+        let aimed = self.workspace.goal;
         self.advance_scene(self.step_period);
-        self.move_to(target, self.step_period)
+        let e = self.move_to(target, self.step_period, aimed);
+        if e == Event::Moving && (self.workspace.goal - target).norm() < self.goal_epsilon {
+            // Where the goal is now: what a node seeing the new pose and goal checks.
+            return Event::GoalReached;
+        }
+        e
     }
 
     /// Integrates a velocity command for `dt` seconds (exact for constant v and ω).
@@ -169,7 +179,8 @@ impl World {
         self.angular = cmd.wz;
         self.advance_scene(dt);
         let to = self.position + delta;
-        self.move_to(to, dt)
+        let goal = self.workspace.goal;
+        self.move_to(to, dt, goal)
     }
 
     /// Where a velocity command held for `dt` seconds would move the robot (the world
@@ -293,5 +304,17 @@ mod tests {
         assert!((w.obstacles()[0].center - Point::new(2.95, 6.05)).norm() < 1e-12);
         assert!((w.goal() - Point::new(8.01, 8.01)).norm() < 1e-12);
         assert!((w.time - 0.05).abs() < 1e-15);
+        // A step that ends where the goal was when it was decided reaches it, although the
+        // goal has moved on beyond goal_ε.
+        let mut ws = Workspace::paper();
+        ws.goal_velocity = Point::new(0.2, 0.0);
+        let mut w = World::new(ws, Point::new(7.5, 8.0), Drive::Holonomic, 0.1, 0.05);
+        assert_eq!(w.step_to(Point::new(7.99, 8.0)), Event::GoalReached);
+        assert!((w.goal() - Point::new(8.2, 8.0)).norm() < 1e-12);
+        // And one that ends within goal_ε of where it is now, too.
+        w.reset(Point::new(7.5, 8.0));
+        assert_eq!(w.step_to(Point::new(8.38, 8.0)), Event::GoalReached);
+        w.reset(Point::new(7.5, 8.0));
+        assert_eq!(w.step_to(Point::new(8.3, 8.0)), Event::Moving);
     }
 }

@@ -1,6 +1,6 @@
 //! The demo end to end: the node (NodeLogic + its DDS task) and the simulator on one DDS
 //! domain per test, talking only through SPEC §4's topics and services. Each test has its
-//! own ROS_DOMAIN_ID (140–145) so that tests running at once do not hear each other.
+//! own ROS_DOMAIN_ID (139–145) so that tests running at once do not hear each other.
 
 use reflex_nav::geometry::Point;
 use reflex_nav::model::{Model, SHIPPED_MODEL};
@@ -209,4 +209,30 @@ fn a_bag_is_refused_until_the_bag_layer_exists() {
         .map(|e| e.to_string())
         .unwrap_or_default();
     assert!(e.contains("bag layer"), "{e}");
+}
+
+#[test]
+fn a_moving_goal_is_followed_and_reached() {
+    let (model, path) = shipped();
+    let ws = workspace("moving_goal");
+    let starts = vec![Point::new(3.0, 3.0), Point::new(9.0, 1.0)];
+    let mut o = DemoOptions::new(ws.clone(), starts, model, path);
+    o.domain_id = 139;
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    let eps = o.model.constants.signals.goal_epsilon;
+    for e in &r.episodes {
+        assert_eq!(e.outcome, Outcome::Goal, "{e:?}");
+        assert_eq!(e.goal_start, ws.goal);
+        // The goal moved by its velocity once per step (Fig. 14B)...
+        let want = ws.goal + ws.goal_velocity * e.steps as f64;
+        assert!((e.goal_end - want).norm() < 1e-9, "{:?}", e.goal_end);
+        // ...and the robot ended at it: where it was when the last step was decided, or
+        // where it is now.
+        let end = e.path.last().copied().unwrap_or(e.start);
+        let before = e.goal_end - ws.goal_velocity;
+        assert!(
+            (end - before).norm() < eps || (end - e.goal_end).norm() < eps,
+            "{end:?}"
+        );
+    }
 }

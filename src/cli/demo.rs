@@ -18,6 +18,7 @@ use std::process::ExitCode;
 const PAPER_YAML: &str = include_str!("../../config/workspaces/paper.yaml");
 const MAZE_YAML: &str = include_str!("../../config/workspaces/maze.yaml");
 const DYNAMIC_YAML: &str = include_str!("../../config/workspaces/dynamic.yaml");
+const MOVING_GOAL_YAML: &str = include_str!("../../config/workspaces/moving_goal.yaml");
 const SHIPPED_MODEL_YAML: &str = include_str!("../../config/models/paper.yaml");
 
 /// The paper's starts the demo shows by default: §5.1's (3, 3) and four of §5.2's.
@@ -31,8 +32,11 @@ pub struct DemoArgs {
     #[arg(long, conflicts_with = "dynamic")]
     maze: bool,
     /// Moving obstacles (Fig. 14A, config/workspaces/dynamic.yaml).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "moving_goal")]
     dynamic: bool,
+    /// A moving goal (Fig. 14B, config/workspaces/moving_goal.yaml).
+    #[arg(long, conflicts_with = "maze")]
+    moving_goal: bool,
     /// Switch the node to on-line learning (~/set_learning) first: stochastic units and
     /// the AS rule with the critic; a collision stops the robot.
     #[arg(long)]
@@ -41,7 +45,7 @@ pub struct DemoArgs {
     #[arg(long, default_value_t = 1)]
     rounds: usize,
     /// Another workspace file instead.
-    #[arg(long, conflicts_with_all = ["maze", "dynamic"])]
+    #[arg(long, conflicts_with_all = ["maze", "dynamic", "moving_goal"])]
     workspace: Option<PathBuf>,
     /// Starts "X,Y;X,Y;..." (default: the paper's (3,3) (1,9) (9,1) (2,8) (4.5,4.5); the
     /// workspace's training starts with --maze).
@@ -106,9 +110,11 @@ pub fn figure(title: &str, ws: &Workspace, r: &DemoReport) -> Figure {
             vec![]
         },
         goal: ws.goal,
-        goal_end: (ws.goal_velocity != Point::zeros())
-            .then(|| r.episodes.last().map(|e| e.goal_end))
-            .flatten(),
+        goal_ends: if ws.goal_velocity != Point::zeros() {
+            r.episodes.iter().map(|e| e.goal_end).collect()
+        } else {
+            vec![]
+        },
         paths: r
             .episodes
             .iter()
@@ -136,6 +142,10 @@ fn outcome_name(o: Outcome) -> &'static str {
 
 pub fn main(a: DemoArgs) -> Result<ExitCode> {
     let (ws, name) = match (&a.workspace, a.maze, a.dynamic) {
+        _ if a.moving_goal => (
+            Workspace::from_yaml_str(MOVING_GOAL_YAML, "config/workspaces/moving_goal.yaml")?,
+            "moving_goal",
+        ),
         (Some(p), _, _) => (
             Workspace::load(p).context("loading workspace")?,
             "workspace",

@@ -485,10 +485,20 @@ impl SimLogic {
         if self.outcome.is_some() {
             return StepVerdict::Ended;
         }
+        let at_a_goal = self
+            .episode_goals
+            .iter()
+            .any(|g| (g - self.world.position).norm() < self.world.goal_epsilon);
         match step.mode {
             StepCommand::MODE_DETERMINISTIC
             | StepCommand::MODE_LEARNING
             | StepCommand::MODE_STUCK => {}
+            // A moving goal: the node may judge with the goal message before the last one.
+            StepCommand::MODE_GOAL_REACHED if at_a_goal => {
+                self.outcome = Some(Outcome::Goal);
+                self.summary.outcome = Outcome::Goal;
+                return StepVerdict::Applied(Event::GoalReached);
+            }
             mode => {
                 return StepVerdict::Halt {
                     mode,
@@ -852,6 +862,37 @@ mod tests {
             StepVerdict::Applied(Event::Moving)
         );
         assert!((l.finish().obstacles_end[0].center - Point::new(2.96, 6.04)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn the_nodes_goal_reached_counts_at_any_goal_of_the_episode() {
+        let mut ws = Workspace::paper();
+        ws.goal_velocity = Point::new(-0.1, 0.0);
+        let w = World::new(ws, Point::new(7.0, 8.0), Drive::Holonomic, 0.1, 0.05);
+        let mut l = SimLogic::new(w, SimSettings::default()).unwrap_or_else(|e| panic!("{e}"));
+        let g0 = l.world.goal();
+        // Not near any goal: "goal reached" is a halt, nothing else.
+        let s = l.state_messages();
+        let mut done = step_for(&s, Point::new(7.0, 8.0), g0);
+        done.mode = StepCommand::MODE_GOAL_REACHED;
+        assert!(matches!(
+            l.on_step(&done),
+            StepVerdict::Halt { mode: 3, .. }
+        ));
+        assert_eq!(l.outcome(), None);
+        // A step 0.06 short of where the goal is now: more than ε from it, and from where
+        // it was (8, 8) too; the world does not call it reached.
+        let s = l.state_messages();
+        let _ = l.on_step(&step_for(&s, Point::new(7.84, 8.0), g0));
+        assert_eq!(l.outcome(), None);
+        // The node, judging with an older goal message ((8, 8), within ε of the robot
+        // moved on to 7.96), says reached: that ends the episode at the goal.
+        l.world.position = Point::new(7.96, 8.0);
+        let s = l.state_messages();
+        let mut done = step_for(&s, Point::new(7.96, 8.0), g0);
+        done.mode = StepCommand::MODE_GOAL_REACHED;
+        assert_eq!(l.on_step(&done), StepVerdict::Applied(Event::GoalReached));
+        assert_eq!(l.finish().outcome, Outcome::Goal);
     }
 
     #[test]
