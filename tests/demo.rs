@@ -1,6 +1,6 @@
 //! The demo end to end: the node (NodeLogic + its DDS task) and the simulator on one DDS
 //! domain per test, talking only through SPEC §4's topics and services. Each test has its
-//! own ROS_DOMAIN_ID (139–145) so that tests running at once do not hear each other.
+//! own ROS_DOMAIN_ID (138–145) so that tests running at once do not hear each other.
 
 use reflex_nav::geometry::Point;
 use reflex_nav::model::{Model, SHIPPED_MODEL};
@@ -233,6 +233,81 @@ fn a_moving_goal_is_followed_and_reached() {
         assert!(
             (end - before).norm() < eps || (end - e.goal_end).norm() < eps,
             "{end:?}"
+        );
+    }
+}
+
+/// Keeps what the simulator hands to its recorder.
+#[derive(Clone, Default)]
+struct Tape(std::sync::Arc<std::sync::Mutex<Vec<(String, String, u64, Vec<u8>)>>>);
+
+impl reflex_nav::ros::sim_node::Recorder for Tape {
+    fn record(&mut self, topic: &str, type_name: &str, time_ns: u64, cdr: &[u8]) {
+        if let Ok(mut v) = self.0.lock() {
+            v.push((topic.into(), type_name.into(), time_ns, cdr.to_vec()));
+        }
+    }
+}
+
+fn decode<T: serde::de::DeserializeOwned>(cdr: &[u8]) -> T {
+    use ros2_client::dds::rustdds::{RepresentationIdentifier, serialization};
+    assert_eq!(&cdr[..4], &[0, 1, 0, 0], "CDR little endian header");
+    serialization::deserialize_from_cdr_with_rep_id::<T>(
+        &cdr[4..],
+        RepresentationIdentifier::CDR_LE,
+    )
+    .unwrap_or_else(|e| panic!("{e}"))
+    .0
+}
+
+#[test]
+fn the_recorder_hook_sees_every_message_as_it_is_on_the_wire() {
+    use reflex_nav::ros::messages::{CircleObstacleArray, PoseStamped, StepCommand};
+    let (model, path) = shipped();
+    let mut o = DemoOptions::new(Workspace::paper(), vec![Point::new(1.0, 9.0)], model, path);
+    o.domain_id = 138;
+    let tape = Tape::default();
+    let r = reflex_nav::ros::demo::run_demo_recorded(&o, Some(Box::new(tape.clone())))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let e = &r.episodes[0];
+    let msgs = tape.0.lock().map(|v| v.clone()).unwrap_or_default();
+    let on = |t: &str| msgs.iter().filter(|m| m.0 == t).collect::<Vec<_>>();
+    let types: std::collections::BTreeSet<(String, String)> =
+        msgs.iter().map(|m| (m.0.clone(), m.1.clone())).collect();
+    for (t, ty) in [
+        ("/pose", "geometry_msgs/msg/PoseStamped"),
+        ("/obstacles", "reflex_nav_msgs/msg/CircleObstacleArray"),
+        ("/goal_pose", "geometry_msgs/msg/PoseStamped"),
+        ("/step", "reflex_nav_msgs/msg/StepCommand"),
+    ] {
+        assert!(
+            types.contains(&(t.into(), ty.into())),
+            "{t} {ty}: {types:?}"
+        );
+    }
+    // Times in order; every pose of the path is on the tape, the last one at the goal.
+    assert!(msgs.windows(2).all(|w| w[0].2 <= w[1].2));
+    let poses: Vec<Point> = on("/pose")
+        .iter()
+        .map(|m| {
+            let p: PoseStamped = decode(&m.3);
+            assert_eq!(p.header.frame_id, "map");
+            Point::new(p.pose.position.x, p.pose.position.y)
+        })
+        .collect();
+    for q in &e.path {
+        assert!(poses.contains(q), "{q:?} not recorded");
+    }
+    let obstacles: CircleObstacleArray = decode(&on("/obstacles")[0].3);
+    assert_eq!(obstacles.obstacles.len(), 3);
+    // The node's steps as received: the applied ones have the path's points as targets.
+    let steps: Vec<StepCommand> = on("/step").iter().map(|m| decode(&m.3)).collect();
+    for q in &e.path[1..] {
+        assert!(
+            steps
+                .iter()
+                .any(|s| Point::new(s.target.x, s.target.y) == *q),
+            "no step to {q:?}"
         );
     }
 }

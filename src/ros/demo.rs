@@ -5,14 +5,15 @@
 //! the robot by each `step` until the goal, a collision or the step limit.
 //!
 //! Recording an MCAP bag of the run is left to the bag layer (`src/bag/`, not on main yet):
-//! [`DemoOptions::bag_dir`] is the hook, refused for now with a clear error.
+//! [`run_demo_recorded`] hands every message to a [`Recorder`]; [`DemoOptions::bag_dir`]
+//! is refused with a clear error until a bag recorder exists.
 
 use super::dds::{self, NodeSetup};
 use super::node_logic::NodeLogic;
 use super::params::NodeParams;
 use super::ros_args::{Names, RosArgs, RosArgsError};
 use super::sim_logic::{EpisodeSummary, SimLogic, SimMode, SimSettings};
-use super::sim_node::{RunLimits, SimError, SimNode, SimSetup};
+use super::sim_node::{Recorder, RunLimits, SimError, SimNode, SimSetup};
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::planner::{PlanError, PlannerParams};
@@ -130,6 +131,15 @@ pub fn node_params(o: &DemoOptions) -> NodeParams {
 
 /// Runs the demo: starts the node, then one episode per start, then stops the node.
 pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
+    run_demo_recorded(o, None)
+}
+
+/// [`run_demo`], with the simulator's traffic (what it publishes, the steps it receives)
+/// handed to `recorder`: the MCAP bag layer's entry point.
+pub fn run_demo_recorded(
+    o: &DemoOptions,
+    recorder: Option<Box<dyn Recorder>>,
+) -> Result<DemoReport, DemoError> {
     if o.bag_dir.is_some() {
         return Err(DemoError::NoBagLayer);
     }
@@ -147,7 +157,7 @@ pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
         .spawn(move || dds::run(setup, logic, node_rx).map_err(|e| e.to_string()))
         .map_err(|e| DemoError::Node(e.to_string()))?;
 
-    let result = run_episodes(o, first, t0);
+    let result = run_episodes(o, first, recorder);
     let _ = stop_node.try_send(());
     let node_result = node
         .join()
@@ -169,7 +179,11 @@ pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
 
 type Episodes = (Vec<EpisodeSummary>, f64, Option<String>, Option<String>);
 
-fn run_episodes(o: &DemoOptions, first: Point, _t0: Instant) -> Result<Episodes, DemoError> {
+fn run_episodes(
+    o: &DemoOptions,
+    first: Point,
+    recorder: Option<Box<dyn Recorder>>,
+) -> Result<Episodes, DemoError> {
     let (_never, stop) = smol::channel::bounded::<()>(1);
     let mut sim = SimNode::new(SimSetup {
         names: Names::new(&RosArgs::default(), SIM_NAME)?,
@@ -180,6 +194,9 @@ fn run_episodes(o: &DemoOptions, first: Point, _t0: Instant) -> Result<Episodes,
         publish_odom: false,
         log_level: o.log_level,
     })?;
+    if let Some(r) = recorder {
+        sim.set_recorder(r);
+    }
     let learning_answer = if o.learning {
         let service = format!("/{NODE_NAME}/set_learning");
         Some(sim.set_learning(&service, true, Duration::from_secs(20))?)

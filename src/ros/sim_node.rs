@@ -59,6 +59,33 @@ fn reliable(depth: usize) -> QosProfile {
         .history(History::KeepLast { depth })
 }
 
+/// Where the simulator's traffic can be recorded: every message it publishes and every
+/// `step` and `cmd_vel` it receives, as it is on the wire. The MCAP bag layer plugs in here
+/// (a `TopicSpec` from `topic`, `type_name` and `ros::schema::ros2msg_schema`, then each
+/// message's bytes).
+pub trait Recorder: Send {
+    /// One message: the resolved ROS topic (e.g. `/pose`), its type (`pkg/msg/Type`), the
+    /// time it was sent or received (ns since the epoch), and its CDR bytes with the 4-byte
+    /// encapsulation header (little endian, `00 01 00 00`).
+    fn record(&mut self, topic: &str, type_name: &str, time_ns: u64, cdr: &[u8]);
+}
+
+/// The CDR bytes of a message as DDS sends them (encapsulation header included).
+pub fn cdr_bytes<M: RosMessage>(m: &M) -> Result<Vec<u8>, String> {
+    let body = ros2_client::dds::rustdds::serialization::to_vec::<M, byteorder::LittleEndian>(m)
+        .map_err(|e| e.to_string())?;
+    let mut out = Vec::with_capacity(body.len() + 4);
+    out.extend_from_slice(&[0, 1, 0, 0]);
+    out.extend_from_slice(&body);
+    Ok(out)
+}
+
+fn now_ns() -> u64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos() as u64)
+}
+
 /// What the simulator needs besides its logic.
 #[derive(Debug, Clone)]
 pub struct SimSetup {
@@ -126,6 +153,7 @@ pub struct SimNode {
     step: Subscription<StepCommand>,
     cmd_vel: Subscription<Twist>,
     goal_in: Subscription<PoseStamped>,
+    recorder: Option<std::sync::Mutex<Box<dyn Recorder>>>,
 }
 
 fn topic<M: RosMessage>(
@@ -216,7 +244,34 @@ impl SimNode {
             step,
             cmd_vel,
             goal_in,
+            recorder: None,
         })
+    }
+
+    /// Records the simulator's traffic from now on.
+    pub fn set_recorder(&mut self, r: Box<dyn Recorder>) {
+        self.recorder = Some(std::sync::Mutex::new(r));
+    }
+
+    /// Hands a message to the recorder, if any.
+    fn tap<M: RosMessage>(&self, name: &str, m: &M) {
+        let Some(r) = &self.recorder else { return };
+        let topic = match self.setup.names.resolve(name) {
+            Ok(t) => t,
+            Err(_) => name.to_string(),
+        };
+        match (cdr_bytes(m), r.lock()) {
+            (Ok(bytes), Ok(mut rec)) => rec.record(&topic, &M::type_name(), now_ns(), &bytes),
+            (Err(e), _) => self
+                .log
+                .log(LogLevel::Warn, &format!("cannot record {topic}: {e}")),
+            (_, Err(_)) => {}
+        }
+    }
+
+    fn send<M: RosMessage>(&self, p: &Publisher<M>, m: M, name: &str) {
+        self.tap(name, &m);
+        publish(p, m, name, &self.log);
     }
 
     /// Logs on the terminal and `/rosout`.
@@ -227,23 +282,23 @@ impl SimNode {
     fn publish_state(&self, logic: &mut SimLogic) {
         let s = logic.state_messages();
         // Obstacles first: the node decides on the pose with the obstacles it has.
-        publish(&self.obstacles, s.obstacles, "obstacles", &self.log);
+        self.send(&self.obstacles, s.obstacles, "obstacles");
         if let Some(c) = &self.clock {
-            publish(c, s.clock, "/clock", &self.log);
+            self.send(c, s.clock, "/clock");
         }
         if self.setup.publish_pose {
-            publish(&self.pose, s.pose, "pose", &self.log);
+            self.send(&self.pose, s.pose, "pose");
         }
         if self.setup.publish_odom {
-            publish(&self.odom, s.odom, "odom", &self.log);
+            self.send(&self.odom, s.odom, "odom");
         }
     }
 
     fn publish_goal(&self, logic: &SimLogic) {
         if logic.settings().planner.is_some() {
-            publish(&self.plan, logic.plan_message(), "plan", &self.log);
+            self.send(&self.plan, logic.plan_message(), "plan");
         } else {
-            publish(&self.goal, logic.goal_message(), "goal_pose", &self.log);
+            self.send(&self.goal, logic.goal_message(), "goal_pose");
         }
     }
 
@@ -299,6 +354,7 @@ impl SimNode {
                 futures::select! {
                     m = step_s.select_next_some() => match m {
                         Ok((step, _)) => {
+                            self.tap("step", &step);
                             if draining.is_some() && logic.answers_last_state(&step) {
                                 // The node has seen the end (and learnt from the last step).
                                 return Ok(());
@@ -325,6 +381,7 @@ impl SimNode {
                     },
                     m = cmd_s.select_next_some() => match m {
                         Ok((t, _)) => {
+                            self.tap("cmd_vel", &t);
                             if mode == SimMode::CmdVel
                                 && let TwistVerdict::Rejected(why) = logic.on_twist(&t, now_s())
                             {
