@@ -237,9 +237,12 @@ fn a_moving_goal_is_followed_and_reached() {
     }
 }
 
+/// One recorded message: topic, type, time (ns), CDR bytes.
+type Recorded = (String, String, u64, Vec<u8>);
+
 /// Keeps what the simulator hands to its recorder.
 #[derive(Clone, Default)]
-struct Tape(std::sync::Arc<std::sync::Mutex<Vec<(String, String, u64, Vec<u8>)>>>);
+struct Tape(std::sync::Arc<std::sync::Mutex<Vec<Recorded>>>);
 
 impl reflex_nav::ros::sim_node::Recorder for Tape {
     fn record(&mut self, topic: &str, type_name: &str, time_ns: u64, cdr: &[u8]) {
