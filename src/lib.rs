@@ -8,6 +8,8 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod agent;
+// MCAP / rosbag2 adapter: not used by the core modules.
+pub mod bag;
 pub mod config;
 pub mod critic;
 pub mod encoding;
