@@ -187,6 +187,26 @@ fn stale_pose_missing_obstacles_and_missing_pose_stop_the_robot() {
 }
 
 #[test]
+fn a_hold_without_new_poses_is_repeated_once_per_second_not_at_the_control_rate() {
+    let mut n = ready(NodeParams::default());
+    step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
+    let first = n.tick(0.6).expect("stale pose: stop");
+    assert_eq!(first.step.mode, StepCommand::MODE_STOPPED);
+    for i in 1..20 {
+        assert_eq!(n.tick(0.6 + 0.05 * i as f64), None, "tick {i}");
+    }
+    assert_eq!(
+        n.tick(1.6).expect("repeated").step.mode,
+        StepCommand::MODE_STOPPED
+    );
+    // A new pose is always answered.
+    assert_eq!(
+        step_at(&mut n, 3.0, 3.0, 0.0, 1.65).step.mode,
+        StepCommand::MODE_DETERMINISTIC
+    );
+}
+
+#[test]
 fn obstacles_are_optional_when_not_required_and_can_expire() {
     let mut n = node(NodeParams {
         require_obstacles: false,
@@ -272,6 +292,41 @@ fn bad_messages_are_rejected_counted_and_the_last_good_state_kept() {
     assert_eq!(again.step.signals, good.step.signals);
     assert_eq!(again.step.displacement, good.step.displacement);
     assert_eq!(again.step.subgoal, good.step.subgoal);
+}
+
+#[test]
+fn extreme_but_finite_inputs_never_produce_a_non_finite_command() {
+    let mut n = ready(NodeParams::default());
+    for (i, obs) in [
+        vec![(3.0, 3.5, 1e300)],
+        vec![(3.0, 3.0, 0.5)],
+        vec![(1e300, -1e300, 1.0)],
+        vec![(3.0 + 1e-300, 3.0, 1e-300)],
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        n.on_obstacles(&obstacles(&obs), i as f64).unwrap();
+        let out = step_at(&mut n, 3.0, 3.0, 0.0, i as f64);
+        let t = out.twist;
+        assert!(
+            [t.linear.x, t.linear.y, t.angular.z]
+                .iter()
+                .all(|v| v.is_finite()),
+            "{obs:?}: {t:?}"
+        );
+        assert!(
+            out.step.signals.iter().all(|v| v.is_finite())
+                || out.step.mode == StepCommand::MODE_STOPPED
+        );
+        if out.step.mode == StepCommand::MODE_STOPPED {
+            assert_eq!(t, Twist::default());
+        }
+    }
+    let far = step_at(&mut n, 1e300, -1e300, 0.0, 10.0);
+    assert!(far.twist.linear.x.is_finite() && far.twist.linear.y.is_finite());
+    let r = n.on_unreadable("pose", "truncated".into(), 11.0);
+    assert_eq!(r.error, InputError::Unreadable("truncated".into()));
 }
 
 #[test]

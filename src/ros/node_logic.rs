@@ -24,6 +24,10 @@ use std::path::PathBuf;
 /// Shortest interval between two reports of rejected messages on one topic (s).
 pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
 
+/// While the robot is held (stopped, goal reached) and no new pose comes in, the same
+/// hold is repeated at most this often (s), not at the full control rate.
+pub const HOLD_REPEAT_PERIOD_S: f64 = 1.0;
+
 /// What one tick publishes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Output {
@@ -98,6 +102,8 @@ pub struct NodeLogic {
     pose_seq: u64,
     used_pose_seq: u64,
     last_output_at: Option<f64>,
+    /// The last hold published: (mode, reason without numbers, pose_seq, time).
+    last_hold: Option<(u8, String, u64, f64)>,
     previous: Option<Previous>,
     /// Set by a collision while learning; cleared by a new goal.
     halted: Option<String>,
@@ -129,6 +135,7 @@ impl NodeLogic {
             pose_seq: 0,
             used_pose_seq: 0,
             last_output_at: None,
+            last_hold: None,
             previous: None,
             halted: None,
             goal_reached: false,
@@ -233,6 +240,11 @@ impl NodeLogic {
         }
     }
 
+    /// A message on `topic` that did not even decode (wrong layout, truncated CDR).
+    pub fn on_unreadable(&mut self, topic: &'static str, error: String, now: f64) -> Rejection {
+        self.reject(topic, InputError::Unreadable(error), now)
+    }
+
     /// `obstacles`: replaces the obstacle set.
     pub fn on_obstacles(
         &mut self,
@@ -314,7 +326,28 @@ impl NodeLogic {
         {
             return None;
         }
+        let seq = self.pose_seq;
         let out = self.decide_output(now)?;
+        let mode = out.step.mode;
+        if mode == StepCommand::MODE_STOPPED || mode == StepCommand::MODE_GOAL_REACHED {
+            let cause: String = out
+                .step
+                .reason
+                .chars()
+                .filter(|c| !c.is_ascii_digit() && *c != '.')
+                .collect();
+            if let Some((m, c, s, t)) = &self.last_hold
+                && *m == mode
+                && *c == cause
+                && *s == seq
+                && now - t < HOLD_REPEAT_PERIOD_S
+            {
+                return None;
+            }
+            self.last_hold = Some((mode, cause, seq, now));
+        } else {
+            self.last_hold = None;
+        }
         self.last_output_at = Some(now);
         Some(out)
     }
@@ -496,6 +529,26 @@ impl NodeLogic {
         } else {
             self.agent.decide(robot, subgoal, &obstacles)
         };
+        // Inputs that are finite but extreme (a radius of 1e300) can overflow the encoding;
+        // such a step is never sent.
+        let finite = decision
+            .signals
+            .as_array()
+            .iter()
+            .chain(&decision.output)
+            .all(|v| v.is_finite())
+            && decision
+                .displacement
+                .iter()
+                .chain(decision.target.iter())
+                .all(|v| v.is_finite());
+        if !finite {
+            return Some(self.stopped(
+                now,
+                StepCommand::MODE_STOPPED,
+                "the step is not finite (inputs out of range); holding still".into(),
+            ));
+        }
         self.previous = Some(Previous {
             from: robot,
             goal: subgoal,
