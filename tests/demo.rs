@@ -2,6 +2,8 @@
 //! domain per test, talking only through SPEC §4's topics and services. Each test has its
 //! own ROS_DOMAIN_ID (138–145) so that tests running at once do not hear each other.
 
+mod common;
+
 use reflex_nav::geometry::Point;
 use reflex_nav::model::{Model, SHIPPED_MODEL};
 use reflex_nav::network::Units;
@@ -186,6 +188,9 @@ fn the_demo_command_prints_the_table_and_writes_figures() {
         assert!(row.contains(" goal "), "{row}");
     }
     assert!(stdout.contains("5/5 reached the goal"), "{stdout}");
+    // The bag of the run, by default beside the figure.
+    assert!(stdout.contains("bag: "), "{stdout}");
+    assert!(dir.path().join("paper-bag/metadata.yaml").exists());
     let svg =
         std::fs::read_to_string(dir.path().join("paper.svg")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(svg.matches("<polyline").count(), 5, "one path per start");
@@ -198,17 +203,71 @@ fn the_demo_command_prints_the_table_and_writes_figures() {
     assert!(eps.iter().all(|e| e["outcome"] == "goal"));
 }
 
+fn f64_hex(v: f64) -> String {
+    format!("f64:{:016x}", v.to_bits())
+}
+
 #[test]
-fn a_bag_is_refused_until_the_bag_layer_exists() {
+fn the_demo_records_a_rosbag2_mcap_bag_that_independent_readers_decode() {
     let (model, path) = shipped();
-    let mut o = DemoOptions::new(Workspace::paper(), vec![Point::new(3.0, 3.0)], model, path);
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let bag = dir.path().join("bag");
+    let mut o = DemoOptions::new(Workspace::paper(), vec![Point::new(2.0, 8.0)], model, path);
     o.domain_id = 145;
-    o.bag_dir = Some(PathBuf::from("target/never"));
-    let e = run_demo(&o)
-        .err()
-        .map(|e| e.to_string())
-        .unwrap_or_default();
-    assert!(e.contains("bag layer"), "{e}");
+    o.bag_dir = Some(bag.clone());
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    let e = &r.episodes[0];
+    let b = r.bag.unwrap_or_else(|| panic!("no bag report"));
+    assert!(b.skipped.is_empty(), "{:?}", b.skipped);
+    assert!(bag.join("metadata.yaml").exists());
+    // Our reader: whole, with the topics of the run.
+    let read = reflex_nav::bag::BagReader::open(&bag)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .read_all();
+    assert!(!read.is_partial());
+    assert_eq!(read.messages.len() as u64, b.messages);
+    // rosbags and mcap-ros2-support decode it from the schemas in the file alone: the
+    // applied steps' targets are the path's points, bit for bit.
+    let mcap = b
+        .dir
+        .read_dir()
+        .unwrap_or_else(|e| panic!("{e}"))
+        .filter_map(|f| f.ok().map(|f| f.path()))
+        .find(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .unwrap_or_else(|| panic!("no .mcap in the bag"));
+    let bag_s = bag.to_str().unwrap_or("");
+    let mcap_s = mcap.to_str().unwrap_or("");
+    for out in [
+        common::bag_peer(&["read-rosbags", bag_s]),
+        common::bag_peer(&["read-mcap", mcap_s]),
+    ] {
+        assert!(out["error"].is_null(), "{}", out["error"]);
+        let msgs = common::peer_messages(&out);
+        assert_eq!(msgs.len() as u64, b.messages);
+        let targets: Vec<(String, String)> = msgs
+            .iter()
+            .filter(|m| m.0 == "/step" && m.1 == "reflex_nav_msgs/msg/StepCommand")
+            .map(|m| {
+                (
+                    m.3["target"]["x"].as_str().unwrap_or("").to_string(),
+                    m.3["target"]["y"].as_str().unwrap_or("").to_string(),
+                )
+            })
+            .collect();
+        for q in &e.path[1..] {
+            assert!(
+                targets.contains(&(f64_hex(q.x), f64_hex(q.y))),
+                "no step to {q:?}"
+            );
+        }
+        let poses = msgs.iter().filter(|m| m.0 == "/pose").count();
+        assert!(poses > e.steps, "{poses} poses for {} steps", e.steps);
+        assert!(
+            msgs.iter().any(
+                |m| m.0 == "/obstacles" && m.3["obstacles"].as_array().map(Vec::len) == Some(3)
+            )
+        );
+    }
 }
 
 #[test]
@@ -245,7 +304,7 @@ type Recorded = (String, String, u64, Vec<u8>);
 struct Tape(std::sync::Arc<std::sync::Mutex<Vec<Recorded>>>);
 
 impl reflex_nav::ros::sim_node::Recorder for Tape {
-    fn record(&mut self, topic: &str, type_name: &str, time_ns: u64, cdr: &[u8]) {
+    fn record(&mut self, topic: &str, type_name: &str, _depth: u32, time_ns: u64, cdr: &[u8]) {
         if let Ok(mut v) = self.0.lock() {
             v.push((topic.into(), type_name.into(), time_ns, cdr.to_vec()));
         }

@@ -3,9 +3,9 @@
 //! `reflex-nav node` in another process, by steps and by cmd_vel (holonomic and
 //! differential drive). Each test has its own ROS_DOMAIN_ID (146–150).
 
-#[path = "common/pyenv.rs"]
-mod pyenv;
+mod common;
 
+use common::pyenv;
 use reflex_nav::geometry::Point;
 use reflex_nav::model::{Model, SHIPPED_MODEL};
 use reflex_nav::simulator::run_path;

@@ -66,9 +66,13 @@ pub struct DemoArgs {
     /// DDS domain (default: ROS_DOMAIN_ID, else 0).
     #[arg(long)]
     domain_id: Option<u16>,
-    /// Record the run as an MCAP bag in this directory (needs the bag layer).
-    #[arg(long)]
+    /// Record the run as a rosbag2 MCAP bag in this directory (default: OUT/<workspace>-bag,
+    /// replaced on every run; a directory given here must not exist yet).
+    #[arg(long, conflicts_with = "no_bag")]
     bag: Option<PathBuf>,
+    /// Do not record a bag.
+    #[arg(long)]
+    no_bag: bool,
     /// Print the node's and the simulator's info logs.
     #[arg(long)]
     verbose: bool,
@@ -197,7 +201,24 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         LogLevel::Warn
     };
     o.save_model_path = Some(a.out.join("learned.yaml"));
-    o.bag_dir = a.bag.clone();
+    let stem = if a.learning {
+        format!("{name}-learning")
+    } else {
+        name.to_string()
+    };
+    o.bag_dir = match (&a.bag, a.no_bag) {
+        (_, true) => None,
+        (Some(b), _) => Some(b.clone()),
+        (None, false) => {
+            // The default bag is the demo's own output: the previous run's goes.
+            let d = a.out.join(format!("{stem}-bag"));
+            if d.exists() {
+                std::fs::remove_dir_all(&d)
+                    .with_context(|| format!("removing the previous {}", d.display()))?;
+            }
+            Some(d)
+        }
+    };
     if !a.json {
         eprintln!(
             "reflex-nav demo: node + simulator on DDS domain {domain_id}, workspace {name}, {} start(s){}{} ...",
@@ -213,11 +234,6 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         o.model_path.display(),
         if a.learning { ", learning" } else { "" }
     );
-    let stem = if a.learning {
-        format!("{name}-learning")
-    } else {
-        name.to_string()
-    };
     let svg_path = a.out.join(format!("{stem}.svg"));
     let fig = figure(&title, &ws, &r);
     reflex_nav::model::write_atomically(&svg_path, fig.to_svg().as_bytes())
@@ -227,6 +243,12 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         "learning": a.learning,
         "learning_answer": r.learning_answer,
         "saved_model": r.saved_model,
+        "bag": r.bag.as_ref().map(|b| serde_json::json!({
+            "dir": b.dir,
+            "messages": b.messages,
+            "topics": b.topics,
+            "skipped": b.skipped,
+        })),
         "episodes_s": r.episodes_s,
         "total_s": r.total_s,
         "figure": svg_path,
@@ -276,6 +298,17 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         }
         if let Some(p) = &r.saved_model {
             println!("~/save_model: wrote {p}");
+        }
+        if let Some(b) = &r.bag {
+            println!(
+                "bag: {} ({} messages on {} topics; `ros2 bag info` / Foxglove open it)",
+                b.dir.display(),
+                b.messages,
+                b.topics.len()
+            );
+            for why in &b.skipped {
+                println!("bag: not recorded: {why}");
+            }
         }
         println!(
             "{reached}/{} reached the goal; episodes {:.2} s, total {:.2} s; figure {}, data {}",

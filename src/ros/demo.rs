@@ -4,14 +4,15 @@
 //! the simulator puts the robot there, publishes the goal (or the planner's plan), and moves
 //! the robot by each `step` until the goal, a collision or the step limit.
 //!
-//! Recording an MCAP bag of the run is left to the bag layer (`src/bag/`, not on main yet):
-//! [`run_demo_recorded`] hands every message to a [`Recorder`]; [`DemoOptions::bag_dir`]
-//! is refused with a clear error until a bag recorder exists.
+//! With [`DemoOptions::bag_dir`] the run is recorded as a rosbag2 MCAP bag (what the
+//! simulator sends and the steps it receives, [`BagRecorder`]); [`run_demo_recorded`] takes
+//! any other [`Recorder`].
 
 use super::dds::{self, NodeSetup};
 use super::node_logic::NodeLogic;
 use super::params::NodeParams;
 use super::ros_args::{Names, RosArgs, RosArgsError};
+use super::sim_bag::{BagRecorder, SharedBag};
 use super::sim_logic::{EpisodeSummary, SimLogic, SimMode, SimSettings};
 use super::sim_node::{Recorder, RunLimits, SimError, SimNode, SimSetup};
 use crate::geometry::Point;
@@ -48,7 +49,7 @@ pub struct DemoOptions {
     pub log_level: LogLevel,
     /// The node's `save_model_path` (where `~/save_model` would write).
     pub save_model_path: Option<PathBuf>,
-    /// Record the run as an MCAP bag here: needs the bag layer (not yet available).
+    /// Record the run as a rosbag2 MCAP bag directory here (must not exist, or be empty).
     pub bag_dir: Option<PathBuf>,
 }
 
@@ -92,6 +93,19 @@ pub struct DemoReport {
     pub learning_answer: Option<String>,
     /// After learning: where `~/save_model` wrote the learned model.
     pub saved_model: Option<String>,
+    /// The bag written, if one was asked for.
+    pub bag: Option<BagReport>,
+}
+
+/// What went into the bag.
+#[derive(Debug, Clone)]
+pub struct BagReport {
+    pub dir: PathBuf,
+    pub messages: u64,
+    /// (topic, messages).
+    pub topics: Vec<(String, u64)>,
+    /// Topics not recorded, with the reason.
+    pub skipped: Vec<String>,
 }
 
 /// Why the demo could not run.
@@ -105,10 +119,8 @@ pub enum DemoError {
     Plan(#[from] PlanError),
     #[error("the node stopped: {0}")]
     Node(String),
-    #[error(
-        "recording an MCAP bag needs the bag layer (src/bag/), which this build does not have yet"
-    )]
-    NoBagLayer,
+    #[error("bag: {0}")]
+    Bag(String),
     #[error("no starts given")]
     NoStarts,
 }
@@ -135,14 +147,21 @@ pub fn run_demo(o: &DemoOptions) -> Result<DemoReport, DemoError> {
 }
 
 /// [`run_demo`], with the simulator's traffic (what it publishes, the steps it receives)
-/// handed to `recorder`: the MCAP bag layer's entry point.
+/// handed to `recorder` (unless `bag_dir` asks for a bag).
 pub fn run_demo_recorded(
     o: &DemoOptions,
     recorder: Option<Box<dyn Recorder>>,
 ) -> Result<DemoReport, DemoError> {
-    if o.bag_dir.is_some() {
-        return Err(DemoError::NoBagLayer);
-    }
+    let bag = match &o.bag_dir {
+        Some(dir) => Some(SharedBag::new(
+            BagRecorder::create(dir).map_err(|e| DemoError::Bag(e.to_string()))?,
+        )),
+        None => None,
+    };
+    let recorder: Option<Box<dyn Recorder>> = match (&bag, recorder) {
+        (Some(b), _) => Some(Box::new(b.clone())),
+        (None, r) => r,
+    };
     let first = *o.starts.first().ok_or(DemoError::NoStarts)?;
     let t0 = Instant::now();
     let (stop_node, node_rx) = smol::channel::bounded::<()>(1);
@@ -162,6 +181,20 @@ pub fn run_demo_recorded(
     let node_result = node
         .join()
         .map_err(|_| DemoError::Node("the node's thread panicked".into()))?;
+    // The simulator (and its hold on the recorder) is gone: the bag can be closed.
+    let bag = match bag.and_then(|b| b.take()) {
+        Some(r) => {
+            let skipped = r.skipped().to_vec();
+            let s = r.close().map_err(|e| DemoError::Bag(e.to_string()))?;
+            Some(BagReport {
+                dir: s.dir,
+                messages: s.message_count,
+                topics: s.topics,
+                skipped,
+            })
+        }
+        None => None,
+    };
     let (episodes, episodes_s, learning_answer, saved_model) = match (result, node_result) {
         (Ok(r), _) => r,
         (Err(e), Ok(())) => return Err(e),
@@ -174,6 +207,7 @@ pub fn run_demo_recorded(
         total_s: t0.elapsed().as_secs_f64(),
         learning_answer,
         saved_model,
+        bag,
     })
 }
 

@@ -12,6 +12,7 @@ pub mod node_logic;
 pub mod params;
 pub mod ros_args;
 pub mod schema;
+pub mod sim_bag;
 pub mod sim_logic;
 pub mod sim_messages;
 pub mod sim_node;

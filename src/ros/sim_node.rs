@@ -65,9 +65,10 @@ fn reliable(depth: usize) -> QosProfile {
 /// message's bytes).
 pub trait Recorder: Send {
     /// One message: the resolved ROS topic (e.g. `/pose`), its type (`pkg/msg/Type`), the
-    /// time it was sent or received (ns since the epoch), and its CDR bytes with the 4-byte
-    /// encapsulation header (little endian, `00 01 00 00`).
-    fn record(&mut self, topic: &str, type_name: &str, time_ns: u64, cdr: &[u8]);
+    /// depth of its writer's reliable, volatile, keep-last QoS, the time it was sent or
+    /// received (ns since the epoch), and its CDR bytes with the 4-byte encapsulation
+    /// header (little endian, `00 01 00 00`).
+    fn record(&mut self, topic: &str, type_name: &str, qos_depth: u32, time_ns: u64, cdr: &[u8]);
 }
 
 /// The CDR bytes of a message as DDS sends them (encapsulation header included).
@@ -255,13 +256,21 @@ impl SimNode {
 
     /// Hands a message to the recorder, if any.
     fn tap<M: RosMessage>(&self, name: &str, m: &M) {
+        // The writers' QoS depths (the node's for `step` and `cmd_vel`).
+        let depth = match name {
+            "step" | "cmd_vel" => 10,
+            "plan" | "/clock" => 1,
+            _ => 5,
+        };
         let Some(r) = &self.recorder else { return };
         let topic = match self.setup.names.resolve(name) {
             Ok(t) => t,
             Err(_) => name.to_string(),
         };
         match (cdr_bytes(m), r.lock()) {
-            (Ok(bytes), Ok(mut rec)) => rec.record(&topic, &M::type_name(), now_ns(), &bytes),
+            (Ok(bytes), Ok(mut rec)) => {
+                rec.record(&topic, &M::type_name(), depth, now_ns(), &bytes)
+            }
             (Err(e), _) => self
                 .log
                 .log(LogLevel::Warn, &format!("cannot record {topic}: {e}")),
