@@ -191,6 +191,12 @@ fn the_demo_command_prints_the_table_and_writes_figures() {
     // The bag of the run, by default beside the figure.
     assert!(stdout.contains("bag: "), "{stdout}");
     assert!(dir.path().join("paper-bag/metadata.yaml").exists());
+    // And the node's own log (its log_path), readable whole.
+    let log = reflex_nav::bag::BagReader::open(&dir.path().join("paper-node-log"))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .read_all();
+    assert!(!log.is_partial());
+    assert!(log.messages.iter().any(|m| m.topic.topic == "/step"));
     let svg =
         std::fs::read_to_string(dir.path().join("paper.svg")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(svg.matches("<polyline").count(), 5, "one path per start");

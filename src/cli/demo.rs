@@ -70,7 +70,7 @@ pub struct DemoArgs {
     /// replaced on every run; a directory given here must not exist yet).
     #[arg(long, conflicts_with = "no_bag")]
     bag: Option<PathBuf>,
-    /// Do not record a bag.
+    /// Record no bags (neither the simulator's nor the node's log, OUT/<workspace>-node-log).
     #[arg(long)]
     no_bag: bool,
     /// Print the node's and the simulator's info logs.
@@ -206,19 +206,22 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     } else {
         name.to_string()
     };
+    // The default bags are the demo's own output: the previous run's go.
+    let fresh = |d: PathBuf| -> Result<PathBuf> {
+        if d.exists() {
+            std::fs::remove_dir_all(&d)
+                .with_context(|| format!("removing the previous {}", d.display()))?;
+        }
+        Ok(d)
+    };
     o.bag_dir = match (&a.bag, a.no_bag) {
         (_, true) => None,
         (Some(b), _) => Some(b.clone()),
-        (None, false) => {
-            // The default bag is the demo's own output: the previous run's goes.
-            let d = a.out.join(format!("{stem}-bag"));
-            if d.exists() {
-                std::fs::remove_dir_all(&d)
-                    .with_context(|| format!("removing the previous {}", d.display()))?;
-            }
-            Some(d)
-        }
+        (None, false) => Some(fresh(a.out.join(format!("{stem}-bag")))?),
     };
+    if !a.no_bag {
+        o.node_log = Some(fresh(a.out.join(format!("{stem}-node-log")))?);
+    }
     if !a.json {
         eprintln!(
             "reflex-nav demo: node + simulator on DDS domain {domain_id}, workspace {name}, {} start(s){}{} ...",
@@ -309,6 +312,9 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             for why in &b.skipped {
                 println!("bag: not recorded: {why}");
             }
+        }
+        if let Some(l) = &o.node_log {
+            println!("node log: {} (the node's log_path bag)", l.display());
         }
         println!(
             "{reached}/{} reached the goal; episodes {:.2} s, total {:.2} s; figure {}, data {}",

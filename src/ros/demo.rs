@@ -51,6 +51,8 @@ pub struct DemoOptions {
     pub save_model_path: Option<PathBuf>,
     /// Record the run as a rosbag2 MCAP bag directory here (must not exist, or be empty).
     pub bag_dir: Option<PathBuf>,
+    /// The node's own log (its `log_path`: what it received and sent, learning events).
+    pub node_log: Option<PathBuf>,
 }
 
 impl DemoOptions {
@@ -76,6 +78,7 @@ impl DemoOptions {
             log_level: LogLevel::Warn,
             save_model_path: None,
             bag_dir: None,
+            node_log: None,
         }
     }
 }
@@ -138,6 +141,7 @@ pub fn node_params(o: &DemoOptions) -> NodeParams {
     if let Some(s) = &o.save_model_path {
         p.save_model_path = s.clone();
     }
+    p.log_path = o.node_log.clone();
     p
 }
 

@@ -12,6 +12,7 @@ use super::messages::{
     CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
     SuccessResponse, TriggerRequest, Twist,
 };
+use super::node_log::cdr_bytes;
 use super::ros_args::{Names, RosArgsError};
 use super::sim_logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
 use super::sim_messages::Clock;
@@ -69,16 +70,6 @@ pub trait Recorder: Send {
     /// received (ns since the epoch), and its CDR bytes with the 4-byte encapsulation
     /// header (little endian, `00 01 00 00`).
     fn record(&mut self, topic: &str, type_name: &str, qos_depth: u32, time_ns: u64, cdr: &[u8]);
-}
-
-/// The CDR bytes of a message as DDS sends them (encapsulation header included).
-pub fn cdr_bytes<M: RosMessage>(m: &M) -> Result<Vec<u8>, String> {
-    let body = ros2_client::dds::rustdds::serialization::to_vec::<M, byteorder::LittleEndian>(m)
-        .map_err(|e| e.to_string())?;
-    let mut out = Vec::with_capacity(body.len() + 4);
-    out.extend_from_slice(&[0, 1, 0, 0]);
-    out.extend_from_slice(&body);
-    Ok(out)
 }
 
 fn now_ns() -> u64 {
