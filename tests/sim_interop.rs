@@ -233,9 +233,12 @@ fn an_independent_cyclone_client_drives_the_simulator_step_by_step() {
 fn node_and_simulator_processes_reach_the_goal_by_steps_as_the_core_does() {
     let domain = 147;
     let _node = node(domain, &["control_rate_hz:=50.0"]);
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let bag = dir.path().join("sim-bag");
+    let bag_s = bag.to_str().unwrap_or("");
     // Pose and odometry both published (the default): the node takes each as a new pose
     // and may answer a state twice; only the step from the current state moves the robot.
-    let e = sim_episode(domain, &["--start", "3,3", "--clock"], 40);
+    let e = sim_episode(domain, &["--start", "3,3", "--clock", "--bag", bag_s], 40);
     assert_eq!(e["outcome"], "goal", "{e}");
     let model = Model::load(&root().join(SHIPPED_MODEL)).unwrap_or_else(|e| panic!("{e}"));
     let core = run_path(

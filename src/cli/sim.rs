@@ -7,6 +7,7 @@ use reflex_nav::geometry::Point;
 use reflex_nav::planner::PlannerParams;
 use reflex_nav::ros::dds::parse_log_level;
 use reflex_nav::ros::ros_args::{self, Names};
+use reflex_nav::ros::sim_bag::{BagRecorder, SharedBag};
 use reflex_nav::ros::sim_logic::{SimLogic, SimMode, SimSettings};
 use reflex_nav::ros::sim_node::{RunLimits, SimError, SimNode, SimSetup, now_s};
 use reflex_nav::simulator::Outcome;
@@ -73,6 +74,10 @@ pub struct SimArgs {
     /// With --once: print the episode as JSON.
     #[arg(long)]
     json: bool,
+    /// Record what the simulator sends and the steps and twists it receives as a rosbag2
+    /// MCAP bag in this directory (which must not exist yet); closed on exit.
+    #[arg(long)]
+    bag: Option<PathBuf>,
     /// ROS arguments: --ros-args [-r from:=to] [-r __node:=NAME] [-r __ns:=/NS] [--log-level L]
     #[arg(
         trailing_var_arg = true,
@@ -118,7 +123,13 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     };
     let mut logic = SimLogic::new(world, settings).context("planning")?;
     logic.start_episode(start, goal).context("planning")?;
-    let sim = SimNode::new(SimSetup {
+    let bag = match &a.bag {
+        Some(d) => Some(SharedBag::new(
+            BagRecorder::create(d).with_context(|| format!("--bag {}", d.display()))?,
+        )),
+        None => None,
+    };
+    let mut sim = SimNode::new(SimSetup {
         names,
         domain_id: super::node::domain_id()?,
         clock: a.clock,
@@ -126,6 +137,9 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
         publish_odom: a.pose_topics != PoseTopics::Pose,
         log_level,
     })?;
+    if let Some(b) = &bag {
+        sim.set_recorder(Box::new(b.clone()));
+    }
     sim.info(&format!(
         "workspace {} ({}), start ({:.3}, {:.3}), goal ({:.3}, {:.3}), mode {:?}, drive {:?}, {} waypoint(s)",
         ws.name,
@@ -149,7 +163,16 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
         rate_hz: rate,
         idle_timeout_s: 0.0,
     };
-    match sim.run(&mut logic, limits, &rx) {
+    let ran = sim.run(&mut logic, limits, &rx);
+    drop(sim);
+    if let Some(r) = bag.and_then(|b| b.take()) {
+        for why in r.skipped() {
+            eprintln!("bag: not recorded: {why}");
+        }
+        let s = r.close().context("closing the bag")?;
+        eprintln!("bag: {} ({} messages)", s.dir.display(), s.message_count);
+    }
+    match ran {
         Ok(()) | Err(SimError::Interrupted) => {}
         Err(e) => return Err(e.into()),
     }
