@@ -2,6 +2,7 @@
 
 mod demo;
 mod encode;
+mod experiment;
 mod node;
 mod run;
 mod sim;
@@ -30,6 +31,8 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Run a model from a start and print its path.
     Run(run::RunArgs),
+    /// Reproduce a table or figure of the paper, or evaluate beyond it (SPEC.md §5).
+    Experiment(experiment::ExperimentArgs),
     /// The ROS 2 node (SPEC §4): `reflex-nav node --ros-args ...`.
     Node(node::NodeArgs),
     /// A simulated robot world on the node's topics: `reflex-nav sim --workspace FILE`.
@@ -43,6 +46,7 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Encode(a) => encode::main(a),
         Command::Train(a) => train::main(a),
         Command::Run(a) => run::main(a),
+        Command::Experiment(a) => experiment::main(a),
         Command::Node(a) => node::main(a),
         Command::Sim(a) => sim::main(a),
         Command::Demo(a) => demo::main(a),
