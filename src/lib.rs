@@ -26,7 +26,6 @@ pub mod ros;
 pub mod simulator;
 pub mod svg;
 pub mod trainer;
-pub mod trajectory_svg;
 pub mod version;
 pub mod workspace;
 pub mod world;

@@ -9,7 +9,7 @@ use reflex_nav::model::{Model, SHIPPED_MODEL};
 use reflex_nav::planner::PlannerParams;
 use reflex_nav::ros::demo::{DemoOptions, DemoReport, run_demo};
 use reflex_nav::simulator::Outcome;
-use reflex_nav::trajectory_svg::{Figure, FigurePath};
+use reflex_nav::svg::{Figure, Panel, colour};
 use reflex_nav::workspace::Workspace;
 use ros2_client::log::LogLevel;
 use std::path::{Path, PathBuf};
@@ -98,43 +98,67 @@ fn load_model(path: Option<&Path>) -> Result<(Model, PathBuf)> {
     Ok((Model::load(&p).context("loading the model")?, p))
 }
 
-/// The figure of a report.
+/// The figure of a report (`reflex_nav::svg`, as the experiments draw theirs): the room,
+/// the obstacles (dashed where moving ones ended), the goal (where moving goals ended as
+/// dots), the planner's waypoints, and each path from its start, coloured by outcome; a
+/// colliding step is dashed.
 pub fn figure(title: &str, ws: &Workspace, r: &DemoReport) -> Figure {
-    let moved = ws.is_dynamic();
-    Figure {
-        title: title.into(),
-        room: ws.room,
-        obstacles: ws.obstacles.clone(),
-        obstacles_end: if moved {
-            r.episodes
-                .iter()
-                .flat_map(|e| e.obstacles_end.clone())
-                .collect()
-        } else {
-            vec![]
-        },
-        goal: ws.goal,
-        goal_ends: if ws.goal_velocity != Point::zeros() {
-            r.episodes.iter().map(|e| e.goal_end).collect()
-        } else {
-            vec![]
-        },
-        paths: r
-            .episodes
-            .iter()
-            .map(|e| FigurePath {
-                points: e.path.clone(),
-                outcome: e.outcome,
-                collision_at: e.collision_at,
-                waypoints: if e.waypoints.len() > 1 {
-                    e.waypoints.clone()
-                } else {
-                    vec![]
-                },
-            })
-            .collect(),
+    let reached = r
+        .episodes
+        .iter()
+        .filter(|e| e.outcome == Outcome::Goal)
+        .count();
+    let mut panel = Panel::workspace(
+        format!("{reached}/{} at the goal", r.episodes.len()),
+        ws.room,
+        &ws.obstacles,
+        ws.goal,
+    );
+    if ws.is_dynamic() {
+        for e in &r.episodes {
+            for o in &e.obstacles_end {
+                panel.obstacle(o, true);
+            }
+            if ws.goal_velocity != Point::zeros() {
+                panel.dot(e.goal_end, 3.5, colour::GOAL_MARK);
+            }
+        }
     }
+    for e in &r.episodes {
+        if e.waypoints.len() > 1 {
+            for w in &e.waypoints {
+                panel.dot(*w, 2.5, WAYPOINT);
+            }
+        }
+    }
+    for e in &r.episodes {
+        let c = match e.outcome {
+            Outcome::Goal => colour::GOAL,
+            Outcome::Collision => colour::COLLISION,
+            Outcome::Timeout => colour::TIMEOUT,
+        };
+        panel.path(&e.path, c, false);
+        for q in &e.path {
+            panel.dot(*q, 1.6, c);
+        }
+        if let (Some(last), Some(hit)) = (e.path.last(), e.collision_at) {
+            panel.path(&[*last, hit], c, true);
+        }
+        panel.start(e.start);
+    }
+    let mut f = Figure::new(title);
+    f.panels.push(panel);
+    f.legend(colour::GOAL, "goal")
+        .legend(colour::COLLISION, "collision")
+        .legend(colour::TIMEOUT, "timeout");
+    if r.episodes.iter().any(|e| e.waypoints.len() > 1) {
+        f.legend(WAYPOINT, "waypoints");
+    }
+    f
 }
+
+/// Colour of the planner's waypoints.
+const WAYPOINT: &str = "#9467bd";
 
 fn outcome_name(o: Outcome) -> &'static str {
     match o {
@@ -232,14 +256,17 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     }
     let r = run_demo(&o)?;
 
+    let model_name = o.model_path.file_name().map_or_else(
+        || o.model_path.display().to_string(),
+        |f| f.to_string_lossy().into_owned(),
+    );
     let title = format!(
-        "reflex-nav demo: {name} workspace, {}{}",
-        o.model_path.display(),
+        "demo: {name}, {model_name}{}",
         if a.learning { ", learning" } else { "" }
     );
     let svg_path = a.out.join(format!("{stem}.svg"));
     let fig = figure(&title, &ws, &r);
-    reflex_nav::model::write_atomically(&svg_path, fig.to_svg().as_bytes())
+    reflex_nav::model::write_atomically(&svg_path, fig.render().as_bytes())
         .with_context(|| format!("writing {}", svg_path.display()))?;
     let json = serde_json::json!({
         "workspace": name,
