@@ -69,8 +69,14 @@ fn ready(params: NodeParams) -> NodeLogic {
     n
 }
 
+/// The robot at (x, y) at time `t` (stamped 100 s + t: each time is a new state).
 fn step_at(n: &mut NodeLogic, x: f64, y: f64, yaw: f64, t: f64) -> Output {
-    n.on_pose(&pose(x, y, yaw), t).unwrap();
+    let mut p = pose(x, y, yaw);
+    p.header.stamp = Time {
+        sec: 100 + t.floor() as i32,
+        nanosec: ((t - t.floor()) * 1e9).round() as u32,
+    };
+    n.on_pose(&p, t).unwrap();
     n.tick(t).expect("an output")
 }
 
@@ -565,4 +571,24 @@ fn run_time_parameters_are_validated_and_read_only_ones_refused() {
     assert!(n.on_pose(&p, 1.0).is_err(), "map is now foreign");
     p.header.frame_id = "odom".into();
     n.on_pose(&p, 1.0).unwrap();
+}
+
+#[test]
+fn the_same_state_on_pose_and_odom_is_one_pose_not_two() {
+    let mut n = ready(NodeParams {
+        control_rate_hz: 10.0,
+        ..Default::default()
+    });
+    let state = pose(3.0, 3.0, 0.0);
+    n.on_pose(&state, 0.0).unwrap();
+    let first = n.tick(0.0).expect("a step");
+    // The same stamp and position again (as `odom` would repeat `pose`): no second step.
+    n.on_pose(&state, 0.15).unwrap();
+    assert_eq!(n.tick(0.2), None, "a repeated state is not a new pose");
+    // A new stamp at the same place is a new pose (a robot standing still).
+    let mut later = state.clone();
+    later.header.stamp.sec += 1;
+    n.on_pose(&later, 0.3).unwrap();
+    let again = n.tick(0.3).expect("a new pose gets a step");
+    assert_eq!(again.step.target, first.step.target);
 }

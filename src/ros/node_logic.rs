@@ -214,9 +214,18 @@ impl NodeLogic {
         }
     }
 
+    /// A new pose. The same state heard twice (the same stamp and position on `pose` and on
+    /// `odom`, as robots and the simulator publish both) is one pose, not two: answering it
+    /// twice would pair a second decision with the first one's outcome while learning.
     fn set_pose(&mut self, p: PoseUnits, now: f64) {
+        let repeated = self
+            .pose
+            .as_ref()
+            .is_some_and(|last| last.value.stamp == p.stamp && last.value.position == p.position);
         self.pose = Some(Received { value: p, at: now });
-        self.pose_seq += 1;
+        if !repeated {
+            self.pose_seq += 1;
+        }
     }
 
     /// `pose`.
