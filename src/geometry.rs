@@ -94,6 +94,19 @@ pub fn segment_point_distance(a: Point, b: Point, p: Point) -> f64 {
     (p - (a + ab * t)).norm()
 }
 
+/// The frame of the shortest path vector (robot → goal): its unit vector and the unit vector
+/// to its left (D5). At the goal itself the SPV is taken as +x.
+pub fn spv_frame(robot: Point, goal: Point) -> (Point, Point) {
+    let spv = goal - robot;
+    let d = spv.norm();
+    let e1 = if d > 0.0 {
+        spv / d
+    } else {
+        Point::new(1.0, 0.0)
+    };
+    (e1, Point::new(-e1.y, e1.x))
+}
+
 /// The 2-D cross product `u × v` (positive when `v` is counter-clockwise of `u`).
 pub fn cross(u: Point, v: Point) -> f64 {
     u.x * v.y - u.y * v.x

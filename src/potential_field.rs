@@ -8,7 +8,7 @@
 //! normal, ρ being the distance to the obstacle's edge.
 
 use crate::config::SignalConstants;
-use crate::geometry::{Circle, Point};
+use crate::geometry::{Circle, Point, spv_frame};
 use crate::output::displacement;
 use crate::reinforcement::reinforce;
 use crate::simulator::{Outcome, PathResult};
@@ -58,14 +58,7 @@ impl PotentialField {
     /// units of the attraction and clamped to [−1, 1] like y₁, y₂ (D5).
     pub fn output(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> [f64; 2] {
         let f = self.force(robot, goal, obstacles) / self.attraction;
-        let spv = goal - robot;
-        let d = spv.norm();
-        let e1 = if d > 0.0 {
-            spv / d
-        } else {
-            Point::new(1.0, 0.0)
-        };
-        let e2 = Point::new(-e1.y, e1.x);
+        let (e1, e2) = spv_frame(robot, goal);
         [f.dot(&e1).clamp(-1.0, 1.0), f.dot(&e2).clamp(-1.0, 1.0)]
     }
 
