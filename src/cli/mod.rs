@@ -1,7 +1,10 @@
 //! Command-line front end: argument parsing and the thin glue from arguments to the core.
 
+mod bags;
 mod encode;
 mod node;
+mod play;
+mod replay;
 mod run;
 mod train;
 
@@ -30,6 +33,10 @@ pub enum Command {
     Run(run::RunArgs),
     /// The ROS 2 node (SPEC §4): `reflex-nav node --ros-args ...`.
     Node(node::NodeArgs),
+    /// Replay a bag: offline through the node's logic (--out), or over DDS (--publish).
+    Replay(replay::ReplayArgs),
+    /// Regenerate the sample bags (bags/README.md) from simulated runs.
+    Bags(bags::BagsArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode> {
@@ -38,6 +45,8 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Train(a) => train::main(a),
         Command::Run(a) => run::main(a),
         Command::Node(a) => node::main(a),
+        Command::Replay(a) => replay::main(a),
+        Command::Bags(a) => bags::main(a),
     }
 }
 

@@ -17,6 +17,10 @@ pub const NODE_NAME: &str = "reflex_nav";
 
 #[derive(Args, Debug)]
 pub struct NodeArgs {
+    /// Write a rosbag2 MCAP log of every input and output to the new directory DIR (the
+    /// `log_path` parameter; this option wins over it).
+    #[arg(long, value_name = "DIR")]
+    pub log: Option<std::path::PathBuf>,
     /// ROS arguments: --ros-args [-r from:=to] [-p name:=value] [--params-file FILE]
     /// [-r __node:=NAME] [-r __ns:=/NS] [--log-level LEVEL]
     #[arg(
@@ -72,7 +76,7 @@ pub fn domain_id() -> Result<u16> {
 /// outside the repository.
 const SHIPPED_MODEL_TEXT: &str = include_str!("../../config/models/paper.yaml");
 
-fn load_model(path: &Path) -> Result<Model> {
+pub fn load_model(path: &Path) -> Result<Model> {
     if path == Path::new(SHIPPED_MODEL) && !path.exists() {
         return Model::from_yaml_str(SHIPPED_MODEL_TEXT, path)
             .context("the built-in shipped model");
@@ -81,7 +85,10 @@ fn load_model(path: &Path) -> Result<Model> {
 }
 
 pub fn main(a: NodeArgs) -> Result<ExitCode> {
-    let (names, params, log_level) = configure(&a.ros_args)?;
+    let (names, mut params, log_level) = configure(&a.ros_args)?;
+    if let Some(dir) = a.log {
+        params.log_path = Some(dir);
+    }
     let domain_id = domain_id()?;
     let model = load_model(&params.model_path)?;
     let logic = NodeLogic::new(params, model);

@@ -8,7 +8,7 @@ use super::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
 };
-use super::node_log::NodeLog;
+use super::node_log::{NodeLog, param_text};
 use super::node_logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use super::ros_args::{Names, RosArgsError};
@@ -409,7 +409,7 @@ fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<N
             logic
                 .params()
                 .get(s.name)
-                .map(|v| (format!("reflex_nav.{}", s.name), format!("{v:?}")))
+                .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
         })
         .collect();
     let err = |e: super::node_log::NodeLogError| NodeError::Log(e.to_string());

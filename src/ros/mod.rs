@@ -3,6 +3,8 @@
 //! functions, testable without a network.
 
 pub mod adapters;
+pub mod bag_play;
+pub mod bag_replay;
 pub mod dds;
 pub mod dual_service;
 pub mod messages;
@@ -12,3 +14,4 @@ pub mod node_logic;
 pub mod params;
 pub mod ros_args;
 pub mod schema;
+pub mod sim_recording;

@@ -4,6 +4,7 @@
 //! the disk: a full queue drops messages and counts them (in `metadata.yaml`).
 
 use super::messages::RosMessage;
+use super::params::ParamValue;
 use super::schema::ros2msg_schema;
 use crate::bag::{BagWriter, BagWriterOptions, QosProfile, TopicHandle, TopicSpec};
 use ros2_client::dds::rustdds::serialization;
@@ -33,6 +34,36 @@ pub fn cdr_bytes<M: RosMessage>(msg: &M) -> Result<Vec<u8>, String> {
     out.extend_from_slice(&[0, 1, 0, 0]);
     out.extend_from_slice(&body);
     Ok(out)
+}
+
+/// Decodes CDR bytes with their 4-byte encapsulation header (little or big endian), as a
+/// bag holds them.
+pub fn from_cdr_bytes<M: RosMessage>(data: &[u8]) -> Result<M, String> {
+    use ros2_client::dds::rustdds::RepresentationIdentifier as R;
+    let rep = match data.get(..2) {
+        Some([0, 1]) => R::CDR_LE,
+        Some([0, 0]) => R::CDR_BE,
+        Some(h) => return Err(format!("unsupported CDR encapsulation {h:02x?}")),
+        None => return Err(format!("{} bytes: no CDR header", data.len())),
+    };
+    serialization::deserialize_from_cdr_with_rep_id::<M>(&data[4.min(data.len())..], rep)
+        .map(|(m, _)| m)
+        .map_err(|e| e.to_string())
+}
+
+/// A parameter value as `custom_data` holds it: YAML text that
+/// [`ParamValue::from_arg`] reads back (so `replay` restores the node's parameters).
+pub fn param_text(v: &ParamValue) -> String {
+    match v {
+        ParamValue::Bool(b) => b.to_string(),
+        ParamValue::Integer(i) => i.to_string(),
+        ParamValue::Double(d) => format!("{d:?}"),
+        ParamValue::String(s) => format!("'{}'", s.replace('\'', "''")),
+        ParamValue::DoubleArray(a) => format!(
+            "[{}]",
+            a.iter().map(|d| format!("{d:?}")).collect::<Vec<_>>().join(", ")
+        ),
+    }
 }
 
 fn now_ns() -> u64 {
@@ -84,11 +115,21 @@ impl NodeLog {
     /// Logs one message on a declared topic; false if it was not logged (unknown topic,
     /// full queue).
     pub fn log<M: RosMessage>(&self, topic: &str, msg: &M) -> bool {
+        self.log_at(topic, msg, now_ns())
+    }
+
+    /// Logs one message with log time `t_ns` (ns since the epoch): the node's clock for
+    /// the simulated runs of `reflex-nav bags`, whose time is simulated.
+    pub fn log_at<M: RosMessage>(&self, topic: &str, msg: &M, t_ns: u64) -> bool {
         let (Some(handle), Ok(bytes)) = (self.topics.get(topic), cdr_bytes(msg)) else {
             return false;
         };
-        let t = now_ns();
-        self.bag.write(handle, t, t, bytes)
+        self.bag.write(handle, t_ns, t_ns, bytes)
+    }
+
+    /// Messages dropped so far (full queue or failed disk).
+    pub fn dropped(&self) -> u64 {
+        self.bag.stats().dropped()
     }
 
     /// Finishes the bag; returns a one-line summary.

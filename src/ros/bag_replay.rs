@@ -1,0 +1,518 @@
+//! Offline replay (`reflex-nav replay BAG --out DIR`): the recorded goal, pose, odometry,
+//! obstacle and plan messages go through [`NodeLogic`] in log-time order at full speed,
+//! without DDS. Time is the recorded log time, so a replay is deterministic. The output bag
+//! holds the inputs, the new `step`/`cmd_vel`/learning events, and the recorded outputs
+//! under `/recorded/...`; the report says how the run went and how far the new step
+//! commands are from the recorded ones.
+
+use super::messages::{
+    CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
+    StepCommand, Twist, TwistStamped,
+};
+use super::node_log::{cdr_bytes, from_cdr_bytes};
+use super::node_logic::{NodeLogic, Output};
+use super::params::{NodeParams, ParamValue};
+use super::schema::ros2msg_schema;
+use crate::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
+use crate::geometry::{Circle, Point, Room};
+use crate::reinforcement::step_clearance;
+use serde::Serialize;
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+
+/// What a recorded topic is to the node, from its last name component and type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Role {
+    Goal,
+    Pose,
+    Odom,
+    Obstacles,
+    Plan,
+    Step,
+    CmdVel,
+    LearningEvents,
+}
+
+impl Role {
+    /// The role of `topic` with type `type_name`, if the node reads or writes it.
+    pub fn of(topic: &str, type_name: &str) -> Option<Role> {
+        let last = topic.rsplit('/').next().unwrap_or(topic);
+        let t = type_name.replace("/msg/", "/");
+        Some(match (last, t.as_str()) {
+            ("goal_pose", "geometry_msgs/PoseStamped") => Role::Goal,
+            ("pose", "geometry_msgs/PoseStamped") => Role::Pose,
+            ("odom", "nav_msgs/Odometry") => Role::Odom,
+            ("obstacles", "reflex_nav_msgs/CircleObstacleArray") => Role::Obstacles,
+            ("plan", "nav_msgs/Path") => Role::Plan,
+            ("step", "reflex_nav_msgs/StepCommand") => Role::Step,
+            ("cmd_vel", "geometry_msgs/Twist" | "geometry_msgs/TwistStamped") => Role::CmdVel,
+            ("learning_events", "reflex_nav_msgs/LearningEvent") => Role::LearningEvents,
+            _ => return None,
+        })
+    }
+
+    pub fn is_input(self) -> bool {
+        matches!(
+            self,
+            Role::Goal | Role::Pose | Role::Odom | Role::Obstacles | Role::Plan
+        )
+    }
+}
+
+/// The node's control loop without DDS: inputs at given times (ns since the epoch), the
+/// watchdog emulated at `control_rate_hz` from the first input on (as `ros::dds` ticks on
+/// its timer), a tick after every pose. Shared by the simulated recordings and the replay,
+/// so both step the logic at the same instants; times are integers so that a recording's
+/// clock and its log times are the same numbers.
+pub struct NodeDriver {
+    pub logic: NodeLogic,
+    period_ns: u64,
+    next_watchdog: Option<u64>,
+}
+
+/// Seconds for the logic from a log time (ns since the epoch).
+pub fn secs(t_ns: u64) -> f64 {
+    t_ns as f64 * 1e-9
+}
+
+impl NodeDriver {
+    pub fn new(logic: NodeLogic) -> NodeDriver {
+        let period_ns = (1e9 / logic.params().control_rate_hz).round().max(1.0) as u64;
+        NodeDriver {
+            logic,
+            period_ns,
+            next_watchdog: None,
+        }
+    }
+
+    /// Watchdog ticks due before `t_ns`.
+    pub fn advance(&mut self, t_ns: u64) -> Vec<(u64, Output)> {
+        let mut out = Vec::new();
+        let next = self.next_watchdog.get_or_insert(t_ns + self.period_ns);
+        while *next < t_ns {
+            let at = *next;
+            *next += self.period_ns;
+            if let Some(o) = self.logic.tick(secs(at)) {
+                out.push((at, o));
+            }
+        }
+        out
+    }
+
+    /// One input message of `role` (CDR bytes) at `t_ns`; returns whether it was accepted
+    /// (a rejection is counted by the logic) and the output it causes.
+    pub fn input(&mut self, role: Role, data: &[u8], t_ns: u64) -> (bool, Option<Output>) {
+        fn dec<M: RosMessage>(d: &[u8]) -> Result<M, String> {
+            from_cdr_bytes::<M>(d)
+        }
+        let t = secs(t_ns);
+        let l = &mut self.logic;
+        let (name, r): (&'static str, Result<Result<(), _>, String>) = match role {
+            Role::Goal => ("goal_pose", dec::<PoseStamped>(data).map(|m| l.on_goal(&m, t))),
+            Role::Pose => ("pose", dec::<PoseStamped>(data).map(|m| l.on_pose(&m, t))),
+            Role::Odom => ("odom", dec::<Odometry>(data).map(|m| l.on_odom(&m, t))),
+            Role::Obstacles => (
+                "obstacles",
+                dec::<CircleObstacleArray>(data).map(|m| l.on_obstacles(&m, t)),
+            ),
+            Role::Plan => ("plan", dec::<PathMsg>(data).map(|m| l.on_plan(&m, t))),
+            _ => return (false, None),
+        };
+        let accepted = match r {
+            Ok(Ok(())) => true,
+            Ok(Err(_)) => false,
+            Err(e) => {
+                l.on_unreadable(name, e, t);
+                false
+            }
+        };
+        let tick = accepted && matches!(role, Role::Pose | Role::Odom);
+        (accepted, if tick { l.tick(t) } else { None })
+    }
+}
+
+/// Why a replay could not run at all (a damaged bag is not one: its readable part is
+/// replayed and the report says so).
+#[derive(Debug, thiserror::Error)]
+pub enum ReplayError {
+    #[error(transparent)]
+    Open(#[from] crate::bag::OpenError),
+    #[error("{0}: the bag has no goal_pose or plan message, nothing to replay")]
+    NoGoal(String),
+    #[error("output bag: {0}")]
+    Create(#[from] crate::bag::BagCreateError),
+    #[error("output bag: {0}")]
+    Topic(#[from] crate::bag::AddTopicError),
+    #[error("output bag: {0}")]
+    Write(#[from] crate::bag::BagWriteError),
+    #[error("schema: {0}")]
+    Schema(#[from] super::schema::SchemaError),
+    #[error("recorded parameter {name} = {value}: {reason}")]
+    Param {
+        name: String,
+        value: String,
+        reason: String,
+    },
+}
+
+/// How far the new step commands are from the recorded ones. Steps are paired by their
+/// header stamp (the pose they answer) and order among equal stamps.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Divergence {
+    pub recorded: usize,
+    pub new: usize,
+    pub paired: usize,
+    /// Pairs whose CDR bytes are equal.
+    pub identical: usize,
+    /// max and mean |Δtarget| over the pairs (m).
+    pub max_target_delta_m: f64,
+    pub mean_target_delta_m: f64,
+    /// Pairs with a different mode.
+    pub mode_changes: usize,
+}
+
+/// The replay's report (`--json` prints it).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct ReplayReport {
+    pub bag: String,
+    pub out: String,
+    /// goal reached, collision, stuck, stopped, or ended before the goal.
+    pub outcome: String,
+    /// The bag was damaged: only what precedes the damage was replayed.
+    pub partial: bool,
+    pub damage: Vec<String>,
+    pub messages_read: usize,
+    pub inputs: usize,
+    pub inputs_rejected: usize,
+    /// Topics the node neither reads nor writes, copied to the output bag as they are.
+    pub other_topics: Vec<String>,
+    /// Over the recorded poses (m).
+    pub path_length_m: f64,
+    pub min_clearance_m: f64,
+    pub collisions: usize,
+    pub final_distance_to_goal_m: f64,
+    pub steps: Divergence,
+    pub learning_events_recorded: usize,
+    pub learning_events_new: usize,
+    pub learning_events_identical: usize,
+}
+
+/// The node's parameters as recorded in `custom_data` (`reflex_nav.<name>`), over `base`.
+/// `log_path` is not restored (the replay writes its own bag).
+pub fn recorded_params(
+    custom: &BTreeMap<String, String>,
+    mut base: NodeParams,
+) -> Result<NodeParams, ReplayError> {
+    for (k, v) in custom {
+        let Some(name) = k.strip_prefix("reflex_nav.") else {
+            continue;
+        };
+        if super::params::spec(name).is_none() || name == "log_path" {
+            continue;
+        }
+        let err = |reason: String| ReplayError::Param {
+            name: name.into(),
+            value: v.clone(),
+            reason,
+        };
+        let value = ParamValue::from_arg(v).map_err(err)?;
+        base.set(name, &value, false)
+            .map_err(|e| err(e.to_string()))?;
+    }
+    base.log_path = None;
+    Ok(base)
+}
+
+fn spec_for<M: RosMessage>(topic: &str, qos: QosProfile) -> Result<TopicSpec, ReplayError> {
+    Ok(TopicSpec {
+        topic: topic.into(),
+        type_name: M::type_name(),
+        schema_text: ros2msg_schema(&M::type_name())?,
+        offered_qos: vec![qos],
+    })
+}
+
+/// Clearance of the robot moving `from` → `to` (m) from obstacles and walls; `None` is a
+/// collision.
+fn clearance(from: Point, to: Point, obstacles: &[Circle], room: &Room) -> Option<f64> {
+    step_clearance(from, to, obstacles, room)
+}
+
+/// Replays `bag` through a node with `params` and `model`, writing the output bag `out`.
+pub fn replay(
+    bag: &Path,
+    out: &Path,
+    params: NodeParams,
+    model: crate::model::Model,
+) -> Result<ReplayReport, ReplayError> {
+    let reader = BagReader::open(bag)?;
+    let mut read = reader.read_all();
+    read.sort_by_log_time();
+    let mut report = ReplayReport {
+        bag: bag.display().to_string(),
+        out: out.display().to_string(),
+        partial: read.is_partial(),
+        damage: read.damage.iter().map(|d| d.to_string()).collect(),
+        messages_read: read.messages.len(),
+        min_clearance_m: f64::INFINITY,
+        ..Default::default()
+    };
+    let roles: Vec<Option<Role>> = read
+        .messages
+        .iter()
+        .map(|m| Role::of(&m.topic.topic, &m.topic.type_name))
+        .collect();
+    if !roles
+        .iter()
+        .any(|r| matches!(r, Some(Role::Goal | Role::Plan)))
+    {
+        return Err(ReplayError::NoGoal(bag.display().to_string()));
+    }
+    // Output topic names: the recorded ones if present, else the node's defaults.
+    let mut name_of = HashMap::new();
+    for t in &read.topics {
+        if let Some(r) = Role::of(&t.topic, &t.type_name) {
+            name_of.entry(r).or_insert_with(|| t.topic.clone());
+        }
+    }
+    let step_topic = name_of
+        .get(&Role::Step)
+        .cloned()
+        .unwrap_or_else(|| "/step".into());
+    let cmd_topic = name_of
+        .get(&Role::CmdVel)
+        .cloned()
+        .unwrap_or_else(|| "/cmd_vel".into());
+    let ev_topic = name_of
+        .get(&Role::LearningEvents)
+        .cloned()
+        .unwrap_or_else(|| "/reflex_nav/learning_events".into());
+
+    let mut w = BagDirWriter::create(out, BagWriterOptions::default())?;
+    w.set_custom_data("reflex_nav.replay_of", &bag.display().to_string());
+    // Inputs and other topics: as recorded; recorded outputs under /recorded.
+    let mut index = HashMap::new();
+    for t in &read.topics {
+        let role = Role::of(&t.topic, &t.type_name);
+        let topic = match role {
+            Some(r) if !r.is_input() => format!("/recorded{}", t.topic),
+            _ => t.topic.clone(),
+        };
+        if role.is_none() {
+            report.other_topics.push(t.topic.clone());
+        }
+        if index.contains_key(&(t.topic.clone(), t.type_name.clone())) {
+            continue;
+        }
+        let i = w.add_topic(TopicSpec {
+            topic,
+            type_name: t.type_name.clone(),
+            schema_text: t.schema_text.clone(),
+            offered_qos: t.offered_qos.clone(),
+        })?;
+        index.insert((t.topic.clone(), t.type_name.clone()), i);
+    }
+    let stamped = params.cmd_vel_stamped;
+    let base_frame = params.base_frame_id.clone();
+    let step_i = w.add_topic(spec_for::<StepCommand>(&step_topic, QosProfile::reliable(10))?)?;
+    let cmd_i = if stamped {
+        w.add_topic(spec_for::<TwistStamped>(&cmd_topic, QosProfile::reliable(10))?)?
+    } else {
+        w.add_topic(spec_for::<Twist>(&cmd_topic, QosProfile::reliable(10))?)?
+    };
+    let ev_i = w.add_topic(spec_for::<LearningEvent>(&ev_topic, QosProfile::reliable(10))?)?;
+
+    let frame = params.frame_id.clone();
+    let room = params.room;
+    let mut driver = NodeDriver::new(NodeLogic::new(params, model));
+    let mut recorded_steps: Vec<(StepCommand, Vec<u8>)> = Vec::new();
+    let mut new_steps: Vec<(StepCommand, Vec<u8>)> = Vec::new();
+    let mut recorded_events: Vec<Vec<u8>> = Vec::new();
+    let mut new_events: Vec<Vec<u8>> = Vec::new();
+    let mut last_pose: Option<Point> = None;
+    let mut obstacles: Vec<Circle> = Vec::new();
+    let mut goal: Option<Point> = None;
+    let mut outcome_flags = (false, false, false); // goal reached, stuck, stopped last
+
+    let emit = |w: &mut BagDirWriter,
+                    new_steps: &mut Vec<(StepCommand, Vec<u8>)>,
+                    new_events: &mut Vec<Vec<u8>>,
+                    tn: u64,
+                    o: Output|
+     -> Result<(), ReplayError> {
+        let cmd = if stamped {
+            cdr_bytes(&TwistStamped {
+                header: super::messages::Header {
+                    stamp: o.step.header.stamp,
+                    frame_id: base_frame.clone(),
+                },
+                twist: o.twist,
+            })
+        } else {
+            cdr_bytes(&o.twist)
+        };
+        if let Ok(b) = cmd {
+            w.write(cmd_i, tn, tn, &b)?;
+        }
+        if let Ok(b) = cdr_bytes(&o.step) {
+            w.write(step_i, tn, tn, &b)?;
+            new_steps.push((o.step.clone(), b));
+        }
+        if let Some(ev) = &o.learning
+            && let Ok(b) = cdr_bytes(ev)
+        {
+            w.write(ev_i, tn, tn, &b)?;
+            new_events.push(b);
+        }
+        Ok(())
+    };
+
+    for (m, role) in read.messages.iter().zip(&roles) {
+        let t = m.log_time;
+        if let Some(&i) = index.get(&(m.topic.topic.clone(), m.topic.type_name.clone())) {
+            w.write(i, m.log_time, m.publish_time, &m.data)?;
+        }
+        let Some(role) = *role else { continue };
+        match role {
+            Role::Step => {
+                if let Ok(s) = from_cdr_bytes::<StepCommand>(&m.data) {
+                    recorded_steps.push((s, m.data.clone()));
+                }
+                continue;
+            }
+            Role::LearningEvents => {
+                recorded_events.push(m.data.clone());
+                continue;
+            }
+            Role::CmdVel => continue,
+            _ => {}
+        }
+        for (at, o) in driver.advance(t) {
+            emit(&mut w, &mut new_steps, &mut new_events, at, o)?;
+        }
+        report.inputs += 1;
+        let (accepted, out) = driver.input(role, &m.data, t);
+        if !accepted {
+            report.inputs_rejected += 1;
+            continue;
+        }
+        // The run as the recorded inputs show it (metres, node frame).
+        match role {
+            Role::Goal => {
+                if let Ok(g) = from_cdr_bytes::<PoseStamped>(&m.data) {
+                    goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
+                }
+            }
+            Role::Plan => {
+                if let Ok(p) = from_cdr_bytes::<PathMsg>(&m.data)
+                    && let Some(g) = p.poses.last()
+                {
+                    goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
+                }
+            }
+            Role::Obstacles => {
+                if let Ok(o) = from_cdr_bytes::<CircleObstacleArray>(&m.data) {
+                    obstacles = super::adapters::obstacles(&o, &frame, 1.0).unwrap_or_default();
+                }
+            }
+            Role::Pose | Role::Odom => {
+                let p = if role == Role::Pose {
+                    from_cdr_bytes::<PoseStamped>(&m.data).map(|p| p.pose.position)
+                } else {
+                    from_cdr_bytes::<Odometry>(&m.data).map(|o| o.pose.pose.position)
+                };
+                if let Ok(p) = p {
+                    let p = Point::new(p.x, p.y);
+                    let from = last_pose.unwrap_or(p);
+                    report.path_length_m += (p - from).norm();
+                    match clearance(from, p, &obstacles, &room) {
+                        Some(c) => report.min_clearance_m = report.min_clearance_m.min(c),
+                        None => {
+                            report.collisions += 1;
+                            report.min_clearance_m = 0.0;
+                        }
+                    }
+                    last_pose = Some(p);
+                }
+            }
+            _ => {}
+        }
+        if let Some(o) = out {
+            outcome_flags = (
+                outcome_flags.0 || o.step.mode == StepCommand::MODE_GOAL_REACHED,
+                o.step.mode == StepCommand::MODE_STUCK,
+                o.step.mode == StepCommand::MODE_STOPPED,
+            );
+            emit(&mut w, &mut new_steps, &mut new_events, t, o)?;
+        }
+    }
+    w.close()?;
+
+    report.final_distance_to_goal_m = match (last_pose, goal) {
+        (Some(p), Some(g)) => (g - p).norm(),
+        _ => f64::NAN,
+    };
+    report.outcome = if outcome_flags.0 {
+        "goal reached"
+    } else if report.collisions > 0 {
+        "collision"
+    } else if outcome_flags.1 {
+        "stuck"
+    } else if outcome_flags.2 {
+        "stopped"
+    } else {
+        "ended before the goal"
+    }
+    .into();
+    report.steps = divergence(&recorded_steps, &new_steps);
+    report.learning_events_recorded = recorded_events.len();
+    report.learning_events_new = new_events.len();
+    report.learning_events_identical = recorded_events
+        .iter()
+        .zip(&new_events)
+        .filter(|(a, b)| a == b)
+        .count();
+    Ok(report)
+}
+
+/// Pairs recorded and new steps by (stamp, occurrence) and compares them.
+pub fn divergence(
+    recorded: &[(StepCommand, Vec<u8>)],
+    new: &[(StepCommand, Vec<u8>)],
+) -> Divergence {
+    let key = |s: &StepCommand| (s.header.stamp.sec, s.header.stamp.nanosec);
+    let mut by_key: HashMap<(i32, u32), Vec<usize>> = HashMap::new();
+    for (i, (s, _)) in new.iter().enumerate() {
+        by_key.entry(key(s)).or_default().push(i);
+    }
+    let mut used: HashMap<(i32, u32), usize> = HashMap::new();
+    let mut d = Divergence {
+        recorded: recorded.len(),
+        new: new.len(),
+        ..Default::default()
+    };
+    let mut sum = 0.0;
+    for (s, bytes) in recorded {
+        let k = key(s);
+        let n = used.entry(k).or_default();
+        let Some(&j) = by_key.get(&k).and_then(|v| v.get(*n)) else {
+            continue;
+        };
+        *n += 1;
+        let (ns_, nb) = &new[j];
+        d.paired += 1;
+        if nb == bytes {
+            d.identical += 1;
+        }
+        if ns_.mode != s.mode {
+            d.mode_changes += 1;
+        }
+        let dt = Point::new(ns_.target.x - s.target.x, ns_.target.y - s.target.y).norm();
+        d.max_target_delta_m = d.max_target_delta_m.max(dt);
+        sum += dt;
+    }
+    if d.paired > 0 {
+        d.mean_target_delta_m = sum / d.paired as f64;
+    }
+    d
+}
