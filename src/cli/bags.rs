@@ -41,9 +41,21 @@ pub fn samples(root: &Path) -> Result<Vec<(String, SimRun, bool)>> {
         ("paper_from_3_3".into(), run(&paper, 3.0, 3.0, false), false),
         ("paper_from_1_9".into(), run(&paper, 1.0, 9.0, false), false),
         ("paper_from_9_1".into(), run(&paper, 9.0, 1.0, false), false),
-        ("dynamic_from_1_2".into(), run(&dynamic, 1.0, 2.0, false), false),
-        ("maze_subgoals_from_1_5_5".into(), run(&maze, 1.5, 5.0, true), false),
-        ("paper_learning_from_4_5_4_5".into(), run(&paper, 4.5, 4.5, false), true),
+        (
+            "dynamic_from_1_2".into(),
+            run(&dynamic, 1.0, 2.0, false),
+            false,
+        ),
+        (
+            "maze_subgoals_from_1_5_5".into(),
+            run(&maze, 1.5, 5.0, true),
+            false,
+        ),
+        (
+            "paper_learning_from_4_5_4_5".into(),
+            run(&paper, 4.5, 4.5, false),
+            true,
+        ),
     ])
 }
 

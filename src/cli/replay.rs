@@ -59,7 +59,10 @@ fn print_report(r: &ReplayReport, json: bool) -> Result<()> {
     if r.partial {
         eprintln!("warning: the bag is damaged; only its readable part was replayed");
     }
-    println!("replayed {} ({} messages) into {}", r.bag, r.messages_read, r.out);
+    println!(
+        "replayed {} ({} messages) into {}",
+        r.bag, r.messages_read, r.out
+    );
     println!(
         "outcome: {}{}",
         r.outcome,

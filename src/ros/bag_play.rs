@@ -207,7 +207,8 @@ pub fn play(
                 if let (Some(w), Some(p)) = (&clock, clock_period)
                     && now >= next_clock
                 {
-                    let bag_ns = t0 + (now.duration_since(start).as_secs_f64() * opts.rate * 1e9) as u64;
+                    let bag_ns =
+                        t0 + (now.duration_since(start).as_secs_f64() * opts.rate * 1e9) as u64;
                     let mut bytes = ((bag_ns / 1_000_000_000) as i32).to_le_bytes().to_vec();
                     bytes.extend_from_slice(&((bag_ns % 1_000_000_000) as u32).to_le_bytes());
                     if w.write(

@@ -108,7 +108,10 @@ impl NodeDriver {
         let t = secs(t_ns);
         let l = &mut self.logic;
         let (name, r): (&'static str, Result<Result<(), _>, String>) = match role {
-            Role::Goal => ("goal_pose", dec::<PoseStamped>(data).map(|m| l.on_goal(&m, t))),
+            Role::Goal => (
+                "goal_pose",
+                dec::<PoseStamped>(data).map(|m| l.on_goal(&m, t)),
+            ),
             Role::Pose => ("pose", dec::<PoseStamped>(data).map(|m| l.on_pose(&m, t))),
             Role::Odom => ("odom", dec::<Odometry>(data).map(|m| l.on_odom(&m, t))),
             Role::Obstacles => (
@@ -314,13 +317,22 @@ pub fn replay(
     }
     let stamped = params.cmd_vel_stamped;
     let base_frame = params.base_frame_id.clone();
-    let step_i = w.add_topic(spec_for::<StepCommand>(&step_topic, QosProfile::reliable(10))?)?;
+    let step_i = w.add_topic(spec_for::<StepCommand>(
+        &step_topic,
+        QosProfile::reliable(10),
+    )?)?;
     let cmd_i = if stamped {
-        w.add_topic(spec_for::<TwistStamped>(&cmd_topic, QosProfile::reliable(10))?)?
+        w.add_topic(spec_for::<TwistStamped>(
+            &cmd_topic,
+            QosProfile::reliable(10),
+        )?)?
     } else {
         w.add_topic(spec_for::<Twist>(&cmd_topic, QosProfile::reliable(10))?)?
     };
-    let ev_i = w.add_topic(spec_for::<LearningEvent>(&ev_topic, QosProfile::reliable(10))?)?;
+    let ev_i = w.add_topic(spec_for::<LearningEvent>(
+        &ev_topic,
+        QosProfile::reliable(10),
+    )?)?;
 
     let frame = params.frame_id.clone();
     let room = params.room;
@@ -335,10 +347,10 @@ pub fn replay(
     let mut outcome_flags = (false, false, false); // goal reached, stuck, stopped last
 
     let emit = |w: &mut BagDirWriter,
-                    new_steps: &mut Vec<(StepCommand, Vec<u8>)>,
-                    new_events: &mut Vec<Vec<u8>>,
-                    tn: u64,
-                    o: Output|
+                new_steps: &mut Vec<(StepCommand, Vec<u8>)>,
+                new_events: &mut Vec<Vec<u8>>,
+                tn: u64,
+                o: Output|
      -> Result<(), ReplayError> {
         let cmd = if stamped {
             cdr_bytes(&TwistStamped {

@@ -61,7 +61,10 @@ pub fn param_text(v: &ParamValue) -> String {
         ParamValue::String(s) => format!("'{}'", s.replace('\'', "''")),
         ParamValue::DoubleArray(a) => format!(
             "[{}]",
-            a.iter().map(|d| format!("{d:?}")).collect::<Vec<_>>().join(", ")
+            a.iter()
+                .map(|d| format!("{d:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     }
 }

@@ -11,6 +11,8 @@ Usage:
   bag_peer.py read-mcap FILE [--linear]    (mcap + mcap_ros2 decoder; --linear for unfinished files)
   bag_peer.py write-rosbags DIR VERSION N [mcap|sqlite3]  (rosbag2 bag directory)
   bag_peer.py write-mcap FILE N [zstd|lz4|none]  (bare .mcap via mcap_ros2.writer)
+  bag_peer.py write-scene rosbags|mcap PATH N  (the node's inputs: /goal_pose, then N times
+      /obstacles and /pose at 10 Hz; rosbags: a rosbag2 directory, mcap: a bare .mcap)
 """
 
 import dataclasses
@@ -202,6 +204,89 @@ POSE_STAMPED_DEF = (
 )
 
 
+MSGS = Path(__file__).resolve().parent.parent.parent / "msgs" / "reflex_nav_msgs" / "msg"
+OBSTACLE_DEF = (
+    "std_msgs/Header header\nCircleObstacle[] obstacles\n"
+    + SEP + "MSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n"
+    + SEP + "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n"
+    + SEP + "MSG: reflex_nav_msgs/CircleObstacle\ngeometry_msgs/Point center\nfloat64 radius\n"
+    + "geometry_msgs/Vector3 velocity\n"
+    + SEP + "MSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n"
+    + SEP + "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"
+)
+
+
+def scene(n):
+    """(topic, type, log_time, plain value) of the scene's messages, in time order."""
+    t0 = 1_700_000_000_000_000_000
+    hdr = lambda t: {"stamp": {"sec": t // 1_000_000_000, "nanosec": t % 1_000_000_000}, "frame_id": "map"}
+    pose = lambda x, y: {"position": {"x": x, "y": y, "z": 0.0},
+                         "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}
+    out = [("/goal_pose", "geometry_msgs/msg/PoseStamped", t0, {"header": hdr(t0), "pose": pose(8.0, 8.0)})]
+    obstacles = [
+        {"center": {"x": cx, "y": cy, "z": 0.0}, "radius": 0.75, "velocity": {"x": 0.0, "y": 0.0, "z": 0.0}}
+        for cx, cy in [(3.0, 6.0), (6.0, 6.0), (6.0, 3.0)]
+    ]
+    for k in range(1, n + 1):
+        t = t0 + k * 100_000_000
+        out.append(("/obstacles", "reflex_nav_msgs/msg/CircleObstacleArray", t,
+                    {"header": hdr(t), "obstacles": obstacles}))
+        out.append(("/pose", "geometry_msgs/msg/PoseStamped", t,
+                    {"header": hdr(t), "pose": pose(1.0 + 0.25 * k, 2.0 + 0.125 * k)}))
+    return out
+
+
+def write_scene(kind, path, n):
+    msgs = scene(n)
+    out = {"messages": [{"topic": a, "type": b, "log_time": t, "value": plain(v)} for a, b, t, v in msgs]}
+    if kind == "rosbags":
+        from rosbags.rosbag2 import Writer
+        from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+        store = get_typestore(Stores.ROS2_HUMBLE)
+        types = {}
+        for name in ["CircleObstacle", "CircleObstacleArray"]:
+            types.update(get_types_from_msg((MSGS / f"{name}.msg").read_text(), f"reflex_nav_msgs/msg/{name}"))
+        store.register(types)
+        with Writer(Path(path), version=8) as writer:
+            conns = {}
+            for topic, typ, t, value in msgs:
+                if topic not in conns:
+                    conns[topic] = writer.add_connection(topic, typ, typestore=store)
+                writer.write(conns[topic], t, store.serialize_cdr(build_any(store, typ, value), typ))
+    else:
+        from mcap_ros2.writer import Writer
+
+        defs = {"geometry_msgs/msg/PoseStamped": POSE_STAMPED_DEF,
+                "reflex_nav_msgs/msg/CircleObstacleArray": OBSTACLE_DEF}
+        with open(path, "wb") as f:
+            writer = Writer(f)
+            schemas = {typ: writer.register_msgdef(typ, text) for typ, text in defs.items()}
+            for i, (topic, typ, t, value) in enumerate(msgs):
+                writer.write_message(topic, schemas[typ], value, log_time=t, publish_time=t, sequence=i)
+            writer.finish()
+    return out
+
+
+def build_any(store, typ, value):
+    """Like build, with sequences of messages too."""
+    cls = store.types[typ]
+    fields = {}
+    defs = dict(store.fielddefs[typ][1])
+    for f in dataclasses.fields(cls):
+        if f.name.startswith("_"):
+            continue
+        v = value[f.name]
+        d = defs[f.name]
+        if isinstance(v, dict):
+            v = build_any(store, d[1], v)
+        elif isinstance(v, list) and v and isinstance(v[0], dict):
+            sub = d[1][0][1]
+            v = [build_any(store, sub, x) for x in v]
+        fields[f.name] = v
+    return cls(**fields)
+
+
 def main(argv):
     cmd = argv[1]
     if cmd == "read-rosbags":
@@ -212,6 +297,8 @@ def main(argv):
         out = write_rosbags(argv[2], int(argv[3]), int(argv[4]), argv[5] if len(argv) > 5 else "mcap")
     elif cmd == "write-mcap":
         out = write_mcap(argv[2], int(argv[3]), argv[4] if len(argv) > 4 else "zstd")
+    elif cmd == "write-scene":
+        out = write_scene(argv[2], argv[3], int(argv[4]))
     else:
         raise SystemExit(f"unknown command {cmd}")
     json.dump(out, sys.stdout)

@@ -1,0 +1,413 @@
+//! `reflex-nav replay`: offline replay through the node's logic (deterministic, bit for bit),
+//! bags written by rosbags and mcap-ros2-support, damaged bags, the sample bags, and
+//! playback over DDS to a Cyclone DDS peer.
+
+mod common;
+
+use reflex_nav::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
+use reflex_nav::geometry::Point;
+use reflex_nav::model::Model;
+use reflex_nav::ros::bag_replay::{self, ReplayReport};
+use reflex_nav::ros::messages::{PoseStamped, StepCommand};
+use reflex_nav::ros::node_log::{cdr_bytes, from_cdr_bytes};
+use reflex_nav::ros::params::NodeParams;
+use reflex_nav::ros::schema::ros2msg_schema;
+use reflex_nav::ros::sim_recording::{self, SimRun};
+use reflex_nav::workspace::Workspace;
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn model() -> Model {
+    Model::load(&root().join("config/models/paper.yaml")).unwrap()
+}
+
+/// Replays `bag` with the parameters it recorded (as `reflex-nav replay` does).
+fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -> ReplayReport {
+    let reader = BagReader::open(bag).unwrap();
+    let custom = reader
+        .metadata()
+        .and_then(|m| m.custom_data.clone())
+        .unwrap_or_default();
+    let mut params = bag_replay::recorded_params(&custom, NodeParams::default()).unwrap();
+    edit(&mut params);
+    bag_replay::replay(bag, out, params, model()).unwrap()
+}
+
+/// The step commands in a bag on `topic`, as CDR bytes.
+fn steps_on(bag: &Path, topic: &str) -> Vec<Vec<u8>> {
+    let read = BagReader::open(bag).unwrap().read_all();
+    read.messages
+        .iter()
+        .filter(|m| m.topic.topic == topic)
+        .map(|m| m.data.clone())
+        .collect()
+}
+
+fn sample_bags() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("bags"))
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("metadata.yaml").exists())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_sample_bag_replays_to_its_recorded_steps_bit_for_bit() {
+    let bags = sample_bags();
+    assert!(bags.len() >= 7, "{bags:?}");
+    let tmp = tempfile::tempdir().unwrap();
+    for bag in bags {
+        let size: u64 = std::fs::read_dir(&bag)
+            .unwrap()
+            .map(|e| e.unwrap().metadata().unwrap().len())
+            .sum();
+        assert!(size < 2 * 1024 * 1024, "{}: {size} bytes", bag.display());
+        let out = tmp.path().join(bag.file_name().unwrap());
+        let r = replay_recorded(&bag, &out, |_| {});
+        let name = bag.display();
+        assert!(!r.partial, "{name}: {:?}", r.damage);
+        assert_eq!(r.outcome, "goal reached", "{name}");
+        assert_eq!(r.collisions, 0, "{name}");
+        assert_eq!(r.inputs_rejected, 0, "{name}");
+        assert!(r.steps.recorded >= 8, "{name}: {:?}", r.steps);
+        assert_eq!(r.steps.new, r.steps.recorded, "{name}");
+        assert_eq!(r.steps.identical, r.steps.recorded, "{name}: {:?}", r.steps);
+        assert_eq!(r.steps.max_target_delta_m, 0.0, "{name}");
+        assert_eq!(
+            r.learning_events_identical, r.learning_events_recorded,
+            "{name}"
+        );
+        // The output bag holds the new steps and the recorded ones, equal byte for byte.
+        assert_eq!(steps_on(&out, "/step"), steps_on(&out, "/recorded/step"));
+        assert_eq!(steps_on(&out, "/step"), steps_on(&bag, "/step"));
+        if name.to_string().contains("learning") {
+            assert!(r.learning_events_recorded >= 5, "{name}");
+        }
+        if name.to_string().contains("maze") {
+            let s: Vec<StepCommand> = steps_on(&bag, "/step")
+                .iter()
+                .map(|b| from_cdr_bytes(b).unwrap())
+                .collect();
+            assert!(s.iter().all(|s| s.subgoal_count > 5));
+            assert!(s.iter().any(|s| s.subgoal_index > 3), "subgoals followed");
+        }
+    }
+}
+
+#[test]
+fn a_recorded_learning_run_replays_identically_and_another_seed_diverges() {
+    let tmp = tempfile::tempdir().unwrap();
+    let bag = tmp.path().join("run");
+    let params = NodeParams {
+        control_rate_hz: 10.0,
+        learning: true,
+        seed: 7,
+        ..NodeParams::default()
+    };
+    let run = SimRun {
+        workspace: Workspace::paper(),
+        start: Point::new(4.5, 4.5),
+        use_planner: false,
+        max_steps: 300,
+    };
+    let s = sim_recording::record(&run, params, model(), &bag).unwrap();
+    assert_eq!(s.dropped, 0);
+    assert!(s.steps >= 5, "{s:?}");
+
+    let same = replay_recorded(&bag, &tmp.path().join("same"), |_| {});
+    assert_eq!(
+        same.steps.identical, same.steps.recorded,
+        "{:?}",
+        same.steps
+    );
+    assert!(same.learning_events_recorded >= 5);
+    assert_eq!(
+        same.learning_events_identical,
+        same.learning_events_recorded
+    );
+
+    // Another seed explores differently: the comparison sees it.
+    let other = replay_recorded(&bag, &tmp.path().join("other"), |p| p.seed = 8);
+    assert!(
+        other.steps.identical < other.steps.paired,
+        "{:?}",
+        other.steps
+    );
+    assert!(other.steps.max_target_delta_m > 1e-6);
+    assert!(other.learning_events_identical < other.learning_events_recorded);
+
+    // The replay's output bag decodes in rosbags, every topic.
+    let v = common::bag_peer(&["read-rosbags", tmp.path().join("same").to_str().unwrap()]);
+    let topics: Vec<String> = common::peer_messages(&v).into_iter().map(|m| m.0).collect();
+    for t in [
+        "/pose",
+        "/obstacles",
+        "/goal_pose",
+        "/step",
+        "/cmd_vel",
+        "/reflex_nav/learning_events",
+        "/recorded/step",
+    ] {
+        assert!(topics.iter().any(|x| x == t), "{t} missing");
+    }
+    assert_eq!(
+        topics.iter().filter(|t| *t == "/step").count(),
+        same.steps.new
+    );
+}
+
+/// The scene of `bag_peer.py write-scene`, written by our own writer.
+fn own_scene(dir: &Path, n: u64) {
+    let mut w = BagDirWriter::create(dir, BagWriterOptions::default()).unwrap();
+    let spec = |topic: &str, ty: &str| TopicSpec {
+        topic: topic.into(),
+        type_name: ty.into(),
+        schema_text: ros2msg_schema(ty).unwrap(),
+        offered_qos: vec![QosProfile::reliable(10)],
+    };
+    let g = w
+        .add_topic(spec("/goal_pose", "geometry_msgs/msg/PoseStamped"))
+        .unwrap();
+    let o = w
+        .add_topic(spec(
+            "/obstacles",
+            "reflex_nav_msgs/msg/CircleObstacleArray",
+        ))
+        .unwrap();
+    let p = w
+        .add_topic(spec("/pose", "geometry_msgs/msg/PoseStamped"))
+        .unwrap();
+    use reflex_nav::ros::messages as m;
+    let t0: u64 = 1_700_000_000_000_000_000;
+    let hdr = |t: u64| m::Header {
+        stamp: m::Time {
+            sec: (t / 1_000_000_000) as i32,
+            nanosec: (t % 1_000_000_000) as u32,
+        },
+        frame_id: "map".into(),
+    };
+    let pose = |t: u64, x: f64, y: f64| {
+        let mut ps = PoseStamped {
+            header: hdr(t),
+            ..Default::default()
+        };
+        ps.pose.position.x = x;
+        ps.pose.position.y = y;
+        ps
+    };
+    w.write(g, t0, t0, &cdr_bytes(&pose(t0, 8.0, 8.0)).unwrap())
+        .unwrap();
+    for k in 1..=n {
+        let t = t0 + k * 100_000_000;
+        let obs = m::CircleObstacleArray {
+            header: hdr(t),
+            obstacles: [(3.0, 6.0), (6.0, 6.0), (6.0, 3.0)]
+                .iter()
+                .map(|&(x, y)| m::CircleObstacle {
+                    center: m::Point { x, y, z: 0.0 },
+                    radius: 0.75,
+                    velocity: m::Vector3::default(),
+                })
+                .collect(),
+        };
+        w.write(o, t, t, &cdr_bytes(&obs).unwrap()).unwrap();
+        let ps = pose(t, 1.0 + 0.25 * k as f64, 2.0 + 0.125 * k as f64);
+        w.write(p, t, t, &cdr_bytes(&ps).unwrap()).unwrap();
+    }
+    w.close().unwrap();
+}
+
+#[test]
+fn bags_written_by_rosbags_and_mcap_ros2_replay_like_our_own() {
+    let tmp = tempfile::tempdir().unwrap();
+    let ours = tmp.path().join("ours");
+    own_scene(&ours, 6);
+    let rosbags = tmp.path().join("rosbags");
+    let mcap = tmp.path().join("scene.mcap");
+    for (kind, path) in [("rosbags", &rosbags), ("mcap", &mcap)] {
+        let v = common::bag_peer(&["write-scene", kind, path.to_str().unwrap(), "6"]);
+        assert_eq!(common::peer_messages(&v).len(), 13);
+    }
+    let params = NodeParams::default();
+    let run = |bag: &Path, name: &str| {
+        let out = tmp.path().join(name);
+        let r = bag_replay::replay(bag, &out, params.clone(), model()).unwrap();
+        (r, steps_on(&out, "/step"))
+    };
+    let (r_ours, s_ours) = run(&ours, "out_ours");
+    assert_eq!(r_ours.inputs, 13);
+    assert_eq!(r_ours.inputs_rejected, 0);
+    let moving: Vec<StepCommand> = s_ours
+        .iter()
+        .map(|b| from_cdr_bytes::<StepCommand>(b).unwrap())
+        .filter(|s| s.mode == StepCommand::MODE_DETERMINISTIC)
+        .collect();
+    assert_eq!(moving.len(), 6, "one step per pose");
+    assert!(moving.iter().all(|s| s.target.x > s.subgoal.x - 8.0));
+    for (bag, name) in [(&rosbags, "out_rosbags"), (&mcap, "out_mcap")] {
+        let (r, s) = run(bag, name);
+        assert!(!r.partial, "{name}: {:?}", r.damage);
+        assert_eq!(r.inputs, 13, "{name}");
+        assert_eq!(r.inputs_rejected, 0, "{name}");
+        assert_eq!(s, s_ours, "{name}: step commands differ from our own bag's");
+        assert_eq!(r.path_length_m, r_ours.path_length_m);
+    }
+}
+
+#[test]
+fn a_truncated_bag_replays_its_readable_part_and_says_where() {
+    let tmp = tempfile::tempdir().unwrap();
+    let src = root().join("bags/maze_subgoals_from_1_5_5");
+    let bag = tmp.path().join("cut");
+    std::fs::create_dir(&bag).unwrap();
+    for e in std::fs::read_dir(&src).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, bag.join(p.file_name().unwrap())).unwrap();
+    }
+    let full = replay_recorded(&bag, &tmp.path().join("full"), |_| {});
+    // Small chunks: rewrite the bag with a chunk per few messages, then cut it.
+    let small = tmp.path().join("small");
+    {
+        let read = BagReader::open(&bag).unwrap().read_all();
+        let options = BagWriterOptions {
+            chunk_bytes: 2_000,
+            custom_data: BagReader::open(&bag)
+                .unwrap()
+                .metadata()
+                .unwrap()
+                .custom_data
+                .clone()
+                .unwrap(),
+            ..Default::default()
+        };
+        let mut w = BagDirWriter::create(&small, options).unwrap();
+        let mut idx = std::collections::HashMap::new();
+        for t in &read.topics {
+            let i = w
+                .add_topic(TopicSpec {
+                    topic: t.topic.clone(),
+                    type_name: t.type_name.clone(),
+                    schema_text: t.schema_text.clone(),
+                    offered_qos: t.offered_qos.clone(),
+                })
+                .unwrap();
+            idx.insert(t.topic.clone(), i);
+        }
+        for m in &read.messages {
+            w.write(idx[&m.topic.topic], m.log_time, m.publish_time, &m.data)
+                .unwrap();
+        }
+        w.close().unwrap();
+    }
+    let file = small.join("small_0.mcap");
+    let len = std::fs::metadata(&file).unwrap().len();
+    let f = std::fs::OpenOptions::new().write(true).open(&file).unwrap();
+    f.set_len(len * 3 / 10).unwrap();
+    drop(f);
+
+    let r = replay_recorded(&small, &tmp.path().join("out"), |_| {});
+    assert!(r.partial);
+    assert_eq!(r.damage.len(), 1, "{:?}", r.damage);
+    let d = &r.damage[0];
+    assert!(d.contains("small_0.mcap") && d.contains("byte "), "{d}");
+    assert!(
+        r.messages_read > 10 && r.messages_read < full.messages_read,
+        "{} of {}",
+        r.messages_read,
+        full.messages_read
+    );
+    assert!(r.steps.recorded > 3 && r.steps.recorded < full.steps.recorded);
+    assert_eq!(r.steps.identical, r.steps.recorded, "what was read replays");
+
+    // The command line says so too.
+    let out = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .arg("replay")
+        .arg(&small)
+        .arg("--out")
+        .arg(tmp.path().join("cli_out"))
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stderr.contains("small_0.mcap: byte "), "{stderr}");
+    assert!(stdout.contains("(partial bag)"), "{stdout}");
+}
+
+#[test]
+fn publish_plays_the_bag_to_a_cyclone_dds_peer() {
+    let bag = root().join("bags/paper_from_1_2");
+    let read = BagReader::open(&bag).unwrap().read_all();
+    let poses: Vec<PoseStamped> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/pose")
+        .map(|m| from_cdr_bytes(&m.data).unwrap())
+        .collect();
+    let steps = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/step")
+        .count();
+    let domain = "72";
+    let mut peer = Command::new(common::pyenv::python())
+        .arg(root().join("tests/py/play_peer.py"))
+        .args([domain, "--count", &(poses.len() + steps).to_string()])
+        .args(["--timeout", "60"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(peer.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    assert_eq!(line.trim(), "ready", "peer did not start: {line}");
+    let play = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .env("ROS_DOMAIN_ID", domain)
+        .arg("replay")
+        .arg(&bag)
+        .args(["--publish", "--rate", "4", "--clock", "50", "--delay", "2"])
+        .args(["--topics", "/pose", "/step"])
+        .output()
+        .unwrap();
+    assert!(
+        play.status.success(),
+        "{}",
+        String::from_utf8_lossy(&play.stderr)
+    );
+    let out = peer.wait_with_output().unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let bits = |x: f64| format!("f64:{:016x}", x.to_bits());
+    let got = v["pose"].as_array().unwrap();
+    assert_eq!(got.len(), poses.len(), "{v}");
+    for (g, p) in got.iter().zip(&poses) {
+        assert_eq!(g["x"], bits(p.pose.position.x));
+        assert_eq!(g["y"], bits(p.pose.position.y));
+        assert_eq!(g["sec"], p.header.stamp.sec);
+    }
+    assert_eq!(v["step"].as_array().unwrap().len(), steps);
+    assert!(v["obstacles"].as_array().unwrap().is_empty(), "--topics");
+    let clock: Vec<u64> = v["clock"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_u64().unwrap())
+        .collect();
+    assert!(clock.len() >= 3, "{clock:?}");
+    assert!(clock.windows(2).all(|w| w[0] <= w[1]));
+    let first = read.messages.iter().map(|m| m.log_time).min().unwrap();
+    assert!(clock[0] >= first && clock[0] < first + 10_000_000_000);
+    let stdout = String::from_utf8_lossy(&play.stdout);
+    assert!(
+        stdout.contains(&format!("published {} messages", poses.len() + steps)),
+        "{stdout}"
+    );
+}
