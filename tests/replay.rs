@@ -411,3 +411,69 @@ fn publish_plays_the_bag_to_a_cyclone_dds_peer() {
         "{stdout}"
     );
 }
+
+#[test]
+fn the_node_binary_logs_with_dash_dash_log_and_its_bag_replays_to_the_same_steps() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("node_log");
+    let log = dir.path().join("node.log");
+    let f = std::fs::File::create(&log).unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .arg("node")
+        .arg("--log")
+        .arg(&bag)
+        .env("ROS_DOMAIN_ID", "73")
+        .env_remove("RMW_IMPLEMENTATION")
+        .stdin(Stdio::null())
+        .stdout(f.try_clone().unwrap())
+        .stderr(f)
+        .spawn()
+        .unwrap();
+    let mut node = common::node_proc::NodeProc {
+        child,
+        domain: 73,
+        log,
+    };
+    let out = node.peer("drive", &["--steps", "8"]);
+    assert_eq!(node.terminate(), Some(0), "{}", node.log_text());
+    assert!(node.log_text().contains("0 dropped"), "{}", node.log_text());
+    let sent = out["steps"].as_array().unwrap().len();
+    assert_eq!(sent, 8);
+
+    // SIGTERM finalised the bag: it reads whole, and its parameters come back.
+    let reader = BagReader::open(&bag).unwrap();
+    let custom = reader.metadata().unwrap().custom_data.clone().unwrap();
+    assert_eq!(
+        custom["reflex_nav.log_path"],
+        format!("'{}'", bag.display())
+    );
+    let params = bag_replay::recorded_params(&custom, NodeParams::default()).unwrap();
+    assert_eq!(
+        params.control_rate_hz,
+        NodeParams::default().control_rate_hz
+    );
+    assert!(!reader.read_all().is_partial());
+
+    let out_bag = dir.path().join("replayed");
+    let r = replay_recorded(&bag, &out_bag, |_| {});
+    assert!(!r.partial);
+    // Every deterministic step the node sent is reproduced bit for bit (holds and the
+    // shutdown messages depend on wall-clock timers and are not compared).
+    let new = steps_on(&out_bag, "/step");
+    let recorded: Vec<Vec<u8>> = steps_on(&bag, "/step")
+        .into_iter()
+        .filter(|b| {
+            from_cdr_bytes::<StepCommand>(b).unwrap().mode == StepCommand::MODE_DETERMINISTIC
+        })
+        .collect();
+    assert!(recorded.len() >= 10, "{}", recorded.len());
+    for s in &recorded {
+        assert!(
+            new.contains(s),
+            "a recorded step is not reproduced: {:?}",
+            from_cdr_bytes::<StepCommand>(s)
+        );
+    }
+    assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
+}
