@@ -53,10 +53,20 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 fn main() {
     let python = pyenv::python();
     let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/node_peer.py");
+    // NODE_LATENCY_LOG=1: the node logs everything to a bag meanwhile (`--log`), to compare.
+    let log_dir = tempfile::tempdir().expect("temp dir");
+    let log_args: Vec<String> = if std::env::var("NODE_LATENCY_LOG").is_ok_and(|v| v == "1") {
+        let d = log_dir.path().join("log");
+        eprintln!("logging to {}", d.display());
+        vec!["--log".into(), d.display().to_string()]
+    } else {
+        vec![]
+    };
     let mut node = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .arg("node")
+        .args(&log_args)
         .args([
-            "node",
             "--ros-args",
             "-p",
             "control_rate_hz:=1000.0",

@@ -477,3 +477,40 @@ fn the_node_binary_logs_with_dash_dash_log_and_its_bag_replays_to_the_same_steps
     }
     assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
 }
+
+#[test]
+fn parameters_recorded_at_start_come_back_in_replay() {
+    use reflex_nav::ros::node_log::param_text;
+    use reflex_nav::ros::params::{ParamValue, SPECS};
+    let mut p = NodeParams::default();
+    for (name, v) in [
+        ("frame_id", ParamValue::String("odom's frame".into())),
+        ("units_per_metre", ParamValue::Double(0.1 + 0.2)),
+        ("control_rate_hz", ParamValue::Double(12.5)),
+        ("drive", ParamValue::String("differential".into())),
+        ("learning", ParamValue::Bool(true)),
+        ("seed", ParamValue::Integer(123_456_789_012)),
+        (
+            "room",
+            ParamValue::DoubleArray(vec![-1.0, -2.5, 11.0, 1e-3]),
+        ),
+    ] {
+        p.set(name, &v, false).unwrap();
+    }
+    let custom: std::collections::BTreeMap<String, String> = SPECS
+        .iter()
+        .filter_map(|s| {
+            p.get(s.name)
+                .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
+        })
+        .collect();
+    let back = bag_replay::recorded_params(&custom, NodeParams::default()).unwrap();
+    for s in SPECS.iter().filter(|s| s.name != "log_path") {
+        assert_eq!(back.get(s.name), p.get(s.name), "{}", s.name);
+    }
+    // A recorded value that does not validate is an error naming it.
+    let mut bad = custom.clone();
+    bad.insert("reflex_nav.control_rate_hz".into(), "-3.0".into());
+    let e = bag_replay::recorded_params(&bad, NodeParams::default()).unwrap_err();
+    assert!(e.to_string().contains("control_rate_hz"), "{e}");
+}

@@ -187,12 +187,15 @@ impl Outputs {
         }
     }
 
+    /// Publishes first and logs after, so that logging adds nothing to the pose → command
+    /// latency (the log only needs a copy).
     fn publish(&self, out: Output, base_frame: &str, log: &Logger) {
         let stamp = out.step.header.stamp;
         let r = match &self.cmd_vel {
             CmdVel::Plain(p) => {
+                let r = p.publish(out.twist).map_err(|e| e.to_string());
                 self.logged(&self.names.cmd_vel, &out.twist);
-                p.publish(out.twist).map_err(|e| e.to_string())
+                r
             }
             CmdVel::Stamped(p) => {
                 let msg = TwistStamped {
@@ -202,24 +205,29 @@ impl Outputs {
                     },
                     twist: out.twist,
                 };
-                self.logged(&self.names.cmd_vel, &msg);
-                p.publish(msg).map_err(|e| e.to_string())
+                let copy = self.bag.as_ref().map(|_| msg.clone());
+                let r = p.publish(msg).map_err(|e| e.to_string());
+                if let Some(m) = copy {
+                    self.logged(&self.names.cmd_vel, &m);
+                }
+                r
             }
         };
-        self.logged(&self.names.step, &out.step);
-        if let Some(ev) = &out.learning {
-            self.logged(&self.names.learning_events, ev);
-        }
         if let Err(e) = r {
             log.warn(&format!("cannot publish cmd_vel: {e}"));
         }
+        let step_copy = self.bag.as_ref().map(|_| out.step.clone());
         if let Err(e) = self.step.publish(out.step) {
             log.warn(&format!("cannot publish step: {e}"));
         }
-        if let Some(ev) = out.learning
-            && let Err(e) = self.learning_events.publish(ev)
-        {
-            log.warn(&format!("cannot publish a learning event: {e}"));
+        if let Some(s) = step_copy {
+            self.logged(&self.names.step, &s);
+        }
+        if let Some(ev) = out.learning {
+            self.logged(&self.names.learning_events, &ev);
+            if let Err(e) = self.learning_events.publish(ev) {
+                log.warn(&format!("cannot publish a learning event: {e}"));
+            }
         }
     }
 }
