@@ -514,3 +514,60 @@ fn parameters_recorded_at_start_come_back_in_replay() {
     let e = bag_replay::recorded_params(&bad, NodeParams::default()).unwrap_err();
     assert!(e.to_string().contains("control_rate_hz"), "{e}");
 }
+
+#[test]
+fn publish_loops_from_the_start_offset_until_sigterm() {
+    let bag = root().join("bags/maze_subgoals_from_1_5_5");
+    let read = BagReader::open(&bag).unwrap().read_all();
+    let first = read.messages.iter().map(|m| m.log_time).min().unwrap();
+    let poses: Vec<PoseStamped> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/pose" && m.log_time >= first + 1_000_000_000)
+        .map(|m| from_cdr_bytes(&m.data).unwrap())
+        .collect();
+    assert!(poses.len() >= 5 && poses.len() < 30, "{}", poses.len());
+    let domain = "74";
+    let want = 2 * poses.len() + 2;
+    let mut peer = Command::new(common::pyenv::python())
+        .arg(root().join("tests/py/play_peer.py"))
+        .args([domain, "--count", &want.to_string(), "--timeout", "60"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(peer.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    assert_eq!(line.trim(), "ready");
+    let play = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .env("ROS_DOMAIN_ID", domain)
+        .arg("replay")
+        .arg(&bag)
+        .args(["--publish", "--loop", "--rate", "5", "--start-offset", "1"])
+        .args(["--topics", "/pose", "--delay", "2"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let out = peer.wait_with_output().unwrap();
+    let st = Command::new("kill")
+        .arg("-TERM")
+        .arg(play.id().to_string())
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let played = play.wait_with_output().unwrap();
+    assert!(played.status.success(), "SIGTERM ends playback cleanly");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let got = v["pose"].as_array().unwrap();
+    assert!(got.len() >= want, "{} of {want}", got.len());
+    let bits = |x: f64| format!("f64:{:016x}", x.to_bits());
+    // The bag from 1 s on, again and again.
+    for (i, g) in got.iter().enumerate() {
+        let p = &poses[i % poses.len()];
+        assert_eq!(g["x"], bits(p.pose.position.x), "message {i}");
+        assert_eq!(g["sec"], p.header.stamp.sec);
+        assert_eq!(g["nanosec"], p.header.stamp.nanosec);
+    }
+    assert!(String::from_utf8_lossy(&played.stdout).contains("loop(s)"));
+}
