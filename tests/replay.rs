@@ -571,3 +571,54 @@ fn publish_loops_from_the_start_offset_until_sigterm() {
     }
     assert!(String::from_utf8_lossy(&played.stdout).contains("loop(s)"));
 }
+
+#[test]
+fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("killed");
+    let log = dir.path().join("node.log");
+    let f = std::fs::File::create(&log).unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .arg("node")
+        .arg("--log")
+        .arg(&bag)
+        .env("ROS_DOMAIN_ID", "75")
+        .env_remove("RMW_IMPLEMENTATION")
+        .stdin(Stdio::null())
+        .stdout(f.try_clone().unwrap())
+        .stderr(f)
+        .spawn()
+        .unwrap();
+    let mut node = common::node_proc::NodeProc {
+        child,
+        domain: 75,
+        log,
+    };
+    let out = node.peer("drive", &["--steps", "6"]);
+    // Chunks older than 250 ms are on disk; give the writer thread ample time, then kill.
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    node.child.kill().unwrap();
+    node.child.wait().unwrap();
+
+    let read = BagReader::open(&bag).unwrap().read_all();
+    let steps: Vec<StepCommand> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/step")
+        .map(|m| from_cdr_bytes(&m.data).unwrap())
+        .collect();
+    for s in out["steps"].as_array().unwrap() {
+        let x = s["target"][0].as_f64().unwrap();
+        let y = s["target"][1].as_f64().unwrap();
+        assert!(
+            steps
+                .iter()
+                .any(|b| (b.target.x - x).abs() < 1e-12 && (b.target.y - y).abs() < 1e-12),
+            "a step the peer got is not in the killed node's bag"
+        );
+    }
+    let r = replay_recorded(&bag, &dir.path().join("replayed"), |_| {});
+    assert!(r.steps.recorded >= 6);
+    assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
+}
