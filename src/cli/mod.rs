@@ -1,11 +1,14 @@
 //! Command-line front end: argument parsing and the thin glue from arguments to the core.
 
 mod bags;
+mod demo;
 mod encode;
+mod experiment;
 mod node;
 mod play;
 mod replay;
 mod run;
+mod sim;
 mod train;
 
 use anyhow::{Context, Result, bail};
@@ -31,12 +34,18 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Run a model from a start and print its path.
     Run(run::RunArgs),
+    /// Reproduce a table or figure of the paper, or evaluate beyond it (SPEC.md §5).
+    Experiment(experiment::ExperimentArgs),
     /// The ROS 2 node (SPEC §4): `reflex-nav node --ros-args ...`.
     Node(node::NodeArgs),
     /// Replay a bag: offline through the node's logic (--out), or over DDS (--publish).
     Replay(replay::ReplayArgs),
     /// Regenerate the sample bags (bags/README.md) from simulated runs.
     Bags(bags::BagsArgs),
+    /// A simulated robot world on the node's topics: `reflex-nav sim --workspace FILE`.
+    Sim(sim::SimArgs),
+    /// The node and the simulator on loopback DDS: figures and a table of what happened.
+    Demo(demo::DemoArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode> {
@@ -44,9 +53,12 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Encode(a) => encode::main(a),
         Command::Train(a) => train::main(a),
         Command::Run(a) => run::main(a),
+        Command::Experiment(a) => experiment::main(a),
         Command::Node(a) => node::main(a),
         Command::Replay(a) => replay::main(a),
         Command::Bags(a) => bags::main(a),
+        Command::Sim(a) => sim::main(a),
+        Command::Demo(a) => demo::main(a),
     }
 }
 

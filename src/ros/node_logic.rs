@@ -91,7 +91,8 @@ struct RejectCount {
 #[derive(Debug, Clone)]
 pub struct NodeLogic {
     params: NodeParams,
-    model: Model,
+    /// Shared: the logic is cloned for parameter trials and the panic guard.
+    model: std::sync::Arc<Model>,
     agent: Agent,
     rng: Rng,
     plan: Option<Plan>,
@@ -126,7 +127,7 @@ impl NodeLogic {
         let rng = rng::seeded(params.seed);
         NodeLogic {
             params,
-            model,
+            model: std::sync::Arc::new(model),
             agent,
             rng,
             plan: None,
@@ -213,9 +214,18 @@ impl NodeLogic {
         }
     }
 
+    /// A new pose. The same state heard twice (the same stamp and position on `pose` and on
+    /// `odom`, as robots and the simulator publish both) is one pose, not two: answering it
+    /// twice would pair a second decision with the first one's outcome while learning.
     fn set_pose(&mut self, p: PoseUnits, now: f64) {
+        let repeated = self
+            .pose
+            .as_ref()
+            .is_some_and(|last| last.value.stamp == p.stamp && last.value.position == p.position);
         self.pose = Some(Received { value: p, at: now });
-        self.pose_seq += 1;
+        if !repeated {
+            self.pose_seq += 1;
+        }
     }
 
     /// `pose`.
