@@ -340,6 +340,19 @@ fn a_truncated_bag_replays_its_readable_part_and_says_where() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stderr.contains("small_0.mcap: byte "), "{stderr}");
     assert!(stdout.contains("(partial bag)"), "{stdout}");
+    let json = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .arg("replay")
+        .arg(&small)
+        .arg("--json")
+        .arg("--out")
+        .arg(tmp.path().join("cli_json"))
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(v["partial"], true);
+    assert_eq!(v["steps"]["identical"], r.steps.identical);
+    assert!(v["damage"][0].as_str().unwrap().contains("byte "));
 }
 
 #[test]
