@@ -1,9 +1,12 @@
 //! Command-line front end: argument parsing and the thin glue from arguments to the core.
 
+mod bags;
 mod demo;
 mod encode;
 mod experiment;
 mod node;
+mod play;
+mod replay;
 mod run;
 mod sim;
 mod train;
@@ -35,6 +38,10 @@ pub enum Command {
     Experiment(experiment::ExperimentArgs),
     /// The ROS 2 node (SPEC §4): `reflex-nav node --ros-args ...`.
     Node(node::NodeArgs),
+    /// Replay a bag: offline through the node's logic (--out), or over DDS (--publish).
+    Replay(replay::ReplayArgs),
+    /// Regenerate the sample bags (bags/README.md) from simulated runs.
+    Bags(bags::BagsArgs),
     /// A simulated robot world on the node's topics: `reflex-nav sim --workspace FILE`.
     Sim(sim::SimArgs),
     /// The node and the simulator on loopback DDS: figures and a table of what happened.
@@ -48,6 +55,8 @@ pub fn run(cli: Cli) -> Result<ExitCode> {
         Command::Run(a) => run::main(a),
         Command::Experiment(a) => experiment::main(a),
         Command::Node(a) => node::main(a),
+        Command::Replay(a) => replay::main(a),
+        Command::Bags(a) => bags::main(a),
         Command::Sim(a) => sim::main(a),
         Command::Demo(a) => demo::main(a),
     }

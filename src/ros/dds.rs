@@ -8,7 +8,7 @@ use super::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
 };
-use super::node_log::NodeLog;
+use super::node_log::{NodeLog, param_text};
 use super::node_logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use super::ros_args::{Names, RosArgsError};
@@ -187,12 +187,15 @@ impl Outputs {
         }
     }
 
+    /// Publishes first and logs after, so that logging adds nothing to the pose → command
+    /// latency (the log only needs a copy).
     fn publish(&self, out: Output, base_frame: &str, log: &Logger) {
         let stamp = out.step.header.stamp;
         let r = match &self.cmd_vel {
             CmdVel::Plain(p) => {
+                let r = p.publish(out.twist).map_err(|e| e.to_string());
                 self.logged(&self.names.cmd_vel, &out.twist);
-                p.publish(out.twist).map_err(|e| e.to_string())
+                r
             }
             CmdVel::Stamped(p) => {
                 let msg = TwistStamped {
@@ -202,24 +205,29 @@ impl Outputs {
                     },
                     twist: out.twist,
                 };
-                self.logged(&self.names.cmd_vel, &msg);
-                p.publish(msg).map_err(|e| e.to_string())
+                let copy = self.bag.as_ref().map(|_| msg.clone());
+                let r = p.publish(msg).map_err(|e| e.to_string());
+                if let Some(m) = copy {
+                    self.logged(&self.names.cmd_vel, &m);
+                }
+                r
             }
         };
-        self.logged(&self.names.step, &out.step);
-        if let Some(ev) = &out.learning {
-            self.logged(&self.names.learning_events, ev);
-        }
         if let Err(e) = r {
             log.warn(&format!("cannot publish cmd_vel: {e}"));
         }
+        let step_copy = self.bag.as_ref().map(|_| out.step.clone());
         if let Err(e) = self.step.publish(out.step) {
             log.warn(&format!("cannot publish step: {e}"));
         }
-        if let Some(ev) = out.learning
-            && let Err(e) = self.learning_events.publish(ev)
-        {
-            log.warn(&format!("cannot publish a learning event: {e}"));
+        if let Some(s) = step_copy {
+            self.logged(&self.names.step, &s);
+        }
+        if let Some(ev) = out.learning {
+            self.logged(&self.names.learning_events, &ev);
+            if let Err(e) = self.learning_events.publish(ev) {
+                log.warn(&format!("cannot publish a learning event: {e}"));
+            }
         }
     }
 }
@@ -409,7 +417,7 @@ fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<N
             logic
                 .params()
                 .get(s.name)
-                .map(|v| (format!("reflex_nav.{}", s.name), format!("{v:?}")))
+                .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
         })
         .collect();
     let err = |e: super::node_log::NodeLogError| NodeError::Log(e.to_string());

@@ -3,6 +3,8 @@
 //! functions, testable without a network.
 
 pub mod adapters;
+pub mod bag_play;
+pub mod bag_replay;
 pub mod dds;
 pub mod demo;
 pub mod dual_service;
@@ -17,3 +19,4 @@ pub mod sim_bag;
 pub mod sim_logic;
 pub mod sim_messages;
 pub mod sim_node;
+pub mod sim_recording;
