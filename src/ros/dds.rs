@@ -4,6 +4,7 @@
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
 use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost};
+use super::logging::{Logger, now_s};
 use super::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
@@ -20,9 +21,9 @@ use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::rcl_interfaces as rcl;
 use ros2_client::{
     Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
-    Subscription, rosout,
+    Subscription,
 };
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
+use std::time::Duration;
 
 // ros2-client's services and clients want its `Message` marker on their types.
 macro_rules! ros2_message {
@@ -103,12 +104,6 @@ pub fn parse_log_level(s: &str) -> Option<LogLevel> {
     })
 }
 
-fn now_s() -> f64 {
-    SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map_or(0.0, |d| d.as_secs_f64())
-}
-
 fn reliable(depth: usize) -> QosProfile {
     QosProfile::subscription_default()
         .reliability_reliable(WhenFull::DEFAULT)
@@ -121,36 +116,6 @@ fn best_effort(depth: usize) -> QosProfile {
         .reliability_best_effort()
         .durability(Durability::Volatile)
         .history(History::KeepLast { depth })
-}
-
-/// Terminal and /rosout logging, filtered by level.
-struct Logger {
-    handle: ros2_client::NodeLoggingHandle,
-    name: String,
-    min: LogLevel,
-}
-
-impl Logger {
-    fn log(&self, level: LogLevel, msg: &str) {
-        if (level as u8) < (self.min as u8) {
-            return;
-        }
-        let tag = match level {
-            LogLevel::Fatal => "FATAL",
-            LogLevel::Error => "ERROR",
-            LogLevel::Warn => "WARN",
-            LogLevel::Info => "INFO",
-            LogLevel::Debug => "DEBUG",
-        };
-        eprintln!("[{tag}] [{:.6}] [{}]: {msg}", now_s(), self.name);
-        rosout!(self.handle, level, "{}", msg);
-    }
-    fn info(&self, msg: &str) {
-        self.log(LogLevel::Info, msg);
-    }
-    fn warn(&self, msg: &str) {
-        self.log(LogLevel::Warn, msg);
-    }
 }
 
 enum CmdVel {
@@ -490,11 +455,11 @@ pub fn run(
                 .start_parameter_services(false),
         )
         .map_err(dds("node"))?;
-    let log = Logger {
-        handle: node.logging_handle(),
-        name: names.fully_qualified_node(),
-        min: setup.log_level,
-    };
+    let log = Logger::new(
+        node.logging_handle(),
+        names.fully_qualified_node(),
+        setup.log_level,
+    );
 
     let goal_sub = subscribe::<PoseStamped>(&mut node, names, "goal_pose", reliable(5))?;
     let odom_sub = subscribe::<Odometry>(&mut node, names, "odom", best_effort(5))?;

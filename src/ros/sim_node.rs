@@ -23,7 +23,7 @@ use ros2_client::log::LogLevel;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::{
     Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
-    ServiceMapping, ServiceTypeName, Subscription, rosout,
+    ServiceMapping, ServiceTypeName, Subscription,
 };
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
@@ -46,12 +46,8 @@ fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> SimError + '_ {
     move |e| SimError::Dds(format!("{what}: {e}"))
 }
 
-/// Wall-clock seconds since the epoch.
-pub fn now_s() -> f64 {
-    SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map_or(0.0, |d| d.as_secs_f64())
-}
+use super::logging::Logger;
+pub use super::logging::now_s;
 
 fn reliable(depth: usize) -> QosProfile {
     QosProfile::subscription_default()
@@ -105,29 +101,6 @@ pub struct RunLimits {
     pub rate_hz: f64,
     /// Give up when nothing moved the robot for this long (wall clock, s); 0: never.
     pub idle_timeout_s: f64,
-}
-
-struct Logger {
-    handle: ros2_client::NodeLoggingHandle,
-    name: String,
-    min: LogLevel,
-}
-
-impl Logger {
-    fn log(&self, level: LogLevel, msg: &str) {
-        if (level as u8) < (self.min as u8) {
-            return;
-        }
-        let tag = match level {
-            LogLevel::Fatal => "FATAL",
-            LogLevel::Error => "ERROR",
-            LogLevel::Warn => "WARN",
-            LogLevel::Info => "INFO",
-            LogLevel::Debug => "DEBUG",
-        };
-        eprintln!("[{tag}] [{:.6}] [{}]: {msg}", now_s(), self.name);
-        rosout!(self.handle, level, "{}", msg);
-    }
 }
 
 /// The simulator's DDS side.
@@ -202,11 +175,11 @@ impl SimNode {
                     .start_parameter_services(false),
             )
             .map_err(dds("node"))?;
-        let log = Logger {
-            handle: node.logging_handle(),
-            name: names.fully_qualified_node(),
-            min: setup.log_level,
-        };
+        let log = Logger::new(
+            node.logging_handle(),
+            names.fully_qualified_node(),
+            setup.log_level,
+        );
         let pose = advertise(&mut node, &names, "pose", reliable(5))?;
         let odom = advertise(&mut node, &names, "odom", reliable(5))?;
         let obstacles = advertise(&mut node, &names, "obstacles", reliable(5))?;
