@@ -387,7 +387,7 @@ fn publish_plays_the_bag_to_a_cyclone_dds_peer() {
         .env("ROS_DOMAIN_ID", domain)
         .arg("replay")
         .arg(&bag)
-        .args(["--publish", "--rate", "4", "--clock", "50", "--delay", "2"])
+        .args(["--publish", "--rate", "4", "--clock", "50", "--delay", "5"])
         .args(["--topics", "/pose", "/step"])
         .output()
         .unwrap();

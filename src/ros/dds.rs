@@ -4,6 +4,7 @@
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
 use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost};
+use super::endpoints::{advertise, best_effort, reliable, subscribe};
 use super::logging::{Logger, now_s};
 use super::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
@@ -17,12 +18,8 @@ use futures::{FutureExt, StreamExt};
 use ros2_client::dds::rustdds::QosPolicies;
 use ros2_client::log::LogLevel;
 use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
-use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::rcl_interfaces as rcl;
-use ros2_client::{
-    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
-    Subscription,
-};
+use ros2_client::{Context, ContextOptions, NodeName, NodeOptions, Publisher};
 use std::time::Duration;
 
 // ros2-client's services and clients want its `Message` marker on their types.
@@ -65,6 +62,15 @@ pub enum NodeError {
     Log(String),
 }
 
+impl From<super::endpoints::EndpointError> for NodeError {
+    fn from(e: super::endpoints::EndpointError) -> NodeError {
+        match e {
+            super::endpoints::EndpointError::Dds(m) => NodeError::Dds(m),
+            super::endpoints::EndpointError::Name(n) => NodeError::Name(n),
+        }
+    }
+}
+
 fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> NodeError + '_ {
     move |e| NodeError::Dds(format!("{what}: {e}"))
 }
@@ -102,20 +108,6 @@ pub fn parse_log_level(s: &str) -> Option<LogLevel> {
         "fatal" => LogLevel::Fatal,
         _ => return None,
     })
-}
-
-fn reliable(depth: usize) -> QosProfile {
-    QosProfile::subscription_default()
-        .reliability_reliable(WhenFull::DEFAULT)
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth })
-}
-
-fn best_effort(depth: usize) -> QosProfile {
-    QosProfile::subscription_default()
-        .reliability_best_effort()
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth })
 }
 
 enum CmdVel {
@@ -195,39 +187,6 @@ impl Outputs {
             }
         }
     }
-}
-
-fn topic<M: RosMessage>(
-    node: &mut Node,
-    names: &Names,
-    name: &str,
-    qos: &QosProfile,
-) -> Result<ros2_client::dds::rustdds::Topic, NodeError> {
-    let resolved = names.resolve(name)?;
-    let n = Name::parse(&resolved).map_err(dds(&resolved))?;
-    node.create_topic(&n, MessageTypeName::new(M::PACKAGE, M::NAME), qos)
-        .map_err(dds(&resolved))
-}
-
-fn subscribe<M: RosMessage>(
-    node: &mut Node,
-    names: &Names,
-    name: &str,
-    qos: QosProfile,
-) -> Result<Subscription<M>, NodeError> {
-    let t = topic::<M>(node, names, name, &qos)?;
-    node.create_subscription::<M>(&t, Some(qos))
-        .map_err(dds(name))
-}
-
-fn advertise<M: RosMessage>(
-    node: &mut Node,
-    names: &Names,
-    name: &str,
-    qos: QosProfile,
-) -> Result<Publisher<M>, NodeError> {
-    let t = topic::<M>(node, names, name, &qos)?;
-    node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
 }
 
 /// The node's services: its own two and the six standard parameter services.

@@ -8,6 +8,7 @@ pub mod bag_replay;
 pub mod dds;
 pub mod demo;
 pub mod dual_service;
+pub mod endpoints;
 pub mod logging;
 pub mod messages;
 pub mod msg_def;

@@ -8,6 +8,7 @@
 //! reliable ones); `goal_pose` and `plan` are reliable, volatile, depth 5 and 1 (SPEC §4);
 //! the readers of `step` and `cmd_vel` are reliable, depth 10, as the node's writers.
 
+use super::endpoints::{advertise, reliable, subscribe};
 use super::messages::{
     CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
     SuccessResponse, TriggerRequest, Twist,
@@ -20,10 +21,9 @@ use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
 use ros2_client::log::LogLevel;
-use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::{
-    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
-    ServiceMapping, ServiceTypeName, Subscription,
+    Context, ContextOptions, Name, Node, NodeName, NodeOptions, Publisher, ServiceMapping,
+    ServiceTypeName, Subscription,
 };
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
@@ -42,19 +42,21 @@ pub enum SimError {
     Service(String, String),
 }
 
+impl From<super::endpoints::EndpointError> for SimError {
+    fn from(e: super::endpoints::EndpointError) -> SimError {
+        match e {
+            super::endpoints::EndpointError::Dds(m) => SimError::Dds(m),
+            super::endpoints::EndpointError::Name(n) => SimError::Name(n),
+        }
+    }
+}
+
 fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> SimError + '_ {
     move |e| SimError::Dds(format!("{what}: {e}"))
 }
 
 use super::logging::Logger;
 pub use super::logging::now_s;
-
-fn reliable(depth: usize) -> QosProfile {
-    QosProfile::subscription_default()
-        .reliability_reliable(WhenFull::DEFAULT)
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth })
-}
 
 /// Where the simulator's traffic can be recorded: every message it publishes and every
 /// `step` and `cmd_vel` it receives, as it is on the wire. The MCAP bag layer plugs in here
@@ -119,39 +121,6 @@ pub struct SimNode {
     cmd_vel: Subscription<Twist>,
     goal_in: Subscription<PoseStamped>,
     recorder: Option<std::sync::Mutex<Box<dyn Recorder>>>,
-}
-
-fn topic<M: RosMessage>(
-    node: &mut Node,
-    names: &Names,
-    name: &str,
-    qos: &QosProfile,
-) -> Result<ros2_client::dds::rustdds::Topic, SimError> {
-    let resolved = names.resolve(name)?;
-    let n = Name::parse(&resolved).map_err(dds(&resolved))?;
-    node.create_topic(&n, MessageTypeName::new(M::PACKAGE, M::NAME), qos)
-        .map_err(dds(&resolved))
-}
-
-fn advertise<M: RosMessage>(
-    node: &mut Node,
-    names: &Names,
-    name: &str,
-    qos: QosProfile,
-) -> Result<Publisher<M>, SimError> {
-    let t = topic::<M>(node, names, name, &qos)?;
-    node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
-}
-
-fn subscribe<M: RosMessage>(
-    node: &mut Node,
-    names: &Names,
-    name: &str,
-    qos: QosProfile,
-) -> Result<Subscription<M>, SimError> {
-    let t = topic::<M>(node, names, name, &qos)?;
-    node.create_subscription::<M>(&t, Some(qos))
-        .map_err(dds(name))
 }
 
 fn publish<M: RosMessage>(p: &Publisher<M>, m: M, what: &str, log: &Logger) {
