@@ -4,7 +4,7 @@
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
 use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost};
-use super::endpoints::{advertise, best_effort, reliable, subscribe};
+use super::endpoints::{advertise, best_effort, join, reliable, subscribe};
 use super::logging::{Logger, now_s};
 use super::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
@@ -19,7 +19,7 @@ use ros2_client::dds::rustdds::QosPolicies;
 use ros2_client::log::LogLevel;
 use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
 use ros2_client::rcl_interfaces as rcl;
-use ros2_client::{Context, ContextOptions, NodeName, NodeOptions, Publisher};
+use ros2_client::{Context, Publisher};
 use std::time::Duration;
 
 // ros2-client's services and clients want its `Message` marker on their types.
@@ -403,22 +403,7 @@ pub fn run(
     shutdown: smol::channel::Receiver<()>,
 ) -> Result<(), NodeError> {
     let names = &setup.names;
-    let ctx = Context::with_options(ContextOptions::new().domain_id(setup.domain_id))
-        .map_err(dds("context"))?;
-    let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;
-    let mut node = ctx
-        .new_node(
-            node_name,
-            NodeOptions::new()
-                .enable_rosout(true)
-                .start_parameter_services(false),
-        )
-        .map_err(dds("node"))?;
-    let log = Logger::new(
-        node.logging_handle(),
-        names.fully_qualified_node(),
-        setup.log_level,
-    );
+    let (ctx, mut node, log) = join(setup.domain_id, names, setup.log_level)?;
 
     let goal_sub = subscribe::<PoseStamped>(&mut node, names, "goal_pose", reliable(5))?;
     let odom_sub = subscribe::<Odometry>(&mut node, names, "odom", best_effort(5))?;

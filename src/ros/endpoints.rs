@@ -2,10 +2,15 @@
 //! `--ros-args` remapping and namespace), and the two QoS profiles of SPEC §4. Shared by the
 //! node and the simulator.
 
+use super::logging::Logger;
 use super::messages::RosMessage;
 use super::ros_args::{Names, RosArgsError};
+use ros2_client::log::LogLevel;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
-use ros2_client::{MessageTypeName, Name, Node, Publisher, Subscription};
+use ros2_client::{
+    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
+    Subscription,
+};
 
 /// Why an endpoint could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -70,4 +75,26 @@ pub fn advertise<M: RosMessage>(
 ) -> Result<Publisher<M>, EndpointError> {
     let t = topic::<M>(node, names, name, &qos)?;
     node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
+}
+
+/// Joins DDS domain `domain_id` as the node `names` (with /rosout, without ros2-client's own
+/// parameter services: ours answer both service mappings), and its logger from `min` up.
+pub fn join(
+    domain_id: u16,
+    names: &Names,
+    min: LogLevel,
+) -> Result<(Context, Node, Logger), EndpointError> {
+    let ctx = Context::with_options(ContextOptions::new().domain_id(domain_id))
+        .map_err(dds("context"))?;
+    let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;
+    let node = ctx
+        .new_node(
+            node_name,
+            NodeOptions::new()
+                .enable_rosout(true)
+                .start_parameter_services(false),
+        )
+        .map_err(dds("node"))?;
+    let log = Logger::new(node.logging_handle(), names.fully_qualified_node(), min);
+    Ok((ctx, node, log))
 }

@@ -8,7 +8,7 @@
 //! reliable ones); `goal_pose` and `plan` are reliable, volatile, depth 5 and 1 (SPEC §4);
 //! the readers of `step` and `cmd_vel` are reliable, depth 10, as the node's writers.
 
-use super::endpoints::{advertise, reliable, subscribe};
+use super::endpoints::{advertise, join, reliable, subscribe};
 use super::messages::{
     CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
     SuccessResponse, TriggerRequest, Twist,
@@ -21,10 +21,7 @@ use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
 use ros2_client::log::LogLevel;
-use ros2_client::{
-    Context, ContextOptions, Name, Node, NodeName, NodeOptions, Publisher, ServiceMapping,
-    ServiceTypeName, Subscription,
-};
+use ros2_client::{Context, Name, Node, Publisher, ServiceMapping, ServiceTypeName, Subscription};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 /// Why the simulator could not start or had to stop.
@@ -133,22 +130,7 @@ impl SimNode {
     /// Joins the domain and creates the simulator's topics.
     pub fn new(setup: SimSetup) -> Result<SimNode, SimError> {
         let names = setup.names.clone();
-        let ctx = Context::with_options(ContextOptions::new().domain_id(setup.domain_id))
-            .map_err(dds("context"))?;
-        let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;
-        let mut node = ctx
-            .new_node(
-                node_name,
-                NodeOptions::new()
-                    .enable_rosout(true)
-                    .start_parameter_services(false),
-            )
-            .map_err(dds("node"))?;
-        let log = Logger::new(
-            node.logging_handle(),
-            names.fully_qualified_node(),
-            setup.log_level,
-        );
+        let (ctx, mut node, log) = join(setup.domain_id, &names, setup.log_level)?;
         let pose = advertise(&mut node, &names, "pose", reliable(5))?;
         let odom = advertise(&mut node, &names, "odom", reliable(5))?;
         let obstacles = advertise(&mut node, &names, "obstacles", reliable(5))?;
