@@ -4,9 +4,9 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use reflex_nav::model::{Model, SHIPPED_MODEL};
-use reflex_nav::ros::messages::*;
-use reflex_nav::ros::node_logic::NodeLogic;
-use reflex_nav::ros::params::NodeParams;
+use reflex_nav::ros::node::logic::NodeLogic;
+use reflex_nav::ros::node::params::NodeParams;
+use reflex_nav::ros::wire::messages::*;
 use std::hint::black_box;
 use std::path::Path;
 

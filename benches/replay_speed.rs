@@ -5,11 +5,11 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use reflex_nav::bag::{BagDirWriter, BagWriterOptions, QosProfile, TopicSpec};
 use reflex_nav::model::Model;
-use reflex_nav::ros::bag_replay;
-use reflex_nav::ros::messages::{self as m, PoseStamped};
-use reflex_nav::ros::node_log::cdr_bytes;
-use reflex_nav::ros::params::NodeParams;
-use reflex_nav::ros::schema::ros2msg_schema;
+use reflex_nav::ros::node::bag_log::cdr_bytes;
+use reflex_nav::ros::node::params::NodeParams;
+use reflex_nav::ros::replay::node_replay;
+use reflex_nav::ros::wire::messages::{self as m, PoseStamped};
+use reflex_nav::ros::wire::schema::ros2msg_schema;
 use std::path::Path;
 
 const POSES: u64 = 2_000;
@@ -89,7 +89,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             i += 1;
             let out = tmp.path().join(format!("out{i}"));
-            let r = bag_replay::replay(&bag, &out, NodeParams::default(), model.clone()).unwrap();
+            let r = node_replay::replay(&bag, &out, NodeParams::default(), model.clone()).unwrap();
             assert_eq!(r.inputs as u64, 2 * POSES + 1);
             std::fs::remove_dir_all(&out).unwrap();
         })

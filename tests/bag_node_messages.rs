@@ -1,13 +1,13 @@
 //! The node's own message types in a bag: each written with its generated `ros2msg` schema
-//! (`ros::schema`) and its CDR bytes, then decoded by rosbags and mcap-ros2-support to the
+//! (`ros::wire::schema`) and its CDR bytes, then decoded by rosbags and mcap-ros2-support to the
 //! values that went in, field by field (floats by their bits).
 
 mod common;
 
 use common::{bag_peer, peer_messages};
 use reflex_nav::bag::{BagWriter, BagWriterOptions, QosProfile, TopicSpec};
-use reflex_nav::ros::messages::*;
-use reflex_nav::ros::schema::ros2msg_schema;
+use reflex_nav::ros::wire::messages::*;
+use reflex_nav::ros::wire::schema::ros2msg_schema;
 use ros2_client::dds::rustdds::serialization;
 use serde_json::Value;
 

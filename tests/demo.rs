@@ -309,7 +309,7 @@ type Recorded = (String, String, u64, Vec<u8>);
 #[derive(Clone, Default)]
 struct Tape(std::sync::Arc<std::sync::Mutex<Vec<Recorded>>>);
 
-impl reflex_nav::ros::sim_node::Recorder for Tape {
+impl reflex_nav::ros::sim::dds_task::Recorder for Tape {
     fn record(&mut self, topic: &str, type_name: &str, _depth: u32, time_ns: u64, cdr: &[u8]) {
         if let Ok(mut v) = self.0.lock() {
             v.push((topic.into(), type_name.into(), time_ns, cdr.to_vec()));
@@ -330,7 +330,7 @@ fn decode<T: serde::de::DeserializeOwned>(cdr: &[u8]) -> T {
 
 #[test]
 fn the_recorder_hook_sees_every_message_as_it_is_on_the_wire() {
-    use reflex_nav::ros::messages::{CircleObstacleArray, PoseStamped, StepCommand};
+    use reflex_nav::ros::wire::messages::{CircleObstacleArray, PoseStamped, StepCommand};
     let (model, path) = shipped();
     let mut o = DemoOptions::new(Workspace::paper(), vec![Point::new(1.0, 9.0)], model, path);
     o.domain_id = 138;

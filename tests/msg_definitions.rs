@@ -1,11 +1,11 @@
-//! The Rust message structs of `reflex_nav::ros::messages` match the `.msg` files under
+//! The Rust message structs of `reflex_nav::ros::wire::messages` match the `.msg` files under
 //! `msgs/` field for field: names, order, primitive types, array kinds and nested types.
 //!
 //! A recording serde `Serializer` walks a sample value of each struct and writes down what
 //! serde sees; the parser reads the `.msg` file; the two lists must be equal.
 
-use reflex_nav::ros::messages::*;
-use reflex_nav::ros::msg_def::{self, ArrayKind, BaseType};
+use reflex_nav::ros::wire::messages::*;
+use reflex_nav::ros::wire::msg_def::{self, ArrayKind, BaseType};
 use serde::Serialize;
 use serde::ser::{self, Impossible};
 

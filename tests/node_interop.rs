@@ -10,7 +10,7 @@ use futures::FutureExt;
 use reflex_nav::encoding::encode;
 use reflex_nav::geometry::{Circle, Point};
 use reflex_nav::model::Model;
-use reflex_nav::ros::messages::{SetBoolRequest, StepCommand, SuccessResponse, Twist};
+use reflex_nav::ros::wire::messages::{SetBoolRequest, StepCommand, SuccessResponse, Twist};
 use ros2_client::dds::rustdds::RepresentationIdentifier;
 use ros2_client::dds::rustdds::serialization::deserialize_from_cdr_with_rep_id as decode_cdr;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
@@ -316,7 +316,7 @@ fn check_params(out: &Value, max_speed: f64) {
         .iter()
         .map(|n| n.as_str().unwrap())
         .collect();
-    for n in reflex_nav::ros::params::SPECS {
+    for n in reflex_nav::ros::node::params::SPECS {
         assert!(names.contains(&n.name), "{} listed", n.name);
     }
     let got = &out["got"];

@@ -7,10 +7,10 @@ use reflex_nav::encoding::encode;
 use reflex_nav::geometry::{Circle, Point};
 use reflex_nav::model::{Model, TrainingRecord};
 use reflex_nav::rng;
-use reflex_nav::ros::adapters::InputError;
-use reflex_nav::ros::messages::*;
-use reflex_nav::ros::node_logic::{NodeLogic, Output, REJECT_REPORT_PERIOD_S};
-use reflex_nav::ros::params::{Drive, NodeParams, ParamError, ParamValue};
+use reflex_nav::ros::node::logic::{NodeLogic, Output, REJECT_REPORT_PERIOD_S};
+use reflex_nav::ros::node::params::{Drive, NodeParams, ParamError, ParamValue};
+use reflex_nav::ros::wire::adapters::InputError;
+use reflex_nav::ros::wire::messages::*;
 use reflex_nav::version::Version;
 
 /// A model whose deterministic units step forward along the SPV (threshold weight of y1 > 0)
@@ -35,7 +35,7 @@ fn pose(x: f64, y: f64, yaw: f64) -> PoseStamped {
         header: header("map", 100),
         ..Default::default()
     };
-    p.pose.position = reflex_nav::ros::messages::Point { x, y, z: 0.0 };
+    p.pose.position = reflex_nav::ros::wire::messages::Point { x, y, z: 0.0 };
     p.pose.orientation = Quaternion::from_yaw(yaw);
     p
 }
@@ -46,7 +46,7 @@ fn obstacles(list: &[(f64, f64, f64)]) -> CircleObstacleArray {
         obstacles: list
             .iter()
             .map(|&(x, y, r)| CircleObstacle {
-                center: reflex_nav::ros::messages::Point { x, y, z: 0.0 },
+                center: reflex_nav::ros::wire::messages::Point { x, y, z: 0.0 },
                 radius: r,
                 velocity: Vector3::default(),
             })

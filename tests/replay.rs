@@ -7,12 +7,12 @@ mod common;
 use reflex_nav::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
 use reflex_nav::geometry::Point;
 use reflex_nav::model::Model;
-use reflex_nav::ros::bag_replay::{self, ReplayReport};
-use reflex_nav::ros::messages::{PoseStamped, StepCommand};
-use reflex_nav::ros::node_log::{cdr_bytes, from_cdr_bytes};
-use reflex_nav::ros::params::NodeParams;
-use reflex_nav::ros::schema::ros2msg_schema;
-use reflex_nav::ros::sim_recording::{self, SimRun};
+use reflex_nav::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
+use reflex_nav::ros::node::params::NodeParams;
+use reflex_nav::ros::replay::node_replay::{self, ReplayReport};
+use reflex_nav::ros::sim::recording::{self, SimRun};
+use reflex_nav::ros::wire::messages::{PoseStamped, StepCommand};
+use reflex_nav::ros::wire::schema::ros2msg_schema;
 use reflex_nav::workspace::Workspace;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
@@ -33,9 +33,9 @@ fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -
         .metadata()
         .and_then(|m| m.custom_data.clone())
         .unwrap_or_default();
-    let mut params = bag_replay::recorded_params(&custom, NodeParams::default()).unwrap();
+    let mut params = node_replay::recorded_params(&custom, NodeParams::default()).unwrap();
     edit(&mut params);
-    bag_replay::replay(bag, out, params, model()).unwrap()
+    node_replay::replay(bag, out, params, model()).unwrap()
 }
 
 /// The step commands in a bag on `topic`, as CDR bytes.
@@ -117,7 +117,7 @@ fn a_recorded_learning_run_replays_identically_and_another_seed_diverges() {
         use_planner: false,
         max_steps: 300,
     };
-    let s = sim_recording::record(&run, params, model(), &bag).unwrap();
+    let s = recording::record(&run, params, model(), &bag).unwrap();
     assert_eq!(s.dropped, 0);
     assert!(s.steps >= 5, "{s:?}");
 
@@ -184,7 +184,7 @@ fn own_scene(dir: &Path, n: u64) {
     let p = w
         .add_topic(spec("/pose", "geometry_msgs/msg/PoseStamped"))
         .unwrap();
-    use reflex_nav::ros::messages as m;
+    use reflex_nav::ros::wire::messages as m;
     let t0: u64 = 1_700_000_000_000_000_000;
     let hdr = |t: u64| m::Header {
         stamp: m::Time {
@@ -238,7 +238,7 @@ fn bags_written_by_rosbags_and_mcap_ros2_replay_like_our_own() {
     let params = NodeParams::default();
     let run = |bag: &Path, name: &str| {
         let out = tmp.path().join(name);
-        let r = bag_replay::replay(bag, &out, params.clone(), model()).unwrap();
+        let r = node_replay::replay(bag, &out, params.clone(), model()).unwrap();
         (r, steps_on(&out, "/step"))
     };
     let (r_ours, s_ours) = run(&ours, "out_ours");
@@ -461,7 +461,7 @@ fn the_node_binary_logs_with_dash_dash_log_and_its_bag_replays_to_the_same_steps
         custom["reflex_nav.log_path"],
         format!("'{}'", bag.display())
     );
-    let params = bag_replay::recorded_params(&custom, NodeParams::default()).unwrap();
+    let params = node_replay::recorded_params(&custom, NodeParams::default()).unwrap();
     assert_eq!(
         params.control_rate_hz,
         NodeParams::default().control_rate_hz
@@ -493,8 +493,8 @@ fn the_node_binary_logs_with_dash_dash_log_and_its_bag_replays_to_the_same_steps
 
 #[test]
 fn parameters_recorded_at_start_come_back_in_replay() {
-    use reflex_nav::ros::node_log::param_text;
-    use reflex_nav::ros::params::{ParamValue, SPECS};
+    use reflex_nav::ros::node::bag_log::param_text;
+    use reflex_nav::ros::node::params::{ParamValue, SPECS};
     let mut p = NodeParams::default();
     for (name, v) in [
         ("frame_id", ParamValue::String("odom's frame".into())),
@@ -517,14 +517,14 @@ fn parameters_recorded_at_start_come_back_in_replay() {
                 .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
         })
         .collect();
-    let back = bag_replay::recorded_params(&custom, NodeParams::default()).unwrap();
+    let back = node_replay::recorded_params(&custom, NodeParams::default()).unwrap();
     for s in SPECS.iter().filter(|s| s.name != "log_path") {
         assert_eq!(back.get(s.name), p.get(s.name), "{}", s.name);
     }
     // A recorded value that does not validate is an error naming it.
     let mut bad = custom.clone();
     bad.insert("reflex_nav.control_rate_hz".into(), "-3.0".into());
-    let e = bag_replay::recorded_params(&bad, NodeParams::default()).unwrap_err();
+    let e = node_replay::recorded_params(&bad, NodeParams::default()).unwrap_err();
     assert!(e.to_string().contains("control_rate_hz"), "{e}");
 }
 

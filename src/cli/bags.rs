@@ -1,12 +1,12 @@
 //! `reflex-nav bags --out DIR`: regenerates the sample bags of `bags/` (bags/README.md) from
-//! simulated runs recorded as the node logs them (`ros::sim_recording`).
+//! simulated runs recorded as the node logs them (`ros::sim::recording`).
 
 use anyhow::{Context, Result};
 use clap::Args;
 use reflex_nav::geometry::Point;
 use reflex_nav::model::SHIPPED_MODEL;
-use reflex_nav::ros::params::NodeParams;
-use reflex_nav::ros::sim_recording::{self, SimRun};
+use reflex_nav::ros::node::params::NodeParams;
+use reflex_nav::ros::sim::recording::{self, SimRun};
 use reflex_nav::workspace::Workspace;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -83,7 +83,7 @@ pub fn main(a: BagsArgs) -> Result<ExitCode> {
         if dir.exists() {
             std::fs::remove_dir_all(&dir).with_context(|| format!("removing {}", dir.display()))?;
         }
-        let s = sim_recording::record(&run, sample_params(learning), model.clone(), &dir)
+        let s = recording::record(&run, sample_params(learning), model.clone(), &dir)
             .with_context(|| format!("recording {name}"))?;
         println!(
             "{name}: {} steps, {}, {} waypoints, {} messages, {} dropped",

@@ -1,13 +1,13 @@
 //! `reflex-nav node`: the ROS 2 node (SPEC §4). Reads `--ros-args`, `ROS_DOMAIN_ID` and
-//! `RMW_IMPLEMENTATION`, loads the model, and runs `ros::dds` until SIGINT or SIGTERM.
+//! `RMW_IMPLEMENTATION`, loads the model, and runs `ros::node::dds_task` until SIGINT or SIGTERM.
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use reflex_nav::model::{Model, SHIPPED_MODEL};
-use reflex_nav::ros::dds::{self, NodeSetup};
-use reflex_nav::ros::node_logic::NodeLogic;
-use reflex_nav::ros::params::NodeParams;
-use reflex_nav::ros::ros_args::{self, Names};
+use reflex_nav::ros::node::dds_task::{self, NodeSetup};
+use reflex_nav::ros::node::logic::NodeLogic;
+use reflex_nav::ros::node::params::NodeParams;
+use reflex_nav::ros::wire::ros_args::{self, Names};
 use ros2_client::log::LogLevel;
 use std::path::Path;
 use std::process::ExitCode;
@@ -47,7 +47,7 @@ pub fn configure(args: &[String]) -> Result<(Names, NodeParams, LogLevel)> {
     }
     let level = match &ra.log_level {
         None => LogLevel::Info,
-        Some(s) => dds::parse_log_level(s).with_context(|| {
+        Some(s) => dds_task::parse_log_level(s).with_context(|| {
             format!("--log-level `{s}`: expected debug, info, warn, error or fatal")
         })?,
     };
@@ -97,7 +97,7 @@ pub fn main(a: NodeArgs) -> Result<ExitCode> {
         let _ = tx.try_send(());
     })
     .context("installing the SIGINT/SIGTERM handler")?;
-    dds::run(
+    dds_task::run(
         NodeSetup {
             names,
             domain_id,

@@ -1,8 +1,8 @@
-//! `reflex-nav replay BAG --publish`: the bag over DDS (`ros::bag_play`), with a progress
+//! `reflex-nav replay BAG --publish`: the bag over DDS (`ros::replay::playback`), with a progress
 //! line on the terminal; SIGINT/SIGTERM stop it.
 
 use anyhow::{Context, Result};
-use reflex_nav::ros::bag_play::{self, PlayOptions, Progress};
+use reflex_nav::ros::replay::playback::{self, PlayOptions, Progress};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -45,7 +45,7 @@ pub fn main(a: PlayArgs) -> Result<ExitCode> {
             eprintln!("{line}");
         }
     };
-    let r = bag_play::play(&a.bag, &opts, &stop, show)?;
+    let r = playback::play(&a.bag, &opts, &stop, show)?;
     if tty {
         eprintln!();
     }

@@ -1,11 +1,11 @@
-//! `reflex-nav replay BAG`: offline through the node's logic (`--out DIR`, `ros::bag_replay`)
-//! or over DDS like `ros2 bag play` (`--publish`, `ros::bag_play`).
+//! `reflex-nav replay BAG`: offline through the node's logic (`--out DIR`, `ros::replay::node_replay`)
+//! or over DDS like `ros2 bag play` (`--publish`, `ros::replay::playback`).
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use reflex_nav::bag::BagReader;
-use reflex_nav::ros::bag_replay::{self, ReplayReport};
-use reflex_nav::ros::params::{NodeParams, ParamValue};
+use reflex_nav::ros::node::params::{NodeParams, ParamValue};
+use reflex_nav::ros::replay::node_replay::{self, ReplayReport};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -115,7 +115,7 @@ pub fn main(a: ReplayArgs) -> Result<ExitCode> {
         .metadata()
         .and_then(|m| m.custom_data.clone())
         .unwrap_or_default();
-    let mut params = bag_replay::recorded_params(&custom, NodeParams::default())?;
+    let mut params = node_replay::recorded_params(&custom, NodeParams::default())?;
     for p in &a.params {
         let (name, value) = p
             .split_once(":=")
@@ -127,7 +127,7 @@ pub fn main(a: ReplayArgs) -> Result<ExitCode> {
     }
     let model_path = a.model.unwrap_or_else(|| params.model_path.clone());
     let model = super::node::load_model(&model_path)?;
-    let report = bag_replay::replay(&a.bag, &out, params, model)?;
+    let report = node_replay::replay(&a.bag, &out, params, model)?;
     print_report(&report, a.json)?;
     Ok(ExitCode::SUCCESS)
 }

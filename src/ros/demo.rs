@@ -8,16 +8,16 @@
 //! simulator sends and the steps it receives, [`BagRecorder`]); [`run_demo_recorded`] takes
 //! any other [`Recorder`].
 
-use super::dds::{self, NodeSetup};
-use super::node_logic::NodeLogic;
-use super::params::NodeParams;
-use super::ros_args::{Names, RosArgs, RosArgsError};
-use super::sim_bag::{BagRecorder, SharedBag};
-use super::sim_logic::{EpisodeSummary, SimLogic, SimMode, SimSettings};
-use super::sim_node::{Recorder, RunLimits, SimError, SimNode, SimSetup};
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::planner::{PlanError, PlannerParams};
+use crate::ros::node::dds_task::{self, NodeSetup};
+use crate::ros::node::logic::NodeLogic;
+use crate::ros::node::params::NodeParams;
+use crate::ros::sim::bag_recorder::{BagRecorder, SharedBag};
+use crate::ros::sim::dds_task::{Recorder, RunLimits, SimError, SimNode, SimSetup};
+use crate::ros::sim::logic::{EpisodeSummary, SimLogic, SimMode, SimSettings};
+use crate::ros::wire::ros_args::{Names, RosArgs, RosArgsError};
 use crate::workspace::Workspace;
 use crate::world::{Drive, World};
 use ros2_client::log::LogLevel;
@@ -177,7 +177,7 @@ pub fn run_demo_recorded(
     let logic = NodeLogic::new(node_params(o), o.model.clone());
     let node = std::thread::Builder::new()
         .name("reflex_nav node".into())
-        .spawn(move || dds::run(setup, logic, node_rx).map_err(|e| e.to_string()))
+        .spawn(move || dds_task::run(setup, logic, node_rx).map_err(|e| e.to_string()))
         .map_err(|e| DemoError::Node(e.to_string()))?;
 
     let result = run_episodes(o, first, recorder);

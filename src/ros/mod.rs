@@ -1,24 +1,19 @@
-//! The ROS 2 side of reflex-nav: messages, their schemas, the node's pure logic and its
-//! DDS task. Only `ros::dds` talks to ros2-client; everything else is plain data and
-//! functions, testable without a network.
+//! The ROS 2 side of reflex-nav, one folder per role:
+//!
+//! - [`wire`]: what the node, the simulator and replay share — message structs and their
+//!   schemas, topic/QoS helpers, `--ros-args`, `/rosout` logging, message → geometry
+//!   adapters, services in both mappings.
+//! - [`node`]: the path-finder node — its parameters, pure logic, bag log and DDS task.
+//! - [`sim`]: the simulated robot and world — pure logic, DDS task, bag recordings.
+//! - [`replay`]: bags read back — re-running the node's logic, or playing them on DDS.
+//! - [`demo`]: the node and the simulator in one process.
+//!
+//! Only the DDS tasks (`node::dds_task`, `sim::dds_task`, `replay::playback`) and the
+//! wire helpers talk to ros2-client; everything else is plain data and functions,
+//! testable without a network.
 
-pub mod adapters;
-pub mod bag_play;
-pub mod bag_replay;
-pub mod dds;
 pub mod demo;
-pub mod dual_service;
-pub mod endpoints;
-pub mod logging;
-pub mod messages;
-pub mod msg_def;
-pub mod node_log;
-pub mod node_logic;
-pub mod params;
-pub mod ros_args;
-pub mod schema;
-pub mod sim_bag;
-pub mod sim_logic;
-pub mod sim_messages;
-pub mod sim_node;
-pub mod sim_recording;
+pub mod node;
+pub mod replay;
+pub mod sim;
+pub mod wire;

@@ -342,7 +342,7 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ros::messages::{SetBoolRequest, SuccessResponse, TriggerRequest};
+    use crate::ros::wire::messages::{SetBoolRequest, SuccessResponse, TriggerRequest};
 
     fn id(seq: i64) -> SampleIdentity {
         SampleIdentity {

@@ -5,17 +5,17 @@
 //! under `/recorded/...`; the report says how the run went and how far the new step
 //! commands are from the recorded ones.
 
-use super::messages::{
-    CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
-    StepCommand, Twist, TwistStamped,
-};
-use super::node_log::{cdr_bytes, from_cdr_bytes};
-use super::node_logic::{NodeLogic, Output};
-use super::params::{NodeParams, ParamValue};
-use super::schema::ros2msg_schema;
 use crate::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
 use crate::geometry::{Circle, Point, Room};
 use crate::reinforcement::step_clearance;
+use crate::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
+use crate::ros::node::logic::{NodeLogic, Output};
+use crate::ros::node::params::{NodeParams, ParamValue};
+use crate::ros::wire::messages::{
+    CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
+    StepCommand, Twist, TwistStamped,
+};
+use crate::ros::wire::schema::ros2msg_schema;
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
@@ -60,7 +60,7 @@ impl Role {
 }
 
 /// The node's control loop without DDS: inputs at given times (ns since the epoch), the
-/// watchdog emulated at `control_rate_hz` from the first input on (as `ros::dds` ticks on
+/// watchdog emulated at `control_rate_hz` from the first input on (as `ros::node::dds_task` ticks on
 /// its timer), a tick after every pose. Shared by the simulated recordings and the replay,
 /// so both step the logic at the same instants; times are integers so that a recording's
 /// clock and its log times are the same numbers.
@@ -149,7 +149,7 @@ pub enum ReplayError {
     #[error("output bag: {0}")]
     Write(#[from] crate::bag::BagWriteError),
     #[error("schema: {0}")]
-    Schema(#[from] super::schema::SchemaError),
+    Schema(#[from] crate::ros::wire::schema::SchemaError),
     #[error("recorded parameter {name} = {value}: {reason}")]
     Param {
         name: String,
@@ -210,7 +210,7 @@ pub fn recorded_params(
         let Some(name) = k.strip_prefix("reflex_nav.") else {
             continue;
         };
-        if super::params::spec(name).is_none() || name == "log_path" {
+        if crate::ros::node::params::spec(name).is_none() || name == "log_path" {
             continue;
         }
         let err = |reason: String| ReplayError::Param {
@@ -354,7 +354,7 @@ pub fn replay(
      -> Result<(), ReplayError> {
         let cmd = if stamped {
             cdr_bytes(&TwistStamped {
-                header: super::messages::Header {
+                header: crate::ros::wire::messages::Header {
                     stamp: o.step.header.stamp,
                     frame_id: base_frame.clone(),
                 },
@@ -424,7 +424,8 @@ pub fn replay(
             }
             Role::Obstacles => {
                 if let Ok(o) = from_cdr_bytes::<CircleObstacleArray>(&m.data) {
-                    obstacles = super::adapters::obstacles(&o, &frame, 1.0).unwrap_or_default();
+                    obstacles =
+                        crate::ros::wire::adapters::obstacles(&o, &frame, 1.0).unwrap_or_default();
                 }
             }
             Role::Pose | Role::Odom => {

@@ -1,13 +1,13 @@
 //! The simulator's [`Recorder`] onto the MCAP bag layer: each topic becomes a rosbag2
-//! topic (its `ros2msg` schema from `ros::schema`, its writer's offered QoS) on first sight,
+//! topic (its `ros2msg` schema from `ros::wire::schema`, its writer's offered QoS) on first sight,
 //! each message is queued to the non-blocking [`BagWriter`] as it was on the wire.
 
-use super::schema::ros2msg_schema;
-use super::sim_node::Recorder;
+use super::dds_task::Recorder;
 use crate::bag::{
     BagCreateError, BagSummary, BagWriteError, BagWriter, BagWriterOptions, QosProfile,
     TopicHandle, TopicSpec,
 };
+use crate::ros::wire::schema::ros2msg_schema;
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::{Arc, Mutex};

@@ -3,10 +3,10 @@
 //! checks (rejected ones are not), outputs as published. The control loop never waits on
 //! the disk: a full queue drops messages and counts them (in `metadata.yaml`).
 
-use super::messages::RosMessage;
 use super::params::ParamValue;
-use super::schema::ros2msg_schema;
 use crate::bag::{BagWriter, BagWriterOptions, QosProfile, TopicHandle, TopicSpec};
+use crate::ros::wire::messages::RosMessage;
+use crate::ros::wire::schema::ros2msg_schema;
 use ros2_client::dds::rustdds::serialization;
 use std::collections::BTreeMap;
 use std::path::Path;

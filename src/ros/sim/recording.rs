@@ -5,18 +5,18 @@
 //! Everything is written with the node's own log writer ([`NodeLog`]), at simulated log
 //! times, so the bags are what the node would have recorded and replay deterministically.
 
-use super::bag_replay::{NodeDriver, Role};
-use super::messages::{
-    self as m, CircleObstacle, CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg,
-    PoseStamped, StepCommand, Twist,
-};
-use super::node_log::{NodeLog, NodeLogError, cdr_bytes, param_text};
-use super::node_logic::{NodeLogic, Output};
-use super::params::{NodeParams, SPECS};
 use crate::bag::QosProfile;
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::planner::{self, PlannerParams};
+use crate::ros::node::bag_log::{NodeLog, NodeLogError, cdr_bytes, param_text};
+use crate::ros::node::logic::{NodeLogic, Output};
+use crate::ros::node::params::{NodeParams, SPECS};
+use crate::ros::replay::node_replay::{NodeDriver, Role};
+use crate::ros::wire::messages::{
+    self as m, CircleObstacle, CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg,
+    PoseStamped, StepCommand, Twist,
+};
 use crate::workspace::Workspace;
 use crate::world::{Drive, Event, World};
 use serde::Serialize;
@@ -68,7 +68,7 @@ pub const STEP: &str = "/step";
 pub const CMD_VEL: &str = "/cmd_vel";
 pub const LEARNING_EVENTS: &str = "/reflex_nav/learning_events";
 
-/// A node log with the node's topics and QoS (as `ros::dds` opens it).
+/// A node log with the node's topics and QoS (as `ros::node::dds_task` opens it).
 pub fn open_node_log(dir: &Path, params: &NodeParams) -> Result<NodeLog, NodeLogError> {
     let custom: BTreeMap<String, String> = SPECS
         .iter()
@@ -114,7 +114,7 @@ fn pose_msg(p: Point, yaw: f64, t: u64, frame: &str) -> PoseStamped {
     ps
 }
 
-/// Logs the node's outputs as `ros::dds` publishes them: cmd_vel, step, learning event.
+/// Logs the node's outputs as `ros::node::dds_task` publishes them: cmd_vel, step, learning event.
 fn log_output(log: &NodeLog, tn: u64, o: &Output) {
     log.log_at(CMD_VEL, &o.twist, tn);
     log.log_at(STEP, &o.step, tn);

@@ -11,13 +11,13 @@
 //! goal or plan of the current episode: late or duplicated steps are ignored, so a run is
 //! the same sequence of decisions whatever the network timing.
 
-use super::messages::{
+use crate::geometry::{Circle, Point, Room};
+use crate::planner::{PlanError, PlannerParams, plan};
+use crate::ros::wire::messages::{
     self as m, CircleObstacle, CircleObstacleArray, Header, Odometry, Path, PoseStamped,
     PoseWithCovariance, Quaternion, StepCommand, Time, Twist, TwistWithCovariance, Vector3,
 };
-use super::sim_messages::Clock;
-use crate::geometry::{Circle, Point, Room};
-use crate::planner::{PlanError, PlannerParams, plan};
+use crate::ros::wire::sim_messages::Clock;
 use crate::simulator::Outcome;
 use crate::world::{Event, Velocity, World};
 use serde::Serialize;
@@ -775,7 +775,7 @@ mod tests {
     #[test]
     fn the_planner_gives_the_plan_and_steps_must_follow_it() {
         let ws = Workspace::from_yaml_str(
-            include_str!("../../config/workspaces/maze.yaml"),
+            include_str!("../../../config/workspaces/maze.yaml"),
             "maze.yaml",
         )
         .unwrap_or_else(|e| panic!("{e}"));

@@ -3,7 +3,7 @@
 //! `__node:=` and `__ns:=`; plus ROS 2 name expansion and remapping for the node's relative
 //! (`goal_pose`) and private (`~/save_model`) names.
 
-use super::params::ParamValue;
+use super::param_value::ParamValue;
 use std::path::PathBuf;
 
 /// What `--ros-args` said.

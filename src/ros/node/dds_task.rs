@@ -1,19 +1,21 @@
 //! The thin DDS task of `reflex-nav node`: ros2-client subscriptions and publishers on the
-//! names and QoS of SPEC §4, the node's services (dual mapping, `ros::dual_service`), the
+//! names and QoS of SPEC §4, the node's services (dual mapping, `ros::wire::dual_service`), the
 //! standard parameter services, /rosout, and a watchdog timer. Every message goes to
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
-use super::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost};
-use super::endpoints::{advertise, best_effort, join, reliable, subscribe};
-use super::logging::{Logger, now_s};
-use super::messages::{
+use super::bag_log::{NodeLog, param_text};
+use super::logic::{NodeLogic, Output, Rejection};
+use super::params::{MappingChoice, ParamValue, SPECS, spec};
+use crate::ros::wire::dual_service::{
+    DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
+};
+use crate::ros::wire::endpoints::{advertise, best_effort, join, reliable, subscribe};
+use crate::ros::wire::logging::{Logger, now_s};
+use crate::ros::wire::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
 };
-use super::node_log::{NodeLog, param_text};
-use super::node_logic::{NodeLogic, Output, Rejection};
-use super::params::{MappingChoice, ParamValue, SPECS, spec};
-use super::ros_args::{Names, RosArgsError};
+use crate::ros::wire::ros_args::{Names, RosArgsError};
 use futures::{FutureExt, StreamExt};
 use ros2_client::dds::rustdds::QosPolicies;
 use ros2_client::log::LogLevel;
@@ -24,7 +26,7 @@ use std::time::Duration;
 
 // ros2-client's services and clients want its `Message` marker on their types.
 macro_rules! ros2_message {
-    ($($t:ident),*) => { $(impl ros2_client::Message for super::messages::$t {})* };
+    ($($t:ident),*) => { $(impl ros2_client::Message for crate::ros::wire::messages::$t {})* };
 }
 ros2_message!(
     Time,
@@ -62,11 +64,11 @@ pub enum NodeError {
     Log(String),
 }
 
-impl From<super::endpoints::EndpointError> for NodeError {
-    fn from(e: super::endpoints::EndpointError) -> NodeError {
+impl From<crate::ros::wire::endpoints::EndpointError> for NodeError {
+    fn from(e: crate::ros::wire::endpoints::EndpointError) -> NodeError {
         match e {
-            super::endpoints::EndpointError::Dds(m) => NodeError::Dds(m),
-            super::endpoints::EndpointError::Name(n) => NodeError::Name(n),
+            crate::ros::wire::endpoints::EndpointError::Dds(m) => NodeError::Dds(m),
+            crate::ros::wire::endpoints::EndpointError::Name(n) => NodeError::Name(n),
         }
     }
 }
@@ -344,7 +346,7 @@ fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<N
                 .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
         })
         .collect();
-    let err = |e: super::node_log::NodeLogError| NodeError::Log(e.to_string());
+    let err = |e: super::bag_log::NodeLogError| NodeError::Log(e.to_string());
     let mut bag = NodeLog::create(path, custom).map_err(err)?;
     bag.add::<PoseStamped>(&n.goal, Q::reliable(5))
         .map_err(err)?;
@@ -386,7 +388,7 @@ fn guarded_tick(logic: &mut NodeLogic, log: &Logger) -> Option<Output> {
                 ..Default::default()
             };
             step.header.frame_id = logic.params().frame_id.clone();
-            step.header.stamp = super::messages::Time::from_secs_f64(now);
+            step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(now);
             Some(Output {
                 step,
                 twist: Twist::default(),
@@ -680,7 +682,7 @@ pub fn run(
     };
     step.header.frame_id = logic.params().frame_id.clone();
     let t = now_s();
-    step.header.stamp = super::messages::Time::from_secs_f64(t);
+    step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(t);
     let base = logic.params().base_frame_id.clone();
     // Three times, 50 ms apart, then a pause: the reliable writers get the zero twist
     // through even to a reader that matched late (ros2-client has no wait for acks).

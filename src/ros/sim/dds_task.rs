@@ -8,15 +8,15 @@
 //! reliable ones); `goal_pose` and `plan` are reliable, volatile, depth 5 and 1 (SPEC §4);
 //! the readers of `step` and `cmd_vel` are reliable, depth 10, as the node's writers.
 
-use super::endpoints::{advertise, join, reliable, subscribe};
-use super::messages::{
+use super::logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
+use crate::ros::node::bag_log::cdr_bytes;
+use crate::ros::wire::endpoints::{advertise, join, reliable, subscribe};
+use crate::ros::wire::messages::{
     CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
     SuccessResponse, TriggerRequest, Twist,
 };
-use super::node_log::cdr_bytes;
-use super::ros_args::{Names, RosArgsError};
-use super::sim_logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
-use super::sim_messages::Clock;
+use crate::ros::wire::ros_args::{Names, RosArgsError};
+use crate::ros::wire::sim_messages::Clock;
 use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
@@ -39,11 +39,11 @@ pub enum SimError {
     Service(String, String),
 }
 
-impl From<super::endpoints::EndpointError> for SimError {
-    fn from(e: super::endpoints::EndpointError) -> SimError {
+impl From<crate::ros::wire::endpoints::EndpointError> for SimError {
+    fn from(e: crate::ros::wire::endpoints::EndpointError) -> SimError {
         match e {
-            super::endpoints::EndpointError::Dds(m) => SimError::Dds(m),
-            super::endpoints::EndpointError::Name(n) => SimError::Name(n),
+            crate::ros::wire::endpoints::EndpointError::Dds(m) => SimError::Dds(m),
+            crate::ros::wire::endpoints::EndpointError::Name(n) => SimError::Name(n),
         }
     }
 }
@@ -52,12 +52,12 @@ fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> SimError + '_ {
     move |e| SimError::Dds(format!("{what}: {e}"))
 }
 
-use super::logging::Logger;
-pub use super::logging::now_s;
+use crate::ros::wire::logging::Logger;
+pub use crate::ros::wire::logging::now_s;
 
 /// Where the simulator's traffic can be recorded: every message it publishes and every
 /// `step` and `cmd_vel` it receives, as it is on the wire. The MCAP bag layer plugs in here
-/// (a `TopicSpec` from `topic`, `type_name` and `ros::schema::ros2msg_schema`, then each
+/// (a `TopicSpec` from `topic`, `type_name` and `ros::wire::schema::ros2msg_schema`, then each
 /// message's bytes).
 pub trait Recorder: Send {
     /// One message: the resolved ROS topic (e.g. `/pose`), its type (`pkg/msg/Type`), the

@@ -12,73 +12,7 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// A parameter value as ROS 2 types it (rcl_interfaces/msg/ParameterValue).
-#[derive(Debug, Clone, PartialEq)]
-pub enum ParamValue {
-    Bool(bool),
-    Integer(i64),
-    Double(f64),
-    String(String),
-    DoubleArray(Vec<f64>),
-}
-
-impl ParamValue {
-    /// rcl_interfaces/msg/ParameterType of this value.
-    pub fn type_id(&self) -> u8 {
-        match self {
-            ParamValue::Bool(_) => 1,
-            ParamValue::Integer(_) => 2,
-            ParamValue::Double(_) => 3,
-            ParamValue::String(_) => 4,
-            ParamValue::DoubleArray(_) => 8,
-        }
-    }
-
-    fn type_name(&self) -> &'static str {
-        match self {
-            ParamValue::Bool(_) => "bool",
-            ParamValue::Integer(_) => "integer",
-            ParamValue::Double(_) => "double",
-            ParamValue::String(_) => "string",
-            ParamValue::DoubleArray(_) => "double array",
-        }
-    }
-
-    /// From a YAML value (params file, or `-p name:=value` read as YAML like ROS does).
-    pub fn from_yaml(v: &serde_yaml::Value) -> Result<ParamValue, String> {
-        use serde_yaml::Value as Y;
-        match v {
-            Y::Bool(b) => Ok(ParamValue::Bool(*b)),
-            Y::Number(n) => {
-                if let Some(i) = n.as_i64() {
-                    Ok(ParamValue::Integer(i))
-                } else if let Some(f) = n.as_f64() {
-                    Ok(ParamValue::Double(f))
-                } else {
-                    Err(format!("number {n} is out of range"))
-                }
-            }
-            Y::String(s) => Ok(ParamValue::String(s.clone())),
-            Y::Sequence(items) => items
-                .iter()
-                .map(|i| match i {
-                    Y::Number(n) => n.as_f64().ok_or_else(|| format!("bad number {n}")),
-                    other => Err(format!("array items must be numbers, got {other:?}")),
-                })
-                .collect::<Result<Vec<f64>, String>>()
-                .map(ParamValue::DoubleArray),
-            Y::Null => Ok(ParamValue::String(String::new())),
-            other => Err(format!("unsupported parameter value {other:?}")),
-        }
-    }
-
-    /// Parses the text of `-p name:=value`.
-    pub fn from_arg(text: &str) -> Result<ParamValue, String> {
-        let v: serde_yaml::Value =
-            serde_yaml::from_str(text).map_err(|e| format!("cannot read `{text}`: {e}"))?;
-        ParamValue::from_yaml(&v)
-    }
-}
+pub use crate::ros::wire::param_value::ParamValue;
 
 /// How the robot is driven from a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

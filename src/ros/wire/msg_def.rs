@@ -2,8 +2,8 @@
 //!
 //! The parser covers what interface files use: primitive and message fields, fixed
 //! (`T[N]`), bounded (`T[<=N]`) and unbounded (`T[]`) arrays, bounded strings, default
-//! values and constants. It serves the MCAP schema writer (`ros::schema`) and the tests
-//! that check the Rust structs of `ros::messages` field for field.
+//! values and constants. It serves the MCAP schema writer (`ros::wire::schema`) and the tests
+//! that check the Rust structs of `ros::wire::messages` field for field.
 
 use thiserror::Error;
 
@@ -11,71 +11,71 @@ use thiserror::Error;
 pub const DEFINITIONS: &[(&str, &str)] = &[
     (
         "reflex_nav_msgs/msg/CircleObstacle",
-        include_str!("../../msgs/reflex_nav_msgs/msg/CircleObstacle.msg"),
+        include_str!("../../../msgs/reflex_nav_msgs/msg/CircleObstacle.msg"),
     ),
     (
         "reflex_nav_msgs/msg/CircleObstacleArray",
-        include_str!("../../msgs/reflex_nav_msgs/msg/CircleObstacleArray.msg"),
+        include_str!("../../../msgs/reflex_nav_msgs/msg/CircleObstacleArray.msg"),
     ),
     (
         "reflex_nav_msgs/msg/StepCommand",
-        include_str!("../../msgs/reflex_nav_msgs/msg/StepCommand.msg"),
+        include_str!("../../../msgs/reflex_nav_msgs/msg/StepCommand.msg"),
     ),
     (
         "reflex_nav_msgs/msg/LearningEvent",
-        include_str!("../../msgs/reflex_nav_msgs/msg/LearningEvent.msg"),
+        include_str!("../../../msgs/reflex_nav_msgs/msg/LearningEvent.msg"),
     ),
     (
         "builtin_interfaces/msg/Time",
-        include_str!("../../msgs/ros2_std/builtin_interfaces/msg/Time.msg"),
+        include_str!("../../../msgs/ros2_std/builtin_interfaces/msg/Time.msg"),
     ),
     (
         "std_msgs/msg/Header",
-        include_str!("../../msgs/ros2_std/std_msgs/msg/Header.msg"),
+        include_str!("../../../msgs/ros2_std/std_msgs/msg/Header.msg"),
     ),
     (
         "geometry_msgs/msg/Point",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/Point.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/Point.msg"),
     ),
     (
         "geometry_msgs/msg/Vector3",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/Vector3.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/Vector3.msg"),
     ),
     (
         "geometry_msgs/msg/Quaternion",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/Quaternion.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/Quaternion.msg"),
     ),
     (
         "geometry_msgs/msg/Pose",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/Pose.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/Pose.msg"),
     ),
     (
         "geometry_msgs/msg/PoseStamped",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/PoseStamped.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/PoseStamped.msg"),
     ),
     (
         "geometry_msgs/msg/PoseWithCovariance",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/PoseWithCovariance.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/PoseWithCovariance.msg"),
     ),
     (
         "geometry_msgs/msg/Twist",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/Twist.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/Twist.msg"),
     ),
     (
         "geometry_msgs/msg/TwistStamped",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/TwistStamped.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/TwistStamped.msg"),
     ),
     (
         "geometry_msgs/msg/TwistWithCovariance",
-        include_str!("../../msgs/ros2_std/geometry_msgs/msg/TwistWithCovariance.msg"),
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/TwistWithCovariance.msg"),
     ),
     (
         "nav_msgs/msg/Odometry",
-        include_str!("../../msgs/ros2_std/nav_msgs/msg/Odometry.msg"),
+        include_str!("../../../msgs/ros2_std/nav_msgs/msg/Odometry.msg"),
     ),
     (
         "nav_msgs/msg/Path",
-        include_str!("../../msgs/ros2_std/nav_msgs/msg/Path.msg"),
+        include_str!("../../../msgs/ros2_std/nav_msgs/msg/Path.msg"),
     ),
 ];
 

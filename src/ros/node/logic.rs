@@ -10,14 +10,14 @@
 //! reinforcement once the next pose shows where the robot went (eqs. 5–6, D6), and while
 //! learning the AS rule (eq. 11) and the critic (eq. 15) on it.
 
-use super::adapters::{self, InputError, PoseUnits};
-use super::messages::{self as m, LearningEvent, StepCommand, Twist};
 use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point};
 use crate::model::Model;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
+use crate::ros::wire::adapters::{self, InputError, PoseUnits};
+use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 

@@ -3,7 +3,7 @@
 //! Field order and types follow the `.msg` files exactly (checked by
 //! `tests/msg_definitions.rs` against `msgs/`), so serialising one of these with a CDR
 //! serializer gives the bytes a ROS 2 node sends. Nothing here depends on DDS or MCAP: the
-//! node (`ros::dds`) and the bag writer share them.
+//! node (`ros::node::dds_task`) and the bag writer share them.
 
 use serde::{Deserialize, Serialize, de::DeserializeOwned};
 

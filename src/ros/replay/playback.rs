@@ -4,9 +4,9 @@
 //! `pkg::msg::dds_::Type_`). Messages keep their recorded spacing divided by `rate`;
 //! `/clock` (rosgraph_msgs/Clock) carries the bag time when asked for.
 
-use super::dual_service::{RawAdapter, RawBody};
 use crate::bag::qos_profile::{Durability, History, Reliability};
 use crate::bag::{BagMessage, BagReader, QosProfile};
+use crate::ros::wire::dual_service::{RawAdapter, RawBody};
 use ros2_client::dds::rustdds::{
     self, QosPolicies, QosPolicyBuilder, RepresentationIdentifier, TopicKind, no_key, policy,
 };

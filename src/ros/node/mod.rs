@@ -1,0 +1,7 @@
+//! The path-finder node: its parameters ([`params`]), its pure logic ([`logic`]), its bag
+//! log ([`bag_log`]) and the thin DDS task that wires them to ROS 2 ([`dds_task`]).
+
+pub mod bag_log;
+pub mod dds_task;
+pub mod logic;
+pub mod params;
