@@ -21,7 +21,7 @@ use ros2_client::dds::rustdds::QosPolicies;
 use ros2_client::log::LogLevel;
 use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
 use ros2_client::rcl_interfaces as rcl;
-use ros2_client::{Context, Publisher};
+use ros2_client::{Context, Node, Publisher, Subscription};
 use std::time::Duration;
 
 // ros2-client's services and clients want its `Message` marker on their types.
@@ -398,46 +398,30 @@ fn guarded_tick(logic: &mut NodeLogic, log: &Logger) -> Option<Output> {
     }
 }
 
-/// Runs the node until `shutdown` yields; then publishes a zero twist and returns.
-pub fn run(
-    setup: NodeSetup,
-    mut logic: NodeLogic,
-    shutdown: smol::channel::Receiver<()>,
-) -> Result<(), NodeError> {
-    let names = &setup.names;
-    let (ctx, mut node, log) = join(setup.domain_id, names, setup.log_level)?;
+/// The node's subscriptions (SPEC §4 names and QoS).
+struct Inputs {
+    goal: Subscription<PoseStamped>,
+    odom: Subscription<Odometry>,
+    pose: Subscription<PoseStamped>,
+    obstacles: Subscription<CircleObstacleArray>,
+    plan: Subscription<Path>,
+}
 
-    let goal_sub = subscribe::<PoseStamped>(&mut node, names, "goal_pose", reliable(5))?;
-    let odom_sub = subscribe::<Odometry>(&mut node, names, "odom", best_effort(5))?;
-    let pose_sub = subscribe::<PoseStamped>(&mut node, names, "pose", best_effort(5))?;
-    let obstacles_sub =
-        subscribe::<CircleObstacleArray>(&mut node, names, "obstacles", best_effort(5))?;
-    let plan_sub = subscribe::<Path>(&mut node, names, "plan", reliable(1))?;
-    let mut outputs = Outputs {
-        step: advertise::<StepCommand>(&mut node, names, "step", reliable(10))?,
-        cmd_vel: if logic.params().cmd_vel_stamped {
-            CmdVel::Stamped(advertise::<TwistStamped>(
-                &mut node,
-                names,
-                "cmd_vel",
-                reliable(10),
-            )?)
-        } else {
-            CmdVel::Plain(advertise::<Twist>(
-                &mut node,
-                names,
-                "cmd_vel",
-                reliable(10),
-            )?)
-        },
-        learning_events: advertise::<LearningEvent>(
-            &mut node,
-            names,
-            "~/learning_events",
-            reliable(10),
-        )?,
-        bag: None,
-        names: LogNames {
+impl Inputs {
+    fn subscribe(node: &mut Node, names: &Names) -> Result<Inputs, NodeError> {
+        Ok(Inputs {
+            goal: subscribe(node, names, "goal_pose", reliable(5))?,
+            odom: subscribe(node, names, "odom", best_effort(5))?,
+            pose: subscribe(node, names, "pose", best_effort(5))?,
+            obstacles: subscribe(node, names, "obstacles", best_effort(5))?,
+            plan: subscribe(node, names, "plan", reliable(1))?,
+        })
+    }
+}
+
+impl LogNames {
+    fn resolve(names: &Names) -> Result<LogNames, NodeError> {
+        Ok(LogNames {
             goal: names.resolve("goal_pose")?,
             odom: names.resolve("odom")?,
             pose: names.resolve("pose")?,
@@ -446,16 +430,85 @@ pub fn run(
             step: names.resolve("step")?,
             cmd_vel: names.resolve("cmd_vel")?,
             learning_events: names.resolve("~/learning_events")?,
-        },
-    };
-    if let Some(path) = logic.params().log_path.clone() {
-        outputs.bag = Some(open_log(&path, &logic, &outputs.names)?);
+        })
     }
-    let param_events = node
-        .create_publisher::<raw::ParameterEvent>(&ctx.get_parameter_events_topic(), None)
-        .map_err(dds("parameter_events"))?;
-    let fq_node = names.fully_qualified_node();
-    let param_event = |names: &[&str], logic: &NodeLogic, new: bool| {
+}
+
+impl Outputs {
+    /// The node's publishers, and its MCAP log when `log_path` is set.
+    fn advertise(node: &mut Node, names: &Names, logic: &NodeLogic) -> Result<Outputs, NodeError> {
+        let step = advertise(node, names, "step", reliable(10))?;
+        let cmd_vel = if logic.params().cmd_vel_stamped {
+            CmdVel::Stamped(advertise(node, names, "cmd_vel", reliable(10))?)
+        } else {
+            CmdVel::Plain(advertise(node, names, "cmd_vel", reliable(10))?)
+        };
+        let learning_events = advertise(node, names, "~/learning_events", reliable(10))?;
+        let log_names = LogNames::resolve(names)?;
+        let bag = match logic.params().log_path.clone() {
+            Some(path) => Some(open_log(&path, logic, &log_names)?),
+            None => None,
+        };
+        Ok(Outputs {
+            step,
+            cmd_vel,
+            learning_events,
+            bag,
+            names: log_names,
+        })
+    }
+
+    /// Shutting down: the robot stops first (a stopped step and a zero twist), then the log
+    /// is closed.
+    fn stop_robot(&mut self, logic: &NodeLogic, log: &Logger) {
+        let mut step = StepCommand {
+            mode: StepCommand::MODE_STOPPED,
+            reason: "node shutting down".into(),
+            ..Default::default()
+        };
+        step.header.frame_id = logic.params().frame_id.clone();
+        step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(now_s());
+        let base = logic.params().base_frame_id.clone();
+        // Three times, 50 ms apart, then a pause: the reliable writers get the zero twist
+        // through even to a reader that matched late (ros2-client has no wait for acks).
+        for _ in 0..3 {
+            let out = Output {
+                step: step.clone(),
+                twist: Twist::default(),
+                learning: None,
+            };
+            self.publish(out, &base, log);
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        log.info("shutting down: zero twist sent");
+        std::thread::sleep(Duration::from_millis(200));
+        if let Some(bag) = self.bag.take() {
+            match bag.close() {
+                Ok(summary) => log.info(&summary),
+                Err(e) => log.warn(&e),
+            }
+        }
+    }
+}
+
+/// `/parameter_events`: what the node announces when parameters appear or change.
+struct ParamEvents {
+    publisher: Publisher<raw::ParameterEvent>,
+    node: String,
+}
+
+impl ParamEvents {
+    fn advertise(ctx: &Context, node: &mut Node, names: &Names) -> Result<ParamEvents, NodeError> {
+        Ok(ParamEvents {
+            publisher: node
+                .create_publisher::<raw::ParameterEvent>(&ctx.get_parameter_events_topic(), None)
+                .map_err(dds("parameter_events"))?,
+            node: names.fully_qualified_node(),
+        })
+    }
+
+    /// Announces the current values of `names`: as new parameters, or as changed ones.
+    fn publish(&self, names: &[&str], logic: &NodeLogic, new: bool) {
         let params: Vec<raw::Parameter> = names
             .iter()
             .filter_map(|n| {
@@ -472,15 +525,178 @@ pub fn run(
         };
         let ev = raw::ParameterEvent {
             stamp: ros2_client::builtin_interfaces::Time::now(),
-            node: fq_node.clone(),
+            node: self.node.clone(),
             new_parameters,
             changed_parameters,
             deleted_parameters: vec![],
         };
-        let _ = param_events.publish(ev);
+        let _ = self.publisher.publish(ev);
+    }
+}
+
+/// Reports a rejected input when the logic says it should be reported.
+fn rejected(r: Rejection, log: &Logger) {
+    if r.report {
+        log.warn(&r.to_string());
+    }
+}
+
+/// An input as read from DDS: handed to the logic (`accept`), logged under `logged_as` if it
+/// passed, its rejection reported if not. Returns the message when it was accepted.
+fn take_input<M: RosMessage, I, E: std::fmt::Display>(
+    read: Result<(M, I), E>,
+    topic: &'static str,
+    accept: fn(&mut NodeLogic, &M, f64) -> Result<(), Rejection>,
+    logic: &mut NodeLogic,
+    outputs: &Outputs,
+    logged_as: &str,
+    log: &Logger,
+) -> Option<M> {
+    match read {
+        Ok((msg, _)) => match accept(logic, &msg, now_s()) {
+            Ok(()) => {
+                outputs.logged(logged_as, &msg);
+                Some(msg)
+            }
+            Err(r) => {
+                rejected(r, log);
+                None
+            }
+        },
+        Err(e) => {
+            rejected(logic.on_unreadable(topic, e.to_string(), now_s()), log);
+            None
+        }
+    }
+}
+
+/// `~/save_model`: writes the model, answers with its path or the reason it failed.
+fn save_model(logic: &NodeLogic, log: &Logger) -> SuccessResponse {
+    match logic.save_model() {
+        Ok(p) => {
+            log.info(&format!("~/save_model wrote {}", p.display()));
+            SuccessResponse {
+                success: true,
+                message: p.display().to_string(),
+            }
+        }
+        Err(e) => {
+            log.warn(&format!("~/save_model failed: {e}"));
+            SuccessResponse {
+                success: false,
+                message: e,
+            }
+        }
+    }
+}
+
+/// `list_parameters`: the names under any of the prefixes (all when none).
+fn list_parameters(req: &rcl::ListParametersRequest) -> rcl::ListParametersResponse {
+    let names: Vec<String> = SPECS
+        .iter()
+        .map(|s| s.name.to_string())
+        .filter(|n| {
+            req.prefixes.is_empty() || req.prefixes.iter().any(|p| n.starts_with(p.as_str()))
+        })
+        .collect();
+    let result = rcl::ListParametersResult {
+        names,
+        prefixes: vec![],
     };
+    rcl::ListParametersResponse { result }
+}
+
+/// `get_parameters`: each value, `NOT_SET` for an unknown name.
+fn get_parameters(
+    logic: &NodeLogic,
+    req: &rcl::GetParametersRequest,
+) -> rcl::GetParametersResponse {
+    let values = req
+        .names
+        .iter()
+        .map(|n| {
+            logic
+                .params()
+                .get(n)
+                .map_or_else(|| rparams::ParameterValue::NotSet.into(), |v| to_raw(&v))
+        })
+        .collect();
+    rcl::GetParametersResponse { values }
+}
+
+/// `set_parameters`: each parameter on its own; the changed ones announced and logged.
+fn set_parameters(
+    logic: &mut NodeLogic,
+    req: &rcl::SetParametersRequest,
+    events: &ParamEvents,
+    log: &Logger,
+) -> rcl::SetParametersResponse {
+    let results = set_each(logic, &req.parameter);
+    let changed: Vec<&str> = req
+        .parameter
+        .iter()
+        .zip(&results)
+        .filter(|(_, r)| r.successful)
+        .map(|(p, _)| p.name.as_str())
+        .collect();
+    if !changed.is_empty() {
+        events.publish(&changed, logic, false);
+    }
+    for (p, r) in req.parameter.iter().zip(&results) {
+        if r.successful {
+            log.info(&format!("parameter {} set", p.name));
+        } else {
+            log.warn(&format!("parameter {} refused: {}", p.name, r.reason));
+        }
+    }
+    rcl::SetParametersResponse { results }
+}
+
+/// `set_parameters_atomically`: all of them on a trial copy, kept only if every one passed.
+fn set_parameters_atomically(
+    logic: &mut NodeLogic,
+    req: &rcl::SetParametersRequest,
+    events: &ParamEvents,
+) -> rcl::SetParametersAtomicallyResponse {
+    let mut trial = logic.clone();
+    let results = set_each(&mut trial, &req.parameter);
+    let failed: Vec<String> = req
+        .parameter
+        .iter()
+        .zip(&results)
+        .filter(|(_, r)| !r.successful)
+        .map(|(p, r)| format!("{}: {}", p.name, r.reason))
+        .collect();
+    let result = if failed.is_empty() {
+        *logic = trial;
+        let changed: Vec<&str> = req.parameter.iter().map(|p| p.name.as_str()).collect();
+        events.publish(&changed, logic, false);
+        raw::SetParametersResult {
+            successful: true,
+            reason: String::new(),
+        }
+    } else {
+        raw::SetParametersResult {
+            successful: false,
+            reason: failed.join("; "),
+        }
+    };
+    rcl::SetParametersAtomicallyResponse { result }
+}
+
+/// Runs the node until `shutdown` yields; then publishes a zero twist and returns.
+pub fn run(
+    setup: NodeSetup,
+    mut logic: NodeLogic,
+    shutdown: smol::channel::Receiver<()>,
+) -> Result<(), NodeError> {
+    let names = &setup.names;
+    let (ctx, mut node, log) = join(setup.domain_id, names, setup.log_level)?;
+    let inputs = Inputs::subscribe(&mut node, names)?;
+    let mut outputs = Outputs::advertise(&mut node, names, &logic)?;
+    let events = ParamEvents::advertise(&ctx, &mut node, names)?;
     let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
-    param_event(&all, &logic, true);
+    events.publish(&all, &logic, true);
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
     let services = Services::new(&ctx, names, mappings)?;
@@ -497,214 +713,121 @@ pub fn run(
         mappings,
         logic.learning()
     ));
-
-    let period = Duration::from_secs_f64(1.0 / logic.params().control_rate_hz);
-    let rejected = |r: Rejection, log: &Logger| {
-        if r.report {
-            log.warn(&r.to_string());
-        }
+    let node_io = NodeIo {
+        inputs,
+        outputs: &outputs,
+        services: &services,
+        events: &events,
+        log: &log,
     };
-    smol::block_on(async {
-        let goal_s = goal_sub.async_stream();
-        let odom_s = odom_sub.async_stream();
-        let pose_s = pose_sub.async_stream();
-        let obstacles_s = obstacles_sub.async_stream();
-        let plan_s = plan_sub.async_stream();
-        let set_learning_s = services.set_learning.requests();
-        let save_model_s = services.save_model.requests();
-        let list_s = services.list.requests();
-        let get_s = services.get.requests();
-        let get_types_s = services.get_types.requests();
-        let set_s = services.set.requests();
-        let set_atomically_s = services.set_atomically.requests();
-        let describe_s = services.describe.requests();
-        let mut timer = StreamExt::fuse(smol::Timer::interval(period));
-        let stop = shutdown.recv().fuse();
-        futures::pin_mut!(
-            goal_s,
-            odom_s,
-            pose_s,
-            obstacles_s,
-            plan_s,
-            set_learning_s,
-            save_model_s,
-            list_s,
-            get_s,
-            get_types_s,
-            set_s,
-            set_atomically_s,
-            describe_s,
-            stop
-        );
-        loop {
-            let mut ticked = false;
-            futures::select! {
-                m = goal_s.select_next_some() => match m {
-                    Ok((msg, _)) => match logic.on_goal(&msg, now_s()) {
-                        Ok(()) => {
-                            outputs.logged(&outputs.names.goal, &msg);
-                            log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y))
-                        }
-                        Err(r) => rejected(r, &log),
-                    },
-                    Err(e) => rejected(logic.on_unreadable("goal_pose", e.to_string(), now_s()), &log),
-                },
-                m = plan_s.select_next_some() => match m {
-                    Ok((msg, _)) => match logic.on_plan(&msg, now_s()) {
-                        Ok(()) => {
-                            outputs.logged(&outputs.names.plan, &msg);
-                            log.info(&format!("new plan of {} waypoints", msg.poses.len()))
-                        }
-                        Err(r) => rejected(r, &log),
-                    },
-                    Err(e) => rejected(logic.on_unreadable("plan", e.to_string(), now_s()), &log),
-                },
-                m = pose_s.select_next_some() => match m {
-                    Ok((msg, _)) => match logic.on_pose(&msg, now_s()) {
-                        Ok(()) => {
-                            outputs.logged(&outputs.names.pose, &msg);
-                            ticked = true
-                        }
-                        Err(r) => rejected(r, &log),
-                    },
-                    Err(e) => rejected(logic.on_unreadable("pose", e.to_string(), now_s()), &log),
-                },
-                m = odom_s.select_next_some() => match m {
-                    Ok((msg, _)) => match logic.on_odom(&msg, now_s()) {
-                        Ok(()) => {
-                            outputs.logged(&outputs.names.odom, &msg);
-                            ticked = true
-                        }
-                        Err(r) => rejected(r, &log),
-                    },
-                    Err(e) => rejected(logic.on_unreadable("odom", e.to_string(), now_s()), &log),
-                },
-                m = obstacles_s.select_next_some() => match m {
-                    Ok((msg, _)) => match logic.on_obstacles(&msg, now_s()) {
-                        Ok(()) => outputs.logged(&outputs.names.obstacles, &msg),
-                        Err(r) => rejected(r, &log),
-                    },
-                    Err(e) => rejected(logic.on_unreadable("obstacles", e.to_string(), now_s()), &log),
-                },
-                _ = timer.select_next_some() => ticked = true,
-                r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, &log) {
-                    let message = logic.set_learning(req.data);
-                    log.info(&format!("~/set_learning {}: {message}", req.data));
-                    reply(&services.set_learning, &to, SuccessResponse { success: true, message }, &log);
-                },
-                r = save_model_s.select_next_some() => if let Some((_, to)) = bad_request("save_model", r, &log) {
-                    let resp = match logic.save_model() {
-                        Ok(p) => {
-                            log.info(&format!("~/save_model wrote {}", p.display()));
-                            SuccessResponse { success: true, message: p.display().to_string() }
-                        }
-                        Err(e) => {
-                            log.warn(&format!("~/save_model failed: {e}"));
-                            SuccessResponse { success: false, message: e }
-                        }
-                    };
-                    reply(&services.save_model, &to, resp, &log);
-                },
-                r = list_s.select_next_some() => if let Some((req, to)) = bad_request("list_parameters", r, &log) {
-                    let names: Vec<String> = SPECS
-                        .iter()
-                        .map(|s| s.name.to_string())
-                        .filter(|n| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n.starts_with(p.as_str())))
-                        .collect();
-                    let result = rcl::ListParametersResult { names, prefixes: vec![] };
-                    reply(&services.list, &to, rcl::ListParametersResponse { result }, &log);
-                },
-                r = get_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameters", r, &log) {
-                    let values = req
-                        .names
-                        .iter()
-                        .map(|n| logic.params().get(n).map_or_else(|| rparams::ParameterValue::NotSet.into(), |v| to_raw(&v)))
-                        .collect();
-                    reply(&services.get, &to, rcl::GetParametersResponse { values }, &log);
-                },
-                r = get_types_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameter_types", r, &log) {
-                    let values = req.names.iter().map(|n| logic.params().get(n).map_or(0, |v| v.type_id())).collect();
-                    reply(&services.get_types, &to, rcl::GetParameterTypesResponse { values }, &log);
-                },
-                r = set_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters", r, &log) {
-                    let results = set_each(&mut logic, &req.parameter);
-                    let changed: Vec<&str> = req.parameter.iter().zip(&results).filter(|(_, r)| r.successful).map(|(p, _)| p.name.as_str()).collect();
-                    if !changed.is_empty() {
-                        param_event(&changed, &logic, false);
-                    }
-                    for (p, r) in req.parameter.iter().zip(&results) {
-                        if r.successful {
-                            log.info(&format!("parameter {} set", p.name));
-                        } else {
-                            log.warn(&format!("parameter {} refused: {}", p.name, r.reason));
-                        }
-                    }
-                    reply(&services.set, &to, rcl::SetParametersResponse { results }, &log);
-                },
-                r = set_atomically_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters_atomically", r, &log) {
-                    let mut trial = logic.clone();
-                    let results = set_each(&mut trial, &req.parameter);
-                    let failed: Vec<String> = req
-                        .parameter
-                        .iter()
-                        .zip(&results)
-                        .filter(|(_, r)| !r.successful)
-                        .map(|(p, r)| format!("{}: {}", p.name, r.reason))
-                        .collect();
-                    let result = if failed.is_empty() {
-                        logic = trial;
-                        let changed: Vec<&str> = req.parameter.iter().map(|p| p.name.as_str()).collect();
-                        param_event(&changed, &logic, false);
-                        raw::SetParametersResult { successful: true, reason: String::new() }
-                    } else {
-                        raw::SetParametersResult { successful: false, reason: failed.join("; ") }
-                    };
-                    reply(&services.set_atomically, &to, rcl::SetParametersAtomicallyResponse { result }, &log);
-                },
-                r = describe_s.select_next_some() => if let Some((req, to)) = bad_request("describe_parameters", r, &log) {
-                    let values = req.names.iter().map(|n| describe(&logic, n)).collect();
-                    reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, &log);
-                },
-                _ = stop => break,
-            }
-            if ticked && let Some(out) = guarded_tick(&mut logic, &log) {
-                let base = logic.params().base_frame_id.clone();
-                outputs.publish(out, &base, &log);
-            }
-        }
-    });
-
-    // Shut down: the robot stops first.
-    let mut step = StepCommand {
-        mode: StepCommand::MODE_STOPPED,
-        reason: "node shutting down".into(),
-        ..Default::default()
-    };
-    step.header.frame_id = logic.params().frame_id.clone();
-    let t = now_s();
-    step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(t);
-    let base = logic.params().base_frame_id.clone();
-    // Three times, 50 ms apart, then a pause: the reliable writers get the zero twist
-    // through even to a reader that matched late (ros2-client has no wait for acks).
-    for _ in 0..3 {
-        let out = Output {
-            step: step.clone(),
-            twist: Twist::default(),
-            learning: None,
-        };
-        outputs.publish(out, &base, &log);
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    log.info("shutting down: zero twist sent");
-    std::thread::sleep(Duration::from_millis(200));
-    if let Some(bag) = outputs.bag.take() {
-        match bag.close() {
-            Ok(summary) => log.info(&summary),
-            Err(e) => log.warn(&e),
-        }
-    }
+    smol::block_on(serve(node_io, &mut logic, shutdown));
+    outputs.stop_robot(&logic, &log);
     node.stop_spinner();
     Ok(())
+}
+
+/// What the event loop reads from and writes to.
+struct NodeIo<'a> {
+    inputs: Inputs,
+    outputs: &'a Outputs,
+    services: &'a Services,
+    events: &'a ParamEvents,
+    log: &'a Logger,
+}
+
+/// The event loop: every input, request and watchdog tick goes to the logic; a pose, an
+/// odometry or a tick publishes the step it computes. Returns when `shutdown` yields.
+async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::Receiver<()>) {
+    let NodeIo {
+        inputs,
+        outputs,
+        services,
+        events,
+        log,
+    } = io;
+    let names = &outputs.names;
+    let period = Duration::from_secs_f64(1.0 / logic.params().control_rate_hz);
+    let goal_s = inputs.goal.async_stream();
+    let odom_s = inputs.odom.async_stream();
+    let pose_s = inputs.pose.async_stream();
+    let obstacles_s = inputs.obstacles.async_stream();
+    let plan_s = inputs.plan.async_stream();
+    let set_learning_s = services.set_learning.requests();
+    let save_model_s = services.save_model.requests();
+    let list_s = services.list.requests();
+    let get_s = services.get.requests();
+    let get_types_s = services.get_types.requests();
+    let set_s = services.set.requests();
+    let set_atomically_s = services.set_atomically.requests();
+    let describe_s = services.describe.requests();
+    let mut timer = StreamExt::fuse(smol::Timer::interval(period));
+    let stop = shutdown.recv().fuse();
+    futures::pin_mut!(
+        goal_s,
+        odom_s,
+        pose_s,
+        obstacles_s,
+        plan_s,
+        set_learning_s,
+        save_model_s,
+        list_s,
+        get_s,
+        get_types_s,
+        set_s,
+        set_atomically_s,
+        describe_s,
+        stop
+    );
+    loop {
+        let mut ticked = false;
+        futures::select! {
+            m = goal_s.select_next_some() => if let Some(msg) = take_input(m, "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
+                log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y));
+            },
+            m = plan_s.select_next_some() => if let Some(msg) = take_input(m, "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
+                log.info(&format!("new plan of {} waypoints", msg.poses.len()));
+            },
+            m = pose_s.select_next_some() => ticked = take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
+            m = odom_s.select_next_some() => ticked = take_input(m, "odom", NodeLogic::on_odom, logic, outputs, &names.odom, log).is_some(),
+            m = obstacles_s.select_next_some() => {
+                take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
+            },
+            _ = timer.select_next_some() => ticked = true,
+            r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
+                let message = logic.set_learning(req.data);
+                log.info(&format!("~/set_learning {}: {message}", req.data));
+                reply(&services.set_learning, &to, SuccessResponse { success: true, message }, log);
+            },
+            r = save_model_s.select_next_some() => if let Some((_, to)) = bad_request("save_model", r, log) {
+                reply(&services.save_model, &to, save_model(logic, log), log);
+            },
+            r = list_s.select_next_some() => if let Some((req, to)) = bad_request("list_parameters", r, log) {
+                reply(&services.list, &to, list_parameters(&req), log);
+            },
+            r = get_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameters", r, log) {
+                reply(&services.get, &to, get_parameters(logic, &req), log);
+            },
+            r = get_types_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameter_types", r, log) {
+                let values = req.names.iter().map(|n| logic.params().get(n).map_or(0, |v| v.type_id())).collect();
+                reply(&services.get_types, &to, rcl::GetParameterTypesResponse { values }, log);
+            },
+            r = set_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters", r, log) {
+                reply(&services.set, &to, set_parameters(logic, &req, events, log), log);
+            },
+            r = set_atomically_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters_atomically", r, log) {
+                reply(&services.set_atomically, &to, set_parameters_atomically(logic, &req, events), log);
+            },
+            r = describe_s.select_next_some() => if let Some((req, to)) = bad_request("describe_parameters", r, log) {
+                let values = req.names.iter().map(|n| describe(logic, n)).collect();
+                reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, log);
+            },
+            _ = stop => break,
+        }
+        if ticked && let Some(out) = guarded_tick(logic, log) {
+            let base = logic.params().base_frame_id.clone();
+            outputs.publish(out, &base, log);
+        }
+    }
 }
 
 #[cfg(test)]
