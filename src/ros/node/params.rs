@@ -312,6 +312,157 @@ fn non_negative(name: &str, v: f64) -> Result<f64, ParamError> {
     }
 }
 
+/// A value given for a parameter, read as the type and range the parameter wants.
+struct Given<'a> {
+    name: &'a str,
+    value: &'a ParamValue,
+}
+
+impl Given<'_> {
+    fn wrong(&self, expected: &'static str) -> ParamError {
+        ParamError::WrongType {
+            name: self.name.into(),
+            expected,
+            got: self.value.type_name(),
+        }
+    }
+
+    fn invalid(&self, reason: String) -> ParamError {
+        ParamError::Invalid {
+            name: self.name.into(),
+            reason,
+        }
+    }
+
+    /// A double; an integer is taken as one.
+    fn double(&self) -> Result<f64, ParamError> {
+        match self.value {
+            ParamValue::Double(d) => Ok(*d),
+            ParamValue::Integer(i) => Ok(*i as f64),
+            _ => Err(self.wrong("double")),
+        }
+    }
+
+    fn boolean(&self) -> Result<bool, ParamError> {
+        match self.value {
+            ParamValue::Bool(b) => Ok(*b),
+            _ => Err(self.wrong("bool")),
+        }
+    }
+
+    fn string(&self) -> Result<String, ParamError> {
+        match self.value {
+            ParamValue::String(s) => Ok(s.clone()),
+            _ => Err(self.wrong("string")),
+        }
+    }
+
+    fn non_empty_string(&self) -> Result<String, ParamError> {
+        let s = self.string()?;
+        if s.is_empty() {
+            return Err(self.invalid("must not be empty".into()));
+        }
+        Ok(s)
+    }
+
+    /// A frame name, without a leading `/`, not empty.
+    fn frame(&self) -> Result<String, ParamError> {
+        let s = self.string()?;
+        let s = s.trim_start_matches('/').to_string();
+        if s.is_empty() {
+            Err(self.invalid("must not be empty".into()))
+        } else {
+            Ok(s)
+        }
+    }
+
+    /// A positive rate up to 1000 Hz.
+    fn control_rate(&self) -> Result<f64, ParamError> {
+        let r = positive(self.name, self.double()?)?;
+        if r > 1000.0 {
+            return Err(self.invalid(format!("must be <= 1000, got {r}")));
+        }
+        Ok(r)
+    }
+
+    fn drive(&self) -> Result<Drive, ParamError> {
+        match self.string()?.as_str() {
+            "holonomic" => Ok(Drive::Holonomic),
+            "differential" => Ok(Drive::Differential),
+            other => Err(self.invalid(format!("must be holonomic or differential, got `{other}`"))),
+        }
+    }
+
+    /// A version, or none for an empty string.
+    fn version(&self) -> Result<Option<Version>, ParamError> {
+        let s = self.string()?;
+        if s.trim().is_empty() {
+            return Ok(None);
+        }
+        s.parse::<Version>()
+            .map(Some)
+            .map_err(|e| self.invalid(e.to_string()))
+    }
+
+    /// A non-negative integer.
+    fn seed(&self) -> Result<u64, ParamError> {
+        match self.value {
+            ParamValue::Integer(i) if *i >= 0 => Ok(*i as u64),
+            ParamValue::Integer(i) => Err(self.invalid(format!("must be >= 0, got {i}"))),
+            _ => Err(self.wrong("integer")),
+        }
+    }
+
+    /// A path, or none for an empty string.
+    fn optional_path(&self) -> Result<Option<PathBuf>, ParamError> {
+        let s = self.string()?;
+        Ok(if s.is_empty() {
+            None
+        } else {
+            Some(PathBuf::from(s))
+        })
+    }
+
+    /// `[x0, y0, x1, y1]`, finite, with x0 < x1 and y0 < y1.
+    fn room(&self) -> Result<Room, ParamError> {
+        let v = match self.value {
+            ParamValue::DoubleArray(v) => v,
+            _ => return Err(self.wrong("double array")),
+        };
+        match v.as_slice() {
+            [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => Ok(Room {
+                x0: *x0,
+                y0: *y0,
+                x1: *x1,
+                y1: *y1,
+            }),
+            _ => Err(self.invalid(format!(
+                "must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"
+            ))),
+        }
+    }
+
+    fn service_mapping(&self) -> Result<MappingChoice, ParamError> {
+        match self.string()?.as_str() {
+            "auto" => Ok(MappingChoice::Auto),
+            "fastrtps" => Ok(MappingChoice::FastRtps),
+            "cyclonedds" => Ok(MappingChoice::CycloneDds),
+            "both" => Ok(MappingChoice::Both),
+            other => Err(self.invalid(format!(
+                "must be auto, fastrtps, cyclonedds or both, got `{other}`"
+            ))),
+        }
+    }
+
+    /// `use_sim_time` is accepted only as false.
+    fn no_sim_time(&self) -> Result<(), ParamError> {
+        if self.boolean()? {
+            return Err(self.invalid("simulated time is not supported".into()));
+        }
+        Ok(())
+    }
+}
+
 impl NodeParams {
     /// The value of a parameter.
     pub fn get(&self, name: &str) -> Option<ParamValue> {
@@ -372,141 +523,31 @@ impl NodeParams {
         if at_run_time && spec.read_only {
             return Err(ParamError::ReadOnly(name.into()));
         }
-        let wrong = |expected: &'static str| ParamError::WrongType {
-            name: name.into(),
-            expected,
-            got: value.type_name(),
-        };
-        let invalid = |reason: String| ParamError::Invalid {
-            name: name.into(),
-            reason,
-        };
-        let double = || match value {
-            ParamValue::Double(d) => Ok(*d),
-            ParamValue::Integer(i) => Ok(*i as f64),
-            _ => Err(wrong("double")),
-        };
-        let boolean = || match value {
-            ParamValue::Bool(b) => Ok(*b),
-            _ => Err(wrong("bool")),
-        };
-        let string = || match value {
-            ParamValue::String(s) => Ok(s.clone()),
-            _ => Err(wrong("string")),
-        };
-        let frame = || {
-            let s = string()?;
-            let s = s.trim_start_matches('/').to_string();
-            if s.is_empty() {
-                Err(invalid("must not be empty".into()))
-            } else {
-                Ok(s)
-            }
-        };
+        let v = Given { name, value };
         let mut next = self.clone();
         match name {
-            "model_path" => {
-                let s = string()?;
-                if s.is_empty() {
-                    return Err(invalid("must not be empty".into()));
-                }
-                next.model_path = PathBuf::from(s);
-            }
-            "save_model_path" => next.save_model_path = PathBuf::from(string()?),
-            "frame_id" => next.frame_id = frame()?,
-            "base_frame_id" => next.base_frame_id = frame()?,
-            "units_per_metre" => next.units_per_metre = positive(name, double()?)?,
-            "control_rate_hz" => {
-                let r = positive(name, double()?)?;
-                if r > 1000.0 {
-                    return Err(invalid(format!("must be <= 1000, got {r}")));
-                }
-                next.control_rate_hz = r;
-            }
-            "max_speed" => next.max_speed = positive(name, double()?)?,
-            "max_angular_speed" => next.max_angular_speed = positive(name, double()?)?,
-            "drive" => {
-                next.drive = match string()?.as_str() {
-                    "holonomic" => Drive::Holonomic,
-                    "differential" => Drive::Differential,
-                    other => {
-                        return Err(invalid(format!(
-                            "must be holonomic or differential, got `{other}`"
-                        )));
-                    }
-                }
-            }
-            "cmd_vel_stamped" => next.cmd_vel_stamped = boolean()?,
-            "pose_timeout_s" => next.pose_timeout_s = positive(name, double()?)?,
-            "require_obstacles" => next.require_obstacles = boolean()?,
-            "obstacles_timeout_s" => next.obstacles_timeout_s = non_negative(name, double()?)?,
-            "learning" => next.learning = boolean()?,
-            "version" => {
-                let s = string()?;
-                next.version = if s.trim().is_empty() {
-                    None
-                } else {
-                    Some(s.parse::<Version>().map_err(|e| invalid(e.to_string()))?)
-                };
-            }
-            "seed" => {
-                next.seed = match value {
-                    ParamValue::Integer(i) if *i >= 0 => *i as u64,
-                    ParamValue::Integer(i) => {
-                        return Err(invalid(format!("must be >= 0, got {i}")));
-                    }
-                    _ => return Err(wrong("integer")),
-                }
-            }
-            "subgoal_tolerance" => next.subgoal_tolerance = positive(name, double()?)?,
-            "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, double()?)?,
-            "log_path" => {
-                let s = string()?;
-                next.log_path = if s.is_empty() {
-                    None
-                } else {
-                    Some(PathBuf::from(s))
-                };
-            }
-            "room" => {
-                let v = match value {
-                    ParamValue::DoubleArray(v) => v.clone(),
-                    _ => return Err(wrong("double array")),
-                };
-                match v.as_slice() {
-                    [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
-                        next.room = Room {
-                            x0: *x0,
-                            y0: *y0,
-                            x1: *x1,
-                            y1: *y1,
-                        };
-                    }
-                    _ => {
-                        return Err(invalid(format!(
-                            "must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"
-                        )));
-                    }
-                }
-            }
-            "service_mapping" => {
-                next.service_mapping = match string()?.as_str() {
-                    "auto" => MappingChoice::Auto,
-                    "fastrtps" => MappingChoice::FastRtps,
-                    "cyclonedds" => MappingChoice::CycloneDds,
-                    "both" => MappingChoice::Both,
-                    other => {
-                        return Err(invalid(format!(
-                            "must be auto, fastrtps, cyclonedds or both, got `{other}`"
-                        )));
-                    }
-                }
-            }
-            "use_sim_time" => {
-                if boolean()? {
-                    return Err(invalid("simulated time is not supported".into()));
-                }
-            }
+            "model_path" => next.model_path = PathBuf::from(v.non_empty_string()?),
+            "save_model_path" => next.save_model_path = PathBuf::from(v.string()?),
+            "frame_id" => next.frame_id = v.frame()?,
+            "base_frame_id" => next.base_frame_id = v.frame()?,
+            "units_per_metre" => next.units_per_metre = positive(name, v.double()?)?,
+            "control_rate_hz" => next.control_rate_hz = v.control_rate()?,
+            "max_speed" => next.max_speed = positive(name, v.double()?)?,
+            "max_angular_speed" => next.max_angular_speed = positive(name, v.double()?)?,
+            "drive" => next.drive = v.drive()?,
+            "cmd_vel_stamped" => next.cmd_vel_stamped = v.boolean()?,
+            "pose_timeout_s" => next.pose_timeout_s = positive(name, v.double()?)?,
+            "require_obstacles" => next.require_obstacles = v.boolean()?,
+            "obstacles_timeout_s" => next.obstacles_timeout_s = non_negative(name, v.double()?)?,
+            "learning" => next.learning = v.boolean()?,
+            "version" => next.version = v.version()?,
+            "seed" => next.seed = v.seed()?,
+            "subgoal_tolerance" => next.subgoal_tolerance = positive(name, v.double()?)?,
+            "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, v.double()?)?,
+            "log_path" => next.log_path = v.optional_path()?,
+            "room" => next.room = v.room()?,
+            "service_mapping" => next.service_mapping = v.service_mapping()?,
+            "use_sim_time" => v.no_sim_time()?,
             _ => return Err(ParamError::Unknown(name.into())),
         }
         *self = next;
