@@ -33,6 +33,7 @@
 //! ```
 
 pub mod bag_dir_writer;
+pub mod bag_message;
 pub mod bag_reader;
 pub mod bag_recover;
 pub mod bag_writer;

@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use rusqlite::{Connection, OpenFlags};
 
-use super::bag_reader::{BagMessage, Damage, OpenError, ReadTopic, intern};
+use super::bag_message::{BagMessage, Damage, OpenError, ReadTopic, intern};
 use super::qos_profile;
 
 /// A `messages` row: id, topic id, timestamp, data.
@@ -52,14 +52,7 @@ impl Sqlite3Scan {
         path: &Path,
         known: &mut Vec<Arc<ReadTopic>>,
     ) -> Result<Sqlite3Scan, Damage> {
-        let damage = |what: String| Damage {
-            file: path.to_path_buf(),
-            offset: 0,
-            record: 0,
-            what,
-            messages_before: 0,
-            skipped_rest: true,
-        };
+        let damage = |what: String| Damage::whole_file(path, what);
         let mut head = [0u8; 16];
         let header_ok = std::fs::File::open(path)
             .and_then(|mut f| f.read_exact(&mut head))
