@@ -14,6 +14,7 @@ use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point};
 use crate::model::Model;
+use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
@@ -59,13 +60,6 @@ impl std::fmt::Display for Rejection {
 }
 
 #[derive(Debug, Clone)]
-struct Plan {
-    /// Waypoints in metres; the last is the goal.
-    waypoints: Vec<Point>,
-    index: usize,
-}
-
-#[derive(Debug, Clone)]
 struct Received<T> {
     value: T,
     at: f64,
@@ -95,7 +89,8 @@ pub struct NodeLogic {
     model: std::sync::Arc<Model>,
     agent: Agent,
     rng: Rng,
-    plan: Option<Plan>,
+    /// The goal or plan: waypoints in metres, followed in order; the last is the goal.
+    plan: Option<Subgoals>,
     /// Metres.
     pose: Option<Received<PoseUnits>>,
     /// Metres.
@@ -182,10 +177,7 @@ impl NodeLogic {
     }
 
     fn set_plan(&mut self, waypoints: Vec<Point>) {
-        self.plan = Some(Plan {
-            waypoints,
-            index: 0,
-        });
+        self.plan = Some(Subgoals::new(waypoints, self.params.subgoal_tolerance));
         self.halted = None;
         self.goal_reached = false;
         self.progress = None;
@@ -511,15 +503,13 @@ impl NodeLogic {
             out.learning = learning_event;
             return Some(out);
         }
-        let tol = self.params.subgoal_tolerance * u;
-        while plan.index + 1 < plan.waypoints.len()
-            && (plan.waypoints[plan.index] * u - robot).norm() < tol
-        {
-            plan.index += 1;
+        plan.tolerance = self.params.subgoal_tolerance;
+        let before = plan.index;
+        let subgoal = plan.current(robot / u)? * u;
+        let plan_index = plan.index;
+        if plan_index != before {
             self.progress = None;
         }
-        let subgoal = plan.waypoints[plan.index] * u;
-        let plan_index = plan.index;
 
         // No progress towards the subgoal for stuck_timeout_s.
         let dist_m = (subgoal - robot).norm() / u;
