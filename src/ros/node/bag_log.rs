@@ -3,9 +3,12 @@
 //! checks (rejected ones are not), outputs as published. The control loop never waits on
 //! the disk: a full queue drops messages and counts them (in `metadata.yaml`).
 
-use super::params::ParamValue;
+use super::params::{NodeParams, ParamValue, SPECS};
 use crate::bag::{BagWriter, BagWriterOptions, QosProfile, TopicHandle, TopicSpec};
-use crate::ros::wire::messages::RosMessage;
+use crate::ros::wire::messages::{
+    CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
+    StepCommand, Twist, TwistStamped,
+};
 use crate::ros::wire::schema::ros2msg_schema;
 use ros2_client::dds::rustdds::serialization;
 use std::collections::BTreeMap;
@@ -75,7 +78,52 @@ fn now_ns() -> u64 {
         .map_or(0, |d| d.as_nanos() as u64)
 }
 
+/// Fully qualified names of the topics the node logs.
+#[derive(Debug, Clone)]
+pub struct LogTopics {
+    pub goal: String,
+    pub odom: String,
+    pub pose: String,
+    pub obstacles: String,
+    pub plan: String,
+    pub step: String,
+    pub cmd_vel: String,
+    pub learning_events: String,
+}
+
 impl NodeLog {
+    /// The node's log at `path`: its parameters in `custom_data`, and every topic it reads
+    /// or writes with the QoS it has on the wire (SPEC §4); `cmd_vel` as `TwistStamped`
+    /// when `stamped_cmd_vel`. The node and the simulated recordings open it alike.
+    pub fn open_for_node(
+        path: &Path,
+        params: &NodeParams,
+        n: &LogTopics,
+        stamped_cmd_vel: bool,
+    ) -> Result<NodeLog, NodeLogError> {
+        let custom: BTreeMap<String, String> = SPECS
+            .iter()
+            .filter_map(|s| {
+                params
+                    .get(s.name)
+                    .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
+            })
+            .collect();
+        let mut log = NodeLog::create(path, custom)?;
+        log.add::<PoseStamped>(&n.goal, QosProfile::reliable(5))?;
+        log.add::<Odometry>(&n.odom, QosProfile::best_effort(5))?;
+        log.add::<PoseStamped>(&n.pose, QosProfile::best_effort(5))?;
+        log.add::<CircleObstacleArray>(&n.obstacles, QosProfile::best_effort(5))?;
+        log.add::<PathMsg>(&n.plan, QosProfile::reliable(1))?;
+        log.add::<StepCommand>(&n.step, QosProfile::reliable(10))?;
+        if stamped_cmd_vel {
+            log.add::<TwistStamped>(&n.cmd_vel, QosProfile::reliable(10))?;
+        } else {
+            log.add::<Twist>(&n.cmd_vel, QosProfile::reliable(10))?;
+        }
+        log.add::<LearningEvent>(&n.learning_events, QosProfile::reliable(10))?;
+        Ok(log)
+    }
     /// Creates the bag directory `path` (which must not exist or be empty), with the
     /// node's parameters in `custom_data`.
     pub fn create(

@@ -3,7 +3,7 @@
 //! standard parameter services, /rosout, and a watchdog timer. Every message goes to
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
-use super::bag_log::{NodeLog, param_text};
+use super::bag_log::{LogTopics, NodeLog};
 use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use crate::ros::wire::dual_service::{
@@ -127,16 +127,7 @@ struct Outputs {
 }
 
 /// Fully qualified names of the logged topics.
-struct LogNames {
-    goal: String,
-    odom: String,
-    pose: String,
-    obstacles: String,
-    plan: String,
-    step: String,
-    cmd_vel: String,
-    learning_events: String,
-}
+use LogTopics as LogNames;
 
 impl Outputs {
     /// Logs an input that passed the checks.
@@ -336,38 +327,9 @@ fn bad_request<T>(server: &str, r: Incoming<T>, log: &Logger) -> Option<(T, Repl
 
 /// Opens the MCAP log at `path` with every topic the node reads or writes.
 fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<NodeLog, NodeError> {
-    use crate::bag::QosProfile as Q;
-    let custom: std::collections::BTreeMap<String, String> = SPECS
-        .iter()
-        .filter_map(|s| {
-            logic
-                .params()
-                .get(s.name)
-                .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
-        })
-        .collect();
-    let err = |e: super::bag_log::NodeLogError| NodeError::Log(e.to_string());
-    let mut bag = NodeLog::create(path, custom).map_err(err)?;
-    bag.add::<PoseStamped>(&n.goal, Q::reliable(5))
-        .map_err(err)?;
-    bag.add::<Odometry>(&n.odom, Q::best_effort(5))
-        .map_err(err)?;
-    bag.add::<PoseStamped>(&n.pose, Q::best_effort(5))
-        .map_err(err)?;
-    bag.add::<CircleObstacleArray>(&n.obstacles, Q::best_effort(5))
-        .map_err(err)?;
-    bag.add::<Path>(&n.plan, Q::reliable(1)).map_err(err)?;
-    bag.add::<StepCommand>(&n.step, Q::reliable(10))
-        .map_err(err)?;
-    if logic.params().cmd_vel_stamped {
-        bag.add::<TwistStamped>(&n.cmd_vel, Q::reliable(10))
-            .map_err(err)?;
-    } else {
-        bag.add::<Twist>(&n.cmd_vel, Q::reliable(10)).map_err(err)?;
-    }
-    bag.add::<LearningEvent>(&n.learning_events, Q::reliable(10))
-        .map_err(err)?;
-    Ok(bag)
+    let stamped = logic.params().cmd_vel_stamped;
+    NodeLog::open_for_node(path, logic.params(), n, stamped)
+        .map_err(|e| NodeError::Log(e.to_string()))
 }
 
 /// One tick, with a last line of defence: should the core ever panic on some input, the
@@ -419,19 +381,18 @@ impl Inputs {
     }
 }
 
-impl LogNames {
-    fn resolve(names: &Names) -> Result<LogNames, NodeError> {
-        Ok(LogNames {
-            goal: names.resolve("goal_pose")?,
-            odom: names.resolve("odom")?,
-            pose: names.resolve("pose")?,
-            obstacles: names.resolve("obstacles")?,
-            plan: names.resolve("plan")?,
-            step: names.resolve("step")?,
-            cmd_vel: names.resolve("cmd_vel")?,
-            learning_events: names.resolve("~/learning_events")?,
-        })
-    }
+/// The logged topics' names as `names` resolves them.
+fn resolve_log_names(names: &Names) -> Result<LogNames, NodeError> {
+    Ok(LogNames {
+        goal: names.resolve("goal_pose")?,
+        odom: names.resolve("odom")?,
+        pose: names.resolve("pose")?,
+        obstacles: names.resolve("obstacles")?,
+        plan: names.resolve("plan")?,
+        step: names.resolve("step")?,
+        cmd_vel: names.resolve("cmd_vel")?,
+        learning_events: names.resolve("~/learning_events")?,
+    })
 }
 
 impl Outputs {
@@ -444,7 +405,7 @@ impl Outputs {
             CmdVel::Plain(advertise(node, names, "cmd_vel", reliable(10))?)
         };
         let learning_events = advertise(node, names, "~/learning_events", reliable(10))?;
-        let log_names = LogNames::resolve(names)?;
+        let log_names = resolve_log_names(names)?;
         let bag = match logic.params().log_path.clone() {
             Some(path) => Some(open_log(&path, logic, &log_names)?),
             None => None,

@@ -4,24 +4,34 @@
 //! the robot moves to each step's target in one control period (the paper's simulation).
 //! Everything is written with the node's own log writer ([`NodeLog`]), at simulated log
 //! times, so the bags are what the node would have recorded and replay deterministically.
+//!
+//! Also the simulator's live [`Recorder`] onto the MCAP bag layer ([`BagRecorder`],
+//! `reflex-nav sim --record`): each topic becomes a rosbag2 topic (its `ros2msg` schema
+//! from `ros::wire::schema`, its writer's offered QoS) on first sight, each message is
+//! queued to the non-blocking [`BagWriter`] as it was on the wire.
 
-use crate::bag::QosProfile;
+use crate::bag::{
+    BagCreateError, BagSummary, BagWriteError, BagWriter, BagWriterOptions, QosProfile,
+    TopicHandle, TopicSpec,
+};
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::planner::{self, PlannerParams};
-use crate::ros::node::bag_log::{NodeLog, NodeLogError, cdr_bytes, param_text};
+use crate::ros::node::bag_log::{LogTopics, NodeLog, NodeLogError, cdr_bytes};
 use crate::ros::node::logic::{NodeLogic, Output};
-use crate::ros::node::params::{NodeParams, SPECS};
+use crate::ros::node::params::NodeParams;
 use crate::ros::replay::node_replay::{NodeDriver, Role};
+use crate::ros::sim::dds_task::Recorder;
 use crate::ros::wire::messages::{
-    self as m, CircleObstacle, CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg,
-    PoseStamped, StepCommand, Twist,
+    self as m, CircleObstacle, CircleObstacleArray, Path as PathMsg, PoseStamped, StepCommand,
 };
+use crate::ros::wire::schema::ros2msg_schema;
 use crate::workspace::Workspace;
 use crate::world::{Drive, Event, World};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::Path;
+use std::sync::{Arc, Mutex};
 
 /// First log time of a simulated recording (ns since the epoch): fixed, so runs repeat.
 pub const SIM_EPOCH_NS: u64 = 1_700_000_000_000_000_000;
@@ -68,26 +78,23 @@ pub const STEP: &str = "/step";
 pub const CMD_VEL: &str = "/cmd_vel";
 pub const LEARNING_EVENTS: &str = "/reflex_nav/learning_events";
 
+/// The node's log topics under those names.
+fn log_topics() -> LogTopics {
+    LogTopics {
+        goal: GOAL.into(),
+        odom: ODOM.into(),
+        pose: POSE.into(),
+        obstacles: OBSTACLES.into(),
+        plan: PLAN.into(),
+        step: STEP.into(),
+        cmd_vel: CMD_VEL.into(),
+        learning_events: LEARNING_EVENTS.into(),
+    }
+}
+
 /// A node log with the node's topics and QoS (as `ros::node::dds_task` opens it).
 pub fn open_node_log(dir: &Path, params: &NodeParams) -> Result<NodeLog, NodeLogError> {
-    let custom: BTreeMap<String, String> = SPECS
-        .iter()
-        .filter_map(|s| {
-            params
-                .get(s.name)
-                .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
-        })
-        .collect();
-    let mut log = NodeLog::create(dir, custom)?;
-    log.add::<PoseStamped>(GOAL, QosProfile::reliable(5))?;
-    log.add::<Odometry>(ODOM, QosProfile::best_effort(5))?;
-    log.add::<PoseStamped>(POSE, QosProfile::best_effort(5))?;
-    log.add::<CircleObstacleArray>(OBSTACLES, QosProfile::best_effort(5))?;
-    log.add::<PathMsg>(PLAN, QosProfile::reliable(1))?;
-    log.add::<StepCommand>(STEP, QosProfile::reliable(10))?;
-    log.add::<Twist>(CMD_VEL, QosProfile::reliable(10))?;
-    log.add::<LearningEvent>(LEARNING_EVENTS, QosProfile::reliable(10))?;
-    Ok(log)
+    NodeLog::open_for_node(dir, params, &log_topics(), false)
 }
 
 fn header(t_ns: u64, frame: &str) -> m::Header {
@@ -243,4 +250,87 @@ pub fn record(
         dropped,
         waypoints,
     })
+}
+
+/// A bag being recorded.
+pub struct BagRecorder {
+    writer: BagWriter,
+    /// None: the topic cannot be recorded (no schema); the reason is in `skipped`.
+    topics: BTreeMap<String, Option<TopicHandle>>,
+    skipped: Vec<String>,
+}
+
+impl BagRecorder {
+    /// Starts a bag directory at `dir` (which must not exist, or be empty, as rosbag2 asks).
+    pub fn create(dir: &Path) -> Result<BagRecorder, BagCreateError> {
+        Ok(BagRecorder {
+            writer: BagWriter::create(dir, BagWriterOptions::default())?,
+            topics: BTreeMap::new(),
+            skipped: Vec::new(),
+        })
+    }
+
+    /// Topics left out, with the reason.
+    pub fn skipped(&self) -> &[String] {
+        &self.skipped
+    }
+
+    /// Finishes the bag (`metadata.yaml` and the last chunk).
+    pub fn close(self) -> Result<BagSummary, BagWriteError> {
+        self.writer.close()
+    }
+}
+
+impl Recorder for BagRecorder {
+    fn record(&mut self, topic: &str, type_name: &str, qos_depth: u32, time_ns: u64, cdr: &[u8]) {
+        if !self.topics.contains_key(topic) {
+            let handle = match ros2msg_schema(type_name) {
+                Ok(schema_text) => match self.writer.add_topic(TopicSpec {
+                    topic: topic.into(),
+                    type_name: type_name.into(),
+                    schema_text,
+                    offered_qos: vec![QosProfile::reliable(qos_depth)],
+                }) {
+                    Ok(h) => Some(h),
+                    Err(e) => {
+                        self.skipped.push(format!("{topic}: {e}"));
+                        None
+                    }
+                },
+                Err(e) => {
+                    self.skipped.push(format!("{topic}: {e}"));
+                    None
+                }
+            };
+            self.topics.insert(topic.to_string(), handle);
+        }
+        if let Some(Some(h)) = self.topics.get(topic) {
+            self.writer.write(h, time_ns, time_ns, cdr.to_vec());
+        }
+    }
+}
+
+/// A [`BagRecorder`] the caller keeps a hold of while the simulator records into it.
+#[derive(Clone)]
+pub struct SharedBag(pub Arc<Mutex<Option<BagRecorder>>>);
+
+impl SharedBag {
+    pub fn new(r: BagRecorder) -> SharedBag {
+        SharedBag(Arc::new(Mutex::new(Some(r))))
+    }
+
+    /// Takes the recorder back (to close it); None if taken already.
+    pub fn take(&self) -> Option<BagRecorder> {
+        self.0.lock().ok().and_then(|mut g| g.take())
+    }
+}
+
+impl Recorder for SharedBag {
+    fn record(&mut self, topic: &str, type_name: &str, qos_depth: u32, time_ns: u64, cdr: &[u8]) {
+        if let Ok(mut g) = self.0.lock()
+            && let Some(r) = g.as_mut()
+        {
+            r.record(topic, type_name, qos_depth, time_ns, cdr);
+        }
+    }
 }
