@@ -14,8 +14,8 @@ import time
 from dataclasses import dataclass
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from node_peer import (BEST_EFFORT, RELIABLE, CircleObstacleArray, PoseStamped,  # noqa: E402
-                       StepCommand)
+from ros_msgs import (BEST_EFFORT, RELIABLE, CircleObstacleArray, PoseStamped,  # noqa: E402
+                      StepCommand)
 
 from cyclonedds.core import Listener  # noqa: E402
 from cyclonedds.domain import DomainParticipant  # noqa: E402

@@ -16,126 +16,27 @@ import math
 import os
 import sys
 import time
-from dataclasses import dataclass, field
 
-from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import DomainParticipant
-from cyclonedds.idl import IdlStruct
-import cyclonedds.idl.annotations as annotate
-from cyclonedds.idl.types import array, float64, int32, sequence, uint8, uint32
 from cyclonedds.pub import DataWriter
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
-from cyclonedds.util import duration
+
+from ros_msgs import (
+    Time,
+    Header,
+    Point,
+    Vector3,
+    PoseStamped,
+    CircleObstacleArray,
+    StepCommand,
+    Log,
+    Clock,
+    RELIABLE,
+)
 
 TIMEOUT = 30.0
 STEP = 0.5
-
-
-@dataclass
-@annotate.final
-class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
-    sec: int32 = 0
-    nanosec: uint32 = 0
-
-
-@dataclass
-@annotate.final
-class Header(IdlStruct, typename="std_msgs::msg::dds_::Header_"):
-    stamp: Time = field(default_factory=Time)
-    frame_id: str = ""
-
-
-@dataclass
-@annotate.final
-class Point(IdlStruct, typename="geometry_msgs::msg::dds_::Point_"):
-    x: float64 = 0.0
-    y: float64 = 0.0
-    z: float64 = 0.0
-
-
-@dataclass
-@annotate.final
-class Vector3(IdlStruct, typename="geometry_msgs::msg::dds_::Vector3_"):
-    x: float64 = 0.0
-    y: float64 = 0.0
-    z: float64 = 0.0
-
-
-@dataclass
-@annotate.final
-class Quaternion(IdlStruct, typename="geometry_msgs::msg::dds_::Quaternion_"):
-    x: float64 = 0.0
-    y: float64 = 0.0
-    z: float64 = 0.0
-    w: float64 = 1.0
-
-
-@dataclass
-@annotate.final
-class Pose(IdlStruct, typename="geometry_msgs::msg::dds_::Pose_"):
-    position: Point = field(default_factory=Point)
-    orientation: Quaternion = field(default_factory=Quaternion)
-
-
-@dataclass
-@annotate.final
-class PoseStamped(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
-    header: Header = field(default_factory=Header)
-    pose: Pose = field(default_factory=Pose)
-
-
-@dataclass
-@annotate.final
-class CircleObstacle(IdlStruct, typename="reflex_nav_msgs::msg::dds_::CircleObstacle_"):
-    center: Point = field(default_factory=Point)
-    radius: float64 = 0.0
-    velocity: Vector3 = field(default_factory=Vector3)
-
-
-@dataclass
-@annotate.final
-class CircleObstacleArray(IdlStruct, typename="reflex_nav_msgs::msg::dds_::CircleObstacleArray_"):
-    header: Header = field(default_factory=Header)
-    obstacles: sequence[CircleObstacle] = field(default_factory=list)
-
-
-@dataclass
-@annotate.final
-class StepCommand(IdlStruct, typename="reflex_nav_msgs::msg::dds_::StepCommand_"):
-    header: Header = field(default_factory=Header)
-    target: Point = field(default_factory=Point)
-    displacement: Vector3 = field(default_factory=Vector3)
-    signals: array[float64, 5] = field(default_factory=lambda: [0.0] * 5)
-    output: array[float64, 2] = field(default_factory=lambda: [0.0] * 2)
-    subgoal: Point = field(default_factory=Point)
-    subgoal_index: uint32 = 0
-    subgoal_count: uint32 = 0
-    reinforcement: float64 = 0.0
-    mode: uint8 = 0
-    reason: str = ""
-
-
-@dataclass
-@annotate.final
-class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
-    stamp: Time = field(default_factory=Time)
-    level: uint8 = 0
-    name: str = ""
-    msg: str = ""
-    file: str = ""
-    function: str = ""
-    line: uint32 = 0
-
-
-@dataclass
-@annotate.final
-class Clock(IdlStruct, typename="rosgraph_msgs::msg::dds_::Clock_"):
-    clock: Time = field(default_factory=Time)
-
-
-RELIABLE = Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)),
-               Policy.Durability.Volatile, Policy.History.KeepLast(10))
 
 
 def fail(what):
