@@ -12,7 +12,7 @@
 
 use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::agent::{Agent, Decision};
-use crate::geometry::{Circle, Point};
+use crate::geometry::{Circle, Point, Room};
 use crate::model::Model;
 use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
@@ -57,6 +57,14 @@ impl std::fmt::Display for Rejection {
             self.topic, self.error, self.count
         )
     }
+}
+
+/// Why no step is decided from the inputs.
+enum Hold {
+    /// Stop the robot: (mode, reason).
+    Stop(u8, String),
+    /// No new pose since the last step.
+    Unchanged,
 }
 
 #[derive(Debug, Clone)]
@@ -389,82 +397,69 @@ impl NodeLogic {
         step
     }
 
-    fn decide_output(&mut self, now: f64) -> Option<Output> {
+    /// The pose and obstacles (metres) to decide from, or why not: held (a reason to
+    /// stop) or unchanged (no new pose since the last step).
+    fn fresh_inputs(&mut self, now: f64) -> Result<(Received<PoseUnits>, Vec<Circle>), Hold> {
+        let stop = |reason: String| Hold::Stop(StepCommand::MODE_STOPPED, reason);
         if let Some(reason) = &self.halted {
-            return Some(self.stopped(now, StepCommand::MODE_STOPPED, reason.clone()));
+            return Err(stop(reason.clone()));
         }
         let Some(pose) = self.pose.clone() else {
-            return Some(self.stopped(
-                now,
-                StepCommand::MODE_STOPPED,
-                "no pose yet on `pose` or `odom`".into(),
-            ));
+            return Err(stop("no pose yet on `pose` or `odom`".into()));
         };
         let age = now - pose.at;
         if age > self.params.pose_timeout_s {
             self.previous = None;
-            return Some(self.stopped(
-                now,
-                StepCommand::MODE_STOPPED,
-                format!(
-                    "pose is {age:.3} s old (pose_timeout_s {})",
-                    self.params.pose_timeout_s
-                ),
-            ));
+            return Err(stop(format!(
+                "pose is {age:.3} s old (pose_timeout_s {})",
+                self.params.pose_timeout_s
+            )));
         }
         let obstacles_m: Vec<Circle> = match &self.obstacles {
             None if self.params.require_obstacles => {
-                return Some(self.stopped(
-                    now,
-                    StepCommand::MODE_STOPPED,
-                    "no obstacle message yet on `obstacles`".into(),
-                ));
+                return Err(stop("no obstacle message yet on `obstacles`".into()));
             }
             None => Vec::new(),
             Some(o) => {
                 let oage = now - o.at;
                 if self.params.obstacles_timeout_s > 0.0 && oage > self.params.obstacles_timeout_s {
-                    return Some(self.stopped(
-                        now,
-                        StepCommand::MODE_STOPPED,
-                        format!(
-                            "obstacles are {oage:.3} s old (obstacles_timeout_s {})",
-                            self.params.obstacles_timeout_s
-                        ),
-                    ));
+                    return Err(stop(format!(
+                        "obstacles are {oage:.3} s old (obstacles_timeout_s {})",
+                        self.params.obstacles_timeout_s
+                    )));
                 }
                 o.value.clone()
             }
         };
         if self.pose_seq == self.used_pose_seq {
-            return None;
+            return Err(Hold::Unchanged);
         }
         self.used_pose_seq = self.pose_seq;
+        Ok((pose, obstacles_m))
+    }
 
+    /// Reinforcement of the previous step, seen from where the robot is now (eqs. 5-6), and
+    /// learning from it when learning is on; the event to publish. A collision while
+    /// learning halts the robot (`halted`) until a new goal.
+    fn reinforce_previous(
+        &mut self,
+        robot: Point,
+        obstacles: &[Circle],
+        room: &Room,
+        stamp: m::Time,
+    ) -> Option<LearningEvent> {
         let u = self.params.units_per_metre;
-        let robot = pose.value.position * u;
-        let obstacles: Vec<Circle> = obstacles_m
-            .iter()
-            .map(|c| Circle {
-                center: c.center * u,
-                radius: c.radius * u,
-                velocity: c.velocity * u,
-            })
-            .collect();
-        let room = self.params.room_units();
         let k = self.agent.constants.signals;
-
-        // Reinforcement of the previous step, seen from where the robot is now (eqs. 5-6).
         let mut learning_event = None;
         if let Some(prev) = self.previous.take() {
-            let outcome = reinforce(prev.from, robot, prev.goal, &obstacles, &room, &k);
+            let outcome = reinforce(prev.from, robot, prev.goal, obstacles, room, &k);
             self.last_z = outcome.z;
             if prev.learning && self.params.learning {
                 self.agent.learn(&prev.decision, &outcome, None);
                 self.learning_steps += 1;
                 learning_event = Some(LearningEvent {
                     header: m::Header {
-                        stamp: pose.value.stamp,
+                        stamp,
                         frame_id: self.params.frame_id.clone(),
                     },
                     step_index: self.learning_steps,
@@ -481,13 +476,38 @@ impl NodeLogic {
                     goal_reached: outcome.goal_reached,
                 });
                 if outcome.collision {
-                    let reason = "collision while learning: stopped until a new goal".to_string();
-                    self.halted = Some(reason.clone());
-                    let mut out = self.stopped(now, StepCommand::MODE_STOPPED, reason);
-                    out.learning = learning_event;
-                    return Some(out);
+                    self.halted =
+                        Some("collision while learning: stopped until a new goal".to_string());
                 }
             }
+        }
+        learning_event
+    }
+
+    fn decide_output(&mut self, now: f64) -> Option<Output> {
+        let (pose, obstacles_m) = match self.fresh_inputs(now) {
+            Ok(inputs) => inputs,
+            Err(Hold::Stop(mode, reason)) => return Some(self.stopped(now, mode, reason)),
+            Err(Hold::Unchanged) => return None,
+        };
+        let u = self.params.units_per_metre;
+        let robot = pose.value.position * u;
+        let obstacles: Vec<Circle> = obstacles_m
+            .iter()
+            .map(|c| Circle {
+                center: c.center * u,
+                radius: c.radius * u,
+                velocity: c.velocity * u,
+            })
+            .collect();
+        let room = self.params.room_units();
+        let k = self.agent.constants.signals;
+
+        let learning_event = self.reinforce_previous(robot, &obstacles, &room, pose.value.stamp);
+        if let Some(reason) = &self.halted {
+            let mut out = self.stopped(now, StepCommand::MODE_STOPPED, reason.clone());
+            out.learning = learning_event;
+            return Some(out);
         }
 
         // Goal and subgoals.
@@ -513,14 +533,7 @@ impl NodeLogic {
 
         // No progress towards the subgoal for stuck_timeout_s.
         let dist_m = (subgoal - robot).norm() / u;
-        let min_progress_m = 0.1 * self.params.subgoal_tolerance;
-        let stuck_for = match self.progress {
-            Some((best, since)) if dist_m > best - min_progress_m => now - since,
-            _ => {
-                self.progress = Some((dist_m, now));
-                0.0
-            }
-        };
+        let stuck_for = self.stuck_for(dist_m, now);
 
         let learning = self.params.learning;
         let decision = if learning {
@@ -531,18 +544,7 @@ impl NodeLogic {
         };
         // Inputs that are finite but extreme (a radius of 1e300) can overflow the encoding;
         // such a step is never sent.
-        let finite = decision
-            .signals
-            .as_array()
-            .iter()
-            .chain(&decision.output)
-            .all(|v| v.is_finite())
-            && decision
-                .displacement
-                .iter()
-                .chain(decision.target.iter())
-                .all(|v| v.is_finite());
-        if !finite {
+        if !is_finite(&decision) {
             return Some(self.stopped(
                 now,
                 StepCommand::MODE_STOPPED,
@@ -582,6 +584,19 @@ impl NodeLogic {
         })
     }
 
+    /// How long (s) the robot has made no progress towards the subgoal, now `dist_m` from
+    /// it: progress is getting 10 % of `subgoal_tolerance` closer than the best so far.
+    fn stuck_for(&mut self, dist_m: f64, now: f64) -> f64 {
+        let min_progress_m = 0.1 * self.params.subgoal_tolerance;
+        match self.progress {
+            Some((best, since)) if dist_m > best - min_progress_m => now - since,
+            _ => {
+                self.progress = Some((dist_m, now));
+                0.0
+            }
+        }
+    }
+
     /// The twist that makes the step (m) in one control period, in the robot frame.
     fn twist(&self, step_m: Point, yaw: f64) -> Twist {
         let period = self.period();
@@ -615,4 +630,20 @@ pub fn wrap_angle(a: f64) -> f64 {
     let t = std::f64::consts::TAU;
     let r = a.rem_euclid(t);
     if r > std::f64::consts::PI { r - t } else { r }
+}
+
+/// Whether every number of a decision is finite (extreme but finite inputs can overflow
+/// the encoding; such a step is never sent).
+fn is_finite(decision: &Decision) -> bool {
+    decision
+        .signals
+        .as_array()
+        .iter()
+        .chain(&decision.output)
+        .all(|v| v.is_finite())
+        && decision
+            .displacement
+            .iter()
+            .chain(decision.target.iter())
+            .all(|v| v.is_finite())
 }
