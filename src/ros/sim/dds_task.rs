@@ -242,6 +242,48 @@ impl SimNode {
         );
     }
 
+    /// Moves the robot by a step of the node; true if it moved. A collision is reported
+    /// (unless the episode's outcome was already); a hold's reason becomes `last_word`.
+    fn take_step(
+        &self,
+        logic: &mut SimLogic,
+        step: &StepCommand,
+        reported_outcome: bool,
+        last_word: &mut String,
+    ) -> bool {
+        let from = logic.world.position;
+        match logic.on_step(step) {
+            StepVerdict::Applied(e) => {
+                if e == Event::Collision && !reported_outcome {
+                    self.report_collision(logic, from);
+                }
+                return true;
+            }
+            StepVerdict::Halt { reason, .. } => *last_word = reason,
+            StepVerdict::Rejected(why) => {
+                self.log
+                    .log(LogLevel::Warn, &format!("ignored a step: {why}"));
+            }
+            StepVerdict::Stale
+            | StepVerdict::OtherGoal
+            | StepVerdict::NotDriving
+            | StepVerdict::Ended => {}
+        }
+        false
+    }
+
+    /// The episode's summary on reaching the goal.
+    fn report_goal(&self, logic: &SimLogic) {
+        let s = logic.summary();
+        self.info(&format!(
+            "goal reached in {} steps, length {:.3} ({:.3} × the straight line), min clearance {:.3}",
+            s.steps,
+            s.length,
+            s.length_ratio(),
+            s.min_clearance
+        ));
+    }
+
     /// Runs the current episode of `logic` (its start and goal set): publishes the goal or
     /// plan until the node follows it, the state after every motion, and moves the robot
     /// by the node's steps or twists. Returns when the episode ends (`end_on_outcome`), at
@@ -283,23 +325,7 @@ impl SimNode {
                                 // The node has seen the end (and learnt from the last step).
                                 return Ok(());
                             }
-                            let from = logic.world.position;
-                            match logic.on_step(&step) {
-                                StepVerdict::Applied(e) => {
-                                    moved = true;
-                                    if e == Event::Collision && !reported_outcome {
-                                        self.report_collision(logic, from);
-                                    }
-                                }
-                                StepVerdict::Halt { reason, .. } => last_word = reason,
-                                StepVerdict::Rejected(why) => {
-                                    self.log.log(LogLevel::Warn, &format!("ignored a step: {why}"));
-                                }
-                                StepVerdict::Stale
-                                | StepVerdict::OtherGoal
-                                | StepVerdict::NotDriving
-                                | StepVerdict::Ended => {}
-                            }
+                            moved = self.take_step(logic, &step, reported_outcome, &mut last_word);
                         }
                         Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable step message: {e}")),
                     },
@@ -367,11 +393,7 @@ impl SimNode {
                 {
                     reported_outcome = true;
                     if o == Outcome::Goal {
-                        let s = logic.summary();
-                        self.info(&format!(
-                            "goal reached in {} steps, length {:.3} ({:.3} × the straight line), min clearance {:.3}",
-                            s.steps, s.length, s.length_ratio(), s.min_clearance
-                        ));
+                        self.report_goal(logic);
                     }
                     if limits.end_on_outcome {
                         draining = Some(Instant::now());
