@@ -47,6 +47,9 @@ pub struct TrainingRecord {
     pub single: Option<crate::trainer::RunStats>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub incremental: Option<crate::trainer::IncrementalStats>,
+    /// `curriculum`: many workspaces (`train --curriculum`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub curriculum: Option<crate::curriculum::CurriculumStats>,
 }
 
 /// Why a model could not be saved or loaded.

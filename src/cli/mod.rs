@@ -10,6 +10,7 @@ mod replay;
 mod run;
 mod sim;
 mod train;
+mod train_curriculum;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};

@@ -43,9 +43,16 @@ pub struct TrainArgs {
     /// Print the training statistics as JSON.
     #[arg(long)]
     json: bool,
+    /// Beyond the paper: train one path-finder over the workspaces of this curriculum file
+    /// (config/curriculum/*.yaml); --version overrides the file's.
+    #[arg(long, conflicts_with_all = ["start", "first_phase_only", "workspace"])]
+    curriculum: Option<PathBuf>,
+    /// Worker threads for --curriculum (default: all cores). The model does not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
 }
 
-struct Bar(ProgressBar);
+pub(super) struct Bar(pub(super) ProgressBar);
 impl Progress for Bar {
     fn message(&mut self, msg: &str) {
         self.0.set_message(msg.to_string());
@@ -55,15 +62,39 @@ impl Progress for Bar {
     }
 }
 
+/// The command line as recorded in the model file (`--threads` left out: it changes nothing).
+fn recorded_command() -> String {
+    let mut out = vec!["reflex-nav".to_string()];
+    let mut args = std::env::args().skip(1);
+    while let Some(x) = args.next() {
+        if x == "--threads" {
+            args.next();
+        } else if !x.starts_with("--threads=") {
+            out.push(x);
+        }
+    }
+    out.join(" ")
+}
+
+pub(super) fn command() -> String {
+    recorded_command()
+}
+
 pub fn main(a: TrainArgs) -> Result<ExitCode> {
+    if let Some(n) = a.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .context("setting up the thread pool")?;
+    }
     let constants = super::load_constants(a.constants.as_deref())?;
+    if let Some(file) = &a.curriculum {
+        return super::train_curriculum::main(file, &a.out, a.version, a.json, constants);
+    }
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;
     let version = a.version.unwrap_or(constants.strategy.version);
     let mut rng = seeded(a.seed);
-    let command = std::iter::once("reflex-nav".to_string())
-        .chain(std::env::args().skip(1))
-        .collect::<Vec<_>>()
-        .join(" ");
+    let command = recorded_command();
     let (agent, record, ok) = match a.start {
         Some(start) => {
             super::check_start(&ws, start, "start")?;
@@ -88,6 +119,7 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
                 kind: "single-start".into(),
                 single: Some(stats),
                 incremental: None,
+                curriculum: None,
             };
             (agent, rec, ok)
         }
@@ -144,6 +176,7 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
                 kind: "incremental".into(),
                 single: None,
                 incremental: Some(stats),
+                curriculum: None,
             };
             (agent, rec, ok)
         }

@@ -1,0 +1,22 @@
+# The curriculum of config/models/general.yaml (`reflex-nav train --curriculum`): random
+# non-maze-like workspaces of `experiment evaluate`'s generator (config/experiments.yaml,
+# `evaluate`), but with several starts each and workspace seeds 1..=N, disjoint from the
+# evaluation's (evaluate.first_seed and up; `experiment evaluate` checks it).
+seed: 1                 # seed of the learning (the workspaces have their own)
+version: "4,5"          # AS rule: predicted comparison, Williams' eligibility
+principle: eh           # hidden layer: extension and homogeneity (§5.2.2)
+hidden_units: 8         # D12 (the paper: 4); at most 8
+candidates: 2           # independent Fig. 5 runs per new start, one per core; the best is kept
+max_start_steps: 200000 # budget of one Fig. 5 run
+max_total_steps: 400000000
+generator:
+  room: [0.0, 0.0, 10.0, 10.0]
+  obstacles: [3, 12]
+  radius: [0.3, 1.0]
+  min_endpoint_clearance: 0.5
+  min_start_goal: 3.0
+  starts: 4
+  free_margin: 0.05
+  grid: 0.1
+  max_draws: 1000
+  seeds: [1, 60]        # workspace seeds 1..=60

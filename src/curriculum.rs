@@ -1,0 +1,526 @@
+//! Beyond the paper: one path-finder for many workspaces (`reflex-nav train --curriculum`).
+//!
+//! The five signals do not depend on the number of obstacles, so §5.2's incremental training
+//! can go on across workspaces. Phase 1: the two-layer path-finder learns (Fig. 5) the
+//! unobstructed starts; phase 2: the hidden-layer one (D12) learns each obstructed start in
+//! turn, workspace after workspace. §4.2's remedy for bad states is kept across workspaces:
+//! after every new start the path-finder is verified on every start of every workspace seen
+//! so far (its *memory*) and kept only when its score there is at least as good as before,
+//! else the state from before the start is restored. Each new start gets `candidates`
+//! independent Fig. 5 runs (derived seeds) on rayon's pool; the best-scoring one is kept,
+//! lowest index on ties, so the result is the same bit for bit whatever the thread count.
+
+use crate::agent::Agent;
+use crate::config::Constants;
+use crate::geometry::{Point, Room};
+use crate::network::{Principle, StepGenerator};
+use crate::random_workspace::{GeneratorSpec, RandomWorkspace, for_seed};
+use crate::rng::{derive_seed, seeded};
+use crate::simulator::Outcome;
+use crate::trainer::{Progress, Reinit, Task, discover_stable_qo_path, start_criteria, verify};
+use crate::version::Version;
+use crate::workspace::Workspace;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// A curriculum file as written, before validation.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCurriculum {
+    seed: u64,
+    #[serde(default)]
+    version: Option<Version>,
+    #[serde(default)]
+    principle: Option<String>,
+    hidden_units: usize,
+    #[serde(default)]
+    generator: Option<RawGenerator>,
+    #[serde(default)]
+    workspaces: Option<Vec<PathBuf>>,
+    candidates: usize,
+    max_start_steps: u64,
+    max_total_steps: u64,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGenerator {
+    room: [f64; 4],
+    obstacles: [usize; 2],
+    radius: [f64; 2],
+    min_endpoint_clearance: f64,
+    min_start_goal: f64,
+    starts: usize,
+    free_margin: f64,
+    grid: f64,
+    max_draws: usize,
+    /// First workspace seed and number of workspaces.
+    seeds: [u64; 2],
+}
+
+/// Where the curriculum's workspaces come from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Source {
+    /// Workspaces `seeds.0 .. seeds.0 + seeds.1` of the random generator.
+    Generator {
+        spec: GeneratorSpec,
+        seeds: (u64, u64),
+    },
+    /// Workspace files, their training starts being the starts.
+    Files(Vec<PathBuf>),
+}
+
+/// A validated curriculum.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curriculum {
+    /// Seed of the learning (the workspaces have their own).
+    pub seed: u64,
+    pub version: Option<Version>,
+    pub principle: Principle,
+    /// Hidden units of the second step generator (D12; at most MAX_UNITS).
+    pub hidden_units: usize,
+    pub source: Source,
+    /// Independent Fig. 5 runs per new start.
+    pub candidates: usize,
+    pub max_start_steps: u64,
+    pub max_total_steps: u64,
+}
+
+/// Why a curriculum was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum CurriculumError {
+    #[error("cannot read {origin}: {error}")]
+    Io {
+        origin: String,
+        error: std::io::Error,
+    },
+    #[error("{origin}: {message}")]
+    Parse { origin: String, message: String },
+    #[error("{origin}: `{key}`: {reason}")]
+    Invalid {
+        origin: String,
+        key: &'static str,
+        reason: String,
+    },
+    #[error("{origin}: workspace {path}: {message}")]
+    Workspace {
+        origin: String,
+        path: String,
+        message: String,
+    },
+}
+
+impl Curriculum {
+    pub fn load(path: &Path) -> Result<Curriculum, CurriculumError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|error| CurriculumError::Io {
+            origin: origin.clone(),
+            error,
+        })?;
+        let mut c = Curriculum::from_yaml_str(&text, &origin)?;
+        // Workspace files are relative to the curriculum file.
+        if let Source::Files(files) = &mut c.source {
+            let base = path.parent().unwrap_or(Path::new(""));
+            for f in files.iter_mut() {
+                if f.is_relative() && !f.exists() {
+                    *f = base.join(&*f);
+                }
+            }
+        }
+        Ok(c)
+    }
+
+    pub fn from_yaml_str(text: &str, origin: &str) -> Result<Curriculum, CurriculumError> {
+        let raw: RawCurriculum =
+            serde_yaml::from_str(text).map_err(|e| CurriculumError::Parse {
+                origin: origin.into(),
+                message: e.to_string(),
+            })?;
+        validate(raw, origin)
+    }
+
+    /// The workspace seeds this curriculum trains on (empty for workspace files).
+    pub fn training_seeds(&self) -> std::ops::Range<u64> {
+        match &self.source {
+            Source::Generator { seeds, .. } => seeds.0..seeds.0.saturating_add(seeds.1),
+            Source::Files(_) => 0..0,
+        }
+    }
+
+    /// The training workspaces, in order.
+    pub fn workspaces(&self) -> Result<Vec<RandomWorkspace>, CurriculumError> {
+        match &self.source {
+            Source::Generator { spec, .. } => Ok(self
+                .training_seeds()
+                .collect::<Vec<u64>>()
+                .par_iter()
+                .map(|s| for_seed(spec, *s))
+                .collect()),
+            Source::Files(files) => files
+                .iter()
+                .map(|f| {
+                    let ws = Workspace::load(f).map_err(|e| CurriculumError::Workspace {
+                        origin: "curriculum".into(),
+                        path: f.display().to_string(),
+                        message: e.to_string(),
+                    })?;
+                    let shortest = ws
+                        .training_starts
+                        .iter()
+                        .map(|s| (ws.goal - s).norm())
+                        .collect();
+                    Ok(RandomWorkspace {
+                        seed: 0,
+                        workspace: ws,
+                        shortest,
+                        draws: 1,
+                    })
+                })
+                .collect(),
+        }
+    }
+}
+
+fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumError> {
+    let bad = |key: &'static str, reason: &str| {
+        Err(CurriculumError::Invalid {
+            origin: origin.into(),
+            key,
+            reason: reason.into(),
+        })
+    };
+    let principle = match raw.principle.as_deref() {
+        None | Some("eh") | Some("EH") => Principle::ExtensionHomogeneity,
+        Some("mf") | Some("MF") => Principle::ModularFunctionality,
+        Some(_) => return bad("principle", "must be eh or mf"),
+    };
+    if raw.hidden_units == 0 || raw.hidden_units > crate::config::MAX_UNITS {
+        return bad("hidden_units", "must lie in 1..=8 (MAX_UNITS)");
+    }
+    if raw.candidates == 0 || raw.candidates > 64 {
+        return bad("candidates", "must lie in 1..=64");
+    }
+    if raw.max_start_steps == 0 || raw.max_total_steps == 0 {
+        return bad("max_start_steps", "step budgets must be at least 1");
+    }
+    let source = match (raw.generator, raw.workspaces) {
+        (Some(g), None) => generator(g, origin)?,
+        (None, Some(files)) if !files.is_empty() => Source::Files(files),
+        (None, Some(_)) => return bad("workspaces", "needs at least one file"),
+        _ => return bad("generator", "give exactly one of `generator` and `workspaces`"),
+    };
+    Ok(Curriculum {
+        seed: raw.seed,
+        version: raw.version,
+        principle,
+        hidden_units: raw.hidden_units,
+        source,
+        candidates: raw.candidates,
+        max_start_steps: raw.max_start_steps,
+        max_total_steps: raw.max_total_steps,
+    })
+}
+
+fn generator(g: RawGenerator, origin: &str) -> Result<Source, CurriculumError> {
+    let bad = |key: &'static str, reason: &str| {
+        Err(CurriculumError::Invalid {
+            origin: origin.into(),
+            key,
+            reason: reason.into(),
+        })
+    };
+    let pos = |v: f64| v.is_finite() && v > 0.0;
+    let [x0, y0, x1, y1] = g.room;
+    if !(x0.is_finite() && y0.is_finite() && x1 - x0 > 1.0 && y1 - y0 > 1.0 && pos(x1 - x0)) {
+        return bad("generator.room", "needs x1 - x0 > 1 and y1 - y0 > 1");
+    }
+    if g.obstacles[0] > g.obstacles[1] || g.obstacles[1] > 100 {
+        return bad("generator.obstacles", "needs min <= max <= 100");
+    }
+    if !(pos(g.radius[0]) && g.radius[0] < g.radius[1] && g.radius[1].is_finite()) {
+        return bad("generator.radius", "needs 0 < min < max");
+    }
+    if !(g.min_endpoint_clearance.is_finite() && g.min_endpoint_clearance >= 0.0) {
+        return bad("generator.min_endpoint_clearance", "must be >= 0");
+    }
+    if !pos(g.min_start_goal) {
+        return bad("generator.min_start_goal", "must be > 0");
+    }
+    if g.starts == 0 || g.starts > 100 {
+        return bad("generator.starts", "must lie in 1..=100");
+    }
+    if !(pos(g.free_margin) && pos(g.grid)) {
+        return bad("generator.grid", "grid and free_margin must be > 0");
+    }
+    if g.max_draws == 0 || g.seeds[1] == 0 || g.seeds[0].checked_add(g.seeds[1]).is_none() {
+        return bad("generator.seeds", "needs at least one workspace and max_draws >= 1");
+    }
+    Ok(Source::Generator {
+        spec: GeneratorSpec {
+            room: Room { x0, y0, x1, y1 },
+            obstacles: g.obstacles,
+            radius: g.radius,
+            min_endpoint_clearance: g.min_endpoint_clearance,
+            min_start_goal: g.min_start_goal,
+            starts: g.starts,
+            free_margin: g.free_margin,
+            grid: g.grid,
+            max_draws: g.max_draws,
+        },
+        seeds: (g.seeds[0], g.seeds[1]),
+    })
+}
+
+/// One start of one workspace, with its shortest path (for the SPL of the memory score).
+#[derive(Clone, Copy, Debug)]
+struct Pair {
+    ws: usize,
+    start: Point,
+    shortest: f64,
+}
+
+/// How the path-finder does on a set of starts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Score {
+    pub starts: usize,
+    pub goal: usize,
+    pub collision: usize,
+    /// Σ SPL over the starts (success · shortest / max(length, shortest)).
+    pub spl: f64,
+}
+
+impl Score {
+    /// The value §4.2's rule keeps from falling: SPL, a collision costing one full success.
+    pub fn value(&self) -> f64 {
+        self.spl - self.collision as f64
+    }
+}
+
+fn score(agent: &Agent, wss: &[RandomWorkspace], pairs: &[Pair]) -> Score {
+    let per: Vec<(Outcome, f64)> = pairs
+        .par_iter()
+        .map(|p| {
+            let r = verify(agent, &wss[p.ws].workspace, p.start);
+            let spl = if r.outcome == Outcome::Goal {
+                p.shortest / r.length.max(p.shortest)
+            } else {
+                0.0
+            };
+            (r.outcome, spl)
+        })
+        .collect();
+    let mut s = Score {
+        starts: pairs.len(),
+        ..Score::default()
+    };
+    for (o, spl) in per {
+        s.goal += usize::from(o == Outcome::Goal);
+        s.collision += usize::from(o == Outcome::Collision);
+        s.spl += spl;
+    }
+    s
+}
+
+/// What became of one workspace.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WorkspaceReport {
+    pub seed: u64,
+    pub obstacles: usize,
+    pub starts: usize,
+    pub obstructed: usize,
+    /// Starts that needed learning (no qo-path on arrival).
+    pub learned: usize,
+    /// Learned starts whose result was kept (the memory's score did not drop).
+    pub kept: usize,
+    pub steps: u64,
+    /// The memory (every start so far) after this workspace.
+    pub memory: Score,
+}
+
+/// What the curriculum training did (saved in the model file).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CurriculumStats {
+    /// The training workspaces' seeds [first, count] (none for workspace files).
+    pub workspace_seeds: Option<[u64; 2]>,
+    pub phase1_steps: u64,
+    pub total_steps: u64,
+    pub hidden_units: usize,
+    pub candidates: usize,
+    pub workspaces: Vec<WorkspaceReport>,
+    /// The final path-finder on every training start.
+    pub memory: Score,
+    pub budget_exhausted: bool,
+}
+
+/// One new start: `candidates` Fig. 5 runs from `agent`; the best by the memory's score if
+/// it is at least as good as `agent`'s, with the steps of all runs.
+fn learn_start(
+    agent: &Agent,
+    cur: &Curriculum,
+    wss: &[RandomWorkspace],
+    memory: &[Pair],
+    p: Pair,
+    max_steps: u64,
+    stream: u64,
+) -> (Option<Agent>, u64) {
+    let ws = &wss[p.ws].workspace;
+    let c = agent.constants;
+    let task = Task {
+        start: p.start,
+        criteria: start_criteria(ws, p.start, &c),
+        enough_experience: c.incremental.enough_experience,
+        max_steps: max_steps.min(cur.max_start_steps),
+    };
+    let before = score(agent, wss, memory).value();
+    let runs: Vec<(Agent, u64, f64)> = (0..cur.candidates)
+        .into_par_iter()
+        .map(|i| {
+            let mut a = agent.clone();
+            let mut rng = seeded(derive_seed(stream, i as u64));
+            let st = discover_stable_qo_path(&mut a, ws, &task, Reinit::Restore(agent), &mut rng);
+            let v = score(&a, wss, memory).value();
+            (a, st.steps, v)
+        })
+        .collect();
+    let steps = runs.iter().map(|r| r.1).sum();
+    let best = runs
+        .into_iter()
+        .reduce(|b, r| if r.2 > b.2 { r } else { b })
+        .filter(|b| b.2 >= before && b.0 != *agent);
+    (best.map(|b| b.0), steps)
+}
+
+/// Phase 1 (two-layer, §5.1–5.2) on the unobstructed starts, in order, until one budget.
+fn phase1(agent: &mut Agent, cur: &Curriculum, wss: &[RandomWorkspace], pairs: &[Pair]) -> u64 {
+    let c = agent.constants;
+    let mut steps = 0;
+    for (i, p) in pairs.iter().enumerate() {
+        let ws = &wss[p.ws].workspace;
+        let crit = start_criteria(ws, p.start, &c);
+        if ws.obstructed(p.start, c.criteria.k_qo_clear) || verify(agent, ws, p.start).qo(&crit) {
+            continue;
+        }
+        let task = Task {
+            start: p.start,
+            criteria: crit,
+            enough_experience: c.strategy.enough_experience,
+            max_steps: cur.max_start_steps,
+        };
+        let snapshot = agent.clone();
+        let mut rng = seeded(derive_seed(derive_seed(cur.seed, 1), i as u64));
+        let fresh = steps == 0;
+        let reinit = if fresh {
+            Reinit::Fresh
+        } else {
+            Reinit::Restore(&snapshot)
+        };
+        let st = discover_stable_qo_path(agent, ws, &task, reinit, &mut rng);
+        steps += st.steps;
+        if !fresh && score(agent, wss, pairs).value() < score(&snapshot, wss, pairs).value() {
+            *agent = snapshot;
+        }
+    }
+    steps
+}
+
+fn pairs_of(wss: &[RandomWorkspace], range: std::ops::Range<usize>) -> Vec<Pair> {
+    range
+        .flat_map(|w| {
+            let ws = &wss[w];
+            ws.workspace
+                .training_starts
+                .iter()
+                .zip(&ws.shortest)
+                .map(move |(s, d)| Pair {
+                    ws: w,
+                    start: *s,
+                    shortest: *d,
+                })
+        })
+        .collect()
+}
+
+/// Trains one path-finder over the curriculum's workspaces.
+pub fn train_curriculum(
+    cur: &Curriculum,
+    wss: &[RandomWorkspace],
+    version: Version,
+    constants: Constants,
+    progress: &mut dyn Progress,
+) -> (Agent, CurriculumStats) {
+    let mut c = constants;
+    c.learning.k_sigma = c.incremental.k_sigma;
+    c.learning.hidden_units = cur.hidden_units;
+    let mut rng = seeded(cur.seed);
+    let mut agent = Agent::fresh(version, c, &mut rng);
+    let all = pairs_of(wss, 0..wss.len());
+    progress.message("phase 1: the two-layer path-finder on the unobstructed starts");
+    let mut stats = CurriculumStats {
+        workspace_seeds: match cur.source {
+            Source::Generator { seeds, .. } => Some([seeds.0, seeds.1]),
+            Source::Files(_) => None,
+        },
+        phase1_steps: phase1(&mut agent, cur, wss, &all),
+        hidden_units: cur.hidden_units,
+        candidates: cur.candidates,
+        ..CurriculumStats::default()
+    };
+    let mut total = stats.phase1_steps;
+    progress.steps(total);
+    let l = c.learning;
+    agent.generator = StepGenerator::with_hidden(
+        &agent.generator,
+        cur.principle,
+        l.hidden_units,
+        l.hidden_init_range,
+        &mut rng,
+    );
+    for w in 0..wss.len() {
+        let memory = pairs_of(wss, 0..w + 1);
+        let ws = &wss[w].workspace;
+        let mut rep = WorkspaceReport {
+            seed: wss[w].seed,
+            obstacles: ws.obstacles.len(),
+            starts: ws.training_starts.len(),
+            obstructed: 0,
+            learned: 0,
+            kept: 0,
+            steps: 0,
+            memory: Score::default(),
+        };
+        for (j, p) in pairs_of(wss, w..w + 1).into_iter().enumerate() {
+            let obstructed = ws.obstructed(p.start, c.criteria.k_qo_clear);
+            rep.obstructed += usize::from(obstructed);
+            let crit = start_criteria(ws, p.start, &c);
+            if verify(&agent, ws, p.start).qo(&crit) || total >= cur.max_total_steps {
+                continue;
+            }
+            progress.message(&format!(
+                "workspace {}/{} (seed {}), start ({:.1}, {:.1})",
+                w + 1,
+                wss.len(),
+                wss[w].seed,
+                p.start.x,
+                p.start.y
+            ));
+            rep.learned += 1;
+            let stream = derive_seed(derive_seed(cur.seed, 2), (w * 1000 + j) as u64);
+            let budget = cur.max_total_steps - total;
+            let (kept, steps) = learn_start(&agent, cur, wss, &memory, p, budget, stream);
+            if let Some(a) = kept {
+                agent = a;
+                rep.kept += 1;
+            }
+            rep.steps += steps;
+            total += steps;
+            progress.steps(total);
+        }
+        rep.memory = score(&agent, wss, &memory);
+        stats.workspaces.push(rep);
+    }
+    stats.total_steps = total;
+    stats.budget_exhausted = total >= cur.max_total_steps;
+    stats.memory = score(&agent, wss, &all);
+    (agent, stats)
+}

@@ -1,0 +1,343 @@
+//! Seeded random non-maze-like workspaces (beyond the paper): circles of mixed radii in a
+//! room, a goal and starts at least `min_endpoint_clearance` from every obstacle and
+//! `min_start_goal` from each other; a workspace where some start has no path
+//! `free_margin` clear of obstacles and walls (on a `grid`) is drawn again. One integer seed
+//! names one workspace, so that training (`train --curriculum`) and evaluation
+//! (`experiment evaluate`) can use disjoint seed ranges of the same generator.
+
+use crate::geometry::{Circle, Point, Room};
+use crate::rng::{Rng, derive_seed, seeded};
+use crate::workspace::Workspace;
+use rand::RngExt;
+use std::collections::BinaryHeap;
+
+/// The stream that turns a workspace seed into its generator (shared by every user).
+const WORKSPACE_STREAM: u64 = 0x5EED_0F_5AACE;
+
+/// What a random workspace looks like.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GeneratorSpec {
+    pub room: Room,
+    /// Obstacles per workspace (inclusive).
+    pub obstacles: [usize; 2],
+    /// Radii drawn from U(min, max).
+    pub radius: [f64; 2],
+    pub min_endpoint_clearance: f64,
+    pub min_start_goal: f64,
+    /// Starts per workspace.
+    pub starts: usize,
+    pub free_margin: f64,
+    pub grid: f64,
+    pub max_draws: usize,
+}
+
+/// One random workspace: its starts are `workspace.training_starts`.
+#[derive(Clone, Debug)]
+pub struct RandomWorkspace {
+    pub seed: u64,
+    pub workspace: Workspace,
+    /// Shortest path length from each start on the grid (16-connected; an upper bound of the
+    /// true geodesic by a few per cent).
+    pub shortest: Vec<f64>,
+    /// Draws it took to find a non-maze-like workspace.
+    pub draws: usize,
+}
+
+/// The workspace named by `seed`.
+pub fn for_seed(spec: &GeneratorSpec, seed: u64) -> RandomWorkspace {
+    let mut rng = seeded(derive_seed(WORKSPACE_STREAM, seed));
+    let mut w = draw(spec, &mut rng);
+    w.seed = seed;
+    w
+}
+
+fn point_clear(p: Point, obstacles: &[Circle], m: f64) -> bool {
+    obstacles
+        .iter()
+        .all(|o| (p - o.center).norm() - o.radius >= m)
+}
+
+fn pick(spec: &GeneratorSpec, obstacles: &[Circle], rng: &mut Rng) -> Option<Point> {
+    let r = spec.room;
+    for _ in 0..200 {
+        let q = Point::new(
+            rng.random_range(r.x0 + 0.5..r.x1 - 0.5),
+            rng.random_range(r.y0 + 0.5..r.y1 - 0.5),
+        );
+        if point_clear(q, obstacles, spec.min_endpoint_clearance) {
+            return Some(q);
+        }
+    }
+    None
+}
+
+/// One draw: obstacles, goal, starts, or None when the draw is not usable.
+fn try_draw(spec: &GeneratorSpec, rng: &mut Rng) -> Option<(Workspace, Vec<f64>)> {
+    let room = spec.room;
+    let n = rng.random_range(spec.obstacles[0]..=spec.obstacles[1]);
+    let obstacles: Vec<Circle> = (0..n)
+        .map(|_| {
+            let r = rng.random_range(spec.radius[0]..spec.radius[1]);
+            Circle::new(
+                rng.random_range(room.x0..room.x1),
+                rng.random_range(room.y0..room.y1),
+                r,
+            )
+        })
+        .collect();
+    let goal = pick(spec, &obstacles, rng)?;
+    let mut starts = Vec::with_capacity(spec.starts);
+    for _ in 0..spec.starts {
+        let s = pick(spec, &obstacles, rng)?;
+        if (goal - s).norm() < spec.min_start_goal {
+            return None;
+        }
+        starts.push(s);
+    }
+    let ws = Workspace {
+        name: "random".into(),
+        room,
+        goal,
+        goal_velocity: Point::zeros(),
+        obstacles,
+        training_starts: starts,
+    };
+    let grid = Grid::new(&ws, spec.grid, spec.free_margin);
+    let shortest = ws
+        .training_starts
+        .iter()
+        .map(|s| grid.shortest(*s, goal))
+        .collect::<Option<Vec<f64>>>()?;
+    Some((ws, shortest))
+}
+
+/// Draws until a usable workspace (at most `max_draws` times; then an empty room).
+pub fn draw(spec: &GeneratorSpec, rng: &mut Rng) -> RandomWorkspace {
+    for draws in 1..=spec.max_draws {
+        if let Some((workspace, shortest)) = try_draw(spec, rng) {
+            return RandomWorkspace {
+                seed: 0,
+                workspace,
+                shortest,
+                draws,
+            };
+        }
+    }
+    // Every draw was maze-like: an empty room with the corners' diagonal.
+    let r = spec.room;
+    let (s, g) = (
+        Point::new(r.x0 + 1.0, r.y0 + 1.0),
+        Point::new(r.x1 - 1.0, r.y1 - 1.0),
+    );
+    RandomWorkspace {
+        seed: 0,
+        workspace: Workspace {
+            name: "random".into(),
+            room: r,
+            goal: g,
+            goal_velocity: Point::zeros(),
+            obstacles: Vec::new(),
+            training_starts: vec![s; spec.starts.max(1)],
+        },
+        shortest: vec![(g - s).norm(); spec.starts.max(1)],
+        draws: spec.max_draws,
+    }
+}
+
+/// The free-space grid of a workspace: cells whose centre is `margin` clear of every
+/// obstacle and wall.
+struct Grid {
+    x0: f64,
+    y0: f64,
+    h: f64,
+    nx: usize,
+    ny: usize,
+    free: Vec<bool>,
+}
+
+const MOVES: [(i64, i64); 16] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+    (2, 1),
+    (1, 2),
+    (-1, 2),
+    (-2, 1),
+    (-2, -1),
+    (-1, -2),
+    (1, -2),
+    (2, -1),
+];
+
+#[derive(PartialEq)]
+struct Item(f64, usize);
+impl Eq for Item {}
+impl PartialOrd for Item {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Item {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+
+impl Grid {
+    fn new(ws: &Workspace, h: f64, margin: f64) -> Grid {
+        let r = ws.room;
+        let nx = ((r.x1 - r.x0) / h).round().max(1.0) as usize;
+        let ny = ((r.y1 - r.y0) / h).round().max(1.0) as usize;
+        let mut free = vec![false; nx * ny];
+        for j in 0..ny {
+            for i in 0..nx {
+                let p = Point::new(r.x0 + (i as f64 + 0.5) * h, r.y0 + (j as f64 + 0.5) * h);
+                let wall = (p.x - r.x0).min(r.x1 - p.x).min(p.y - r.y0).min(r.y1 - p.y);
+                free[j * nx + i] = wall > margin && point_clear(p, &ws.obstacles, margin + 1e-12);
+            }
+        }
+        Grid {
+            x0: r.x0,
+            y0: r.y0,
+            h,
+            nx,
+            ny,
+            free,
+        }
+    }
+
+    fn cell(&self, p: Point) -> Option<(usize, usize)> {
+        let i = ((p.x - self.x0) / self.h).floor();
+        let j = ((p.y - self.y0) / self.h).floor();
+        if i < 0.0 || j < 0.0 || i as usize >= self.nx || j as usize >= self.ny {
+            return None;
+        }
+        Some((i as usize, j as usize))
+    }
+
+    fn is_free(&self, i: i64, j: i64) -> bool {
+        i >= 0
+            && j >= 0
+            && (i as usize) < self.nx
+            && (j as usize) < self.ny
+            && self.free[j as usize * self.nx + i as usize]
+    }
+
+    fn centre(&self, i: usize, j: usize) -> Point {
+        Point::new(
+            self.x0 + (i as f64 + 0.5) * self.h,
+            self.y0 + (j as f64 + 0.5) * self.h,
+        )
+    }
+
+    /// A move from (ui, uj) by (di, dj) stays in free cells (knight moves need both cells
+    /// they cross, diagonals both side cells).
+    fn move_ok(&self, ui: i64, uj: i64, di: i64, dj: i64) -> bool {
+        if !self.is_free(ui + di, uj + dj) {
+            return false;
+        }
+        if di.abs() + dj.abs() == 3 {
+            let (si, sj) = (di.signum(), dj.signum());
+            let (c1, c2) = if di.abs() == 2 {
+                ((ui + si, uj), (ui + si, uj + sj))
+            } else {
+                ((ui, uj + sj), (ui + si, uj + sj))
+            };
+            self.is_free(c1.0, c1.1) && self.is_free(c2.0, c2.1)
+        } else if di != 0 && dj != 0 {
+            self.is_free(ui + di, uj) && self.is_free(ui, uj + dj)
+        } else {
+            true
+        }
+    }
+
+    /// Dijkstra over 16 neighbours from `a` to `b`.
+    fn shortest(&self, a: Point, b: Point) -> Option<f64> {
+        let (ai, aj) = self.cell(a)?;
+        let (bi, bj) = self.cell(b)?;
+        if !self.is_free(ai as i64, aj as i64) || !self.is_free(bi as i64, bj as i64) {
+            return None;
+        }
+        let mut dist = vec![f64::INFINITY; self.nx * self.ny];
+        let start = aj * self.nx + ai;
+        let target = bj * self.nx + bi;
+        dist[start] = 0.0;
+        let mut heap = BinaryHeap::new();
+        heap.push(Item(0.0, start));
+        while let Some(Item(d, u)) = heap.pop() {
+            if u == target {
+                // From the exact endpoints to the cell centres.
+                let ends = (a - self.centre(ai, aj)).norm() + (b - self.centre(bi, bj)).norm();
+                return Some((d + ends).max((b - a).norm()));
+            }
+            if d > dist[u] {
+                continue;
+            }
+            let (ui, uj) = ((u % self.nx) as i64, (u / self.nx) as i64);
+            for (di, dj) in MOVES {
+                if !self.move_ok(ui, uj, di, dj) {
+                    continue;
+                }
+                let v = (uj + dj) as usize * self.nx + (ui + di) as usize;
+                let nd = d + self.h * ((di * di + dj * dj) as f64).sqrt();
+                if nd < dist[v] {
+                    dist[v] = nd;
+                    heap.push(Item(nd, v));
+                }
+            }
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(starts: usize) -> GeneratorSpec {
+        GeneratorSpec {
+            room: Room::PAPER,
+            obstacles: [3, 12],
+            radius: [0.3, 1.0],
+            min_endpoint_clearance: 0.5,
+            min_start_goal: 3.0,
+            starts,
+            free_margin: 0.05,
+            grid: 0.1,
+            max_draws: 1000,
+        }
+    }
+
+    #[test]
+    fn a_seed_names_one_workspace_and_its_rules_hold() {
+        let s = spec(3);
+        let a = for_seed(&s, 7);
+        assert_eq!(a.workspace, for_seed(&s, 7).workspace);
+        assert_ne!(a.workspace, for_seed(&s, 8).workspace);
+        let w = &a.workspace;
+        assert!((3..=12).contains(&w.obstacles.len()));
+        assert_eq!(w.training_starts.len(), 3);
+        for (st, sh) in w.training_starts.iter().zip(&a.shortest) {
+            assert!((w.goal - st).norm() >= 3.0);
+            assert!(point_clear(*st, &w.obstacles, 0.5));
+            assert!(*sh >= (w.goal - st).norm());
+        }
+    }
+
+    #[test]
+    fn shortest_path_goes_around_a_wall_of_obstacles() {
+        let mut ws = Workspace::paper();
+        ws.obstacles = vec![Circle::new(5.0, 5.0, 2.0)];
+        let g = Grid::new(&ws, 0.1, 0.05);
+        let d = g
+            .shortest(Point::new(1.0, 5.0), Point::new(9.0, 5.0))
+            .unwrap_or(0.0);
+        // Straight line 8; around a radius-2 disc: at least 2·√(4² − 2²)·… > 8.5.
+        assert!(d > 8.5 && d < 10.5, "{d}");
+    }
+}
