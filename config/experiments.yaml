@@ -47,7 +47,23 @@ evaluate:
   free_margin: 0.05          # non-maze-like: a path with this clearance must exist on the grid
   grid: 0.1                  # resolution of the feasibility / shortest-path grid
   max_draws: 1000            # draws per workspace before giving up
+  # Workspace seeds of the evaluation: first_seed .. first_seed + runs - 1 (src/random_workspace.rs).
+  # Training curricula use other seeds (config/curriculum/general.yaml: 1..=60); `evaluate`
+  # refuses a model whose training seeds overlap these.
+  first_seed: 1000000
+  planner_margins: [0.5, 0.3, 0.15]  # §6 hybrid: planner clearance margins, tried in order
+  planner_max_segment: 1.0   # longest segment between subgoals
+  subgoal_tolerance: 0.5     # a subgoal is passed within this distance
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
   repulsion: 0.25            # eta of F = eta (1/rho - 1/rho0) / rho^2
   influence: 1.5             # rho0: obstacles farther than this (edge distance) do not repel
+dwa:                         # sampling controller of the DWA/DWB kind (src/dwa.rs)
+  directions: 36             # directions sampled around the SPV
+  lengths: 4                 # step lengths sampled: k/4 of the longest step (eq. 4's)
+  rollout: 1                 # straight steps simulated beyond the first
+  w_goal: 1.0                # goal progress
+  w_clearance: 0.3           # clearance of the simulated trajectory, capped at clearance_cap
+  w_heading: 0.2             # alignment with the straight line to the goal
+  clearance_cap: 1.0
+  safety: 0.1                # a step closer than this to an obstacle or wall is never taken

@@ -41,6 +41,8 @@ pub enum Name {
     Evaluate,
     /// Every experiment, and the RESULTS.md report.
     All,
+    /// Tunes evaluate's baselines on the training curriculum's workspaces (--curriculum).
+    Tune,
 }
 
 #[derive(Args, Debug)]
@@ -81,6 +83,9 @@ pub struct ExperimentArgs {
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
+    /// tune: the curriculum whose training workspaces the baselines are tuned on.
+    #[arg(long, default_value = "config/curriculum/general.yaml")]
+    curriculum: PathBuf,
     /// `all`: where to write the report (default: RESULTS.md beside --out's directory).
     #[arg(long)]
     report: Option<PathBuf>,
@@ -118,7 +123,7 @@ fn default_runs(n: Name) -> usize {
         Name::Generalization => 20,
         Name::Dynamic => 50,
         Name::Evaluate => 200,
-        Name::All => 0,
+        Name::All | Name::Tune => 0,
     }
 }
 
@@ -225,9 +230,10 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
         }
         Name::Evaluate => {
             let m = ctx.model()?;
+            ex::evaluate::check_seeds(&p, m)?;
             vec![with_bar(runs64, &|t| ex::evaluate::run(&p, m, t))]
         }
-        Name::All => bail!("`all` is not a single experiment"),
+        Name::All | Name::Tune => bail!("`all` and `tune` are not single experiments"),
     })
 }
 
@@ -283,6 +289,23 @@ fn relative_dir(dir: &Path, file: &Path) -> String {
     }
 }
 
+/// `tune`: the baselines' best gains on the curriculum's training workspaces.
+fn tune(a: &ExperimentArgs, ctx: &Ctx) -> Result<ExitCode> {
+    let cur = reflex_nav::curriculum::Curriculum::load(&a.curriculum)?;
+    let train = cur.workspaces()?;
+    let agent = ctx.model()?.to_agent();
+    let (best, md) = ex::evaluate::tune(&ctx.params, &agent, &train);
+    if a.json {
+        print_out(
+            &serde_json::json!({"potential_field": best.potential_field, "dwa": best.dwa})
+                .to_string(),
+        )?;
+    } else {
+        print_out(&md)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
     if let Some(n) = a.threads {
         rayon::ThreadPoolBuilder::new()
@@ -318,6 +341,9 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
         table3: None,
         principles: None,
     };
+    if a.name == Name::Tune {
+        return tune(&a, &ctx);
+    }
     if a.name != Name::All {
         let runs = a.runs.unwrap_or(default_runs(a.name));
         let reports = run_one(a.name, &ctx, runs, &mut cache)?;

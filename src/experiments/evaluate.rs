@@ -1,28 +1,39 @@
-//! Beyond the paper: the trained path-finder and a Khatib potential field, with the same step
-//! post-processing, on seeded random non-maze-like workspaces (3–12 obstacles of mixed radii;
-//! start and goal at least 0.5 from every obstacle; a workspace with no collision-free path
-//! is drawn again). Success, collision, timeout and qo rates, length over straight-line
-//! distance, minimum clearance and SPL (success weighted by shortest-path length over path
-//! length, Anderson et al. 2018).
+//! Beyond the paper: the trained path-finder and two baselines, a Khatib potential field and
+//! a sampling controller of the DWA/DWB kind (src/dwa.rs), on seeded random non-maze-like
+//! workspaces (src/random_workspace.rs: 3–12 obstacles of mixed radii; start and goal at
+//! least 0.5 from every obstacle; a workspace with no collision-free path is drawn again),
+//! each reactive alone and following the global planner's subgoals (§6 hybrid). Success,
+//! collision, timeout and qo rates, length over straight-line distance, minimum clearance
+//! and SPL (success weighted by shortest-path length over path length, Anderson et al.
+//! 2018). Evaluation workspace seeds are `evaluate.first_seed` and up; a model trained on
+//! random workspaces whose seeds overlap them is refused ([`check_seeds`]).
 
 use super::maps::path_with;
 use super::stats::mean;
 use super::{OutFile, Params, Report, Ticker, par_runs};
-use crate::geometry::{Circle, Point};
+use crate::agent::Agent;
+use crate::dwa::{Dwa, drive};
+use crate::experiments::settings::PotentialFieldSettings;
+use crate::geometry::Point;
 use crate::model::Model;
+use crate::network::Units;
+use crate::output::displacement;
+use crate::planner::{PlannerParams, Subgoals, plan};
 use crate::potential_field::PotentialField;
+use crate::random_workspace::{GeneratorSpec, RandomWorkspace, draw, for_seed};
 use crate::rng::Rng;
-use crate::simulator::{Outcome, PathResult};
+use crate::simulator::{Learning, Outcome, PathOptions, PathResult, generate_path_with_subgoals};
 use crate::svg::{Figure, Panel, colour};
 use crate::workspace::Workspace;
-use rand::RngExt;
+use rayon::prelude::*;
 use serde::Serialize;
-use std::collections::BinaryHeap;
 use std::fmt::Write;
 
 /// One random episode: a workspace, a start, and the shortest collision-free path length.
 #[derive(Clone, Debug)]
 pub struct Episode {
+    /// The workspace seed (random_workspace::for_seed).
+    pub seed: u64,
     pub workspace: Workspace,
     pub start: Point,
     /// Shortest path length on the grid (16-connected; an upper bound of the true geodesic).
@@ -31,224 +42,82 @@ pub struct Episode {
     pub draws: usize,
 }
 
-/// The free-space grid of `ws`: cells whose centre is `margin` clear of every obstacle and
-/// wall.
-struct Grid {
-    x0: f64,
-    y0: f64,
-    h: f64,
-    nx: usize,
-    ny: usize,
-    free: Vec<bool>,
-}
-
-impl Grid {
-    fn new(ws: &Workspace, h: f64, margin: f64) -> Grid {
-        let r = ws.room;
-        let nx = ((r.x1 - r.x0) / h).round().max(1.0) as usize;
-        let ny = ((r.y1 - r.y0) / h).round().max(1.0) as usize;
-        let mut free = vec![false; nx * ny];
-        for j in 0..ny {
-            for i in 0..nx {
-                let p = Point::new(r.x0 + (i as f64 + 0.5) * h, r.y0 + (j as f64 + 0.5) * h);
-                let wall = (p.x - r.x0).min(r.x1 - p.x).min(p.y - r.y0).min(r.y1 - p.y);
-                free[j * nx + i] = wall > margin
-                    && ws
-                        .obstacles
-                        .iter()
-                        .all(|o| (p - o.center).norm() - o.radius > margin);
-            }
-        }
-        Grid {
-            x0: r.x0,
-            y0: r.y0,
-            h,
-            nx,
-            ny,
-            free,
-        }
-    }
-
-    fn cell(&self, p: Point) -> Option<(usize, usize)> {
-        let i = ((p.x - self.x0) / self.h).floor();
-        let j = ((p.y - self.y0) / self.h).floor();
-        if i < 0.0 || j < 0.0 || i as usize >= self.nx || j as usize >= self.ny {
-            return None;
-        }
-        Some((i as usize, j as usize))
-    }
-
-    fn is_free(&self, i: i64, j: i64) -> bool {
-        i >= 0
-            && j >= 0
-            && (i as usize) < self.nx
-            && (j as usize) < self.ny
-            && self.free[j as usize * self.nx + i as usize]
-    }
-
-    /// Dijkstra over 16 neighbours (the knight moves need both cells they cross free).
-    fn shortest(&self, a: Point, b: Point) -> Option<f64> {
-        let (ai, aj) = self.cell(a)?;
-        let (bi, bj) = self.cell(b)?;
-        if !self.is_free(ai as i64, aj as i64) || !self.is_free(bi as i64, bj as i64) {
-            return None;
-        }
-        let n = self.nx * self.ny;
-        let mut dist = vec![f64::INFINITY; n];
-        let start = aj * self.nx + ai;
-        let target = bj * self.nx + bi;
-        dist[start] = 0.0;
-        #[derive(PartialEq)]
-        struct Item(f64, usize);
-        impl Eq for Item {}
-        impl PartialOrd for Item {
-            fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-                Some(self.cmp(o))
-            }
-        }
-        impl Ord for Item {
-            fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-                o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
-            }
-        }
-        let mut heap = BinaryHeap::new();
-        heap.push(Item(0.0, start));
-        const MOVES: [(i64, i64); 16] = [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-            (2, 1),
-            (1, 2),
-            (-1, 2),
-            (-2, 1),
-            (-2, -1),
-            (-1, -2),
-            (1, -2),
-            (2, -1),
-        ];
-        while let Some(Item(d, u)) = heap.pop() {
-            if u == target {
-                let ca = Point::new(
-                    self.x0 + (ai as f64 + 0.5) * self.h,
-                    self.y0 + (aj as f64 + 0.5) * self.h,
-                );
-                let cb = Point::new(
-                    self.x0 + (bi as f64 + 0.5) * self.h,
-                    self.y0 + (bj as f64 + 0.5) * self.h,
-                );
-                // From the exact endpoints to the cell centres.
-                return Some((d + (a - ca).norm() + (b - cb).norm()).max((b - a).norm()));
-            }
-            if d > dist[u] {
-                continue;
-            }
-            let (ui, uj) = ((u % self.nx) as i64, (u / self.nx) as i64);
-            for (di, dj) in MOVES {
-                let (vi, vj) = (ui + di, uj + dj);
-                if !self.is_free(vi, vj) {
-                    continue;
-                }
-                if di.abs() + dj.abs() == 3 {
-                    // A knight move crosses the two cells beside its diagonal.
-                    let (si, sj) = (di.signum(), dj.signum());
-                    let (c1, c2) = if di.abs() == 2 {
-                        ((ui + si, uj), (ui + si, uj + sj))
-                    } else {
-                        ((ui, uj + sj), (ui + si, uj + sj))
-                    };
-                    if !(self.is_free(c1.0, c1.1) && self.is_free(c2.0, c2.1)) {
-                        continue;
-                    }
-                } else if di != 0
-                    && dj != 0
-                    && !(self.is_free(ui + di, uj) && self.is_free(ui, uj + dj))
-                {
-                    continue;
-                }
-                let v = vj as usize * self.nx + vi as usize;
-                let nd = d + self.h * ((di * di + dj * dj) as f64).sqrt();
-                if nd < dist[v] {
-                    dist[v] = nd;
-                    heap.push(Item(nd, v));
-                }
-            }
-        }
-        None
-    }
-}
-
-fn point_clear(p: Point, obstacles: &[Circle], m: f64) -> bool {
-    obstacles
-        .iter()
-        .all(|o| (p - o.center).norm() - o.radius >= m)
-}
-
-/// Draws one non-maze-like episode in the paper's room (its goal moved, its obstacles
-/// replaced).
-pub fn draw_episode(p: &Params, rng: &mut Rng) -> Episode {
+/// The generator of the evaluation: `evaluate`'s settings in the workspace's room, one start.
+pub fn spec(p: &Params) -> GeneratorSpec {
     let e = &p.settings.evaluate;
-    let room = p.workspace.room;
-    let mut last = None;
-    for draw in 1..=e.max_draws {
-        let n = rng.random_range(e.obstacles[0]..=e.obstacles[1]);
-        let obstacles: Vec<Circle> = (0..n)
-            .map(|_| {
-                let r = rng.random_range(e.radius[0]..e.radius[1]);
-                Circle::new(
-                    rng.random_range(room.x0..room.x1),
-                    rng.random_range(room.y0..room.y1),
-                    r,
-                )
-            })
-            .collect();
-        let mut pick = || {
-            for _ in 0..200 {
-                let q = Point::new(
-                    rng.random_range(room.x0 + 0.5..room.x1 - 0.5),
-                    rng.random_range(room.y0 + 0.5..room.y1 - 0.5),
-                );
-                if point_clear(q, &obstacles, e.min_endpoint_clearance) {
-                    return Some(q);
-                }
-            }
-            None
-        };
-        let (Some(start), Some(goal)) = (pick(), pick()) else {
-            continue;
-        };
-        if (goal - start).norm() < e.min_start_goal {
-            continue;
-        }
-        let mut ws = p.workspace.clone();
-        ws.name = "random".into();
-        ws.goal = goal;
-        ws.goal_velocity = Point::zeros();
-        ws.obstacles = obstacles;
-        ws.training_starts = vec![start];
-        let grid = Grid::new(&ws, e.grid, e.free_margin);
-        if let Some(shortest) = grid.shortest(start, goal) {
-            return Episode {
-                workspace: ws,
-                start,
-                shortest,
-                draws: draw,
-            };
-        }
-        last = Some((ws, start));
+    GeneratorSpec {
+        room: p.workspace.room,
+        obstacles: e.obstacles,
+        radius: e.radius,
+        min_endpoint_clearance: e.min_endpoint_clearance,
+        min_start_goal: e.min_start_goal,
+        starts: 1,
+        free_margin: e.free_margin,
+        grid: e.grid,
+        max_draws: e.max_draws,
     }
-    // Every draw was maze-like: keep the last one with the straight line as its bound.
-    let (workspace, start) = last.unwrap_or_else(|| (p.workspace.clone(), Point::new(3.0, 3.0)));
-    let shortest = (workspace.goal - start).norm();
+}
+
+fn episode_of(w: RandomWorkspace) -> Episode {
     Episode {
-        workspace,
-        start,
-        shortest,
-        draws: e.max_draws,
+        seed: w.seed,
+        start: w.workspace.training_starts[0],
+        shortest: w.shortest[0],
+        draws: w.draws,
+        workspace: w.workspace,
+    }
+}
+
+/// Draws one episode of the evaluation's generator from `rng`.
+pub fn draw_episode(p: &Params, rng: &mut Rng) -> Episode {
+    episode_of(draw(&spec(p), rng))
+}
+
+/// Episode `i` of the evaluation: workspace seed `first_seed + i`.
+pub fn episode(p: &Params, i: usize) -> Episode {
+    episode_of(for_seed(&spec(p), p.settings.evaluate.first_seed + i as u64))
+}
+
+/// The workspace seeds of the evaluation and of the model's training.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Seeds {
+    /// [first, count].
+    pub evaluation: [u64; 2],
+    /// [first, count] of the model's training workspaces (None: not trained on random ones).
+    pub training: Option<[u64; 2]>,
+    pub disjoint: bool,
+}
+
+/// Why an evaluation was refused.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum EvaluateError {
+    #[error(
+        "the model was trained on workspace seeds {0:?} ([first, count]), which overlap the \
+         evaluation's {1:?}: held-out data must never be trained on"
+    )]
+    SeedsOverlap([u64; 2], [u64; 2]),
+}
+
+/// The evaluation's and the training's seed ranges; an error when they overlap.
+pub fn check_seeds(p: &Params, model: &Model) -> Result<Seeds, EvaluateError> {
+    let evaluation = [p.settings.evaluate.first_seed, p.runs as u64];
+    let training = model
+        .training
+        .curriculum
+        .as_ref()
+        .and_then(|c| c.workspace_seeds);
+    let disjoint = training.is_none_or(|t| {
+        let (a0, a1) = (t[0], t[0].saturating_add(t[1]));
+        let (b0, b1) = (evaluation[0], evaluation[0].saturating_add(evaluation[1]));
+        a1 <= b0 || b1 <= a0
+    });
+    match training {
+        Some(t) if !disjoint => Err(EvaluateError::SeedsOverlap(t, evaluation)),
+        _ => Ok(Seeds {
+            evaluation,
+            training,
+            disjoint,
+        }),
     }
 }
 
@@ -271,7 +140,7 @@ pub struct Metrics {
     pub steps: f64,
 }
 
-fn metrics(eps: &[Episode], paths: &[PathResult], p: &Params) -> Metrics {
+pub fn metrics(eps: &[Episode], paths: &[PathResult], p: &Params) -> Metrics {
     let n = eps.len();
     let c = &p.constants.criteria;
     let ok: Vec<&PathResult> = paths
@@ -308,73 +177,285 @@ fn metrics(eps: &[Episode], paths: &[PathResult], p: &Params) -> Metrics {
     }
 }
 
-/// `p.runs` random episodes, both controllers.
-pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
-    let agent = model.to_agent();
-    let s = p.settings.potential_field;
-    let apf = PotentialField {
-        attraction: s.attraction,
-        repulsion: s.repulsion,
-        influence: s.influence,
-    };
+
+/// The controllers compared.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Controller {
+    PathFinder,
+    PotentialField,
+    Dwa,
+}
+
+impl Controller {
+    pub const ALL: [Controller; 3] = [
+        Controller::PathFinder,
+        Controller::PotentialField,
+        Controller::Dwa,
+    ];
+
+    /// The JSON key.
+    pub fn key(self) -> &'static str {
+        match self {
+            Controller::PathFinder => "path_finder",
+            Controller::PotentialField => "potential_field",
+            Controller::Dwa => "dwa",
+        }
+    }
+}
+
+/// The baselines' gains.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Baselines {
+    pub potential_field: PotentialFieldSettings,
+    pub dwa: Dwa,
+}
+
+impl Baselines {
+    pub fn of(p: &Params) -> Baselines {
+        Baselines {
+            potential_field: p.settings.potential_field,
+            dwa: p.settings.dwa,
+        }
+    }
+}
+
+/// §6 hybrid: the planner's waypoints from `start`, with the first of `planner_margins`
+/// that gives a plan (None when none does: the controller is then reactive alone).
+pub fn subgoals(p: &Params, ws: &Workspace, start: Point) -> Option<Subgoals> {
+    let e = &p.settings.evaluate;
+    e.planner_margins.iter().find_map(|m| {
+        let params = PlannerParams {
+            margin: *m,
+            max_segment: e.planner_max_segment,
+            ..PlannerParams::default()
+        };
+        plan(&ws.room, &ws.obstacles, start, ws.goal, &params)
+            .ok()
+            .map(|w| Subgoals::new(w, e.subgoal_tolerance))
+    })
+}
+
+/// One episode of one controller, reactive (`sg` None) or following subgoals.
+pub fn run_controller(
+    c: Controller,
+    agent: &Agent,
+    b: &Baselines,
+    e: &Episode,
+    sg: Option<Subgoals>,
+) -> PathResult {
     let k = agent.constants.signals;
     let max = agent.constants.strategy.max_path_steps;
-    let runs = par_runs(p, 1700, p.runs, tick, |_, rng| {
-        let e = draw_episode(p, rng);
-        let ours = path_with(&agent, &e.workspace, e.start, None);
-        let base = apf.run_path(&e.workspace, e.start, max, &k);
-        (e, ours, base)
+    let ws = &e.workspace;
+    match c {
+        Controller::PathFinder => match sg {
+            None => path_with(agent, ws, e.start, None),
+            Some(mut sg) => {
+                let mut a = agent.clone();
+                let mut rng = crate::rng::seeded(0);
+                let opts = PathOptions {
+                    units: Units::Deterministic,
+                    learning: Learning::Off,
+                    record: true,
+                    max_steps: max,
+                };
+                generate_path_with_subgoals(&mut a, ws, e.start, opts, &mut rng, &mut sg, &mut |_| {})
+                    .0
+            }
+        },
+        Controller::PotentialField => {
+            let s = b.potential_field;
+            let apf = PotentialField {
+                attraction: s.attraction,
+                repulsion: s.repulsion,
+                influence: s.influence,
+            };
+            drive(ws, e.start, max, &k, sg, &mut |r, g, o| {
+                displacement(apf.output(r, g, o), r, g, &k)
+            })
+        }
+        Controller::Dwa => {
+            let room = ws.room;
+            let d = b.dwa;
+            drive(ws, e.start, max, &k, sg, &mut |r, g, o| {
+                d.displacement(r, g, o, &room, &k)
+            })
+        }
+    }
+}
+
+/// Every controller on one episode: reactive paths, then paths with subgoals, in
+/// [`Controller::ALL`]'s order; and whether a plan was made.
+fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<PathResult>, bool) {
+    let sg = subgoals(p, &e.workspace, e.start);
+    let mut out: Vec<PathResult> = Controller::ALL
+        .iter()
+        .map(|c| run_controller(*c, agent, b, e, None))
+        .collect();
+    for c in Controller::ALL {
+        out.push(run_controller(c, agent, b, e, sg.clone()));
+    }
+    (out, sg.is_some())
+}
+
+/// One row of the table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    pub controller: String,
+    pub key: String,
+    pub subgoals: bool,
+    pub metrics: Metrics,
+}
+
+fn row_name(c: Controller, model: &Model) -> String {
+    match c {
+        Controller::PathFinder => format!("path-finder ({}, {})", model.version, model.training.kind),
+        Controller::PotentialField => "potential field (Khatib)".into(),
+        Controller::Dwa => "sampling (DWA/DWB kind)".into(),
+    }
+}
+
+/// `p.runs` random episodes, every controller with and without subgoals.
+pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
+    let agent = model.to_agent();
+    let b = Baselines::of(p);
+    let runs = par_runs(p, 1700, p.runs, tick, |i, _| {
+        let e = episode(p, i);
+        let (paths, planned) = run_episode(&agent, &b, p, &e);
+        (e, paths, planned)
     });
     let eps: Vec<Episode> = runs.iter().map(|r| r.0.clone()).collect();
-    let ours: Vec<PathResult> = runs.iter().map(|r| r.1.clone()).collect();
-    let base: Vec<PathResult> = runs.iter().map(|r| r.2.clone()).collect();
-    let m_ours = metrics(&eps, &ours, p);
-    let m_base = metrics(&eps, &base, p);
-    let both: Vec<usize> = (0..eps.len())
-        .filter(|i| ours[*i].outcome == Outcome::Goal && base[*i].outcome == Outcome::Goal)
-        .collect();
-    let lr = |v: &[PathResult]| {
-        mean(
-            &both
-                .iter()
-                .map(|i| v[*i].length / v[*i].start_distance)
-                .collect::<Vec<_>>(),
-        )
-    };
+    let planned = runs.iter().filter(|r| r.2).count();
+    let mut rows = Vec::new();
+    let mut columns: Vec<Vec<PathResult>> = Vec::new();
+    for (j, (c, with)) in Controller::ALL
+        .iter()
+        .map(|c| (*c, false))
+        .chain(Controller::ALL.iter().map(|c| (*c, true)))
+        .enumerate()
+    {
+        let paths: Vec<PathResult> = runs.iter().map(|r| r.1[j].clone()).collect();
+        rows.push(Row {
+            controller: row_name(c, model),
+            key: c.key().into(),
+            subgoals: with,
+            metrics: metrics(&eps, &paths, p),
+        });
+        columns.push(paths);
+    }
+    let seeds = check_seeds(p, model).unwrap_or(Seeds {
+        evaluation: [p.settings.evaluate.first_seed, p.runs as u64],
+        training: None,
+        disjoint: false,
+    });
+    let md = markdown(p, model, &rows, &eps, &seeds, planned);
+    let csv = csv(&rows);
+    let svg = figure(&eps, &columns);
+    let mut json = serde_json::json!({
+        "episodes": p.runs,
+        "seeds": seeds,
+        "planned": planned,
+        "mean_draws": mean(&eps.iter().map(|e| e.draws as f64).collect::<Vec<_>>()),
+        "rows": rows,
+        "baselines": {"potential_field": b.potential_field, "dwa": b.dwa},
+    });
+    // The reactive metrics under the controllers' keys; with subgoals under `<key>_subgoals`.
+    for r in &rows {
+        let k = if r.subgoals {
+            format!("{}_subgoals", r.key)
+        } else {
+            r.key.clone()
+        };
+        json[k] = serde_json::to_value(&r.metrics).unwrap_or_default();
+    }
+    Report {
+        name: "evaluate".into(),
+        json,
+        markdown: md,
+        files: vec![
+            OutFile {
+                name: "evaluate.csv".into(),
+                contents: csv,
+            },
+            OutFile {
+                name: "evaluate.svg".into(),
+                contents: svg,
+            },
+        ],
+    }
+}
+
+fn markdown(
+    p: &Params,
+    model: &Model,
+    rows: &[Row],
+    eps: &[Episode],
+    seeds: &Seeds,
+    planned: usize,
+) -> String {
+    let e = &p.settings.evaluate;
+    let s = p.settings.potential_field;
+    let d = p.settings.dwa;
     let redraws = mean(&eps.iter().map(|e| e.draws as f64).collect::<Vec<_>>());
+    let training = match seeds.training {
+        Some(t) => format!(
+            "the model was trained on workspace seeds {}–{}: disjoint from these",
+            t[0],
+            t[0] + t[1].saturating_sub(1)
+        ),
+        None => format!(
+            "the model (`{}`) was not trained on random workspaces",
+            model.training.kind
+        ),
+    };
     let mut md = format!(
-        "{} seeded random workspaces in the paper's 10 × 10 room: {}–{} obstacles of radius \
-         {}–{}, start and goal at least {} from every obstacle and {} apart; a workspace is drawn \
-         again until a path {} clear of obstacles and walls exists on a {}-unit grid (mean draws \
-         {:.2}). Both controllers see the goal and the obstacles (not the walls), and their \
-         outputs go through the same step post-processing (eqs. 3–4). Potential field: \
-         attraction {}, η = {}, ρ₀ = {}.\n\n\
-         | controller | success | collision | timeout | qo | length / d (successes) | min clearance (successes) | SPL | steps (successes) |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "{} seeded random workspaces in the paper's 10 × 10 room, workspace seeds {}–{} \
+         ({training}): {}–{} obstacles of radius {}–{}, start and goal at least {} from every \
+         obstacle and {} apart; a workspace is drawn again until a path {} clear of obstacles \
+         and walls exists on a {}-unit grid (mean draws {redraws:.2}). The path-finder and the \
+         potential field see the goal and the obstacles (not the walls); the sampling \
+         controller also knows the walls. All step through the same post-processing limits \
+         (eqs. 3–4: at most min(perception range, d) per step) and end at the goal, a \
+         collision or 500 steps. *Subgoals*: the global planner (A*, src/planner.rs) plans \
+         with the first clearance margin of {:?} that gives a plan ({planned} of {} episodes; \
+         otherwise the controller is reactive alone) and the controller heads for its \
+         waypoints in turn (§6). Potential field: attraction {}, η = {}, ρ₀ = {}. Sampling: {} \
+         directions × {} lengths, rollout {}, weights goal {} / clearance {} (cap {}) / heading \
+         {}, safety {}. Both baselines' gains were tuned on the training curriculum's \
+         workspaces only (`reflex-nav experiment tune`), never on these.\n\n\
+         | controller | subgoals | success | collision | timeout | qo | length / d (successes) | min clearance (successes) | SPL | steps (successes) |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
         p.runs,
-        p.settings.evaluate.obstacles[0],
-        p.settings.evaluate.obstacles[1],
-        p.settings.evaluate.radius[0],
-        p.settings.evaluate.radius[1],
-        p.settings.evaluate.min_endpoint_clearance,
-        p.settings.evaluate.min_start_goal,
-        p.settings.evaluate.free_margin,
-        p.settings.evaluate.grid,
-        redraws,
+        seeds.evaluation[0],
+        seeds.evaluation[0] + seeds.evaluation[1].saturating_sub(1),
+        e.obstacles[0],
+        e.obstacles[1],
+        e.radius[0],
+        e.radius[1],
+        e.min_endpoint_clearance,
+        e.min_start_goal,
+        e.free_margin,
+        e.grid,
+        e.planner_margins,
+        p.runs,
         s.attraction,
         s.repulsion,
-        s.influence
+        s.influence,
+        d.directions,
+        d.lengths,
+        d.rollout,
+        d.w_goal,
+        d.w_clearance,
+        d.clearance_cap,
+        d.w_heading,
+        d.safety,
     );
-    let mut csv = String::from(
-        "controller,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps\n",
-    );
-    for (name, m) in [
-        (format!("path-finder ({})", model.version), &m_ours),
-        ("potential field (Khatib)".to_string(), &m_base),
-    ] {
+    for r in rows {
+        let m = &r.metrics;
         let _ = writeln!(
             md,
-            "| {name} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.3} | {:.3} | {:.3} | {:.1} |",
+            "| {} | {} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.3} | {:.3} | {:.3} | {:.1} |",
+            r.controller,
+            if r.subgoals { "yes" } else { "no" },
             100.0 * m.success,
             100.0 * m.collision,
             100.0 * m.timeout,
@@ -384,9 +465,26 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             m.spl,
             m.steps
         );
+    }
+    md.push_str(
+        "\nSPL's shortest path is the grid's (an upper bound of the true one by a few per cent). \
+         Length / d and clearance are over each controller's own successes.\n\n\
+         ![evaluate]({dir}/evaluate.svg)",
+    );
+    md
+}
+
+fn csv(rows: &[Row]) -> String {
+    let mut csv = String::from(
+        "controller,subgoals,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps\n",
+    );
+    for r in rows {
+        let m = &r.metrics;
         let _ = writeln!(
             csv,
-            "{name},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2}",
+            "{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2}",
+            r.controller,
+            r.subgoals,
             m.episodes,
             m.success,
             m.collision,
@@ -398,49 +496,128 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             m.steps
         );
     }
-    let _ = writeln!(
-        md,
-        "\nOn the {} episodes that both solved, mean length / d: path-finder {:.3}, potential field {:.3}. \
-         SPL's shortest path is the grid's (an upper bound of the true one by a few per cent).\n\n![evaluate]({{dir}}/evaluate.svg)",
-        both.len(),
-        lr(&ours),
-        lr(&base)
+    csv
+}
+
+/// The first episodes' reactive paths of the three controllers.
+fn figure(eps: &[Episode], columns: &[Vec<PathResult>]) -> String {
+    let mut f = Figure::new(
+        "Random workspaces, reactive: path-finder (by outcome), potential field (green dashed), sampling (grey)",
     );
-    let mut f = Figure::new("Random workspaces: path-finder (solid) vs potential field (dashed)");
-    for i in 0..eps.len().min(3) {
+    for i in 0..eps.len().min(4) {
         let w = &eps[i].workspace;
-        let mut panel = Panel::workspace(format!("episode {i}"), w.room, &w.obstacles, w.goal);
-        panel.path(
-            &ours[i].points,
-            super::maps::outcome_colour(ours[i].outcome),
-            false,
-        );
-        panel.path(&base[i].points, colour::BASELINE, true);
+        let mut panel = Panel::workspace(format!("seed {}", eps[i].seed), w.room, &w.obstacles, w.goal);
+        let ours = &columns[0][i];
+        panel.path(&ours.points, super::maps::outcome_colour(ours.outcome), false);
+        panel.path(&columns[1][i].points, colour::BASELINE, true);
+        panel.path(&columns[2][i].points, colour::ARROW, true);
         panel.start(eps[i].start);
         panel.note(format!(
-            "path-finder: {:?}; potential field: {:?}",
-            ours[i].outcome, base[i].outcome
+            "path-finder {:?}, potential field {:?}, sampling {:?}",
+            ours.outcome, columns[1][i].outcome, columns[2][i].outcome
         ));
         f.panels.push(panel);
     }
     f.legend(colour::GOAL, "path-finder reaches the goal")
         .legend(colour::COLLISION, "path-finder collides")
         .legend(colour::TIMEOUT, "path-finder 500 steps")
-        .legend(colour::BASELINE, "potential field");
-    Report {
-        name: "evaluate".into(),
-        json: serde_json::json!({"episodes": p.runs, "path_finder": m_ours, "potential_field": m_base,
-            "both_solved": both.len(), "mean_draws": redraws}),
-        markdown: md,
-        files: vec![
-            OutFile {
-                name: "evaluate.csv".into(),
-                contents: csv,
-            },
-            OutFile {
-                name: "evaluate.svg".into(),
-                contents: f.render(),
-            },
-        ],
+        .legend(colour::BASELINE, "potential field")
+        .legend(colour::ARROW, "sampling (DWA/DWB kind)");
+    f.render()
+}
+
+/// The value a baseline is tuned for: its success rate, SPL breaking ties.
+fn tuning_value(m: &Metrics) -> f64 {
+    m.success + 1e-3 * m.spl
+}
+
+/// Tunes each baseline for its own best (reactive, [`tuning_value`]) on the training
+/// workspaces `train` (never the evaluation's), over a fixed grid of gains; returns the best
+/// gains and a Markdown table of what was tried.
+pub fn tune(p: &Params, agent: &Agent, train: &[RandomWorkspace]) -> (Baselines, String) {
+    let eps: Vec<Episode> = train
+        .iter()
+        .flat_map(|w| {
+            w.workspace
+                .training_starts
+                .iter()
+                .zip(&w.shortest)
+                .map(|(s, d)| Episode {
+                    seed: w.seed,
+                    workspace: w.workspace.clone(),
+                    start: *s,
+                    shortest: *d,
+                    draws: w.draws,
+                })
+        })
+        .collect();
+    let base = Baselines::of(p);
+    let eval = |c: Controller, b: &Baselines| -> Metrics {
+        let paths: Vec<PathResult> = eps
+            .par_iter()
+            .map(|e| run_controller(c, agent, b, e, None))
+            .collect();
+        metrics(&eps, &paths, p)
+    };
+    let mut md = format!(
+        "Tuning on {} training episodes ({} workspaces), reactive, for success (SPL breaking ties).\n\n\
+         | controller | gains | success | collision | SPL |\n|---|---|---|---|---|\n",
+        eps.len(),
+        train.len()
+    );
+    let mut best_pf = (f64::NEG_INFINITY, base.potential_field);
+    for repulsion in [0.05, 0.1, 0.25, 0.5, 1.0, 2.0] {
+        for influence in [0.5, 1.0, 1.5, 2.0, 3.0] {
+            let mut b = base;
+            b.potential_field.repulsion = repulsion;
+            b.potential_field.influence = influence;
+            let m = eval(Controller::PotentialField, &b);
+            let _ = writeln!(
+                md,
+                "| potential field | η {repulsion}, ρ₀ {influence} | {:.3} | {:.3} | {:.3} |",
+                m.success, m.collision, m.spl
+            );
+            if tuning_value(&m) > best_pf.0 {
+                best_pf = (tuning_value(&m), b.potential_field);
+            }
+        }
     }
+    let mut best_dwa = (f64::NEG_INFINITY, base.dwa);
+    for rollout in [0, 1, 2] {
+        for w_clearance in [0.0, 0.1, 0.3, 1.0] {
+            for w_heading in [0.0, 0.2, 0.5] {
+                for safety in [0.05, 0.1, 0.2] {
+                    let mut b = base;
+                    b.dwa.rollout = rollout;
+                    b.dwa.w_clearance = w_clearance;
+                    b.dwa.w_heading = w_heading;
+                    b.dwa.safety = safety;
+                    let m = eval(Controller::Dwa, &b);
+                    let _ = writeln!(
+                        md,
+                        "| sampling | rollout {rollout}, clearance {w_clearance}, heading {w_heading}, safety {safety} | {:.3} | {:.3} | {:.3} |",
+                        m.success, m.collision, m.spl
+                    );
+                    if tuning_value(&m) > best_dwa.0 {
+                        best_dwa = (tuning_value(&m), b.dwa);
+                    }
+                }
+            }
+        }
+    }
+    let best = Baselines {
+        potential_field: best_pf.1,
+        dwa: best_dwa.1,
+    };
+    let _ = writeln!(
+        md,
+        "\nBest: potential field η {}, ρ₀ {}; sampling rollout {}, clearance {}, heading {}, safety {}.",
+        best.potential_field.repulsion,
+        best.potential_field.influence,
+        best.dwa.rollout,
+        best.dwa.w_clearance,
+        best.dwa.w_heading,
+        best.dwa.safety
+    );
+    (best, md)
 }

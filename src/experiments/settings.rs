@@ -68,6 +68,13 @@ pub struct EvaluateSettings {
     pub free_margin: f64,
     pub grid: f64,
     pub max_draws: usize,
+    /// Evaluation workspace seeds are first_seed .. first_seed + runs (random_workspace).
+    pub first_seed: u64,
+    /// §6 hybrid: the planner's clearance margins, tried in this order until a plan is made.
+    pub planner_margins: Vec<f64>,
+    pub planner_max_segment: f64,
+    /// A subgoal is passed within this distance.
+    pub subgoal_tolerance: f64,
 }
 
 /// Gains of the Khatib potential-field baseline.
@@ -92,6 +99,8 @@ pub struct Settings {
     pub dynamic: DynamicSettings,
     pub evaluate: EvaluateSettings,
     pub potential_field: PotentialFieldSettings,
+    /// The sampling (DWA/DWB-kind) baseline of `evaluate`.
+    pub dwa: crate::dwa::Dwa,
 }
 
 /// Why an experiments file was refused.
@@ -197,6 +206,18 @@ impl Settings {
         }
         if e.max_draws == 0 {
             return bad("evaluate.max_draws", "must be at least 1");
+        }
+        if e.planner_margins.is_empty() || !e.planner_margins.iter().all(|m| pos(*m)) {
+            return bad("evaluate.planner_margins", "needs at least one margin, each > 0");
+        }
+        if !(pos(e.planner_max_segment) && pos(e.subgoal_tolerance)) {
+            return bad(
+                "evaluate.planner_max_segment",
+                "planner_max_segment and subgoal_tolerance must be > 0",
+            );
+        }
+        if let Err(err) = self.dwa.validate() {
+            return bad(err.key, err.reason);
         }
         let extra = g.extra_obstacles.iter().chain(&g.both_obstacles);
         if extra.into_iter().any(|o| !pos(o[2])) {
