@@ -56,14 +56,17 @@ evaluate:
   subgoal_tolerance: 0.5     # a subgoal is passed within this distance
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
-  repulsion: 0.25            # eta of F = eta (1/rho - 1/rho0) / rho^2
-  influence: 1.5             # rho0: obstacles farther than this (edge distance) do not repel
+  # repulsion and influence: tuned on the training curriculum's workspaces (seeds 1..=60, 240
+  # starts) by `reflex-nav experiment tune`, never on the evaluation's (was 0.25 / 1.5)
+  repulsion: 0.1             # eta of F = eta (1/rho - 1/rho0) / rho^2
+  influence: 3.0             # rho0: obstacles farther than this (edge distance) do not repel
 dwa:                         # sampling controller of the DWA/DWB kind (src/dwa.rs)
+  # rollout, w_clearance, w_heading, safety: tuned like the potential field's gains
   directions: 36             # directions sampled around the SPV
   lengths: 4                 # step lengths sampled: k/4 of the longest step (eq. 4's)
-  rollout: 1                 # straight steps simulated beyond the first
+  rollout: 0                 # straight steps simulated beyond the first
   w_goal: 1.0                # goal progress
   w_clearance: 0.3           # clearance of the simulated trajectory, capped at clearance_cap
-  w_heading: 0.2             # alignment with the straight line to the goal
+  w_heading: 0.0             # alignment with the straight line to the goal
   clearance_cap: 1.0
-  safety: 0.1                # a step closer than this to an obstacle or wall is never taken
+  safety: 0.05               # a step closer than this to an obstacle or wall is never taken

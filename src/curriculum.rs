@@ -11,13 +11,15 @@
 //! lowest index on ties, so the result is the same bit for bit whatever the thread count.
 
 use crate::agent::Agent;
-use crate::config::Constants;
+use crate::config::{Constants, PathCriteria};
 use crate::geometry::{Point, Room};
 use crate::network::{Principle, StepGenerator};
 use crate::random_workspace::{GeneratorSpec, RandomWorkspace, for_seed};
 use crate::rng::{derive_seed, seeded};
 use crate::simulator::Outcome;
-use crate::trainer::{Progress, Reinit, Task, discover_stable_qo_path, start_criteria, verify};
+use crate::trainer::{
+    Progress, Reinit, Task, deterministic_phase, discover_stable_qo_path, start_criteria, verify,
+};
 use crate::version::Version;
 use crate::workspace::Workspace;
 use rayon::prelude::*;
@@ -39,6 +41,9 @@ struct RawCurriculum {
     #[serde(default)]
     workspaces: Option<Vec<PathBuf>>,
     candidates: usize,
+    passes: usize,
+    recovery_rounds: usize,
+    qo_length_over_shortest: f64,
     max_start_steps: u64,
     max_total_steps: u64,
 }
@@ -59,16 +64,13 @@ struct RawGenerator {
     seeds: [u64; 2],
 }
 
-/// Where the curriculum's workspaces come from.
+/// Where the curriculum's workspaces come from: workspace files first (their training
+/// starts being the starts), then the random generator's.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Source {
+pub struct Source {
+    pub files: Vec<PathBuf>,
     /// Workspaces `seeds.0 .. seeds.0 + seeds.1` of the random generator.
-    Generator {
-        spec: GeneratorSpec,
-        seeds: (u64, u64),
-    },
-    /// Workspace files, their training starts being the starts.
-    Files(Vec<PathBuf>),
+    pub generator: Option<(GeneratorSpec, (u64, u64))>,
 }
 
 /// A validated curriculum.
@@ -83,6 +85,14 @@ pub struct Curriculum {
     pub source: Source,
     /// Independent Fig. 5 runs per new start.
     pub candidates: usize,
+    /// Passes over the workspaces: the first learns each start on arrival, the next ones
+    /// learn again every training start that still has no qo-path (memory: all of them).
+    pub passes: usize,
+    /// An obstructed start's qo-criterion asks for length < max(k_qo_length_obstructed,
+    /// this × shortest path) / d (a detour the workspace forces is not held against it).
+    pub qo_length_over_shortest: f64,
+    /// Rounds of §5.2's recovery of the memory starts a new start's learning broke.
+    pub recovery_rounds: usize,
     pub max_start_steps: u64,
     pub max_total_steps: u64,
 }
@@ -120,12 +130,10 @@ impl Curriculum {
         })?;
         let mut c = Curriculum::from_yaml_str(&text, &origin)?;
         // Workspace files are relative to the curriculum file.
-        if let Source::Files(files) = &mut c.source {
-            let base = path.parent().unwrap_or(Path::new(""));
-            for f in files.iter_mut() {
-                if f.is_relative() && !f.exists() {
-                    *f = base.join(&*f);
-                }
+        let base = path.parent().unwrap_or(Path::new(""));
+        for f in c.source.files.iter_mut() {
+            if f.is_relative() {
+                *f = base.join(&*f);
             }
         }
         Ok(c)
@@ -142,43 +150,48 @@ impl Curriculum {
 
     /// The workspace seeds this curriculum trains on (empty for workspace files).
     pub fn training_seeds(&self) -> std::ops::Range<u64> {
-        match &self.source {
-            Source::Generator { seeds, .. } => seeds.0..seeds.0.saturating_add(seeds.1),
-            Source::Files(_) => 0..0,
+        match &self.source.generator {
+            Some((_, seeds)) => seeds.0..seeds.0.saturating_add(seeds.1),
+            None => 0..0,
         }
     }
 
-    /// The training workspaces, in order.
+    /// The training workspaces, in order: the files', then the generator's.
     pub fn workspaces(&self) -> Result<Vec<RandomWorkspace>, CurriculumError> {
-        match &self.source {
-            Source::Generator { spec, .. } => Ok(self
-                .training_seeds()
-                .collect::<Vec<u64>>()
-                .par_iter()
-                .map(|s| for_seed(spec, *s))
-                .collect()),
-            Source::Files(files) => files
-                .iter()
-                .map(|f| {
-                    let ws = Workspace::load(f).map_err(|e| CurriculumError::Workspace {
-                        origin: "curriculum".into(),
-                        path: f.display().to_string(),
-                        message: e.to_string(),
-                    })?;
-                    let shortest = ws
-                        .training_starts
-                        .iter()
-                        .map(|s| (ws.goal - s).norm())
-                        .collect();
-                    Ok(RandomWorkspace {
-                        seed: 0,
-                        workspace: ws,
-                        shortest,
-                        draws: 1,
-                    })
+        let mut out: Vec<RandomWorkspace> = self
+            .source
+            .files
+            .iter()
+            .map(|f| {
+                let ws = Workspace::load(f).map_err(|e| CurriculumError::Workspace {
+                    origin: "curriculum".into(),
+                    path: f.display().to_string(),
+                    message: e.to_string(),
+                })?;
+                // The straight line stands for the shortest path (§5.2's own criteria).
+                let shortest = ws
+                    .training_starts
+                    .iter()
+                    .map(|s| (ws.goal - s).norm())
+                    .collect();
+                Ok(RandomWorkspace {
+                    seed: 0,
+                    workspace: ws,
+                    shortest,
+                    draws: 1,
                 })
-                .collect(),
+            })
+            .collect::<Result<_, CurriculumError>>()?;
+        if let Some((spec, _)) = &self.source.generator {
+            let seeds: Vec<u64> = self.training_seeds().collect();
+            out.extend(
+                seeds
+                    .par_iter()
+                    .map(|s| for_seed(spec, *s))
+                    .collect::<Vec<_>>(),
+            );
         }
+        Ok(out)
     }
 }
 
@@ -201,15 +214,24 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     if raw.candidates == 0 || raw.candidates > 64 {
         return bad("candidates", "must lie in 1..=64");
     }
+    if raw.passes == 0 || raw.passes > 100 {
+        return bad("passes", "must lie in 1..=100");
+    }
+    if !(raw.qo_length_over_shortest.is_finite() && raw.qo_length_over_shortest >= 1.0) {
+        return bad("qo_length_over_shortest", "must be >= 1");
+    }
     if raw.max_start_steps == 0 || raw.max_total_steps == 0 {
         return bad("max_start_steps", "step budgets must be at least 1");
     }
-    let source = match (raw.generator, raw.workspaces) {
-        (Some(g), None) => generator(g, origin)?,
-        (None, Some(files)) if !files.is_empty() => Source::Files(files),
-        (None, Some(_)) => return bad("workspaces", "needs at least one file"),
-        _ => return bad("generator", "give exactly one of `generator` and `workspaces`"),
-    };
+    let files = raw.workspaces.unwrap_or_default();
+    let generator = raw.generator.map(|g| generator(g, origin)).transpose()?;
+    if files.is_empty() && generator.is_none() {
+        return bad(
+            "generator",
+            "give a `generator`, a list of `workspaces`, or both",
+        );
+    }
+    let source = Source { files, generator };
     Ok(Curriculum {
         seed: raw.seed,
         version: raw.version,
@@ -217,12 +239,18 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         hidden_units: raw.hidden_units,
         source,
         candidates: raw.candidates,
+        passes: raw.passes,
+        recovery_rounds: raw.recovery_rounds,
+        qo_length_over_shortest: raw.qo_length_over_shortest,
         max_start_steps: raw.max_start_steps,
         max_total_steps: raw.max_total_steps,
     })
 }
 
-fn generator(g: RawGenerator, origin: &str) -> Result<Source, CurriculumError> {
+fn generator(
+    g: RawGenerator,
+    origin: &str,
+) -> Result<(GeneratorSpec, (u64, u64)), CurriculumError> {
     let bad = |key: &'static str, reason: &str| {
         Err(CurriculumError::Invalid {
             origin: origin.into(),
@@ -254,10 +282,13 @@ fn generator(g: RawGenerator, origin: &str) -> Result<Source, CurriculumError> {
         return bad("generator.grid", "grid and free_margin must be > 0");
     }
     if g.max_draws == 0 || g.seeds[1] == 0 || g.seeds[0].checked_add(g.seeds[1]).is_none() {
-        return bad("generator.seeds", "needs at least one workspace and max_draws >= 1");
+        return bad(
+            "generator.seeds",
+            "needs at least one workspace and max_draws >= 1",
+        );
     }
-    Ok(Source::Generator {
-        spec: GeneratorSpec {
+    Ok((
+        GeneratorSpec {
             room: Room { x0, y0, x1, y1 },
             obstacles: g.obstacles,
             radius: g.radius,
@@ -268,8 +299,8 @@ fn generator(g: RawGenerator, origin: &str) -> Result<Source, CurriculumError> {
             grid: g.grid,
             max_draws: g.max_draws,
         },
-        seeds: (g.seeds[0], g.seeds[1]),
-    })
+        (g.seeds[0], g.seeds[1]),
+    ))
 }
 
 /// One start of one workspace, with its shortest path (for the SPL of the memory score).
@@ -295,6 +326,19 @@ impl Score {
     pub fn value(&self) -> f64 {
         self.spl - self.collision as f64
     }
+}
+
+/// §5.2's criteria for a start, its length bound relative to the shortest path when the
+/// start is obstructed.
+fn criteria(cur: &Curriculum, ws: &Workspace, p: &Pair, c: &Constants) -> PathCriteria {
+    let mut crit = start_criteria(ws, p.start, c);
+    if ws.obstructed(p.start, c.criteria.k_qo_clear) {
+        let d = (ws.goal - p.start).norm().max(1e-9);
+        crit.k_qo_length = crit
+            .k_qo_length
+            .max(cur.qo_length_over_shortest * p.shortest / d);
+    }
+    crit
 }
 
 fn score(agent: &Agent, wss: &[RandomWorkspace], pairs: &[Pair]) -> Score {
@@ -338,19 +382,134 @@ pub struct WorkspaceReport {
     pub memory: Score,
 }
 
+/// What one later pass did.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PassReport {
+    pub pass: usize,
+    pub learned: usize,
+    pub kept: usize,
+    pub steps: u64,
+    pub memory: Score,
+}
+
+/// Pass `pass` ≥ 2: every training start without a qo-path is learnt again, the memory being
+/// every training start.
+fn relearn_pass(
+    agent: &mut Agent,
+    cur: &Curriculum,
+    wss: &[RandomWorkspace],
+    all: &[Pair],
+    pass: usize,
+    total: &mut u64,
+    progress: &mut dyn Progress,
+) -> PassReport {
+    let c = agent.constants;
+    let mut rep = PassReport {
+        pass,
+        learned: 0,
+        kept: 0,
+        steps: 0,
+        memory: Score::default(),
+    };
+    for (i, p) in all.iter().enumerate() {
+        let ws = &wss[p.ws].workspace;
+        if *total >= cur.max_total_steps || verify(agent, ws, p.start).qo(&criteria(cur, ws, p, &c))
+        {
+            continue;
+        }
+        progress.message(&format!("pass {pass}: start {}/{}", i + 1, all.len()));
+        rep.learned += 1;
+        let stream = derive_seed(derive_seed(cur.seed, 1 + pass as u64), i as u64);
+        let budget = cur.max_total_steps - *total;
+        let (kept, steps) = learn_start(agent, cur, wss, all, *p, budget, stream);
+        if let Some(a) = kept {
+            *agent = a;
+            rep.kept += 1;
+        }
+        rep.steps += steps;
+        *total += steps;
+        progress.steps(*total);
+    }
+    rep.memory = score(agent, wss, all);
+    rep
+}
+
 /// What the curriculum training did (saved in the model file).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct CurriculumStats {
-    /// The training workspaces' seeds [first, count] (none for workspace files).
+    /// The generated training workspaces' seeds [first, count] (none without a generator).
     pub workspace_seeds: Option<[u64; 2]>,
     pub phase1_steps: u64,
     pub total_steps: u64,
     pub hidden_units: usize,
     pub candidates: usize,
     pub workspaces: Vec<WorkspaceReport>,
+    /// Passes 2, 3, ... over every training start.
+    pub passes: Vec<PassReport>,
     /// The final path-finder on every training start.
     pub memory: Score,
     pub budget_exhausted: bool,
+}
+
+/// Which memory starts have a qo-path now.
+fn qo_flags(
+    agent: &Agent,
+    cur: &Curriculum,
+    wss: &[RandomWorkspace],
+    memory: &[Pair],
+) -> Vec<bool> {
+    let c = agent.constants;
+    memory
+        .par_iter()
+        .map(|p| {
+            let ws = &wss[p.ws].workspace;
+            verify(agent, ws, p.start).qo(&criteria(cur, ws, p, &c))
+        })
+        .collect()
+}
+
+/// §5.2's recovery: the memory starts that had a qo-path before this start's learning and
+/// lost it get deterministic phases (delayed learning), for `recovery_rounds` rounds.
+#[allow(clippy::too_many_arguments)]
+fn recover(
+    a: &mut Agent,
+    cur: &Curriculum,
+    wss: &[RandomWorkspace],
+    memory: &[Pair],
+    was_qo: &[bool],
+    task: &Task,
+    st: &mut crate::trainer::RunStats,
+    rng: &mut crate::rng::Rng,
+) {
+    let c = a.constants;
+    for _ in 0..cur.recovery_rounds {
+        let now = memory
+            .iter()
+            .map(|p| {
+                let ws = &wss[p.ws].workspace;
+                verify(a, ws, p.start).qo(&criteria(cur, ws, p, &c))
+            })
+            .collect::<Vec<bool>>();
+        let broken: Vec<&Pair> = memory
+            .iter()
+            .zip(was_qo.iter().zip(&now))
+            .filter(|(_, (b, n))| **b && !**n)
+            .map(|(p, _)| p)
+            .collect();
+        if broken.is_empty() || st.steps >= task.max_steps {
+            return;
+        }
+        for p in broken {
+            let ws = &wss[p.ws].workspace;
+            let t = Task {
+                start: p.start,
+                criteria: criteria(cur, ws, p, &c),
+                max_steps: task.max_steps,
+                ..*task
+            };
+            deterministic_phase(a, ws, &t, st, rng);
+        }
+    }
 }
 
 /// One new start: `candidates` Fig. 5 runs from `agent`; the best by the memory's score if
@@ -368,17 +527,20 @@ fn learn_start(
     let c = agent.constants;
     let task = Task {
         start: p.start,
-        criteria: start_criteria(ws, p.start, &c),
+        criteria: criteria(cur, ws, &p, &c),
         enough_experience: c.incremental.enough_experience,
         max_steps: max_steps.min(cur.max_start_steps),
     };
     let before = score(agent, wss, memory).value();
+    let was_qo = qo_flags(agent, cur, wss, memory);
     let runs: Vec<(Agent, u64, f64)> = (0..cur.candidates)
         .into_par_iter()
         .map(|i| {
             let mut a = agent.clone();
             let mut rng = seeded(derive_seed(stream, i as u64));
-            let st = discover_stable_qo_path(&mut a, ws, &task, Reinit::Restore(agent), &mut rng);
+            let mut st =
+                discover_stable_qo_path(&mut a, ws, &task, Reinit::Restore(agent), &mut rng);
+            recover(&mut a, cur, wss, memory, &was_qo, &task, &mut st, &mut rng);
             let v = score(&a, wss, memory).value();
             (a, st.steps, v)
         })
@@ -397,7 +559,7 @@ fn phase1(agent: &mut Agent, cur: &Curriculum, wss: &[RandomWorkspace], pairs: &
     let mut steps = 0;
     for (i, p) in pairs.iter().enumerate() {
         let ws = &wss[p.ws].workspace;
-        let crit = start_criteria(ws, p.start, &c);
+        let crit = criteria(cur, ws, p, &c);
         if ws.obstructed(p.start, c.criteria.k_qo_clear) || verify(agent, ws, p.start).qo(&crit) {
             continue;
         }
@@ -457,10 +619,7 @@ pub fn train_curriculum(
     let all = pairs_of(wss, 0..wss.len());
     progress.message("phase 1: the two-layer path-finder on the unobstructed starts");
     let mut stats = CurriculumStats {
-        workspace_seeds: match cur.source {
-            Source::Generator { seeds, .. } => Some([seeds.0, seeds.1]),
-            Source::Files(_) => None,
-        },
+        workspace_seeds: cur.source.generator.map(|(_, s)| [s.0, s.1]),
         phase1_steps: phase1(&mut agent, cur, wss, &all),
         hidden_units: cur.hidden_units,
         candidates: cur.candidates,
@@ -492,7 +651,7 @@ pub fn train_curriculum(
         for (j, p) in pairs_of(wss, w..w + 1).into_iter().enumerate() {
             let obstructed = ws.obstructed(p.start, c.criteria.k_qo_clear);
             rep.obstructed += usize::from(obstructed);
-            let crit = start_criteria(ws, p.start, &c);
+            let crit = criteria(cur, ws, &p, &c);
             if verify(&agent, ws, p.start).qo(&crit) || total >= cur.max_total_steps {
                 continue;
             }
@@ -518,6 +677,10 @@ pub fn train_curriculum(
         }
         rep.memory = score(&agent, wss, &memory);
         stats.workspaces.push(rep);
+    }
+    for pass in 2..=cur.passes {
+        let rep = relearn_pass(&mut agent, cur, wss, &all, pass, &mut total, progress);
+        stats.passes.push(rep);
     }
     stats.total_steps = total;
     stats.budget_exhausted = total >= cur.max_total_steps;

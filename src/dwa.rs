@@ -53,7 +53,10 @@ impl Dwa {
             return bad("directions", "must lie in 4..=720");
         }
         if self.lengths == 0 || self.lengths > 50 || self.rollout > 20 {
-            return bad("lengths", "lengths must lie in 1..=50 and rollout in 0..=20");
+            return bad(
+                "lengths",
+                "lengths must lie in 1..=50 and rollout in 0..=20",
+            );
         }
         let w = [self.w_goal, self.w_clearance, self.w_heading];
         if w.iter().any(|v| !v.is_finite() || *v < 0.0) {

@@ -1,15 +1,20 @@
 # The curriculum of config/models/general.yaml (`reflex-nav train --curriculum`): random
 # non-maze-like workspaces of `experiment evaluate`'s generator (config/experiments.yaml,
-# `evaluate`), but with several starts each and workspace seeds 1..=N, disjoint from the
+# `evaluate`), after the paper's workspace, with several starts each and workspace seeds 1..=N, disjoint from the
 # evaluation's (evaluate.first_seed and up; `experiment evaluate` checks it).
 seed: 1                 # seed of the learning (the workspaces have their own)
 version: "4,5"          # AS rule: predicted comparison, Williams' eligibility
 principle: eh           # hidden layer: extension and homogeneity (§5.2.2)
 hidden_units: 8         # D12 (the paper: 4); at most 8
-candidates: 2           # independent Fig. 5 runs per new start, one per core; the best is kept
-max_start_steps: 200000 # budget of one Fig. 5 run
+candidates: 4           # independent Fig. 5 runs per new start, two per core; the best is kept
+passes: 4               # later passes learn again every training start still without a qo-path
+recovery_rounds: 0      # §5.2's recovery of earlier starts a new start broke (3 measured worse)
+qo_length_over_shortest: 1.1 # obstructed starts: length < max(1.15 d, 1.1 x shortest path)
+max_start_steps: 50000 # budget of one Fig. 5 run
 max_total_steps: 400000000
-generator:
+workspaces:             # first the paper's workspace and its 14 training starts (§5.2) ...
+  - ../workspaces/paper.yaml
+generator:              # ... then random workspaces
   room: [0.0, 0.0, 10.0, 10.0]
   obstacles: [3, 12]
   radius: [0.3, 1.0]

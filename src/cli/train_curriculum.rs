@@ -52,6 +52,20 @@ fn print_table(s: &CurriculumStats, secs: f64) {
             m.spl / m.starts.max(1) as f64
         );
     }
+    for p in &s.passes {
+        let m = &p.memory;
+        eprintln!(
+            "  pass {}: {} starts learnt again, {} kept, {} steps; all starts: goal {}/{}, collisions {}, SPL {:.3}",
+            p.pass,
+            p.learned,
+            p.kept,
+            p.steps,
+            m.goal,
+            m.starts,
+            m.collision,
+            m.spl / m.starts.max(1) as f64
+        );
+    }
     let m = &s.memory;
     eprintln!(
         "final path-finder on all {} training starts: goal {}, collisions {}, mean SPL {:.3}",

@@ -75,7 +75,10 @@ pub fn draw_episode(p: &Params, rng: &mut Rng) -> Episode {
 
 /// Episode `i` of the evaluation: workspace seed `first_seed + i`.
 pub fn episode(p: &Params, i: usize) -> Episode {
-    episode_of(for_seed(&spec(p), p.settings.evaluate.first_seed + i as u64))
+    episode_of(for_seed(
+        &spec(p),
+        p.settings.evaluate.first_seed + i as u64,
+    ))
 }
 
 /// The workspace seeds of the evaluation and of the model's training.
@@ -177,7 +180,6 @@ pub fn metrics(eps: &[Episode], paths: &[PathResult], p: &Params) -> Metrics {
     }
 }
 
-
 /// The controllers compared.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Controller {
@@ -258,8 +260,16 @@ pub fn run_controller(
                     record: true,
                     max_steps: max,
                 };
-                generate_path_with_subgoals(&mut a, ws, e.start, opts, &mut rng, &mut sg, &mut |_| {})
-                    .0
+                generate_path_with_subgoals(
+                    &mut a,
+                    ws,
+                    e.start,
+                    opts,
+                    &mut rng,
+                    &mut sg,
+                    &mut |_| {},
+                )
+                .0
             }
         },
         Controller::PotentialField => {
@@ -308,7 +318,9 @@ pub struct Row {
 
 fn row_name(c: Controller, model: &Model) -> String {
     match c {
-        Controller::PathFinder => format!("path-finder ({}, {})", model.version, model.training.kind),
+        Controller::PathFinder => {
+            format!("path-finder ({}, {})", model.version, model.training.kind)
+        }
         Controller::PotentialField => "potential field (Khatib)".into(),
         Controller::Dwa => "sampling (DWA/DWB kind)".into(),
     }
@@ -506,9 +518,18 @@ fn figure(eps: &[Episode], columns: &[Vec<PathResult>]) -> String {
     );
     for i in 0..eps.len().min(4) {
         let w = &eps[i].workspace;
-        let mut panel = Panel::workspace(format!("seed {}", eps[i].seed), w.room, &w.obstacles, w.goal);
+        let mut panel = Panel::workspace(
+            format!("seed {}", eps[i].seed),
+            w.room,
+            &w.obstacles,
+            w.goal,
+        );
         let ours = &columns[0][i];
-        panel.path(&ours.points, super::maps::outcome_colour(ours.outcome), false);
+        panel.path(
+            &ours.points,
+            super::maps::outcome_colour(ours.outcome),
+            false,
+        );
         panel.path(&columns[1][i].points, colour::BASELINE, true);
         panel.path(&columns[2][i].points, colour::ARROW, true);
         panel.start(eps[i].start);

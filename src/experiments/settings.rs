@@ -208,7 +208,10 @@ impl Settings {
             return bad("evaluate.max_draws", "must be at least 1");
         }
         if e.planner_margins.is_empty() || !e.planner_margins.iter().all(|m| pos(*m)) {
-            return bad("evaluate.planner_margins", "needs at least one margin, each > 0");
+            return bad(
+                "evaluate.planner_margins",
+                "needs at least one margin, each > 0",
+            );
         }
         if !(pos(e.planner_max_segment) && pos(e.subgoal_tolerance)) {
             return bad(

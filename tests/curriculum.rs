@@ -1,0 +1,236 @@
+//! `train --curriculum` (beyond the paper): determinism over thread counts (D14), refused
+//! configurations, and the held-out evaluation: disjoint seeds, the sampling baseline, the
+//! report's JSON.
+
+use reflex_nav::curriculum::Curriculum;
+use reflex_nav::experiments::evaluate::{self, Controller};
+use reflex_nav::experiments::{Params, no_ticks};
+use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::random_workspace::for_seed;
+use reflex_nav::simulator::Outcome;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = root().join("target/test-curriculum");
+    let _ = std::fs::create_dir_all(&d);
+    d.join(name)
+}
+
+/// A curriculum small enough for a test: 3 workspaces of 3 starts, two passes.
+const TINY: &str = "seed: 5
+version: \"4,5\"
+principle: eh
+hidden_units: 6
+candidates: 3
+passes: 2
+recovery_rounds: 1
+qo_length_over_shortest: 1.1
+max_start_steps: 4000
+max_total_steps: 60000
+generator:
+  room: [0.0, 0.0, 10.0, 10.0]
+  obstacles: [3, 8]
+  radius: [0.3, 1.0]
+  min_endpoint_clearance: 0.5
+  min_start_goal: 3.0
+  starts: 3
+  free_margin: 0.05
+  grid: 0.1
+  max_draws: 1000
+  seeds: [11, 3]
+";
+
+fn train(file: &Path, out: &Path, threads: &str) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .args(["train", "--curriculum"])
+        .arg(file)
+        .arg("--out")
+        .arg(out)
+        .args(["--threads", threads, "--json"])
+        .output()
+        .expect("reflex-nav runs")
+}
+
+#[test]
+fn one_or_two_threads_give_the_same_model_bytes() {
+    let file = tmp("tiny.yaml");
+    std::fs::write(&file, TINY).expect("write curriculum");
+    // The same command (the model file records it) on one thread, then on two.
+    let a = tmp("tiny-model.yaml");
+    let ra = train(&file, &a, "1");
+    let ba = std::fs::read(&a);
+    let rb = train(&file, &a, "2");
+    let bb = std::fs::read(&a);
+    assert!(ra.status.code().is_some_and(|c| c == 0 || c == 2), "{ra:?}");
+    assert_eq!(ra.stdout, rb.stdout, "the --json statistics differ");
+    assert!(
+        ba.is_ok() && ba.as_ref().ok() == bb.as_ref().ok(),
+        "model bytes differ"
+    );
+    let m = Model::load(&a).expect("model loads");
+    let st = m.training.curriculum.expect("curriculum statistics");
+    assert_eq!(st.workspace_seeds, Some([11, 3]));
+    assert_eq!(st.workspaces.len(), 3);
+    assert_eq!(st.memory.starts, 9);
+    assert!(st.total_steps > 0 && st.total_steps <= 60000 + 3 * 4000 * 3);
+    assert!(!m.training.command.contains("--threads"));
+    // Another learning seed gives another path-finder.
+    let other = tmp("tiny-seed.yaml");
+    std::fs::write(&other, TINY.replacen("seed: 5", "seed: 6", 1)).expect("write");
+    let c = tmp("tiny-3.yaml");
+    train(&other, &c, "2");
+    let m3 = Model::load(&c).expect("model loads");
+    assert_ne!(m3.generator, m.generator);
+}
+
+fn refused(text: &str) -> String {
+    match Curriculum::from_yaml_str(text, "c.yaml") {
+        Ok(_) => String::new(),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_curricula_are_refused_with_the_key() {
+    let m = refused(&TINY.replace("passes: 2", "passes: 2\nepochs: 3"));
+    assert!(m.contains("c.yaml") && m.contains("epochs"), "{m}");
+    let m = refused(&TINY.replace("hidden_units: 6", "hidden_units: 9"));
+    assert!(m.contains("hidden_units"), "{m}");
+    let m = refused(&TINY.replace("radius: [0.3, 1.0]", "radius: [1.0, 0.3]"));
+    assert!(m.contains("generator.radius"), "{m}");
+    let m = refused(&TINY.replace("seeds: [11, 3]", "seeds: [11, 0]"));
+    assert!(m.contains("generator.seeds"), "{m}");
+    let none = TINY.split("generator:").next().unwrap_or("").to_string();
+    let m = refused(&none);
+    assert!(m.contains("generator"), "{m}");
+    let m = refused(&TINY.replace("principle: eh", "principle: xx"));
+    assert!(m.contains("principle"), "{m}");
+    assert!(refused(TINY).is_empty());
+    // A list of workspace files: a missing one is named when the workspaces are read.
+    let files = "seed: 1\nhidden_units: 4\ncandidates: 1\npasses: 1\nrecovery_rounds: 0\n\
+                 qo_length_over_shortest: 1.1\nmax_start_steps: 10\nmax_total_steps: 10\n\
+                 workspaces: [no-such-workspace.yaml]\n";
+    let c = Curriculum::from_yaml_str(files, "f.yaml").expect("parses");
+    let e = c
+        .workspaces()
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.contains("no-such-workspace.yaml"), "{e}");
+}
+
+#[test]
+fn training_and_evaluation_seeds_are_disjoint_and_overlap_is_refused() {
+    let cur = Curriculum::load(&root().join("config/curriculum/general.yaml")).expect("loads");
+    let p = Params::paper(200, 1);
+    let eval = p.settings.evaluate.first_seed..p.settings.evaluate.first_seed + 200;
+    let train = cur.training_seeds();
+    assert!(train.end <= eval.start || eval.end <= train.start);
+    // Different seeds are different workspaces of the same generator.
+    let spec = evaluate::spec(&p);
+    let t = for_seed(&spec, train.start).workspace;
+    let e = for_seed(&spec, eval.start).workspace;
+    assert_ne!(t.obstacles, e.obstacles);
+    // A model that claims to be trained on evaluation seeds is refused.
+    let mut m = Model::load(&root().join(SHIPPED_MODEL)).expect("shipped model");
+    let mut st = reflex_nav::curriculum::CurriculumStats {
+        workspace_seeds: Some([eval.start + 150, 100]),
+        ..Default::default()
+    };
+    m.training.curriculum = Some(st.clone());
+    assert!(evaluate::check_seeds(&p, &m).is_err());
+    st.workspace_seeds = Some([1, 60]);
+    m.training.curriculum = Some(st);
+    let s = evaluate::check_seeds(&p, &m).expect("disjoint");
+    assert!(s.disjoint && s.training == Some([1, 60]));
+    let out = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .args(["experiment", "evaluate", "--runs", "3", "--model"])
+        .arg(tmp_model_with_seeds(
+            &m,
+            [p.settings.evaluate.first_seed, 5],
+        ))
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("overlap"));
+}
+
+fn tmp_model_with_seeds(m: &Model, seeds: [u64; 2]) -> PathBuf {
+    let mut m = m.clone();
+    if let Some(c) = m.training.curriculum.as_mut() {
+        c.workspace_seeds = Some(seeds);
+    }
+    let path = tmp("overlap-model.yaml");
+    m.save(&path).expect("save");
+    path
+}
+
+/// The sampling baseline never collides on evaluation-generator workspaces and mostly
+/// reaches the goal.
+#[test]
+fn sampling_baseline_is_safe_on_random_workspaces() {
+    let p = Params::paper(40, 1);
+    let agent = Model::load(&root().join(SHIPPED_MODEL))
+        .expect("model")
+        .to_agent();
+    let b = evaluate::Baselines::of(&p);
+    let mut goals = 0;
+    for i in 0..40 {
+        let e = evaluate::episode(&p, i);
+        let r = evaluate::run_controller(Controller::Dwa, &agent, &b, &e, None);
+        assert_ne!(r.outcome, Outcome::Collision, "seed {}", e.seed);
+        goals += usize::from(r.outcome == Outcome::Goal);
+    }
+    assert!(goals >= 36, "{goals}/40");
+}
+
+#[test]
+fn evaluate_report_has_every_controller_with_and_without_subgoals() {
+    let p = Params::paper(5, 1);
+    let m = Model::load(&root().join(SHIPPED_MODEL)).expect("model");
+    let r = evaluate::run(&p, &m, &no_ticks);
+    let j = &r.json;
+    assert_eq!(j["episodes"].as_u64(), Some(5));
+    assert_eq!(
+        j["seeds"]["evaluation"][0].as_u64(),
+        Some(p.settings.evaluate.first_seed)
+    );
+    assert!(j["seeds"]["disjoint"].is_boolean());
+    let rows = j["rows"].as_array().cloned().unwrap_or_default();
+    assert_eq!(rows.len(), 6);
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row["subgoals"].as_bool(), Some(i >= 3));
+        let key = row["key"].as_str().unwrap_or("");
+        let k = if i >= 3 {
+            format!("{key}_subgoals")
+        } else {
+            key.to_string()
+        };
+        let m = &j[k.as_str()];
+        assert_eq!(m, &row["metrics"]);
+        let total: f64 = ["success", "collision", "timeout"]
+            .iter()
+            .map(|f| m[*f].as_f64().unwrap_or(-1.0))
+            .sum();
+        assert!((total - 1.0).abs() < 1e-12, "{k}");
+        for f in ["spl", "length_ratio", "min_clearance", "qo", "steps"] {
+            assert!(m[f].is_number(), "{k}.{f}");
+        }
+    }
+    for k in ["path_finder", "potential_field", "dwa"] {
+        assert!(j[k].is_object() && j[format!("{k}_subgoals")].is_object());
+    }
+    assert!(
+        r.files
+            .iter()
+            .any(|f| f.name == "evaluate.svg" && f.contents.contains("<svg"))
+    );
+    assert!(r.markdown.contains("| yes |") && r.markdown.contains("seeds"));
+}
