@@ -56,8 +56,9 @@ evaluate:
   subgoal_tolerance: 0.5     # a subgoal is passed within this distance
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
-  # repulsion and influence: tuned on the training curriculum's workspaces (seeds 1..=60, 240
-  # starts) by `reflex-nav experiment tune`, never on the evaluation's (was 0.25 / 1.5)
+  # repulsion and influence: tuned on the training curriculum's workspaces (the paper's and
+  # seeds 1..=60: 254 starts) by `reflex-nav experiment tune`, never on the evaluation's
+  # (was 0.25 / 1.5); docs/results/evaluate-tuning.md lists what was tried
   repulsion: 0.1             # eta of F = eta (1/rho - 1/rho0) / rho^2
   influence: 3.0             # rho0: obstacles farther than this (edge distance) do not repel
 dwa:                         # sampling controller of the DWA/DWB kind (src/dwa.rs)

@@ -63,7 +63,7 @@ impl Dwa {
             return bad("w_*", "weights must be finite and >= 0");
         }
         let pos = |v: f64| v.is_finite() && v > 0.0;
-        if !pos(self.clearance_cap) || !(self.safety.is_finite() && self.safety >= 0.0) {
+        if !(pos(self.clearance_cap) && self.safety.is_finite() && self.safety >= 0.0) {
             return bad("clearance_cap", "clearance_cap must be > 0 and safety >= 0");
         }
         Ok(())

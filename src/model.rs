@@ -13,6 +13,9 @@ use std::path::{Path, PathBuf};
 
 /// The shipped path-finder, relative to the crate root.
 pub const SHIPPED_MODEL: &str = "config/models/paper.yaml";
+/// The path-finder trained over many workspaces (`train --curriculum`), relative to the
+/// crate root.
+pub const GENERAL_MODEL: &str = "config/models/general.yaml";
 /// The format tag at the top of every model file.
 pub const FORMAT: &str = "reflex-nav-model";
 /// The model-file format this build reads and writes.

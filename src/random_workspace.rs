@@ -12,7 +12,7 @@ use rand::RngExt;
 use std::collections::BinaryHeap;
 
 /// The stream that turns a workspace seed into its generator (shared by every user).
-const WORKSPACE_STREAM: u64 = 0x5EED_0F_5AACE;
+const WORKSPACE_STREAM: u64 = 0x05EE_D0F5_AACE;
 
 /// What a random workspace looks like.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -37,7 +37,8 @@ pub enum Name {
     Generalization,
     /// Fig. 14: obstacles moving north-west; the goal moving north-east.
     Dynamic,
-    /// Beyond the paper: random non-maze-like workspaces vs a Khatib potential field.
+    /// Beyond the paper: random non-maze-like workspaces, the general model vs a potential
+    /// field and a sampling (DWA-kind) controller, with and without planner subgoals.
     Evaluate,
     /// Every experiment, and the RESULTS.md report.
     All,
@@ -73,8 +74,9 @@ pub struct ExperimentArgs {
     /// Experiment settings file (default: config/experiments.yaml as shipped).
     #[arg(long)]
     settings: Option<PathBuf>,
-    /// Trained path-finder for fig9, noise, generalization, dynamic and evaluate [default:
-    /// config/models/paper.yaml, or the copy built into the binary outside the repository].
+    /// Trained path-finder for fig9, noise, generalization, dynamic, evaluate and tune
+    /// [default: config/models/paper.yaml, for evaluate config/models/general.yaml, or the
+    /// copies built into the binary outside the repository].
     #[arg(long)]
     model: Option<PathBuf>,
     /// fig9: train --runs path-finders (§5.2) instead of loading --model.
@@ -150,12 +152,18 @@ struct Cache {
 struct Ctx {
     params: Params,
     model: Result<Model, String>,
+    /// evaluate's model: --model, else config/models/general.yaml.
+    general: Result<Model, String>,
     train: bool,
 }
 
 impl Ctx {
     fn model(&self) -> Result<&Model> {
         self.model.as_ref().map_err(|e| anyhow::anyhow!("{e}"))
+    }
+
+    fn general(&self) -> Result<&Model> {
+        self.general.as_ref().map_err(|e| anyhow::anyhow!("{e}"))
     }
 }
 
@@ -229,7 +237,7 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
             vec![with_bar(2 * runs64, &|t| ex::dynamic::run(&p, m, t))]
         }
         Name::Evaluate => {
-            let m = ctx.model()?;
+            let m = ctx.general()?;
             ex::evaluate::check_seeds(&p, m)?;
             vec![with_bar(runs64, &|t| ex::evaluate::run(&p, m, t))]
         }
@@ -257,6 +265,19 @@ fn shipped_model() -> Result<Model, String> {
         Model::load(path).map_err(|e| e.to_string())
     } else {
         Model::from_yaml_str(SHIPPED_MODEL_TEXT, path).map_err(|e| e.to_string())
+    }
+}
+
+/// The general model (`train --curriculum`) as built into the binary.
+const GENERAL_MODEL_TEXT: &str = include_str!("../../config/models/general.yaml");
+
+/// config/models/general.yaml when run in the repository, else the built-in copy.
+fn general_model() -> Result<Model, String> {
+    let path = Path::new(reflex_nav::model::GENERAL_MODEL);
+    if path.exists() {
+        Model::load(path).map_err(|e| e.to_string())
+    } else {
+        Model::from_yaml_str(GENERAL_MODEL_TEXT, path).map_err(|e| e.to_string())
     }
 }
 
@@ -326,6 +347,10 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
         Some(p) => Model::load(p).map_err(|e| e.to_string()),
         None => shipped_model(),
     };
+    let general = match &a.model {
+        Some(p) => Model::load(p).map_err(|e| e.to_string()),
+        None => general_model(),
+    };
     let ctx = Ctx {
         params: Params {
             runs: 0,
@@ -335,6 +360,7 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
             settings,
         },
         model,
+        general,
         train: a.train,
     };
     let mut cache = Cache {

@@ -208,14 +208,17 @@ fn differences(json: &Map<String, Value>) -> String {
     if let Some(x) = json.get("evaluate") {
         let _ = writeln!(
             s,
-            "- **Beyond the paper**: on random workspaces the path-finder reaches the goal in \
-             {:.0} % of the episodes (SPL {:.2}) and the potential field in {:.0} % (SPL {:.2}). \
-             The path-finder was trained on one workspace with three obstacles; the potential \
-             field's gains were not tuned either.",
+            "- **Beyond the paper**: on held-out random workspaces the path-finder reaches the \
+             goal in {:.0} % of the episodes reactive alone (SPL {:.2}) and {:.0} % with the \
+             planner's subgoals; the potential field in {:.0} % (SPL {:.2}), the sampling \
+             (DWA-kind) controller in {:.0} %. Both baselines were tuned on the training \
+             workspaces.",
             100.0 * f(x, &["path_finder", "success"]),
             f(x, &["path_finder", "spl"]),
+            100.0 * f(x, &["path_finder_subgoals", "success"]),
             100.0 * f(x, &["potential_field", "success"]),
-            f(x, &["potential_field", "spl"])
+            f(x, &["potential_field", "spl"]),
+            100.0 * f(x, &["dwa", "success"]),
         );
     }
     s
