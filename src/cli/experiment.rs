@@ -37,10 +37,13 @@ pub enum Name {
     Generalization,
     /// Fig. 14: obstacles moving north-west; the goal moving north-east.
     Dynamic,
-    /// Beyond the paper: random non-maze-like workspaces vs a Khatib potential field.
+    /// Beyond the paper: random non-maze-like workspaces, the general model vs a potential
+    /// field and a sampling (DWA-kind) controller, with and without planner subgoals.
     Evaluate,
     /// Every experiment, and the RESULTS.md report.
     All,
+    /// Tunes evaluate's baselines on the training curriculum's workspaces (--curriculum).
+    Tune,
 }
 
 #[derive(Args, Debug)]
@@ -71,8 +74,9 @@ pub struct ExperimentArgs {
     /// Experiment settings file (default: config/experiments.yaml as shipped).
     #[arg(long)]
     settings: Option<PathBuf>,
-    /// Trained path-finder for fig9, noise, generalization, dynamic and evaluate [default:
-    /// config/models/paper.yaml, or the copy built into the binary outside the repository].
+    /// Trained path-finder for fig9, noise, generalization, dynamic, evaluate and tune
+    /// [default: config/models/paper.yaml, for evaluate config/models/general.yaml, or the
+    /// copies built into the binary outside the repository].
     #[arg(long)]
     model: Option<PathBuf>,
     /// fig9: train --runs path-finders (§5.2) instead of loading --model.
@@ -81,6 +85,9 @@ pub struct ExperimentArgs {
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
+    /// tune: the curriculum whose training workspaces the baselines are tuned on.
+    #[arg(long, default_value = "config/curriculum/general.yaml")]
+    curriculum: PathBuf,
     /// `all`: where to write the report (default: RESULTS.md beside --out's directory).
     #[arg(long)]
     report: Option<PathBuf>,
@@ -118,7 +125,7 @@ fn default_runs(n: Name) -> usize {
         Name::Generalization => 20,
         Name::Dynamic => 50,
         Name::Evaluate => 200,
-        Name::All => 0,
+        Name::All | Name::Tune => 0,
     }
 }
 
@@ -145,12 +152,18 @@ struct Cache {
 struct Ctx {
     params: Params,
     model: Result<Model, String>,
+    /// evaluate's model: --model, else config/models/general.yaml.
+    general: Result<Model, String>,
     train: bool,
 }
 
 impl Ctx {
     fn model(&self) -> Result<&Model> {
         self.model.as_ref().map_err(|e| anyhow::anyhow!("{e}"))
+    }
+
+    fn general(&self) -> Result<&Model> {
+        self.general.as_ref().map_err(|e| anyhow::anyhow!("{e}"))
     }
 }
 
@@ -224,10 +237,11 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
             vec![with_bar(2 * runs64, &|t| ex::dynamic::run(&p, m, t))]
         }
         Name::Evaluate => {
-            let m = ctx.model()?;
+            let m = ctx.general()?;
+            ex::evaluate::check_seeds(&p, m)?;
             vec![with_bar(runs64, &|t| ex::evaluate::run(&p, m, t))]
         }
-        Name::All => bail!("`all` is not a single experiment"),
+        Name::All | Name::Tune => bail!("`all` and `tune` are not single experiments"),
     })
 }
 
@@ -251,6 +265,19 @@ fn shipped_model() -> Result<Model, String> {
         Model::load(path).map_err(|e| e.to_string())
     } else {
         Model::from_yaml_str(SHIPPED_MODEL_TEXT, path).map_err(|e| e.to_string())
+    }
+}
+
+/// The general model (`train --curriculum`) as built into the binary.
+const GENERAL_MODEL_TEXT: &str = include_str!("../../config/models/general.yaml");
+
+/// config/models/general.yaml when run in the repository, else the built-in copy.
+fn general_model() -> Result<Model, String> {
+    let path = Path::new(reflex_nav::model::GENERAL_MODEL);
+    if path.exists() {
+        Model::load(path).map_err(|e| e.to_string())
+    } else {
+        Model::from_yaml_str(GENERAL_MODEL_TEXT, path).map_err(|e| e.to_string())
     }
 }
 
@@ -283,6 +310,23 @@ fn relative_dir(dir: &Path, file: &Path) -> String {
     }
 }
 
+/// `tune`: the baselines' best gains on the curriculum's training workspaces.
+fn tune(a: &ExperimentArgs, ctx: &Ctx) -> Result<ExitCode> {
+    let cur = reflex_nav::curriculum::Curriculum::load(&a.curriculum)?;
+    let train = cur.workspaces()?;
+    let agent = ctx.model()?.to_agent();
+    let (best, md) = ex::evaluate::tune(&ctx.params, &agent, &train);
+    if a.json {
+        print_out(
+            &serde_json::json!({"potential_field": best.potential_field, "dwa": best.dwa})
+                .to_string(),
+        )?;
+    } else {
+        print_out(&md)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
     if let Some(n) = a.threads {
         rayon::ThreadPoolBuilder::new()
@@ -303,6 +347,10 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
         Some(p) => Model::load(p).map_err(|e| e.to_string()),
         None => shipped_model(),
     };
+    let general = match &a.model {
+        Some(p) => Model::load(p).map_err(|e| e.to_string()),
+        None => general_model(),
+    };
     let ctx = Ctx {
         params: Params {
             runs: 0,
@@ -312,12 +360,16 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
             settings,
         },
         model,
+        general,
         train: a.train,
     };
     let mut cache = Cache {
         table3: None,
         principles: None,
     };
+    if a.name == Name::Tune {
+        return tune(&a, &ctx);
+    }
     if a.name != Name::All {
         let runs = a.runs.unwrap_or(default_runs(a.name));
         let reports = run_one(a.name, &ctx, runs, &mut cache)?;
