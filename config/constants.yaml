@@ -28,6 +28,7 @@ learning:                # Table 2: factors used in the learning rules
   critic_init_range: 0.5 # D10: critic weights drawn from U(-r, r)
   hidden_units: 4        # D12: hidden layer of the second step generator
   hidden_init_range: 0.5 # input->hidden weights drawn from U(-r, r); hidden->output start at 0
+  hidden_inputs: repulsion # D12 reading: hidden units fed by r1..r4 only (silent with no obstacle perceived); or all
 criteria:                # eqs. 12-13 (D7)
   k_acc_length: 1.5
   k_acc_clear: 0.15
@@ -46,6 +47,13 @@ incremental:             # §5.2: overrides for the incremental multi-start trai
   k_qo_length_unobstructed: 1.05
   k_qo_length_obstructed: 1.15
   enough_experience: 3
+  limit_of_iterations: 2       # Fig. 5 in §5.2: alternations before a reinitialisation (D11, not given)
   max_recovery_rounds: 10      # rounds of "recover the previous starts" per new start
-  max_start_steps: 400000      # budget of Fig. 5 from one new start
+  recovery_stops_when_stalled: true # a repeated deterministic path / a round without progress ends recovery
+  recovery_learns_stochastically: true # recover a lost start by Fig. 5 in full, not deterministic units only
+  reinit: restore_weights           # restore (weights and learning state) or restore_weights (fresh h-hat, traces)
+  start_budget_includes_recovery: true # max_start_steps also bounds the recovery after a new start
+  revert_on: fewer_starts      # undo a new start when it leaves fewer starts mastered (fewer_starts) or loses any (any_loss)
+  passes: 1                    # passes over a phase's starts (later ones retry the unsolved)
+  max_start_steps: 20000       # budget of one new start (its Fig. 5 and the recovery after it)
   max_run_steps: 5000000       # budget of the whole incremental training

@@ -74,6 +74,11 @@ pub struct LearningConstants {
     /// D12: input→hidden weights start in U(−r, r); hidden→output weights start at 0 so
     /// that the new step generator first behaves exactly like the first one (default 0.5).
     pub hidden_init_range: f64,
+    /// D12 reading: the inputs that feed the hidden units of the second step generator,
+    /// `all` (X and the threshold's 1) or `repulsion` (r¹…r⁴ only, and MF units centred, so
+    /// that a hidden unit is silent where no obstacle is perceived and the first
+    /// path-finder's rules are kept there).
+    pub hidden_inputs: crate::network::HiddenInputs,
 }
 
 /// eqs. 12–13 with D7: acceptability and quasi-optimality of a path.
@@ -123,12 +128,55 @@ pub struct IncrementalConstants {
     pub k_qo_length_obstructed: f64,
     /// Acceptable paths that end a stochastic phase (§5.2.2: 3).
     pub enough_experience: usize,
+    /// Fig. 5's `limit_of_iterations` in §5.2 (D11: not given; §5.1 keeps the strategy's).
+    pub limit_of_iterations: usize,
     /// Rounds of "recover the previous starts" allowed after each new start.
     pub max_recovery_rounds: usize,
+    /// "Detected as quickly as possible" (§4.2) in the recovery of previous starts: a
+    /// deterministic path that repeats the previous one exactly ends that start's
+    /// deterministic phase (nothing more can change), and the rounds stop at the first one
+    /// that does not reduce the failing starts. `false`: every round runs its full phases.
+    pub recovery_stops_when_stalled: bool,
+    /// Recover a lost previous start by Fig. 5 in full (stochastic phase first) instead of
+    /// "directly deterministic units".
+    pub recovery_learns_stochastically: bool,
+    /// What §5.2's reinitialisation imposes (Fig. 5's `limit_of_iterations`).
+    pub reinit: ReinitRule,
+    /// `max_start_steps` bounds a new start's own learning and, when true, also the
+    /// recovery of the previous starts that follows it.
+    pub start_budget_includes_recovery: bool,
+    /// When the path-finder goes back to its state before a new start.
+    pub revert_on: RevertRule,
+    /// Passes over a phase's starts: later passes retry the starts still without a qo-path
+    /// ("repeated until the path-finder is able to generate qo-paths from all", §5.2).
+    pub passes: usize,
     /// Step budget of the learning from one new start (Fig. 5 from it).
     pub max_start_steps: u64,
     /// Step budget of the whole incremental training.
     pub max_run_steps: u64,
+}
+
+/// §5.2's reinitialisation: "a new state (at least as good as the initial one)" (§4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReinitRule {
+    /// The path-finder as it was when this start's learning began, learning state included
+    /// (ĥ, traces): the same σ, the same critic.
+    Restore,
+    /// The weights as they were when this start's learning began, with a fresh learning
+    /// state (ĥ = ĥ(0), traces zero), so that the stochastic phase searches widely again.
+    RestoreWeights,
+}
+
+/// When a new start of §5.2 is undone (the path-finder goes back to its state before it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RevertRule {
+    /// It masters fewer training starts (the new one included) than before.
+    FewerStarts,
+    /// The new start has no qo-path or a start mastered before was lost: what is mastered
+    /// only grows ("a new state at least as good", §4.2).
+    AnyLoss,
 }
 
 /// Every constant of the path-finder, validated.
@@ -267,7 +315,7 @@ impl Constants {
                 return bad(key, v.to_string(), "must lie in [0, 1]");
             }
         }
-        let counts: [(&'static str, usize); 8] = [
+        let counts: [(&'static str, usize); 10] = [
             ("learning.critic_hidden_units", l.critic_hidden_units),
             ("learning.hidden_units", l.hidden_units),
             ("strategy.max_path_steps", st.max_path_steps),
@@ -279,6 +327,8 @@ impl Constants {
             ("strategy.limit_of_iterations", st.limit_of_iterations),
             ("strategy.enough_experience", st.enough_experience),
             ("incremental.enough_experience", inc.enough_experience),
+            ("incremental.passes", inc.passes),
+            ("incremental.limit_of_iterations", inc.limit_of_iterations),
         ];
         for (key, v) in counts {
             if v == 0 {

@@ -36,10 +36,38 @@ pub enum Units {
     Deterministic,
 }
 
+/// Which inputs feed the hidden units (a reading of §5.2.2, constants.yaml
+/// `learning.hidden_inputs`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HiddenInputs {
+    /// Every input and the threshold's constant 1.
+    #[default]
+    All,
+    /// The four repulsion signals r¹…r⁴ only (no ia, no threshold), and MF units centred
+    /// (s = 2·logistic(μ) − 1, so eq. 27's s(1 − s) becomes (1 − s²)/2): with no obstacle
+    /// perceived every hidden unit is silent (s = 0), so the first path-finder's behaviour
+    /// is kept exactly where it needs no non-linearity (§5.2.1–5.2.2).
+    Repulsion,
+}
+
+impl HiddenInputs {
+    /// 1 for an input that feeds the hidden units, 0 for one that does not (bias last).
+    pub fn mask(self) -> [f64; INPUTS] {
+        match self {
+            HiddenInputs::All => [1.0; INPUTS],
+            HiddenInputs::Repulsion => [0.0, 1.0, 1.0, 1.0, 1.0, 0.0],
+        }
+    }
+}
+
 /// The hidden layer: input → hidden and hidden → output weights.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct HiddenLayer {
     pub principle: Principle,
+    /// The inputs that feed the hidden units; the others' weights are 0 and never learn.
+    #[serde(default)]
+    pub inputs: HiddenInputs,
     /// Input (and threshold) → hidden weights, one row per hidden unit.
     pub input: Vec<[f64; INPUTS]>,
     /// Hidden → output weights, one row per output unit.
@@ -126,13 +154,28 @@ impl StepGenerator {
         range: f64,
         rng: &mut Rng,
     ) -> StepGenerator {
+        StepGenerator::with_hidden_inputs(first, principle, n, range, HiddenInputs::All, rng)
+    }
+
+    /// [`StepGenerator::with_hidden`] with the hidden units fed by `inputs` only: the weights
+    /// of the other inputs start at 0 (and never learn), the rest from U(−range, range).
+    pub fn with_hidden_inputs(
+        first: &StepGenerator,
+        principle: Principle,
+        n: usize,
+        range: f64,
+        inputs: HiddenInputs,
+        rng: &mut Rng,
+    ) -> StepGenerator {
+        let mask = inputs.mask();
         let input = (0..n)
-            .map(|_| std::array::from_fn(|_| rng.random_range(-range..range)))
+            .map(|_| std::array::from_fn(|k| rng.random_range(-range..range) * mask[k]))
             .collect();
         StepGenerator {
             direct: first.direct,
             hidden: Some(HiddenLayer {
                 principle,
+                inputs,
                 input,
                 output: [vec![0.0; n], vec![0.0; n]],
             }),
@@ -145,6 +188,7 @@ impl StepGenerator {
             direct: [[0.0; INPUTS]; OUTPUTS],
             hidden: self.hidden.as_ref().map(|h| HiddenLayer {
                 principle: h.principle,
+                inputs: h.inputs,
                 input: vec![[0.0; INPUTS]; h.input.len()],
                 output: [vec![0.0; h.input.len()], vec![0.0; h.input.len()]],
             }),
@@ -229,7 +273,10 @@ impl StepGenerator {
                     }
                     Principle::ModularFunctionality => {
                         act.hidden_a[j] = mu;
-                        act.hidden_s[j] = logistic(mu);
+                        act.hidden_s[j] = match h.inputs {
+                            HiddenInputs::All => logistic(mu),
+                            HiddenInputs::Repulsion => 2.0 * logistic(mu) - 1.0,
+                        };
                     }
                 }
             }
@@ -296,6 +343,7 @@ impl StepGenerator {
             }
             (Some(layer), Some(dl)) => {
                 let hs = &act.hidden_s[..n];
+                let mask = layer.inputs.mask();
                 if trace {
                     if traces.hidden_output[0].len() != n {
                         traces.hidden_output = [vec![0.0; n], vec![0.0; n]];
@@ -324,9 +372,13 @@ impl StepGenerator {
                             let back: f64 = (0..OUTPUTS)
                                 .map(|i| h * e_over_s(i, j) * layer.output[i][j])
                                 .sum();
-                            let delta_j = back * hs[j] * (1.0 - hs[j]);
+                            let slope = match layer.inputs {
+                                HiddenInputs::All => hs[j] * (1.0 - hs[j]),
+                                HiddenInputs::Repulsion => 0.5 * (1.0 - hs[j] * hs[j]),
+                            };
+                            let delta_j = back * slope;
                             for k in 0..INPUTS {
-                                dl.input[j][k] += alpha_hidden * delta_j * act.x[k];
+                                dl.input[j][k] += alpha_hidden * delta_j * act.x[k] * mask[k];
                             }
                         }
                     }
@@ -349,7 +401,7 @@ impl StepGenerator {
                                 } else {
                                     act.x[k] * f
                                 };
-                                dl.input[j][k] += alpha * h * e;
+                                dl.input[j][k] += alpha * h * e * mask[k];
                             }
                         }
                     }

@@ -2,7 +2,7 @@
 //! the incremental multi-start training of §5.2.
 
 use crate::agent::Agent;
-use crate::config::{Constants, PathCriteria};
+use crate::config::{Constants, PathCriteria, ReinitRule, RevertRule};
 use crate::geometry::Point;
 use crate::network::{Principle, StepGenerator, Units};
 use crate::rng::Rng;
@@ -156,7 +156,7 @@ pub fn discover_stable_qo_path(
         if !first {
             match reinit {
                 Reinit::Fresh => agent.reinitialise(rng),
-                Reinit::Restore(snapshot) => *agent = snapshot.clone(),
+                Reinit::Restore(snapshot) => restore(agent, snapshot),
             }
             stats.reinitialisations += 1;
         }
@@ -174,6 +174,60 @@ pub fn discover_stable_qo_path(
         }
     }
     stats
+}
+
+/// §5.2's reinitialisation (constants `incremental.reinit`): back to `snapshot`'s weights,
+/// with its learning state or a fresh one.
+fn restore(agent: &mut Agent, snapshot: &Agent) {
+    *agent = snapshot.clone();
+    if agent.constants.incremental.reinit == ReinitRule::RestoreWeights {
+        agent.state = crate::agent::LearningState::new(&agent.constants.learning);
+    }
+}
+
+/// The deterministic phase of the recovery of a previous start (§5.2: "using directly
+/// deterministic units"). With `recovery_stops_when_stalled`, a path that repeats the
+/// previous one exactly ends it at once. Returns true on a qo-path.
+fn recovery_phase(
+    agent: &mut Agent,
+    ws: &Workspace,
+    task: &Task,
+    stats: &mut RunStats,
+    rng: &mut Rng,
+) -> bool {
+    if agent.constants.incremental.recovery_learns_stochastically {
+        let snapshot = agent.clone();
+        let run = discover_stable_qo_path(agent, ws, task, Reinit::Restore(&snapshot), rng);
+        stats.absorb(&run);
+        return run.success;
+    }
+    if !agent.constants.incremental.recovery_stops_when_stalled {
+        return deterministic_phase(agent, ws, task, stats, rng);
+    }
+    let st = agent.constants.strategy;
+    let mut previous: Option<PathResult> = None;
+    for _ in 0..st.max_deterministic_paths {
+        if stats.steps >= task.max_steps {
+            return false;
+        }
+        let opts = PathOptions {
+            record: true,
+            ..path_opts(agent, Units::Deterministic, Learning::Delayed)
+        };
+        let (path, delta) = generate_path(agent, ws, task.start, opts, rng);
+        stats.add_path(&path, Units::Deterministic);
+        if path.qo(&task.criteria) {
+            return true;
+        }
+        if path.steps >= st.max_path_steps || previous.as_ref() == Some(&path) {
+            return false;
+        }
+        if let Some(d) = delta {
+            agent.generator.add(&d);
+        }
+        previous = Some(path);
+    }
+    false
 }
 
 /// The §5.1 experiment: a fresh path-finder of `version` learns a stable qo-path from `start`.
@@ -259,14 +313,6 @@ pub fn verify(agent: &Agent, ws: &Workspace, start: Point) -> PathResult {
     crate::simulator::run_path(agent, ws, start, agent.constants.strategy.max_path_steps)
 }
 
-/// How many of `starts` the deterministic path-finder solves with a qo-path.
-fn count_qo(agent: &Agent, ws: &Workspace, starts: &[Point], c: &Constants) -> usize {
-    starts
-        .iter()
-        .filter(|s| verify(agent, ws, **s).qo(&start_criteria(ws, **s, c)))
-        .count()
-}
-
 /// Progress of a long training, for a progress bar.
 pub trait Progress {
     fn message(&mut self, _msg: &str) {}
@@ -276,6 +322,94 @@ pub trait Progress {
 /// No progress display.
 pub struct Quiet;
 impl Progress for Quiet {}
+
+/// §5.2's "learn to generate a qo-path from the new starting configuration — recover the
+/// ability to generate qo-paths from the previous starting configurations" for `start`, the
+/// last of `learned`. Returns its steps, whether it then produced a qo-path, and whether the
+/// path-finder went back to its state before it (it lost previous starts).
+#[allow(clippy::too_many_arguments)]
+fn learn_start(
+    agent: &mut Agent,
+    ws: &Workspace,
+    start: Point,
+    learned: &[Point],
+    experience: usize,
+    total: &mut RunStats,
+    rng: &mut Rng,
+    progress: &mut dyn Progress,
+    stats: &mut IncrementalStats,
+) -> (u64, bool, bool) {
+    let c = agent.constants;
+    let inc = c.incremental;
+    let budget = inc.max_run_steps;
+    let before = total.steps;
+    // The step budget of this start ends here (with `start_budget_includes_recovery`, its
+    // recovery counts against it too).
+    let start_end = before.saturating_add(inc.max_start_steps).min(budget);
+    let task = |s: Point, total: &RunStats| Task {
+        start: s,
+        criteria: start_criteria(ws, s, &c),
+        enough_experience: experience,
+        max_steps: if inc.start_budget_includes_recovery {
+            start_end.saturating_sub(total.steps)
+        } else {
+            budget.saturating_sub(total.steps).min(inc.max_start_steps)
+        },
+    };
+    let qo = |a: &Agent, s: Point| verify(a, ws, s).qo(&start_criteria(ws, s, &c));
+    let snapshot = agent.clone();
+    let previous: Vec<Point> = learned.iter().copied().filter(|s| *s != start).collect();
+    let mastered_before: Vec<bool> = previous.iter().map(|s| qo(agent, *s)).collect();
+    if !qo(agent, start) {
+        let t = task(start, total);
+        let run = discover_stable_qo_path(agent, ws, &t, Reinit::Restore(&snapshot), rng);
+        total.absorb(&run);
+    }
+    progress.steps(total.steps);
+    // Recover the previous starts "using directly deterministic units" (§5.2).
+    let mut failing_before = usize::MAX;
+    for _ in 0..inc.max_recovery_rounds {
+        let failing: Vec<Point> = learned.iter().copied().filter(|s| !qo(agent, *s)).collect();
+        let out_of_steps = task(start, total).max_steps == 0;
+        if failing.is_empty() || total.steps >= budget || out_of_steps {
+            break;
+        }
+        if inc.recovery_stops_when_stalled && failing.len() >= failing_before {
+            break;
+        }
+        failing_before = failing.len();
+        stats.recovery_rounds += 1;
+        for s in failing {
+            let t = task(s, total);
+            let mut run = RunStats::default();
+            recovery_phase(agent, ws, &t, &mut run, rng);
+            total.absorb(&run);
+            progress.steps(total.steps);
+        }
+    }
+    // Keep a path-finder at least as good as before this start (§4.2's remedy for bad
+    // states): go back to the snapshot if it lost what it mastered (`revert_on`).
+    let learned_qo = qo(agent, start);
+    let mastered_after: Vec<bool> = previous.iter().map(|s| qo(agent, *s)).collect();
+    let count = |v: &[bool]| v.iter().filter(|b| **b).count();
+    let reverted = match inc.revert_on {
+        RevertRule::FewerStarts => {
+            count(&mastered_after) + usize::from(learned_qo) < count(&mastered_before)
+        }
+        RevertRule::AnyLoss => {
+            !learned_qo
+                || mastered_before
+                    .iter()
+                    .zip(&mastered_after)
+                    .any(|(b, a)| *b && !*a)
+        }
+    };
+    if reverted {
+        *agent = snapshot;
+        stats.reverted_starts += 1;
+    }
+    (total.steps - before, learned_qo, reverted)
+}
 
 /// §5.2: incremental training over the workspace's training starts. Phase 1: the two-layer
 /// path-finder on the unobstructed starts (enough experience = strategy.enough_experience);
@@ -291,6 +425,7 @@ pub fn train_incremental(
 ) -> (Agent, IncrementalStats) {
     let mut c = constants;
     c.learning.k_sigma = c.incremental.k_sigma;
+    c.strategy.limit_of_iterations = c.incremental.limit_of_iterations;
     let mut agent = Agent::fresh(version, c, rng);
     let mut stats = IncrementalStats::default();
     let budget = c.incremental.max_run_steps;
@@ -308,11 +443,12 @@ pub fn train_incremental(
                 break;
             }
             let l = c.learning;
-            agent.generator = StepGenerator::with_hidden(
+            agent.generator = StepGenerator::with_hidden_inputs(
                 &agent.generator,
                 opts.principle,
                 l.hidden_units,
                 l.hidden_init_range,
+                l.hidden_inputs,
                 rng,
             );
         }
@@ -321,60 +457,33 @@ pub fn train_incremental(
         } else {
             c.incremental.enough_experience
         };
-        for &start in starts.iter() {
-            progress.message(&format!(
-                "phase {phase}: start ({:.1}, {:.1})",
-                start.x, start.y
-            ));
-            let before = total.steps;
-            let task = |s: Point, total: &RunStats| Task {
-                start: s,
-                criteria: start_criteria(ws, s, &c),
-                enough_experience: experience,
-                max_steps: budget
-                    .saturating_sub(total.steps)
-                    .min(c.incremental.max_start_steps),
-            };
-            let snapshot = agent.clone();
-            let qo_before = count_qo(&agent, ws, &learned, &c);
-            if !verify(&agent, ws, start).qo(&start_criteria(ws, start, &c)) {
-                let t = task(start, &total);
-                let run =
-                    discover_stable_qo_path(&mut agent, ws, &t, Reinit::Restore(&snapshot), rng);
-                total.absorb(&run);
-            }
-            learned.push(start);
-            progress.steps(total.steps);
-            // Recover the previous starts "using directly deterministic units" (§5.2).
-            for _round in 0..c.incremental.max_recovery_rounds {
-                let failing: Vec<Point> = learned
-                    .iter()
-                    .copied()
-                    .filter(|s| !verify(&agent, ws, *s).qo(&start_criteria(ws, *s, &c)))
-                    .collect();
-                if failing.is_empty() || total.steps >= budget {
-                    break;
+        for pass in 0..c.incremental.passes {
+            for &start in starts.iter() {
+                let done = verify(&agent, ws, start).qo(&start_criteria(ws, start, &c));
+                if pass > 0 && (done || total.steps >= budget) {
+                    continue;
                 }
-                stats.recovery_rounds += 1;
-                for s in failing {
-                    let t = task(s, &total);
-                    let mut run = RunStats::default();
-                    deterministic_phase(&mut agent, ws, &t, &mut run, rng);
-                    total.absorb(&run);
-                    progress.steps(total.steps);
+                progress.message(&format!(
+                    "phase {phase}: start ({:.1}, {:.1})",
+                    start.x, start.y
+                ));
+                if pass == 0 {
+                    learned.push(start);
+                    per_start.push((start, phase, 0, false, false));
                 }
-            }
-            // Keep a path-finder at least as good as before this start (§4.2's remedy for
-            // bad states): if the starts it masters dropped, go back to the snapshot.
-            let learned_qo = verify(&agent, ws, start).qo(&start_criteria(ws, start, &c));
-            let reverted = count_qo(&agent, ws, &learned, &c) < qo_before;
-            if reverted {
-                agent = snapshot;
-                stats.reverted_starts += 1;
-            }
-            per_start.push((start, phase, total.steps - before, learned_qo, reverted));
-            if total.steps >= budget {
-                stats.budget_exhausted = true;
+                let (steps, learned_qo, reverted) = learn_start(
+                    &mut agent, ws, start, &learned, experience, &mut total, rng, progress,
+                    &mut stats,
+                );
+                // `per_start` is in the order of `learned`.
+                let i = learned.iter().position(|s| *s == start).unwrap_or(0);
+                let rec = &mut per_start[i];
+                rec.2 += steps;
+                rec.3 = learned_qo;
+                rec.4 = reverted;
+                if total.steps >= budget {
+                    stats.budget_exhausted = true;
+                }
             }
         }
     }

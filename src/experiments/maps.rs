@@ -290,9 +290,16 @@ pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
         .iter()
         .filter(|s| !ws.obstructed(**s, p.constants.criteria.k_qo_clear))
         .count();
-    let mut sorted = costs.clone();
-    sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-    let median = sorted.get(sorted.len() / 2).copied().unwrap_or(f64::NAN);
+    let median = super::stats::median(&costs);
+    let (q1, q3) = (
+        super::stats::quantile(&costs, 0.25),
+        super::stats::quantile(&costs, 0.75),
+    );
+    let within_2x = costs
+        .iter()
+        .filter(|c| **c <= 2.0 * PAPER_FIG6_STEPS)
+        .count() as f64
+        / costs.len() as f64;
     let (agent, stats0) = &runs[0];
     let starts: Vec<Point> = stats0
         .starts
@@ -310,17 +317,21 @@ pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
     let mut md = format!(
         "The first path-finder (no hidden layer, version {}, k_σ = {}) trained incrementally \
          on the {n_unob} unobstructed training starts until it produces a qo-path (k_qo_length \
-         {}) from each, {} runs.\n\n\
-         | | paper | ours (mean) | ours (median) | ratio (mean) |\n|---|---|---|---|---|\n\
-         | steps | 515 | {} | {} | {} |\n\
-         | unobstructed starts with a qo-path | all | {:.1} of {n_unob} | | |\n\n",
+         {}) from each, {} runs. The paper reports one run; ours are a distribution, so \
+         the median and quartiles say more than the mean.\n\n\
+         | | paper (one run) | ours: mean | median | quartiles (25 %, 75 %) | runs within 2× of 515 | ratio (median) |\n|---|---|---|---|---|---|---|\n\
+         | steps | 515 | {} | {} | {} – {} | {:.0} % | {} |\n\
+         | unobstructed starts with a qo-path | all | {:.1} of {n_unob} | | | | |\n\n",
         p.constants.strategy.version,
         p.constants.incremental.k_sigma,
         p.constants.incremental.k_qo_length_unobstructed,
         p.runs,
         fmt_num(mean_cost, 0),
         fmt_num(median, 0),
-        ratio(mean_cost, Some(PAPER_FIG6_STEPS)),
+        fmt_num(q1, 0),
+        fmt_num(q3, 0),
+        100.0 * within_2x,
+        ratio(median, Some(PAPER_FIG6_STEPS)),
         mean(&qo)
     );
     let _ = writeln!(md, "![Fig. 6]({{dir}}/fig6.svg)");
@@ -336,7 +347,7 @@ pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
         name: "fig6".into(),
         json: serde_json::json!({
             "runs": p.runs, "paper_steps": PAPER_FIG6_STEPS, "mean_steps": mean_cost,
-            "median_steps": median, "steps": costs, "qo_starts": qo, "unobstructed_starts": n_unob,
+            "median_steps": median, "quartile_steps": [q1, q3], "within_2x_share": within_2x, "steps": costs, "qo_starts": qo, "unobstructed_starts": n_unob,
         }),
         markdown: md,
         files: vec![

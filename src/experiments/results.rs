@@ -151,17 +151,20 @@ fn differences(json: &Map<String, Value>) -> String {
         );
     }
     if let Some(x) = json.get("fig6") {
-        let r = f(x, &["mean_steps"]) / 515.0;
         let _ = writeln!(
             s,
-            "- **Fig. 6's cost**: ours {:.0} steps on average (median {:.0}), {r:.1}× the paper's \
-             515 (the median is {:.1}×). The paper does not list its training starts (SPEC §2): \
-             ours are {} unobstructed starts spread over the room, each of which must give a path \
-             within 1.05 of the straight line; a few runs need many reinitialisations and \
-             dominate the mean.",
-            f(x, &["mean_steps"]),
+            "- **Fig. 6's cost**: the paper reports one run (515 steps); ours over {:.0} runs: \
+             median {:.0} ({:.1}× the paper's), quartiles {:.0} – {:.0}, {:.0} % of the runs within \
+             2× of 515, mean {:.0} (a few runs need many reinitialisations and dominate it). The \
+             paper does not list its training starts (SPEC §2): ours are {} unobstructed starts \
+             spread over the room, each of which must give a path within 1.05 of the straight line.",
+            f(x, &["runs"]),
             f(x, &["median_steps"]),
             f(x, &["median_steps"]) / 515.0,
+            x["quartile_steps"][0].as_f64().unwrap_or(f64::NAN),
+            x["quartile_steps"][1].as_f64().unwrap_or(f64::NAN),
+            100.0 * f(x, &["within_2x_share"]),
+            f(x, &["mean_steps"]),
             f(x, &["unobstructed_starts"])
         );
     }
