@@ -155,6 +155,16 @@ impl Model {
             if h.output.iter().any(|o| o.len() != n) {
                 return Err(format!("hidden->output rows must have {n} weights"));
             }
+            let mask = h.inputs.mask();
+            let fed = |w: &[f64; crate::critic::INPUTS]| {
+                w.iter().zip(mask).all(|(v, m)| m != 0.0 || *v == 0.0)
+            };
+            if !h.input.iter().all(fed) {
+                return Err(format!(
+                    "hidden units fed by `{:?}` inputs have weights on others",
+                    h.inputs
+                ));
+            }
         }
         let n = self.critic.hidden.len();
         if n == 0 || n > MAX_UNITS {

@@ -511,3 +511,100 @@ pub fn train_incremental(
     stats.qo_starts = stats.starts.iter().filter(|s| s.qo).count();
     (agent, stats)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::agent::LearningState;
+    use crate::rng::seeded;
+    use crate::version::Version;
+
+    /// A start 0.005 in front of the edge of the obstacle at (6, 6), on the line to the goal
+    /// (8, 8): a zero step generator steps step_ε = 0.01 along it and collides at once.
+    fn collision_task(c: &Constants) -> (Workspace, Task) {
+        let ws = Workspace::paper();
+        let d = (0.75 + 0.005) / 2f64.sqrt();
+        let start = Point::new(6.0 - d, 6.0 - d);
+        let task = Task {
+            start,
+            criteria: start_criteria(&ws, start, c),
+            enough_experience: 1,
+            max_steps: 1_000_000,
+        };
+        (ws, task)
+    }
+
+    #[test]
+    fn a_stalled_recovery_ends_at_the_first_repeated_path() {
+        // Zero weights: s = f(0) = 0, so the Hebbian Δw = α·h·x·s is 0 and every
+        // deterministic path repeats the first (one step, a collision).
+        let mut c = Constants::paper();
+        c.incremental.recovery_learns_stochastically = false;
+        for (stalled, paths) in [(true, 2), (false, c.strategy.max_deterministic_paths)] {
+            c.incremental.recovery_stops_when_stalled = stalled;
+            let (ws, task) = collision_task(&c);
+            let mut agent = Agent::fresh(Version::BEST, c, &mut seeded(1));
+            let mut stats = RunStats::default();
+            assert!(!recovery_phase(
+                &mut agent,
+                &ws,
+                &task,
+                &mut stats,
+                &mut seeded(2)
+            ));
+            assert_eq!(
+                stats.deterministic_paths, paths as u64,
+                "stalled = {stalled}"
+            );
+            assert_eq!(stats.steps, paths as u64);
+        }
+    }
+
+    #[test]
+    fn restore_weights_brings_back_the_weights_with_a_fresh_learning_state() {
+        let mut c = Constants::paper();
+        let mut rng = seeded(4);
+        for rule in [ReinitRule::Restore, ReinitRule::RestoreWeights] {
+            c.incremental.reinit = rule;
+            let mut snapshot = Agent::fresh(Version::BEST, c, &mut rng);
+            snapshot.generator.direct[0][0] = 0.25;
+            snapshot.state.h_hat = 0.01;
+            snapshot.state.bt = -0.3;
+            let mut agent = snapshot.clone();
+            agent.generator.direct[0][0] = -1.0;
+            agent.critic = crate::critic::Critic::random(4, 0.5, &mut rng);
+            agent.state.h_hat = 0.9;
+            restore(&mut agent, &snapshot);
+            assert_eq!(agent.generator, snapshot.generator);
+            assert_eq!(agent.critic, snapshot.critic);
+            let expected = match rule {
+                ReinitRule::Restore => snapshot.state.clone(),
+                ReinitRule::RestoreWeights => LearningState::new(&c.learning),
+            };
+            assert_eq!(agent.state, expected, "{rule:?}");
+        }
+    }
+
+    #[test]
+    fn a_new_start_and_its_recovery_share_one_budget_and_section_5_2_has_its_own_limit() {
+        let mut c = Constants::paper();
+        c.incremental.max_start_steps = 3000;
+        c.incremental.limit_of_iterations = 3;
+        assert!(c.incremental.start_budget_includes_recovery);
+        let ws = Workspace::paper();
+        let opts = IncrementalOptions {
+            principle: Principle::ExtensionHomogeneity,
+            first_phase_only: false,
+        };
+        let (agent, stats) =
+            train_incremental(&ws, Version::BEST, c, opts, &mut seeded(3), &mut Quiet);
+        assert_eq!(agent.constants.strategy.limit_of_iterations, 3);
+        assert_eq!(agent.constants.learning.k_sigma, c.incremental.k_sigma);
+        // Every phase checks the budget before each path, so a start overshoots it by less
+        // than one path per phase (its own, and one per recovered start).
+        let slack = (ws.training_starts.len() * c.strategy.max_path_steps) as u64;
+        for s in &stats.starts {
+            assert!(s.steps < 3000 + slack, "{:?}: {} steps", s.start, s.steps);
+        }
+    }
+}

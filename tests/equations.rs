@@ -11,8 +11,8 @@ use reflex_nav::encoding::{
 };
 use reflex_nav::geometry::{Circle, Point, Room};
 use reflex_nav::network::{
-    Activity, HiddenLayer, Principle, StepGenerator, Traces, Units, eligibility_factor,
-    output_function,
+    Activity, HiddenInputs, HiddenLayer, Principle, StepGenerator, Traces, Units,
+    eligibility_factor, output_function,
 };
 use reflex_nav::reinforcement::{StepOutcome, reinforce};
 use reflex_nav::rng::seeded;
@@ -423,6 +423,7 @@ fn hidden_generator(principle: Principle) -> StepGenerator {
         ],
         hidden: Some(HiddenLayer {
             principle,
+            inputs: HiddenInputs::All,
             input: vec![
                 [0.5, -0.2, 0.1, 0.0, 0.3, 0.05],
                 [-0.4, 0.6, 0.0, 0.2, -0.1, 0.0],
@@ -622,4 +623,85 @@ fn delayed_learning_accumulates_without_touching_the_weights() {
     agent.learn(&d, &outcome(0.5), Some(&mut acc));
     assert_eq!(agent.generator, before);
     assert!(acc.weights().any(|w| w != 0.0));
+}
+
+/// The second generator of `d12_*` with hidden units fed by r¹…r⁴ only and hidden → output
+/// weights already learnt (not 0), so that only the feeding rule can keep the first
+/// generator's behaviour.
+fn repulsion_generator(p: Principle, inputs: HiddenInputs) -> (StepGenerator, StepGenerator) {
+    let mut first = StepGenerator::zeros();
+    first.direct[0] = [0.3, -0.2, 0.1, 0.0, 0.4, 0.2];
+    first.direct[1] = [0.0, 0.5, -0.3, 0.2, -0.5, 0.0];
+    let mut second = StepGenerator::with_hidden_inputs(&first, p, 2, 0.5, inputs, &mut seeded(3));
+    if let Some(h) = second.hidden.as_mut() {
+        h.output = [vec![0.7, -0.3], vec![0.2, 0.4]];
+    }
+    (first, second)
+}
+
+#[test]
+fn d12_repulsion_fed_hidden_units_are_silent_where_no_obstacle_is_perceived() {
+    let free = [0.5, 0.0, 0.0, 0.0, 0.0, 1.0]; // ia only: r¹ = … = r⁴ = 0
+    let near = [0.5, 0.6, 0.0, 0.0, 0.2, 1.0];
+    for p in [
+        Principle::ExtensionHomogeneity,
+        Principle::ModularFunctionality,
+    ] {
+        let (first, second) = repulsion_generator(p, HiddenInputs::Repulsion);
+        let h = second.hidden.as_ref().unwrap_or_else(|| unreachable!());
+        // The weights of ia and of the threshold's 1 start at 0; r¹…r⁴'s are drawn.
+        assert!(h.input.iter().all(|w| w[0] == 0.0 && w[5] == 0.0));
+        assert!(h.input.iter().all(|w| w[1..5].iter().all(|v| *v != 0.0)));
+        let run =
+            |g: &StepGenerator, x| g.forward(x, Units::Deterministic, 0.1, 0.4, &mut seeded(0));
+        let b = run(&second, free);
+        // μ_j = 0 ⇒ s_j = f(0) = 0 (EH), 2·logistic(0) − 1 = 0 (MF): the outputs are the
+        // first generator's, bit for bit, whatever the hidden → output weights.
+        assert_eq!(&b.hidden_s[..2], &[0.0, 0.0], "{p:?}");
+        assert_eq!(run(&first, free).s, b.s, "{p:?}");
+        assert_ne!(run(&first, near).s, run(&second, near).s, "{p:?}");
+        // Fed by every input (the other reading), the same weights change the free output.
+        let (first, all) = repulsion_generator(p, HiddenInputs::All);
+        assert_ne!(run(&first, free).s, run(&all, free).s, "{p:?}");
+    }
+}
+
+#[test]
+fn d12_repulsion_fed_hidden_units_never_learn_weights_for_ia_or_the_threshold() {
+    let x = [0.5, 0.6, 0.0, 0.3, 0.2, 1.0];
+    let h = -0.4;
+    // EH, Hebbian (deterministic units): Δw_jk = α·h·x_k·s_j for k in r¹…r⁴, 0 otherwise.
+    let (_, g) = repulsion_generator(Principle::ExtensionHomogeneity, HiddenInputs::Repulsion);
+    let a = g.forward(x, Units::Deterministic, 0.1, 0.4, &mut seeded(0));
+    let d = changes(&g, &a, h, Eligibility::Williams, &mut Traces::default());
+    let dl = d.hidden.unwrap_or_else(|| unreachable!());
+    for j in 0..2 {
+        assert_eq!((dl.input[j][0], dl.input[j][5]), (0.0, 0.0));
+        for k in 1..5 {
+            assert!(close(dl.input[j][k], 0.125 * h * x[k] * a.hidden_s[j]));
+        }
+    }
+    // MF with centred units s_j = 2·logistic(μ_j) − 1: eq. 27's slope is ds/dμ = (1 − s²)/2.
+    let (_, g) = repulsion_generator(Principle::ModularFunctionality, HiddenInputs::Repulsion);
+    let layer = g.hidden.clone().unwrap_or_else(|| unreachable!());
+    let a = g.forward(x, Units::Deterministic, 0.1, 0.4, &mut seeded(0));
+    for j in 0..2 {
+        let net: f64 = (0..6).map(|k| layer.input[j][k] * x[k]).sum();
+        assert!(close(a.hidden_s[j], 2.0 / (1.0 + (-net).exp()) - 1.0));
+    }
+    let d = changes(&g, &a, h, Eligibility::Williams, &mut Traces::default());
+    let dl = d.hidden.unwrap_or_else(|| unreachable!());
+    for j in 0..2 {
+        let sj = a.hidden_s[j];
+        // Hebbian e_ij = s_j·s_i, so e_ij/s_j = s_i.
+        let back: f64 = (0..2).map(|i| h * a.s[i] * layer.output[i][j]).sum();
+        let delta = back * 0.5 * (1.0 - sj * sj);
+        assert_eq!((dl.input[j][0], dl.input[j][5]), (0.0, 0.0));
+        for k in 1..5 {
+            assert!(
+                close(dl.input[j][k], 0.125 * delta * x[k]),
+                "eq. 26 w[{j}][{k}]"
+            );
+        }
+    }
 }
