@@ -38,12 +38,32 @@ fn shipped_model_produces_the_qo_paths_its_statistics_claim() {
         qo += usize::from(p.qo(&crit));
     }
     assert_eq!(qo, stats.qo_starts);
+    // Issue 9's target for the median seed of 1–5 (the seed rule of README's shipped-model
+    // section): qo-paths from at least 12 of the 14 starts, at most 2× the paper's 77,315.
+    assert_eq!(model.seed, 2, "the median seed of 1–5 by total steps");
+    assert!(qo >= 12, "{qo} of {} training starts", stats.starts.len());
     assert!(
-        qo * 4 >= stats.starts.len() * 3,
-        "at least three quarters of the training starts"
+        stats.total_steps <= 2 * 77_315,
+        "{} steps",
+        stats.total_steps
     );
-    // Every unobstructed start is solved.
-    for s in stats.starts.iter().filter(|s| !s.obstructed) {
-        assert!(s.qo && s.outcome == Outcome::Goal, "{:?}", s.start);
+    assert!(stats.phase1_steps < stats.total_steps);
+    // Judged as an outside program would (goal within goal_ε, length < 1.15·d, clearance
+    // > 0.2 for every start): at least as many.
+    let loose = stats
+        .starts
+        .iter()
+        .filter(|s| {
+            let p = verify(&agent, &ws, Point::new(s.start[0], s.start[1]));
+            p.outcome == Outcome::Goal
+                && p.length < 1.15 * p.start_distance
+                && p.min_clearance > 0.2
+        })
+        .count();
+    assert!(loose >= qo);
+    // Every unobstructed start is solved; the failures are obstructed starts (the paper's
+    // "obstacle in between ... very close" case).
+    for s in &stats.starts {
+        assert!(s.qo || s.obstructed, "{:?}", s.start);
     }
 }

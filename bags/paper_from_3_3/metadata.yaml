@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 8
   storage_identifier: mcap
   duration:
-    nanoseconds: 1100000000
+    nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 1700000000000000000
-  message_count: 45
+  message_count: 81
   topics_with_message_count:
   - topic_metadata:
       name: /goal_pose
@@ -72,7 +72,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 20
   - topic_metadata:
       name: /obstacles
       type: reflex_nav_msgs/msg/CircleObstacleArray
@@ -94,7 +94,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 20
   - topic_metadata:
       name: /plan
       type: nav_msgs/msg/Path
@@ -138,7 +138,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 20
   - topic_metadata:
       name: /cmd_vel
       type: geometry_msgs/msg/Twist
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 20
   - topic_metadata:
       name: /reflex_nav/learning_events
       type: reflex_nav_msgs/msg/LearningEvent
@@ -192,8 +192,8 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 1700000000000000000
     duration:
-      nanoseconds: 1100000000
-    message_count: 45
+      nanoseconds: 2000000000
+    message_count: 81
   custom_data:
     reflex_nav.base_frame_id: '''base_link'''
     reflex_nav.cmd_vel_stamped: 'false'

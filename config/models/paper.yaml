@@ -1,36 +1,40 @@
 format: reflex-nav-model
 format_version: 1
 version: 4,5
-seed: 12
+seed: 2
 training:
-  command: reflex-nav train --workspace config/workspaces/paper.yaml --version 4,5 --seed 12 --out config/models/paper.yaml
+  command: reflex-nav train --workspace config/workspaces/paper.yaml --version 4,5 --seed 2 --out config/models/paper.yaml
   workspace: paper
   kind: incremental
   incremental:
-    phase1_steps: 35465
-    total_steps: 856731
-    reinitialisations: 36
-    recovery_rounds: 50
+    phase1_steps: 45
+    total_steps: 99104
+    reinitialisations: 11
+    recovery_rounds: 5
     starts:
     - start:
       - 1.0
       - 9.0
       obstructed: false
       phase: 1
-      steps: 35450
+      steps: 45
       qo: true
-      length: 7.113177352386689
-      min_clearance: 1.0
+      learned_qo: true
+      reverted: false
+      length: 7.274002179285104
+      min_clearance: 0.928972361311704
       outcome: goal
     - start:
       - 9.0
       - 1.0
       obstructed: false
       phase: 1
-      steps: 15
+      steps: 0
       qo: true
-      length: 7.2428383695051854
-      min_clearance: 1.0
+      learned_qo: true
+      reverted: false
+      length: 7.235947374328768
+      min_clearance: 0.9715037589015514
       outcome: goal
     - start:
       - 5.0
@@ -39,7 +43,9 @@ training:
       phase: 1
       steps: 0
       qo: true
-      length: 3.1727651479256997
+      learned_qo: true
+      reverted: false
+      length: 3.290015032919386
       min_clearance: 1.0
       outcome: goal
     - start:
@@ -49,7 +55,9 @@ training:
       phase: 1
       steps: 0
       qo: true
-      length: 3.1447008324147667
+      learned_qo: true
+      reverted: false
+      length: 3.2424471533981056
       min_clearance: 1.0
       outcome: goal
     - start:
@@ -59,8 +67,10 @@ training:
       phase: 1
       steps: 0
       qo: true
-      length: 6.1037798856981595
-      min_clearance: 0.8205319577219172
+      learned_qo: true
+      reverted: false
+      length: 6.150032929813434
+      min_clearance: 0.7568879150510581
       outcome: goal
     - start:
       - 2.0
@@ -69,8 +79,10 @@ training:
       phase: 1
       steps: 0
       qo: true
-      length: 6.095362473128308
-      min_clearance: 1.416686637406284
+      learned_qo: true
+      reverted: false
+      length: 6.29995292553949
+      min_clearance: 1.2742304441763501
       outcome: goal
     - start:
       - 9.0
@@ -79,7 +91,9 @@ training:
       phase: 1
       steps: 0
       qo: true
-      length: 1.7762730389023635
+      learned_qo: true
+      reverted: false
+      length: 1.8477621498036698
       min_clearance: 0.5
       outcome: goal
     - start:
@@ -89,7 +103,9 @@ training:
       phase: 1
       steps: 0
       qo: true
-      length: 1.7762730389023618
+      learned_qo: true
+      reverted: false
+      length: 1.847762149803671
       min_clearance: 0.5
       outcome: goal
     - start:
@@ -97,19 +113,23 @@ training:
       - 3.0
       obstructed: true
       phase: 2
-      steps: 5024
+      steps: 14546
       qo: true
-      length: 7.942266257294186
-      min_clearance: 0.6348716962247787
+      learned_qo: true
+      reverted: false
+      length: 7.836808792499843
+      min_clearance: 0.4356948453208207
       outcome: goal
     - start:
       - 1.0
       - 5.0
       obstructed: true
       phase: 2
-      steps: 490509
+      steps: 4509
       qo: false
-      length: 2.8225548177411697
+      learned_qo: false
+      reverted: true
+      length: 2.3244780167431114
       min_clearance: 0.0
       outcome: collision
     - start:
@@ -117,9 +137,11 @@ training:
       - 1.0
       obstructed: true
       phase: 2
-      steps: 236227
+      steps: 20001
       qo: false
-      length: 4.671175967432706
+      learned_qo: false
+      reverted: true
+      length: 4.719487811592444
       min_clearance: 0.0
       outcome: collision
     - start:
@@ -127,33 +149,39 @@ training:
       - 2.0
       obstructed: true
       phase: 2
-      steps: 29506
+      steps: 20002
       qo: true
-      length: 9.857954466611597
-      min_clearance: 0.5540932511292949
+      learned_qo: false
+      reverted: true
+      length: 9.81836633063118
+      min_clearance: 0.20904441721181932
       outcome: goal
     - start:
       - 2.0
       - 1.0
       obstructed: true
       phase: 2
-      steps: 30000
+      steps: 20000
       qo: true
-      length: 10.037888760408277
-      min_clearance: 0.2127536500493803
+      learned_qo: true
+      reverted: true
+      length: 10.095929785553851
+      min_clearance: 0.45397912345937463
       outcome: goal
     - start:
       - 4.5
       - 4.5
       obstructed: true
       phase: 2
-      steps: 30000
+      steps: 20001
       qo: true
-      length: 5.569206758256964
-      min_clearance: 0.21346036018699122
+      learned_qo: false
+      reverted: true
+      length: 5.6904871662121455
+      min_clearance: 0.3174906198774916
       outcome: goal
     qo_starts: 12
-    reverted_starts: 2
+    reverted_starts: 5
     budget_exhausted: false
 constants:
   signals:
@@ -184,6 +212,7 @@ constants:
     critic_init_range: 0.5
     hidden_units: 4
     hidden_init_range: 0.5
+    hidden_inputs: repulsion
   criteria:
     k_acc_length: 1.5
     k_acc_clear: 0.15
@@ -194,7 +223,7 @@ constants:
     max_path_steps: 500
     max_deterministic_paths: 500
     max_stochastic_paths: 100
-    limit_of_iterations: 4
+    limit_of_iterations: 2
     enough_experience: 1
     max_run_steps: 3000000
   incremental:
@@ -202,88 +231,96 @@ constants:
     k_qo_length_unobstructed: 1.05
     k_qo_length_obstructed: 1.15
     enough_experience: 3
+    limit_of_iterations: 2
     max_recovery_rounds: 10
-    max_start_steps: 400000
+    recovery_stops_when_stalled: true
+    recovery_learns_stochastically: true
+    reinit: restore_weights
+    start_budget_includes_recovery: true
+    revert_on: fewer_starts
+    passes: 1
+    max_start_steps: 20000
     max_run_steps: 5000000
 generator:
   direct:
-  - - 2.4380497502618104
-    - 0.1507980941389811
-    - -2.8806741551482844
-    - -1.5452021183720903
-    - -1.015465227838526
-    - 3.1187769464279564
-  - - -0.5438478942898208
-    - 0.033808767060265914
-    - 1.9319710528925131
-    - 1.2585656257181477
-    - 1.0386074912612444
-    - 0.16420527607649596
+  - - 1.0082293942880558
+    - 0.0
+    - 0.0
+    - -0.09722238165241433
+    - 0.6498729389834478
+    - 1.923764339193622
+  - - 0.14358971948027105
+    - 0.0
+    - 0.0
+    - 0.2598339115827669
+    - 0.3868820405885605
+    - 0.37435426408956607
   hidden:
     principle: EH
+    inputs: repulsion
     input:
-    - - 0.016342092421736364
-      - 1.3934849909776097
-      - -0.5010795700641397
-      - -0.19243648010381859
-      - -1.1018192030812939
-      - -0.8793494329616403
-    - - -0.7387048008640656
-      - -2.9800176905693214
-      - 1.071378160221152
-      - -0.8975282985146567
-      - 3.03218304105217
-      - 2.2726488269261527
-    - - -0.29869449655458163
-      - -0.7840273663691715
-      - -0.12163916096562806
-      - -0.7753763431285702
-      - 0.7275127018169177
-      - 0.6582696871465077
-    - - -0.36595151297326817
-      - -1.4266868848263348
-      - -0.2213742250913354
-      - -0.11007309382181349
-      - 1.2737315647185614
-      - 1.0922551523861954
+    - - 0.0
+      - -1.0397127362668823
+      - 0.5087141074654294
+      - -0.21061807977229535
+      - 3.243775497197167
+      - 0.0
+    - - 0.0
+      - 0.23003695279656575
+      - -0.5197142933459821
+      - -1.465108277635604
+      - -1.4641475001776123
+      - 0.0
+    - - 0.0
+      - 0.20705080917094565
+      - 1.5659092547701712
+      - 0.358880795737684
+      - 5.70228576634547
+      - 0.0
+    - - 0.0
+      - -0.6840266272651211
+      - 1.06853996488586
+      - 0.04101895259130705
+      - 2.770239020661937
+      - 0.0
     output:
-    - - 0.07429662793974506
-      - -1.3388629993501477
-      - -0.8880518747872623
-      - 0.03402012227683359
-    - - -0.12334957890409586
-      - 0.38928480337870336
-      - 0.5794439975193619
-      - 0.3564201293056008
+    - - -1.467992292883875
+      - 0.9269110798822987
+      - -1.9462759778715124
+      - -1.008899846152814
+    - - -0.18531053524260127
+      - -0.08291980027408218
+      - -0.3548685856815472
+      - 0.24478688261130416
 critic:
   hidden:
-  - - 9.119902416090737
-    - 3.997544756038823
-    - 4.917021647351814
-    - 2.727315501084462
-    - 6.882119790606981
-    - -6.785768376717627
-  - - -4.249924819676518
-    - -3.7077529320600866
-    - -1.7998779784435153
-    - -3.113863569380176
-    - -3.850664599316497
-    - 2.4878189649348763
-  - - -2.1092962938241073
-    - -1.6572952769002114
-    - 0.4393791116963057
-    - -1.2045924225404558
-    - -1.134857512798043
-    - 0.01535435122176059
-  - - -9.6951868903169
-    - -6.5287664699167545
-    - -1.6906634520368151
-    - -2.0602640332037043
-    - 2.441660752294273
-    - 8.862177548192088
+  - - 2.4480553862320558
+    - 0.7496149349082393
+    - -2.246323826155665
+    - 0.22886228655599733
+    - -6.054620561265066
+    - 0.9840713939710427
+  - - -0.3451906041873997
+    - -0.4444229223786948
+    - -0.9550063079943677
+    - -0.2416366484388398
+    - -0.5819979300032636
+    - -0.919994964378893
+  - - -7.35143909059838
+    - -0.29850591823131056
+    - -1.1493160079082907
+    - -0.23819833641725652
+    - 4.700865452857938
+    - -1.4435745385622532
+  - - -0.056715969024304105
+    - 0.09308732874888083
+    - -0.14634672963062656
+    - 0.0409220068067411
+    - -0.5900298295706942
+    - -1.421977530552533
   output:
-  - -7.381761954294932
-  - 4.698619751539889
-  - 2.237576105582242
-  - 8.909110869255233
-  - -3.7865322407518476
+  - 5.429097925561064
+  - -0.30102802271778195
+  - 5.555244360452942
+  - -0.46470396633309924
+  - -2.1527612297132457

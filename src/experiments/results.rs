@@ -177,10 +177,15 @@ fn differences(json: &Map<String, Value>) -> String {
         let _ = writeln!(
             s,
             "- **Fig. 9's cost**: {:.0} steps, {r:.1}× the paper's 77,315; the final path-finder \
-             gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\"). \
-             The paper gives neither its training starts nor the incremental strategy's budgets \
-             (recovery rounds, restoring on a drop, constants.yaml's `incremental`); ours are \
-             our choices.",
+             gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\", \
+             failing where \"an obstacle lies in between the goal and the current robot \
+             configuration and is very close to the latter\": for us typically (1, 5) and \
+             (5, 1), whose straight line runs through the obstacle at (3, 6) / (6, 3) 1.5 units \
+             ahead). The paper gives neither its training starts nor the incremental \
+             strategy's budgets; ours (constants.yaml's `incremental`, README's \"How the paper \
+             is read\") are our readings: hidden units fed by the repulsion signals only, \
+             recovery that stops when it stalls, a reinitialisation to the start's weights with \
+             a fresh learning state, and one step budget per new start.",
             f(x, &["mean_steps"])
         );
     }
@@ -192,12 +197,11 @@ fn differences(json: &Map<String, Value>) -> String {
         let _ = writeln!(
             s,
             "- **Table 5**: EH {eh:.0} and MF {mf:.0} steps (the paper: 3,487 and 3,307); MF \
-             needed fewer steps than EH in {} of {runs} paired runs ({}), but our \
-             counts are far larger and at the end only {:.0} % (EH) and {:.0} % (MF) of the \
-             pair's starts have a qo-path. We count every step of the hidden-layer phase, \
-             including the recovery of the unobstructed starts, within constants.yaml's \
-             `incremental` budgets; the paper's pair of starts and budgets are not given (ours \
-             are in config/experiments.yaml).",
+             needed fewer steps than EH in {} of {runs} paired runs ({}); at the end \
+             {:.0} % (EH) and {:.0} % (MF) of the pair's starts have a qo-path. We count every \
+             step of the hidden-layer phase, including the recovery of the unobstructed starts, \
+             within constants.yaml's `incremental` budgets; the paper's pair of starts and \
+             budgets are not given (ours are in config/experiments.yaml).",
             f(x, &["mf_wins"]),
             if 2.0 * f(x, &["mf_wins"]) > runs {
                 "the paper's order"
