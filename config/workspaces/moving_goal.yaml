@@ -1,9 +1,12 @@
 # The paper's workspace with a moving goal (Fig. 14B): the goal drifts west along y = 8
-# while the robot travels. Velocities are in units per step (one step period).
+# while the robot travels. Velocities are in units per step (one step period). The goal
+# moves less than goal_epsilon (0.05) per step, as in config/experiments.yaml's Fig. 14B:
+# the robot's steps shrink near the goal (eq. 4), so a faster goal can outrun its last steps
+# (the §5.2 model of issue 9 does not catch one moving 0.1 per step from (9, 1)).
 name: moving_goal
 room: [0.0, 0.0, 10.0, 10.0]
 goal: [8.0, 8.0]
-goal_velocity: [-0.1, 0.0]
+goal_velocity: [-0.04, 0.0]
 obstacles:
   - {center: [3.0, 6.0], radius: 0.75}
   - {center: [6.0, 6.0], radius: 0.75}
