@@ -151,17 +151,20 @@ fn differences(json: &Map<String, Value>) -> String {
         );
     }
     if let Some(x) = json.get("fig6") {
-        let r = f(x, &["mean_steps"]) / 515.0;
         let _ = writeln!(
             s,
-            "- **Fig. 6's cost**: ours {:.0} steps on average (median {:.0}), {r:.1}× the paper's \
-             515 (the median is {:.1}×). The paper does not list its training starts (SPEC §2): \
-             ours are {} unobstructed starts spread over the room, each of which must give a path \
-             within 1.05 of the straight line; a few runs need many reinitialisations and \
-             dominate the mean.",
-            f(x, &["mean_steps"]),
+            "- **Fig. 6's cost**: the paper reports one run (515 steps); ours over {:.0} runs: \
+             median {:.0} ({:.1}× the paper's), quartiles {:.0} – {:.0}, {:.0} % of the runs within \
+             2× of 515, mean {:.0} (a few runs need many reinitialisations and dominate it). The \
+             paper does not list its training starts (SPEC §2): ours are {} unobstructed starts \
+             spread over the room, each of which must give a path within 1.05 of the straight line.",
+            f(x, &["runs"]),
             f(x, &["median_steps"]),
             f(x, &["median_steps"]) / 515.0,
+            x["quartile_steps"][0].as_f64().unwrap_or(f64::NAN),
+            x["quartile_steps"][1].as_f64().unwrap_or(f64::NAN),
+            100.0 * f(x, &["within_2x_share"]),
+            f(x, &["mean_steps"]),
             f(x, &["unobstructed_starts"])
         );
     }
@@ -174,10 +177,15 @@ fn differences(json: &Map<String, Value>) -> String {
         let _ = writeln!(
             s,
             "- **Fig. 9's cost**: {:.0} steps, {r:.1}× the paper's 77,315; the final path-finder \
-             gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\"). \
-             The paper gives neither its training starts nor the incremental strategy's budgets \
-             (recovery rounds, restoring on a drop, constants.yaml's `incremental`); ours are \
-             our choices.",
+             gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\", \
+             failing where \"an obstacle lies in between the goal and the current robot \
+             configuration and is very close to the latter\": for us typically (1, 5) and \
+             (5, 1), whose straight line runs through the obstacle at (3, 6) / (6, 3) 1.5 units \
+             ahead). The paper gives neither its training starts nor the incremental \
+             strategy's budgets; ours (constants.yaml's `incremental`, README's \"How the paper \
+             is read\") are our readings: hidden units fed by the repulsion signals only, \
+             recovery that stops when it stalls, a reinitialisation to the start's weights with \
+             a fresh learning state, and one step budget per new start.",
             f(x, &["mean_steps"])
         );
     }
@@ -189,12 +197,11 @@ fn differences(json: &Map<String, Value>) -> String {
         let _ = writeln!(
             s,
             "- **Table 5**: EH {eh:.0} and MF {mf:.0} steps (the paper: 3,487 and 3,307); MF \
-             needed fewer steps than EH in {} of {runs} paired runs ({}), but our \
-             counts are far larger and at the end only {:.0} % (EH) and {:.0} % (MF) of the \
-             pair's starts have a qo-path. We count every step of the hidden-layer phase, \
-             including the recovery of the unobstructed starts, within constants.yaml's \
-             `incremental` budgets; the paper's pair of starts and budgets are not given (ours \
-             are in config/experiments.yaml).",
+             needed fewer steps than EH in {} of {runs} paired runs ({}); at the end \
+             {:.0} % (EH) and {:.0} % (MF) of the pair's starts have a qo-path. We count every \
+             step of the hidden-layer phase, including the recovery of the unobstructed starts, \
+             within constants.yaml's `incremental` budgets; the paper's pair of starts and \
+             budgets are not given (ours are in config/experiments.yaml).",
             f(x, &["mf_wins"]),
             if 2.0 * f(x, &["mf_wins"]) > runs {
                 "the paper's order"
