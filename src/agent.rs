@@ -11,6 +11,7 @@ use crate::output::displacement;
 use crate::reinforcement::StepOutcome;
 use crate::rng::Rng;
 use crate::version::{Baseline, Version};
+use std::cell::RefCell;
 
 /// The learning state that is not weights: reset when the networks are reinitialised.
 #[derive(Clone, Debug, PartialEq)]
@@ -104,6 +105,7 @@ impl Agent {
     }
 
     /// A decision for the robot at `robot` heading for `goal` among `obstacles`.
+    #[inline]
     pub fn act(
         &self,
         robot: Point,
@@ -117,6 +119,7 @@ impl Agent {
     }
 
     /// A decision from already computed signals (the noise experiment perturbs them).
+    #[inline]
     pub fn act_on(
         &self,
         signals: Signals,
@@ -146,13 +149,23 @@ impl Agent {
     }
 
     /// The deterministic step generator's decision (no randomness is drawn).
+    #[inline]
     pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
-        // Deterministic units never touch the generator; any seed will do.
-        let mut unused = crate::rng::seeded(0);
-        self.act(robot, goal, obstacles, Units::Deterministic, &mut unused)
+        // Deterministic units never touch the generator; any will do, so one per thread is
+        // kept rather than seeding a new one for every decision.
+        UNUSED_RNG.with(|r| {
+            self.act(
+                robot,
+                goal,
+                obstacles,
+                Units::Deterministic,
+                &mut r.borrow_mut(),
+            )
+        })
     }
 
     /// A stochastic decision, exploring around the deterministic one (eq. 9).
+    #[inline]
     pub fn explore(
         &self,
         robot: Point,
@@ -198,7 +211,7 @@ impl Agent {
         let mut own = None;
         let acc = match delayed {
             Some(acc) => acc,
-            None => own.insert(self.generator.zeroed_like()),
+            None => own.insert(zeroed_scratch(&self.generator)),
         };
         self.generator.accumulate_changes(
             &decision.activity,
@@ -213,6 +226,7 @@ impl Agent {
         );
         if let Some(delta) = own {
             self.generator.add(&delta);
+            SCRATCH.with(|c| *c.borrow_mut() = Some(delta));
         }
         self.state.h_hat = l.xi * h.abs() + (1.0 - l.xi) * self.state.h_hat;
         self.state.bt = l.lambda * z + (1.0 - l.lambda) * self.state.bt;
@@ -231,6 +245,25 @@ impl Agent {
     /// Marks the start of a new path (the short-term baseline has no previous step).
     pub fn begin_path(&mut self) {
         self.state.prev_z = 0.0;
+    }
+}
+
+thread_local! {
+    /// The generator [`Agent::decide`] hands to deterministic units, which draw nothing.
+    static UNUSED_RNG: RefCell<Rng> = RefCell::new(crate::rng::seeded(0));
+    /// Immediate learning's accumulator of changes, reused from step to step so that the
+    /// hidden layer's learning step allocates nothing.
+    static SCRATCH: RefCell<Option<StepGenerator>> = const { RefCell::new(None) };
+}
+
+/// `generator.zeroed_like()`, from this thread's reused accumulator when it has the shape.
+fn zeroed_scratch(generator: &StepGenerator) -> StepGenerator {
+    match SCRATCH.with(|c| c.borrow_mut().take()) {
+        Some(mut s) if s.same_shape(generator) => {
+            s.set_zero();
+            s
+        }
+        _ => generator.zeroed_like(),
     }
 }
 

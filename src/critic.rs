@@ -76,6 +76,7 @@ impl Critic {
     }
 
     /// The hidden units' outputs and ẑ(X) for the inputs `x` (bias input last).
+    #[inline]
     pub fn evaluate(&self, x: &[f64; INPUTS]) -> CriticActivity {
         let mut hidden = [0.0; crate::config::MAX_UNITS];
         self.hidden_activity(x, &mut hidden);
@@ -116,19 +117,22 @@ impl Critic {
             hidden: vec![[0.0; INPUTS]; n],
             output: vec![0.0; n + 1],
         });
-        for j in 0..n {
-            let delta_h = delta_out * self.output[j] * s[j] * (1.0 - s[j]);
-            for k in 0..INPUTS {
-                let dv = epsilon * delta_h * x[k] + eta * m.hidden[j][k];
-                m.hidden[j][k] = dv;
-                self.hidden[j][k] += dv;
+        // Zipped rows instead of indices: the same arithmetic in the same order, without
+        // bounds checks. The hidden rows read the output weights before they change.
+        let rows = self.hidden.iter_mut().zip(m.hidden.iter_mut());
+        for (((v, mv), w), sj) in rows.zip(&self.output[..n]).zip(&s[..n]) {
+            let delta_h = delta_out * w * sj * (1.0 - sj);
+            for ((vk, mk), xk) in v.iter_mut().zip(mv.iter_mut()).zip(x) {
+                let dv = epsilon * delta_h * xk + eta * *mk;
+                *mk = dv;
+                *vk += dv;
             }
         }
-        for j in 0..=n {
-            let input = if j < n { s[j] } else { 1.0 };
-            let dv = epsilon * delta_out * input + eta * m.output[j];
-            m.output[j] = dv;
-            self.output[j] += dv;
+        let inputs = s[..n].iter().chain(std::iter::once(&1.0));
+        for ((w, mw), input) in self.output.iter_mut().zip(m.output.iter_mut()).zip(inputs) {
+            let dv = epsilon * delta_out * input + eta * *mw;
+            *mw = dv;
+            *w += dv;
         }
         z_hat
     }

@@ -95,53 +95,93 @@ pub fn obstacle_factors(
     obstacle: &Circle,
     k: &SignalConstants,
 ) -> ObstacleFactors {
-    let o = obstacle.center;
-    let radius = obstacle.radius;
-    let spv = goal - robot;
-    let len2 = spv.norm_squared();
-    // eq. 30: the SPV point nearest to the centre (p_c = 0 when the robot is at the goal).
-    let pc = if len2 > 0.0 {
-        box1(-((o.x - robot.x) * (robot.x - goal.x) + (o.y - robot.y) * (robot.y - goal.y)) / len2)
-    } else {
-        0.0
-    };
-    // eq. 28
-    let c = robot * (1.0 - pc) + goal * pc;
-    let d_oc = (o - c).norm();
-    let d_ac = (robot - c).norm();
-    // eq. 35 (box₂)
-    let ra = if d_oc < radius {
-        0.0
-    } else {
-        limit(d_oc - radius, k)
-    };
-    // eq. 36 (box₃): when the SPV enters the disc the conflict point is where it enters.
-    let rb = if d_oc > radius {
-        limit(d_ac, k)
-    } else {
-        limit(d_ac - (radius * radius - d_oc * d_oc).sqrt(), k)
-    };
-    // eq. 37 (box₄)
-    let rc = if d_oc > radius { 0.0 } else { radius - d_oc };
-    ObstacleFactors {
-        ra,
-        rb,
-        rc,
-        quadrant: quadrant(spv, o - robot),
-        inside: obstacle.contains(robot),
+    Frame::new(robot, goal).factors(obstacle, k)
+}
+
+/// What the factors of every obstacle share: the robot, the goal and the SPV, computed
+/// once per encoding rather than once per obstacle (the same values either way).
+#[derive(Clone, Copy)]
+struct Frame {
+    robot: Point,
+    goal: Point,
+    /// goal − robot.
+    spv: Point,
+    /// robot − goal, as eq. 30 is written.
+    back: Point,
+    len2: f64,
+}
+
+impl Frame {
+    fn new(robot: Point, goal: Point) -> Frame {
+        let spv = goal - robot;
+        Frame {
+            robot,
+            goal,
+            spv,
+            back: Point::new(robot.x - goal.x, robot.y - goal.y),
+            len2: spv.norm_squared(),
+        }
+    }
+
+    /// eqs. 28–38 for one obstacle.
+    fn factors(&self, obstacle: &Circle, k: &SignalConstants) -> ObstacleFactors {
+        let (robot, goal, len2) = (self.robot, self.goal, self.len2);
+        let o = obstacle.center;
+        let radius = obstacle.radius;
+        // eq. 30: the SPV point nearest to the centre (p_c = 0 when the robot is at the goal).
+        let pc = if len2 > 0.0 {
+            box1(-((o.x - robot.x) * self.back.x + (o.y - robot.y) * self.back.y) / len2)
+        } else {
+            0.0
+        };
+        // eq. 28
+        let c = robot * (1.0 - pc) + goal * pc;
+        let d_oc = (o - c).norm();
+        let d_ac = (robot - c).norm();
+        // eq. 35 (box₂)
+        let ra = if d_oc < radius {
+            0.0
+        } else {
+            limit(d_oc - radius, k)
+        };
+        // eq. 36 (box₃): when the SPV enters the disc the conflict point is where it enters.
+        let rb = if d_oc > radius {
+            limit(d_ac, k)
+        } else {
+            limit(d_ac - (radius * radius - d_oc * d_oc).sqrt(), k)
+        };
+        // eq. 37 (box₄)
+        let rc = if d_oc > radius { 0.0 } else { radius - d_oc };
+        ObstacleFactors {
+            ra,
+            rb,
+            rc,
+            quadrant: quadrant(self.spv, o - robot),
+            inside: obstacle.contains(robot),
+        }
     }
 }
 
 /// eq. 39 with D2: ir = exp(−(k_ra·r_a + k_rb·r_b)) + 1/(1 + exp(−k_rc·r_c)) − 1/2.
 pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
-    // With no penetration the logistic term is exactly ½ (1/(1 + e⁰)); skip its exp.
-    let penetration = if rc == 0.0 {
-        0.5
-    } else {
-        1.0 / (1.0 + (-k.k_rc * rc).exp())
-    };
-    (-(k.k_ra * ra + k.k_rb * rb)).exp() + penetration - 0.5
+    let distance = k.k_ra * ra + k.k_rb * rb;
+    if rc == 0.0 {
+        // With no penetration the logistic term is exactly ½ (1/(1 + e⁰)); skip its exp.
+        // And far obstacles (e.g. r_a beyond the perception range, magnified by k_pa) give
+        // exactly 0: for distance ≥ 40, e^{−distance} ≤ 4.3e−18 (also as computed, exp being
+        // accurate to 1 ulp) is below half an ulp of ½ (2⁻⁵⁴ ≈ 5.6e−17), so e^{−distance} + ½
+        // rounds to ½ and the result is ½ − ½ = +0, whatever exp returns; skip that exp too.
+        if distance >= FAR {
+            return 0.0;
+        }
+        return (-distance).exp() + 0.5 - 0.5;
+    }
+    let penetration = 1.0 / (1.0 + (-k.k_rc * rc).exp());
+    (-distance).exp() + penetration - 0.5
 }
+
+/// See [`intensity`]: beyond this, e^{−distance} vanishes next to ½ in f64.
+const FAR: f64 = 40.0;
 
 /// eq. 40 with D3: rⁱ = 2/(1 + exp(−k_rep·x)) − 1 (0 for an empty quadrant).
 pub fn squash(x: f64, k: &SignalConstants) -> f64 {
@@ -152,12 +192,12 @@ pub fn squash(x: f64, k: &SignalConstants) -> f64 {
 }
 
 /// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`.
+#[inline]
 pub fn encode(robot: Point, goal: Point, obstacles: &[Circle], k: &SignalConstants) -> Signals {
+    let frame = Frame::new(robot, goal);
     encode_factors(
         attraction((goal - robot).norm(), k),
-        obstacles
-            .iter()
-            .map(|o| obstacle_factors(robot, goal, o, k)),
+        obstacles.iter().map(|o| frame.factors(o, k)),
         k,
     )
 }

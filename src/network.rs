@@ -153,23 +153,46 @@ impl StepGenerator {
 
     /// Adds `delta` (same shape) to the weights.
     pub fn add(&mut self, delta: &StepGenerator) {
-        for (w, d) in self
-            .direct
-            .iter_mut()
-            .flatten()
-            .zip(delta.direct.iter().flatten())
-        {
-            *w += d;
+        // Row by row over fixed-size arrays (no `flatten`): the compiler unrolls these loops
+        // and drops the bounds checks; every weight gets the same single addition.
+        for (row, drow) in self.direct.iter_mut().zip(&delta.direct) {
+            add_row(row, drow);
         }
         if let (Some(h), Some(dh)) = (self.hidden.as_mut(), delta.hidden.as_ref()) {
-            for (w, d) in h.input.iter_mut().flatten().zip(dh.input.iter().flatten()) {
-                *w += d;
+            for (row, drow) in h.input.iter_mut().zip(&dh.input) {
+                add_row(row, drow);
             }
-            for i in 0..OUTPUTS {
-                for (w, d) in h.output[i].iter_mut().zip(&dh.output[i]) {
+            for (row, drow) in h.output.iter_mut().zip(&dh.output) {
+                for (w, d) in row.iter_mut().zip(drow) {
                     *w += d;
                 }
             }
+        }
+    }
+
+    /// Sets every weight to zero, keeping the shape (reuses an accumulator of changes
+    /// without allocating).
+    pub(crate) fn set_zero(&mut self) {
+        self.direct = [[0.0; INPUTS]; OUTPUTS];
+        if let Some(h) = self.hidden.as_mut() {
+            h.input.iter_mut().for_each(|r| *r = [0.0; INPUTS]);
+            h.output.iter_mut().for_each(|r| r.fill(0.0));
+        }
+    }
+
+    /// True when `other` has this one's shape (hidden units and principle).
+    pub(crate) fn same_shape(&self, other: &StepGenerator) -> bool {
+        match (&self.hidden, &other.hidden) {
+            (None, None) => true,
+            (Some(a), Some(b)) => {
+                a.principle == b.principle
+                    && a.input.len() == b.input.len()
+                    && a.output
+                        .iter()
+                        .zip(&b.output)
+                        .all(|(x, y)| x.len() == y.len())
+            }
+            _ => false,
         }
     }
 
@@ -192,6 +215,7 @@ impl StepGenerator {
 
     /// eqs. 7–10: one forward pass. Stochastic units draw a = N(μ, σ) from `rng`; EH hidden
     /// units are stochastic too, MF hidden units are deterministic logistic units.
+    #[inline]
     pub fn forward(
         &self,
         x: [f64; INPUTS],
@@ -380,6 +404,12 @@ fn update_trace(
         for k in 0..INPUTS {
             t[i][k] = gamma * x[k] * s[i] + (1.0 - gamma) * t[i][k];
         }
+    }
+}
+
+fn add_row(w: &mut [f64; INPUTS], d: &[f64; INPUTS]) {
+    for (w, d) in w.iter_mut().zip(d) {
+        *w += d;
     }
 }
 
