@@ -190,7 +190,7 @@ impl Agent {
         delayed: Option<&mut StepGenerator>,
     ) -> f64 {
         let z = outcome.z;
-        let l = self.constants.learning;
+        let l = &self.constants.learning;
         let b = match self.version.baseline {
             Baseline::Null => 0.0,
             Baseline::ShortTerm => self.state.prev_z,
@@ -206,27 +206,33 @@ impl Agent {
         };
         let h = z - b;
         let rule = self.version.eligibility;
-        // Immediate learning adds this step's changes at once; delayed learning adds them to
-        // the path's sum.
-        let mut own = None;
-        let acc = match delayed {
-            Some(acc) => acc,
-            None => own.insert(zeroed_scratch(&self.generator)),
+        // Immediate learning adds this step's changes at once (summed in this thread's reused
+        // accumulator, which is zeroed first); delayed learning adds them to the path's sum.
+        let changes = |g: &StepGenerator, traces: &mut Traces, acc: &mut StepGenerator| {
+            g.accumulate_changes(
+                &decision.activity,
+                h,
+                rule,
+                l.alpha,
+                l.alpha_hidden,
+                l.beta,
+                traces,
+                l.gamma,
+                acc,
+            )
         };
-        self.generator.accumulate_changes(
-            &decision.activity,
-            h,
-            rule,
-            l.alpha,
-            l.alpha_hidden,
-            l.beta,
-            &mut self.state.traces,
-            l.gamma,
-            acc,
-        );
-        if let Some(delta) = own {
-            self.generator.add(&delta);
-            SCRATCH.with(|c| *c.borrow_mut() = Some(delta));
+        match delayed {
+            Some(acc) => changes(&self.generator, &mut self.state.traces, acc),
+            None => SCRATCH.with(|c| {
+                let mut slot = c.borrow_mut();
+                if !slot.as_ref().is_some_and(|s| s.same_shape(&self.generator)) {
+                    *slot = None;
+                }
+                let acc = slot.get_or_insert_with(|| self.generator.zeroed_like());
+                acc.set_zero();
+                changes(&self.generator, &mut self.state.traces, acc);
+                self.generator.add(acc);
+            }),
         }
         self.state.h_hat = l.xi * h.abs() + (1.0 - l.xi) * self.state.h_hat;
         self.state.bt = l.lambda * z + (1.0 - l.lambda) * self.state.bt;
@@ -254,17 +260,6 @@ thread_local! {
     /// Immediate learning's accumulator of changes, reused from step to step so that the
     /// hidden layer's learning step allocates nothing.
     static SCRATCH: RefCell<Option<StepGenerator>> = const { RefCell::new(None) };
-}
-
-/// `generator.zeroed_like()`, from this thread's reused accumulator when it has the shape.
-fn zeroed_scratch(generator: &StepGenerator) -> StepGenerator {
-    match SCRATCH.with(|c| c.borrow_mut().take()) {
-        Some(mut s) if s.same_shape(generator) => {
-            s.set_zero();
-            s
-        }
-        _ => generator.zeroed_like(),
-    }
 }
 
 /// The networks' inputs: X(t) and the constant 1 of the thresholds.

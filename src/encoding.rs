@@ -124,6 +124,7 @@ impl Frame {
     }
 
     /// eqs. 28–38 for one obstacle.
+    #[inline]
     fn factors(&self, obstacle: &Circle, k: &SignalConstants) -> ObstacleFactors {
         let (robot, goal, len2) = (self.robot, self.goal, self.len2);
         let o = obstacle.center;
