@@ -5,11 +5,14 @@
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use reflex_nav::experiments::shard::{self, Jobs, PARTIAL_FORMAT, Partial, Shard};
 use reflex_nav::experiments::{self as ex, Params, Report, Settings};
 use reflex_nav::model::{Model, write_atomically};
 use reflex_nav::workspace::Workspace;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// The experiments, as named in SPEC.md §5 (plus `limits`, `evaluate` and `all`).
@@ -41,7 +44,19 @@ pub enum Name {
     Evaluate,
     /// Every experiment, and the RESULTS.md report.
     All,
+    /// Combine the partial results of `--shard K/N` runs (in the DIRs given after it) into
+    /// exactly the unsharded run's output (docs/scale-out.md).
+    Merge,
 }
+
+/// The experiments whose runs can be sharded.
+const SHARDABLE: [Name; 5] = [
+    Name::Table3,
+    Name::Table4,
+    Name::Variance,
+    Name::Limits,
+    Name::Noise,
+];
 
 #[derive(Args, Debug)]
 pub struct ExperimentArgs {
@@ -84,6 +99,81 @@ pub struct ExperimentArgs {
     /// `all`: where to write the report (default: RESULTS.md beside --out's directory).
     #[arg(long)]
     report: Option<PathBuf>,
+    /// Compute only shard K of N (0 <= K < N) of the runs (job j of each batch is shard
+    /// j mod N's) and write the partial result NAME.shard-K-of-N.yaml to --out. For table3,
+    /// table4, variance, limits and noise.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<Shard>,
+    /// `merge`: directories (or files) holding the partial results of every shard.
+    #[arg(value_name = "DIR")]
+    partials: Vec<PathBuf>,
+}
+
+/// What an experiment is computed from: what a shard records and a merge re-runs with.
+#[derive(Clone, Debug, PartialEq)]
+struct RunArgs {
+    name: Name,
+    runs: usize,
+    seed: u64,
+    workspace: Option<PathBuf>,
+    constants: Option<PathBuf>,
+    settings: Option<PathBuf>,
+    model: Option<PathBuf>,
+    train: bool,
+}
+
+impl RunArgs {
+    fn of(a: &ExperimentArgs) -> RunArgs {
+        RunArgs {
+            name: a.name,
+            runs: a.runs.unwrap_or(default_runs(a.name)),
+            seed: a.seed,
+            workspace: a.workspace.clone(),
+            constants: a.constants.clone(),
+            settings: a.settings.clone(),
+            model: a.model.clone(),
+            train: a.train,
+        }
+    }
+
+    fn to_map(&self) -> BTreeMap<String, String> {
+        let path = |p: &Option<PathBuf>| {
+            p.as_ref()
+                .map_or(String::new(), |p| p.display().to_string())
+        };
+        BTreeMap::from([
+            ("name".to_string(), name_str(self.name)),
+            ("runs".to_string(), self.runs.to_string()),
+            ("seed".to_string(), self.seed.to_string()),
+            ("workspace".to_string(), path(&self.workspace)),
+            ("constants".to_string(), path(&self.constants)),
+            ("settings".to_string(), path(&self.settings)),
+            ("model".to_string(), path(&self.model)),
+            ("train".to_string(), self.train.to_string()),
+        ])
+    }
+
+    fn from_map(m: &BTreeMap<String, String>) -> Result<RunArgs> {
+        let get = |k: &str| {
+            m.get(k)
+                .with_context(|| format!("partial result lacks argument `{k}`"))
+        };
+        let path = |k: &str| -> Result<Option<PathBuf>> {
+            Ok(Some(get(k)?).filter(|s| !s.is_empty()).map(PathBuf::from))
+        };
+        let name = Name::from_str(get("name")?, false)
+            .map_err(|e| anyhow::anyhow!("partial result: experiment: {e}"))?;
+        Ok(RunArgs {
+            name,
+            runs: get("runs")?.parse().context("partial result: runs")?,
+            seed: get("seed")?.parse().context("partial result: seed")?,
+            workspace: path("workspace")?,
+            constants: path("constants")?,
+            settings: path("settings")?,
+            model: path("model")?,
+            train: get("train")?.parse().context("partial result: train")?,
+        })
+    }
 }
 
 const ORDER: [Name; 12] = [
@@ -118,7 +208,7 @@ fn default_runs(n: Name) -> usize {
         Name::Generalization => 20,
         Name::Dynamic => 50,
         Name::Evaluate => 200,
-        Name::All => 0,
+        Name::All | Name::Merge => 0,
     }
 }
 
@@ -227,7 +317,7 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
             let m = ctx.model()?;
             vec![with_bar(runs64, &|t| ex::evaluate::run(&p, m, t))]
         }
-        Name::All => bail!("`all` is not a single experiment"),
+        Name::All | Name::Merge => bail!("`{label}` is not a single experiment"),
     })
 }
 
@@ -283,6 +373,160 @@ fn relative_dir(dir: &Path, file: &Path) -> String {
     }
 }
 
+/// Loads what `r` names and sets up the experiment's context, its jobs computed as `jobs`.
+fn context(r: &RunArgs, jobs: Jobs) -> Result<Ctx> {
+    let constants = super::load_constants(r.constants.as_deref())?;
+    let workspace = match &r.workspace {
+        Some(p) => Workspace::load(p).context("loading workspace")?,
+        None => Workspace::paper(),
+    };
+    let settings = match &r.settings {
+        Some(p) => Settings::load(p).context("loading experiment settings")?,
+        None => Settings::default_file(),
+    };
+    let model = match &r.model {
+        Some(p) => Model::load(p).map_err(|e| e.to_string()),
+        None => shipped_model(),
+    };
+    Ok(Ctx {
+        params: Params {
+            runs: 0,
+            seed: r.seed,
+            constants,
+            workspace,
+            settings,
+            jobs: Arc::new(jobs),
+        },
+        model,
+        train: r.train,
+    })
+}
+
+/// A fingerprint of everything loaded: shards and their merge must agree on it.
+fn inputs_fingerprint(ctx: &Ctx) -> String {
+    let p = &ctx.params;
+    shard::fingerprint(&format!(
+        "{:?}\n{:?}\n{:?}\n{:?}",
+        p.constants, p.workspace, p.settings, ctx.model
+    ))
+}
+
+/// Prints (and with --out writes) one experiment's reports, as the unsharded run does.
+fn emit(reports: &[Report], out: Option<&Path>, json: bool) -> Result<()> {
+    for r in reports {
+        if let Some(dir) = out {
+            write_report(dir, r)?;
+        }
+        if json {
+            print_out(&r.json.to_string())?;
+        } else {
+            let dir = out.map_or(".", |d| d.to_str().unwrap_or("."));
+            print_out(&r.markdown_in(dir))?;
+        }
+    }
+    Ok(())
+}
+
+/// `--shard K/N`: this shard's runs, written as a partial result to `out`.
+fn run_shard(a: &ExperimentArgs, s: Shard) -> Result<ExitCode> {
+    if !SHARDABLE.contains(&a.name) {
+        bail!(
+            "`{}` cannot be sharded (shardable: {})",
+            name_str(a.name),
+            SHARDABLE.map(name_str).join(", ")
+        );
+    }
+    let out = a
+        .out
+        .as_deref()
+        .context("--shard needs --out DIR for the partial result")?;
+    let r = RunArgs::of(a);
+    let ctx = context(&r, Jobs::shard(s))?;
+    let mut cache = Cache {
+        table3: None,
+        principles: None,
+    };
+    run_one(r.name, &ctx, r.runs, &mut cache)?;
+    ctx.params.jobs.check().map_err(anyhow::Error::msg)?;
+    let partial = Partial {
+        format: PARTIAL_FORMAT.into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        experiment: name_str(r.name),
+        shard: s,
+        args: r.to_map(),
+        inputs: inputs_fingerprint(&ctx),
+        results: ctx.params.jobs.results(),
+    };
+    let text = serde_yaml::to_string(&partial).context("writing the partial result")?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let name = Partial::file_name(&partial.experiment, s);
+    write_file(out, &name, &text)?;
+    eprintln!(
+        "shard {}/{}: {} job(s) written to {}",
+        s.index,
+        s.count,
+        partial.results.len(),
+        out.join(&name).display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The partial results in `paths` (directories: every `*.shard-K-of-N.yaml` in them).
+fn read_partials(paths: &[PathBuf]) -> Result<Vec<Partial>> {
+    let mut files = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            let mut here: Vec<PathBuf> = std::fs::read_dir(p)
+                .with_context(|| format!("reading {}", p.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|f| {
+                    f.file_name()
+                        .and_then(|n| n.to_str())
+                        .is_some_and(|n| n.contains(".shard-") && n.ends_with(".yaml"))
+                })
+                .collect();
+            here.sort();
+            files.extend(here);
+        } else {
+            files.push(p.clone());
+        }
+    }
+    files
+        .iter()
+        .map(|f| {
+            let text =
+                std::fs::read_to_string(f).with_context(|| format!("reading {}", f.display()))?;
+            serde_yaml::from_str(&text).with_context(|| format!("parsing {}", f.display()))
+        })
+        .collect()
+}
+
+/// `merge DIR...`: the unsharded run's output from the shards' partial results.
+fn merge(a: &ExperimentArgs) -> Result<ExitCode> {
+    let parts = read_partials(&a.partials)?;
+    let results = shard::combine(&parts).map_err(anyhow::Error::msg)?;
+    let first = &parts[0];
+    if first.version != env!("CARGO_PKG_VERSION") {
+        bail!(
+            "the partial results were made by reflex-nav {}",
+            first.version
+        );
+    }
+    let r = RunArgs::from_map(&first.args)?;
+    let ctx = context(&r, Jobs::replay(results))?;
+    if inputs_fingerprint(&ctx) != first.inputs {
+        bail!("the constants, workspace, settings or model loaded here differ from the shards'");
+    }
+    let mut cache = Cache {
+        table3: None,
+        principles: None,
+    };
+    let reports = run_one(r.name, &ctx, r.runs, &mut cache)?;
+    ctx.params.jobs.check().map_err(anyhow::Error::msg)?;
+    emit(&reports, a.out.as_deref(), a.json)?;
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
     if let Some(n) = a.threads {
         rayon::ThreadPoolBuilder::new()
@@ -290,30 +534,16 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
             .build_global()
             .context("setting up the thread pool")?;
     }
-    let constants = super::load_constants(a.constants.as_deref())?;
-    let workspace = match &a.workspace {
-        Some(p) => Workspace::load(p).context("loading workspace")?,
-        None => Workspace::paper(),
-    };
-    let settings = match &a.settings {
-        Some(p) => Settings::load(p).context("loading experiment settings")?,
-        None => Settings::default_file(),
-    };
-    let model = match &a.model {
-        Some(p) => Model::load(p).map_err(|e| e.to_string()),
-        None => shipped_model(),
-    };
-    let ctx = Ctx {
-        params: Params {
-            runs: 0,
-            seed: a.seed,
-            constants,
-            workspace,
-            settings,
-        },
-        model,
-        train: a.train,
-    };
+    if a.name == Name::Merge {
+        return merge(&a);
+    }
+    if !a.partials.is_empty() {
+        bail!("directories of partial results are for `experiment merge` only");
+    }
+    if let Some(s) = a.shard {
+        return run_shard(&a, s);
+    }
+    let ctx = context(&RunArgs::of(&a), Jobs::all())?;
     let mut cache = Cache {
         table3: None,
         principles: None,
@@ -321,17 +551,7 @@ pub fn main(a: ExperimentArgs) -> Result<ExitCode> {
     if a.name != Name::All {
         let runs = a.runs.unwrap_or(default_runs(a.name));
         let reports = run_one(a.name, &ctx, runs, &mut cache)?;
-        for r in &reports {
-            if let Some(dir) = &a.out {
-                write_report(dir, r)?;
-            }
-            if a.json {
-                print_out(&r.json.to_string())?;
-            } else {
-                let dir = a.out.as_deref().map_or(".", |d| d.to_str().unwrap_or("."));
-                print_out(&r.markdown_in(dir))?;
-            }
-        }
+        emit(&reports, a.out.as_deref(), a.json)?;
         return Ok(ExitCode::SUCCESS);
     }
     // `all`: every experiment, then the report.

@@ -14,6 +14,7 @@ pub mod noise;
 pub mod principles;
 pub mod results;
 pub mod settings;
+pub mod shard;
 pub mod stats;
 pub mod table3;
 
@@ -22,6 +23,7 @@ use crate::rng::{Rng, derive_seed, seeded};
 use crate::workspace::Workspace;
 use rayon::prelude::*;
 pub use settings::Settings;
+use std::sync::Arc;
 
 /// A progress callback: called with the number of units of work just finished (from any
 /// thread).
@@ -39,6 +41,8 @@ pub struct Params {
     pub constants: Constants,
     pub workspace: Workspace,
     pub settings: Settings,
+    /// Which jobs are computed here (all, one shard's, or none: replayed from partials).
+    pub jobs: Arc<shard::Jobs>,
 }
 
 impl Params {
@@ -50,6 +54,7 @@ impl Params {
             constants: Constants::paper(),
             workspace: Workspace::paper(),
             settings: Settings::default_file(),
+            jobs: Arc::new(shard::Jobs::all()),
         }
     }
 
@@ -104,6 +109,26 @@ pub fn par_runs<T: Send>(
             r
         })
         .collect()
+}
+
+/// [`par_runs`] for results that can be recorded: shardable (`--shard`, [`shard::run_jobs`];
+/// run i is job i of batch `runs{stream}`).
+pub fn par_runs_sharded<T>(
+    p: &Params,
+    stream: u64,
+    n: usize,
+    tick: Ticker<'_>,
+    f: impl Fn(usize, &mut Rng) -> T + Sync,
+) -> Vec<T>
+where
+    T: Send + Clone + serde::Serialize + serde::de::DeserializeOwned,
+{
+    shard::run_jobs(&p.jobs, &format!("runs{stream}"), n, &|_| 0.0, &|i| {
+        let mut rng = p.rng(stream, i);
+        let r = f(i, &mut rng);
+        tick(1);
+        r
+    })
 }
 
 /// Formats a number for tables: integers without decimals, others with `digits`.

@@ -5,7 +5,7 @@
 //! [0, 1]. The reinforcement and collisions use the true workspace.
 
 use super::maps::{Rates, outcome_colour, path_legend, path_with, valid_starts};
-use super::{OutFile, Params, Report, Ticker, par_runs};
+use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::agent::Agent;
 use crate::config::SignalConstants;
 use crate::encoding::{Signals, attraction, encode, encode_factors, obstacle_factors};
@@ -122,7 +122,7 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         100.0 * p.settings.noise.amplitude
     ));
     for (vi, (label, panel)) in variants.iter().enumerate() {
-        let runs = par_runs(p, 1000 + vi as u64, p.runs, tick, |_, rng| {
+        let runs = par_runs_sharded(p, 1000 + vi as u64, p.runs, tick, |_, rng| {
             noisy_paths(&agent, p, &starts, *panel, rng)
         });
         let per_run: Vec<Rates> = runs.iter().map(|r| Rates::of(ws, &agent, r)).collect();

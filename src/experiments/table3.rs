@@ -145,17 +145,21 @@ pub fn run_grid(p: &Params, versions: &[Version], c: Constants, tick: Ticker<'_>
         .flat_map(|v| (0..p.runs).map(move |i| (*v, i)))
         .collect();
     let ws = &p.workspace;
-    let results = {
-        use rayon::prelude::*;
-        jobs.par_iter()
-            .map(|(v, i)| {
-                let mut rng = p.rng(stream(*v), *i);
-                let (_, s) = train_single_start(ws, start, *v, c, &mut rng);
-                tick(1);
-                s
-            })
-            .collect::<Vec<_>>()
+    // Longest expected first (the paper's mean steps of the version: a fixed prior, so the
+    // order, like the results, depends on nothing but the jobs), one job at a time per
+    // thread: both cores stay busy to the end. Job j is shard j mod N's (`--shard`).
+    let expected = |j: usize| {
+        let v = jobs[j].0;
+        PAPER_TABLE3[usize::from(v.baseline.number()) - 1][usize::from(v.eligibility.number()) - 1]
     };
+    let batch = format!("grid-limit{}", c.strategy.limit_of_iterations);
+    let results = super::shard::run_jobs(&p.jobs, &batch, jobs.len(), &expected, &|j| {
+        let (v, i) = jobs[j];
+        let mut rng = p.rng(stream(v), i);
+        let (_, s) = train_single_start(ws, start, v, c, &mut rng);
+        tick(1);
+        s
+    });
     let cells = versions
         .iter()
         .enumerate()
