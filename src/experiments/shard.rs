@@ -379,7 +379,7 @@ mod tests {
             union.extend(jobs.results());
         }
         let replay = Jobs::replay(union);
-        let merged = run_jobs(&replay, "b", 7, &|_| 0.0, &|_| (0.0, 0.0));
+        let merged = run_jobs(&replay, "b", 7, &|_| 0.0, &|_| (0.0f64, 0.0f64));
         replay.check().unwrap();
         assert_eq!(
             merged
