@@ -12,6 +12,7 @@ use crate::reinforcement::{StepOutcome, reinforce};
 use crate::rng::Rng;
 use crate::workspace::Workspace;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
 /// How a path ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -141,7 +142,8 @@ fn path_loop(
 ) -> (PathResult, Option<StepGenerator>) {
     let k = agent.constants.signals;
     let dynamic = ws.is_dynamic();
-    let mut obstacles = ws.obstacles.clone();
+    // Moving obstacles move a copy; static ones are read in place (no allocation per path).
+    let mut obstacles: Cow<'_, [Circle]> = Cow::Borrowed(&ws.obstacles);
     let mut goal = ws.goal;
     let mut delayed = match opts.learning {
         Learning::Delayed => Some(agent.generator.zeroed_like()),
@@ -186,7 +188,7 @@ fn path_loop(
         let decision = agent.act_on(signals, robot, target_goal, opts.units, rng);
         let to = decision.target;
         if dynamic {
-            for o in obstacles.iter_mut() {
+            for o in obstacles.to_mut().iter_mut() {
                 o.center += o.velocity;
             }
             goal += ws.goal_velocity;
