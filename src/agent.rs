@@ -149,19 +149,11 @@ impl Agent {
     }
 
     /// The deterministic step generator's decision (no randomness is drawn).
-    #[inline]
     pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
-        // Deterministic units never touch the generator; any will do, so one per thread is
-        // kept rather than seeding a new one for every decision.
-        UNUSED_RNG.with(|r| {
-            self.act(
-                robot,
-                goal,
-                obstacles,
-                Units::Deterministic,
-                &mut r.borrow_mut(),
-            )
-        })
+        // Deterministic units never touch the generator; any will do, and one from a fixed
+        // key skips seed_from_u64's expansion of a seed.
+        let mut unused = <Rng as rand::SeedableRng>::from_seed([0; 32]);
+        self.act(robot, goal, obstacles, Units::Deterministic, &mut unused)
     }
 
     /// A stochastic decision, exploring around the deterministic one (eq. 9).
@@ -255,8 +247,6 @@ impl Agent {
 }
 
 thread_local! {
-    /// The generator [`Agent::decide`] hands to deterministic units, which draw nothing.
-    static UNUSED_RNG: RefCell<Rng> = RefCell::new(crate::rng::seeded(0));
     /// Immediate learning's accumulator of changes, reused from step to step so that the
     /// hidden layer's learning step allocates nothing.
     static SCRATCH: RefCell<Option<StepGenerator>> = const { RefCell::new(None) };
