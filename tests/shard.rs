@@ -120,10 +120,11 @@ fn table3_in_three_shards_merges_to_the_unsharded_output() {
 }
 
 #[test]
-fn noise_in_two_shards_merges_to_the_unsharded_output() {
+fn noise_and_dynamic_in_two_shards_merge_to_the_unsharded_output() {
     let repo = env!("CARGO_MANIFEST_DIR");
     let model = format!("{repo}/config/models/paper.yaml");
     sharded_equals_whole("noise", &["--runs", "3", "--model", &model], 2);
+    sharded_equals_whole("dynamic", &["--runs", "5", "--model", &model], 2);
 }
 
 #[test]

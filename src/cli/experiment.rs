@@ -50,12 +50,13 @@ pub enum Name {
 }
 
 /// The experiments whose runs can be sharded.
-const SHARDABLE: [Name; 5] = [
+const SHARDABLE: [Name; 6] = [
     Name::Table3,
     Name::Table4,
     Name::Variance,
     Name::Limits,
     Name::Noise,
+    Name::Dynamic,
 ];
 
 #[derive(Args, Debug)]
@@ -101,7 +102,7 @@ pub struct ExperimentArgs {
     report: Option<PathBuf>,
     /// Compute only shard K of N (0 <= K < N) of the runs (job j of each batch is shard
     /// j mod N's) and write the partial result NAME.shard-K-of-N.yaml to --out. For table3,
-    /// table4, variance, limits and noise.
+    /// table4, variance, limits, noise and dynamic.
     #[arg(long, value_name = "K/N")]
     shard: Option<Shard>,
     /// `merge`: directories (or files) holding the partial results of every shard.

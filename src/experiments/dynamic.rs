@@ -5,7 +5,7 @@
 //! with random speeds give the rates.
 
 use super::maps::{Rates, grid_points, outcome_colour, path_legend, path_with, valid_starts};
-use super::{OutFile, Params, Report, Ticker, par_runs};
+use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::agent::Agent;
 use crate::geometry::{Circle, Point};
 use crate::model::Model;
@@ -132,18 +132,23 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         } else {
             unit(d.goal_velocity)
         };
-        let random = par_runs(p, 1500 + pi as u64, p.runs, tick, |_, rng| {
+        // The moving workspace of a random speed (rebuilt from the speed, so that a run's
+        // result is only numbers and can be recorded for `--shard`).
+        let world = |speed: f64| {
+            if pi == 0 {
+                moving_obstacles(base, dir * speed)
+            } else {
+                moving_goal(base, g0, dir * speed)
+            }
+        };
+        let random = par_runs_sharded(p, 1500 + pi as u64, p.runs, tick, |_, rng| {
             let range = if pi == 0 {
                 d.random_speed
             } else {
                 d.random_goal_speed
             };
             let speed = rng.random_range(range[0]..range[1]);
-            let w = if pi == 0 {
-                moving_obstacles(base, dir * speed)
-            } else {
-                moving_goal(base, g0, dir * speed)
-            };
+            let w = world(speed);
             let cands = grid_points(
                 &w,
                 0.25,
@@ -157,16 +162,16 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             };
             let mut r = path_with(&agent, &w, s, None);
             r.points.clear();
-            (s, r, w)
+            (speed, s, r)
         });
         let rr: Vec<Rates> = random
             .iter()
-            .map(|(s, r, w)| rates(w, &agent, &[(*s, r.clone())]))
+            .map(|(speed, s, r)| rates(&world(*speed), &agent, &[(*s, r.clone())]))
             .collect();
         let pooled = Rates::pool(&rr);
         let reached = random
             .iter()
-            .filter(|(_, r, _)| r.outcome == Outcome::Goal)
+            .filter(|(_, _, r)| r.outcome == Outcome::Goal)
             .count();
         let _ = writeln!(md, "| {label} | the training starts | {}", fixed.md_cells());
         let _ = writeln!(
