@@ -11,6 +11,7 @@ use crate::output::displacement;
 use crate::reinforcement::StepOutcome;
 use crate::rng::Rng;
 use crate::version::{Baseline, Version};
+use std::cell::RefCell;
 
 /// The learning state that is not weights: reset when the networks are reinitialised.
 #[derive(Clone, Debug, PartialEq)]
@@ -104,6 +105,7 @@ impl Agent {
     }
 
     /// A decision for the robot at `robot` heading for `goal` among `obstacles`.
+    #[inline]
     pub fn act(
         &self,
         robot: Point,
@@ -117,6 +119,7 @@ impl Agent {
     }
 
     /// A decision from already computed signals (the noise experiment perturbs them).
+    #[inline]
     pub fn act_on(
         &self,
         signals: Signals,
@@ -147,12 +150,14 @@ impl Agent {
 
     /// The deterministic step generator's decision (no randomness is drawn).
     pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
-        // Deterministic units never touch the generator; any seed will do.
-        let mut unused = crate::rng::seeded(0);
+        // Deterministic units never touch the generator; any will do, and one from a fixed
+        // key skips seed_from_u64's expansion of a seed.
+        let mut unused = <Rng as rand::SeedableRng>::from_seed([0; 32]);
         self.act(robot, goal, obstacles, Units::Deterministic, &mut unused)
     }
 
     /// A stochastic decision, exploring around the deterministic one (eq. 9).
+    #[inline]
     pub fn explore(
         &self,
         robot: Point,
@@ -177,7 +182,7 @@ impl Agent {
         delayed: Option<&mut StepGenerator>,
     ) -> f64 {
         let z = outcome.z;
-        let l = self.constants.learning;
+        let l = &self.constants.learning;
         let b = match self.version.baseline {
             Baseline::Null => 0.0,
             Baseline::ShortTerm => self.state.prev_z,
@@ -193,26 +198,33 @@ impl Agent {
         };
         let h = z - b;
         let rule = self.version.eligibility;
-        // Immediate learning adds this step's changes at once; delayed learning adds them to
-        // the path's sum.
-        let mut own = None;
-        let acc = match delayed {
-            Some(acc) => acc,
-            None => own.insert(self.generator.zeroed_like()),
+        // Immediate learning adds this step's changes at once (summed in this thread's reused
+        // accumulator, which is zeroed first); delayed learning adds them to the path's sum.
+        let changes = |g: &StepGenerator, traces: &mut Traces, acc: &mut StepGenerator| {
+            g.accumulate_changes(
+                &decision.activity,
+                h,
+                rule,
+                l.alpha,
+                l.alpha_hidden,
+                l.beta,
+                traces,
+                l.gamma,
+                acc,
+            )
         };
-        self.generator.accumulate_changes(
-            &decision.activity,
-            h,
-            rule,
-            l.alpha,
-            l.alpha_hidden,
-            l.beta,
-            &mut self.state.traces,
-            l.gamma,
-            acc,
-        );
-        if let Some(delta) = own {
-            self.generator.add(&delta);
+        match delayed {
+            Some(acc) => changes(&self.generator, &mut self.state.traces, acc),
+            None => SCRATCH.with(|c| {
+                let mut slot = c.borrow_mut();
+                if !slot.as_ref().is_some_and(|s| s.same_shape(&self.generator)) {
+                    *slot = None;
+                }
+                let acc = slot.get_or_insert_with(|| self.generator.zeroed_like());
+                acc.set_zero();
+                changes(&self.generator, &mut self.state.traces, acc);
+                self.generator.add(acc);
+            }),
         }
         self.state.h_hat = l.xi * h.abs() + (1.0 - l.xi) * self.state.h_hat;
         self.state.bt = l.lambda * z + (1.0 - l.lambda) * self.state.bt;
@@ -232,6 +244,12 @@ impl Agent {
     pub fn begin_path(&mut self) {
         self.state.prev_z = 0.0;
     }
+}
+
+thread_local! {
+    /// Immediate learning's accumulator of changes, reused from step to step so that the
+    /// hidden layer's learning step allocates nothing.
+    static SCRATCH: RefCell<Option<StepGenerator>> = const { RefCell::new(None) };
 }
 
 /// The networks' inputs: X(t) and the constant 1 of the thresholds.
