@@ -24,3 +24,16 @@ reflex_nav:
     room: [0.0, 0.0, 10.0, 10.0]           # m; walls for clearance and collisions
     service_mapping: auto                  # read-only; auto | fastrtps | cyclonedds | both
     use_sim_time: false                    # read-only; simulated time is not supported
+    # On a robot (docs/node.md, "TF and laser"): global_frame and robot_base_frame are
+    # Nav2's names for frame_id and base_frame_id (either name sets the same value).
+    pose_source: topic                     # read-only; topic (pose, odom) | tf (frame_id -> base_frame_id)
+    transform_tolerance: 0.5               # s; an older transform stops the robot
+    obstacle_source: topic                 # read-only; topic (obstacles) | scan (LaserScan) | both
+    scan_min_group_points: 5               # scan -> circles, obstacle_detector's defaults:
+    scan_max_group_distance: 0.1           # m
+    scan_distance_proportion: 0.00628      # m per m of range
+    scan_max_split_distance: 0.2           # m
+    scan_max_merge_separation: 0.2         # m
+    scan_max_merge_spread: 0.2             # m
+    scan_max_circle_radius: 0.6            # m
+    scan_radius_enlargement: 0.25          # m

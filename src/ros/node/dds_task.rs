@@ -6,6 +6,7 @@
 use super::bag_log::{LogTopics, NodeLog};
 use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
+use super::tf_scan_task::{TfScanIo, TfScanSubs};
 use crate::ros::wire::dual_service::{
     DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
 };
@@ -654,6 +655,7 @@ pub fn run(
     let names = &setup.names;
     let (ctx, mut node, log) = join(setup.domain_id, names, setup.log_level)?;
     let inputs = Inputs::subscribe(&mut node, names)?;
+    let (tf_scan, tf_scan_subs) = TfScanIo::new(&mut node, names, logic.params())?;
     let mut outputs = Outputs::advertise(&mut node, names, &logic)?;
     let events = ParamEvents::advertise(&ctx, &mut node, names)?;
     let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
@@ -676,6 +678,8 @@ pub fn run(
     ));
     let node_io = NodeIo {
         inputs,
+        tf_scan,
+        tf_scan_subs,
         outputs: &outputs,
         services: &services,
         events: &events,
@@ -690,6 +694,8 @@ pub fn run(
 /// What the event loop reads from and writes to.
 struct NodeIo<'a> {
     inputs: Inputs,
+    tf_scan: TfScanIo,
+    tf_scan_subs: TfScanSubs,
     outputs: &'a Outputs,
     services: &'a Services,
     events: &'a ParamEvents,
@@ -701,6 +707,8 @@ struct NodeIo<'a> {
 async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::Receiver<()>) {
     let NodeIo {
         inputs,
+        mut tf_scan,
+        tf_scan_subs,
         outputs,
         services,
         events,
@@ -713,6 +721,10 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     let pose_s = inputs.pose.async_stream();
     let obstacles_s = inputs.obstacles.async_stream();
     let plan_s = inputs.plan.async_stream();
+    // TF and scan streams when subscribed (`pose_source`, `obstacle_source`), else never.
+    let tf_s = optional(tf_scan_subs.tf.as_ref().map(|s| s.async_stream()));
+    let tf_static_s = optional(tf_scan_subs.tf_static.as_ref().map(|s| s.async_stream()));
+    let scan_s = optional(tf_scan_subs.scan.as_ref().map(|s| s.async_stream()));
     let set_learning_s = services.set_learning.requests();
     let save_model_s = services.save_model.requests();
     let list_s = services.list.requests();
@@ -729,6 +741,9 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         pose_s,
         obstacles_s,
         plan_s,
+        tf_s,
+        tf_static_s,
+        scan_s,
         set_learning_s,
         save_model_s,
         list_s,
@@ -742,18 +757,33 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     loop {
         let mut ticked = false;
         futures::select! {
-            m = goal_s.select_next_some() => if let Some(msg) = take_input(m, "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
+            m = goal_s.select_next_some() => if let Some(msg) = take_input(tf_scan.goal(m, logic, log, now_s()), "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
                 log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y));
             },
-            m = plan_s.select_next_some() => if let Some(msg) = take_input(m, "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
+            m = plan_s.select_next_some() => if let Some(msg) = take_input(tf_scan.plan(m, logic, log, now_s()), "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
                 log.info(&format!("new plan of {} waypoints", msg.poses.len()));
             },
-            m = pose_s.select_next_some() => ticked = take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
-            m = odom_s.select_next_some() => ticked = take_input(m, "odom", NodeLogic::on_odom, logic, outputs, &names.odom, log).is_some(),
+            m = pose_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
+            m = odom_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "odom", NodeLogic::on_odom, logic, outputs, &names.odom, log).is_some(),
             m = obstacles_s.select_next_some() => {
                 take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
             },
-            _ = timer.select_next_some() => ticked = true,
+            m = tf_s.select_next_some() => match m {
+                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, false, logic, log, now_s()),
+                Err(e) => rejected(logic.on_unreadable("/tf", e.to_string(), now_s()), log),
+            },
+            m = tf_static_s.select_next_some() => match m {
+                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, true, logic, log, now_s()),
+                Err(e) => rejected(logic.on_unreadable("/tf_static", e.to_string(), now_s()), log),
+            },
+            m = scan_s.select_next_some() => match m {
+                Ok((msg, _)) => tf_scan.on_scan(msg, logic, log, now_s()),
+                Err(e) => rejected(logic.on_unreadable("scan", e.to_string(), now_s()), log),
+            },
+            _ = timer.select_next_some() => {
+                tf_scan.on_tick(logic, log, now_s());
+                ticked = true;
+            }
             r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
                 let message = logic.set_learning(req.data);
                 log.info(&format!("~/set_learning {}: {message}", req.data));
@@ -788,6 +818,16 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             let base = logic.params().base_frame_id.clone();
             outputs.publish(out, &base, log);
         }
+    }
+}
+
+/// A subscription's stream, or one that never yields when there is no subscription.
+fn optional<'a, T: 'a>(
+    s: Option<impl futures::Stream<Item = T> + 'a>,
+) -> futures::stream::Fuse<futures::stream::LocalBoxStream<'a, T>> {
+    match s {
+        Some(s) => s.boxed_local().fuse(),
+        None => futures::stream::pending().boxed_local().fuse(),
     }
 }
 

@@ -22,6 +22,8 @@ use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+mod sources;
+
 /// Shortest interval between two reports of rejected messages on one topic (s).
 pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
 
@@ -117,6 +119,10 @@ pub struct NodeLogic {
     rejections: BTreeMap<&'static str, RejectCount>,
     learning_steps: u64,
     last_z: f64,
+    /// Why the pose cannot be had from TF (`pose_source: tf`), until it can.
+    tf_hold: Option<String>,
+    /// Metres, `frame_id`: the circles of the last scan (`obstacle_source: scan | both`).
+    scan_obstacles: Option<Received<Vec<Circle>>>,
 }
 
 impl NodeLogic {
@@ -147,6 +153,8 @@ impl NodeLogic {
             rejections: BTreeMap::new(),
             learning_steps: 0,
             last_z: 0.0,
+            tf_hold: None,
+            scan_obstacles: None,
         }
     }
 
@@ -308,6 +316,7 @@ impl NodeLogic {
             self.plan = None;
             self.pose = None;
             self.obstacles = None;
+            self.scan_obstacles = None;
             self.previous = None;
         }
         Ok(())
@@ -404,8 +413,12 @@ impl NodeLogic {
         if let Some(reason) = &self.halted {
             return Err(stop(reason.clone()));
         }
+        if let Some(reason) = &self.tf_hold {
+            self.previous = None;
+            return Err(stop(reason.clone()));
+        }
         let Some(pose) = self.pose.clone() else {
-            return Err(stop("no pose yet on `pose` or `odom`".into()));
+            return Err(stop(self.no_pose_reason()));
         };
         let age = now - pose.at;
         if age > self.params.pose_timeout_s {
@@ -415,9 +428,9 @@ impl NodeLogic {
                 self.params.pose_timeout_s
             )));
         }
-        let obstacles_m: Vec<Circle> = match &self.obstacles {
+        let obstacles_m: Vec<Circle> = match &self.obstacle_input() {
             None if self.params.require_obstacles => {
-                return Err(stop("no obstacle message yet on `obstacles`".into()));
+                return Err(stop(self.no_obstacles_reason()));
             }
             None => Vec::new(),
             Some(o) => {

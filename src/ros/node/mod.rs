@@ -5,3 +5,5 @@ pub mod bag_log;
 pub mod dds_task;
 pub mod logic;
 pub mod params;
+pub mod tf_scan;
+pub mod tf_scan_task;

@@ -7,6 +7,7 @@
 
 use crate::geometry::Room;
 use crate::model::SHIPPED_MODEL;
+use crate::scan_obstacles::ScanParams;
 use crate::version::Version;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -33,6 +34,26 @@ pub enum MappingChoice {
     /// rmw_cyclonedds: a client id and sequence number in front of every body.
     CycloneDds,
     /// Each request answered in the mapping it came in.
+    Both,
+}
+
+/// Where the robot's pose comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PoseSource {
+    /// `pose` (PoseStamped) and `odom` (Odometry) in `frame_id`.
+    Topic,
+    /// TF: `global_frame` → `robot_base_frame` through `/tf` and `/tf_static`.
+    Tf,
+}
+
+/// Where the obstacles come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ObstacleSource {
+    /// `obstacles` (CircleObstacleArray).
+    Topic,
+    /// Circles built from `scan` (LaserScan), see `crate::scan_obstacles`.
+    Scan,
+    /// Both together.
     Both,
 }
 
@@ -63,6 +84,13 @@ pub struct NodeParams {
     pub room: Room,
     pub service_mapping: MappingChoice,
     pub use_sim_time: bool,
+    pub pose_source: PoseSource,
+    /// A transform older than this (s, by its stamp on the node's clock) stops the robot;
+    /// a scan may use the newest transform when stamped at most this much after it.
+    pub transform_tolerance: f64,
+    pub obstacle_source: ObstacleSource,
+    /// The scan → circles detector (`scan_*` parameters).
+    pub scan: ScanParams,
 }
 
 /// One row of the parameter table.
@@ -204,6 +232,84 @@ pub const SPECS: &[ParamSpec] = &[
         constraints: "auto | fastrtps | cyclonedds | both",
     },
     ParamSpec {
+        name: "pose_source",
+        description: "Robot pose from `topic` (pose, odom) or `tf` (global_frame -> robot_base_frame)",
+        read_only: true,
+        constraints: "topic | tf",
+    },
+    ParamSpec {
+        name: "global_frame",
+        description: "Nav2's name for frame_id (the same parameter)",
+        read_only: false,
+        constraints: "non-empty",
+    },
+    ParamSpec {
+        name: "robot_base_frame",
+        description: "Nav2's name for base_frame_id (the same parameter): the robot's frame in TF",
+        read_only: false,
+        constraints: "non-empty",
+    },
+    ParamSpec {
+        name: "transform_tolerance",
+        description: "A transform older than this (s) stops the robot; a scan may use the newest transform up to this much older",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "obstacle_source",
+        description: "Obstacles from `topic` (obstacles), `scan` (LaserScan -> circles) or `both`",
+        read_only: true,
+        constraints: "topic | scan | both",
+    },
+    ParamSpec {
+        name: "scan_min_group_points",
+        description: "Scan detector: groups with fewer points are dropped",
+        read_only: false,
+        constraints: ">= 2",
+    },
+    ParamSpec {
+        name: "scan_max_group_distance",
+        description: "Scan detector: points closer than this (m) + range * scan_distance_proportion are grouped",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "scan_distance_proportion",
+        description: "Scan detector: growth of the grouping distance with the range (m/m)",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "scan_max_split_distance",
+        description: "Scan detector: a group is split where a point is farther than this (m) from its chord",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "scan_max_merge_separation",
+        description: "Scan detector: segments whose ends are closer than this (m) may merge",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "scan_max_merge_spread",
+        description: "Scan detector: ... if their ends lie within this (m) of the joint line",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "scan_max_circle_radius",
+        description: "Scan detector: segments whose circle would be this large (m) stay walls",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "scan_radius_enlargement",
+        description: "Scan detector: added to each circle's radius (m)",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
         name: "use_sim_time",
         description: "Use /clock (not supported: must be false)",
         read_only: true,
@@ -286,6 +392,10 @@ impl Default for NodeParams {
             room: Room::PAPER,
             service_mapping: MappingChoice::Auto,
             use_sim_time: false,
+            pose_source: PoseSource::Topic,
+            transform_tolerance: 0.5,
+            obstacle_source: ObstacleSource::Topic,
+            scan: ScanParams::default(),
         }
     }
 }
@@ -454,6 +564,32 @@ impl Given<'_> {
         }
     }
 
+    fn pose_source(&self) -> Result<PoseSource, ParamError> {
+        match self.string()?.as_str() {
+            "topic" => Ok(PoseSource::Topic),
+            "tf" => Ok(PoseSource::Tf),
+            other => Err(self.invalid(format!("must be topic or tf, got `{other}`"))),
+        }
+    }
+
+    fn obstacle_source(&self) -> Result<ObstacleSource, ParamError> {
+        match self.string()?.as_str() {
+            "topic" => Ok(ObstacleSource::Topic),
+            "scan" => Ok(ObstacleSource::Scan),
+            "both" => Ok(ObstacleSource::Both),
+            other => Err(self.invalid(format!("must be topic, scan or both, got `{other}`"))),
+        }
+    }
+
+    /// An integer of at least 2 (a group of points).
+    fn group_points(&self) -> Result<usize, ParamError> {
+        match self.value {
+            ParamValue::Integer(i) if *i >= 2 => Ok(*i as usize),
+            ParamValue::Integer(i) => Err(self.invalid(format!("must be >= 2, got {i}"))),
+            _ => Err(self.wrong("integer")),
+        }
+    }
+
     /// `use_sim_time` is accepted only as false.
     fn no_sim_time(&self) -> Result<(), ParamError> {
         if self.boolean()? {
@@ -507,6 +643,32 @@ impl NodeParams {
                 .into(),
             ),
             "use_sim_time" => V::Bool(self.use_sim_time),
+            "pose_source" => V::String(
+                match self.pose_source {
+                    PoseSource::Topic => "topic",
+                    PoseSource::Tf => "tf",
+                }
+                .into(),
+            ),
+            "global_frame" => V::String(self.frame_id.clone()),
+            "robot_base_frame" => V::String(self.base_frame_id.clone()),
+            "transform_tolerance" => V::Double(self.transform_tolerance),
+            "obstacle_source" => V::String(
+                match self.obstacle_source {
+                    ObstacleSource::Topic => "topic",
+                    ObstacleSource::Scan => "scan",
+                    ObstacleSource::Both => "both",
+                }
+                .into(),
+            ),
+            "scan_min_group_points" => V::Integer(self.scan.min_group_points as i64),
+            "scan_max_group_distance" => V::Double(self.scan.max_group_distance),
+            "scan_distance_proportion" => V::Double(self.scan.distance_proportion),
+            "scan_max_split_distance" => V::Double(self.scan.max_split_distance),
+            "scan_max_merge_separation" => V::Double(self.scan.max_merge_separation),
+            "scan_max_merge_spread" => V::Double(self.scan.max_merge_spread),
+            "scan_max_circle_radius" => V::Double(self.scan.max_circle_radius),
+            "scan_radius_enlargement" => V::Double(self.scan.radius_enlargement),
             _ => return None,
         })
     }
@@ -548,6 +710,31 @@ impl NodeParams {
             "room" => next.room = v.room()?,
             "service_mapping" => next.service_mapping = v.service_mapping()?,
             "use_sim_time" => v.no_sim_time()?,
+            "pose_source" => next.pose_source = v.pose_source()?,
+            "global_frame" => next.frame_id = v.frame()?,
+            "robot_base_frame" => next.base_frame_id = v.frame()?,
+            "transform_tolerance" => next.transform_tolerance = non_negative(name, v.double()?)?,
+            "obstacle_source" => next.obstacle_source = v.obstacle_source()?,
+            "scan_min_group_points" => next.scan.min_group_points = v.group_points()?,
+            "scan_max_group_distance" => {
+                next.scan.max_group_distance = positive(name, v.double()?)?
+            }
+            "scan_distance_proportion" => {
+                next.scan.distance_proportion = non_negative(name, v.double()?)?
+            }
+            "scan_max_split_distance" => {
+                next.scan.max_split_distance = positive(name, v.double()?)?
+            }
+            "scan_max_merge_separation" => {
+                next.scan.max_merge_separation = non_negative(name, v.double()?)?
+            }
+            "scan_max_merge_spread" => {
+                next.scan.max_merge_spread = non_negative(name, v.double()?)?
+            }
+            "scan_max_circle_radius" => next.scan.max_circle_radius = positive(name, v.double()?)?,
+            "scan_radius_enlargement" => {
+                next.scan.radius_enlargement = non_negative(name, v.double()?)?
+            }
             _ => return Err(ParamError::Unknown(name.into())),
         }
         *self = next;
@@ -740,6 +927,51 @@ mod tests {
         )
         .unwrap();
         assert_eq!(p.frame_id, "map");
+    }
+
+    #[test]
+    fn tf_and_scan_parameters_are_checked_and_aliases_share_one_value() {
+        let mut p = NodeParams::default();
+        assert_eq!(p.pose_source, PoseSource::Topic);
+        assert_eq!(p.obstacle_source, ObstacleSource::Topic);
+        p.set("pose_source", &ParamValue::String("tf".into()), false)
+            .unwrap();
+        p.set("obstacle_source", &ParamValue::String("both".into()), false)
+            .unwrap();
+        assert_eq!(
+            (p.pose_source, p.obstacle_source),
+            (PoseSource::Tf, ObstacleSource::Both)
+        );
+        assert_eq!(
+            p.set("pose_source", &ParamValue::String("topic".into()), true),
+            Err(ParamError::ReadOnly("pose_source".into()))
+        );
+        assert!(
+            p.set(
+                "obstacle_source",
+                &ParamValue::String("lidar".into()),
+                false
+            )
+            .is_err()
+        );
+        p.set("global_frame", &ParamValue::String("/odom".into()), true)
+            .unwrap();
+        assert_eq!(p.frame_id, "odom");
+        assert_eq!(p.get("frame_id"), p.get("global_frame"));
+        p.set("robot_base_frame", &ParamValue::String("base".into()), true)
+            .unwrap();
+        assert_eq!(p.base_frame_id, "base");
+        assert!(
+            p.set("scan_min_group_points", &ParamValue::Integer(1), true)
+                .is_err()
+        );
+        p.set("scan_max_circle_radius", &ParamValue::Double(1.2), true)
+            .unwrap();
+        assert_eq!(p.scan.max_circle_radius, 1.2);
+        assert!(
+            p.set("transform_tolerance", &ParamValue::Double(-0.1), true)
+                .is_err()
+        );
     }
 
     #[test]

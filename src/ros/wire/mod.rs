@@ -12,3 +12,5 @@ pub mod param_value;
 pub mod ros_args;
 pub mod schema;
 pub mod sim_messages;
+pub mod tf_scan_adapters;
+pub mod tf_scan_messages;

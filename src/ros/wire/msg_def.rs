@@ -77,6 +77,50 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
         "nav_msgs/msg/Path",
         include_str!("../../../msgs/ros2_std/nav_msgs/msg/Path.msg"),
     ),
+    (
+        "builtin_interfaces/msg/Duration",
+        include_str!("../../../msgs/ros2_std/builtin_interfaces/msg/Duration.msg"),
+    ),
+    (
+        "std_msgs/msg/ColorRGBA",
+        include_str!("../../../msgs/ros2_std/std_msgs/msg/ColorRGBA.msg"),
+    ),
+    (
+        "geometry_msgs/msg/Transform",
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/Transform.msg"),
+    ),
+    (
+        "geometry_msgs/msg/TransformStamped",
+        include_str!("../../../msgs/ros2_std/geometry_msgs/msg/TransformStamped.msg"),
+    ),
+    (
+        "tf2_msgs/msg/TFMessage",
+        include_str!("../../../msgs/ros2_std/tf2_msgs/msg/TFMessage.msg"),
+    ),
+    (
+        "sensor_msgs/msg/LaserScan",
+        include_str!("../../../msgs/ros2_std/sensor_msgs/msg/LaserScan.msg"),
+    ),
+    (
+        "sensor_msgs/msg/CompressedImage",
+        include_str!("../../../msgs/ros2_std/sensor_msgs/msg/CompressedImage.msg"),
+    ),
+    (
+        "visualization_msgs/msg/UVCoordinate",
+        include_str!("../../../msgs/ros2_std/visualization_msgs/msg/UVCoordinate.msg"),
+    ),
+    (
+        "visualization_msgs/msg/MeshFile",
+        include_str!("../../../msgs/ros2_std/visualization_msgs/msg/MeshFile.msg"),
+    ),
+    (
+        "visualization_msgs/msg/Marker",
+        include_str!("../../../msgs/ros2_std/visualization_msgs/msg/Marker.msg"),
+    ),
+    (
+        "visualization_msgs/msg/MarkerArray",
+        include_str!("../../../msgs/ros2_std/visualization_msgs/msg/MarkerArray.msg"),
+    ),
 ];
 
 /// The text of a known definition, by `pkg/msg/Type`.

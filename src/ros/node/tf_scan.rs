@@ -1,0 +1,211 @@
+//! The node's TF and laser inputs without DDS: `/tf` and `/tf_static` into a
+//! [`TfBuffer`], the robot's pose as `global_frame` → `robot_base_frame`, a `LaserScan`
+//! into circles in `global_frame` (waiting, as tf2's message filter does, for the
+//! transform at the scan's stamp), and goals or plans in another frame moved into
+//! `global_frame`. The DDS task hands what comes out to [`super::logic::NodeLogic`].
+
+use super::params::NodeParams;
+use crate::geometry::{Circle, Point};
+use crate::ros::wire::adapters::PoseUnits;
+use crate::ros::wire::messages::{self as m, Path, PoseStamped};
+use crate::ros::wire::tf_scan_adapters as ad;
+use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
+use crate::scan_obstacles::detect;
+use crate::tf_buffer::{Found, TfBuffer, TfError, frame_name};
+
+/// Circles from one scan (m, `global_frame`) and the scan's header restamped in that frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScanCircles {
+    pub circles: Vec<Circle>,
+    pub header: m::Header,
+}
+
+/// What became of a scan.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ScanOutcome {
+    Circles(ScanCircles),
+    /// Newer than the transforms so far: kept until they reach its stamp.
+    Waiting,
+    Rejected(String),
+}
+
+/// The TF buffer and the one scan waiting for its transform.
+#[derive(Debug)]
+pub struct TfScanInputs {
+    buffer: TfBuffer,
+    /// (scan, when it arrived on the node's clock).
+    pending: Option<(LaserScan, f64)>,
+}
+
+impl Default for TfScanInputs {
+    fn default() -> Self {
+        TfScanInputs {
+            buffer: TfBuffer::new(TfBuffer::DEFAULT_CACHE),
+            pending: None,
+        }
+    }
+}
+
+impl TfScanInputs {
+    /// `/tf` or `/tf_static`: every edge stored; the ones refused, with why.
+    pub fn on_tf(&mut self, msg: &TFMessage, is_static: bool) -> Vec<TfError> {
+        msg.transforms
+            .iter()
+            .filter_map(|t| self.buffer.insert(&ad::edge(t), is_static).err())
+            .collect()
+    }
+
+    /// The robot's pose in `frame_id` from TF, refused when older than
+    /// `transform_tolerance` at `now`.
+    pub fn pose(&self, p: &NodeParams, now: f64) -> Result<PoseUnits, TfError> {
+        let f =
+            self.buffer
+                .latest_fresh(&p.frame_id, &p.base_frame_id, now, p.transform_tolerance)?;
+        let (x, y) = f.apply_xy(0.0, 0.0);
+        Ok(PoseUnits {
+            position: Point::new(x, y),
+            yaw: f.yaw(),
+            stamp: f
+                .stamp_s
+                .map_or_else(|| m::Time::from_secs_f64(now), m::Time::from_secs_f64),
+        })
+    }
+
+    /// A scan: its circles in `frame_id` if the transform at its stamp is known; kept
+    /// (replacing an older one) if it is newer than the transforms.
+    pub fn on_scan(&mut self, msg: LaserScan, p: &NodeParams, now: f64) -> ScanOutcome {
+        match self.circles(&msg, p, 0.0) {
+            Ok(c) => ScanOutcome::Circles(c),
+            Err(e) if e.is_future() => {
+                self.pending = Some((msg, now));
+                ScanOutcome::Waiting
+            }
+            Err(e) => ScanOutcome::Rejected(e.to_string()),
+        }
+    }
+
+    /// The waiting scan, once the transforms reach its stamp; after `transform_tolerance`
+    /// of waiting it takes the newest transform if that is within the tolerance, or is
+    /// dropped with the reason.
+    pub fn retry_pending(&mut self, p: &NodeParams, now: f64) -> Option<ScanOutcome> {
+        let (msg, since) = self.pending.take()?;
+        let waited = now - since;
+        let tolerance = if waited >= p.transform_tolerance {
+            p.transform_tolerance
+        } else {
+            0.0
+        };
+        match self.circles(&msg, p, tolerance) {
+            Ok(c) => Some(ScanOutcome::Circles(c)),
+            Err(e) if e.is_future() && waited < p.transform_tolerance => {
+                self.pending = Some((msg, since));
+                None
+            }
+            Err(e) => Some(ScanOutcome::Rejected(e.to_string())),
+        }
+    }
+
+    fn circles(
+        &self,
+        msg: &LaserScan,
+        p: &NodeParams,
+        tolerance: f64,
+    ) -> Result<ScanCircles, TfError> {
+        let scan = ad::scan(msg).map_err(|e| TfError::BadEdge {
+            parent: p.frame_id.clone(),
+            child: msg.header.frame_id.clone(),
+            reason: e.to_string(),
+        })?;
+        let at = msg.header.stamp.as_secs_f64();
+        let f = self
+            .buffer
+            .at(&p.frame_id, &msg.header.frame_id, at, tolerance)?;
+        let circles = detect(&scan, &p.scan)
+            .circles
+            .into_iter()
+            .map(|c| moved(&c, &f))
+            .filter(|c| inside(c.center, &p.room))
+            .collect();
+        Ok(ScanCircles {
+            circles,
+            header: m::Header {
+                stamp: msg.header.stamp,
+                frame_id: p.frame_id.clone(),
+            },
+        })
+    }
+
+    /// A goal in another frame, moved into `frame_id` (at its stamp, or the newest
+    /// transform for a zero stamp or one within `transform_tolerance` of the newest).
+    pub fn goal_into_global(
+        &self,
+        msg: &PoseStamped,
+        p: &NodeParams,
+    ) -> Result<PoseStamped, TfError> {
+        let f = self.lookup(&msg.header, p)?;
+        Ok(moved_pose(msg, &f, &p.frame_id))
+    }
+
+    /// A plan in another frame, every pose moved into `frame_id` with the plan's transform.
+    pub fn plan_into_global(&self, msg: &Path, p: &NodeParams) -> Result<Path, TfError> {
+        let f = self.lookup(&msg.header, p)?;
+        Ok(Path {
+            header: m::Header {
+                stamp: msg.header.stamp,
+                frame_id: p.frame_id.clone(),
+            },
+            poses: msg
+                .poses
+                .iter()
+                .map(|q| moved_pose(q, &f, &p.frame_id))
+                .collect(),
+        })
+    }
+
+    fn lookup(&self, h: &m::Header, p: &NodeParams) -> Result<Found, TfError> {
+        let t = h.stamp.as_secs_f64();
+        if t == 0.0 {
+            self.buffer.latest(&p.frame_id, &h.frame_id)
+        } else {
+            self.buffer
+                .at(&p.frame_id, &h.frame_id, t, p.transform_tolerance)
+        }
+    }
+}
+
+/// Whether a frame other than `frame_id` is named (a goal or plan to transform).
+pub fn is_foreign(h: &m::Header, p: &NodeParams) -> bool {
+    let f = frame_name(&h.frame_id);
+    !f.is_empty() && f != p.frame_id
+}
+
+/// A circle of the laser's plane in the global frame.
+fn moved(c: &Circle, f: &Found) -> Circle {
+    let (x, y) = f.apply_xy(c.center.x, c.center.y);
+    Circle::new(x, y, c.radius)
+}
+
+/// Circles centred outside the room are the room's own walls seen by the laser (a
+/// segment's circle stands behind it), which the node already counts (D6).
+fn inside(c: Point, room: &crate::geometry::Room) -> bool {
+    c.x > room.x0 && c.x < room.x1 && c.y > room.y0 && c.y < room.y1
+}
+
+fn moved_pose(q: &PoseStamped, f: &Found, frame: &str) -> PoseStamped {
+    let (x, y) = f.apply_xy(q.pose.position.x, q.pose.position.y);
+    let yaw = q.pose.orientation.yaw() + f.yaw();
+    PoseStamped {
+        header: m::Header {
+            stamp: q.header.stamp,
+            frame_id: frame.into(),
+        },
+        pose: m::Pose {
+            position: m::Point {
+                x,
+                y,
+                z: q.pose.position.z,
+            },
+            orientation: m::Quaternion::from_yaw(yaw),
+        },
+    }
+}

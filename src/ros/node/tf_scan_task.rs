@@ -1,0 +1,223 @@
+//! The DDS side of the node's TF and laser inputs: `/tf` (reliable, volatile, depth 100),
+//! `/tf_static` (reliable, transient local, depth 100, so a late joiner still gets a
+//! `static_transform_publisher`'s edges), `scan` (sensor-data QoS: best effort, depth 5),
+//! and the circles built from the scan on `~/scan_obstacles` and `~/scan_markers`
+//! (visualization_msgs/MarkerArray). Subscribed only when `pose_source` or
+//! `obstacle_source` asks for them. What the messages mean is
+//! [`super::tf_scan::TfScanInputs`]'s; this file only moves them.
+
+use super::logic::NodeLogic;
+use super::params::{NodeParams, ObstacleSource, PoseSource};
+use super::tf_scan::{ScanOutcome, TfScanInputs, is_foreign};
+use crate::ros::wire::endpoints::{EndpointError, advertise, best_effort, subscribe};
+use crate::ros::wire::logging::Logger;
+use crate::ros::wire::messages::{CircleObstacleArray, Path, PoseStamped};
+use crate::ros::wire::ros_args::Names;
+use crate::ros::wire::tf_scan_adapters::{circles_message, markers};
+use crate::ros::wire::tf_scan_messages::{LaserScan, MarkerArray, TFMessage};
+use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
+use ros2_client::{Node, Publisher, Subscription};
+
+macro_rules! ros2_message {
+    ($($t:ident),*) => { $(impl ros2_client::Message for crate::ros::wire::tf_scan_messages::$t {})* };
+}
+ros2_message!(TFMessage, LaserScan, MarkerArray);
+
+/// Reliable, keep-last 100, volatile (`/tf`) or transient local (`/tf_static`), as tf2_ros.
+pub fn tf_qos(transient_local: bool) -> QosProfile {
+    QosProfile::subscription_default()
+        .reliability_reliable(WhenFull::DEFAULT)
+        .durability(if transient_local {
+            Durability::TransientLocal
+        } else {
+            Durability::Volatile
+        })
+        .history(History::KeepLast { depth: 100 })
+}
+
+/// Shortest interval between two /rosout reports of TF or scan trouble (s).
+const REPORT_PERIOD_S: f64 = 1.0;
+
+/// The subscriptions (none when not asked for), apart so that their streams can borrow
+/// them while [`TfScanIo`] handles what they bring.
+pub struct TfScanSubs {
+    pub tf: Option<Subscription<TFMessage>>,
+    pub tf_static: Option<Subscription<TFMessage>>,
+    pub scan: Option<Subscription<LaserScan>>,
+}
+
+/// The publishers and the buffer.
+pub struct TfScanIo {
+    tf_on: bool,
+    out: Option<(Publisher<CircleObstacleArray>, Publisher<MarkerArray>)>,
+    inputs: TfScanInputs,
+    last_report: Option<f64>,
+}
+
+impl TfScanIo {
+    /// The endpoints `params` need (none by default: today's topics only).
+    pub fn new(
+        node: &mut Node,
+        names: &Names,
+        p: &NodeParams,
+    ) -> Result<(TfScanIo, TfScanSubs), EndpointError> {
+        let scan_on = p.obstacle_source != ObstacleSource::Topic;
+        let tf_on = p.pose_source == PoseSource::Tf || scan_on;
+        let (tf, tf_static) = if tf_on {
+            (
+                Some(subscribe(node, names, "/tf", tf_qos(false))?),
+                Some(subscribe(node, names, "/tf_static", tf_qos(true))?),
+            )
+        } else {
+            (None, None)
+        };
+        let (scan, out) = if scan_on {
+            (
+                Some(subscribe(node, names, "scan", best_effort(5))?),
+                Some((
+                    advertise(node, names, "~/scan_obstacles", best_effort(5))?,
+                    advertise(node, names, "~/scan_markers", best_effort(5))?,
+                )),
+            )
+        } else {
+            (None, None)
+        };
+        let io = TfScanIo {
+            tf_on,
+            out,
+            inputs: TfScanInputs::default(),
+            last_report: None,
+        };
+        Ok((
+            io,
+            TfScanSubs {
+                tf,
+                tf_static,
+                scan,
+            },
+        ))
+    }
+
+    fn report(&mut self, log: &Logger, what: &str, now: f64) {
+        if self.last_report.is_none_or(|t| now - t >= REPORT_PERIOD_S) {
+            self.last_report = Some(now);
+            log.warn(what);
+        }
+    }
+
+    /// `/tf` or `/tf_static`: stored; the robot's pose handed to the logic (`pose_source:
+    /// tf`); a waiting scan retried. True when the logic got a pose (a tick is due).
+    pub fn on_tf(
+        &mut self,
+        msg: &TFMessage,
+        is_static: bool,
+        logic: &mut NodeLogic,
+        log: &Logger,
+        now: f64,
+    ) -> bool {
+        if let Some(e) = self.inputs.on_tf(msg, is_static).first() {
+            self.report(log, &format!("ignored a TF edge: {e}"), now);
+        }
+        if let Some(o) = self.inputs.retry_pending(logic.params(), now) {
+            self.scan_outcome(o, logic, log, now);
+        }
+        if logic.pose_from_topics() {
+            return false;
+        }
+        let pose = self.inputs.pose(logic.params(), now);
+        let got = pose.is_ok();
+        self.pose_outcome(pose.map_err(|e| e.to_string()), logic, log, now);
+        got
+    }
+
+    /// On the watchdog: a transform that went stale stops the robot.
+    pub fn on_tick(&mut self, logic: &mut NodeLogic, log: &Logger, now: f64) {
+        if logic.pose_from_topics() || !self.tf_on {
+            return;
+        }
+        if let Err(e) = self.inputs.pose(logic.params(), now) {
+            self.pose_outcome(Err(e.to_string()), logic, log, now);
+        }
+        if let Some(o) = self.inputs.retry_pending(logic.params(), now) {
+            self.scan_outcome(o, logic, log, now);
+        }
+    }
+
+    fn pose_outcome(
+        &mut self,
+        pose: Result<crate::ros::wire::adapters::PoseUnits, String>,
+        logic: &mut NodeLogic,
+        log: &Logger,
+        now: f64,
+    ) {
+        if let Err(e) = &pose {
+            self.report(log, &format!("robot stopped: no pose from TF: {e}"), now);
+        }
+        logic.on_tf_pose(pose, now);
+    }
+
+    /// `scan`: circles to the logic and published, or kept for its transform.
+    pub fn on_scan(&mut self, msg: LaserScan, logic: &mut NodeLogic, log: &Logger, now: f64) {
+        let o = self.inputs.on_scan(msg, logic.params(), now);
+        self.scan_outcome(o, logic, log, now);
+    }
+
+    fn scan_outcome(&mut self, o: ScanOutcome, logic: &mut NodeLogic, log: &Logger, now: f64) {
+        match o {
+            ScanOutcome::Circles(c) => {
+                if let Some((obst, mark)) = &self.out {
+                    let _ = obst.publish(circles_message(&c.circles, &c.header));
+                    let _ = mark.publish(markers(&c.circles, &c.header));
+                }
+                logic.on_scan_circles(c.circles, now);
+            }
+            ScanOutcome::Waiting => {}
+            ScanOutcome::Rejected(why) => self.report(log, &format!("ignored a scan: {why}"), now),
+        }
+    }
+
+    /// A goal in another frame moved into `frame_id` through TF (unchanged otherwise, or
+    /// when TF cannot move it: the logic then refuses its frame).
+    pub fn goal<I, E>(
+        &mut self,
+        m: Result<(PoseStamped, I), E>,
+        logic: &NodeLogic,
+        log: &Logger,
+        now: f64,
+    ) -> Result<(PoseStamped, I), E> {
+        match m {
+            Ok((g, i)) if self.tf_on && is_foreign(&g.header, logic.params()) => {
+                match self.inputs.goal_into_global(&g, logic.params()) {
+                    Ok(moved) => Ok((moved, i)),
+                    Err(e) => {
+                        self.report(log, &format!("goal in `{}`: {e}", g.header.frame_id), now);
+                        Ok((g, i))
+                    }
+                }
+            }
+            other => other,
+        }
+    }
+
+    /// A plan in another frame, as [`goal`](Self::goal).
+    pub fn plan<I, E>(
+        &mut self,
+        m: Result<(Path, I), E>,
+        logic: &NodeLogic,
+        log: &Logger,
+        now: f64,
+    ) -> Result<(Path, I), E> {
+        match m {
+            Ok((p, i)) if self.tf_on && is_foreign(&p.header, logic.params()) => {
+                match self.inputs.plan_into_global(&p, logic.params()) {
+                    Ok(moved) => Ok((moved, i)),
+                    Err(e) => {
+                        self.report(log, &format!("plan in `{}`: {e}", p.header.frame_id), now);
+                        Ok((p, i))
+                    }
+                }
+            }
+            other => other,
+        }
+    }
+}
