@@ -15,6 +15,7 @@ pub mod critic;
 pub mod encoding;
 pub mod experiments;
 pub mod geometry;
+pub mod laser;
 pub mod model;
 pub mod network;
 pub mod output;

@@ -41,6 +41,10 @@ pub struct DemoArgs {
     /// the AS rule with the critic; a collision stops the robot.
     #[arg(long)]
     learning: bool,
+    /// The node on TF and a laser scan (pose_source tf, obstacle_source scan): the
+    /// simulator publishes /tf_static, /tf and a LaserScan, no pose and no obstacles.
+    #[arg(long)]
+    scan: bool,
     /// Run the starts this many times in turn (with --learning: learning goes on).
     #[arg(long, default_value_t = 1)]
     rounds: usize,
@@ -216,6 +220,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     o.domain_id = domain_id;
     o.planner = a.maze.then(PlannerParams::default);
     o.learning = a.learning;
+    o.scan = a.scan;
     o.control_rate_hz = a.rate;
     o.max_steps = a.max_steps;
     o.rounds = a.rounds;
@@ -227,6 +232,8 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     o.save_model_path = Some(a.out.join("learned.yaml"));
     let stem = if a.learning {
         format!("{name}-learning")
+    } else if a.scan {
+        format!("{name}-scan")
     } else {
         name.to_string()
     };
@@ -253,6 +260,9 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             if a.maze { ", planner subgoals" } else { "" },
             if a.learning { ", on-line learning" } else { "" },
         );
+        if a.scan {
+            eprintln!("  the node on TF (map -> odom -> base_link) and a 720-beam laser scan");
+        }
     }
     let r = run_demo(&o)?;
 

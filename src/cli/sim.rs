@@ -4,9 +4,10 @@
 use anyhow::{Context, Result};
 use clap::Args;
 use reflex_nav::geometry::Point;
+use reflex_nav::laser::LaserParams;
 use reflex_nav::planner::PlannerParams;
 use reflex_nav::ros::node::dds_task::parse_log_level;
-use reflex_nav::ros::sim::dds_task::{RunLimits, SimError, SimNode, SimSetup, now_s};
+use reflex_nav::ros::sim::dds_task::{LaserSetup, RunLimits, SimError, SimNode, SimSetup, now_s};
 use reflex_nav::ros::sim::logic::{SimLogic, SimMode, SimSettings};
 use reflex_nav::ros::sim::recording::{BagRecorder, SharedBag};
 use reflex_nav::ros::wire::ros_args::{self, Names};
@@ -62,6 +63,22 @@ pub struct SimArgs {
     /// Which topics carry the pose (a node listening to both takes each as a new pose).
     #[arg(long, value_enum, default_value_t = PoseTopics::Both)]
     pose_topics: PoseTopics,
+    /// A laser and TF instead of `pose`, `odom` and `obstacles`: /tf_static (map -> odom,
+    /// base_link -> laser), /tf (odom -> base_link), `scan` (sensor_msgs/LaserScan).
+    #[arg(long)]
+    scan: bool,
+    /// --scan: beams over a full turn.
+    #[arg(long, default_value_t = 720)]
+    beams: usize,
+    /// --scan: farthest range (m).
+    #[arg(long, default_value_t = 12.0)]
+    range_max: f64,
+    /// --scan: standard deviation of the range noise (m).
+    #[arg(long, default_value_t = 0.0)]
+    range_noise: f64,
+    /// --scan: seed of the range noise.
+    #[arg(long, default_value_t = 0)]
+    laser_seed: u64,
     /// Goal-reached distance (default: the paper's goal_epsilon).
     #[arg(long)]
     goal_epsilon: Option<f64>,
@@ -96,6 +113,12 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     });
     anyhow::ensure!(positive(rate), "--rate must be > 0");
     anyhow::ensure!(positive(a.step_period), "--step-period must be > 0");
+    anyhow::ensure!(a.beams >= 2, "--beams must be >= 2");
+    anyhow::ensure!(positive(a.range_max), "--range-max must be > 0");
+    anyhow::ensure!(
+        a.range_noise.is_finite() && a.range_noise >= 0.0,
+        "--range-noise must be >= 0"
+    );
     let start = a
         .start
         .or_else(|| ws.training_starts.first().copied())
@@ -136,6 +159,15 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
         publish_pose: a.pose_topics != PoseTopics::Odom,
         publish_odom: a.pose_topics != PoseTopics::Pose,
         log_level,
+        laser: a.scan.then_some(LaserSetup {
+            params: LaserParams {
+                beams: a.beams,
+                range_max: a.range_max,
+                noise_sd: a.range_noise,
+                ..LaserParams::default()
+            },
+            seed: a.laser_seed,
+        }),
     })?;
     if let Some(b) = &bag {
         sim.set_recorder(Box::new(b.clone()));

@@ -53,6 +53,9 @@ pub struct DemoOptions {
     pub bag_dir: Option<PathBuf>,
     /// The node's own log (its `log_path`: what it received and sent, learning events).
     pub node_log: Option<PathBuf>,
+    /// The node on TF and a laser (`pose_source: tf`, `obstacle_source: scan`) against the
+    /// simulator's `--scan` mode.
+    pub scan: bool,
 }
 
 impl DemoOptions {
@@ -79,6 +82,7 @@ impl DemoOptions {
             save_model_path: None,
             bag_dir: None,
             node_log: None,
+            scan: false,
         }
     }
 }
@@ -142,6 +146,10 @@ pub fn node_params(o: &DemoOptions) -> NodeParams {
         p.save_model_path = s.clone();
     }
     p.log_path = o.node_log.clone();
+    if o.scan {
+        p.pose_source = crate::ros::node::params::PoseSource::Tf;
+        p.obstacle_source = crate::ros::node::params::ObstacleSource::Scan;
+    }
     p
 }
 
@@ -231,6 +239,10 @@ fn run_episodes(
         // The node takes every pose and odom message as a new pose: one source is enough.
         publish_odom: false,
         log_level: o.log_level,
+        laser: o.scan.then(|| crate::ros::sim::dds_task::LaserSetup {
+            params: crate::laser::LaserParams::default(),
+            seed: 0,
+        }),
     })?;
     if let Some(r) = recorder {
         sim.set_recorder(r);

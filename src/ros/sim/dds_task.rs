@@ -8,15 +8,19 @@
 //! reliable ones); `goal_pose` and `plan` are reliable, volatile, depth 5 and 1 (SPEC §4);
 //! the readers of `step` and `cmd_vel` are reliable, depth 10, as the node's writers.
 
+use super::laser_tf::{static_tf, tf_and_scan};
 use super::logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
 use crate::ros::node::bag_log::cdr_bytes;
+use crate::ros::node::tf_scan_task::tf_qos;
 use crate::ros::wire::endpoints::{advertise, join, reliable, subscribe};
+use crate::ros::wire::messages::Time;
 use crate::ros::wire::messages::{
     CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
     SuccessResponse, TriggerRequest, Twist,
 };
 use crate::ros::wire::ros_args::{Names, RosArgsError};
 use crate::ros::wire::sim_messages::Clock;
+use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
 use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
@@ -85,6 +89,24 @@ pub struct SimSetup {
     pub publish_pose: bool,
     pub publish_odom: bool,
     pub log_level: LogLevel,
+    /// `--scan`: a laser and TF instead of `pose`, `odom` and `obstacles`.
+    pub laser: Option<LaserSetup>,
+}
+
+/// The simulated laser and the seed of its noise.
+#[derive(Debug, Clone, Copy)]
+pub struct LaserSetup {
+    pub params: crate::laser::LaserParams,
+    pub seed: u64,
+}
+
+/// The laser's and TF's publishers (`--scan`).
+struct ScanIo {
+    laser: LaserSetup,
+    tf: Publisher<TFMessage>,
+    tf_static: Publisher<TFMessage>,
+    scan: Publisher<LaserScan>,
+    rng: std::sync::Mutex<crate::rng::Rng>,
 }
 
 /// How long a run lasts and how it paces itself.
@@ -118,6 +140,7 @@ pub struct SimNode {
     cmd_vel: Subscription<Twist>,
     goal_in: Subscription<PoseStamped>,
     recorder: Option<std::sync::Mutex<Box<dyn Recorder>>>,
+    scan_io: Option<ScanIo>,
 }
 
 fn publish<M: RosMessage>(p: &Publisher<M>, m: M, what: &str, log: &Logger) {
@@ -144,6 +167,16 @@ impl SimNode {
         let step = subscribe(&mut node, &names, "step", reliable(10))?;
         let cmd_vel = subscribe(&mut node, &names, "cmd_vel", reliable(10))?;
         let goal_in = subscribe(&mut node, &names, "goal_pose", reliable(5))?;
+        let scan_io = match setup.laser {
+            Some(laser) => Some(ScanIo {
+                laser,
+                tf: advertise(&mut node, &names, "/tf", tf_qos(false))?,
+                tf_static: advertise(&mut node, &names, "/tf_static", tf_qos(true))?,
+                scan: advertise(&mut node, &names, "scan", reliable(5))?,
+                rng: std::sync::Mutex::new(crate::rng::seeded(laser.seed)),
+            }),
+            None => None,
+        };
         let spinner = node.spinner().map_err(dds("spinner"))?;
         smol::spawn(spinner.spin()).detach();
         Ok(SimNode {
@@ -161,6 +194,7 @@ impl SimNode {
             cmd_vel,
             goal_in,
             recorder: None,
+            scan_io,
         })
     }
 
@@ -175,6 +209,7 @@ impl SimNode {
         let depth = match name {
             "step" | "cmd_vel" => 10,
             "plan" | "/clock" => 1,
+            "/tf" | "/tf_static" => 100,
             _ => 5,
         };
         let Some(r) = &self.recorder else { return };
@@ -204,6 +239,9 @@ impl SimNode {
     }
 
     fn publish_state(&self, logic: &mut SimLogic) {
+        if let Some(io) = &self.scan_io {
+            return self.publish_tf_and_scan(io, logic);
+        }
         let s = logic.state_messages();
         // Obstacles first: the node decides on the pose with the obstacles it has.
         self.send(&self.obstacles, s.obstacles, "obstacles");
@@ -215,6 +253,35 @@ impl SimNode {
         }
         if self.setup.publish_odom {
             self.send(&self.odom, s.odom, "odom");
+        }
+    }
+
+    /// `--scan`: the state as TF (odom → base_link) and a scan, stamped now; `/tf_static`
+    /// (transient local) with the first state of a run.
+    fn publish_tf_and_scan(&self, io: &ScanIo, logic: &mut SimLogic) {
+        logic.restamp(now_s());
+        let s = logic.state_messages();
+        let base = logic.settings().base_frame_id.clone();
+        let (tf, scan) = match io.rng.lock() {
+            Ok(mut rng) => tf_and_scan(&s, &logic.world, &base, &io.laser.params, &mut rng),
+            Err(_) => return,
+        };
+        if let Some(c) = &self.clock {
+            self.send(c, s.clock, "/clock");
+        }
+        self.send(&io.tf, tf, "/tf");
+        self.send(&io.scan, scan, "scan");
+    }
+
+    fn publish_static_tf(&self, logic: &SimLogic) {
+        if let Some(io) = &self.scan_io {
+            let st = logic.settings();
+            let msg = static_tf(
+                &st.frame_id,
+                &st.base_frame_id,
+                Time::from_secs_f64(now_s()),
+            );
+            self.send(&io.tf_static, msg, "/tf_static");
         }
     }
 
@@ -312,6 +379,7 @@ impl SimNode {
             // Set when the episode ended: wait (briefly) for the node to see the last state.
             let mut draining: Option<Instant> = None;
             let drain_for = Duration::from_millis(500);
+            self.publish_static_tf(logic);
             self.publish_goal(logic);
             last_goal_pub.replace(Instant::now());
             self.publish_state(logic);

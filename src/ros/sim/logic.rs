@@ -333,6 +333,15 @@ impl SimLogic {
         Time::from_secs_f64(self.settings.stamp_offset_s + self.world.time)
     }
 
+    /// Stamps from now on at the wall clock `now` (s) for the current simulation time (a
+    /// TF listener judges a transform's age by its stamp); never backwards.
+    pub fn restamp(&mut self, now: f64) {
+        let offset = now - self.world.time;
+        if offset > self.settings.stamp_offset_s {
+            self.settings.stamp_offset_s = offset;
+        }
+    }
+
     fn header(&self) -> Header {
         Header {
             stamp: self.stamp(),

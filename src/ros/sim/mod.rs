@@ -3,5 +3,6 @@
 //! recorded as the node would log them).
 
 pub mod dds_task;
+pub mod laser_tf;
 pub mod logic;
 pub mod recording;
