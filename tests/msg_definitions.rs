@@ -294,6 +294,40 @@ fn standard_messages_match_their_definitions() {
 }
 
 #[test]
+fn tf_laser_and_marker_messages_match_their_definitions() {
+    use reflex_nav::ros::wire::tf_scan_messages as t;
+    check_message(&t::Duration::default());
+    check_message(&t::Transform::default());
+    check_message(&t::TransformStamped::default());
+    check_message(&t::TFMessage {
+        transforms: vec![t::TransformStamped::default()],
+    });
+    check_message(&t::LaserScan {
+        ranges: vec![1.0],
+        intensities: vec![0.0],
+        ..Default::default()
+    });
+    check_message(&t::ColorRGBA::default());
+    check_message(&t::Marker {
+        points: vec![Point::default()],
+        colors: vec![t::ColorRGBA::default()],
+        uv_coordinates: vec![t::UVCoordinate::default()],
+        texture: t::CompressedImage {
+            data: vec![0],
+            ..Default::default()
+        },
+        mesh_file: t::MeshFile {
+            data: vec![0],
+            ..Default::default()
+        },
+        ..Default::default()
+    });
+    check_message(&t::MarkerArray {
+        markers: vec![t::Marker::default()],
+    });
+}
+
+#[test]
 fn reflex_nav_messages_match_their_definitions() {
     check_message(&CircleObstacle::default());
     check_message(&CircleObstacleArray {

@@ -209,3 +209,135 @@ fn moved_pose(q: &PoseStamped, f: &Found, frame: &str) -> PoseStamped {
         },
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::laser::{LaserParams, cast};
+    use crate::ros::wire::messages::{Header, Quaternion, Time, Vector3};
+    use crate::ros::wire::tf_scan_messages::{Transform, TransformStamped};
+
+    fn edge(parent: &str, child: &str, x: f64, y: f64, yaw: f64, t: f64) -> TransformStamped {
+        TransformStamped {
+            header: Header {
+                stamp: Time::from_secs_f64(t),
+                frame_id: parent.into(),
+            },
+            child_frame_id: child.into(),
+            transform: Transform {
+                translation: Vector3 { x, y, z: 0.0 },
+                rotation: Quaternion::from_yaw(yaw),
+            },
+        }
+    }
+
+    fn tf(edges: Vec<TransformStamped>) -> TFMessage {
+        TFMessage { transforms: edges }
+    }
+
+    /// map -> odom shifted by (1, 0); the robot at odom (2, 2) facing +y at t = 100.
+    fn inputs() -> TfScanInputs {
+        let mut i = TfScanInputs::default();
+        assert!(
+            i.on_tf(&tf(vec![edge("map", "odom", 1.0, 0.0, 0.0, 0.0)]), true)
+                .is_empty()
+        );
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let e = edge("odom", "base_link", 2.0, 2.0, half_pi, 100.0);
+        assert!(i.on_tf(&tf(vec![e]), false).is_empty());
+        i
+    }
+
+    #[test]
+    fn the_pose_is_the_composed_chain_and_goes_stale() {
+        let i = inputs();
+        let p = NodeParams::default();
+        let pose = i.pose(&p, 100.2).unwrap();
+        assert!((pose.position - Point::new(3.0, 2.0)).norm() < 1e-9);
+        assert!((pose.yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+        assert_eq!(pose.stamp, Time::from_secs_f64(100.0));
+        let e = i.pose(&p, 100.6).unwrap_err();
+        assert!(matches!(e, TfError::Stale { .. }), "{e}");
+    }
+
+    #[test]
+    fn a_scan_waits_for_its_transform_and_its_circles_land_in_map() {
+        let mut i = inputs();
+        let mut p = NodeParams::default();
+        p.frame_id = "map".into();
+        // A post of radius 0.2 one metre ahead of the robot (map (3, 3)), seen by a laser
+        // on base_link, stamped after the newest transform.
+        let post = crate::geometry::Circle::new(1.0, 0.0, 0.2);
+        let lp = LaserParams::default();
+        let room = crate::geometry::Room {
+            x0: -50.0,
+            y0: -50.0,
+            x1: 50.0,
+            y1: 50.0,
+        };
+        let ranges = cast(
+            Point::zeros(),
+            0.0,
+            &[post],
+            &room,
+            &lp,
+            &mut crate::rng::seeded(0),
+        );
+        let scan = LaserScan {
+            header: Header {
+                stamp: Time::from_secs_f64(100.05),
+                frame_id: "base_link".into(),
+            },
+            angle_min: lp.angle_min() as f32,
+            angle_increment: lp.angle_increment() as f32,
+            range_min: 0.05,
+            range_max: 12.0,
+            ranges,
+            ..Default::default()
+        };
+        assert_eq!(i.on_scan(scan.clone(), &p, 100.06), ScanOutcome::Waiting);
+        assert_eq!(i.retry_pending(&p, 100.07), None);
+        // The robot has not moved by t = 100.1: the scan is placed at t = 100.05.
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        i.on_tf(
+            &tf(vec![edge("odom", "base_link", 2.0, 2.0, half_pi, 100.1)]),
+            false,
+        );
+        let Some(ScanOutcome::Circles(c)) = i.retry_pending(&p, 100.11) else {
+            panic!("not placed");
+        };
+        assert_eq!(c.header.frame_id, "map");
+        assert_eq!(c.circles.len(), 1, "{:?}", c.circles);
+        assert!(
+            (c.circles[0].center - Point::new(3.0, 3.0)).norm() < 0.1,
+            "{:?}",
+            c.circles
+        );
+        // A scan from a frame TF does not know is refused with the reason.
+        let mut lost = scan;
+        lost.header.frame_id = "nowhere".into();
+        let ScanOutcome::Rejected(why) = i.on_scan(lost, &p, 100.2) else {
+            panic!("accepted");
+        };
+        assert!(why.contains("nowhere"), "{why}");
+    }
+
+    #[test]
+    fn a_goal_in_odom_is_moved_into_map() {
+        let i = inputs();
+        let p = NodeParams::default();
+        let mut g = PoseStamped::default();
+        g.header.frame_id = "odom".into();
+        g.pose.position.x = 7.0;
+        g.pose.position.y = 8.0;
+        assert!(is_foreign(&g.header, &p));
+        let m = i.goal_into_global(&g, &p).unwrap();
+        assert_eq!(m.header.frame_id, "map");
+        assert!((m.pose.position.x - 8.0).abs() < 1e-9 && (m.pose.position.y - 8.0).abs() < 1e-9);
+        g.header.frame_id = "elsewhere".into();
+        assert!(matches!(
+            i.goal_into_global(&g, &p),
+            Err(TfError::UnknownFrame(_))
+        ));
+    }
+}
