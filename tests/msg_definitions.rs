@@ -308,7 +308,7 @@ fn tf_laser_and_marker_messages_match_their_definitions() {
         ..Default::default()
     });
     check_message(&t::ColorRGBA::default());
-    check_message(&t::Marker {
+    let marker = t::Marker {
         points: vec![Point::default()],
         colors: vec![t::ColorRGBA::default()],
         uv_coordinates: vec![t::UVCoordinate::default()],
@@ -321,9 +321,10 @@ fn tf_laser_and_marker_messages_match_their_definitions() {
             ..Default::default()
         },
         ..Default::default()
-    });
+    };
+    check_message(&marker);
     check_message(&t::MarkerArray {
-        markers: vec![t::Marker::default()],
+        markers: vec![marker],
     });
 }
 
