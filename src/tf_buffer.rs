@@ -136,7 +136,8 @@ impl TfBuffer {
         if parent.is_empty() || child.is_empty() {
             return Err(bad("empty frame name".into()));
         }
-        if !is_static && !(e.stamp_s.is_finite() && e.stamp_s > 0.0) {
+        let good_stamp = e.stamp_s.is_finite() && e.stamp_s > 0.0;
+        if !is_static && !good_stamp {
             return Err(bad(format!("stamp {} s", e.stamp_s)));
         }
         let [x, y, z, w] = e.rotation;

@@ -263,8 +263,7 @@ mod tests {
     #[test]
     fn a_scan_waits_for_its_transform_and_its_circles_land_in_map() {
         let mut i = inputs();
-        let mut p = NodeParams::default();
-        p.frame_id = "map".into();
+        let p = NodeParams::default();
         // A post of radius 0.2 one metre ahead of the robot (map (3, 3)), seen by a laser
         // on base_link, stamped after the newest transform.
         let post = crate::geometry::Circle::new(1.0, 0.0, 0.2);
