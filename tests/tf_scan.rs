@@ -79,6 +79,12 @@ fn from_tf_and_a_scan_alone_the_node_drives_the_robot_to_the_goal_without_collis
     let d = (end[0].as_f64().unwrap() - 8.0).hypot(end[1].as_f64().unwrap() - 8.0);
     assert!(d < 0.1, "ended {d} m from the goal: {v}");
     assert!(v["min_clearance"].as_f64().unwrap() > 0.0, "{v}");
+    // The circles built from the scan are published, in map, all on the paper's obstacles
+    // (the walls the laser also sees are not obstacles).
+    let c = &v["scan_obstacles"];
+    assert!(c["messages"].as_u64().unwrap() > 0, "{c}");
+    assert_eq!(c["frames"], serde_json::json!(["map"]), "{c}");
+    assert_eq!(c["far"], serde_json::json!([]), "{c}");
 }
 
 #[test]

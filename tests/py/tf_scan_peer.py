@@ -27,9 +27,9 @@ from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
 from ros_msgs import (
-    Header, Log, Point, Pose, PoseStamped, Quaternion, StepCommand, Time, Transform,
+    CircleObstacleArray, Header, Log, Point, Pose, PoseStamped, Quaternion, StepCommand, Time, Transform,
     TransformStamped, TFMessage, LaserScan, Twist, Vector3,
-    RELIABLE, TF, TF_STATIC, SENSOR_DATA,
+    BEST_EFFORT, RELIABLE, TF, TF_STATIC, SENSOR_DATA,
 )
 
 OBSTACLES = [(3.0, 6.0, 0.75), (6.0, 6.0, 0.75), (6.0, 3.0, 0.75)]
@@ -128,6 +128,8 @@ def main():
     cmd_r = DataReader(dp, topic("rt/cmd_vel", Twist), qos=RELIABLE)
     step_r = DataReader(dp, topic("rt/step", StepCommand), qos=RELIABLE)
     log_r = DataReader(dp, topic("rt/rosout", Log), qos=RELIABLE)
+    circles_r = DataReader(dp, topic("rt/reflex_nav/scan_obstacles", CircleObstacleArray), qos=BEST_EFFORT)
+    circles = {"messages": 0, "frames": [], "far": []}
     end = time.monotonic() + TIMEOUT
     while time.monotonic() < end and not (tf_w.get_matched_subscriptions() and goal_w.get_matched_subscriptions()
                                            and cmd_r.get_matched_publications()):
@@ -184,12 +186,20 @@ def main():
                 paused["steps"].append(s.reason)
             if s.mode == 3:
                 reached = True
+        for a in circles_r.take(N=10):
+            circles["messages"] += 1
+            circles["frames"] = sorted(set(circles["frames"]) | {a.header.frame_id})
+            for c in a.obstacles:
+                # Every circle belongs to a paper obstacle: its centre within 1 m of one.
+                d = min(math.hypot(c.center.x - x, c.center.y - y) for (x, y, _) in OBSTACLES)
+                if d > 1.0:
+                    circles["far"].append([c.center.x, c.center.y, c.radius])
         for m in log_r.take(N=50):
             logs.append(m.msg)
         time.sleep(max(0.0, dt - (time.monotonic() - now)))
     out = {"reached": reached, "confirmed": confirmed, "collision": collision, "min_clearance": min_clear,
            "end": [robot[0], robot[1]], "steps_of_path": len(path), "seconds": time.monotonic() - t0,
-           "paused": paused, "rosout": logs[-50:]}
+           "paused": paused, "rosout": logs[-50:], "scan_obstacles": circles}
     print(json.dumps(out), flush=True)
 
 
