@@ -65,3 +65,86 @@ impl NodeLogic {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Point;
+    use crate::model::{Model, SHIPPED_MODEL};
+    use crate::ros::node::params::NodeParams;
+    use crate::ros::wire::messages::{self as m, StepCommand};
+
+    fn tf_scan_node() -> NodeLogic {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL);
+        let params = NodeParams {
+            pose_source: PoseSource::Tf,
+            obstacle_source: ObstacleSource::Scan,
+            ..NodeParams::default()
+        };
+        let mut n = NodeLogic::new(params, Model::load(&path).unwrap());
+        let mut goal = m::PoseStamped::default();
+        goal.header.frame_id = "map".into();
+        goal.pose.position = m::Point {
+            x: 8.0,
+            y: 8.0,
+            z: 0.0,
+        };
+        n.on_goal(&goal, 0.0).unwrap();
+        n
+    }
+
+    fn at(x: f64, y: f64, sec: i32) -> PoseUnits {
+        PoseUnits {
+            position: Point::new(x, y),
+            yaw: 0.0,
+            stamp: m::Time { sec, nanosec: 0 },
+        }
+    }
+
+    #[test]
+    fn tf_trouble_stops_the_robot_with_the_reason_and_scan_circles_are_the_obstacles() {
+        let mut n = tf_scan_node();
+        let out = n.tick(0.0).unwrap();
+        assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+        assert!(
+            out.step.reason.contains("no pose yet from TF"),
+            "{}",
+            out.step.reason
+        );
+        n.on_tf_pose(Err("TF `map` <- `base_link` is stale".into()), 1.0);
+        let out = n.tick(1.0).unwrap();
+        assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+        assert!(
+            out.step.reason.contains("no pose from TF: TF"),
+            "{}",
+            out.step.reason
+        );
+        assert_eq!(out.twist, m::Twist::default());
+        // A pose but no scan yet: held for the scan, whatever the `obstacles` topic says.
+        n.on_tf_pose(Ok(at(3.0, 3.0, 2)), 2.0);
+        let mut topic = m::CircleObstacleArray::default();
+        topic.header.frame_id = "map".into();
+        n.on_obstacles(&topic, 2.0).unwrap();
+        let out = n.tick(2.0).unwrap();
+        assert!(
+            out.step.reason.contains("no scan yet"),
+            "{}",
+            out.step.reason
+        );
+        // With the scan's circles the step is the agent's for those circles.
+        let circles = vec![Circle::new(6.0, 3.0, 1.0), Circle::new(3.0, 6.0, 1.0)];
+        n.on_scan_circles(circles.clone(), 2.1);
+        let out = n.tick(2.2).unwrap();
+        assert_eq!(
+            out.step.mode,
+            StepCommand::MODE_DETERMINISTIC,
+            "{}",
+            out.step.reason
+        );
+        let want = n
+            .agent()
+            .decide(Point::new(3.0, 3.0), Point::new(8.0, 8.0), &circles);
+        assert_eq!(out.step.signals, want.signals.as_array());
+        assert_eq!(out.step.target.x, want.target.x);
+    }
+}
