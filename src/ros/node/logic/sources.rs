@@ -1,0 +1,150 @@
+//! Where the node's pose and obstacles come from (`pose_source`, `obstacle_source`): the
+//! topics, or TF and the laser through `super::super::tf_scan`, whose results come in here.
+
+use super::{NodeLogic, Received};
+use crate::geometry::Circle;
+use crate::ros::node::params::{ObstacleSource, PoseSource};
+use crate::ros::wire::adapters::PoseUnits;
+
+impl NodeLogic {
+    /// The robot's pose from TF, or why there is none: a missing or stale transform stops
+    /// the robot with that reason until a good one comes.
+    pub fn on_tf_pose(&mut self, pose: Result<PoseUnits, String>, now: f64) {
+        match pose {
+            Ok(p) => {
+                self.tf_hold = None;
+                self.set_pose(p, now);
+            }
+            Err(reason) => self.tf_hold = Some(format!("no pose from TF: {reason}")),
+        }
+    }
+
+    /// The circles (m, `frame_id`) of a scan.
+    pub fn on_scan_circles(&mut self, circles: Vec<Circle>, now: f64) {
+        self.scan_obstacles = Some(Received {
+            value: circles,
+            at: now,
+        });
+    }
+
+    /// Whether poses come from `pose` and `odom` (else from TF).
+    pub fn pose_from_topics(&self) -> bool {
+        self.params.pose_source == PoseSource::Topic
+    }
+
+    /// The obstacles of `obstacle_source`: with `both`, the union, as old as the older.
+    pub(super) fn obstacle_input(&self) -> Option<Received<Vec<Circle>>> {
+        match self.params.obstacle_source {
+            ObstacleSource::Topic => self.obstacles.clone(),
+            ObstacleSource::Scan => self.scan_obstacles.clone(),
+            ObstacleSource::Both => match (&self.obstacles, &self.scan_obstacles) {
+                (Some(a), Some(b)) => Some(Received {
+                    value: a.value.iter().chain(&b.value).copied().collect(),
+                    at: a.at.min(b.at),
+                }),
+                (a, b) => a.clone().or_else(|| b.clone()),
+            },
+        }
+    }
+
+    pub(super) fn no_pose_reason(&self) -> String {
+        match self.params.pose_source {
+            PoseSource::Topic => "no pose yet on `pose` or `odom`".into(),
+            PoseSource::Tf => format!(
+                "no pose yet from TF ({} -> {})",
+                self.params.frame_id, self.params.base_frame_id
+            ),
+        }
+    }
+
+    pub(super) fn no_obstacles_reason(&self) -> String {
+        match self.params.obstacle_source {
+            ObstacleSource::Topic => "no obstacle message yet on `obstacles`".into(),
+            ObstacleSource::Scan => "no scan yet on `scan`".into(),
+            ObstacleSource::Both => "no obstacle message yet on `obstacles` or `scan`".into(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Point;
+    use crate::model::{Model, SHIPPED_MODEL};
+    use crate::ros::node::params::NodeParams;
+    use crate::ros::wire::messages::{self as m, StepCommand};
+
+    fn tf_scan_node() -> NodeLogic {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL);
+        let params = NodeParams {
+            pose_source: PoseSource::Tf,
+            obstacle_source: ObstacleSource::Scan,
+            ..NodeParams::default()
+        };
+        let mut n = NodeLogic::new(params, Model::load(&path).unwrap());
+        let mut goal = m::PoseStamped::default();
+        goal.header.frame_id = "map".into();
+        goal.pose.position = m::Point {
+            x: 8.0,
+            y: 8.0,
+            z: 0.0,
+        };
+        n.on_goal(&goal, 0.0).unwrap();
+        n
+    }
+
+    fn at(x: f64, y: f64, sec: i32) -> PoseUnits {
+        PoseUnits {
+            position: Point::new(x, y),
+            yaw: 0.0,
+            stamp: m::Time { sec, nanosec: 0 },
+        }
+    }
+
+    #[test]
+    fn tf_trouble_stops_the_robot_with_the_reason_and_scan_circles_are_the_obstacles() {
+        let mut n = tf_scan_node();
+        let out = n.tick(0.0).unwrap();
+        assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+        assert!(
+            out.step.reason.contains("no pose yet from TF"),
+            "{}",
+            out.step.reason
+        );
+        n.on_tf_pose(Err("TF `map` <- `base_link` is stale".into()), 1.0);
+        let out = n.tick(1.0).unwrap();
+        assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+        assert!(
+            out.step.reason.contains("no pose from TF: TF"),
+            "{}",
+            out.step.reason
+        );
+        assert_eq!(out.twist, m::Twist::default());
+        // A pose but no scan yet: held for the scan, whatever the `obstacles` topic says.
+        n.on_tf_pose(Ok(at(3.0, 3.0, 2)), 2.0);
+        let mut topic = m::CircleObstacleArray::default();
+        topic.header.frame_id = "map".into();
+        n.on_obstacles(&topic, 2.0).unwrap();
+        let out = n.tick(2.0).unwrap();
+        assert!(
+            out.step.reason.contains("no scan yet"),
+            "{}",
+            out.step.reason
+        );
+        // With the scan's circles the step is the agent's for those circles.
+        let circles = vec![Circle::new(6.0, 3.0, 1.0), Circle::new(3.0, 6.0, 1.0)];
+        n.on_scan_circles(circles.clone(), 2.1);
+        let out = n.tick(2.2).unwrap();
+        assert_eq!(
+            out.step.mode,
+            StepCommand::MODE_DETERMINISTIC,
+            "{}",
+            out.step.reason
+        );
+        let want = n
+            .agent()
+            .decide(Point::new(3.0, 3.0), Point::new(8.0, 8.0), &circles);
+        assert_eq!(out.step.signals, want.signals.as_array());
+        assert_eq!(out.step.target.x, want.target.x);
+    }
+}
