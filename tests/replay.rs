@@ -471,8 +471,7 @@ fn the_node_binary_logs_with_dash_dash_log_and_its_bag_replays_to_the_same_steps
     let out_bag = dir.path().join("replayed");
     let r = replay_recorded(&bag, &out_bag, |_| {});
     assert!(!r.partial);
-    // Every deterministic step the node sent is reproduced bit for bit (holds and the
-    // shutdown messages depend on wall-clock timers and are not compared).
+    // Every deterministic step the node sent is reproduced bit for bit.
     let new = steps_on(&out_bag, "/step");
     let recorded: Vec<Vec<u8>> = steps_on(&bag, "/step")
         .into_iter()
@@ -488,6 +487,9 @@ fn the_node_binary_logs_with_dash_dash_log_and_its_bag_replays_to_the_same_steps
             from_cdr_bytes::<StepCommand>(s)
         );
     }
+    // And the holds and the shutdown message too: every step, byte for byte.
+    assert_eq!(r.steps.recorded, r.steps.identical, "{:?}", r.steps);
+    assert_eq!(r.steps.new, r.steps.identical, "{:?}", r.steps);
     assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
 }
 
@@ -634,4 +636,166 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
     let r = replay_recorded(&bag, &dir.path().join("replayed"), |_| {});
     assert!(r.steps.recorded >= 6);
     assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
+}
+
+/// `reflex-nav replay BAG --out OUT --json` run as a user would; its report and stderr.
+fn replay_cli(bag: &Path, out: &Path, params: &[&str]) -> (serde_json::Value, String) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_reflex-nav"));
+    cmd.current_dir(root())
+        .arg("replay")
+        .arg(bag)
+        .arg("--out")
+        .arg(out);
+    for p in params {
+        cmd.args(["-p", p]);
+    }
+    let r = cmd.arg("--json").output().unwrap();
+    let stderr = String::from_utf8_lossy(&r.stderr).to_string();
+    assert!(r.status.success(), "{stderr}");
+    (serde_json::from_slice(&r.stdout).unwrap(), stderr)
+}
+
+/// The independent check (tests/py/pair_steps.py, mcap + mcap-ros2-support): recorded and
+/// replayed steps paired by the stamp of the pose they answer.
+fn pair_steps(recorded: &Path, replayed: &Path) -> serde_json::Value {
+    let r = Command::new(common::pyenv::python())
+        .arg(root().join("tests/py/pair_steps.py"))
+        .arg(recorded)
+        .arg(replayed)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    serde_json::from_slice(&r.stdout).unwrap()
+}
+
+/// Every recorded step is paired with a new one and identical, by reflex-nav's report and
+/// by the independent pairing.
+fn assert_all_identical(report: &serde_json::Value, pairs: &serde_json::Value) {
+    let s = &report["steps"];
+    assert!(s["recorded"].as_u64().unwrap() >= 5, "{report}");
+    for k in ["new", "paired", "identical"] {
+        assert_eq!(s[k], s["recorded"], "{k}: {report}");
+    }
+    assert_eq!(pairs["recorded"], s["recorded"], "{pairs}");
+    assert_eq!(pairs["new"], s["new"], "{pairs}");
+    assert_eq!(pairs["paired"], pairs["recorded"], "{pairs}");
+    assert_eq!(pairs["identical"], pairs["recorded"], "{pairs}");
+}
+
+#[test]
+fn a_live_run_from_3_3_to_the_goal_replays_every_step_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("live");
+    let log_path = format!("log_path:={}", bag.display());
+    let mut node = common::node_proc::NodeProc::start(81, dir.path(), &["-p", &log_path], &[]);
+    let out = node.peer("to_goal", &["--steps", "200"]);
+    assert_eq!(out["reached"], true, "{out}");
+    assert_eq!(node.terminate(), Some(0), "{}", node.log_text());
+    assert!(node.log_text().contains("0 dropped"), "{}", node.log_text());
+
+    let replayed = dir.path().join("replayed");
+    let (report, stderr) = replay_cli(&bag, &replayed, &[]);
+    assert_eq!(report["outcome"], "goal reached", "{report}");
+    assert_eq!(report["ticks"], "recorded: the node's processing times");
+    assert!(
+        report["warnings"].as_array().unwrap().is_empty(),
+        "{stderr}"
+    );
+    let pairs = pair_steps(&bag, &replayed);
+    assert_all_identical(&report, &pairs);
+    // The holds before the first real step (timer ticks) and the shutdown message too.
+    assert_eq!(pairs["first"]["mode"], StepCommand::MODE_STOPPED, "{pairs}");
+    assert_eq!(pairs["last"]["reason"], "node shutting down", "{pairs}");
+    // Every step the peer received is in the bag.
+    let recorded: Vec<StepCommand> = steps_on(&bag, "/step")
+        .iter()
+        .map(|b| from_cdr_bytes(b).unwrap())
+        .collect();
+    for s in out["steps"].as_array().unwrap() {
+        let stamp = (
+            s["stamp"][0].as_i64().unwrap(),
+            s["stamp"][1].as_u64().unwrap(),
+        );
+        assert!(
+            recorded
+                .iter()
+                .any(|r| (r.header.stamp.sec as i64, r.header.stamp.nanosec as u64) == stamp),
+            "the step for the pose stamped {stamp:?} is not in the bag"
+        );
+    }
+}
+
+#[test]
+fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let demo = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .args(["demo", "--domain-id", "82", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        demo.status.success(),
+        "{}",
+        String::from_utf8_lossy(&demo.stderr)
+    );
+    let bag = dir.path().join("paper-bag");
+    let custom = BagReader::open(&bag)
+        .unwrap()
+        .metadata()
+        .unwrap()
+        .custom_data
+        .clone()
+        .unwrap();
+    assert_eq!(custom["reflex_nav.control_rate_hz"], "50.0");
+
+    let replayed = dir.path().join("replayed");
+    let (report, stderr) = replay_cli(&bag, &replayed, &[]);
+    assert_eq!(report["outcome"], "goal reached", "{report}");
+    assert!(
+        report["warnings"].as_array().unwrap().is_empty(),
+        "{stderr}"
+    );
+    assert_all_identical(&report, &pair_steps(&bag, &replayed));
+
+    // The node's own log of the same run replays in full, holds and shutdown included.
+    let node_log = dir.path().join("paper-node-log");
+    let replayed_log = dir.path().join("replayed-node-log");
+    let (report, _) = replay_cli(&node_log, &replayed_log, &[]);
+    assert_all_identical(&report, &pair_steps(&node_log, &replayed_log));
+
+    // At 20 Hz the replay cannot follow the bag's 50 Hz steps: it says so, and how to fix it.
+    let (report, stderr) = replay_cli(&bag, &dir.path().join("at20"), &["control_rate_hz:=20.0"]);
+    let w = report["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{report}");
+    assert!(
+        w[0].as_str().unwrap().contains("-p control_rate_hz:=50"),
+        "{w:?}"
+    );
+    assert!(
+        stderr.contains("warning: the bag's steps come every 20."),
+        "{stderr}"
+    );
+    assert!(report["steps"]["identical"].as_u64() < report["steps"]["recorded"].as_u64());
+}
+
+#[test]
+fn a_bag_without_the_nodes_parameters_is_reported_as_such() {
+    use std::collections::BTreeMap;
+    let steps: Vec<(u64, u8)> = (0..10).map(|k| (k * 20_000_000, 0)).collect();
+    let w = node_replay::rate_warnings(&BTreeMap::new(), &steps, 20.0);
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert!(w[0].contains("none of the node's parameters"), "{}", w[0]);
+    assert!(
+        w[1].contains("every 20.0 ms") && w[1].contains("control_rate_hz:=50"),
+        "{}",
+        w[1]
+    );
+    // At a rate that follows the steps, and with the parameters: nothing to say.
+    let mut custom = BTreeMap::new();
+    custom.insert("reflex_nav.control_rate_hz".to_string(), "50.0".to_string());
+    assert!(node_replay::rate_warnings(&custom, &steps, 50.0).is_empty());
+    // Holds (stopped, goal reached) do not count as steps of the rate.
+    let holds: Vec<(u64, u8)> = (0..10).map(|k| (k * 1_000_000, 2)).collect();
+    assert!(node_replay::rate_warnings(&custom, &holds, 50.0).is_empty());
 }

@@ -49,6 +49,9 @@ pub struct ReplayArgs {
 }
 
 fn print_report(r: &ReplayReport, json: bool) -> Result<()> {
+    for w in &r.warnings {
+        eprintln!("warning: {w}");
+    }
     if json {
         println!("{}", serde_json::to_string_pretty(r)?);
         return Ok(());

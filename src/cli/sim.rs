@@ -17,6 +17,23 @@ use ros2_client::log::LogLevel;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// The node's parameters from its params file, as every bag of the product records them.
+fn node_custom_data(
+    file: Option<&std::path::Path>,
+) -> Result<std::collections::BTreeMap<String, String>> {
+    let Some(f) = file else {
+        return Ok(Default::default());
+    };
+    let args = [
+        "--ros-args".to_string(),
+        "--params-file".to_string(),
+        f.display().to_string(),
+    ];
+    let (_, params, _) = super::node::configure(&args)
+        .with_context(|| format!("--node-params-file {}", f.display()))?;
+    Ok(reflex_nav::ros::node::bag_log::params_custom_data(&params))
+}
+
 /// Default node name of the simulator.
 pub const SIM_NAME: &str = "reflex_sim";
 
@@ -78,6 +95,11 @@ pub struct SimArgs {
     /// MCAP bag in this directory (which must not exist yet); closed on exit.
     #[arg(long)]
     bag: Option<PathBuf>,
+    /// The node's parameters file (as its `--params-file`): recorded in the bag's
+    /// `custom_data` so that `reflex-nav replay` runs the node as it ran (without it, replay
+    /// uses the defaults and warns when the bag's step rate shows they cannot match).
+    #[arg(long, value_name = "FILE", requires = "bag")]
+    node_params_file: Option<PathBuf>,
     /// ROS arguments: --ros-args [-r from:=to] [-r __node:=NAME] [-r __ns:=/NS] [--log-level L]
     #[arg(
         trailing_var_arg = true,
@@ -125,7 +147,8 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     logic.start_episode(start, goal).context("planning")?;
     let bag = match &a.bag {
         Some(d) => Some(SharedBag::new(
-            BagRecorder::create(d).with_context(|| format!("--bag {}", d.display()))?,
+            BagRecorder::create_with(d, node_custom_data(a.node_params_file.as_deref())?)
+                .with_context(|| format!("--bag {}", d.display()))?,
         )),
         None => None,
     };

@@ -11,6 +11,7 @@
 use crate::geometry::Point;
 use crate::model::Model;
 use crate::planner::{PlanError, PlannerParams};
+use crate::ros::node::bag_log::params_custom_data;
 use crate::ros::node::dds_task::{self, NodeSetup};
 use crate::ros::node::logic::NodeLogic;
 use crate::ros::node::params::NodeParams;
@@ -158,7 +159,8 @@ pub fn run_demo_recorded(
 ) -> Result<DemoReport, DemoError> {
     let bag = match &o.bag_dir {
         Some(dir) => Some(SharedBag::new(
-            BagRecorder::create(dir).map_err(|e| DemoError::Bag(e.to_string()))?,
+            BagRecorder::create_with(dir, params_custom_data(&node_params(o)))
+                .map_err(|e| DemoError::Bag(e.to_string()))?,
         )),
         None => None,
     };

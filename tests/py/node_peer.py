@@ -283,6 +283,27 @@ def scenario_drive(peer):
     return {"steps": steps, "plan_steps": plan_steps, "twist_frames": robot.twist_frames}
 
 
+def scenario_to_goal(peer):
+    """Drives the robot from (3, 3) until the node says the goal (8, 8) is reached (at most
+    --steps steps); the stamps of the poses sent are returned with each step."""
+    robot = Robot(peer, peer.args.cmd_vel)
+    robot.prime()
+    out = []
+    x, y = 3.0, 3.0
+    for _ in range(peer.args.steps):
+        pose = pose_msg(x, y)
+        s, _ = robot.exchange(pose, lambda s: s.mode != 2 or "pose" not in s.reason)
+        rec = step_json(s)
+        rec["stamp"] = [pose.header.stamp.sec, pose.header.stamp.nanosec]
+        out.append(rec)
+        if s.mode == 3:
+            break
+        if s.mode in (0, 1, 4):
+            x, y = s.target.x, s.target.y
+        time.sleep(0.06)
+    return {"steps": out, "reached": bool(out) and out[-1]["mode"] == 3}
+
+
 def scenario_services(peer):
     robot = Robot(peer, peer.args.cmd_vel)
     events = DataReader(peer.dp, peer.topic("rt" + peer.node_fq + "/learning_events", LearningEvent), qos=RELIABLE)

@@ -78,6 +78,50 @@ fn now_ns() -> u64 {
         .map_or(0, |d| d.as_nanos() as u64)
 }
 
+/// Seconds for the logic from a log time (ns since the epoch): the one conversion the node,
+/// the simulated recordings and the replay all use, so that the logic sees the same `f64`.
+pub fn secs(t_ns: u64) -> f64 {
+    t_ns as f64 * 1e-9
+}
+
+/// `custom_data` key saying how the log times of a node log were made; its value
+/// [`PROCESSING_TIMES`] says: each input at the instant the node's thread handed it to the
+/// logic, each output at the instant of the tick that produced it, strictly increasing in
+/// the order the node processed them. Replay then processes the bag in that order and ticks
+/// where the node ticked (docs/replay.md).
+pub const LOG_TIMES_KEY: &str = "reflex_nav.log_times";
+pub const PROCESSING_TIMES: &str = "node processing";
+
+/// The node thread's clock for its logic and its log: wall-clock ns since the epoch, made
+/// strictly increasing, so that sorting the log by log time gives the processing order even
+/// when two events fall in one clock tick or the wall clock steps back.
+#[derive(Debug, Default)]
+pub struct NodeClock {
+    last: std::cell::Cell<u64>,
+}
+
+impl NodeClock {
+    /// The time of the next event (ns).
+    pub fn next(&self) -> u64 {
+        let t = now_ns().max(self.last.get() + 1);
+        self.last.set(t);
+        t
+    }
+}
+
+/// The node's parameters as every bag of the product records them in `custom_data`:
+/// `reflex_nav.<name>` → YAML text of the value (what `replay` restores).
+pub fn params_custom_data(params: &NodeParams) -> BTreeMap<String, String> {
+    SPECS
+        .iter()
+        .filter_map(|s| {
+            params
+                .get(s.name)
+                .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
+        })
+        .collect()
+}
+
 /// Fully qualified names of the topics the node logs.
 #[derive(Debug, Clone)]
 pub struct LogTopics {
@@ -101,14 +145,8 @@ impl NodeLog {
         n: &LogTopics,
         stamped_cmd_vel: bool,
     ) -> Result<NodeLog, NodeLogError> {
-        let custom: BTreeMap<String, String> = SPECS
-            .iter()
-            .filter_map(|s| {
-                params
-                    .get(s.name)
-                    .map(|v| (format!("reflex_nav.{}", s.name), param_text(&v)))
-            })
-            .collect();
+        let mut custom = params_custom_data(params);
+        custom.insert(LOG_TIMES_KEY.into(), PROCESSING_TIMES.into());
         let mut log = NodeLog::create(path, custom)?;
         log.add::<PoseStamped>(&n.goal, QosProfile::reliable(5))?;
         log.add::<Odometry>(&n.odom, QosProfile::best_effort(5))?;
@@ -163,14 +201,9 @@ impl NodeLog {
         Ok(())
     }
 
-    /// Logs one message on a declared topic; false if it was not logged (unknown topic,
-    /// full queue).
-    pub fn log<M: RosMessage>(&self, topic: &str, msg: &M) -> bool {
-        self.log_at(topic, msg, now_ns())
-    }
-
-    /// Logs one message with log time `t_ns` (ns since the epoch): the node's clock for
-    /// the simulated runs of `reflex-nav bags`, whose time is simulated.
+    /// Logs one message with log time `t_ns` (ns since the epoch): the node's processing
+    /// time of the event ([`NodeClock`]; simulated for the runs of `reflex-nav bags`).
+    /// False if it was not logged (unknown topic, full queue).
     pub fn log_at<M: RosMessage>(&self, topic: &str, msg: &M, t_ns: u64) -> bool {
         let (Some(handle), Ok(bytes)) = (self.topics.get(topic), cdr_bytes(msg)) else {
             return false;

@@ -3,14 +3,14 @@
 //! standard parameter services, /rosout, and a watchdog timer. Every message goes to
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
-use super::bag_log::{LogTopics, NodeLog};
+use super::bag_log::{LogTopics, NodeClock, NodeLog, secs};
 use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use crate::ros::wire::dual_service::{
     DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
 };
 use crate::ros::wire::endpoints::{advertise, best_effort, join, reliable, subscribe};
-use crate::ros::wire::logging::{Logger, now_s};
+use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
@@ -124,27 +124,29 @@ struct Outputs {
     /// The node's MCAP log (`log_path`), with the resolved topic names it logs under.
     bag: Option<NodeLog>,
     names: LogNames,
+    /// The time of every event the logic sees, and of its log entries.
+    clock: NodeClock,
 }
 
 /// Fully qualified names of the logged topics.
 use LogTopics as LogNames;
 
 impl Outputs {
-    /// Logs an input that passed the checks.
-    fn logged<M: RosMessage>(&self, topic: &str, msg: &M) {
+    /// Logs a message at `t_ns`, the node's time of the event (input or tick).
+    fn logged<M: RosMessage>(&self, topic: &str, msg: &M, t_ns: u64) {
         if let Some(b) = &self.bag {
-            b.log(topic, msg);
+            b.log_at(topic, msg, t_ns);
         }
     }
 
     /// Publishes first and logs after, so that logging adds nothing to the pose → command
-    /// latency (the log only needs a copy).
-    fn publish(&self, out: Output, base_frame: &str, log: &Logger) {
+    /// latency (the log only needs a copy). `t_ns`: the tick that produced `out`.
+    fn publish(&self, out: Output, base_frame: &str, log: &Logger, t_ns: u64) {
         let stamp = out.step.header.stamp;
         let r = match &self.cmd_vel {
             CmdVel::Plain(p) => {
                 let r = p.publish(out.twist).map_err(|e| e.to_string());
-                self.logged(&self.names.cmd_vel, &out.twist);
+                self.logged(&self.names.cmd_vel, &out.twist, t_ns);
                 r
             }
             CmdVel::Stamped(p) => {
@@ -158,7 +160,7 @@ impl Outputs {
                 let copy = self.bag.as_ref().map(|_| msg.clone());
                 let r = p.publish(msg).map_err(|e| e.to_string());
                 if let Some(m) = copy {
-                    self.logged(&self.names.cmd_vel, &m);
+                    self.logged(&self.names.cmd_vel, &m, t_ns);
                 }
                 r
             }
@@ -171,10 +173,10 @@ impl Outputs {
             log.warn(&format!("cannot publish step: {e}"));
         }
         if let Some(s) = step_copy {
-            self.logged(&self.names.step, &s);
+            self.logged(&self.names.step, &s, t_ns);
         }
         if let Some(ev) = out.learning {
-            self.logged(&self.names.learning_events, &ev);
+            self.logged(&self.names.learning_events, &ev, t_ns);
             if let Err(e) = self.learning_events.publish(ev) {
                 log.warn(&format!("cannot publish a learning event: {e}"));
             }
@@ -335,8 +337,8 @@ fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<N
 /// One tick, with a last line of defence: should the core ever panic on some input, the
 /// robot is stopped and the node stays up (the input checks are meant to make this
 /// unreachable).
-fn guarded_tick(logic: &mut NodeLogic, log: &Logger) -> Option<Output> {
-    let now = now_s();
+fn guarded_tick(logic: &mut NodeLogic, log: &Logger, t_ns: u64) -> Option<Output> {
+    let now = secs(t_ns);
     let before = logic.clone();
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| logic.tick(now))) {
         Ok(out) => out,
@@ -416,19 +418,17 @@ impl Outputs {
             learning_events,
             bag,
             names: log_names,
+            clock: NodeClock::default(),
         })
     }
 
     /// Shutting down: the robot stops first (a stopped step and a zero twist), then the log
     /// is closed.
+    /// The three copies are logged at the instant the shutdown was decided (replay makes
+    /// the same message from it).
     fn stop_robot(&mut self, logic: &NodeLogic, log: &Logger) {
-        let mut step = StepCommand {
-            mode: StepCommand::MODE_STOPPED,
-            reason: "node shutting down".into(),
-            ..Default::default()
-        };
-        step.header.frame_id = logic.params().frame_id.clone();
-        step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(now_s());
+        let t = self.clock.next();
+        let step = logic.shutdown_output(secs(t)).step;
         let base = logic.params().base_frame_id.clone();
         // Three times, 50 ms apart, then a pause: the reliable writers get the zero twist
         // through even to a reader that matched late (ros2-client has no wait for acks).
@@ -438,7 +438,7 @@ impl Outputs {
                 twist: Twist::default(),
                 learning: None,
             };
-            self.publish(out, &base, log);
+            self.publish(out, &base, log, t);
             std::thread::sleep(Duration::from_millis(50));
         }
         log.info("shutting down: zero twist sent");
@@ -513,10 +513,11 @@ fn take_input<M: RosMessage, I, E: std::fmt::Display>(
     logged_as: &str,
     log: &Logger,
 ) -> Option<M> {
+    let t = outputs.clock.next();
     match read {
-        Ok((msg, _)) => match accept(logic, &msg, now_s()) {
+        Ok((msg, _)) => match accept(logic, &msg, secs(t)) {
             Ok(()) => {
-                outputs.logged(logged_as, &msg);
+                outputs.logged(logged_as, &msg, t);
                 Some(msg)
             }
             Err(r) => {
@@ -525,7 +526,7 @@ fn take_input<M: RosMessage, I, E: std::fmt::Display>(
             }
         },
         Err(e) => {
-            rejected(logic.on_unreadable(topic, e.to_string(), now_s()), log);
+            rejected(logic.on_unreadable(topic, e.to_string(), secs(t)), log);
             None
         }
     }
@@ -784,9 +785,12 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             },
             _ = stop => break,
         }
-        if ticked && let Some(out) = guarded_tick(logic, log) {
-            let base = logic.params().base_frame_id.clone();
-            outputs.publish(out, &base, log);
+        if ticked {
+            let t = outputs.clock.next();
+            if let Some(out) = guarded_tick(logic, log, t) {
+                let base = logic.params().base_frame_id.clone();
+                outputs.publish(out, &base, log, t);
+            }
         }
     }
 }

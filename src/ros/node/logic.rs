@@ -29,6 +29,9 @@ pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
 /// hold is repeated at most this often (s), not at the full control rate.
 pub const HOLD_REPEAT_PERIOD_S: f64 = 1.0;
 
+/// The reason of the step the node sends as it shuts down.
+pub const SHUTDOWN_REASON: &str = "node shutting down";
+
 /// What one tick publishes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Output {
@@ -360,6 +363,23 @@ impl NodeLogic {
         }
         self.last_output_at = Some(now);
         Some(out)
+    }
+
+    /// What the node sends when it shuts down at `now`: a stopped step with
+    /// [`SHUTDOWN_REASON`] and a zero twist (the live node and the replay alike).
+    pub fn shutdown_output(&self, now: f64) -> Output {
+        let mut step = StepCommand {
+            mode: StepCommand::MODE_STOPPED,
+            reason: SHUTDOWN_REASON.into(),
+            ..Default::default()
+        };
+        step.header.frame_id = self.params.frame_id.clone();
+        step.header.stamp = m::Time::from_secs_f64(now);
+        Output {
+            step,
+            twist: Twist::default(),
+            learning: None,
+        }
     }
 
     fn stopped(&self, now: f64, mode: u8, reason: String) -> Output {

@@ -8,8 +8,9 @@
 use crate::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
 use crate::geometry::{Circle, Point, Room};
 use crate::reinforcement::step_clearance;
-use crate::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
-use crate::ros::node::logic::{NodeLogic, Output};
+pub use crate::ros::node::bag_log::secs;
+use crate::ros::node::bag_log::{LOG_TIMES_KEY, PROCESSING_TIMES, cdr_bytes, from_cdr_bytes};
+use crate::ros::node::logic::{NodeLogic, Output, SHUTDOWN_REASON};
 use crate::ros::node::params::{NodeParams, ParamValue};
 use crate::ros::wire::messages::{
     CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
@@ -68,11 +69,9 @@ pub struct NodeDriver {
     pub logic: NodeLogic,
     period_ns: u64,
     next_watchdog: Option<u64>,
-}
-
-/// Seconds for the logic from a log time (ns since the epoch).
-pub fn secs(t_ns: u64) -> f64 {
-    t_ns as f64 * 1e-9
+    /// The ticks are given ([`NodeDriver::tick_as_recorded`]): no watchdog, no tick after a
+    /// pose.
+    recorded_ticks: bool,
 }
 
 impl NodeDriver {
@@ -82,12 +81,35 @@ impl NodeDriver {
             logic,
             period_ns,
             next_watchdog: None,
+            recorded_ticks: false,
+        }
+    }
+
+    /// A driver that ticks where a node log says the node ticked (its log times are the
+    /// node's processing times, [`PROCESSING_TIMES`]).
+    pub fn with_recorded_ticks(logic: NodeLogic) -> NodeDriver {
+        NodeDriver {
+            recorded_ticks: true,
+            ..NodeDriver::new(logic)
+        }
+    }
+
+    /// The tick behind a recorded step at `t_ns`: the node's shutdown message, or a tick
+    /// of the logic.
+    pub fn tick_as_recorded(&mut self, recorded: &StepCommand, t_ns: u64) -> Option<Output> {
+        if recorded.mode == StepCommand::MODE_STOPPED && recorded.reason == SHUTDOWN_REASON {
+            Some(self.logic.shutdown_output(secs(t_ns)))
+        } else {
+            self.logic.tick(secs(t_ns))
         }
     }
 
     /// Watchdog ticks due before `t_ns`.
     pub fn advance(&mut self, t_ns: u64) -> Vec<(u64, Output)> {
         let mut out = Vec::new();
+        if self.recorded_ticks {
+            return out;
+        }
         let next = self.next_watchdog.get_or_insert(t_ns + self.period_ns);
         while *next < t_ns {
             let at = *next;
@@ -129,7 +151,7 @@ impl NodeDriver {
                 false
             }
         };
-        let tick = accepted && matches!(role, Role::Pose | Role::Odom);
+        let tick = accepted && !self.recorded_ticks && matches!(role, Role::Pose | Role::Odom);
         (accepted, if tick { l.tick(t) } else { None })
     }
 }
@@ -198,6 +220,13 @@ pub struct ReplayReport {
     pub learning_events_recorded: usize,
     pub learning_events_new: usize,
     pub learning_events_identical: usize,
+    /// Where the logic ticked: at the recorded steps (the node's processing times in its
+    /// own log, else the log times of the steps) or, in a bag without the node's steps,
+    /// emulated (after each pose and on a watchdog at control_rate_hz).
+    pub ticks: String,
+    /// Reasons to doubt the comparison (missing parameters, a step rate the replay's
+    /// control_rate_hz cannot follow), each with how to fix it; also printed on stderr.
+    pub warnings: Vec<String>,
 }
 
 /// The node's parameters as recorded in `custom_data` (`reflex_nav.<name>`), over `base`.
@@ -249,6 +278,11 @@ pub fn replay(
     model: crate::model::Model,
 ) -> Result<ReplayReport, ReplayError> {
     let reader = BagReader::open(bag)?;
+    let custom = reader
+        .metadata()
+        .and_then(|m| m.custom_data.clone())
+        .unwrap_or_default();
+    let processing_times = custom.get(LOG_TIMES_KEY).map(String::as_str) == Some(PROCESSING_TIMES);
     let mut read = reader.read_all();
     read.sort_by_log_time();
     let mut report = ReplayReport {
@@ -334,9 +368,24 @@ pub fn replay(
         QosProfile::reliable(10),
     )?)?;
 
+    // The node's own steps are in the bag: tick where it ticked.
+    let recorded_ticks = roles.contains(&Some(Role::Step));
     let frame = params.frame_id.clone();
     let room = params.room;
-    let mut driver = NodeDriver::new(NodeLogic::new(params, model));
+    let rate_hz = params.control_rate_hz;
+    let logic = NodeLogic::new(params, model);
+    let mut driver = if recorded_ticks {
+        NodeDriver::with_recorded_ticks(logic)
+    } else {
+        NodeDriver::new(logic)
+    };
+    report.ticks = match (recorded_ticks, processing_times) {
+        (true, true) => "recorded: the node's processing times",
+        (true, false) => "recorded: the log times of the recorded steps",
+        (false, _) => "emulated: after each pose and at control_rate_hz",
+    }
+    .into();
+    let mut recorded_step_times: Vec<(u64, u8)> = Vec::new();
     let mut recorded_steps: Vec<(StepCommand, Vec<u8>)> = Vec::new();
     let mut new_steps: Vec<(StepCommand, Vec<u8>)> = Vec::new();
     let mut recorded_events: Vec<Vec<u8>> = Vec::new();
@@ -388,6 +437,14 @@ pub fn replay(
         match role {
             Role::Step => {
                 if let Ok(s) = from_cdr_bytes::<StepCommand>(&m.data) {
+                    if let Some(o) = recorded_ticks
+                        .then(|| driver.tick_as_recorded(&s, t))
+                        .flatten()
+                    {
+                        outcome_flags = outcome_of(outcome_flags, &o.step);
+                        emit(&mut w, &mut new_steps, &mut new_events, t, o)?;
+                    }
+                    recorded_step_times.push((t, s.mode));
                     recorded_steps.push((s, m.data.clone()));
                 }
                 continue;
@@ -451,11 +508,7 @@ pub fn replay(
             _ => {}
         }
         if let Some(o) = out {
-            outcome_flags = (
-                outcome_flags.0 || o.step.mode == StepCommand::MODE_GOAL_REACHED,
-                o.step.mode == StepCommand::MODE_STUCK,
-                o.step.mode == StepCommand::MODE_STOPPED,
-            );
+            outcome_flags = outcome_of(outcome_flags, &o.step);
             emit(&mut w, &mut new_steps, &mut new_events, t, o)?;
         }
     }
@@ -478,6 +531,7 @@ pub fn replay(
     }
     .into();
     report.steps = divergence(&recorded_steps, &new_steps);
+    report.warnings = rate_warnings(&custom, &recorded_step_times, rate_hz);
     report.learning_events_recorded = recorded_events.len();
     report.learning_events_new = new_events.len();
     report.learning_events_identical = recorded_events
@@ -486,6 +540,68 @@ pub fn replay(
         .filter(|(a, b)| a == b)
         .count();
     Ok(report)
+}
+
+/// The run's flags (goal reached so far, stuck last, stopped last) after a new step.
+fn outcome_of(f: (bool, bool, bool), step: &StepCommand) -> (bool, bool, bool) {
+    (
+        f.0 || step.mode == StepCommand::MODE_GOAL_REACHED,
+        step.mode == StepCommand::MODE_STUCK,
+        step.mode == StepCommand::MODE_STOPPED,
+    )
+}
+
+/// Why the replay's parameters may not match the bag: it records none of the node's
+/// parameters, or its moving steps (modes deterministic, learning, stuck) come faster than
+/// a node at `rate_hz` takes poses (one per 0.9 control periods, `NodeLogic::tick`), so
+/// the replay would drop poses the recorded node answered.
+pub fn rate_warnings(
+    custom: &BTreeMap<String, String>,
+    recorded_steps: &[(u64, u8)],
+    rate_hz: f64,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    if !custom.contains_key("reflex_nav.control_rate_hz") {
+        out.push(
+            "the bag records none of the node's parameters (no reflex_nav.* in metadata.yaml's \
+             custom_data): the replay runs the node with its defaults and -p; give the \
+             recorded node's parameters with -p NAME:=VALUE"
+                .into(),
+        );
+    }
+    let moving = |m: u8| {
+        matches!(
+            m,
+            StepCommand::MODE_DETERMINISTIC | StepCommand::MODE_LEARNING | StepCommand::MODE_STUCK
+        )
+    };
+    let times: Vec<u64> = recorded_steps
+        .iter()
+        .filter(|(_, m)| moving(*m))
+        .map(|(t, _)| *t)
+        .collect();
+    let mut gaps: Vec<u64> = times
+        .windows(2)
+        .map(|w| w[1].saturating_sub(w[0]))
+        .collect();
+    gaps.sort_unstable();
+    if let Some(&median) = gaps.get(gaps.len() / 2) {
+        let gate_ns = 0.9e9 / rate_hz;
+        if (median as f64) < gate_ns && median > 0 {
+            let hz = 1e9 / median as f64;
+            out.push(format!(
+                "the bag's steps come every {:.1} ms (median of {} intervals, {hz:.1} Hz), but \
+                 the replay runs the node at control_rate_hz {rate_hz}, which takes at most one \
+                 pose per {:.1} ms and drops the others: the steps cannot match; rerun with \
+                 -p control_rate_hz:={}",
+                median as f64 * 1e-6,
+                gaps.len(),
+                gate_ns * 1e-6,
+                hz.round()
+            ));
+        }
+    }
+    out
 }
 
 /// Pairs recorded and new steps by (stamp, occurrence) and compares them.

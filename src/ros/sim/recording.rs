@@ -263,8 +263,21 @@ pub struct BagRecorder {
 impl BagRecorder {
     /// Starts a bag directory at `dir` (which must not exist, or be empty, as rosbag2 asks).
     pub fn create(dir: &Path) -> Result<BagRecorder, BagCreateError> {
+        BagRecorder::create_with(dir, BTreeMap::new())
+    }
+
+    /// The same, with `custom_data` for `metadata.yaml`: the node's parameters
+    /// (`bag_log::params_custom_data`) so that `replay` runs the node as it ran.
+    pub fn create_with(
+        dir: &Path,
+        custom_data: BTreeMap<String, String>,
+    ) -> Result<BagRecorder, BagCreateError> {
+        let options = BagWriterOptions {
+            custom_data,
+            ..Default::default()
+        };
         Ok(BagRecorder {
-            writer: BagWriter::create(dir, BagWriterOptions::default())?,
+            writer: BagWriter::create(dir, options)?,
             topics: BTreeMap::new(),
             skipped: Vec::new(),
         })
