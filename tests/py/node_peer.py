@@ -304,6 +304,41 @@ def scenario_to_goal(peer):
     return {"steps": out, "reached": bool(out) and out[-1]["mode"] == 3}
 
 
+def scenario_intrude(peer):
+    """An outsider on the node's domain: without waiting for any match, publishes goal
+    (8, 8), obstacles and pose (3, 3) every 0.1 s for --duration s while listening for
+    steps and for every endpoint discovery tells it about. Reports what it saw."""
+    from cyclonedds.builtin import BuiltinDataReader, BuiltinTopicDcpsParticipant, BuiltinTopicDcpsPublication, BuiltinTopicDcpsSubscription
+
+    dp = peer.dp
+    pubs = BuiltinDataReader(dp, BuiltinTopicDcpsPublication)
+    subs = BuiltinDataReader(dp, BuiltinTopicDcpsSubscription)
+    parts = BuiltinDataReader(dp, BuiltinTopicDcpsParticipant)
+    goal_w = DataWriter(dp, peer.topic("rt" + join(peer.ns, "goal_pose"), PoseStamped), qos=RELIABLE)
+    pose_w = DataWriter(dp, peer.topic("rt" + join(peer.ns, "pose"), PoseStamped), qos=RELIABLE)
+    obst_w = DataWriter(dp, peer.topic("rt" + join(peer.ns, "obstacles"), CircleObstacleArray), qos=RELIABLE)
+    steps = DataReader(dp, peer.topic("rt" + join(peer.ns, "step"), StepCommand), qos=RELIABLE)
+    own = {str(dp.guid)}
+    topics, participants, got = set(), set(), []
+    end = time.monotonic() + peer.args.duration
+    while time.monotonic() < end:
+        obst_w.write(obstacles_msg(PAPER_OBSTACLES))
+        goal_w.write(pose_msg(8.0, 8.0))
+        pose_w.write(pose_msg(3.0, 3.0))
+        for r in (pubs, subs):
+            for e in r.take(N=100):
+                if str(e.participant_key) not in own:
+                    topics.add(e.topic_name)
+        for p in parts.take(N=100):
+            participants.add(str(p.key))
+        got += [step_json(x) for x in steps.take(N=100) if isinstance(x, StepCommand)]
+        time.sleep(0.1)
+    return {"steps": got, "moving_steps": sum(1 for s in got if s["mode"] in (0, 1, 4)),
+            "topics_seen": sorted(topics), "participants_seen": len(participants - own),
+            "goal_readers_matched": len(goal_w.get_matched_subscriptions()),
+            "step_writers_matched": len(steps.get_matched_publications())}
+
+
 def scenario_services(peer):
     robot = Robot(peer, peer.args.cmd_vel)
     events = DataReader(peer.dp, peer.topic("rt" + peer.node_fq + "/learning_events", LearningEvent), qos=RELIABLE)
@@ -531,6 +566,7 @@ def main():
     ap.add_argument("--odom", action="store_true", help="send poses as nav_msgs/Odometry on odom")
     ap.add_argument("--poses", type=int, default=1000)
     ap.add_argument("--rate", type=float, default=100.0)
+    ap.add_argument("--duration", type=float, default=8.0)
     args = ap.parse_args()
     peer = Peer(args)
     result = globals()["scenario_" + args.scenario](peer)

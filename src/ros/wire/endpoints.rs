@@ -5,6 +5,7 @@
 use super::logging::Logger;
 use super::messages::RosMessage;
 use super::ros_args::{Names, RosArgsError};
+use super::security::{Join, SecuritySettings};
 use ros2_client::log::LogLevel;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::{
@@ -77,15 +78,40 @@ pub fn advertise<M: RosMessage>(
     node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
 }
 
+/// The context options for `domain_id` with SROS2 as the environment and `--enclave` ask
+/// (`security`); the warning to log when Permissive runs open.
+fn context_options(
+    domain_id: u16,
+    names: &Names,
+) -> Result<(ContextOptions, Option<String>), EndpointError> {
+    let options = ContextOptions::new().domain_id(domain_id);
+    let join = SecuritySettings::from_env(names.enclave.as_deref())
+        .join()
+        .map_err(|e| EndpointError::Dds(e.to_string()))?;
+    Ok(match join {
+        Join::Open => (options, None),
+        Join::OpenWithWarning(w) => (options, Some(w)),
+        #[cfg(feature = "sros2")]
+        Join::Secured(dir) => {
+            let note = format!("SROS2: secured, enclave {}", dir.display());
+            // SROS2's keys are not encrypted: no password.
+            (options.enable_security(&dir, String::new()), Some(note))
+        }
+        #[cfg(not(feature = "sros2"))]
+        Join::Secured(_) => unreachable!("SecuritySettings::join refuses without the feature"),
+    })
+}
+
 /// Joins DDS domain `domain_id` as the node `names` (with /rosout, without ros2-client's own
 /// parameter services: ours answer both service mappings), and its logger from `min` up.
+/// SROS2 as `ROS_SECURITY_*` and `--enclave` say (`security`).
 pub fn join(
     domain_id: u16,
     names: &Names,
     min: LogLevel,
 ) -> Result<(Context, Node, Logger), EndpointError> {
-    let ctx = Context::with_options(ContextOptions::new().domain_id(domain_id))
-        .map_err(dds("context"))?;
+    let (options, note) = context_options(domain_id, names)?;
+    let ctx = Context::with_options(options).map_err(dds("context"))?;
     let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;
     let node = ctx
         .new_node(
@@ -96,5 +122,13 @@ pub fn join(
         )
         .map_err(dds("node"))?;
     let log = Logger::new(node.logging_handle(), names.fully_qualified_node(), min);
+    if let Some(n) = note {
+        let level = if n.contains("UNSECURED") {
+            LogLevel::Warn
+        } else {
+            LogLevel::Info
+        };
+        log.log(level, &n);
+    }
     Ok((ctx, node, log))
 }

@@ -11,4 +11,5 @@ pub mod msg_def;
 pub mod param_value;
 pub mod ros_args;
 pub mod schema;
+pub mod security;
 pub mod sim_messages;

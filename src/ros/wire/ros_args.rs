@@ -17,6 +17,8 @@ pub struct RosArgs {
     pub params: Vec<(String, ParamValue)>,
     pub params_files: Vec<PathBuf>,
     pub log_level: Option<String>,
+    /// `--enclave` / `-e`: the SROS2 enclave (`ros::wire::security`).
+    pub enclave: Option<String>,
 }
 
 /// A `--ros-args` mistake.
@@ -84,9 +86,7 @@ pub fn parse(args: &[String]) -> Result<RosArgs, RosArgsError> {
             }
             "--params-file" => out.params_files.push(PathBuf::from(value(a)?)),
             "--log-level" => out.log_level = Some(value(a)?),
-            "-e" | "--enclave" => {
-                value(a)?;
-            }
+            "-e" | "--enclave" => out.enclave = Some(value(a)?),
             "--disable-rosout-logs"
             | "--enable-rosout-logs"
             | "--disable-stdout-logs"
@@ -129,6 +129,8 @@ pub struct Names {
     pub namespace: String,
     /// (expanded from, expanded to).
     remaps: Vec<(String, String)>,
+    /// `--enclave`, as given.
+    pub enclave: Option<String>,
 }
 
 fn valid_token(t: &str) -> bool {
@@ -172,6 +174,7 @@ impl Names {
             node,
             namespace: ns,
             remaps: Vec::new(),
+            enclave: args.enclave.clone(),
         };
         for (from, to) in &args.remaps {
             let from = match from.rsplit_once(':') {

@@ -1,0 +1,142 @@
+//! SROS2 (docs/security.md): the node and the simulator on a secured domain, with a keystore
+//! made at test time by `tests/sros2/keystore.sh` (openssl, SROS2's layout, strict
+//! governance); an unsecured Cyclone DDS participant (tests/py/node_peer.py `intrude`)
+//! neither sees the node's topics nor moves it; Enforce without an enclave refuses to start,
+//! Permissive runs open (and there the same outsider does move the node: the control).
+
+mod common;
+
+use common::node_proc::{NodeProc, binary};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A keystore with the enclaves /reflex_nav and /reflex_sim.
+fn keystore(dir: &Path) -> PathBuf {
+    let ks = dir.join("keystore");
+    let out = Command::new("bash")
+        .arg(root().join("tests/sros2/keystore.sh"))
+        .arg(&ks)
+        .args(["/reflex_nav", "/reflex_sim"])
+        .output()
+        .expect("run tests/sros2/keystore.sh (needs openssl)");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    ks
+}
+
+fn secured(ks: &Path, strategy: &str) -> Vec<(&'static str, String)> {
+    vec![
+        ("ROS_SECURITY_ENABLE", "true".into()),
+        ("ROS_SECURITY_STRATEGY", strategy.into()),
+        ("ROS_SECURITY_KEYSTORE", ks.display().to_string()),
+    ]
+}
+
+fn start_node(domain: u16, dir: &Path, env: &[(&'static str, String)]) -> NodeProc {
+    let env: Vec<(&str, &str)> = env.iter().map(|(k, v)| (*k, v.as_str())).collect();
+    NodeProc::start(domain, dir, &["--enclave", "/reflex_nav"], &env)
+}
+
+/// Waits until the node's log contains `what` (or the node ended).
+fn wait_log(node: &mut NodeProc, what: &str, secs: u64) -> bool {
+    let end = Instant::now() + Duration::from_secs(secs);
+    while Instant::now() < end {
+        if node.log_text().contains(what) {
+            return true;
+        }
+        if !node.alive() {
+            return node.log_text().contains(what);
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    false
+}
+
+#[test]
+fn enforce_without_a_usable_enclave_refuses_to_start_and_permissive_runs_open() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("no-keystore");
+    let mut node = start_node(83, dir.path(), &secured(&missing, "Enforce"));
+    let end = Instant::now() + Duration::from_secs(20);
+    while node.alive() && Instant::now() < end {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(!node.alive(), "Enforce without a keystore must not run");
+    let code = node.child.wait().unwrap().code();
+    assert_ne!(code, Some(0));
+    let log = node.log_text();
+    assert!(log.contains("refusing to start"), "{log}");
+    assert!(log.contains("enclaves/reflex_nav does not exist"), "{log}");
+
+    // Permissive: a warning, and the node is open: the outsider moves it (the control for
+    // the secured test below).
+    let mut node = start_node(84, dir.path(), &secured(&missing, "Permissive"));
+    assert!(wait_log(&mut node, "UNSECURED", 20), "{}", node.log_text());
+    let seen = node.peer("intrude", &["--duration", "6"]);
+    assert!(seen["moving_steps"].as_u64().unwrap() > 0, "{seen}");
+    let topics = seen["topics_seen"].as_array().unwrap();
+    assert!(topics.iter().any(|t| t == "rt/step"), "{seen}");
+    assert!(node.alive());
+}
+
+/// `reflex-nav sim --once` with `env` and `--enclave /reflex_sim`, run for `secs` s.
+fn secured_sim(domain: u16, env: &[(&'static str, String)], secs: u64) {
+    let mut cmd = Command::new(binary());
+    cmd.current_dir(root())
+        .args(["sim", "--once", "--json", "--start", "3,3"])
+        .args(["--ros-args", "--enclave", "/reflex_sim"])
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env_remove("RMW_IMPLEMENTATION")
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null());
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let mut child = cmd.spawn().unwrap();
+    std::thread::sleep(Duration::from_secs(secs));
+    let _ = child.kill();
+    let _ = child.wait();
+}
+
+#[test]
+fn on_a_secured_domain_the_simulators_goal_reaches_the_node_and_an_outsiders_does_not() {
+    let dir = tempfile::tempdir().unwrap();
+    let ks = keystore(dir.path());
+    let env = secured(&ks, "Enforce");
+    let mut node = start_node(85, dir.path(), &env);
+    assert!(
+        wait_log(&mut node, "SROS2: secured, enclave", 20),
+        "{}",
+        node.log_text()
+    );
+
+    // The unsecured outsider, for 8 s: no topic of the node discovered, nothing matched, no
+    // step, and the node took no goal.
+    let seen = node.peer("intrude", &["--duration", "8"]);
+    assert_eq!(seen["steps"].as_array().unwrap().len(), 0, "{seen}");
+    assert_eq!(seen["goal_readers_matched"], 0, "{seen}");
+    assert_eq!(seen["step_writers_matched"], 0, "{seen}");
+    let topics = seen["topics_seen"].as_array().unwrap();
+    assert!(
+        topics
+            .iter()
+            .all(|t| !t.as_str().unwrap_or("").starts_with("rt/")),
+        "{seen}"
+    );
+    assert!(!node.log_text().contains("new goal"), "{}", node.log_text());
+
+    // The simulator in its own enclave: authenticated, its goal reaches the node (the
+    // node's answers do not reach the simulator yet: docs/security.md, "Status").
+    secured_sim(85, &env, 10);
+    assert!(node.log_text().contains("new goal"), "{}", node.log_text());
+    assert!(node.alive());
+}
