@@ -11,6 +11,7 @@ pub mod msg_def;
 pub mod param_value;
 pub mod ros_args;
 pub mod schema;
+pub mod security;
 pub mod sim_messages;
 pub mod tf_scan_adapters;
 pub mod tf_scan_messages;
