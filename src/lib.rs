@@ -17,6 +17,7 @@ pub mod experiments;
 pub mod geometry;
 pub mod model;
 pub mod network;
+pub mod online_learning;
 pub mod output;
 pub mod planner;
 pub mod potential_field;

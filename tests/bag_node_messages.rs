@@ -141,6 +141,9 @@ fn node_message_types_decode_in_rosbags_and_mcap_ros2() {
                 clearance: 1.5,
                 collision: i % 7 == 0,
                 goal_reached: i == 59,
+                episode: u64::from(i / 10),
+                phase: "deterministic".into(),
+                note: format!("note {i}"),
             },
         );
         log.log(

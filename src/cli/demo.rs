@@ -157,6 +157,39 @@ pub fn figure(title: &str, ws: &Workspace, r: &DemoReport) -> Figure {
     f
 }
 
+/// One round's counts (with `--learning`, exploration apart).
+struct RoundTally {
+    round: usize,
+    episodes: usize,
+    goals: usize,
+    collisions: usize,
+    /// Episodes with stochastic (exploring) steps.
+    exploring: usize,
+    /// Collisions of exploring episodes.
+    exploration_collisions: usize,
+}
+
+fn rounds(r: &DemoReport, per_round: usize) -> Vec<RoundTally> {
+    r.episodes
+        .chunks(per_round.max(1))
+        .enumerate()
+        .map(|(i, eps)| {
+            let exploring =
+                |e: &&reflex_nav::ros::sim::logic::EpisodeSummary| e.exploring_steps > 0;
+            let collided =
+                |e: &&reflex_nav::ros::sim::logic::EpisodeSummary| e.outcome == Outcome::Collision;
+            RoundTally {
+                round: i + 1,
+                episodes: eps.len(),
+                goals: eps.iter().filter(|e| e.outcome == Outcome::Goal).count(),
+                collisions: eps.iter().filter(collided).count(),
+                exploring: eps.iter().filter(exploring).count(),
+                exploration_collisions: eps.iter().filter(|e| exploring(e) && collided(e)).count(),
+            }
+        })
+        .collect()
+}
+
 /// Colour of the planner's waypoints.
 const WAYPOINT: &str = "#9467bd";
 
@@ -282,6 +315,14 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         "episodes_s": r.episodes_s,
         "total_s": r.total_s,
         "figure": svg_path,
+        "rounds": rounds(&r, o.starts.len()).iter().map(|t| serde_json::json!({
+            "round": t.round,
+            "episodes": t.episodes,
+            "goals": t.goals,
+            "collisions": t.collisions,
+            "exploring_episodes": t.exploring,
+            "exploration_collisions": t.exploration_collisions,
+        })).collect::<Vec<_>>(),
         "episodes": r.episodes.iter().enumerate().map(|(i, e)| serde_json::json!({
             "round": 1 + i / o.starts.len(),
             "start": [e.start.x, e.start.y],
@@ -292,6 +333,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             "length_ratio": e.length_ratio(),
             "min_clearance": e.min_clearance,
             "waypoints": e.waypoints.len(),
+            "exploring_steps": e.exploring_steps,
             "path": e.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
     });
@@ -303,20 +345,46 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         println!("{json}");
     } else {
         println!(
-            "{:<5} {:<12} {:<10} {:>6} {:>9} {:>10} {:>10}",
-            "round", "start", "outcome", "steps", "length", "length/d", "min clear"
+            "{:<5} {:<12} {:<10} {:>6} {:>9} {:>10} {:>10}{}",
+            "round",
+            "start",
+            "outcome",
+            "steps",
+            "length",
+            "length/d",
+            "min clear",
+            if a.learning { "  exploring" } else { "" }
         );
         for (i, e) in r.episodes.iter().enumerate() {
             println!(
-                "{:<5} {:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}",
+                "{:<5} {:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}{}",
                 1 + i / o.starts.len(),
                 format!("({}, {})", e.start.x, e.start.y),
                 outcome_name(e.outcome),
                 e.steps,
                 e.length,
                 e.length_ratio(),
-                e.min_clearance
+                e.min_clearance,
+                match (a.learning, e.exploring_steps > 0) {
+                    (false, _) => "",
+                    (true, true) => "  yes",
+                    (true, false) => "  no",
+                }
             );
+        }
+        if a.learning {
+            println!("round  goals  collisions  exploring  exploration collisions");
+            for t in rounds(&r, o.starts.len()) {
+                println!(
+                    "{:<6} {:>2}/{:<3} {:>10} {:>10} {:>23}",
+                    t.round,
+                    t.goals,
+                    t.episodes,
+                    t.collisions,
+                    t.exploring,
+                    t.exploration_collisions
+                );
+            }
         }
         let reached = r
             .episodes

@@ -158,6 +158,9 @@ class LearningEvent(IdlStruct, typename="reflex_nav_msgs::msg::dds_::LearningEve
     clearance: float64 = 0.0
     collision: bool = False
     goal_reached: bool = False
+    episode: uint64 = 0
+    phase: str = ""
+    note: str = ""
 
 
 @dataclass

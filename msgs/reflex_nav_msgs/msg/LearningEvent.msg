@@ -22,3 +22,10 @@ float64 sigma
 float64 clearance
 bool collision
 bool goal_reached
+# On-line learning episode (one goal), 1 for the first since learning was switched on.
+uint64 episode
+# Its phase (Fig. 5 across episodes): best, deterministic, stochastic or probation.
+string phase
+# What the learner did at this step (an episode's end and score, a promotion of the
+# candidate to best model, a return to the best model), or empty.
+string note

@@ -174,6 +174,10 @@ impl Outputs {
             self.logged(&self.names.step, &s);
         }
         if let Some(ev) = out.learning {
+            // What on-line learning decided (episode ends, promotions, reverts) goes to rosout.
+            if !ev.note.is_empty() {
+                log.info(&ev.note);
+            }
             self.logged(&self.names.learning_events, &ev);
             if let Err(e) = self.learning_events.publish(ev) {
                 log.warn(&format!("cannot publish a learning event: {e}"));

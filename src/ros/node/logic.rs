@@ -14,6 +14,7 @@ use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point, Room};
 use crate::model::Model;
+use crate::online_learning::OnlineLearner;
 use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
@@ -117,6 +118,8 @@ pub struct NodeLogic {
     rejections: BTreeMap<&'static str, RejectCount>,
     learning_steps: u64,
     last_z: f64,
+    /// While learning: Fig. 5 across episodes (`online_learning`); holds the best model.
+    online: Option<OnlineLearner>,
 }
 
 impl NodeLogic {
@@ -147,7 +150,23 @@ impl NodeLogic {
             rejections: BTreeMap::new(),
             learning_steps: 0,
             last_z: 0.0,
+            online: None,
         }
+        .with_learner()
+    }
+
+    /// Starts the on-line learner when learning is on (from the start or switched on).
+    fn with_learner(mut self) -> NodeLogic {
+        if self.params.learning && self.online.is_none() {
+            let config = self.params.online_config();
+            self.online = Some(OnlineLearner::new(self.agent.clone(), config));
+        }
+        self
+    }
+
+    /// The on-line learner, while learning.
+    pub fn online(&self) -> Option<&OnlineLearner> {
+        self.online.as_ref()
     }
 
     pub fn params(&self) -> &NodeParams {
@@ -190,6 +209,9 @@ impl NodeLogic {
         self.goal_reached = false;
         self.progress = None;
         self.previous = None;
+        if let Some(l) = &mut self.online {
+            l.new_goal();
+        }
     }
 
     /// `goal_pose`: a new goal replaces the goal or plan.
@@ -279,15 +301,25 @@ impl NodeLogic {
         match (was, on) {
             (false, true) => {
                 self.learning_steps = 0;
+                let config = self.params.online_config();
+                self.online = Some(OnlineLearner::new(self.agent.clone(), config));
                 format!(
-                    "learning on (version {}, stochastic units)",
-                    self.agent.version
+                    "learning on (version {}, Fig. 5 across episodes: deterministic units first, \
+                     exploration with sigma from {} only where they fail, the best model kept)",
+                    self.agent.version, config.sigma_initial
                 )
             }
-            (true, false) => format!(
-                "learning off after {} steps; deterministic units",
-                self.learning_steps
-            ),
+            (true, false) => {
+                let stats = self.online.take().map(|l| {
+                    self.agent = l.best().clone();
+                    l.stats().clone()
+                });
+                format!(
+                    "learning off after {} steps ({} episodes); deterministic units of the best model",
+                    self.learning_steps,
+                    stats.map_or(0, |s| s.episodes)
+                )
+            }
             (_, true) => "learning was already on".into(),
             (_, false) => "learning was already off".into(),
         }
@@ -318,7 +350,8 @@ impl NodeLogic {
         let path = self.params.effective_save_path();
         let mut training = self.model.training.clone();
         training.command = format!("{} + reflex-nav node on-line learning", training.command);
-        let model = Model::from_agent(&self.agent, self.model.seed, training);
+        let agent = self.online.as_ref().map_or(&self.agent, |l| l.best());
+        let model = Model::from_agent(agent, self.model.seed, training);
         model.save(&path).map_err(|e| e.to_string())?;
         Ok(path)
     }
@@ -454,8 +487,13 @@ impl NodeLogic {
         if let Some(prev) = self.previous.take() {
             let outcome = reinforce(prev.from, robot, prev.goal, obstacles, room, &k);
             self.last_z = outcome.z;
-            if prev.learning && self.params.learning {
-                self.agent.learn(&prev.decision, &outcome, None);
+            if prev.learning
+                && self.params.learning
+                && let Some(online) = self.online.as_mut()
+            {
+                let report = online.learn(&prev.decision, &outcome, prev.from, robot);
+                let note = online.take_notes().join("; ");
+                let phase = report.as_ref().map(|r| r.phase).or(online.phase());
                 self.learning_steps += 1;
                 learning_event = Some(LearningEvent {
                     header: m::Header {
@@ -469,11 +507,14 @@ impl NodeLogic {
                     output: prev.decision.output,
                     reinforcement: outcome.z,
                     prediction: prev.decision.z_hat,
-                    heuristic_reinforcement: self.agent.last_heuristic_reinforcement(),
-                    sigma: self.agent.sigma(prev.decision.z_hat),
+                    heuristic_reinforcement: online.last_heuristic_reinforcement(),
+                    sigma: online.sigma_of(&prev.decision, phase),
                     clearance: outcome.clearance / u,
                     collision: outcome.collision,
                     goal_reached: outcome.goal_reached,
+                    episode: online.episode_index(),
+                    phase: phase.map_or("", |p| p.name()).to_string(),
+                    note,
                 });
                 if outcome.collision {
                     self.halted =
@@ -487,7 +528,13 @@ impl NodeLogic {
     fn decide_output(&mut self, now: f64) -> Option<Output> {
         let (pose, obstacles_m) = match self.fresh_inputs(now) {
             Ok(inputs) => inputs,
-            Err(Hold::Stop(mode, reason)) => return Some(self.stopped(now, mode, reason)),
+            Err(Hold::Stop(mode, reason)) => {
+                // A hold ends the running learning episode (after a collision none runs).
+                if let Some(l) = &mut self.online {
+                    l.interrupt();
+                }
+                return Some(self.stopped(now, mode, reason));
+            }
             Err(Hold::Unchanged) => return None,
         };
         let u = self.params.units_per_metre;
@@ -535,13 +582,7 @@ impl NodeLogic {
         let dist_m = (subgoal - robot).norm() / u;
         let stuck_for = self.stuck_for(dist_m, now);
 
-        let learning = self.params.learning;
-        let decision = if learning {
-            self.agent
-                .explore(robot, subgoal, &obstacles, &mut self.rng)
-        } else {
-            self.agent.decide(robot, subgoal, &obstacles)
-        };
+        let (decision, learning, phase) = self.next_decision(robot, subgoal, goal, &obstacles);
         // Inputs that are finite but extreme (a radius of 1e300) can overflow the encoding;
         // such a step is never sent.
         if !is_finite(&decision) {
@@ -564,11 +605,15 @@ impl NodeLogic {
         step.displacement = adapters::to_vector(decision.displacement, u);
         step.signals = decision.signals.as_array();
         step.output = decision.output;
-        step.mode = if learning {
+        // MODE_LEARNING: stochastic units (exploring); otherwise deterministic units.
+        step.mode = if phase == Some(crate::online_learning::Phase::Stochastic) {
             StepCommand::MODE_LEARNING
         } else {
             StepCommand::MODE_DETERMINISTIC
         };
+        if let Some(p) = phase {
+            step.reason = format!("on-line learning: {} phase", p.name());
+        }
         if self.params.stuck_timeout_s > 0.0 && stuck_for >= self.params.stuck_timeout_s {
             step.mode = StepCommand::MODE_STUCK;
             step.reason = format!(
@@ -582,6 +627,25 @@ impl NodeLogic {
             twist,
             learning: learning_event,
         })
+    }
+
+    /// The step: from the on-line learner while learning (its phase), else from the
+    /// deterministic units. After a learning episode's step limit the best model drives,
+    /// without learning, until a new goal.
+    fn next_decision(
+        &mut self,
+        robot: Point,
+        subgoal: Point,
+        goal: Point,
+        obstacles: &[Circle],
+    ) -> (Decision, bool, Option<crate::online_learning::Phase>) {
+        if let Some(online) = self.online.as_mut().filter(|_| self.params.learning) {
+            if let Some(d) = online.decide(robot, subgoal, goal, obstacles, &mut self.rng) {
+                return (d, true, online.phase());
+            }
+            return (online.best().decide(robot, subgoal, obstacles), false, None);
+        }
+        (self.agent.decide(robot, subgoal, obstacles), false, None)
     }
 
     /// How long (s) the robot has made no progress towards the subgoal, now `dist_m` from

@@ -7,6 +7,7 @@
 
 use crate::geometry::Room;
 use crate::model::SHIPPED_MODEL;
+use crate::online_learning::OnlineConfig;
 use crate::version::Version;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -63,6 +64,8 @@ pub struct NodeParams {
     pub room: Room,
     pub service_mapping: MappingChoice,
     pub use_sim_time: bool,
+    /// On-line learning across episodes (`online_*`, [`crate::online_learning`]).
+    pub online: OnlineConfig,
 }
 
 /// One row of the parameter table.
@@ -204,12 +207,52 @@ pub const SPECS: &[ParamSpec] = &[
         constraints: "auto | fastrtps | cyclonedds | both",
     },
     ParamSpec {
+        name: "online_sigma_initial",
+        description: "On-line learning: sigma at the start of an exploring episode (eq. 19; not h-hat(0) = 0.5)",
+        read_only: false,
+        constraints: "> 0, <= online_sigma_max",
+    },
+    ParamSpec {
+        name: "online_sigma_max",
+        description: "On-line learning: sigma never exceeds this while exploring",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "online_situation_radius",
+        description: "On-line learning: starts and goals within this (model units) are one situation",
+        read_only: false,
+        constraints: "> 0",
+    },
+    ParamSpec {
+        name: "online_deterministic_episodes",
+        description: "On-line learning: failing deterministic episodes of a situation before it explores",
+        read_only: false,
+        constraints: ">= 1",
+    },
+    ParamSpec {
+        name: "online_stochastic_episodes",
+        description: "On-line learning: exploring episodes without an acceptable path that make a failed alternation",
+        read_only: false,
+        constraints: ">= 1",
+    },
+    ParamSpec {
+        name: "online_probation_episodes",
+        description: "On-line learning: most episodes a candidate is tested before it becomes the best model",
+        read_only: false,
+        constraints: ">= 1",
+    },
+    ParamSpec {
         name: "use_sim_time",
         description: "Use /clock (not supported: must be false)",
         read_only: true,
         constraints: "false",
     },
 ];
+
+fn count(n: usize) -> ParamValue {
+    ParamValue::Integer(i64::try_from(n).unwrap_or(i64::MAX))
+}
 
 /// Looks a parameter up in the table.
 pub fn spec(name: &str) -> Option<&'static ParamSpec> {
@@ -286,6 +329,7 @@ impl Default for NodeParams {
             room: Room::PAPER,
             service_mapping: MappingChoice::Auto,
             use_sim_time: false,
+            online: OnlineConfig::default(),
         }
     }
 }
@@ -413,6 +457,17 @@ impl Given<'_> {
         }
     }
 
+    /// An integer >= 1.
+    fn count(&self) -> Result<usize, ParamError> {
+        match self.value {
+            ParamValue::Integer(i) if *i >= 1 => {
+                usize::try_from(*i).map_err(|_| self.invalid(format!("must fit in usize, got {i}")))
+            }
+            ParamValue::Integer(i) => Err(self.invalid(format!("must be >= 1, got {i}"))),
+            _ => Err(self.wrong("integer")),
+        }
+    }
+
     /// A path, or none for an empty string.
     fn optional_path(&self) -> Result<Option<PathBuf>, ParamError> {
         let s = self.string()?;
@@ -507,6 +562,12 @@ impl NodeParams {
                 .into(),
             ),
             "use_sim_time" => V::Bool(self.use_sim_time),
+            "online_sigma_initial" => V::Double(self.online.sigma_initial),
+            "online_sigma_max" => V::Double(self.online.sigma_max),
+            "online_situation_radius" => V::Double(self.online.situation_radius),
+            "online_deterministic_episodes" => count(self.online.deterministic_episodes),
+            "online_stochastic_episodes" => count(self.online.stochastic_episodes),
+            "online_probation_episodes" => count(self.online.probation_episodes),
             _ => return None,
         })
     }
@@ -548,7 +609,21 @@ impl NodeParams {
             "room" => next.room = v.room()?,
             "service_mapping" => next.service_mapping = v.service_mapping()?,
             "use_sim_time" => v.no_sim_time()?,
+            "online_sigma_initial" => next.online.sigma_initial = positive(name, v.double()?)?,
+            "online_sigma_max" => next.online.sigma_max = positive(name, v.double()?)?,
+            "online_situation_radius" => {
+                next.online.situation_radius = positive(name, v.double()?)?
+            }
+            "online_deterministic_episodes" => next.online.deterministic_episodes = v.count()?,
+            "online_stochastic_episodes" => next.online.stochastic_episodes = v.count()?,
+            "online_probation_episodes" => next.online.probation_episodes = v.count()?,
             _ => return Err(ParamError::Unknown(name.into())),
+        }
+        if next.online.sigma_initial > next.online.sigma_max {
+            return Err(v.invalid(format!(
+                "online_sigma_initial ({}) must not exceed online_sigma_max ({})",
+                next.online.sigma_initial, next.online.sigma_max
+            )));
         }
         *self = next;
         Ok(())
@@ -609,6 +684,11 @@ impl NodeParams {
             }
         }
         Ok(())
+    }
+
+    /// The settings of on-line learning.
+    pub fn online_config(&self) -> OnlineConfig {
+        self.online
     }
 
     /// The path ~/save_model writes to.

@@ -132,6 +132,8 @@ pub struct EpisodeSummary {
     pub obstacles_end: Vec<Circle>,
     pub goal_start: Point,
     pub goal_end: Point,
+    /// Steps received in `MODE_LEARNING` (stochastic units: on-line exploration).
+    pub exploring_steps: usize,
 }
 
 impl EpisodeSummary {
@@ -223,6 +225,7 @@ impl SimLogic {
                 obstacles_end: obstacles,
                 goal_start: goal,
                 goal_end: goal,
+                exploring_steps: 0,
             },
             twist: None,
             outcome: None,
@@ -295,6 +298,7 @@ impl SimLogic {
             obstacles_end: obstacles,
             goal_start: goal,
             goal_end: goal,
+            exploring_steps: 0,
         };
         Ok(())
     }
@@ -517,6 +521,9 @@ impl SimLogic {
             return StepVerdict::Rejected("step target is not finite".into());
         }
         let target = Point::new(t.x, t.y);
+        if step.mode == StepCommand::MODE_LEARNING {
+            self.summary.exploring_steps += 1;
+        }
         let event = self.world.step_to(target);
         self.last_stamp = None;
         self.after_motion(event, target);

@@ -274,6 +274,12 @@ pub struct LearningEvent {
     pub clearance: f64,
     pub collision: bool,
     pub goal_reached: bool,
+    /// The on-line learning episode (one goal), 1 for the first.
+    pub episode: u64,
+    /// Its phase: best, deterministic, stochastic or probation.
+    pub phase: String,
+    /// What the learner did at this step (an episode's end, a promotion, a revert), or "".
+    pub note: String,
 }
 ros_message!(LearningEvent, "reflex_nav_msgs");
 

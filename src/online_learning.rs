@@ -1,0 +1,671 @@
+//! On-line learning on a robot that follows Fig. 5 (§4.2) across episodes, so that learning
+//! improves the model instead of destroying it.
+//!
+//! An *episode* is one goal: it ends at the goal, at a collision, at the step limit
+//! (`strategy.max_path_steps`), or when it is interrupted (a new goal, a hold, learning
+//! switched off). A *situation* is a start and a goal (each within
+//! [`OnlineConfig::situation_radius`] of one seen before). In every situation:
+//!
+//! - the deterministic units run first ("deterministic phase", delayed learning): the summed
+//!   AS-rule changes are applied at the end of a path that is not a qo-path (eq. 13), never
+//!   after a qo-path, as [`crate::trainer::deterministic_phase`] does;
+//! - only after `deterministic_episodes` failing deterministic episodes does the situation
+//!   explore with stochastic units and immediate learning ("stochastic phase"), σ starting at
+//!   `sigma_initial` around the trained model (ĥ = σ/k_σ, not ĥ(0) = 0.5) and capped at
+//!   `sigma_max`, until an acceptable path (eq. 12) sends it back to the deterministic phase;
+//!   `stochastic_episodes` exploring episodes without one are a failed alternation (D11);
+//! - after `strategy.limit_of_iterations` alternations the learner is reinitialised to the
+//!   best model ("a new state at least as good as the initial one").
+//!
+//! Two path-finders are kept: the *best* model and the *learner* (the best plus what was
+//! learnt since). Situations the best model solves with a qo-path are driven by the best
+//! model and not learnt from. When the learner produces a qo-path where the best model does
+//! not, it becomes a *candidate* on probation: it drives (frozen, deterministic) every
+//! situation the best model has a score for; it replaces the best model only if none scores
+//! lower than the best model did there, otherwise the learner returns to the best model. A
+//! learner's deterministic episode that scores lower than the best model in the same
+//! situation also returns it to the best model at once.
+//!
+//! Episode score (stated in README's "How the paper is read"): 1 for a qo-path, 0.5 for the
+//! goal reached otherwise, 0 for the step limit or an interruption, −1 for a collision. The
+//! best model's scores per situation only rise. No I/O, no clock; randomness is passed in.
+
+use crate::agent::{Agent, Decision};
+use crate::geometry::{Circle, Point};
+use crate::network::StepGenerator;
+use crate::reinforcement::StepOutcome;
+use crate::rng::Rng;
+use crate::simulator::{Outcome, PathResult};
+use serde::Serialize;
+
+/// The settings of on-line learning (the node's `online_*` parameters).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnlineConfig {
+    /// σ at the start of every exploring episode (eq. 19: ĥ := σ/k_σ).
+    pub sigma_initial: f64,
+    /// σ never exceeds this while exploring on line (ĥ is capped at σ_max/k_σ).
+    pub sigma_max: f64,
+    /// Starts and goals within this distance (model units) are one situation.
+    pub situation_radius: f64,
+    /// Failing deterministic episodes of a situation before it explores.
+    pub deterministic_episodes: usize,
+    /// Exploring episodes without an acceptable path that make a failed alternation.
+    pub stochastic_episodes: usize,
+    /// Most episodes a candidate is tested for before it replaces the best model.
+    pub probation_episodes: usize,
+    /// Situations remembered (the oldest is forgotten first).
+    pub max_situations: usize,
+}
+
+impl Default for OnlineConfig {
+    fn default() -> Self {
+        OnlineConfig {
+            sigma_initial: 0.05,
+            sigma_max: 0.2,
+            situation_radius: 0.25,
+            deterministic_episodes: 1,
+            stochastic_episodes: 1,
+            probation_episodes: 20,
+            max_situations: 64,
+        }
+    }
+}
+
+/// Which path-finder drives an episode, and how it learns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Phase {
+    /// The best model, deterministic, no learning (it solves the situation, or is measured).
+    Best,
+    /// The learner, deterministic units, delayed learning (§4.2).
+    Deterministic,
+    /// The learner, stochastic units, immediate learning (exploration).
+    Stochastic,
+    /// A candidate under test: deterministic, no learning.
+    Probation,
+}
+
+impl Phase {
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Best => "best",
+            Phase::Deterministic => "deterministic",
+            Phase::Stochastic => "stochastic",
+            Phase::Probation => "probation",
+        }
+    }
+}
+
+/// How an episode ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Ending {
+    Goal,
+    Collision,
+    StepLimit,
+    Interrupted,
+}
+
+/// The episode score (see the module doc).
+pub fn score(ending: Ending, qo: bool) -> f64 {
+    match ending {
+        Ending::Goal if qo => 1.0,
+        Ending::Goal => 0.5,
+        Ending::StepLimit | Ending::Interrupted => 0.0,
+        Ending::Collision => -1.0,
+    }
+}
+
+/// What an episode was and what the learner made of it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EpisodeReport {
+    /// 1 for the first episode since learning began.
+    pub index: u64,
+    pub situation: usize,
+    pub phase: Phase,
+    pub ending: Ending,
+    pub score: f64,
+    pub steps: usize,
+    pub length: f64,
+    pub min_clearance: f64,
+    pub qo: bool,
+    pub acceptable: bool,
+    /// What the learner did (applied changes, promoted, reverted, ...), for the logs.
+    pub note: String,
+}
+
+/// Counts since learning began.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct OnlineStats {
+    pub episodes: u64,
+    pub goals: u64,
+    pub collisions: u64,
+    pub exploring_episodes: u64,
+    /// Collisions of exploring (stochastic) episodes.
+    pub exploration_collisions: u64,
+    pub delayed_updates: u64,
+    pub promotions: u64,
+    pub reverts: u64,
+    pub reinitialisations: u64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Status {
+    Deterministic,
+    Stochastic,
+}
+
+#[derive(Clone, Debug)]
+struct Situation {
+    start: Point,
+    goal: Point,
+    /// The best model's score here, when known.
+    best_score: Option<f64>,
+    status: Status,
+    deterministic_failures: usize,
+    stochastic_failures: usize,
+    alternations: usize,
+}
+
+#[derive(Clone, Debug)]
+struct Episode {
+    situation: usize,
+    phase: Phase,
+    start: Point,
+    goal: Point,
+    steps: usize,
+    length: f64,
+    min_clearance: f64,
+    delayed: Option<StepGenerator>,
+}
+
+#[derive(Clone, Debug)]
+struct Probation {
+    /// The situation where the candidate found a qo-path the best model lacks.
+    origin: usize,
+    /// Situations with a best-model score not yet driven by the candidate.
+    remaining: Vec<usize>,
+    /// (situation, candidate's score).
+    scores: Vec<(usize, f64)>,
+    episodes: usize,
+}
+
+/// The on-line learner (module doc).
+#[derive(Clone, Debug)]
+pub struct OnlineLearner {
+    config: OnlineConfig,
+    best: Agent,
+    learner: Agent,
+    /// The learner's step generator differs from the best model's.
+    pending: bool,
+    probation: Option<Probation>,
+    situations: Vec<Situation>,
+    episode: Option<Episode>,
+    /// An episode ended at the step limit: no new one until [`OnlineLearner::new_goal`].
+    awaiting_goal: bool,
+    stats: OnlineStats,
+    notes: Vec<String>,
+}
+
+impl OnlineLearner {
+    /// Learning from `agent` (its weights are the first best model).
+    pub fn new(agent: Agent, config: OnlineConfig) -> OnlineLearner {
+        OnlineLearner {
+            config,
+            best: agent.clone(),
+            learner: agent,
+            pending: false,
+            probation: None,
+            situations: Vec::new(),
+            episode: None,
+            awaiting_goal: false,
+            stats: OnlineStats::default(),
+            notes: Vec::new(),
+        }
+    }
+
+    /// The best model seen (what `~/save_model` saves).
+    pub fn best(&self) -> &Agent {
+        &self.best
+    }
+
+    /// The path-finder that learns.
+    pub fn learner(&self) -> &Agent {
+        &self.learner
+    }
+
+    pub fn stats(&self) -> &OnlineStats {
+        &self.stats
+    }
+
+    pub fn config(&self) -> &OnlineConfig {
+        &self.config
+    }
+
+    /// The phase of the running episode.
+    pub fn phase(&self) -> Option<Phase> {
+        self.episode.as_ref().map(|e| e.phase)
+    }
+
+    /// The number of the running (or last) episode.
+    pub fn episode_index(&self) -> u64 {
+        self.stats.episodes + u64::from(self.episode.is_some())
+    }
+
+    /// What the learner did since the last call (episode ends, promotions, reverts).
+    pub fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
+    }
+
+    /// The agent that drives `phase`.
+    fn driver(&self, phase: Phase) -> &Agent {
+        match phase {
+            Phase::Best => &self.best,
+            _ => &self.learner,
+        }
+    }
+
+    /// σ of a decision made in `phase` (0 for deterministic units).
+    pub fn sigma_of(&self, decision: &Decision, phase: Option<Phase>) -> f64 {
+        match phase {
+            Some(Phase::Stochastic) => self.learner.sigma(decision.z_hat),
+            _ => 0.0,
+        }
+    }
+
+    /// h(t) of the last learning step.
+    pub fn last_heuristic_reinforcement(&self) -> f64 {
+        self.learner.last_heuristic_reinforcement()
+    }
+
+    /// A new goal: the running episode (if any) ends as interrupted.
+    pub fn new_goal(&mut self) -> Option<EpisodeReport> {
+        self.awaiting_goal = false;
+        self.interrupt()
+    }
+
+    /// The running episode ends as interrupted (a hold, learning switched off).
+    pub fn interrupt(&mut self) -> Option<EpisodeReport> {
+        self.episode.as_ref()?;
+        Some(self.finish(Ending::Interrupted))
+    }
+
+    fn situation_of(&mut self, start: Point, goal: Point) -> usize {
+        let r = self.config.situation_radius;
+        if let Some(i) = self
+            .situations
+            .iter()
+            .position(|s| (s.start - start).norm() <= r && (s.goal - goal).norm() <= r)
+        {
+            return i;
+        }
+        if self.situations.len() >= self.config.max_situations.max(1) {
+            self.forget_oldest();
+        }
+        self.situations.push(Situation {
+            start,
+            goal,
+            best_score: None,
+            status: Status::Deterministic,
+            deterministic_failures: 0,
+            stochastic_failures: 0,
+            alternations: 0,
+        });
+        self.situations.len() - 1
+    }
+
+    fn forget_oldest(&mut self) {
+        self.situations.remove(0);
+        if let Some(p) = &mut self.probation {
+            if p.origin == 0 {
+                self.probation = None;
+            } else {
+                p.origin -= 1;
+                p.remaining.retain(|&s| s != 0);
+                p.remaining.iter_mut().for_each(|s| *s -= 1);
+                p.scores.retain(|(s, _)| *s != 0);
+                p.scores.iter_mut().for_each(|(s, _)| *s -= 1);
+            }
+        }
+    }
+
+    fn choose_phase(&self, s: usize) -> Phase {
+        if self.probation.is_some() {
+            return Phase::Probation;
+        }
+        let sit = &self.situations[s];
+        match sit.best_score {
+            Some(b) if b >= 1.0 => Phase::Best,
+            None if self.pending => Phase::Best,
+            _ => match sit.status {
+                Status::Deterministic => Phase::Deterministic,
+                Status::Stochastic => Phase::Stochastic,
+            },
+        }
+    }
+
+    fn begin(&mut self, robot: Point, goal: Point) {
+        let s = self.situation_of(robot, goal);
+        let phase = self.choose_phase(s);
+        let l = self.learner.constants.learning;
+        if phase == Phase::Stochastic {
+            self.learner.state.h_hat = self.config.sigma_initial / l.k_sigma;
+        }
+        let delayed = (phase == Phase::Deterministic).then(|| self.learner.generator.zeroed_like());
+        self.learner.begin_path();
+        self.episode = Some(Episode {
+            situation: s,
+            phase,
+            start: robot,
+            goal,
+            steps: 0,
+            length: 0.0,
+            min_clearance: f64::INFINITY,
+            delayed,
+        });
+    }
+
+    /// The step from `robot` towards `subgoal` (`goal` is the episode's final goal); begins
+    /// an episode when none is running. `None` when no episode runs (after the step limit,
+    /// until a new goal): the caller drives the best model without learning.
+    pub fn decide(
+        &mut self,
+        robot: Point,
+        subgoal: Point,
+        goal: Point,
+        obstacles: &[Circle],
+        rng: &mut Rng,
+    ) -> Option<Decision> {
+        if self.episode.is_none() {
+            if self.awaiting_goal {
+                return None;
+            }
+            self.begin(robot, goal);
+        }
+        let phase = self.phase()?;
+        Some(match phase {
+            Phase::Stochastic => {
+                let l = self.learner.constants.learning;
+                let cap = self.config.sigma_max / l.k_sigma;
+                self.learner.state.h_hat = self.learner.state.h_hat.min(cap);
+                self.learner.explore(robot, subgoal, obstacles, rng)
+            }
+            _ => self.driver(phase).decide(robot, subgoal, obstacles),
+        })
+    }
+
+    /// The step `from` → `to` that followed `decision` got `outcome` (eqs. 5–6): learns as
+    /// the phase says and ends the episode at the goal (within goal_ε of the final goal), a
+    /// collision or the step limit.
+    pub fn learn(
+        &mut self,
+        decision: &Decision,
+        outcome: &StepOutcome,
+        from: Point,
+        to: Point,
+    ) -> Option<EpisodeReport> {
+        let ep = self.episode.as_mut()?;
+        ep.steps += 1;
+        ep.length += (to - from).norm();
+        ep.min_clearance = ep.min_clearance.min(outcome.clearance);
+        match ep.phase {
+            Phase::Deterministic => {
+                self.learner.learn(decision, outcome, ep.delayed.as_mut());
+            }
+            Phase::Stochastic => {
+                self.learner.learn(decision, outcome, None);
+            }
+            Phase::Best | Phase::Probation => {}
+        }
+        let k = self.learner.constants;
+        let ending = if outcome.collision {
+            Some(Ending::Collision)
+        } else if (ep.goal - to).norm() < k.signals.goal_epsilon {
+            Some(Ending::Goal)
+        } else if ep.steps >= k.strategy.max_path_steps {
+            Some(Ending::StepLimit)
+        } else {
+            None
+        };
+        let ending = ending?;
+        if ending == Ending::StepLimit {
+            self.awaiting_goal = true;
+        }
+        Some(self.finish(ending))
+    }
+
+    fn finish(&mut self, ending: Ending) -> EpisodeReport {
+        let ep = match self.episode.take() {
+            Some(e) => e,
+            None => unreachable!("finish is called with a running episode"),
+        };
+        let criteria = self.learner.constants.criteria;
+        let path = PathResult {
+            outcome: match ending {
+                Ending::Goal => Outcome::Goal,
+                Ending::Collision => Outcome::Collision,
+                _ => Outcome::Timeout,
+            },
+            steps: ep.steps,
+            length: ep.length,
+            min_clearance: if ep.steps == 0 { 0.0 } else { ep.min_clearance },
+            start_distance: (ep.goal - ep.start).norm(),
+            points: Vec::new(),
+        };
+        let qo = path.qo(&criteria);
+        let acceptable = path.acceptable(&criteria);
+        let sc = score(ending, qo);
+        self.stats.episodes += 1;
+        self.stats.goals += u64::from(ending == Ending::Goal);
+        self.stats.collisions += u64::from(ending == Ending::Collision);
+        if ep.phase == Phase::Stochastic {
+            self.stats.exploring_episodes += 1;
+            self.stats.exploration_collisions += u64::from(ending == Ending::Collision);
+        }
+        let note = match ep.phase {
+            _ if ending == Ending::Interrupted && ep.phase != Phase::Stochastic => {
+                "interrupted: nothing learnt".to_string()
+            }
+            Phase::Best => self.after_best(ep.situation, sc),
+            Phase::Deterministic => self.after_deterministic(&ep, sc, qo),
+            Phase::Stochastic => self.after_stochastic(ep.situation, acceptable),
+            Phase::Probation => self.after_probation(ep.situation, sc),
+        };
+        let report = EpisodeReport {
+            index: self.stats.episodes,
+            situation: ep.situation,
+            phase: ep.phase,
+            ending,
+            score: sc,
+            steps: ep.steps,
+            length: ep.length,
+            min_clearance: path.min_clearance,
+            qo,
+            acceptable,
+            note,
+        };
+        self.notes.push(format!(
+            "learning: episode {} ({} phase, situation {}) ended: {:?}, {} steps, score {}; {}",
+            report.index,
+            report.phase.name(),
+            report.situation,
+            report.ending,
+            report.steps,
+            report.score,
+            report.note
+        ));
+        report
+    }
+
+    fn after_best(&mut self, s: usize, sc: f64) -> String {
+        self.situations[s].best_score = Some(sc);
+        if sc >= 1.0 {
+            "the best model solves this situation".into()
+        } else {
+            format!("the best model scores {sc} here: it will be learnt")
+        }
+    }
+
+    fn after_deterministic(&mut self, ep: &Episode, sc: f64, qo: bool) -> String {
+        let s = ep.situation;
+        if !self.pending {
+            // The learner is the best model: this is the best model's score too.
+            self.situations[s].best_score = Some(sc);
+        }
+        let best = self.situations[s].best_score;
+        if qo {
+            self.situations[s].deterministic_failures = 0;
+            self.situations[s].alternations = 0;
+            if !self.pending {
+                return "qo-path: weights kept".into();
+            }
+            return self.start_probation(s);
+        }
+        if self.pending && best.is_some_and(|b| sc < b) {
+            return self.revert(&format!(
+                "the learner scored {sc} where the best model scores {}",
+                best.unwrap_or(sc)
+            ));
+        }
+        let mut note = "not a qo-path".to_string();
+        if ep.steps > 0
+            && let Some(d) = &ep.delayed
+        {
+            self.learner.generator.add(d);
+            self.pending = true;
+            self.stats.delayed_updates += 1;
+            note.push_str(": delayed weight changes applied");
+        }
+        let sit = &mut self.situations[s];
+        sit.deterministic_failures += 1;
+        if sit.deterministic_failures >= self.config.deterministic_episodes {
+            sit.deterministic_failures = 0;
+            sit.status = Status::Stochastic;
+            sit.alternations += 1;
+            note.push_str("; next episode here explores (stochastic units)");
+            note.push_str(&self.check_alternations(s));
+        }
+        note
+    }
+
+    fn after_stochastic(&mut self, s: usize, acceptable: bool) -> String {
+        self.pending = true;
+        let sit = &mut self.situations[s];
+        if acceptable {
+            sit.status = Status::Deterministic;
+            sit.stochastic_failures = 0;
+            return "acceptable path: back to the deterministic units".into();
+        }
+        sit.stochastic_failures += 1;
+        if sit.stochastic_failures < self.config.stochastic_episodes {
+            return "not acceptable: keeps exploring".into();
+        }
+        sit.stochastic_failures = 0;
+        sit.alternations += 1;
+        let n = self.config.stochastic_episodes;
+        let reinit = self.check_alternations(s);
+        format!("{n} exploring episodes without an acceptable path: a failed alternation{reinit}")
+    }
+
+    /// Fig. 5: after `limit_of_iterations` alternations, back to the best model.
+    fn check_alternations(&mut self, s: usize) -> String {
+        let limit = self.learner.constants.strategy.limit_of_iterations;
+        if self.situations[s].alternations < limit {
+            return String::new();
+        }
+        self.situations[s].alternations = 0;
+        self.situations[s].status = Status::Deterministic;
+        self.stats.reinitialisations += 1;
+        self.restore_best();
+        format!("; {limit} alternations: the learner is reinitialised to the best model")
+    }
+
+    fn start_probation(&mut self, origin: usize) -> String {
+        let remaining: Vec<usize> = (0..self.situations.len())
+            .filter(|&i| i != origin && self.situations[i].best_score.is_some())
+            .collect();
+        self.probation = Some(Probation {
+            origin,
+            remaining,
+            scores: Vec::new(),
+            episodes: 0,
+        });
+        self.check_probation_done().unwrap_or_else(|| {
+            "qo-path where the best model has none: the learner is a candidate on probation".into()
+        })
+    }
+
+    fn after_probation(&mut self, s: usize, sc: f64) -> String {
+        let best = self.situations[s].best_score;
+        if best.is_some_and(|b| sc < b) {
+            return self.revert(&format!(
+                "the candidate scored {sc} where the best model scores {}",
+                best.unwrap_or(sc)
+            ));
+        }
+        if let Some(p) = &mut self.probation {
+            p.episodes += 1;
+            p.remaining.retain(|&i| i != s);
+            p.scores.push((s, sc));
+        }
+        self.check_probation_done()
+            .unwrap_or_else(|| format!("the candidate scores {sc}: probation goes on"))
+    }
+
+    fn check_probation_done(&mut self) -> Option<String> {
+        let p = self.probation.as_ref()?;
+        if !p.remaining.is_empty() && p.episodes < self.config.probation_episodes {
+            return None;
+        }
+        let p = self.probation.take()?;
+        self.situations[p.origin].best_score = Some(1.0);
+        self.situations[p.origin].status = Status::Deterministic;
+        for (s, sc) in p.scores {
+            let b = &mut self.situations[s].best_score;
+            *b = Some(b.map_or(sc, |b| b.max(sc)));
+        }
+        self.best = self.learner.clone();
+        self.pending = false;
+        self.stats.promotions += 1;
+        Some("the candidate is no worse anywhere and better here: it is the new best model".into())
+    }
+
+    fn revert(&mut self, why: &str) -> String {
+        self.stats.reverts += 1;
+        self.probation = None;
+        self.restore_best();
+        format!("{why}: back to the best model")
+    }
+
+    fn restore_best(&mut self) {
+        self.learner = self.best.clone();
+        self.learner.state = crate::agent::LearningState::new(&self.learner.constants.learning);
+        self.pending = false;
+        self.probation = None;
+    }
+}
+
+/// One episode in a static workspace, as the demo's simulator runs it (the robot moves to
+/// each step's target): for tests and for measuring the learner without DDS.
+pub fn simulate_episode(
+    learner: &mut OnlineLearner,
+    ws: &crate::workspace::Workspace,
+    start: Point,
+    rng: &mut Rng,
+) -> EpisodeReport {
+    let k = learner.learner.constants.signals;
+    learner.new_goal();
+    let mut robot = start;
+    loop {
+        let Some(decision) = learner.decide(robot, ws.goal, ws.goal, &ws.obstacles, rng) else {
+            unreachable!("a new goal always begins an episode");
+        };
+        let to = decision.target;
+        let outcome =
+            crate::reinforcement::reinforce(robot, to, ws.goal, &ws.obstacles, &ws.room, &k);
+        if let Some(report) = learner.learn(&decision, &outcome, robot, to) {
+            return report;
+        }
+        robot = to;
+    }
+}
