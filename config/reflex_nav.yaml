@@ -24,9 +24,9 @@ reflex_nav:
     room: [0.0, 0.0, 10.0, 10.0]           # m; walls for clearance and collisions
     service_mapping: auto                  # read-only; auto | fastrtps | cyclonedds | both
     use_sim_time: false                    # read-only; simulated time is not supported
-    online_sigma_initial: 0.05             # on-line learning: sigma when an exploring episode starts (not h-hat(0) = 0.5)
-    online_sigma_max: 0.2                  # on-line learning: cap on sigma while exploring
+    online_sigma_initial: 0.2              # on-line learning: sigma when an exploring episode starts (not h-hat(0) = 0.5)
+    online_sigma_max: 0.5                  # on-line learning: cap on sigma while exploring
     online_situation_radius: 0.25          # model units: starts and goals this close are one situation
     online_deterministic_episodes: 1       # failing deterministic episodes of a situation before it explores
-    online_stochastic_episodes: 1          # exploring episodes without an acceptable path = a failed alternation
+    online_stochastic_episodes: 2          # exploring episodes without an acceptable path = a failed alternation
     online_probation_episodes: 20          # most episodes a candidate is tested before it becomes the best model

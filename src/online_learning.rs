@@ -60,11 +60,11 @@ pub struct OnlineConfig {
 impl Default for OnlineConfig {
     fn default() -> Self {
         OnlineConfig {
-            sigma_initial: 0.05,
-            sigma_max: 0.2,
+            sigma_initial: 0.2,
+            sigma_max: 0.5,
             situation_radius: 0.25,
             deterministic_episodes: 1,
-            stochastic_episodes: 1,
+            stochastic_episodes: 2,
             probation_episodes: 20,
             max_situations: 64,
         }
@@ -268,7 +268,7 @@ impl OnlineLearner {
     /// σ of a decision made in `phase` (0 for deterministic units).
     pub fn sigma_of(&self, decision: &Decision, phase: Option<Phase>) -> f64 {
         match phase {
-            Some(Phase::Stochastic) => self.learner.sigma(decision.z_hat),
+            Some(Phase::Stochastic) => decision.activity.sigma,
             _ => 0.0,
         }
     }
@@ -667,5 +667,247 @@ pub fn simulate_episode(
             return report;
         }
         robot = to;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Model;
+    use crate::rng::seeded;
+    use crate::simulator::run_path;
+    use crate::trainer::verify;
+    use crate::workspace::Workspace;
+
+    fn shipped() -> Agent {
+        let text = include_str!("../config/models/paper.yaml");
+        match Model::from_yaml_str(text, std::path::Path::new("config/models/paper.yaml")) {
+            Ok(m) => m.to_agent(),
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    fn changed() -> Workspace {
+        let text = include_str!("../config/workspaces/changed.yaml");
+        Workspace::from_yaml_str(text, "changed.yaml").unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// How a hand-made episode ends.
+    #[derive(Clone, Copy)]
+    enum End {
+        /// At the goal in one straight step, clearance 1: a qo-path.
+        Qo,
+        /// At the goal, clearance 0.17: acceptable (> 0.15) but not qo (< 0.2).
+        Acceptable,
+        Collision,
+    }
+
+    const A: (Point, Point) = (Point::new(1.0, 1.0), Point::new(5.0, 1.0));
+    const B: (Point, Point) = (Point::new(1.0, 9.0), Point::new(5.0, 9.0));
+
+    /// One episode of one step with a made-up outcome; returns the decision and report.
+    fn episode(
+        l: &mut OnlineLearner,
+        (start, goal): (Point, Point),
+        end: End,
+        rng: &mut Rng,
+    ) -> (Decision, EpisodeReport) {
+        l.new_goal();
+        let d = l
+            .decide(start, goal, goal, &[], rng)
+            .unwrap_or_else(|| panic!("an episode begins"));
+        let (to, z, clearance, collision) = match end {
+            End::Qo => (goal, 1.0, 1.0, false),
+            End::Acceptable => (goal, 1.0, 0.17, false),
+            End::Collision => (d.target, -1.0, 0.0, true),
+        };
+        let outcome = StepOutcome {
+            z,
+            clearance,
+            collision,
+            goal_reached: !collision,
+            signals: d.signals,
+        };
+        let r = l
+            .learn(&d, &outcome, start, to)
+            .unwrap_or_else(|| panic!("the episode ends"));
+        (d, r)
+    }
+
+    /// The steps of Fig. 5 across episodes, up to a candidate on probation: A fails with
+    /// the deterministic units (delayed changes applied), B is solved by the best model,
+    /// A explores with σ = sigma_initial, finds an acceptable path, then a qo-path.
+    fn up_to_probation(rng: &mut Rng) -> (OnlineLearner, Agent) {
+        let original = shipped();
+        let mut l = OnlineLearner::new(original.clone(), OnlineConfig::default());
+        let (_, r) = episode(&mut l, A, End::Collision, rng);
+        assert_eq!((r.phase, r.score), (Phase::Deterministic, -1.0));
+        assert!(
+            r.note.contains("delayed weight changes applied"),
+            "{}",
+            r.note
+        );
+        assert_ne!(l.learner().generator, original.generator);
+        assert_eq!(
+            l.best().generator,
+            original.generator,
+            "the best model is kept"
+        );
+        let (_, r) = episode(&mut l, B, End::Qo, rng);
+        assert_eq!((r.phase, r.score), (Phase::Best, 1.0), "{}", r.note);
+        let (d, r) = episode(&mut l, A, End::Acceptable, rng);
+        assert_eq!(r.phase, Phase::Stochastic, "explores only where it failed");
+        assert!(
+            (d.activity.sigma - 0.2).abs() < 1e-12,
+            "σ starts at sigma_initial"
+        );
+        assert!(r.acceptable && !r.qo);
+        let (_, r) = episode(&mut l, A, End::Qo, rng);
+        assert_eq!(r.phase, Phase::Deterministic, "back to deterministic units");
+        assert!(r.note.contains("probation"), "{}", r.note);
+        (l, original)
+    }
+
+    #[test]
+    fn a_candidate_worse_where_the_best_model_was_good_is_dropped() {
+        let mut rng = seeded(3);
+        let (mut l, original) = up_to_probation(&mut rng);
+        let (_, r) = episode(&mut l, B, End::Collision, &mut rng);
+        assert_eq!(r.phase, Phase::Probation);
+        assert!(r.note.contains("back to the best model"), "{}", r.note);
+        assert_eq!(l.learner().generator, original.generator);
+        assert_eq!(l.best().generator, original.generator);
+        assert_eq!((l.stats().reverts, l.stats().promotions), (1, 0));
+        assert_eq!(l.stats().exploring_episodes, 1);
+        let (_, r) = episode(&mut l, B, End::Qo, &mut rng);
+        assert_eq!(r.phase, Phase::Best);
+    }
+
+    #[test]
+    fn a_candidate_no_worse_anywhere_becomes_the_best_model() {
+        let mut rng = seeded(3);
+        let (mut l, original) = up_to_probation(&mut rng);
+        let learnt = l.learner().generator.clone();
+        let (_, r) = episode(&mut l, B, End::Qo, &mut rng);
+        assert_eq!(r.phase, Phase::Probation);
+        assert!(r.note.contains("new best model"), "{}", r.note);
+        assert_eq!(l.best().generator, learnt);
+        assert_ne!(l.best().generator, original.generator);
+        assert_eq!(l.stats().promotions, 1);
+        let (_, r) = episode(&mut l, A, End::Qo, &mut rng);
+        assert_eq!(r.phase, Phase::Best, "A is now solved by the best model");
+    }
+
+    #[test]
+    fn sigma_stays_below_sigma_max_while_exploring() {
+        let mut rng = seeded(4);
+        let config = OnlineConfig {
+            sigma_max: 0.3,
+            ..OnlineConfig::default()
+        };
+        let mut l = OnlineLearner::new(shipped(), config);
+        episode(&mut l, A, End::Collision, &mut rng);
+        l.new_goal();
+        let (start, goal) = A;
+        let mut sigmas = Vec::new();
+        for _ in 0..5 {
+            let d = l
+                .decide(start, goal, goal, &[], &mut rng)
+                .unwrap_or_else(|| panic!());
+            sigmas.push(d.activity.sigma);
+            // z = −1 without a collision: |h| is large and ĥ grows (eq. 20).
+            let outcome = StepOutcome {
+                z: -1.0,
+                clearance: 1.0,
+                collision: false,
+                goal_reached: false,
+                signals: d.signals,
+            };
+            assert!(l.learn(&d, &outcome, start, start).is_none());
+        }
+        assert_eq!(l.phase(), Some(Phase::Stochastic));
+        assert!((sigmas[0] - 0.2).abs() < 1e-12, "{sigmas:?}");
+        assert!(sigmas.iter().all(|s| *s <= 0.3 + 1e-12), "{sigmas:?}");
+        assert!((sigmas[4] - 0.3).abs() < 1e-12, "the cap binds: {sigmas:?}");
+    }
+
+    #[test]
+    fn the_deterministic_units_run_first_and_a_qo_path_changes_no_weight() {
+        let ws = Workspace::paper();
+        let original = shipped();
+        let mut l = OnlineLearner::new(original.clone(), OnlineConfig::default());
+        let mut rng = seeded(1);
+        let start = Point::new(3.0, 3.0);
+        let r = simulate_episode(&mut l, &ws, start, &mut rng);
+        assert_eq!(
+            (r.phase, r.ending, r.qo),
+            (Phase::Deterministic, Ending::Goal, true)
+        );
+        let det = run_path(&original, &ws, start, 500);
+        assert_eq!(
+            (r.steps, r.length),
+            (det.steps, det.length),
+            "the deterministic path"
+        );
+        assert_eq!(l.learner().generator, original.generator);
+        let r = simulate_episode(&mut l, &ws, start, &mut rng);
+        assert_eq!(r.phase, Phase::Best);
+    }
+
+    /// Rounds of every start in turn; per round the goals reached.
+    fn rounds(l: &mut OnlineLearner, ws: &Workspace, n: usize, rng: &mut Rng) -> Vec<usize> {
+        (0..n)
+            .map(|_| {
+                ws.training_starts
+                    .iter()
+                    .filter(|s| simulate_episode(l, ws, **s, rng).ending == Ending::Goal)
+                    .count()
+            })
+            .collect()
+    }
+
+    fn qo_starts(agent: &Agent, ws: &Workspace) -> usize {
+        let c = agent.constants.criteria;
+        ws.training_starts
+            .iter()
+            .filter(|s| verify(agent, ws, **s).qo(&c))
+            .count()
+    }
+
+    #[test]
+    fn rounds_never_fall_below_the_first_and_the_best_model_keeps_its_starts() {
+        let paper = Workspace::paper();
+        for ws in [paper.clone(), changed()] {
+            let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+            let goals = rounds(&mut l, &ws, 4, &mut seeded(2));
+            assert!(goals.iter().all(|g| *g >= goals[0]), "{goals:?}");
+            assert!(qo_starts(l.best(), &paper) >= qo_starts(&shipped(), &paper));
+            assert!(qo_starts(l.best(), &ws) >= qo_starts(&shipped(), &ws));
+        }
+    }
+
+    #[test]
+    fn same_seed_and_inputs_give_the_same_learning_bit_for_bit() {
+        let ws = changed();
+        let run = || {
+            let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+            let mut rng = seeded(5);
+            let reports: Vec<EpisodeReport> = (0..3)
+                .flat_map(|_| ws.training_starts.clone())
+                .map(|s| simulate_episode(&mut l, &ws, s, &mut rng))
+                .collect();
+            (
+                reports,
+                l.learner().clone(),
+                l.best().clone(),
+                l.stats().clone(),
+            )
+        };
+        let (a, b) = (run(), run());
+        assert!(
+            a.3.exploring_episodes > 0,
+            "the changed workspace makes it explore"
+        );
+        assert_eq!(a, b);
     }
 }
