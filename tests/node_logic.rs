@@ -421,8 +421,24 @@ fn no_progress_for_stuck_timeout_is_reported_as_stuck() {
     assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
 }
 
+/// Drives the robot to each step's target from (x, y) until the node stops it; the outputs.
+fn drive_until_stopped(n: &mut NodeLogic, x: f64, y: f64, t0: f64) -> Vec<Output> {
+    let mut outs = Vec::new();
+    let mut p = Point::new(x, y);
+    for i in 0..200 {
+        let out = step_at(n, p.x, p.y, 0.0, t0 + i as f64 * 0.1);
+        let stopped = out.step.mode == StepCommand::MODE_STOPPED;
+        p = Point::new(out.step.target.x, out.step.target.y);
+        outs.push(out);
+        if stopped {
+            return outs;
+        }
+    }
+    panic!("the robot was never stopped");
+}
+
 #[test]
-fn learning_updates_the_weights_from_live_reinforcement_and_is_deterministic() {
+fn learning_runs_the_deterministic_units_first_then_explores_where_they_failed() {
     let run = || {
         let mut n = ready(NodeParams {
             seed: 11,
@@ -430,53 +446,66 @@ fn learning_updates_the_weights_from_live_reinforcement_and_is_deterministic() {
         });
         assert!(n.set_learning(true).contains("learning on"));
         let before = n.agent().generator.clone();
-        let mut outs = Vec::new();
-        let mut p = Point::new(3.0, 3.0);
-        for i in 0..6 {
-            let out = step_at(&mut n, p.x, p.y, 0.0, i as f64 * 0.1);
-            assert_eq!(out.step.mode, StepCommand::MODE_LEARNING);
+        // Episode 1: the deterministic units from (3, 3) run into the obstacle at (6, 6).
+        let outs = drive_until_stopped(&mut n, 3.0, 3.0, 0.0);
+        let (last, steps) = outs.split_last().unwrap();
+        for (i, out) in steps.iter().enumerate() {
+            assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC, "step {i}");
+            assert_eq!(out.step.reason, "on-line learning: deterministic phase");
             assert_eq!(
                 out.learning.is_some(),
                 i > 0,
-                "a learning event for each step seen through"
+                "an event per step seen through"
             );
-            p = Point::new(out.step.target.x, out.step.target.y);
-            outs.push(out);
         }
-        let ev = outs[1].learning.clone().unwrap();
-        assert_eq!((ev.start.x, ev.start.y), (3.0, 3.0));
-        assert_eq!(
-            (ev.end.x, ev.end.y),
-            (outs[0].step.target.x, outs[0].step.target.y)
+        let ev = last.learning.clone().unwrap();
+        assert!(ev.collision && last.step.reason.contains("collision"));
+        assert_eq!((ev.episode, ev.phase.as_str()), (1, "deterministic"));
+        assert!(
+            ev.note.contains("delayed weight changes applied"),
+            "{}",
+            ev.note
         );
-        assert!(ev.reinforcement > -1.0 && ev.reinforcement <= 1.0);
-        assert_eq!(outs[1].step.reinforcement, ev.reinforcement);
+        assert_eq!(ev.sigma, 0.0, "deterministic units");
+        let online = n.online().unwrap();
         assert_ne!(
-            n.agent().generator,
+            online.learner().generator,
             before,
-            "the AS rule changed the weights"
+            "learnt from the failure"
         );
-        (outs, n.agent().clone())
+        assert_eq!(online.best().generator, before, "the best model is kept");
+        // Episode 2 from the same start explores, sigma from online_sigma_initial.
+        n.on_goal(&pose(8.0, 8.0, 0.0), 30.0).unwrap();
+        let a = step_at(&mut n, 3.0, 3.0, 0.0, 30.1);
+        assert_eq!(a.step.mode, StepCommand::MODE_LEARNING);
+        assert_eq!(a.step.reason, "on-line learning: stochastic phase");
+        let b = step_at(&mut n, a.step.target.x, a.step.target.y, 0.0, 30.2);
+        let ev = b.learning.clone().unwrap();
+        assert_eq!((ev.episode, ev.phase.as_str()), (2, "stochastic"));
+        assert!((ev.sigma - n.params().online.sigma_initial).abs() < 1e-12);
+        (outs, a, b, n.online().unwrap().learner().clone())
     };
-    let (a, agent_a) = run();
-    let (b, agent_b) = run();
-    assert_eq!(a, b, "same inputs and seed: same outputs bit for bit");
-    assert_eq!(agent_a, agent_b);
+    assert_eq!(
+        run(),
+        run(),
+        "same inputs and seed: same outputs bit for bit"
+    );
 }
 
 #[test]
-fn switching_learning_off_uses_the_learned_deterministic_units() {
+fn switching_learning_off_drives_the_best_model() {
     let mut n = ready(NodeParams::default());
     n.set_learning(true);
-    let mut p = Point::new(3.0, 3.0);
-    for i in 0..4 {
-        let out = step_at(&mut n, p.x, p.y, 0.0, i as f64 * 0.1);
-        p = Point::new(out.step.target.x, out.step.target.y);
-    }
-    assert!(n.set_learning(false).contains("learning off after 3 steps"));
-    let out = step_at(&mut n, 3.0, 3.0, 0.0, 1.0);
+    drive_until_stopped(&mut n, 3.0, 3.0, 0.0);
+    let msg = n.set_learning(false);
+    assert!(
+        msg.contains("1 episodes") && msg.contains("best model"),
+        "{msg}"
+    );
+    n.on_goal(&pose(8.0, 8.0, 0.0), 30.0).unwrap();
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 30.1);
     assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
-    let learned = n.agent().decide(
+    let want = model().to_agent().decide(
         Point::new(3.0, 3.0),
         Point::new(8.0, 8.0),
         &[
@@ -485,13 +514,9 @@ fn switching_learning_off_uses_the_learned_deterministic_units() {
             Circle::new(6.0, 3.0, 0.75),
         ],
     );
-    assert_eq!(out.step.output, learned.output);
-    assert_ne!(
-        out.step.output,
-        model()
-            .to_agent()
-            .decide(Point::new(3.0, 3.0), Point::new(8.0, 8.0), &[])
-            .output
+    assert_eq!(
+        out.step.output, want.output,
+        "the failed learning was not kept"
     );
 }
 
@@ -559,9 +584,19 @@ fn run_time_parameters_are_validated_and_read_only_ones_refused() {
     );
     n.set_param("learning", &ParamValue::Bool(true)).unwrap();
     assert!(n.learning());
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 0.0);
     assert_eq!(
-        step_at(&mut n, 3.0, 3.0, 0.0, 0.0).step.mode,
-        StepCommand::MODE_LEARNING
+        out.step.mode,
+        StepCommand::MODE_DETERMINISTIC,
+        "deterministic first"
+    );
+    assert!(out.step.reason.contains("on-line learning"));
+    assert_eq!(
+        n.set_param("online_sigma_initial", &ParamValue::Double(0.9)),
+        Err(ParamError::Invalid {
+            name: "online_sigma_initial".into(),
+            reason: "online_sigma_initial (0.9) must not exceed online_sigma_max (0.5)".into()
+        })
     );
     // A new frame drops what came in the old one.
     n.set_param("frame_id", &ParamValue::String("odom".into()))
