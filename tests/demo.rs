@@ -116,31 +116,61 @@ fn over_dds_the_hybrid_solves_the_maze_with_the_planners_subgoals() {
     }
 }
 
+/// Training starts of `ws` from which `model` makes a qo-path (goal within goal_epsilon,
+/// length < 1.15·d, clearance > 0.2), as `reflex-nav run` paths are judged.
+fn qo_starts(model: &Model, ws: &Workspace) -> usize {
+    let agent = model.to_agent();
+    ws.training_starts
+        .iter()
+        .filter(|s| run_path(&agent, ws, **s, 500).qo(&model.constants.criteria))
+        .count()
+}
+
 #[test]
-fn on_line_learning_is_switched_on_over_the_service_and_the_learned_model_is_saved() {
+fn on_line_learning_over_rounds_does_not_degrade_and_saves_the_best_model() {
     let (model, path) = shipped();
     let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
     let saved = dir.path().join("learned.yaml");
-    let starts = vec![Point::new(3.0, 3.0), Point::new(1.0, 9.0)];
-    let mut o = DemoOptions::new(Workspace::paper(), starts, model.clone(), path);
+    let ws = workspace("changed");
+    let starts = ws.training_starts.clone();
+    let mut o = DemoOptions::new(ws.clone(), starts.clone(), model.clone(), path);
     o.domain_id = 142;
     o.learning = true;
+    o.rounds = 3;
     o.save_model_path = Some(saved.clone());
     let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
     let answer = r.learning_answer.unwrap_or_default();
     assert!(answer.starts_with("learning on"), "{answer}");
     assert_eq!(r.saved_model.as_deref(), Some(saved.to_str().unwrap_or("")));
-    assert_eq!(r.episodes.len(), 2);
-    assert!(r.episodes.iter().all(|e| e.steps > 0));
-    // The stochastic units moved the robot off the deterministic path...
+    assert_eq!(r.episodes.len(), 3 * starts.len());
+    let goals: Vec<usize> = r
+        .episodes
+        .chunks(starts.len())
+        .map(|round| round.iter().filter(|e| e.outcome == Outcome::Goal).count())
+        .collect();
+    assert!(goals.iter().all(|g| *g >= goals[0]), "per round: {goals:?}");
+    // Round 1 runs the deterministic units: the shipped model's paths, point for point.
     let agent = model.to_agent();
-    let det = run_path(&agent, &Workspace::paper(), Point::new(3.0, 3.0), 500);
-    assert_ne!(r.episodes[0].path, det.points);
-    // ...and the AS rule changed the weights the node saved.
+    for e in &r.episodes[..starts.len()] {
+        assert_eq!(e.exploring_steps, 0);
+        let mut det = run_path(&agent, &ws, e.start, 500).points;
+        if e.outcome == Outcome::Collision {
+            // The simulator keeps the colliding step's target apart.
+            assert_eq!(e.collision_at, det.pop(), "{:?}", e.start);
+        }
+        assert_eq!(e.path, det, "{:?}", e.start);
+    }
+    // The shipped model collides from (9, 1) and (8, 2) there: later rounds explore.
+    assert!(
+        r.episodes[starts.len()..]
+            .iter()
+            .any(|e| e.exploring_steps > 0)
+    );
     let learned = Model::load(&saved).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(learned.constants, model.constants);
-    assert_ne!(learned.generator, model.generator);
-    assert_ne!(learned.critic, model.critic);
+    let paper = Workspace::paper();
+    assert!(qo_starts(&learned, &paper) >= qo_starts(&model, &paper));
+    assert!(qo_starts(&learned, &ws) >= qo_starts(&model, &ws));
 }
 
 #[test]
