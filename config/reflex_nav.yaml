@@ -30,3 +30,4 @@ reflex_nav:
     online_deterministic_episodes: 1       # failing deterministic episodes of a situation before it explores
     online_stochastic_episodes: 2          # exploring episodes without an acceptable path = a failed alternation
     online_probation_episodes: 20          # most episodes a candidate is tested before it becomes the best model
+    online_learn_below_score: 0.5          # learn where the best model scores below this (0.5: collisions, step limits; 1: also non-qo goals)

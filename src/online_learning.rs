@@ -18,8 +18,8 @@
 //!   best model ("a new state at least as good as the initial one").
 //!
 //! Two path-finders are kept: the *best* model and the *learner* (the best plus what was
-//! learnt since). Situations the best model solves with a qo-path are driven by the best
-//! model and not learnt from. When the learner produces a qo-path where the best model does
+//! learnt since). Situations where the best model scores at least `learn_below` (by
+//! default: it reaches the goal) are driven by the best model and not learnt from. When the learner produces a qo-path where the best model does
 //! not, it becomes a *candidate* on probation: it drives (frozen, deterministic) every
 //! situation the best model has a score for; it replaces the best model only if none scores
 //! lower than the best model did there, otherwise the learner returns to the best model. A
@@ -41,7 +41,7 @@ use serde::Serialize;
 /// The settings of on-line learning (the node's `online_*` parameters).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OnlineConfig {
-    /// σ at the start of every exploring episode (eq. 19: ĥ := σ/k_σ).
+    /// σ at the start of every exploring episode (eq. 19: ĥ := σ/k_σ; at most `sigma_max`).
     pub sigma_initial: f64,
     /// σ never exceeds this while exploring on line (ĥ is capped at σ_max/k_σ).
     pub sigma_max: f64,
@@ -53,6 +53,10 @@ pub struct OnlineConfig {
     pub stochastic_episodes: usize,
     /// Most episodes a candidate is tested for before it replaces the best model.
     pub probation_episodes: usize,
+    /// The learner drives (and learns) a situation only while the best model's score there
+    /// is below this: 0.5 learns where the best model collides or times out, 1 also where it
+    /// reaches the goal without a qo-path (exploring there may collide where it did not).
+    pub learn_below: f64,
     /// Situations remembered (the oldest is forgotten first).
     pub max_situations: usize,
 }
@@ -66,6 +70,7 @@ impl Default for OnlineConfig {
             deterministic_episodes: 1,
             stochastic_episodes: 2,
             probation_episodes: 20,
+            learn_below: 0.5,
             max_situations: 64,
         }
     }
@@ -335,7 +340,7 @@ impl OnlineLearner {
         }
         let sit = &self.situations[s];
         match sit.best_score {
-            Some(b) if b >= 1.0 => Phase::Best,
+            Some(b) if b >= self.config.learn_below.min(1.0) => Phase::Best,
             None if self.pending => Phase::Best,
             _ => match sit.status {
                 Status::Deterministic => Phase::Deterministic,
@@ -349,7 +354,8 @@ impl OnlineLearner {
         let phase = self.choose_phase(s);
         let l = self.learner.constants.learning;
         if phase == Phase::Stochastic {
-            self.learner.state.h_hat = self.config.sigma_initial / l.k_sigma;
+            let sigma = self.config.sigma_initial.min(self.config.sigma_max);
+            self.learner.state.h_hat = sigma / l.k_sigma;
         }
         let delayed = (phase == Phase::Deterministic).then(|| self.learner.generator.zeroed_like());
         self.learner.begin_path();
@@ -528,6 +534,13 @@ impl OnlineLearner {
             ));
         }
         let mut note = "not a qo-path".to_string();
+        if sc >= self.config.learn_below {
+            note.push_str(&format!(
+                ": score {sc} is not below learn_below {}, the best model keeps it",
+                self.config.learn_below
+            ));
+            return note;
+        }
         if ep.steps > 0
             && let Some(d) = &ep.delayed
         {

@@ -591,13 +591,14 @@ fn run_time_parameters_are_validated_and_read_only_ones_refused() {
         "deterministic first"
     );
     assert!(out.step.reason.contains("on-line learning"));
-    assert_eq!(
-        n.set_param("online_sigma_initial", &ParamValue::Double(0.9)),
-        Err(ParamError::Invalid {
-            name: "online_sigma_initial".into(),
-            reason: "online_sigma_initial (0.9) must not exceed online_sigma_max (0.5)".into()
-        })
-    );
+    assert!(matches!(
+        n.set_param("online_learn_below_score", &ParamValue::Double(1.5)),
+        Err(ParamError::Invalid { .. })
+    ));
+    assert!(matches!(
+        n.set_param("online_stochastic_episodes", &ParamValue::Integer(0)),
+        Err(ParamError::Invalid { .. })
+    ));
     // A new frame drops what came in the old one.
     n.set_param("frame_id", &ParamValue::String("odom".into()))
         .unwrap();

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 8
   storage_identifier: mcap
   duration:
-    nanoseconds: 1100000000
+    nanoseconds: 900000000
   starting_time:
     nanoseconds_since_epoch: 1700000000000000000
-  message_count: 54
+  message_count: 44
   topics_with_message_count:
   - topic_metadata:
       name: /goal_pose
@@ -72,7 +72,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 9
   - topic_metadata:
       name: /obstacles
       type: reflex_nav_msgs/msg/CircleObstacleArray
@@ -94,7 +94,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 9
   - topic_metadata:
       name: /plan
       type: nav_msgs/msg/Path
@@ -138,7 +138,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 9
   - topic_metadata:
       name: /cmd_vel
       type: geometry_msgs/msg/Twist
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 11
+    message_count: 9
   - topic_metadata:
       name: /reflex_nav/learning_events
       type: reflex_nav_msgs/msg/LearningEvent
@@ -182,7 +182,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 9
+    message_count: 7
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -192,8 +192,8 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 1700000000000000000
     duration:
-      nanoseconds: 1100000000
-    message_count: 54
+      nanoseconds: 900000000
+    message_count: 44
   custom_data:
     reflex_nav.base_frame_id: '''base_link'''
     reflex_nav.cmd_vel_stamped: 'false'
@@ -207,6 +207,13 @@ rosbag2_bagfile_information:
     reflex_nav.max_speed: '5.0'
     reflex_nav.model_path: '''config/models/paper.yaml'''
     reflex_nav.obstacles_timeout_s: '0.0'
+    reflex_nav.online_deterministic_episodes: '1'
+    reflex_nav.online_learn_below_score: '0.5'
+    reflex_nav.online_probation_episodes: '20'
+    reflex_nav.online_sigma_initial: '0.2'
+    reflex_nav.online_sigma_max: '0.5'
+    reflex_nav.online_situation_radius: '0.25'
+    reflex_nav.online_stochastic_episodes: '2'
     reflex_nav.pose_timeout_s: '0.5'
     reflex_nav.require_obstacles: 'true'
     reflex_nav.room: '[0.0, 0.0, 10.0, 10.0]'

@@ -210,7 +210,7 @@ pub const SPECS: &[ParamSpec] = &[
         name: "online_sigma_initial",
         description: "On-line learning: sigma at the start of an exploring episode (eq. 19; not h-hat(0) = 0.5)",
         read_only: false,
-        constraints: "> 0, <= online_sigma_max",
+        constraints: "> 0 (capped by online_sigma_max)",
     },
     ParamSpec {
         name: "online_sigma_max",
@@ -241,6 +241,12 @@ pub const SPECS: &[ParamSpec] = &[
         description: "On-line learning: most episodes a candidate is tested before it becomes the best model",
         read_only: false,
         constraints: ">= 1",
+    },
+    ParamSpec {
+        name: "online_learn_below_score",
+        description: "On-line learning: learn a situation only while the best model's episode score there is below this (0.5: collisions and step limits; 1: also goals without a qo-path)",
+        read_only: false,
+        constraints: "> -1, <= 1",
     },
     ParamSpec {
         name: "use_sim_time",
@@ -568,6 +574,7 @@ impl NodeParams {
             "online_deterministic_episodes" => count(self.online.deterministic_episodes),
             "online_stochastic_episodes" => count(self.online.stochastic_episodes),
             "online_probation_episodes" => count(self.online.probation_episodes),
+            "online_learn_below_score" => V::Double(self.online.learn_below),
             _ => return None,
         })
     }
@@ -617,13 +624,14 @@ impl NodeParams {
             "online_deterministic_episodes" => next.online.deterministic_episodes = v.count()?,
             "online_stochastic_episodes" => next.online.stochastic_episodes = v.count()?,
             "online_probation_episodes" => next.online.probation_episodes = v.count()?,
+            "online_learn_below_score" => {
+                let b = v.double()?;
+                if !(b.is_finite() && b > -1.0 && b <= 1.0) {
+                    return Err(v.invalid(format!("must lie in (-1, 1], got {b}")));
+                }
+                next.online.learn_below = b;
+            }
             _ => return Err(ParamError::Unknown(name.into())),
-        }
-        if next.online.sigma_initial > next.online.sigma_max {
-            return Err(v.invalid(format!(
-                "online_sigma_initial ({}) must not exceed online_sigma_max ({})",
-                next.online.sigma_initial, next.online.sigma_max
-            )));
         }
         *self = next;
         Ok(())
