@@ -37,3 +37,10 @@ reflex_nav:
     scan_max_merge_spread: 0.2             # m
     scan_max_circle_radius: 0.6            # m
     scan_radius_enlargement: 0.25          # m
+    online_sigma_initial: 0.2              # on-line learning: sigma when an exploring episode starts (not h-hat(0) = 0.5)
+    online_sigma_max: 0.5                  # on-line learning: cap on sigma while exploring
+    online_situation_radius: 0.25          # model units: starts and goals this close are one situation
+    online_deterministic_episodes: 1       # failing deterministic episodes of a situation before it explores
+    online_stochastic_episodes: 2          # exploring episodes without an acceptable path = a failed alternation
+    online_probation_episodes: 20          # most episodes a candidate is tested before it becomes the best model
+    online_learn_below_score: 0.5          # learn where the best model scores below this (0.5: collisions, step limits; 1: also non-qo goals)

@@ -20,6 +20,7 @@ pub mod geometry;
 pub mod laser;
 pub mod model;
 pub mod network;
+pub mod online_learning;
 pub mod output;
 pub mod planner;
 pub mod potential_field;

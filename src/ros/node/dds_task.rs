@@ -177,6 +177,10 @@ impl Outputs {
             self.logged(&self.names.step, &s, t_ns);
         }
         if let Some(ev) = out.learning {
+            // What on-line learning decided (episode ends, promotions, reverts) goes to rosout.
+            if !ev.note.is_empty() {
+                log.info(&ev.note);
+            }
             self.logged(&self.names.learning_events, &ev, t_ns);
             if let Err(e) = self.learning_events.publish(ev) {
                 log.warn(&format!("cannot publish a learning event: {e}"));
@@ -758,10 +762,10 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     loop {
         let mut ticked = false;
         futures::select! {
-            m = goal_s.select_next_some() => if let Some(msg) = take_input(tf_scan.goal(m, logic, log, now_s()), "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
+            m = goal_s.select_next_some() => if let Some(msg) = take_input(tf_scan.goal(m, logic, log, secs(outputs.clock.next())), "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
                 log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y));
             },
-            m = plan_s.select_next_some() => if let Some(msg) = take_input(tf_scan.plan(m, logic, log, now_s()), "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
+            m = plan_s.select_next_some() => if let Some(msg) = take_input(tf_scan.plan(m, logic, log, secs(outputs.clock.next())), "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
                 log.info(&format!("new plan of {} waypoints", msg.poses.len()));
             },
             m = pose_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
@@ -770,19 +774,19 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
             },
             m = tf_s.select_next_some() => match m {
-                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, false, logic, log, now_s()),
-                Err(e) => rejected(logic.on_unreadable("/tf", e.to_string(), now_s()), log),
+                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, false, logic, log, secs(outputs.clock.next())),
+                Err(e) => rejected(logic.on_unreadable("/tf", e.to_string(), secs(outputs.clock.next())), log),
             },
             m = tf_static_s.select_next_some() => match m {
-                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, true, logic, log, now_s()),
-                Err(e) => rejected(logic.on_unreadable("/tf_static", e.to_string(), now_s()), log),
+                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, true, logic, log, secs(outputs.clock.next())),
+                Err(e) => rejected(logic.on_unreadable("/tf_static", e.to_string(), secs(outputs.clock.next())), log),
             },
             m = scan_s.select_next_some() => match m {
-                Ok((msg, _)) => tf_scan.on_scan(msg, logic, log, now_s()),
-                Err(e) => rejected(logic.on_unreadable("scan", e.to_string(), now_s()), log),
+                Ok((msg, _)) => tf_scan.on_scan(msg, logic, log, secs(outputs.clock.next())),
+                Err(e) => rejected(logic.on_unreadable("scan", e.to_string(), secs(outputs.clock.next())), log),
             },
             _ = timer.select_next_some() => {
-                tf_scan.on_tick(logic, log, now_s());
+                tf_scan.on_tick(logic, log, secs(outputs.clock.next()));
                 ticked = true;
             }
             r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
