@@ -12,6 +12,7 @@ pub mod agent;
 pub mod bag;
 pub mod config;
 pub mod critic;
+pub mod encode_line;
 pub mod encoding;
 pub mod experiments;
 pub mod geometry;
