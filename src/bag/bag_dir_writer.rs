@@ -113,10 +113,12 @@ pub enum BagWriteError {
         path: PathBuf,
         source: std::io::Error,
     },
-    #[error("{path}: MCAP writer: {source}")]
+    #[error("{path}: MCAP writer: {}", with_causes(error))]
     Mcap {
         path: PathBuf,
-        source: mcap::McapError,
+        /// In the message with its causes (the I/O error: "File too large", "No space
+        /// left on device"), not a `source()`, so that chains print it once.
+        error: mcap::McapError,
     },
     #[error(transparent)]
     Metadata(#[from] MetadataError),
@@ -126,6 +128,19 @@ pub enum BagWriteError {
     Topic(#[from] AddTopicError),
     #[error("the bag writer thread panicked")]
     Panicked,
+}
+
+/// An error and its causes, `outer: inner: ...` (the MCAP writer's I/O error says only
+/// "I/O error from writing" and keeps the reason in its source).
+fn with_causes(e: &dyn std::error::Error) -> String {
+    let mut out = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        out.push_str(": ");
+        out.push_str(&c.to_string());
+        cause = c.source();
+    }
+    out
 }
 
 /// Checks a spec the way rosbag2 would have produced it.
@@ -312,9 +327,9 @@ impl BagDirWriter {
     }
 
     fn mcap_err(path: &Path) -> impl Fn(mcap::McapError) -> BagWriteError + '_ {
-        move |source| BagWriteError::Mcap {
+        move |error| BagWriteError::Mcap {
             path: path.to_path_buf(),
-            source,
+            error,
         }
     }
 

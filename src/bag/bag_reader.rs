@@ -471,6 +471,65 @@ fn is_db3(path: &Path) -> bool {
 /// under 1 MiB). Guards against allocating garbage lengths.
 const MAX_RECORD: u64 = 1 << 30;
 
+/// Largest chunk we decompress. The reader allocates the whole uncompressed size before
+/// decompressing (to check its CRC first), so a 1 KiB chunk that claims a gigabyte would
+/// take a gigabyte (found by the `bag_mcap` fuzz target). rosbag2 writes 768 KiB chunks; a
+/// message larger than that gets a chunk of its own, so this bounds one message too.
+pub const MAX_CHUNK_UNCOMPRESSED: u64 = 64 << 20;
+
+/// Refuses an uncompressed size that the compressed bytes cannot hold: above
+/// [`MAX_CHUNK_UNCOMPRESSED`], or beyond what the compression can expand to (none: the
+/// same size; LZ4: under 256 times; zstd: under 32,768 times, a 128 KiB RLE block from 4
+/// bytes), with 64 KiB of slack for frame headers.
+fn check_uncompressed_size(
+    compression: &str,
+    claimed: u64,
+    chunk_len: usize,
+) -> Result<(), String> {
+    let n = chunk_len as u64;
+    let ratio_bound = match compression {
+        "" => n,
+        "lz4" => n.saturating_mul(256).saturating_add(64 << 10),
+        "zstd" => n.saturating_mul(32_768).saturating_add(64 << 10),
+        // The decompressor refuses it.
+        _ => return Ok(()),
+    };
+    let bound = ratio_bound.min(MAX_CHUNK_UNCOMPRESSED);
+    if claimed > bound {
+        return Err(format!(
+            "uncompressed size {claimed} is implausible for a {n}-byte chunk ({}; at most {bound})",
+            if compression.is_empty() {
+                "uncompressed"
+            } else {
+                compression
+            }
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that the records of an uncompressed chunk stay inside it. (mcap 0.26's linear
+/// reader subtracts a record's length from what is left of the chunk unchecked: a record
+/// that overruns its chunk overflowed, a panic with overflow checks and a wrap without,
+/// found by the `bag_mcap` fuzz target.)
+fn check_record_lengths(records: &[u8]) -> Result<(), String> {
+    let mut at = 0usize;
+    while at < records.len() {
+        let end = records
+            .get(at + 1..at + 9)
+            .and_then(|b| <[u8; 8]>::try_from(b).ok())
+            .map(u64::from_le_bytes)
+            .and_then(|len| usize::try_from(len).ok())
+            .and_then(|len| (at + 9).checked_add(len))
+            .filter(|&end| end <= records.len())
+            .ok_or_else(|| {
+                format!("record at byte {at} of the chunk's records overruns the chunk")
+            })?;
+        at = end;
+    }
+    Ok(())
+}
+
 /// Reading state of one file.
 struct FileScan {
     path: PathBuf,
@@ -641,16 +700,14 @@ impl FileScan {
         body: &[u8],
         topics: &mut Vec<Arc<ReadTopic>>,
     ) -> Result<Vec<BagMessage>, String> {
-        let Record::Chunk { header, .. } =
+        let Record::Chunk { header, data } =
             mcap::parse_record(op::CHUNK, body).map_err(|e| e.to_string())?
         else {
             return Err("not a chunk".to_string());
         };
-        if header.uncompressed_size > MAX_RECORD {
-            return Err(format!(
-                "uncompressed size {} is implausibly large",
-                header.uncompressed_size
-            ));
+        check_uncompressed_size(&header.compression, header.uncompressed_size, body.len())?;
+        if header.compression.is_empty() {
+            check_record_lengths(&data)?;
         }
         // Decompress and check the CRC of the whole chunk before parsing any record in it,
         // so that garbage never reaches the record parser.

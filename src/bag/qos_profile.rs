@@ -157,26 +157,39 @@ pub fn to_rosbag2_string(profiles: &[QosProfile]) -> String {
 
 /// Parses a string in either rosbag2 form (v8 integer enums, or v9 names) into profiles.
 pub fn parse_rosbag2_string(text: &str) -> Result<Vec<QosProfile>, QosParseError> {
-    if text.trim().is_empty() {
-        return Ok(Vec::new());
-    }
-    let value: serde_yaml::Value = serde_yaml::from_str(text)?;
-    parse_rosbag2_value(&value)
+    parse_text(text, true)
 }
 
 /// Parses an already-loaded YAML value: a list of profiles, or a string holding one.
 pub fn parse_rosbag2_value(value: &serde_yaml::Value) -> Result<Vec<QosProfile>, QosParseError> {
+    parse_value(value, true)
+}
+
+fn parse_text(text: &str, may_nest: bool) -> Result<Vec<QosProfile>, QosParseError> {
+    if text.trim().is_empty() {
+        return Ok(Vec::new());
+    }
+    let value: serde_yaml::Value = serde_yaml::from_str(text)?;
+    parse_value(&value, may_nest)
+}
+
+/// A string is read as YAML once (metadata.yaml holds the list as a string); a string in
+/// that string is an error. (Unbounded, a plain word, which is YAML for itself, recursed
+/// until the stack overflowed: found by the `bag_mcap` fuzz target.)
+fn parse_value(
+    value: &serde_yaml::Value,
+    may_nest: bool,
+) -> Result<Vec<QosProfile>, QosParseError> {
     use serde_yaml::Value;
+    let bad = QosParseError::BadKey {
+        index: 0,
+        key: "offered_qos_profiles",
+    };
     let list = match value {
         Value::Null => return Ok(Vec::new()),
-        Value::String(s) => return parse_rosbag2_string(s),
+        Value::String(s) if may_nest => return parse_text(s, false),
         Value::Sequence(list) => list,
-        _ => {
-            return Err(QosParseError::BadKey {
-                index: 0,
-                key: "offered_qos_profiles",
-            });
-        }
+        _ => return Err(bad),
     };
     list.iter()
         .enumerate()

@@ -37,6 +37,18 @@ pub struct NodeProc {
 impl NodeProc {
     /// Starts the node on `domain` with `ros_args` (after `--ros-args`).
     pub fn start(domain: u16, dir: &Path, ros_args: &[&str], env: &[(&str, &str)]) -> NodeProc {
+        Self::start_limited(domain, dir, ros_args, env, None)
+    }
+
+    /// [`start`](Self::start), with the node's files (its log on stdout/stderr included)
+    /// limited to `file_size_limit` bytes (RLIMIT_FSIZE): a disk that fills up.
+    pub fn start_limited(
+        domain: u16,
+        dir: &Path,
+        ros_args: &[&str],
+        env: &[(&str, &str)],
+        file_size_limit: Option<u64>,
+    ) -> NodeProc {
         let log = dir.join(format!("node-{domain}.log"));
         let f = std::fs::File::create(&log).expect("node log");
         let mut cmd = Command::new(binary());
@@ -51,6 +63,23 @@ impl NodeProc {
             .stderr(f);
         for (k, v) in env {
             cmd.env(k, v);
+        }
+        if let Some(limit) = file_size_limit {
+            use std::os::unix::process::CommandExt;
+            // SAFETY: only setrlimit, async-signal-safe, between fork and exec.
+            unsafe {
+                cmd.pre_exec(move || {
+                    let r = libc::rlimit {
+                        rlim_cur: limit,
+                        rlim_max: limit,
+                    };
+                    if libc::setrlimit(libc::RLIMIT_FSIZE, &r) == 0 {
+                        Ok(())
+                    } else {
+                        Err(std::io::Error::last_os_error())
+                    }
+                });
+            }
         }
         NodeProc {
             child: cmd.spawn().expect("start reflex-nav node"),
@@ -81,7 +110,19 @@ impl NodeProc {
 
     /// Runs a peer scenario on this node's domain; returns its JSON (fails on a peer error).
     pub fn peer(&self, scenario: &str, args: &[&str]) -> serde_json::Value {
-        let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/node_peer.py");
+        self.peer_script("node_peer.py", scenario, args)
+    }
+
+    /// A scenario of tests/py/fault_peer.py (faults and DDS fuzz, issue 11).
+    pub fn fault_peer(&self, scenario: &str, args: &[&str]) -> serde_json::Value {
+        self.peer_script("fault_peer.py", scenario, args)
+    }
+
+    /// Runs `scenario` of the peer script `tests/py/<script>` on this node's domain.
+    pub fn peer_script(&self, script: &str, scenario: &str, args: &[&str]) -> serde_json::Value {
+        let script = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/py")
+            .join(script);
         let out = Command::new(pyenv::python())
             .arg(&script)
             .arg(scenario)
@@ -92,7 +133,8 @@ impl NodeProc {
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(
             out.status.success(),
-            "node_peer.py {scenario} failed:\n{stdout}\n{}\nnode log:\n{}",
+            "{} {scenario} failed:\n{stdout}\n{}\nnode log:\n{}",
+            script.display(),
             String::from_utf8_lossy(&out.stderr),
             self.log_text()
         );

@@ -1,0 +1,16 @@
+//! An arbitrary ROS 2 `--params-file` applied to the node's parameters.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+use reflex_nav::ros::params::NodeParams;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let mut params = NodeParams::default();
+    let path = std::path::Path::new("params.yaml");
+    if params.apply_file_text(text, path, "reflex_nav", "/reflex_nav").is_ok() {
+        let _ = params.effective_save_path();
+        let _ = params.room_units();
+    }
+});

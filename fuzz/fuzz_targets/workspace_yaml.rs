@@ -1,0 +1,15 @@
+//! An arbitrary workspace YAML file: parsed and validated; one that loads round-trips.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+use reflex_nav::workspace::Workspace;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    if let Ok(ws) = Workspace::from_yaml_str(text, "fuzz.yaml") {
+        let again = Workspace::from_yaml_str(&ws.to_yaml(), "round trip");
+        assert!(again.is_ok(), "a valid workspace does not read back: {again:?}");
+        let _ = ws.is_dynamic();
+    }
+});
