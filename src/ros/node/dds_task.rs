@@ -1,0 +1,840 @@
+//! The thin DDS task of `reflex-nav node`: ros2-client subscriptions and publishers on the
+//! names and QoS of SPEC §4, the node's services (dual mapping, `ros::wire::dual_service`), the
+//! standard parameter services, /rosout, and a watchdog timer. Every message goes to
+//! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
+
+use super::bag_log::{LogTopics, NodeLog};
+use super::logic::{NodeLogic, Output, Rejection};
+use super::params::{MappingChoice, ParamValue, SPECS, spec};
+use crate::ros::wire::dual_service::{
+    DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
+};
+use crate::ros::wire::endpoints::{advertise, best_effort, join, reliable, subscribe};
+use crate::ros::wire::logging::{Logger, now_s};
+use crate::ros::wire::messages::{
+    CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
+    SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
+};
+use crate::ros::wire::ros_args::{Names, RosArgsError};
+use futures::{FutureExt, StreamExt};
+use ros2_client::dds::rustdds::QosPolicies;
+use ros2_client::log::LogLevel;
+use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
+use ros2_client::rcl_interfaces as rcl;
+use ros2_client::{Context, Node, Publisher, Subscription};
+use std::time::Duration;
+
+// ros2-client's services and clients want its `Message` marker on their types.
+macro_rules! ros2_message {
+    ($($t:ident),*) => { $(impl ros2_client::Message for crate::ros::wire::messages::$t {})* };
+}
+ros2_message!(
+    Time,
+    Header,
+    Point,
+    Vector3,
+    Quaternion,
+    Pose,
+    PoseStamped,
+    PoseWithCovariance,
+    Twist,
+    TwistStamped,
+    TwistWithCovariance,
+    Odometry,
+    Path,
+    CircleObstacle,
+    CircleObstacleArray,
+    StepCommand,
+    LearningEvent,
+    SetBoolRequest,
+    SuccessResponse,
+    TriggerRequest
+);
+
+/// Why the node could not start or had to stop.
+#[derive(Debug, thiserror::Error)]
+pub enum NodeError {
+    #[error("DDS: {0}")]
+    Dds(String),
+    #[error(transparent)]
+    Name(#[from] RosArgsError),
+    #[error(transparent)]
+    Service(#[from] ServiceError),
+    #[error("{0}")]
+    Log(String),
+}
+
+impl From<crate::ros::wire::endpoints::EndpointError> for NodeError {
+    fn from(e: crate::ros::wire::endpoints::EndpointError) -> NodeError {
+        match e {
+            crate::ros::wire::endpoints::EndpointError::Dds(m) => NodeError::Dds(m),
+            crate::ros::wire::endpoints::EndpointError::Name(n) => NodeError::Name(n),
+        }
+    }
+}
+
+fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> NodeError + '_ {
+    move |e| NodeError::Dds(format!("{what}: {e}"))
+}
+
+/// What the node needs besides its logic.
+#[derive(Debug, Clone)]
+pub struct NodeSetup {
+    pub names: Names,
+    pub domain_id: u16,
+    /// Least severe level printed and sent to /rosout.
+    pub log_level: LogLevel,
+}
+
+/// The service mappings for a choice, reading `RMW_IMPLEMENTATION` for `auto`.
+pub fn mappings_for(choice: MappingChoice, rmw_implementation: Option<&str>) -> Mappings {
+    match choice {
+        MappingChoice::FastRtps => Mappings::Enhanced,
+        MappingChoice::CycloneDds => Mappings::Cyclone,
+        MappingChoice::Both => Mappings::Both,
+        MappingChoice::Auto => match rmw_implementation {
+            Some("rmw_cyclonedds_cpp") => Mappings::Cyclone,
+            Some(s) if s.starts_with("rmw_fastrtps") => Mappings::Enhanced,
+            _ => Mappings::Both,
+        },
+    }
+}
+
+/// Parses `--log-level`.
+pub fn parse_log_level(s: &str) -> Option<LogLevel> {
+    Some(match s.to_ascii_lowercase().as_str() {
+        "debug" => LogLevel::Debug,
+        "info" => LogLevel::Info,
+        "warn" | "warning" => LogLevel::Warn,
+        "error" => LogLevel::Error,
+        "fatal" => LogLevel::Fatal,
+        _ => return None,
+    })
+}
+
+enum CmdVel {
+    Plain(Publisher<Twist>),
+    Stamped(Publisher<TwistStamped>),
+}
+
+struct Outputs {
+    step: Publisher<StepCommand>,
+    cmd_vel: CmdVel,
+    learning_events: Publisher<LearningEvent>,
+    /// The node's MCAP log (`log_path`), with the resolved topic names it logs under.
+    bag: Option<NodeLog>,
+    names: LogNames,
+}
+
+/// Fully qualified names of the logged topics.
+use LogTopics as LogNames;
+
+impl Outputs {
+    /// Logs an input that passed the checks.
+    fn logged<M: RosMessage>(&self, topic: &str, msg: &M) {
+        if let Some(b) = &self.bag {
+            b.log(topic, msg);
+        }
+    }
+
+    /// Publishes first and logs after, so that logging adds nothing to the pose → command
+    /// latency (the log only needs a copy).
+    fn publish(&self, out: Output, base_frame: &str, log: &Logger) {
+        let stamp = out.step.header.stamp;
+        let r = match &self.cmd_vel {
+            CmdVel::Plain(p) => {
+                let r = p.publish(out.twist).map_err(|e| e.to_string());
+                self.logged(&self.names.cmd_vel, &out.twist);
+                r
+            }
+            CmdVel::Stamped(p) => {
+                let msg = TwistStamped {
+                    header: Header {
+                        stamp,
+                        frame_id: base_frame.into(),
+                    },
+                    twist: out.twist,
+                };
+                let copy = self.bag.as_ref().map(|_| msg.clone());
+                let r = p.publish(msg).map_err(|e| e.to_string());
+                if let Some(m) = copy {
+                    self.logged(&self.names.cmd_vel, &m);
+                }
+                r
+            }
+        };
+        if let Err(e) = r {
+            log.warn(&format!("cannot publish cmd_vel: {e}"));
+        }
+        let step_copy = self.bag.as_ref().map(|_| out.step.clone());
+        if let Err(e) = self.step.publish(out.step) {
+            log.warn(&format!("cannot publish step: {e}"));
+        }
+        if let Some(s) = step_copy {
+            self.logged(&self.names.step, &s);
+        }
+        if let Some(ev) = out.learning {
+            self.logged(&self.names.learning_events, &ev);
+            if let Err(e) = self.learning_events.publish(ev) {
+                log.warn(&format!("cannot publish a learning event: {e}"));
+            }
+        }
+    }
+}
+
+/// The node's services: its own two and the six standard parameter services.
+struct Services {
+    set_learning: DualServer<SetBoolRequest, SuccessResponse>,
+    save_model: DualServer<TriggerRequest, SuccessResponse>,
+    list: DualServer<rcl::ListParametersRequest, rcl::ListParametersResponse>,
+    get: DualServer<rcl::GetParametersRequest, rcl::GetParametersResponse>,
+    get_types: DualServer<rcl::GetParameterTypesRequest, rcl::GetParameterTypesResponse>,
+    set: DualServer<rcl::SetParametersRequest, rcl::SetParametersResponse>,
+    set_atomically: DualServer<rcl::SetParametersRequest, rcl::SetParametersAtomicallyResponse>,
+    describe: DualServer<rcl::DescribeParametersRequest, rcl::DescribeParametersResponse>,
+}
+
+impl Services {
+    fn new(ctx: &Context, names: &Names, mappings: Mappings) -> Result<Services, NodeError> {
+        let qos: QosPolicies = (&reliable(10)).into();
+        let host = ServiceHost::new(ctx.domain_participant(), &qos)?;
+        macro_rules! server {
+            ($name:literal, $pkg:literal, $ty:literal) => {
+                DualServer::new(&host, &names.resolve($name)?, $pkg, $ty, &qos, mappings)?
+            };
+        }
+        Ok(Services {
+            set_learning: server!("~/set_learning", "std_srvs", "SetBool"),
+            save_model: server!("~/save_model", "std_srvs", "Trigger"),
+            list: server!("~/list_parameters", "rcl_interfaces", "ListParameters"),
+            get: server!("~/get_parameters", "rcl_interfaces", "GetParameters"),
+            get_types: server!(
+                "~/get_parameter_types",
+                "rcl_interfaces",
+                "GetParameterTypes"
+            ),
+            set: server!("~/set_parameters", "rcl_interfaces", "SetParameters"),
+            set_atomically: server!(
+                "~/set_parameters_atomically",
+                "rcl_interfaces",
+                "SetParametersAtomically"
+            ),
+            describe: server!(
+                "~/describe_parameters",
+                "rcl_interfaces",
+                "DescribeParameters"
+            ),
+        })
+    }
+}
+
+/// A parameter value from the wire.
+pub fn from_raw(v: &raw::ParameterValue) -> Result<ParamValue, String> {
+    Ok(match rparams::ParameterValue::from(v.clone()) {
+        rparams::ParameterValue::Boolean(b) => ParamValue::Bool(b),
+        rparams::ParameterValue::Integer(i) => ParamValue::Integer(i),
+        rparams::ParameterValue::Double(d) => ParamValue::Double(d),
+        rparams::ParameterValue::String(s) => ParamValue::String(s),
+        rparams::ParameterValue::DoubleArray(a) => ParamValue::DoubleArray(a),
+        rparams::ParameterValue::IntegerArray(a) => {
+            ParamValue::DoubleArray(a.into_iter().map(|i| i as f64).collect())
+        }
+        rparams::ParameterValue::NotSet => return Err("cannot unset a parameter".into()),
+        other => {
+            return Err(format!(
+                "unsupported parameter type {:?}",
+                other.to_parameter_type()
+            ));
+        }
+    })
+}
+
+/// A parameter value for the wire.
+pub fn to_raw(v: &ParamValue) -> raw::ParameterValue {
+    let r = match v {
+        ParamValue::Bool(b) => rparams::ParameterValue::Boolean(*b),
+        ParamValue::Integer(i) => rparams::ParameterValue::Integer(*i),
+        ParamValue::Double(d) => rparams::ParameterValue::Double(*d),
+        ParamValue::String(s) => rparams::ParameterValue::String(s.clone()),
+        ParamValue::DoubleArray(a) => rparams::ParameterValue::DoubleArray(a.clone()),
+    };
+    r.into()
+}
+
+fn param_type(v: &ParamValue) -> ParameterType {
+    match v {
+        ParamValue::Bool(_) => ParameterType::Bool,
+        ParamValue::Integer(_) => ParameterType::Integer,
+        ParamValue::Double(_) => ParameterType::Double,
+        ParamValue::String(_) => ParameterType::String,
+        ParamValue::DoubleArray(_) => ParameterType::DoubleArray,
+    }
+}
+
+/// Applies a SetParameters request to `logic`, one result per parameter.
+fn set_each(logic: &mut NodeLogic, params: &[raw::Parameter]) -> Vec<raw::SetParametersResult> {
+    params
+        .iter()
+        .map(|p| {
+            let r = from_raw(&p.value)
+                .and_then(|v| logic.set_param(&p.name, &v).map_err(|e| e.to_string()));
+            raw::SetParametersResult {
+                successful: r.is_ok(),
+                reason: r.err().unwrap_or_default(),
+            }
+        })
+        .collect()
+}
+
+fn describe(logic: &NodeLogic, name: &str) -> raw::ParameterDescriptor {
+    match (spec(name), logic.params().get(name)) {
+        (Some(s), Some(v)) => ParameterDescriptor {
+            name: name.into(),
+            param_type: param_type(&v),
+            description: s.description.into(),
+            additional_constraints: s.constraints.into(),
+            read_only: s.read_only,
+            dynamic_typing: false,
+            range: rparams::NumericRange::NotSpecified,
+        }
+        .into(),
+        _ => ParameterDescriptor::unknown(name).into(),
+    }
+}
+
+fn reply<Req, Resp: serde::Serialize + 'static>(
+    server: &DualServer<Req, Resp>,
+    to: &ReplyTo,
+    resp: Resp,
+    log: &Logger,
+) where
+    Req: serde::de::DeserializeOwned + 'static,
+{
+    if let Err(e) = server.reply(to, &resp) {
+        log.warn(&e.to_string());
+    }
+}
+
+fn bad_request<T>(server: &str, r: Incoming<T>, log: &Logger) -> Option<(T, ReplyTo)> {
+    match r {
+        Ok(x) => Some(x),
+        Err(e) => {
+            log.warn(&format!("ignored a request on {server}: {e}"));
+            None
+        }
+    }
+}
+
+/// Opens the MCAP log at `path` with every topic the node reads or writes.
+fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<NodeLog, NodeError> {
+    let stamped = logic.params().cmd_vel_stamped;
+    NodeLog::open_for_node(path, logic.params(), n, stamped)
+        .map_err(|e| NodeError::Log(e.to_string()))
+}
+
+/// One tick, with a last line of defence: should the core ever panic on some input, the
+/// robot is stopped and the node stays up (the input checks are meant to make this
+/// unreachable).
+fn guarded_tick(logic: &mut NodeLogic, log: &Logger) -> Option<Output> {
+    let now = now_s();
+    let before = logic.clone();
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| logic.tick(now))) {
+        Ok(out) => out,
+        Err(_) => {
+            *logic = before;
+            let reason = "internal error computing the step; holding still".to_string();
+            log.log(LogLevel::Error, &reason);
+            let mut step = StepCommand {
+                mode: StepCommand::MODE_STOPPED,
+                reason,
+                ..Default::default()
+            };
+            step.header.frame_id = logic.params().frame_id.clone();
+            step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(now);
+            Some(Output {
+                step,
+                twist: Twist::default(),
+                learning: None,
+            })
+        }
+    }
+}
+
+/// The node's subscriptions (SPEC §4 names and QoS).
+struct Inputs {
+    goal: Subscription<PoseStamped>,
+    odom: Subscription<Odometry>,
+    pose: Subscription<PoseStamped>,
+    obstacles: Subscription<CircleObstacleArray>,
+    plan: Subscription<Path>,
+}
+
+impl Inputs {
+    fn subscribe(node: &mut Node, names: &Names) -> Result<Inputs, NodeError> {
+        Ok(Inputs {
+            goal: subscribe(node, names, "goal_pose", reliable(5))?,
+            odom: subscribe(node, names, "odom", best_effort(5))?,
+            pose: subscribe(node, names, "pose", best_effort(5))?,
+            obstacles: subscribe(node, names, "obstacles", best_effort(5))?,
+            plan: subscribe(node, names, "plan", reliable(1))?,
+        })
+    }
+}
+
+/// The logged topics' names as `names` resolves them.
+fn resolve_log_names(names: &Names) -> Result<LogNames, NodeError> {
+    Ok(LogNames {
+        goal: names.resolve("goal_pose")?,
+        odom: names.resolve("odom")?,
+        pose: names.resolve("pose")?,
+        obstacles: names.resolve("obstacles")?,
+        plan: names.resolve("plan")?,
+        step: names.resolve("step")?,
+        cmd_vel: names.resolve("cmd_vel")?,
+        learning_events: names.resolve("~/learning_events")?,
+    })
+}
+
+impl Outputs {
+    /// The node's publishers, and its MCAP log when `log_path` is set.
+    fn advertise(node: &mut Node, names: &Names, logic: &NodeLogic) -> Result<Outputs, NodeError> {
+        let step = advertise(node, names, "step", reliable(10))?;
+        let cmd_vel = if logic.params().cmd_vel_stamped {
+            CmdVel::Stamped(advertise(node, names, "cmd_vel", reliable(10))?)
+        } else {
+            CmdVel::Plain(advertise(node, names, "cmd_vel", reliable(10))?)
+        };
+        let learning_events = advertise(node, names, "~/learning_events", reliable(10))?;
+        let log_names = resolve_log_names(names)?;
+        let bag = match logic.params().log_path.clone() {
+            Some(path) => Some(open_log(&path, logic, &log_names)?),
+            None => None,
+        };
+        Ok(Outputs {
+            step,
+            cmd_vel,
+            learning_events,
+            bag,
+            names: log_names,
+        })
+    }
+
+    /// Shutting down: the robot stops first (a stopped step and a zero twist), then the log
+    /// is closed.
+    fn stop_robot(&mut self, logic: &NodeLogic, log: &Logger) {
+        let mut step = StepCommand {
+            mode: StepCommand::MODE_STOPPED,
+            reason: "node shutting down".into(),
+            ..Default::default()
+        };
+        step.header.frame_id = logic.params().frame_id.clone();
+        step.header.stamp = crate::ros::wire::messages::Time::from_secs_f64(now_s());
+        let base = logic.params().base_frame_id.clone();
+        // Three times, 50 ms apart, then a pause: the reliable writers get the zero twist
+        // through even to a reader that matched late (ros2-client has no wait for acks).
+        for _ in 0..3 {
+            let out = Output {
+                step: step.clone(),
+                twist: Twist::default(),
+                learning: None,
+            };
+            self.publish(out, &base, log);
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        log.info("shutting down: zero twist sent");
+        std::thread::sleep(Duration::from_millis(200));
+        if let Some(bag) = self.bag.take() {
+            match bag.close() {
+                Ok(summary) => log.info(&summary),
+                Err(e) => log.warn(&e),
+            }
+        }
+    }
+}
+
+/// `/parameter_events`: what the node announces when parameters appear or change.
+struct ParamEvents {
+    publisher: Publisher<raw::ParameterEvent>,
+    node: String,
+}
+
+impl ParamEvents {
+    fn advertise(ctx: &Context, node: &mut Node, names: &Names) -> Result<ParamEvents, NodeError> {
+        Ok(ParamEvents {
+            publisher: node
+                .create_publisher::<raw::ParameterEvent>(&ctx.get_parameter_events_topic(), None)
+                .map_err(dds("parameter_events"))?,
+            node: names.fully_qualified_node(),
+        })
+    }
+
+    /// Announces the current values of `names`: as new parameters, or as changed ones.
+    fn publish(&self, names: &[&str], logic: &NodeLogic, new: bool) {
+        let params: Vec<raw::Parameter> = names
+            .iter()
+            .filter_map(|n| {
+                logic.params().get(n).map(|v| raw::Parameter {
+                    name: n.to_string(),
+                    value: to_raw(&v),
+                })
+            })
+            .collect();
+        let (new_parameters, changed_parameters) = if new {
+            (params, vec![])
+        } else {
+            (vec![], params)
+        };
+        let ev = raw::ParameterEvent {
+            stamp: ros2_client::builtin_interfaces::Time::now(),
+            node: self.node.clone(),
+            new_parameters,
+            changed_parameters,
+            deleted_parameters: vec![],
+        };
+        let _ = self.publisher.publish(ev);
+    }
+}
+
+/// Reports a rejected input when the logic says it should be reported.
+fn rejected(r: Rejection, log: &Logger) {
+    if r.report {
+        log.warn(&r.to_string());
+    }
+}
+
+/// An input as read from DDS: handed to the logic (`accept`), logged under `logged_as` if it
+/// passed, its rejection reported if not. Returns the message when it was accepted.
+fn take_input<M: RosMessage, I, E: std::fmt::Display>(
+    read: Result<(M, I), E>,
+    topic: &'static str,
+    accept: fn(&mut NodeLogic, &M, f64) -> Result<(), Rejection>,
+    logic: &mut NodeLogic,
+    outputs: &Outputs,
+    logged_as: &str,
+    log: &Logger,
+) -> Option<M> {
+    match read {
+        Ok((msg, _)) => match accept(logic, &msg, now_s()) {
+            Ok(()) => {
+                outputs.logged(logged_as, &msg);
+                Some(msg)
+            }
+            Err(r) => {
+                rejected(r, log);
+                None
+            }
+        },
+        Err(e) => {
+            rejected(logic.on_unreadable(topic, e.to_string(), now_s()), log);
+            None
+        }
+    }
+}
+
+/// `~/save_model`: writes the model, answers with its path or the reason it failed.
+fn save_model(logic: &NodeLogic, log: &Logger) -> SuccessResponse {
+    match logic.save_model() {
+        Ok(p) => {
+            log.info(&format!("~/save_model wrote {}", p.display()));
+            SuccessResponse {
+                success: true,
+                message: p.display().to_string(),
+            }
+        }
+        Err(e) => {
+            log.warn(&format!("~/save_model failed: {e}"));
+            SuccessResponse {
+                success: false,
+                message: e,
+            }
+        }
+    }
+}
+
+/// `list_parameters`: the names under any of the prefixes (all when none).
+fn list_parameters(req: &rcl::ListParametersRequest) -> rcl::ListParametersResponse {
+    let names: Vec<String> = SPECS
+        .iter()
+        .map(|s| s.name.to_string())
+        .filter(|n| {
+            req.prefixes.is_empty() || req.prefixes.iter().any(|p| n.starts_with(p.as_str()))
+        })
+        .collect();
+    let result = rcl::ListParametersResult {
+        names,
+        prefixes: vec![],
+    };
+    rcl::ListParametersResponse { result }
+}
+
+/// `get_parameters`: each value, `NOT_SET` for an unknown name.
+fn get_parameters(
+    logic: &NodeLogic,
+    req: &rcl::GetParametersRequest,
+) -> rcl::GetParametersResponse {
+    let values = req
+        .names
+        .iter()
+        .map(|n| {
+            logic
+                .params()
+                .get(n)
+                .map_or_else(|| rparams::ParameterValue::NotSet.into(), |v| to_raw(&v))
+        })
+        .collect();
+    rcl::GetParametersResponse { values }
+}
+
+/// `set_parameters`: each parameter on its own; the changed ones announced and logged.
+fn set_parameters(
+    logic: &mut NodeLogic,
+    req: &rcl::SetParametersRequest,
+    events: &ParamEvents,
+    log: &Logger,
+) -> rcl::SetParametersResponse {
+    let results = set_each(logic, &req.parameter);
+    let changed: Vec<&str> = req
+        .parameter
+        .iter()
+        .zip(&results)
+        .filter(|(_, r)| r.successful)
+        .map(|(p, _)| p.name.as_str())
+        .collect();
+    if !changed.is_empty() {
+        events.publish(&changed, logic, false);
+    }
+    for (p, r) in req.parameter.iter().zip(&results) {
+        if r.successful {
+            log.info(&format!("parameter {} set", p.name));
+        } else {
+            log.warn(&format!("parameter {} refused: {}", p.name, r.reason));
+        }
+    }
+    rcl::SetParametersResponse { results }
+}
+
+/// `set_parameters_atomically`: all of them on a trial copy, kept only if every one passed.
+fn set_parameters_atomically(
+    logic: &mut NodeLogic,
+    req: &rcl::SetParametersRequest,
+    events: &ParamEvents,
+) -> rcl::SetParametersAtomicallyResponse {
+    let mut trial = logic.clone();
+    let results = set_each(&mut trial, &req.parameter);
+    let failed: Vec<String> = req
+        .parameter
+        .iter()
+        .zip(&results)
+        .filter(|(_, r)| !r.successful)
+        .map(|(p, r)| format!("{}: {}", p.name, r.reason))
+        .collect();
+    let result = if failed.is_empty() {
+        *logic = trial;
+        let changed: Vec<&str> = req.parameter.iter().map(|p| p.name.as_str()).collect();
+        events.publish(&changed, logic, false);
+        raw::SetParametersResult {
+            successful: true,
+            reason: String::new(),
+        }
+    } else {
+        raw::SetParametersResult {
+            successful: false,
+            reason: failed.join("; "),
+        }
+    };
+    rcl::SetParametersAtomicallyResponse { result }
+}
+
+/// Runs the node until `shutdown` yields; then publishes a zero twist and returns.
+pub fn run(
+    setup: NodeSetup,
+    mut logic: NodeLogic,
+    shutdown: smol::channel::Receiver<()>,
+) -> Result<(), NodeError> {
+    let names = &setup.names;
+    let (ctx, mut node, log) = join(setup.domain_id, names, setup.log_level)?;
+    let inputs = Inputs::subscribe(&mut node, names)?;
+    let mut outputs = Outputs::advertise(&mut node, names, &logic)?;
+    let events = ParamEvents::advertise(&ctx, &mut node, names)?;
+    let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
+    events.publish(&all, &logic, true);
+    let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
+    let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
+    let services = Services::new(&ctx, names, mappings)?;
+    let spinner = node.spinner().map_err(dds("spinner"))?;
+    smol::spawn(spinner.spin()).detach();
+
+    log.info(&format!(
+        "started on domain {}: model {}, frame {}, {} Hz, drive {:?}, service mapping {:?}, learning {}",
+        setup.domain_id,
+        logic.params().model_path.display(),
+        logic.params().frame_id,
+        logic.params().control_rate_hz,
+        logic.params().drive,
+        mappings,
+        logic.learning()
+    ));
+    let node_io = NodeIo {
+        inputs,
+        outputs: &outputs,
+        services: &services,
+        events: &events,
+        log: &log,
+    };
+    smol::block_on(serve(node_io, &mut logic, shutdown));
+    outputs.stop_robot(&logic, &log);
+    node.stop_spinner();
+    Ok(())
+}
+
+/// What the event loop reads from and writes to.
+struct NodeIo<'a> {
+    inputs: Inputs,
+    outputs: &'a Outputs,
+    services: &'a Services,
+    events: &'a ParamEvents,
+    log: &'a Logger,
+}
+
+/// The event loop: every input, request and watchdog tick goes to the logic; a pose, an
+/// odometry or a tick publishes the step it computes. Returns when `shutdown` yields.
+async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::Receiver<()>) {
+    let NodeIo {
+        inputs,
+        outputs,
+        services,
+        events,
+        log,
+    } = io;
+    let names = &outputs.names;
+    let period = Duration::from_secs_f64(1.0 / logic.params().control_rate_hz);
+    let goal_s = inputs.goal.async_stream();
+    let odom_s = inputs.odom.async_stream();
+    let pose_s = inputs.pose.async_stream();
+    let obstacles_s = inputs.obstacles.async_stream();
+    let plan_s = inputs.plan.async_stream();
+    let set_learning_s = services.set_learning.requests();
+    let save_model_s = services.save_model.requests();
+    let list_s = services.list.requests();
+    let get_s = services.get.requests();
+    let get_types_s = services.get_types.requests();
+    let set_s = services.set.requests();
+    let set_atomically_s = services.set_atomically.requests();
+    let describe_s = services.describe.requests();
+    let mut timer = StreamExt::fuse(smol::Timer::interval(period));
+    let stop = shutdown.recv().fuse();
+    futures::pin_mut!(
+        goal_s,
+        odom_s,
+        pose_s,
+        obstacles_s,
+        plan_s,
+        set_learning_s,
+        save_model_s,
+        list_s,
+        get_s,
+        get_types_s,
+        set_s,
+        set_atomically_s,
+        describe_s,
+        stop
+    );
+    loop {
+        let mut ticked = false;
+        futures::select! {
+            m = goal_s.select_next_some() => if let Some(msg) = take_input(m, "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
+                log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y));
+            },
+            m = plan_s.select_next_some() => if let Some(msg) = take_input(m, "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
+                log.info(&format!("new plan of {} waypoints", msg.poses.len()));
+            },
+            m = pose_s.select_next_some() => ticked = take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
+            m = odom_s.select_next_some() => ticked = take_input(m, "odom", NodeLogic::on_odom, logic, outputs, &names.odom, log).is_some(),
+            m = obstacles_s.select_next_some() => {
+                take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
+            },
+            _ = timer.select_next_some() => ticked = true,
+            r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
+                let message = logic.set_learning(req.data);
+                log.info(&format!("~/set_learning {}: {message}", req.data));
+                reply(&services.set_learning, &to, SuccessResponse { success: true, message }, log);
+            },
+            r = save_model_s.select_next_some() => if let Some((_, to)) = bad_request("save_model", r, log) {
+                reply(&services.save_model, &to, save_model(logic, log), log);
+            },
+            r = list_s.select_next_some() => if let Some((req, to)) = bad_request("list_parameters", r, log) {
+                reply(&services.list, &to, list_parameters(&req), log);
+            },
+            r = get_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameters", r, log) {
+                reply(&services.get, &to, get_parameters(logic, &req), log);
+            },
+            r = get_types_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameter_types", r, log) {
+                let values = req.names.iter().map(|n| logic.params().get(n).map_or(0, |v| v.type_id())).collect();
+                reply(&services.get_types, &to, rcl::GetParameterTypesResponse { values }, log);
+            },
+            r = set_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters", r, log) {
+                reply(&services.set, &to, set_parameters(logic, &req, events, log), log);
+            },
+            r = set_atomically_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters_atomically", r, log) {
+                reply(&services.set_atomically, &to, set_parameters_atomically(logic, &req, events), log);
+            },
+            r = describe_s.select_next_some() => if let Some((req, to)) = bad_request("describe_parameters", r, log) {
+                let values = req.names.iter().map(|n| describe(logic, n)).collect();
+                reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, log);
+            },
+            _ = stop => break,
+        }
+        if ticked && let Some(out) = guarded_tick(logic, log) {
+            let base = logic.params().base_frame_id.clone();
+            outputs.publish(out, &base, log);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn auto_mapping_follows_rmw_implementation() {
+        assert_eq!(
+            mappings_for(MappingChoice::Auto, Some("rmw_cyclonedds_cpp")),
+            Mappings::Cyclone
+        );
+        assert_eq!(
+            mappings_for(MappingChoice::Auto, Some("rmw_fastrtps_cpp")),
+            Mappings::Enhanced
+        );
+        assert_eq!(
+            mappings_for(MappingChoice::Auto, Some("rmw_fastrtps_dynamic_cpp")),
+            Mappings::Enhanced
+        );
+        assert_eq!(mappings_for(MappingChoice::Auto, None), Mappings::Both);
+        assert_eq!(
+            mappings_for(MappingChoice::CycloneDds, Some("rmw_fastrtps_cpp")),
+            Mappings::Cyclone
+        );
+    }
+
+    #[test]
+    fn parameter_values_round_trip_through_the_wire_type() {
+        for v in [
+            ParamValue::Bool(true),
+            ParamValue::Integer(-3),
+            ParamValue::Double(0.25),
+            ParamValue::String("map".into()),
+            ParamValue::DoubleArray(vec![0.0, 1.5]),
+        ] {
+            let raw = to_raw(&v);
+            assert_eq!(raw.ptype, v.type_id());
+            assert_eq!(from_raw(&raw), Ok(v));
+        }
+        let ints = to_raw_int_array(&[1, 2]);
+        assert_eq!(from_raw(&ints), Ok(ParamValue::DoubleArray(vec![1.0, 2.0])));
+        assert!(from_raw(&rparams::ParameterValue::NotSet.into()).is_err());
+    }
+
+    fn to_raw_int_array(a: &[i64]) -> raw::ParameterValue {
+        rparams::ParameterValue::IntegerArray(a.to_vec()).into()
+    }
+}
