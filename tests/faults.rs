@@ -76,7 +76,14 @@ fn pose_publisher_vanishes_the_node_stops_within_the_timeout_says_why_and_resume
         "{twists:?}"
     );
 
-    // A new publisher: the node drives again from where the robot stood, on its own.
+    // A new publisher: the node drives again from where the robot stood, on its own, as
+    // soon as the new publisher is matched (a discovery, seconds at most).
+    assert_eq!(out["first_after"]["mode"], 0, "{}", out["first_after"]);
+    assert!(
+        f(&out["resumed_after_s"]) < 10.0,
+        "{}",
+        out["resumed_after_s"]
+    );
     assert_eq!(modes(&out["after"]), vec![0; 4], "{}", out["after"]);
     let before = out["before"].as_array().unwrap();
     assert_eq!(
@@ -157,8 +164,8 @@ fn disk_full_while_logging_the_node_drives_on_logging_stops_with_one_error_and_t
     assert!(steps.len() > 10, "{} steps read back", steps.len());
     assert!(read.messages.iter().any(|m| m.topic.topic == "/obstacles"));
     for m in &steps {
-        let s: reflex_nav::ros::messages::StepCommand =
-            reflex_nav::ros::node_log::from_cdr_bytes(&m.data).expect("a step decodes");
+        let s: reflex_nav::ros::wire::messages::StepCommand =
+            reflex_nav::ros::node::bag_log::from_cdr_bytes(&m.data).expect("a step decodes");
         assert!(s.target.x.is_finite());
     }
     assert!(

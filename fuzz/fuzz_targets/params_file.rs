@@ -1,7 +1,7 @@
 //! An arbitrary ROS 2 `--params-file` applied to the node's parameters.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::ros::params::NodeParams;
+use reflex_nav::ros::node::params::NodeParams;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {

@@ -3,8 +3,8 @@
 //! node` does before it joins the domain.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::ros::params::NodeParams;
-use reflex_nav::ros::ros_args::{self, Names};
+use reflex_nav::ros::node::params::NodeParams;
+use reflex_nav::ros::wire::ros_args::{self, Names};
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);

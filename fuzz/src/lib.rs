@@ -35,3 +35,120 @@ pub fn read_bag(path: &std::path::Path) {
     out.sort_by_log_time();
     let _ = out.messages.iter().map(|m| m.data.len()).sum::<usize>();
 }
+
+/// The CDR targets: a subscribed message as the node's DDS reader gets it (CDR with its
+/// encapsulation header), decoded as the node decodes it, then given to the node's logic
+/// the way its DDS task does, followed by a good pose (unless it was the pose) and a control
+/// tick. Whatever the bytes, the node publishes nothing non-finite and never exceeds its
+/// speed cap; and what it would log reads back.
+pub mod cdr {
+    use reflex_nav::model::Model;
+    use reflex_nav::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
+    use reflex_nav::ros::node::logic::{NodeLogic, Output, Rejection};
+    use reflex_nav::ros::node::params::NodeParams;
+    use reflex_nav::ros::wire::messages::{
+        self as m, CircleObstacle, CircleObstacleArray, Header, PoseStamped, RosMessage,
+    };
+    use std::sync::OnceLock;
+
+    const SHIPPED: &str = include_str!("../../config/models/paper.yaml");
+
+    fn pose(x: f64, y: f64, sec: i32) -> PoseStamped {
+        PoseStamped {
+            header: Header {
+                stamp: m::Time { sec, nanosec: 0 },
+                frame_id: "map".into(),
+            },
+            pose: m::Pose {
+                position: m::Point { x, y, z: 0.0 },
+                orientation: m::Quaternion::from_yaw(0.0),
+            },
+        }
+    }
+
+    /// The node with the shipped model, a goal, the paper's obstacles and a first pose.
+    fn primed() -> &'static NodeLogic {
+        static LOGIC: OnceLock<NodeLogic> = OnceLock::new();
+        LOGIC.get_or_init(|| {
+            let model = Model::from_yaml_str(SHIPPED, std::path::Path::new("paper.yaml"))
+                .expect("shipped model");
+            let mut logic = NodeLogic::new(NodeParams::default(), model);
+            logic.on_goal(&pose(8.0, 8.0, 0), 0.0).expect("goal");
+            let obstacles = CircleObstacleArray {
+                header: Header {
+                    stamp: m::Time::default(),
+                    frame_id: "map".into(),
+                },
+                obstacles: [(3.0, 6.0), (6.0, 6.0), (6.0, 3.0)]
+                    .iter()
+                    .map(|&(x, y)| CircleObstacle {
+                        center: m::Point { x, y, z: 0.0 },
+                        radius: 0.75,
+                        velocity: m::Vector3::default(),
+                    })
+                    .collect(),
+            };
+            logic.on_obstacles(&obstacles, 0.0).expect("obstacles");
+            logic.on_pose(&pose(3.0, 3.0, 0), 0.0).expect("pose");
+            let _ = logic.tick(0.0);
+            logic
+        })
+    }
+
+    fn check(out: &Output, max_speed: f64) {
+        let s = &out.step;
+        let values = [
+            s.target.x,
+            s.target.y,
+            s.displacement.x,
+            s.displacement.y,
+            s.displacement.z,
+            s.subgoal.x,
+            s.subgoal.y,
+            s.reinforcement,
+        ];
+        let all = values.iter().chain(&s.signals).chain(&s.output);
+        assert!(all.clone().all(|v| v.is_finite()), "non-finite step {s:?}");
+        let t = &out.twist;
+        let tw = [
+            t.linear.x,
+            t.linear.y,
+            t.linear.z,
+            t.angular.x,
+            t.angular.y,
+            t.angular.z,
+        ];
+        assert!(tw.iter().all(|v| v.is_finite()), "non-finite twist {t:?}");
+        let speed = t.linear.x.hypot(t.linear.y);
+        assert!(speed <= max_speed * (1.0 + 1e-9), "speed {speed} over {max_speed}");
+    }
+
+    /// Runs one input on `topic` through `feed` (a `NodeLogic::on_*`).
+    pub fn run<M: RosMessage>(
+        data: &[u8],
+        topic: &'static str,
+        feed: fn(&mut NodeLogic, &M, f64) -> Result<(), Rejection>,
+    ) {
+        let mut logic = primed().clone();
+        let now = 0.05;
+        let msg = match from_cdr_bytes::<M>(data) {
+            Ok(msg) => msg,
+            Err(e) => {
+                let _ = logic.on_unreadable(topic, e, now);
+                return;
+            }
+        };
+        let accepted = feed(&mut logic, &msg, now).is_ok();
+        if accepted {
+            let again = cdr_bytes(&msg).expect("an accepted message serialises");
+            assert!(from_cdr_bytes::<M>(&again).is_ok(), "the log copy reads back");
+        }
+        if topic != "pose" && topic != "odom" {
+            let _ = logic.on_pose(&pose(3.2, 3.1, 1), now);
+        }
+        let max_speed = logic.params().max_speed;
+        if let Some(out) = logic.tick(now) {
+            check(&out, max_speed);
+        }
+    }
+}

@@ -25,12 +25,15 @@ from cyclonedds.pub import DataWriter
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
-import node_peer as np_
+import ros_msgs as np_
+from ros_msgs import (
+    RELIABLE, CircleObstacleArray, Header, Odometry, Path, PoseStamped, PoseWithCovariance,
+    StepCommand, Twist, TriggerRequest, TriggerResponse, Parameter, SetParametersRequest,
+    SetParametersResponse,
+)
 from node_peer import (
-    RELIABLE, BEST_EFFORT, TIMEOUT, CircleObstacleArray, Header, Odometry, Path, Peer, PoseStamped,
-    PoseWithCovariance, StepCommand, Twist, TriggerRequest, TriggerResponse, Parameter,
-    SetParametersRequest, SetParametersResponse, join, obstacles_msg, pose_msg, prime, pv,
-    stamp, step_json, twist_json, wait_until, PAPER_OBSTACLES,
+    TIMEOUT, Peer, join, obstacles_msg, pose_msg, prime, pv, stamp, step_json, twist_json,
+    wait_until, PAPER_OBSTACLES,
 )
 
 DOMAIN = int(os.environ.get("ROS_DOMAIN_ID", "0"))
@@ -146,9 +149,18 @@ def scenario_vanish(peer):
     robot.take_twists()
     twists_while_gone = list(robot.seen_twists)
     robot.pose = PoseSource(peer.ns)
+    # The new writer may be matched on our side before the node's reader matched it
+    # (volatile: what is written before is lost): send until the node answers.
+    back = time.monotonic()
+    first = None
+    while first is None and time.monotonic() - back < TIMEOUT:
+        first = robot.exchange(*pos, timeout=0.5)
+    resumed_after = time.monotonic() - back
     after, _ = robot.drive(pos, 4)
     return {"before": before, "stopped": stopped, "stopped_after_s": stopped_at,
-            "while_gone": gone, "twists_while_gone": twists_while_gone, "after": after}
+            "while_gone": gone, "twists_while_gone": twists_while_gone,
+            "first_after": step_json(first) if first else None, "resumed_after_s": resumed_after,
+            "after": after}
 
 
 def scenario_save(peer):
@@ -301,12 +313,15 @@ SPECIALS = [float("nan"), float("inf"), float("-inf"), 1e308, -1e308, 5e-324, 0.
 
 
 def valid_body(topic, rng):
-    """A valid message of the topic's type, serialised (CDR, without the 4-byte header)."""
+    """A valid message of the topic's type, serialised (CDR, without the 4-byte header). On
+    pose and odom in frame `fuzz`, so that no mutation of it is a pose the node must take."""
     x, y = rng.uniform(0, 10), rng.uniform(0, 10)
-    if topic in ("goal_pose", "pose"):
+    if topic == "goal_pose":
         m = pose_msg(x, y)
+    elif topic == "pose":
+        m = pose_msg(x, y, frame="fuzz")
     elif topic == "odom":
-        p = pose_msg(x, y)
+        p = pose_msg(x, y, frame="fuzz")
         m = Odometry(header=p.header, child_frame_id="base_link", pose=PoseWithCovariance(pose=p.pose))
     elif topic == "obstacles":
         m = obstacles_msg([(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0.1, 1.0))
@@ -345,8 +360,9 @@ def mutate(body, rng):
 
 def must_be_rejected(topic, body):
     """On pose/odom the fuzz sends only what the node must reject (else the node would, rightly,
-    take it as the robot's pose and stop answering the good peer's): a message is kept if it does
-    not decode into a finite pose in frame `map`."""
+    take it as the robot's pose instead of the good peer's): a message is kept if it does not
+    decode into a finite pose in frame `map`. (Python's decoder is stricter than the node's,
+    hence also the frame `fuzz` of valid_body.)"""
     cls = PoseStamped if topic == "pose" else Odometry
     try:
         m = cls.deserialize(b"\x00\x01\x00\x00" + struct.pack("<I", len(body)) + bytes(body), has_header=True)
@@ -399,11 +415,16 @@ def scenario_fuzz(peer):
     th.start()
     exchanges = answered = 0
     waits = []
+    misses = []
     x, y = 3.0, 3.0
     while th.is_alive():
         t = time.monotonic()
         s = robot.exchange(x, y, timeout=2.0)
         exchanges += 1
+        if s is None:
+            misses.append({"at": [x, y], "recent": [
+                {"mode": int(r.mode), "reason": r.reason, "stamp": [r.header.stamp.sec, r.header.stamp.nanosec]}
+                for r in robot.seen_steps[-3:]]})
         if s is not None:
             answered += 1
             waits.append(time.monotonic() - t)
@@ -428,6 +449,7 @@ def scenario_fuzz(peer):
         "fuzz_seconds": counts.get("elapsed_s", 0.0),
         "exchanges": exchanges,
         "answered": answered,
+        "misses": misses,
         "wait_p50_ms": 1000 * waits[len(waits) // 2] if waits else None,
         "wait_max_ms": 1000 * waits[-1] if waits else None,
         "final": step_json(final) if final is not None else None,

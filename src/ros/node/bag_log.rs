@@ -183,19 +183,29 @@ impl NodeLog {
         self.bag.stats().dropped()
     }
 
+    /// The disk error that stopped the log, if one did (the node goes on without it).
+    pub fn failure(&self) -> Option<String> {
+        self.bag.stats().error
+    }
+
     /// Finishes the bag; returns a one-line summary.
     pub fn close(self) -> Result<String, String> {
         let dir = self.bag.dir().display().to_string();
-        let stats = self.bag.stats();
-        self.bag
-            .close()
-            .map(|s| {
-                format!(
-                    "log {dir}: {} messages, {} dropped",
-                    s.message_count,
-                    stats.dropped()
-                )
-            })
-            .map_err(|e| format!("log {dir}: {e}"))
+        let reported = self.failure().is_some();
+        let counts = self.bag.sender();
+        let closed = self.bag.close();
+        let dropped = counts.stats().dropped();
+        match closed {
+            Ok(s) => Ok(format!(
+                "log {dir}: {} messages, {dropped} dropped",
+                s.message_count
+            )),
+            // The error itself was reported when it was found (dds_task's watch_log).
+            Err(_) if reported => Err(format!(
+                "log {dir}: incomplete, stopped at the disk error reported then; \
+                 {dropped} messages not logged"
+            )),
+            Err(e) => Err(format!("log {dir}: {e}; {dropped} messages not logged")),
+        }
     }
 }

@@ -124,6 +124,8 @@ struct Outputs {
     /// The node's MCAP log (`log_path`), with the resolved topic names it logs under.
     bag: Option<NodeLog>,
     names: LogNames,
+    /// When the log was last checked for a disk error, and whether one was reported.
+    log_watch: std::cell::Cell<(f64, bool)>,
 }
 
 /// Fully qualified names of the logged topics.
@@ -416,7 +418,26 @@ impl Outputs {
             learning_events,
             bag,
             names: log_names,
+            log_watch: std::cell::Cell::new((0.0, false)),
         })
+    }
+
+    /// Reports, once and when it happens (checked once a second, or now if `force`), a
+    /// disk error that stopped the log: the writer thread stops on it, the control loop
+    /// goes on.
+    fn watch_log(&self, log: &Logger, force: bool) {
+        let (checked, reported) = self.log_watch.get();
+        let now = now_s();
+        if reported || (!force && now - checked < 1.0) {
+            return;
+        }
+        let failure = self.bag.as_ref().and_then(NodeLog::failure);
+        self.log_watch.set((now, failure.is_some()));
+        if let Some(e) = failure {
+            log.error(&format!(
+                "logging stopped: {e}; the robot is still driven, nothing more is logged"
+            ));
+        }
     }
 
     /// Shutting down: the robot stops first (a stopped step and a zero twist), then the log
@@ -443,6 +464,7 @@ impl Outputs {
         }
         log.info("shutting down: zero twist sent");
         std::thread::sleep(Duration::from_millis(200));
+        self.watch_log(log, true);
         if let Some(bag) = self.bag.take() {
             match bag.close() {
                 Ok(summary) => log.info(&summary),
@@ -493,6 +515,15 @@ impl ParamEvents {
         };
         let _ = self.publisher.publish(ev);
     }
+}
+
+/// What the node rejected, per subscribed topic, for the log at shutdown.
+fn rejection_summary(logic: &NodeLogic) -> String {
+    let counts: Vec<String> = ["goal_pose", "pose", "odom", "obstacles", "plan"]
+        .iter()
+        .map(|t| format!("{t} {}", logic.rejected(t)))
+        .collect();
+    format!("rejected inputs: {}", counts.join(", "))
 }
 
 /// Reports a rejected input when the logic says it should be reported.
@@ -683,6 +714,7 @@ pub fn run(
     };
     smol::block_on(serve(node_io, &mut logic, shutdown));
     outputs.stop_robot(&logic, &log);
+    log.info(&rejection_summary(&logic));
     node.stop_spinner();
     Ok(())
 }
@@ -753,7 +785,10 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             m = obstacles_s.select_next_some() => {
                 take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
             },
-            _ = timer.select_next_some() => ticked = true,
+            _ = timer.select_next_some() => {
+                ticked = true;
+                outputs.watch_log(log, false);
+            },
             r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
                 let message = logic.set_learning(req.data);
                 log.info(&format!("~/set_learning {}: {message}", req.data));

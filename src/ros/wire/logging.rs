@@ -3,6 +3,7 @@
 
 use ros2_client::log::LogLevel;
 use ros2_client::rosout;
+use std::io::Write;
 use std::time::{SystemTime, UNIX_EPOCH};
 
 /// Wall-clock seconds since the epoch.
@@ -36,7 +37,14 @@ impl Logger {
             LogLevel::Info => "INFO",
             LogLevel::Debug => "DEBUG",
         };
-        eprintln!("[{tag}] [{:.6}] [{}]: {msg}", now_s(), self.name);
+        // Not eprintln!, which panics when stderr cannot be written (a full disk under a
+        // redirected log): the line is lost, the node goes on (issue 11 §3).
+        let _ = writeln!(
+            std::io::stderr(),
+            "[{tag}] [{:.6}] [{}]: {msg}",
+            now_s(),
+            self.name
+        );
         rosout!(self.handle, level, "{}", msg);
     }
 
@@ -46,5 +54,9 @@ impl Logger {
 
     pub fn warn(&self, msg: &str) {
         self.log(LogLevel::Warn, msg);
+    }
+
+    pub fn error(&self, msg: &str) {
+        self.log(LogLevel::Error, msg);
     }
 }

@@ -1,0 +1,9 @@
+//! CDR of `plan` (Path) through the node's decoder and logic (see `reflex_nav_fuzz::cdr`).
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+use reflex_nav::ros::wire::messages::Path;
+use reflex_nav::ros::node::logic::NodeLogic;
+
+fuzz_target!(|data: &[u8]| {
+    reflex_nav_fuzz::cdr::run::<Path>(data, "plan", NodeLogic::on_plan);
+});
