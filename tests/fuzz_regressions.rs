@@ -4,6 +4,7 @@
 
 use reflex_nav::bag::BagReader;
 use reflex_nav::bag::qos_profile::parse_rosbag2_string;
+use reflex_nav::ros::wire::messages as m;
 use std::path::{Path, PathBuf};
 
 fn corpus(target: &str, name: &str) -> PathBuf {
@@ -116,4 +117,115 @@ fn record_overrunning_an_uncompressed_chunk_overflowed_in_mcap() {
         "{:?}",
         read.damage
     );
+}
+
+/// bag_sqlite: a 2.5 KiB database whose corrupt `messages` table, asked for `id > last ORDER
+/// BY id`, hands back rows already read. The reader read them again and again: over six
+/// minutes and 256 MiB for this file (libFuzzer's 1 s timeout). Row ids must now grow.
+#[test]
+fn sqlite_rows_whose_ids_do_not_grow_were_read_forever() {
+    let path = corpus("bag_sqlite", "row_ids_that_do_not_grow_0.db3");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let read = BagReader::open(&path).map(|r| r.read_all());
+        let _ = tx.send(read.map(|r| (r.messages.len(), r.damage)));
+    });
+    let got = rx
+        .recv_timeout(std::time::Duration::from_secs(10))
+        .expect("the bag reads within 10 s");
+    if let Ok((messages, damage)) = got {
+        assert!(messages < 10_000, "{messages} messages from 2.5 KiB");
+        assert!(!damage.is_empty(), "a corrupt database is reported");
+    }
+}
+
+mod node {
+    //! The CDR targets' path: decode as the node does, give it to the node's logic primed
+    //! with a goal, obstacles and a pose, tick; nothing non-finite may come out.
+    use reflex_nav::model::Model;
+    use reflex_nav::ros::node::bag_log::from_cdr_bytes;
+    use reflex_nav::ros::node::logic::NodeLogic;
+    use reflex_nav::ros::node::params::NodeParams;
+    use reflex_nav::ros::wire::messages::{self as m, PoseStamped};
+
+    fn pose(x: f64, y: f64) -> PoseStamped {
+        PoseStamped {
+            header: m::Header {
+                stamp: m::Time::default(),
+                frame_id: "map".into(),
+            },
+            pose: m::Pose {
+                position: m::Point { x, y, z: 0.0 },
+                orientation: m::Quaternion::from_yaw(0.0),
+            },
+        }
+    }
+
+    pub fn primed() -> NodeLogic {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let model = Model::load(&root.join(reflex_nav::model::SHIPPED_MODEL)).unwrap();
+        let mut logic = NodeLogic::new(NodeParams::default(), model);
+        logic.on_goal(&pose(8.0, 8.0), 0.0).unwrap();
+        let obstacles = m::CircleObstacleArray {
+            header: pose(0.0, 0.0).header,
+            obstacles: vec![m::CircleObstacle {
+                center: m::Point {
+                    x: 6.0,
+                    y: 6.0,
+                    z: 0.0,
+                },
+                radius: 0.75,
+                velocity: m::Vector3::default(),
+            }],
+        };
+        logic.on_obstacles(&obstacles, 0.0).unwrap();
+        logic.on_pose(&pose(3.0, 3.0), 0.0).unwrap();
+        let _ = logic.tick(0.0);
+        logic
+    }
+
+    /// The twist and step after `msg` on pose (or odom): finite, or no output.
+    pub fn check(out: Option<reflex_nav::ros::node::logic::Output>) {
+        if let Some(o) = out {
+            let t = o.twist;
+            let v = [
+                t.linear.x,
+                t.linear.y,
+                t.angular.z,
+                o.step.target.x,
+                o.step.target.y,
+            ];
+            assert!(v.iter().all(|x| x.is_finite()), "non-finite output {o:?}");
+        }
+    }
+
+    pub fn decode<M: reflex_nav::ros::wire::messages::RosMessage>(path: &std::path::Path) -> M {
+        from_cdr_bytes::<M>(&std::fs::read(path).unwrap()).expect("it decodes")
+    }
+}
+
+/// cdr_pose: a pose at (0, 0) whose orientation is finite but huge (components up to
+/// 1e307). The yaw formula overflowed to NaN, and the node published a NaN `cmd_vel`. Now
+/// a pose whose yaw is not finite is rejected.
+#[test]
+fn orientation_whose_yaw_overflows_gave_a_nan_cmd_vel() {
+    let msg: m::PoseStamped =
+        node::decode(&corpus("cdr_pose", "orientation_whose_yaw_overflows.cdr"));
+    let mut logic = node::primed();
+    let r = logic.on_pose(&msg, 0.05);
+    assert!(
+        r.as_ref()
+            .is_err_and(|r| r.to_string().contains("yaw is not finite")),
+        "{r:?}"
+    );
+    node::check(logic.tick(0.05));
+}
+
+/// cdr_odom: the same through `odom` (nav_msgs/Odometry, the same pose check).
+#[test]
+fn odometry_whose_yaw_overflows_gave_a_nan_cmd_vel() {
+    let msg: m::Odometry = node::decode(&corpus("cdr_odom", "orientation_whose_yaw_overflows.cdr"));
+    let mut logic = node::primed();
+    let _ = logic.on_odom(&msg, 0.05);
+    node::check(logic.tick(0.05));
 }

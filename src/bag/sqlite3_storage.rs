@@ -182,6 +182,17 @@ impl Sqlite3Scan {
         };
         let got_any = !fetched.is_empty();
         for (id, topic_id, timestamp, data) in fetched {
+            // `WHERE id > last ORDER BY id` on a corrupt table can hand back rows it already
+            // gave: reading them again and again never ended and filled memory (found by
+            // the `bag_sqlite` fuzz target). Row ids must grow.
+            if id <= self.last_row {
+                let what = format!(
+                    "SQLite: row id {id} after row {} (corrupt table)",
+                    self.last_row
+                );
+                queue.push_back(Err(self.damage(what, true)));
+                return false;
+            }
             self.last_row = id;
             let (Some(topic), Ok(time)) = (self.topics.get(&topic_id), u64::try_from(timestamp))
             else {

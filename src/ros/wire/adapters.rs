@@ -72,9 +72,13 @@ fn pose_units(
         &format!("{what} position in workspace units"),
         &[position.x, position.y],
     )?;
+    // Finite but huge components (1e185) overflow in the yaw formula: a NaN yaw made a NaN
+    // cmd_vel (found by the `cdr_pose` fuzz target).
+    let yaw = q.yaw();
+    finite(&format!("{what} orientation's yaw"), &[yaw])?;
     Ok(PoseUnits {
         position,
-        yaw: q.yaw(),
+        yaw,
         stamp,
     })
 }
