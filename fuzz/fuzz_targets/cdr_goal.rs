@@ -1,8 +1,8 @@
 //! CDR of `goal_pose` (PoseStamped) through the node's decoder and logic (see `reflex_nav_fuzz::cdr`).
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::ros::wire::messages::PoseStamped;
 use reflex_nav::ros::node::logic::NodeLogic;
+use reflex_nav::ros::wire::messages::PoseStamped;
 
 fuzz_target!(|data: &[u8]| {
     reflex_nav_fuzz::cdr::run::<PoseStamped>(data, "goal_pose", NodeLogic::on_goal);

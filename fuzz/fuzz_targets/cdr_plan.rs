@@ -1,8 +1,8 @@
 //! CDR of `plan` (Path) through the node's decoder and logic (see `reflex_nav_fuzz::cdr`).
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::ros::wire::messages::Path;
 use reflex_nav::ros::node::logic::NodeLogic;
+use reflex_nav::ros::wire::messages::Path;
 
 fuzz_target!(|data: &[u8]| {
     reflex_nav_fuzz::cdr::run::<Path>(data, "plan", NodeLogic::on_plan);

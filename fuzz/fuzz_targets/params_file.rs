@@ -9,7 +9,10 @@ fuzz_target!(|data: &[u8]| {
     };
     let mut params = NodeParams::default();
     let path = std::path::Path::new("params.yaml");
-    if params.apply_file_text(text, path, "reflex_nav", "/reflex_nav").is_ok() {
+    if params
+        .apply_file_text(text, path, "reflex_nav", "/reflex_nav")
+        .is_ok()
+    {
         let _ = params.effective_save_path();
         let _ = params.room_units();
     }

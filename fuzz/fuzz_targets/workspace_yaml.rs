@@ -9,7 +9,10 @@ fuzz_target!(|data: &[u8]| {
     };
     if let Ok(ws) = Workspace::from_yaml_str(text, "fuzz.yaml") {
         let again = Workspace::from_yaml_str(&ws.to_yaml(), "round trip");
-        assert!(again.is_ok(), "a valid workspace does not read back: {again:?}");
+        assert!(
+            again.is_ok(),
+            "a valid workspace does not read back: {again:?}"
+        );
         let _ = ws.is_dynamic();
     }
 });

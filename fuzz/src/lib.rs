@@ -120,7 +120,10 @@ pub mod cdr {
         ];
         assert!(tw.iter().all(|v| v.is_finite()), "non-finite twist {t:?}");
         let speed = t.linear.x.hypot(t.linear.y);
-        assert!(speed <= max_speed * (1.0 + 1e-9), "speed {speed} over {max_speed}");
+        assert!(
+            speed <= max_speed * (1.0 + 1e-9),
+            "speed {speed} over {max_speed}"
+        );
     }
 
     /// Runs one input on `topic` through `feed` (a `NodeLogic::on_*`).
@@ -141,7 +144,10 @@ pub mod cdr {
         let accepted = feed(&mut logic, &msg, now).is_ok();
         if accepted {
             let again = cdr_bytes(&msg).expect("an accepted message serialises");
-            assert!(from_cdr_bytes::<M>(&again).is_ok(), "the log copy reads back");
+            assert!(
+                from_cdr_bytes::<M>(&again).is_ok(),
+                "the log copy reads back"
+            );
         }
         if topic != "pose" && topic != "odom" {
             let _ = logic.on_pose(&pose(3.2, 3.1, 1), now);
