@@ -14,6 +14,7 @@ pub mod config;
 pub mod critic;
 pub mod curriculum;
 pub mod dwa;
+pub mod encode_line;
 pub mod encoding;
 pub mod experiments;
 pub mod geometry;
