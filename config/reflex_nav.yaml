@@ -24,3 +24,7 @@ reflex_nav:
     room: [0.0, 0.0, 10.0, 10.0]           # m; walls for clearance and collisions
     service_mapping: auto                  # read-only; auto | fastrtps | cyclonedds | both
     use_sim_time: false                    # read-only; simulated time is not supported
+    safety_shield: true                    # never command a motion closer than safety_margin to an obstacle or wall
+    safety_margin: 0.2                     # m
+    safety_ttc_s: 1.0                      # s; speed scaled down in proportion under this time to collision (0: never)
+    failure_tolerance: 2.0                 # s; FollowPath aborts after the shield holds (106) or the pose is missing (102) this long

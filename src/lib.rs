@@ -22,6 +22,8 @@ pub mod planner;
 pub mod potential_field;
 pub mod reinforcement;
 pub mod rng;
+pub mod safety_shield;
+// ROS 2 adapter (ros2-client): not used by the core modules.
 pub mod ros;
 pub mod simulator;
 pub mod svg;

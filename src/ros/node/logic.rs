@@ -22,6 +22,8 @@ use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+mod shielding;
+
 /// Shortest interval between two reports of rejected messages on one topic (s).
 pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
 
@@ -117,6 +119,8 @@ pub struct NodeLogic {
     rejections: BTreeMap<&'static str, RejectCount>,
     learning_steps: u64,
     last_z: f64,
+    /// Since when the safety shield has held the robot (None: not held).
+    blocked_since: Option<f64>,
 }
 
 impl NodeLogic {
@@ -147,6 +151,7 @@ impl NodeLogic {
             rejections: BTreeMap::new(),
             learning_steps: 0,
             last_z: 0.0,
+            blocked_since: None,
         }
     }
 
@@ -190,6 +195,7 @@ impl NodeLogic {
         self.goal_reached = false;
         self.progress = None;
         self.previous = None;
+        self.blocked_since = None;
     }
 
     /// `goal_pose`: a new goal replaces the goal or plan.
@@ -577,6 +583,14 @@ impl NodeLogic {
             );
         }
         let twist = self.twist(decision.displacement / u, pose.value.yaw);
+        let twist = self.shield(
+            pose.value.position,
+            pose.value.yaw,
+            &obstacles_m,
+            &mut step,
+            twist,
+            now,
+        );
         Some(Output {
             step,
             twist,

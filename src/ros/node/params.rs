@@ -63,6 +63,15 @@ pub struct NodeParams {
     pub room: Room,
     pub service_mapping: MappingChoice,
     pub use_sim_time: bool,
+    /// The safety shield (issue 10 §4, `crate::safety_shield`): on by default in the node.
+    pub safety_shield: bool,
+    /// Clearance (m) the shield keeps from every obstacle and wall.
+    pub safety_margin: f64,
+    /// Time to collision (s) under which the shield scales the speed down (0: never).
+    pub safety_ttc_s: f64,
+    /// FollowPath: how long (s) the shield may hold the robot, or the pose be missing,
+    /// before the goal is aborted (NO_VALID_CONTROL, TF_ERROR).
+    pub failure_tolerance: f64,
 }
 
 /// One row of the parameter table.
@@ -209,6 +218,30 @@ pub const SPECS: &[ParamSpec] = &[
         read_only: true,
         constraints: "false",
     },
+    ParamSpec {
+        name: "safety_shield",
+        description: "Never command a motion closer than safety_margin to an obstacle or wall",
+        read_only: false,
+        constraints: "bool",
+    },
+    ParamSpec {
+        name: "safety_margin",
+        description: "Clearance (m) the safety shield keeps from obstacles and walls",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "safety_ttc_s",
+        description: "Time to collision (s) under which the shield scales the speed down (0: never)",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "failure_tolerance",
+        description: "FollowPath: seconds the shield may hold the robot (or the pose be missing) before the goal is aborted",
+        read_only: false,
+        constraints: ">= 0",
+    },
 ];
 
 /// Looks a parameter up in the table.
@@ -286,6 +319,10 @@ impl Default for NodeParams {
             room: Room::PAPER,
             service_mapping: MappingChoice::Auto,
             use_sim_time: false,
+            safety_shield: true,
+            safety_margin: 0.2,
+            safety_ttc_s: 1.0,
+            failure_tolerance: 2.0,
         }
     }
 }
@@ -507,6 +544,10 @@ impl NodeParams {
                 .into(),
             ),
             "use_sim_time" => V::Bool(self.use_sim_time),
+            "safety_shield" => V::Bool(self.safety_shield),
+            "safety_margin" => V::Double(self.safety_margin),
+            "safety_ttc_s" => V::Double(self.safety_ttc_s),
+            "failure_tolerance" => V::Double(self.failure_tolerance),
             _ => return None,
         })
     }
@@ -548,6 +589,10 @@ impl NodeParams {
             "room" => next.room = v.room()?,
             "service_mapping" => next.service_mapping = v.service_mapping()?,
             "use_sim_time" => v.no_sim_time()?,
+            "safety_shield" => next.safety_shield = v.boolean()?,
+            "safety_margin" => next.safety_margin = non_negative(name, v.double()?)?,
+            "safety_ttc_s" => next.safety_ttc_s = non_negative(name, v.double()?)?,
+            "failure_tolerance" => next.failure_tolerance = non_negative(name, v.double()?)?,
             _ => return Err(ParamError::Unknown(name.into())),
         }
         *self = next;
