@@ -4,6 +4,8 @@
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
 use super::bag_log::{LogTopics, NodeLog};
+use super::follow_path::FollowPath;
+use super::follow_path_dds::ActionEndpoints;
 use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use crate::ros::wire::dual_service::{
@@ -661,6 +663,11 @@ pub fn run(
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
     let services = Services::new(&ctx, names, mappings)?;
+    let action = ActionEndpoints::new(
+        ctx.domain_participant(),
+        &names.resolve("follow_path")?,
+        mappings,
+    )?;
     let spinner = node.spinner().map_err(dds("spinner"))?;
     smol::spawn(spinner.spin()).detach();
 
@@ -678,6 +685,7 @@ pub fn run(
         inputs,
         outputs: &outputs,
         services: &services,
+        action: &action,
         events: &events,
         log: &log,
     };
@@ -692,6 +700,7 @@ struct NodeIo<'a> {
     inputs: Inputs,
     outputs: &'a Outputs,
     services: &'a Services,
+    action: &'a ActionEndpoints,
     events: &'a ParamEvents,
     log: &'a Logger,
 }
@@ -703,9 +712,14 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         inputs,
         outputs,
         services,
+        action,
         events,
         log,
     } = io;
+    let mut follow: FollowPath<ReplyTo> = FollowPath::default();
+    let send_goal_s = action.send_goal.requests();
+    let cancel_goal_s = action.cancel_goal.requests();
+    let get_result_s = action.get_result.requests();
     let names = &outputs.names;
     let period = Duration::from_secs_f64(1.0 / logic.params().control_rate_hz);
     let goal_s = inputs.goal.async_stream();
@@ -737,6 +751,9 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         set_s,
         set_atomically_s,
         describe_s,
+        send_goal_s,
+        cancel_goal_s,
+        get_result_s,
         stop
     );
     loop {
@@ -782,11 +799,31 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 let values = req.names.iter().map(|n| describe(logic, n)).collect();
                 reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, log);
             },
+            r = send_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path send_goal", r, log) {
+                log.info(&format!("{} goal {}: a path of {} poses", action.name, super::follow_path_dds::hex(&req.goal_id), req.goal.path.poses.len()));
+                let (resp, fx) = follow.send_goal(&req, now_s(), logic);
+                reply(&action.send_goal, &to, resp, log);
+                action.apply(fx, || follow.status_array(), log);
+            },
+            r = cancel_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path cancel_goal", r, log) {
+                let (resp, fx) = follow.cancel(&req, logic);
+                reply(&action.cancel_goal, &to, resp, log);
+                action.apply(fx, || follow.status_array(), log);
+            },
+            r = get_result_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path get_result", r, log) {
+                let fx = follow.get_result(&req, to);
+                action.apply(fx, || follow.status_array(), log);
+            },
             _ = stop => break,
         }
-        if ticked && let Some(out) = guarded_tick(logic, log) {
-            let base = logic.params().base_frame_id.clone();
-            outputs.publish(out, &base, log);
+        if ticked {
+            let out = guarded_tick(logic, log);
+            let fx = follow.on_tick(out.as_ref(), now_s(), logic);
+            if let Some(out) = out {
+                let base = logic.params().base_frame_id.clone();
+                outputs.publish(out, &base, log);
+            }
+            action.apply(fx, || follow.status_array(), log);
         }
     }
 }

@@ -22,6 +22,7 @@ use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+mod goal_hooks;
 mod shielding;
 
 /// Shortest interval between two reports of rejected messages on one topic (s).

@@ -255,6 +255,22 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
         qos: &QosPolicies,
         mappings: Mappings,
     ) -> Result<Self, ServiceError> {
+        let types = (
+            format!("{package}::srv::dds_::{type_name}_Request_"),
+            format!("{package}::srv::dds_::{type_name}_Response_"),
+        );
+        Self::with_types(host, name, types, qos, mappings)
+    }
+
+    /// A server for the absolute service `name` with these DDS (request, response) type
+    /// names (an action's services are `pkg::action::dds_::Name_SendGoal_Request_`, ...).
+    pub fn with_types(
+        host: &ServiceHost,
+        name: &str,
+        (request_type, response_type): (String, String),
+        qos: &QosPolicies,
+        mappings: Mappings,
+    ) -> Result<Self, ServiceError> {
         let err = |e: &dyn std::fmt::Display| ServiceError::Create {
             service: name.into(),
             message: e.to_string(),
@@ -263,7 +279,7 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
             .participant
             .create_topic(
                 format!("rq{name}Request"),
-                format!("{package}::srv::dds_::{type_name}_Request_"),
+                request_type,
                 qos,
                 TopicKind::NoKey,
             )
@@ -272,7 +288,7 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
             .participant
             .create_topic(
                 format!("rr{name}Reply"),
-                format!("{package}::srv::dds_::{type_name}_Response_"),
+                response_type,
                 qos,
                 TopicKind::NoKey,
             )
@@ -296,6 +312,12 @@ impl<Req: DeserializeOwned + 'static, Resp: Serialize + 'static> DualServer<Req,
 
     pub fn name(&self) -> &str {
         &self.name
+    }
+
+    /// The GUIDs of its request reader and reply writer (for `ros_discovery_info`).
+    pub fn guids(&self) -> (GUID, GUID) {
+        use rustdds::RTPSEntity;
+        (self.reader.guid(), self.writer.guid())
     }
 
     fn decode(&self, dcc: DeserializedCacheChange<RawBody>) -> Incoming<Req> {

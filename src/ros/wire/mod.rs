@@ -2,6 +2,7 @@
 //! their `.msg` definitions and rosbag2 schemas, topic/QoS helpers, `--ros-args`, parameter
 //! values, `/rosout` logging, message → geometry adapters, services in both mappings.
 
+pub mod action_messages;
 pub mod adapters;
 pub mod dual_service;
 pub mod endpoints;

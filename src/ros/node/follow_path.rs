@@ -1,0 +1,357 @@
+//! The `follow_path` action (`nav2_msgs/action/FollowPath`, issue 10 §5) without DDS: goals,
+//! their status, results, cancels and feedback, driving [`NodeLogic`]. The DDS side
+//! (`follow_path_dds`) only moves requests in and replies out; `R` is its reply address.
+//!
+//! A goal's path becomes the plan (its poses are the subgoals, as on `plan`); a new goal
+//! preempts the running one (ended aborted, as Nav2's controller_server does); cancel stops
+//! the robot and ends the goal canceled. Results follow Nav2's codes: NONE at the goal,
+//! FAILED_TO_MAKE_PROGRESS when stuck, NO_VALID_CONTROL when the shield holds longer than
+//! `failure_tolerance`, INVALID_PATH for an empty or bad path, TF_ERROR when no usable pose
+//! has been had for `failure_tolerance`.
+
+use super::logic::{NodeLogic, Output};
+use crate::ros::wire::action_messages::{
+    CancelGoalRequest, CancelGoalResponse, FeedbackMessage, FollowPathFeedback, FollowPathResult,
+    GetResultRequest, GetResultResponse, GoalId, GoalInfo, GoalStatus, GoalStatusArray,
+    SendGoalRequest, SendGoalResponse,
+};
+use crate::ros::wire::messages::{StepCommand, Time};
+
+/// Finished goals kept for late `get_result` requests.
+pub const KEPT_GOALS: usize = 32;
+
+#[derive(Debug, Clone)]
+struct Goal<R> {
+    info: GoalInfo,
+    status: i8,
+    result: Option<FollowPathResult>,
+    /// `get_result` requests waiting for the end.
+    waiting: Vec<R>,
+}
+
+/// What the DDS side must send after a call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Effects<R> {
+    pub results: Vec<(R, GetResultResponse)>,
+    pub feedback: Option<FeedbackMessage>,
+    /// Publish [`FollowPath::status_array`].
+    pub status_changed: bool,
+    /// Goals that ended: (id, status, result), for the log.
+    pub ended: Vec<(GoalId, i8, FollowPathResult)>,
+}
+
+impl<R> Default for Effects<R> {
+    fn default() -> Self {
+        Effects {
+            results: Vec::new(),
+            feedback: None,
+            status_changed: false,
+            ended: Vec::new(),
+        }
+    }
+}
+
+/// The action server's state.
+#[derive(Debug, Clone)]
+pub struct FollowPath<R> {
+    goals: Vec<Goal<R>>,
+    active: Option<GoalId>,
+    /// Since when the running goal has had no usable pose.
+    no_pose_since: Option<f64>,
+}
+
+impl<R> Default for FollowPath<R> {
+    fn default() -> Self {
+        FollowPath {
+            goals: Vec::new(),
+            active: None,
+            no_pose_since: None,
+        }
+    }
+}
+
+fn terminal(status: i8) -> bool {
+    matches!(
+        status,
+        GoalStatus::SUCCEEDED | GoalStatus::CANCELED | GoalStatus::ABORTED
+    )
+}
+
+fn result(code: u16, msg: &str) -> FollowPathResult {
+    FollowPathResult {
+        error_code: code,
+        error_msg: msg.into(),
+        ..Default::default()
+    }
+}
+
+impl<R> FollowPath<R> {
+    /// The running goal, if any.
+    pub fn active(&self) -> Option<GoalId> {
+        self.active
+    }
+
+    /// Every kept goal and its status.
+    pub fn status_array(&self) -> GoalStatusArray {
+        GoalStatusArray {
+            status_list: self
+                .goals
+                .iter()
+                .map(|g| GoalStatus {
+                    goal_info: g.info,
+                    status: g.status,
+                })
+                .collect(),
+        }
+    }
+
+    fn goal_mut(&mut self, id: &GoalId) -> Option<&mut Goal<R>> {
+        self.goals.iter_mut().find(|g| &g.info.goal_id == id)
+    }
+
+    /// Ends goal `id` with `status` and `res`: answers its waiting `get_result` requests and
+    /// stops the robot when it was the running goal.
+    fn end(
+        &mut self,
+        id: GoalId,
+        status: i8,
+        res: FollowPathResult,
+        logic: &mut NodeLogic,
+        fx: &mut Effects<R>,
+    ) {
+        if self.active == Some(id) {
+            self.active = None;
+            self.no_pose_since = None;
+            let why = if res.error_msg.is_empty() {
+                "FollowPath goal ended".to_string()
+            } else {
+                format!("FollowPath goal ended: {}", res.error_msg)
+            };
+            logic.halt(&why);
+        }
+        if let Some(g) = self.goal_mut(&id) {
+            g.status = status;
+            g.result = Some(res.clone());
+            for to in g.waiting.drain(..) {
+                fx.results.push((
+                    to,
+                    GetResultResponse {
+                        status,
+                        result: res.clone(),
+                    },
+                ));
+            }
+        }
+        fx.status_changed = true;
+        fx.ended.push((id, status, res));
+    }
+
+    /// Drops the oldest finished goals beyond [`KEPT_GOALS`].
+    fn forget_old(&mut self) {
+        while self.goals.len() > KEPT_GOALS {
+            match self.goals.iter().position(|g| terminal(g.status)) {
+                Some(i) => {
+                    self.goals.remove(i);
+                }
+                None => break,
+            }
+        }
+    }
+
+    /// `send_goal`: accepted always (as Nav2); a bad path ends at once with INVALID_PATH; a
+    /// running goal is preempted.
+    pub fn send_goal(
+        &mut self,
+        req: &SendGoalRequest,
+        now: f64,
+        logic: &mut NodeLogic,
+    ) -> (SendGoalResponse, Effects<R>) {
+        let mut fx = Effects::default();
+        let stamp = Time::from_secs_f64(now);
+        if let Some(old) = self.active {
+            self.end(
+                old,
+                GoalStatus::ABORTED,
+                result(FollowPathResult::NONE, "preempted by a new goal"),
+                logic,
+                &mut fx,
+            );
+        }
+        let info = GoalInfo {
+            goal_id: req.goal_id,
+            stamp,
+        };
+        self.goals.retain(|g| g.info.goal_id != req.goal_id);
+        self.goals.push(Goal {
+            info,
+            status: GoalStatus::EXECUTING,
+            result: None,
+            waiting: Vec::new(),
+        });
+        self.forget_old();
+        fx.status_changed = true;
+        match logic.on_plan(&req.goal.path, now) {
+            Ok(()) => {
+                self.active = Some(req.goal_id);
+                self.no_pose_since = None;
+            }
+            Err(r) => {
+                logic.halt("FollowPath goal with an invalid path");
+                let msg = format!("invalid path: {}", r.error);
+                self.end(
+                    req.goal_id,
+                    GoalStatus::ABORTED,
+                    result(FollowPathResult::INVALID_PATH, &msg),
+                    logic,
+                    &mut fx,
+                );
+            }
+        }
+        (
+            SendGoalResponse {
+                accepted: true,
+                stamp,
+            },
+            fx,
+        )
+    }
+
+    /// `get_result`: answered now for a finished or unknown goal (status UNKNOWN), else
+    /// when the goal ends.
+    pub fn get_result(&mut self, req: &GetResultRequest, to: R) -> Effects<R> {
+        let mut fx = Effects::default();
+        match self.goal_mut(&req.goal_id) {
+            Some(g) => match &g.result {
+                Some(r) => fx.results.push((
+                    to,
+                    GetResultResponse {
+                        status: g.status,
+                        result: r.clone(),
+                    },
+                )),
+                None => g.waiting.push(to),
+            },
+            None => fx.results.push((
+                to,
+                GetResultResponse {
+                    status: GoalStatus::UNKNOWN,
+                    result: result(FollowPathResult::UNKNOWN, "unknown goal id"),
+                },
+            )),
+        }
+        fx
+    }
+
+    /// `cancel_goal` (action_msgs semantics: a zero id and zero stamp cancel all goals; a
+    /// zero id, those accepted at or before the stamp; an id, that goal and those before the
+    /// stamp). Canceled goals stop the robot and end CANCELED.
+    pub fn cancel(
+        &mut self,
+        req: &CancelGoalRequest,
+        logic: &mut NodeLogic,
+    ) -> (CancelGoalResponse, Effects<R>) {
+        let mut fx = Effects::default();
+        let zero_id = req.goal_info.goal_id == [0; 16];
+        let zero_stamp = req.goal_info.stamp == Time::default();
+        let picked = |g: &Goal<R>| {
+            let by_id = !zero_id && g.info.goal_id == req.goal_info.goal_id;
+            let by_stamp =
+                !zero_stamp && g.info.stamp.as_secs_f64() <= req.goal_info.stamp.as_secs_f64();
+            by_id || by_stamp || (zero_id && zero_stamp)
+        };
+        let matched: Vec<(GoalInfo, bool)> = self
+            .goals
+            .iter()
+            .filter(|g| picked(g))
+            .map(|g| (g.info, terminal(g.status)))
+            .collect();
+        let canceling: Vec<GoalInfo> = matched
+            .iter()
+            .filter(|(_, done)| !done)
+            .map(|(i, _)| *i)
+            .collect();
+        for info in &canceling {
+            self.end(
+                info.goal_id,
+                GoalStatus::CANCELED,
+                result(FollowPathResult::NONE, "canceled"),
+                logic,
+                &mut fx,
+            );
+        }
+        let return_code = if !canceling.is_empty() {
+            CancelGoalResponse::ERROR_NONE
+        } else if !matched.is_empty() {
+            CancelGoalResponse::ERROR_GOAL_TERMINATED
+        } else {
+            CancelGoalResponse::ERROR_UNKNOWN_GOAL_ID
+        };
+        (
+            CancelGoalResponse {
+                return_code,
+                goals_canceling: canceling,
+            },
+            fx,
+        )
+    }
+
+    /// After a control tick at `now` (with the output it published, if any): feedback for
+    /// the running goal, and its end when the logic says so.
+    pub fn on_tick(&mut self, out: Option<&Output>, now: f64, logic: &mut NodeLogic) -> Effects<R> {
+        let mut fx = Effects::default();
+        let Some(id) = self.active else {
+            return fx;
+        };
+        let tolerance = logic.params().failure_tolerance;
+        if logic.pose_fresh(now) {
+            self.no_pose_since = None;
+        } else if now - *self.no_pose_since.get_or_insert(now) > tolerance {
+            let msg = format!("no usable robot pose for more than {tolerance} s");
+            self.end(
+                id,
+                GoalStatus::ABORTED,
+                result(FollowPathResult::TF_ERROR, &msg),
+                logic,
+                &mut fx,
+            );
+            return fx;
+        }
+        let Some(out) = out else {
+            return fx;
+        };
+        let speed = out.twist.linear.x.hypot(out.twist.linear.y);
+        fx.feedback = Some(FeedbackMessage {
+            goal_id: id,
+            feedback: FollowPathFeedback {
+                distance_to_goal: logic.distance_to_goal().unwrap_or(0.0) as f32,
+                speed: speed as f32,
+            },
+        });
+        let ending = match out.step.mode {
+            StepCommand::MODE_GOAL_REACHED => {
+                Some((GoalStatus::SUCCEEDED, result(FollowPathResult::NONE, "")))
+            }
+            StepCommand::MODE_STUCK => Some((
+                GoalStatus::ABORTED,
+                result(FollowPathResult::FAILED_TO_MAKE_PROGRESS, &out.step.reason),
+            )),
+            _ => match logic.blocked_for(now) {
+                Some(t) if t > tolerance => Some((
+                    GoalStatus::ABORTED,
+                    result(
+                        FollowPathResult::NO_VALID_CONTROL,
+                        &format!(
+                            "the safety shield has held the robot for {t:.1} s: {}",
+                            out.step.reason
+                        ),
+                    ),
+                )),
+                _ => None,
+            },
+        };
+        if let Some((status, res)) = ending {
+            self.end(id, status, res, logic, &mut fx);
+        }
+        fx
+    }
+}

@@ -1,0 +1,135 @@
+//! ROS 2 action wire types for `nav2_msgs/action/FollowPath` (Jazzy/Kilted layout,
+//! `msgs/ros2_std/nav2_msgs/action/FollowPath.action`) and `action_msgs`, as plain serde
+//! structs in field order: what rcl's action mapping puts on `<action>/_action/*`.
+
+use super::messages::{Path, Time};
+use serde::{Deserialize, Serialize};
+
+/// unique_identifier_msgs/UUID: 16 bytes.
+pub type GoalId = [u8; 16];
+
+/// action_msgs/msg/GoalInfo.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GoalInfo {
+    pub goal_id: GoalId,
+    pub stamp: Time,
+}
+
+/// action_msgs/msg/GoalStatus.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GoalStatus {
+    pub goal_info: GoalInfo,
+    pub status: i8,
+}
+
+impl GoalStatus {
+    pub const UNKNOWN: i8 = 0;
+    pub const ACCEPTED: i8 = 1;
+    pub const EXECUTING: i8 = 2;
+    pub const CANCELING: i8 = 3;
+    pub const SUCCEEDED: i8 = 4;
+    pub const CANCELED: i8 = 5;
+    pub const ABORTED: i8 = 6;
+}
+
+/// action_msgs/msg/GoalStatusArray.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GoalStatusArray {
+    pub status_list: Vec<GoalStatus>,
+}
+
+/// action_msgs/srv/CancelGoal request.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct CancelGoalRequest {
+    pub goal_info: GoalInfo,
+}
+
+/// action_msgs/srv/CancelGoal response.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct CancelGoalResponse {
+    pub return_code: i8,
+    pub goals_canceling: Vec<GoalInfo>,
+}
+
+impl CancelGoalResponse {
+    pub const ERROR_NONE: i8 = 0;
+    pub const ERROR_REJECTED: i8 = 1;
+    pub const ERROR_UNKNOWN_GOAL_ID: i8 = 2;
+    pub const ERROR_GOAL_TERMINATED: i8 = 3;
+}
+
+/// nav2_msgs/action/FollowPath goal.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct FollowPathGoal {
+    pub path: Path,
+    pub controller_id: String,
+    pub goal_checker_id: String,
+    pub progress_checker_id: String,
+}
+
+/// std_msgs/msg/Empty on the wire.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Empty {
+    pub structure_needs_at_least_one_member: u8,
+}
+
+/// nav2_msgs/action/FollowPath result.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct FollowPathResult {
+    pub result: Empty,
+    pub error_code: u16,
+    pub error_msg: String,
+}
+
+impl FollowPathResult {
+    pub const NONE: u16 = 0;
+    pub const UNKNOWN: u16 = 100;
+    pub const INVALID_CONTROLLER: u16 = 101;
+    pub const TF_ERROR: u16 = 102;
+    pub const INVALID_PATH: u16 = 103;
+    pub const PATIENCE_EXCEEDED: u16 = 104;
+    pub const FAILED_TO_MAKE_PROGRESS: u16 = 105;
+    pub const NO_VALID_CONTROL: u16 = 106;
+    pub const CONTROLLER_TIMED_OUT: u16 = 107;
+}
+
+/// nav2_msgs/action/FollowPath feedback.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct FollowPathFeedback {
+    pub distance_to_goal: f32,
+    pub speed: f32,
+}
+
+/// FollowPath_SendGoal request: the goal's id and the goal.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct SendGoalRequest {
+    pub goal_id: GoalId,
+    pub goal: FollowPathGoal,
+}
+
+/// FollowPath_SendGoal response.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct SendGoalResponse {
+    pub accepted: bool,
+    pub stamp: Time,
+}
+
+/// FollowPath_GetResult request.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GetResultRequest {
+    pub goal_id: GoalId,
+}
+
+/// FollowPath_GetResult response: the goal's final status and its result.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GetResultResponse {
+    pub status: i8,
+    pub result: FollowPathResult,
+}
+
+/// FollowPath_FeedbackMessage.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct FeedbackMessage {
+    pub goal_id: GoalId,
+    pub feedback: FollowPathFeedback,
+}
