@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from cyclonedds.core import Policy, Qos
 from cyclonedds.idl import IdlStruct
 import cyclonedds.idl.annotations as annotate
-from cyclonedds.idl.types import array, float64, int32, int64, sequence, uint8, uint32, uint64
+from cyclonedds.idl.types import array, float32, float64, int8, int32, int64, sequence, uint8, uint16, uint32, uint64
 from cyclonedds.util import duration
 
 
@@ -381,6 +381,118 @@ class DescribeParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_:
     client: uint64 = 0
     seq: int64 = 0
     values: sequence[ParameterDescriptor] = field(default_factory=list)
+
+
+# --- actions (nav2_msgs/action/FollowPath, Jazzy layout; action_msgs), rmw_cyclonedds
+# header in front of the action services' requests and replies ---
+
+@dataclass
+@annotate.final
+class GoalInfo(IdlStruct, typename="action_msgs::msg::dds_::GoalInfo_"):
+    goal_id: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+    stamp: Time = field(default_factory=Time)
+
+
+@dataclass
+@annotate.final
+class GoalStatus(IdlStruct, typename="action_msgs::msg::dds_::GoalStatus_"):
+    goal_info: GoalInfo = field(default_factory=GoalInfo)
+    status: int8 = 0
+
+
+@dataclass
+@annotate.final
+class GoalStatusArray(IdlStruct, typename="action_msgs::msg::dds_::GoalStatusArray_"):
+    status_list: sequence[GoalStatus] = field(default_factory=list)
+
+
+@dataclass
+@annotate.final
+class FollowPathGoal(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_Goal_"):
+    path: Path = field(default_factory=Path)
+    controller_id: str = ""
+    goal_checker_id: str = ""
+    progress_checker_id: str = ""
+
+
+@dataclass
+@annotate.final
+class Empty(IdlStruct, typename="std_msgs::msg::dds_::Empty_"):
+    structure_needs_at_least_one_member: uint8 = 0
+
+
+@dataclass
+@annotate.final
+class FollowPathResult(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_Result_"):
+    result: Empty = field(default_factory=Empty)
+    error_code: uint16 = 0
+    error_msg: str = ""
+
+
+@dataclass
+@annotate.final
+class FollowPathFeedback(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_Feedback_"):
+    distance_to_goal: float32 = 0.0
+    speed: float32 = 0.0
+
+
+@dataclass
+@annotate.final
+class FollowPathFeedbackMessage(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_FeedbackMessage_"):
+    goal_id: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+    feedback: FollowPathFeedback = field(default_factory=FollowPathFeedback)
+
+
+@dataclass
+@annotate.final
+class FollowPathSendGoalRequest(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_SendGoal_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    goal_id: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+    goal: FollowPathGoal = field(default_factory=FollowPathGoal)
+
+
+@dataclass
+@annotate.final
+class FollowPathSendGoalResponse(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_SendGoal_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    accepted: bool = False
+    stamp: Time = field(default_factory=Time)
+
+
+@dataclass
+@annotate.final
+class FollowPathGetResultRequest(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_GetResult_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    goal_id: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+
+
+@dataclass
+@annotate.final
+class FollowPathGetResultResponse(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_GetResult_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    status: int8 = 0
+    result: FollowPathResult = field(default_factory=FollowPathResult)
+
+
+@dataclass
+@annotate.final
+class CancelGoalRequest(IdlStruct, typename="action_msgs::srv::dds_::CancelGoal_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    goal_info: GoalInfo = field(default_factory=GoalInfo)
+
+
+@dataclass
+@annotate.final
+class CancelGoalResponse(IdlStruct, typename="action_msgs::srv::dds_::CancelGoal_Response_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    return_code: int8 = 0
+    goals_canceling: sequence[GoalInfo] = field(default_factory=list)
 
 
 RELIABLE = Qos(Policy.Reliability.Reliable(max_blocking_time=duration(seconds=1)), Policy.Durability.Volatile, Policy.History.KeepLast(10))

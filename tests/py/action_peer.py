@@ -1,0 +1,184 @@
+"""Cyclone DDS peer for the node's `follow_path` action (nav2_msgs/action/FollowPath) in the
+rmw_cyclonedds mapping: a Nav2-like action client plus a holonomic robot that integrates the
+node's cmd_vel at 20 Hz and publishes its pose and the paper's obstacles.
+
+Scenario `follow_path`: a short path to its end (feedback, result), a second goal canceled,
+a goal preempted by a new one, an empty path; then a late reader of the status topic.
+Prints one JSON object; the Rust test (tests/follow_path.rs) decides what is right.
+"""
+
+import json
+import os
+import random
+import sys
+import time
+
+from cyclonedds.domain import DomainParticipant
+from cyclonedds.pub import DataWriter
+from cyclonedds.sub import DataReader
+from cyclonedds.topic import Topic
+
+from ros_msgs import (
+    Time, Header, Point, Quaternion, Pose, PoseStamped, Twist, Path,
+    CircleObstacle, CircleObstacleArray,
+    GoalInfo, GoalStatusArray, FollowPathGoal, FollowPathFeedbackMessage,
+    FollowPathSendGoalRequest, FollowPathSendGoalResponse,
+    FollowPathGetResultRequest, FollowPathGetResultResponse,
+    CancelGoalRequest, CancelGoalResponse,
+    RELIABLE, LATCHED,
+)
+
+TIMEOUT = 40.0
+DT = 0.05
+OBSTACLES = [(3.0, 6.0, 0.75), (6.0, 6.0, 0.75), (6.0, 3.0, 0.75)]
+
+
+def fail(what):
+    raise SystemExit(json.dumps({"error": what}))
+
+
+def stamp():
+    t = time.time()
+    return Time(sec=int(t), nanosec=int((t - int(t)) * 1e9))
+
+
+def pose(x, y):
+    return PoseStamped(header=Header(stamp=stamp(), frame_id="map"),
+                       pose=Pose(position=Point(x=x, y=y), orientation=Quaternion(w=1.0)))
+
+
+class Peer:
+    def __init__(self, action="/follow_path"):
+        self.dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+        self.client_id = random.getrandbits(63) | 1
+        self.seq = 0
+        self.x, self.y = 3.0, 3.0
+        self.twist = Twist()
+        self.twists = []
+        self.pose_w = DataWriter(self.dp, Topic(self.dp, "rt/pose", PoseStamped), qos=RELIABLE)
+        self.obst_w = DataWriter(self.dp, Topic(self.dp, "rt/obstacles", CircleObstacleArray), qos=RELIABLE)
+        self.cmd_r = DataReader(self.dp, Topic(self.dp, "rt/cmd_vel", Twist), qos=RELIABLE)
+        base = action + "/_action/"
+        self.services = {}
+        for name, req, resp in [("send_goal", FollowPathSendGoalRequest, FollowPathSendGoalResponse),
+                                ("get_result", FollowPathGetResultRequest, FollowPathGetResultResponse),
+                                ("cancel_goal", CancelGoalRequest, CancelGoalResponse)]:
+            w = DataWriter(self.dp, Topic(self.dp, "rq" + base + name + "Request", req), qos=RELIABLE)
+            r = DataReader(self.dp, Topic(self.dp, "rr" + base + name + "Reply", resp), qos=RELIABLE)
+            self.services[name] = (w, r)
+        self.feedback_r = DataReader(self.dp, Topic(self.dp, "rt" + base + "feedback", FollowPathFeedbackMessage), qos=RELIABLE)
+        self.status_topic = Topic(self.dp, "rt" + base + "status", GoalStatusArray)
+        self.feedback = {}
+        self.pending = {}  # (service, seq) -> reply
+        end = time.monotonic() + TIMEOUT
+        while time.monotonic() < end:
+            ok = all(len(w.get_matched_subscriptions()) > 0 and len(r.get_matched_publications()) > 0
+                     for (w, r) in self.services.values())
+            if ok and len(self.pose_w.get_matched_subscriptions()) > 0 and len(self.cmd_r.get_matched_publications()) > 0:
+                break
+            time.sleep(0.05)
+        else:
+            fail("discovery of the node's action and topics")
+
+    def tick(self):
+        """One period of the robot: integrate the last twist, publish pose and obstacles,
+        collect feedback."""
+        for t in self.cmd_r.take(N=50):
+            if isinstance(t, Twist):
+                self.twist = t
+                self.twists.append((time.monotonic(), t.linear.x, t.linear.y))
+        self.x += self.twist.linear.x * DT
+        self.y += self.twist.linear.y * DT
+        self.pose_w.write(pose(self.x, self.y))
+        self.obst_w.write(CircleObstacleArray(header=Header(stamp=stamp(), frame_id="map"),
+                                              obstacles=[CircleObstacle(center=Point(x=a, y=b), radius=r) for (a, b, r) in OBSTACLES]))
+        for f in self.feedback_r.take(N=50):
+            if isinstance(f, FollowPathFeedbackMessage):
+                self.feedback.setdefault(bytes(f.goal_id), []).append([f.feedback.distance_to_goal, f.feedback.speed])
+        time.sleep(DT)
+
+    def call(self, name, req, timeout=TIMEOUT):
+        """Sends a request with the rmw_cyclonedds header; drives the robot until its reply."""
+        w, r = self.services[name]
+        self.seq += 1
+        req.client, req.seq = self.client_id, self.seq
+        w.write(req)
+        end = time.monotonic() + timeout
+        resend = time.monotonic() + 2.0
+        while time.monotonic() < end:
+            for resp in r.take(N=10):
+                if resp.client == self.client_id and resp.seq == req.seq:
+                    return resp
+            if name != "get_result" and time.monotonic() > resend:
+                w.write(req)  # the node's side may have matched our writer late (volatile)
+                resend = time.monotonic() + 2.0
+            self.tick()
+        fail(f"no reply to {name}")
+
+    def send_goal(self, points):
+        gid = [random.getrandbits(8) for _ in range(16)]
+        path = Path(header=Header(stamp=stamp(), frame_id="map"), poses=[pose(x, y) for (x, y) in points])
+        resp = self.call("send_goal", FollowPathSendGoalRequest(goal_id=gid, goal=FollowPathGoal(path=path)))
+        return gid, bool(resp.accepted)
+
+    def result(self, gid, timeout=TIMEOUT):
+        resp = self.call("get_result", FollowPathGetResultRequest(goal_id=gid), timeout)
+        return {"status": int(resp.status), "error_code": int(resp.result.error_code), "error_msg": resp.result.error_msg}
+
+    def cancel(self, gid):
+        resp = self.call("cancel_goal", CancelGoalRequest(goal_info=GoalInfo(goal_id=gid)))
+        return {"return_code": int(resp.return_code), "canceling": [bytes(g.goal_id).hex() for g in resp.goals_canceling]}
+
+    def run_for(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.tick()
+
+
+def scenario_follow_path():
+    p = Peer()
+    for _ in range(10):
+        p.tick()
+    out = {}
+    # 1. A short path around nothing: to its end.
+    g1, acc = p.send_goal([(3.5, 2.6), (4.2, 2.2)])
+    r1 = p.result(g1)
+    out["reach"] = {"accepted": acc, **r1, "feedback": p.feedback.get(bytes(g1), []), "at": [p.x, p.y]}
+    # 2. A long path, canceled after 1 s: the robot stops.
+    g2, acc = p.send_goal([(4.0, 5.0), (8.0, 8.0)])
+    p.run_for(1.0)
+    c = p.cancel(g2)
+    t_cancel = time.monotonic()
+    r2 = p.result(g2)
+    p.run_for(1.0)
+    after = [[vx, vy] for (t, vx, vy) in p.twists if t > t_cancel + 0.3]
+    out["cancel"] = {"accepted": acc, **c, **r2, "id": bytes(g2).hex(), "twists_after": after,
+                     "feedback": len(p.feedback.get(bytes(g2), []))}
+    # 3. Preemption: a goal, then another one at once.
+    g3, _ = p.send_goal([(8.0, 8.0)])
+    p.run_for(0.5)
+    g4, _ = p.send_goal([(4.0, 5.0)])
+    r3 = p.result(g3, 5.0)
+    p.run_for(0.5)
+    c4 = p.cancel(g4)
+    r4 = p.result(g4)
+    out["preempt"] = {"first": r3, "second_cancel": c4, "second": r4}
+    # 4. An empty path.
+    g5, acc = p.send_goal([])
+    out["empty"] = {"accepted": acc, **p.result(g5, 10.0)}
+    # 5. A late reader of the (transient local) status topic gets the goals' states.
+    sr = DataReader(p.dp, p.status_topic, qos=LATCHED)
+    statuses = {}
+    end = time.monotonic() + 10.0
+    while time.monotonic() < end and bytes(g5).hex() not in statuses:
+        for a in sr.take(N=10):
+            if isinstance(a, GoalStatusArray):
+                statuses = {bytes(s.goal_info.goal_id).hex(): int(s.status) for s in a.status_list}
+        time.sleep(0.05)
+    out["status"] = {k: statuses.get(bytes(g).hex()) for k, g in
+                     [("reach", g1), ("cancel", g2), ("preempted", g3), ("second", g4), ("empty", g5)]}
+    return out
+
+
+if __name__ == "__main__":
+    print(json.dumps(globals()["scenario_" + sys.argv[1]]()))
