@@ -107,3 +107,37 @@ fn follow_path_over_the_cyclone_mapping_reaches_cancels_preempts_and_refuses_an_
     assert_eq!(i(&st["preempted"]), ABORTED);
     assert_eq!(i(&st["empty"]), ABORTED);
 }
+
+#[test]
+fn ros_discovery_info_lists_the_nodes_services_and_action() {
+    let dir = tempfile::tempdir().unwrap();
+    let node = NodeProc::start(84, dir.path(), &[], &[]);
+    let out = action_peer(&node, "graph");
+    let has = |side: &str, topic: &str| {
+        out[side]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|t| t.as_str() == Some(topic))
+    };
+    for r in [
+        "rq/follow_path/_action/send_goalRequest",
+        "rq/follow_path/_action/cancel_goalRequest",
+        "rq/follow_path/_action/get_resultRequest",
+        "rq/reflex_nav/get_parametersRequest",
+        "rq/reflex_nav/set_learningRequest",
+        "rt/pose",
+    ] {
+        assert!(has("readers", r), "{r} not among the node's readers: {out}");
+    }
+    for w in [
+        "rr/follow_path/_action/send_goalReply",
+        "rr/follow_path/_action/get_resultReply",
+        "rt/follow_path/_action/feedback",
+        "rt/follow_path/_action/status",
+        "rr/reflex_nav/save_modelReply",
+        "rt/cmd_vel",
+    ] {
+        assert!(has("writers", w), "{w} not among the node's writers: {out}");
+    }
+}

@@ -25,6 +25,7 @@ from ros_msgs import (
     FollowPathSendGoalRequest, FollowPathSendGoalResponse,
     FollowPathGetResultRequest, FollowPathGetResultResponse,
     CancelGoalRequest, CancelGoalResponse,
+    ParticipantEntitiesInfo,
     RELIABLE, LATCHED,
 )
 
@@ -178,6 +179,36 @@ def scenario_follow_path():
     out["status"] = {k: statuses.get(bytes(g).hex()) for k, g in
                      [("reach", g1), ("cancel", g2), ("preempted", g3), ("second", g4), ("empty", g5)]}
     return out
+
+
+def scenario_graph():
+    """The node's entry in ros_discovery_info, its reader and writer GIDs resolved to topic
+    names through Cyclone's own DDS discovery (the builtin publication/subscription
+    topics): what `ros2 node info` does."""
+    from cyclonedds.builtin import BuiltinDataReader, BuiltinTopicDcpsPublication, BuiltinTopicDcpsSubscription
+    dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+    info = DataReader(dp, Topic(dp, "ros_discovery_info", ParticipantEntitiesInfo), qos=LATCHED)
+    pubs = BuiltinDataReader(dp, BuiltinTopicDcpsPublication)
+    subs = BuiltinDataReader(dp, BuiltinTopicDcpsSubscription)
+    topics = {}
+    node = None
+    end = time.monotonic() + TIMEOUT
+    while time.monotonic() < end:
+        for e in pubs.take(N=200) + subs.take(N=200):
+            topics[e.key.bytes] = e.topic_name
+        for p in info.take(N=20):
+            for n in p.node_entities_info_seq:
+                if n.node_name == "reflex_nav":
+                    node = n
+        if node is not None:
+            readers = [topics.get(bytes(g.data[:16])) for g in node.reader_gid_seq]
+            writers = [topics.get(bytes(g.data[:16])) for g in node.writer_gid_seq]
+            if "rq/follow_path/_action/send_goalRequest" in readers and None not in readers + writers:
+                break
+        time.sleep(0.1)
+    if node is None:
+        fail("no reflex_nav entry in ros_discovery_info")
+    return {"readers": readers, "writers": writers}
 
 
 if __name__ == "__main__":

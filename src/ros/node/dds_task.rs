@@ -19,7 +19,7 @@ use crate::ros::wire::messages::{
 };
 use crate::ros::wire::ros_args::{Names, RosArgsError};
 use futures::{FutureExt, StreamExt};
-use ros2_client::dds::rustdds::QosPolicies;
+use ros2_client::dds::rustdds::{GUID, QosPolicies};
 use ros2_client::log::LogLevel;
 use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
 use ros2_client::rcl_interfaces as rcl;
@@ -197,6 +197,21 @@ struct Services {
 }
 
 impl Services {
+    /// Their request readers' and reply writers' GUIDs (for `ros_discovery_info`).
+    fn guids(&self) -> (Vec<GUID>, Vec<GUID>) {
+        let all = [
+            self.set_learning.guids(),
+            self.save_model.guids(),
+            self.list.guids(),
+            self.get.guids(),
+            self.get_types.guids(),
+            self.set.guids(),
+            self.set_atomically.guids(),
+            self.describe.guids(),
+        ];
+        all.into_iter().unzip()
+    }
+
     fn new(ctx: &Context, names: &Names, mappings: Mappings) -> Result<Services, NodeError> {
         let qos: QosPolicies = (&reliable(10)).into();
         let host = ServiceHost::new(ctx.domain_participant(), &qos)?;
@@ -668,6 +683,7 @@ pub fn run(
         &names.resolve("follow_path")?,
         mappings,
     )?;
+    advertise_in_graph(&ctx, names, &services, &action, &log)?;
     let spinner = node.spinner().map_err(dds("spinner"))?;
     smol::spawn(spinner.spin()).detach();
 
@@ -692,6 +708,41 @@ pub fn run(
     smol::block_on(serve(node_io, &mut logic, shutdown));
     outputs.stop_robot(&logic, &log);
     node.stop_spinner();
+    Ok(())
+}
+
+/// Lists the node's own services and action in `ros_discovery_info` (re-sent every
+/// `discovery::REPUBLISH_PERIOD_S` by a background task).
+fn advertise_in_graph(
+    ctx: &Context,
+    names: &Names,
+    services: &Services,
+    action: &ActionEndpoints,
+    log: &Logger,
+) -> Result<(), NodeError> {
+    let (mut readers, mut writers) = services.guids();
+    let (r, w) = action.guids();
+    readers.extend(r);
+    writers.extend(w);
+    let info = super::discovery::DiscoveryInfo::new(
+        ctx,
+        &names.fully_qualified_node(),
+        &readers,
+        &writers,
+    )
+    .map_err(|e| NodeError::Dds(format!("ros_discovery_info: {e}")))?;
+    if let Err(e) = info.publish() {
+        log.warn(&format!("cannot publish ros_discovery_info: {e}"));
+    }
+    smol::spawn(async move {
+        let period = Duration::from_secs_f64(super::discovery::REPUBLISH_PERIOD_S);
+        loop {
+            smol::Timer::after(period).await;
+            // A failure here was reported by the first publication, or is transient.
+            let _ = info.publish();
+        }
+    })
+    .detach();
     Ok(())
 }
 

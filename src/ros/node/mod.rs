@@ -3,6 +3,7 @@
 
 pub mod bag_log;
 pub mod dds_task;
+pub mod discovery;
 pub mod follow_path;
 pub mod follow_path_dds;
 pub mod logic;
