@@ -355,3 +355,136 @@ impl<R> FollowPath<R> {
         fx
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ros::node::params::NodeParams;
+    use crate::ros::wire::messages::{Header, Path, Point, PoseStamped, Quaternion};
+
+    fn node() -> NodeLogic {
+        let model = crate::model::Model::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/config/models/paper.yaml"
+        )))
+        .unwrap();
+        let params = NodeParams {
+            require_obstacles: false,
+            ..Default::default()
+        };
+        NodeLogic::new(params, model)
+    }
+
+    fn pose(x: f64, y: f64, t: f64) -> PoseStamped {
+        let mut p = PoseStamped {
+            header: Header {
+                stamp: Time::from_secs_f64(1000.0 + t),
+                frame_id: "map".into(),
+            },
+            ..Default::default()
+        };
+        p.pose.position = Point { x, y, z: 0.0 };
+        p.pose.orientation = Quaternion::from_yaw(0.0);
+        p
+    }
+
+    fn goal(id: u8, points: &[(f64, f64)]) -> SendGoalRequest {
+        SendGoalRequest {
+            goal_id: [id; 16],
+            goal: crate::ros::wire::action_messages::FollowPathGoal {
+                path: Path {
+                    header: pose(0.0, 0.0, 0.0).header,
+                    poses: points.iter().map(|&(x, y)| pose(x, y, 0.0)).collect(),
+                },
+                ..Default::default()
+            },
+        }
+    }
+
+    /// Ticks with the robot held at (x, y) from `t0` for `secs`; the effects of each tick.
+    fn hold_at(
+        fp: &mut FollowPath<u8>,
+        n: &mut NodeLogic,
+        (x, y): (f64, f64),
+        t0: f64,
+        secs: f64,
+    ) -> Vec<Effects<u8>> {
+        let mut all = Vec::new();
+        let mut t = t0;
+        while t < t0 + secs {
+            n.on_pose(&pose(x, y, t), t).unwrap();
+            let out = n.tick(t);
+            all.push(fp.on_tick(out.as_ref(), t, n));
+            t += 0.05;
+        }
+        all
+    }
+
+    fn ended(fx: &[Effects<u8>]) -> Vec<(i8, u16)> {
+        fx.iter()
+            .flat_map(|f| f.ended.iter().map(|(_, s, r)| (*s, r.error_code)))
+            .collect()
+    }
+
+    #[test]
+    fn a_robot_that_does_not_move_is_stuck_105() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        fp.send_goal(&goal(1, &[(8.0, 8.0)]), 0.0, &mut n);
+        // A waiting get_result is answered at the end.
+        assert!(
+            fp.get_result(&GetResultRequest { goal_id: [1; 16] }, 7)
+                .results
+                .is_empty()
+        );
+        let fx = hold_at(&mut fp, &mut n, (2.0, 2.0), 0.0, 11.0);
+        assert_eq!(ended(&fx), vec![(GoalStatus::ABORTED, 105)]);
+        let answered: Vec<_> = fx.iter().flat_map(|f| f.results.clone()).collect();
+        assert_eq!(answered.len(), 1);
+        assert_eq!(answered[0].0, 7);
+        assert!(fx.iter().filter(|f| f.feedback.is_some()).count() > 100);
+    }
+
+    #[test]
+    fn a_shield_that_holds_longer_than_failure_tolerance_is_106() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        // In the room's corner, within the margin of both walls, with the goal beyond
+        // them: every step (and its slide along one wall) goes into a wall.
+        fp.send_goal(&goal(2, &[(-1.0, -1.0)]), 0.0, &mut n);
+        let fx = hold_at(&mut fp, &mut n, (0.15, 0.15), 0.0, 5.0);
+        let e = ended(&fx);
+        assert_eq!(e, vec![(GoalStatus::ABORTED, 106)], "{:?}", fx.last());
+    }
+
+    #[test]
+    fn no_pose_for_failure_tolerance_is_102_and_an_empty_path_103() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        fp.send_goal(&goal(3, &[(8.0, 8.0)]), 0.0, &mut n);
+        let mut fx = Vec::new();
+        for k in 0..60 {
+            let t = k as f64 * 0.05;
+            let out = n.tick(t);
+            fx.push(fp.on_tick(out.as_ref(), t, &mut n));
+        }
+        assert_eq!(ended(&fx), vec![(GoalStatus::ABORTED, 102)]);
+        let (resp, fx) = fp.send_goal(&goal(4, &[]), 3.0, &mut n);
+        assert!(resp.accepted);
+        assert_eq!(ended(&[fx]), vec![(GoalStatus::ABORTED, 103)]);
+        // Unknown ids: get_result UNKNOWN, cancel ERROR_UNKNOWN_GOAL_ID; a finished one:
+        // ERROR_GOAL_TERMINATED.
+        let fx = fp.get_result(&GetResultRequest { goal_id: [9; 16] }, 1);
+        assert_eq!(fx.results[0].1.status, GoalStatus::UNKNOWN);
+        let cancel = |id| CancelGoalRequest {
+            goal_info: GoalInfo {
+                goal_id: [id; 16],
+                stamp: Time::default(),
+            },
+        };
+        let (r, _) = fp.cancel(&cancel(9), &mut n);
+        assert_eq!(r.return_code, CancelGoalResponse::ERROR_UNKNOWN_GOAL_ID);
+        let (r, _) = fp.cancel(&cancel(4), &mut n);
+        assert_eq!(r.return_code, CancelGoalResponse::ERROR_GOAL_TERMINATED);
+    }
+}
