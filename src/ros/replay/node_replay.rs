@@ -201,7 +201,8 @@ pub struct ReplayReport {
 }
 
 /// The node's parameters as recorded in `custom_data` (`reflex_nav.<name>`), over `base`.
-/// `log_path` is not restored (the replay writes its own bag).
+/// `log_path` is not restored (the replay writes its own bag). A bag without
+/// `safety_shield` is from before the shield and replays without it.
 pub fn recorded_params(
     custom: &BTreeMap<String, String>,
     mut base: NodeParams,
@@ -223,6 +224,10 @@ pub fn recorded_params(
             .map_err(|e| err(e.to_string()))?;
     }
     base.log_path = None;
+    // A bag recorded before the safety shield existed (issue 10 §4) ran without it.
+    if !custom.contains_key("reflex_nav.safety_shield") {
+        base.safety_shield = false;
+    }
     Ok(base)
 }
 
