@@ -44,3 +44,7 @@ reflex_nav:
     online_stochastic_episodes: 2          # exploring episodes without an acceptable path = a failed alternation
     online_probation_episodes: 20          # most episodes a candidate is tested before it becomes the best model
     online_learn_below_score: 0.5          # learn where the best model scores below this (0.5: collisions, step limits; 1: also non-qo goals)
+    safety_shield: true                    # never command a motion closer than safety_margin to an obstacle or wall
+    safety_margin: 0.2                     # m
+    safety_ttc_s: 1.0                      # s; speed scaled down in proportion under this time to collision (0: never)
+    failure_tolerance: 2.0                 # s; FollowPath aborts after the shield holds (106) or the pose is missing (102) this long

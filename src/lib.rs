@@ -28,6 +28,8 @@ pub mod potential_field;
 pub mod random_workspace;
 pub mod reinforcement;
 pub mod rng;
+pub mod safety_shield;
+// ROS 2 adapter (ros2-client): not used by the core modules.
 pub mod ros;
 pub mod scan_obstacles;
 pub mod simulator;

@@ -4,6 +4,8 @@
 //! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
 use super::bag_log::{LogTopics, NodeClock, NodeLog, secs};
+use super::follow_path::FollowPath;
+use super::follow_path_dds::ActionEndpoints;
 use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use super::tf_scan_task::{TfScanIo, TfScanSubs};
@@ -18,7 +20,7 @@ use crate::ros::wire::messages::{
 };
 use crate::ros::wire::ros_args::{Names, RosArgsError};
 use futures::{FutureExt, StreamExt};
-use ros2_client::dds::rustdds::QosPolicies;
+use ros2_client::dds::rustdds::{GUID, QosPolicies};
 use ros2_client::log::LogLevel;
 use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
 use ros2_client::rcl_interfaces as rcl;
@@ -204,6 +206,21 @@ struct Services {
 }
 
 impl Services {
+    /// Their request readers' and reply writers' GUIDs (for `ros_discovery_info`).
+    fn guids(&self) -> (Vec<GUID>, Vec<GUID>) {
+        let all = [
+            self.set_learning.guids(),
+            self.save_model.guids(),
+            self.list.guids(),
+            self.get.guids(),
+            self.get_types.guids(),
+            self.set.guids(),
+            self.set_atomically.guids(),
+            self.describe.guids(),
+        ];
+        all.into_iter().unzip()
+    }
+
     fn new(ctx: &Context, names: &Names, mappings: Mappings) -> Result<Services, NodeError> {
         let qos: QosPolicies = (&reliable(10)).into();
         let host = ServiceHost::new(ctx.domain_participant(), &qos)?;
@@ -699,6 +716,12 @@ pub fn run(
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
     let services = Services::new(&ctx, names, mappings)?;
+    let action = ActionEndpoints::new(
+        ctx.domain_participant(),
+        &names.resolve("follow_path")?,
+        mappings,
+    )?;
+    advertise_in_graph(&ctx, names, &services, &action, &log)?;
     let spinner = node.spinner().map_err(dds("spinner"))?;
     smol::spawn(spinner.spin()).detach();
 
@@ -718,6 +741,7 @@ pub fn run(
         tf_scan_subs,
         outputs: &outputs,
         services: &services,
+        action: &action,
         events: &events,
         log: &log,
     };
@@ -728,6 +752,41 @@ pub fn run(
     Ok(())
 }
 
+/// Lists the node's own services and action in `ros_discovery_info` (re-sent every
+/// `discovery::REPUBLISH_PERIOD_S` by a background task).
+fn advertise_in_graph(
+    ctx: &Context,
+    names: &Names,
+    services: &Services,
+    action: &ActionEndpoints,
+    log: &Logger,
+) -> Result<(), NodeError> {
+    let (mut readers, mut writers) = services.guids();
+    let (r, w) = action.guids();
+    readers.extend(r);
+    writers.extend(w);
+    let info = super::discovery::DiscoveryInfo::new(
+        ctx,
+        &names.fully_qualified_node(),
+        &readers,
+        &writers,
+    )
+    .map_err(|e| NodeError::Dds(format!("ros_discovery_info: {e}")))?;
+    if let Err(e) = info.publish() {
+        log.warn(&format!("cannot publish ros_discovery_info: {e}"));
+    }
+    smol::spawn(async move {
+        let period = Duration::from_secs_f64(super::discovery::REPUBLISH_PERIOD_S);
+        loop {
+            smol::Timer::after(period).await;
+            // A failure here was reported by the first publication, or is transient.
+            let _ = info.publish();
+        }
+    })
+    .detach();
+    Ok(())
+}
+
 /// What the event loop reads from and writes to.
 struct NodeIo<'a> {
     inputs: Inputs,
@@ -735,6 +794,7 @@ struct NodeIo<'a> {
     tf_scan_subs: TfScanSubs,
     outputs: &'a Outputs,
     services: &'a Services,
+    action: &'a ActionEndpoints,
     events: &'a ParamEvents,
     log: &'a Logger,
 }
@@ -748,9 +808,14 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         tf_scan_subs,
         outputs,
         services,
+        action,
         events,
         log,
     } = io;
+    let mut follow: FollowPath<ReplyTo> = FollowPath::default();
+    let send_goal_s = action.send_goal.requests();
+    let cancel_goal_s = action.cancel_goal.requests();
+    let get_result_s = action.get_result.requests();
     let names = &outputs.names;
     let period = Duration::from_secs_f64(1.0 / logic.params().control_rate_hz);
     let goal_s = inputs.goal.async_stream();
@@ -789,6 +854,9 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         set_s,
         set_atomically_s,
         describe_s,
+        send_goal_s,
+        cancel_goal_s,
+        get_result_s,
         stop
     );
     loop {
@@ -850,14 +918,32 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 let values = req.names.iter().map(|n| describe(logic, n)).collect();
                 reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, log);
             },
+            r = send_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path send_goal", r, log) {
+                log.info(&format!("{} goal {}: a path of {} poses", action.name, super::follow_path_dds::hex(&req.goal_id), req.goal.path.poses.len()));
+                let (resp, fx) = follow.send_goal(&req, secs(outputs.clock.next()), logic);
+                reply(&action.send_goal, &to, resp, log);
+                action.apply(fx, || follow.status_array(), log);
+            },
+            r = cancel_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path cancel_goal", r, log) {
+                let (resp, fx) = follow.cancel(&req, logic);
+                reply(&action.cancel_goal, &to, resp, log);
+                action.apply(fx, || follow.status_array(), log);
+            },
+            r = get_result_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path get_result", r, log) {
+                let fx = follow.get_result(&req, to);
+                action.apply(fx, || follow.status_array(), log);
+            },
             _ = stop => break,
         }
         if ticked {
             let t = outputs.clock.next();
-            if let Some(out) = guarded_tick(logic, log, t) {
+            let out = guarded_tick(logic, log, t);
+            let fx = follow.on_tick(out.as_ref(), secs(t), logic);
+            if let Some(out) = out {
                 let base = logic.params().base_frame_id.clone();
                 outputs.publish(out, &base, log, t);
             }
+            action.apply(fx, || follow.status_array(), log);
         }
     }
 }

@@ -23,6 +23,8 @@ use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+mod goal_hooks;
+mod shielding;
 mod sources;
 
 /// Shortest interval between two reports of rejected messages on one topic (s).
@@ -129,6 +131,8 @@ pub struct NodeLogic {
     scan_obstacles: Option<Received<Vec<Circle>>>,
     /// While learning: Fig. 5 across episodes (`online_learning`); holds the best model.
     online: Option<OnlineLearner>,
+    /// Since when the safety shield has held the robot (None: not held).
+    blocked_since: Option<f64>,
 }
 
 impl NodeLogic {
@@ -162,6 +166,7 @@ impl NodeLogic {
             tf_hold: None,
             scan_obstacles: None,
             online: None,
+            blocked_since: None,
         }
         .with_learner()
     }
@@ -223,6 +228,7 @@ impl NodeLogic {
         if let Some(l) = &mut self.online {
             l.new_goal();
         }
+        self.blocked_since = None;
     }
 
     /// `goal_pose`: a new goal replaces the goal or plan.
@@ -655,6 +661,14 @@ impl NodeLogic {
             );
         }
         let twist = self.twist(decision.displacement / u, pose.value.yaw);
+        let twist = self.shield(
+            pose.value.position,
+            pose.value.yaw,
+            &obstacles_m,
+            &mut step,
+            twist,
+            now,
+        );
         Some(Output {
             step,
             twist,

@@ -94,6 +94,15 @@ pub struct NodeParams {
     pub scan: ScanParams,
     /// On-line learning across episodes (`online_*`, [`crate::online_learning`]).
     pub online: OnlineConfig,
+    /// The safety shield (issue 10 §4, `crate::safety_shield`): on by default in the node.
+    pub safety_shield: bool,
+    /// Clearance (m) the shield keeps from every obstacle and wall.
+    pub safety_margin: f64,
+    /// Time to collision (s) under which the shield scales the speed down (0: never).
+    pub safety_ttc_s: f64,
+    /// FollowPath: how long (s) the shield may hold the robot, or the pose be missing,
+    /// before the goal is aborted (NO_VALID_CONTROL, TF_ERROR).
+    pub failure_tolerance: f64,
 }
 
 /// One row of the parameter table.
@@ -360,6 +369,30 @@ pub const SPECS: &[ParamSpec] = &[
         read_only: true,
         constraints: "false",
     },
+    ParamSpec {
+        name: "safety_shield",
+        description: "Never command a motion closer than safety_margin to an obstacle or wall",
+        read_only: false,
+        constraints: "bool",
+    },
+    ParamSpec {
+        name: "safety_margin",
+        description: "Clearance (m) the safety shield keeps from obstacles and walls",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "safety_ttc_s",
+        description: "Time to collision (s) under which the shield scales the speed down (0: never)",
+        read_only: false,
+        constraints: ">= 0",
+    },
+    ParamSpec {
+        name: "failure_tolerance",
+        description: "FollowPath: seconds the shield may hold the robot (or the pose be missing) before the goal is aborted",
+        read_only: false,
+        constraints: ">= 0",
+    },
 ];
 
 fn count(n: usize) -> ParamValue {
@@ -446,6 +479,10 @@ impl Default for NodeParams {
             transform_tolerance: 0.5,
             obstacle_source: ObstacleSource::Topic,
             scan: ScanParams::default(),
+            safety_shield: true,
+            safety_margin: 0.2,
+            safety_ttc_s: 1.0,
+            failure_tolerance: 2.0,
         }
     }
 }
@@ -737,6 +774,10 @@ impl NodeParams {
             "scan_max_merge_spread" => V::Double(self.scan.max_merge_spread),
             "scan_max_circle_radius" => V::Double(self.scan.max_circle_radius),
             "scan_radius_enlargement" => V::Double(self.scan.radius_enlargement),
+            "safety_shield" => V::Bool(self.safety_shield),
+            "safety_margin" => V::Double(self.safety_margin),
+            "safety_ttc_s" => V::Double(self.safety_ttc_s),
+            "failure_tolerance" => V::Double(self.failure_tolerance),
             _ => return None,
         })
     }
@@ -818,6 +859,10 @@ impl NodeParams {
             "scan_radius_enlargement" => {
                 next.scan.radius_enlargement = non_negative(name, v.double()?)?
             }
+            "safety_shield" => next.safety_shield = v.boolean()?,
+            "safety_margin" => next.safety_margin = non_negative(name, v.double()?)?,
+            "safety_ttc_s" => next.safety_ttc_s = non_negative(name, v.double()?)?,
+            "failure_tolerance" => next.failure_tolerance = non_negative(name, v.double()?)?,
             _ => return Err(ParamError::Unknown(name.into())),
         }
         *self = next;
