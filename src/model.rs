@@ -140,6 +140,8 @@ impl Model {
             }
             None => return Err(parse("no `format_version` key".into())),
         }
+        let mut value = value;
+        fill_legacy_constants(&mut value);
         let model: Model = serde_yaml::from_value(value).map_err(|e| parse(e.to_string()))?;
         model
             .constants
@@ -211,6 +213,52 @@ impl Model {
             path: path.to_path_buf(),
             error,
         })
+    }
+}
+
+/// Constants keys added by the §5.2 readings (README, "How the paper is read") after model
+/// files were first written, with the values that reproduce the behaviour before them: hidden
+/// units fed by every input, deterministic recovery rounds that run in full, reinitialisation
+/// to the full snapshot, a start budget that excludes its recovery, one pass, undo on fewer
+/// starts. `incremental.limit_of_iterations` was the strategy's (filled separately).
+const LEGACY_KEYS: [(&str, &str, &str); 7] = [
+    ("learning", "hidden_inputs", "all"),
+    ("incremental", "recovery_stops_when_stalled", "false"),
+    ("incremental", "recovery_learns_stochastically", "false"),
+    ("incremental", "reinit", "restore"),
+    ("incremental", "start_budget_includes_recovery", "false"),
+    ("incremental", "revert_on", "fewer_starts"),
+    ("incremental", "passes", "1"),
+];
+
+/// A model file written before the §5.2 readings records constants without their keys: fill
+/// each missing one with the value of the old behaviour, so that the file still replays what
+/// it recorded. Only these keys are filled (any other missing key is still an error), and
+/// only in model files: `config/constants.yaml` stays strict.
+fn fill_legacy_constants(model: &mut serde_yaml::Value) {
+    use serde_yaml::Value;
+    let Some(constants) = model.get_mut("constants") else {
+        return;
+    };
+    let strategy_limit = constants
+        .get("strategy")
+        .and_then(|s| s.get("limit_of_iterations"))
+        .cloned();
+    let mut fill = |section: &str, key: &str, value: Value| {
+        if let Some(Value::Mapping(m)) = constants.get_mut(section) {
+            let key = Value::String(key.into());
+            if !m.contains_key(&key) {
+                m.insert(key, value);
+            }
+        }
+    };
+    for (section, key, text) in LEGACY_KEYS {
+        if let Ok(value) = serde_yaml::from_str::<Value>(text) {
+            fill(section, key, value);
+        }
+    }
+    if let Some(limit) = strategy_limit {
+        fill("incremental", "limit_of_iterations", limit);
     }
 }
 

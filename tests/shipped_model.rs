@@ -67,3 +67,54 @@ fn shipped_model_produces_the_qo_paths_its_statistics_claim() {
         assert!(s.qo || s.obstructed, "{:?}", s.start);
     }
 }
+
+/// A model file written before the §5.2 readings (commit 215de7d's config/models/paper.yaml,
+/// format version 1 without `learning.hidden_inputs` and the new `incremental` keys) loads
+/// with the old behaviour's values filled in and replays the paths it recorded.
+#[test]
+fn model_file_from_before_the_5_2_readings_replays_its_recorded_paths() {
+    use reflex_nav::config::ReinitRule;
+    use reflex_nav::network::HiddenInputs;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/paper-before-5.2.yaml");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(!text.contains("hidden_inputs"), "the file predates the key");
+    let model = Model::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let c = &model.constants;
+    assert_eq!(c.learning.hidden_inputs, HiddenInputs::All);
+    assert_eq!(c.incremental.reinit, ReinitRule::Restore);
+    assert!(!c.incremental.recovery_stops_when_stalled);
+    assert!(!c.incremental.recovery_learns_stochastically);
+    assert!(!c.incremental.start_budget_includes_recovery);
+    assert_eq!(c.incremental.passes, 1);
+    assert_eq!(
+        c.incremental.limit_of_iterations,
+        c.strategy.limit_of_iterations
+    );
+    let hidden = model.generator.hidden.as_ref().expect("a hidden layer");
+    assert_eq!(hidden.inputs, HiddenInputs::All);
+    let stats = model.training.incremental.clone().expect("statistics");
+    let ws = Workspace::paper();
+    let agent = model.to_agent();
+    for s in &stats.starts {
+        let start = Point::new(s.start[0], s.start[1]);
+        let crit = start_criteria(&ws, start, &model.constants);
+        let p = verify(&agent, &ws, start);
+        assert_eq!(p.outcome, s.outcome, "start {:?}", s.start);
+        assert_eq!(p.qo(&crit), s.qo, "start {:?}", s.start);
+        assert_eq!(p.length, s.length, "bit-identical replay of {:?}", s.start);
+    }
+    assert!(stats.starts.iter().any(|s| s.qo));
+}
+
+/// config/constants.yaml stays strict: the same keys missing there are refused.
+#[test]
+fn constants_file_without_the_new_keys_is_refused() {
+    use reflex_nav::config::{Constants, PAPER_CONSTANTS_YAML};
+    let without: String = PAPER_CONSTANTS_YAML
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("hidden_inputs:"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = Constants::from_yaml_str(&without, "test").expect_err("hidden_inputs is required");
+    assert!(e.to_string().contains("hidden_inputs"), "{e}");
+}
