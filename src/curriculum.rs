@@ -628,11 +628,15 @@ pub fn train_curriculum(
     let mut total = stats.phase1_steps;
     progress.steps(total);
     let l = c.learning;
-    agent.generator = StepGenerator::with_hidden(
+    // §5.2 (constants `learning.hidden_inputs`): with `repulsion` the hidden units are
+    // silent where no obstacle is perceived, so learning an obstructed start cannot break
+    // the unobstructed ones.
+    agent.generator = StepGenerator::with_hidden_inputs(
         &agent.generator,
         cur.principle,
         l.hidden_units,
         l.hidden_init_range,
+        l.hidden_inputs,
         &mut rng,
     );
     for w in 0..wss.len() {

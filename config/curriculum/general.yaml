@@ -8,7 +8,7 @@ principle: eh           # hidden layer: extension and homogeneity (§5.2.2)
 hidden_units: 8         # D12 (the paper: 4); at most 8
 candidates: 4           # independent Fig. 5 runs per new start, two per core; the best is kept
 passes: 4               # later passes learn again every training start still without a qo-path
-recovery_rounds: 0      # §5.2's recovery of earlier starts a new start broke (3 measured worse)
+recovery_rounds: 3      # §5.2 recovery of earlier starts a new start broke (with repulsion-fed hidden units: validation 86.5 % vs 83.5 % with 0)
 qo_length_over_shortest: 1.1 # obstructed starts: length < max(1.15 d, 1.1 x shortest path)
 max_start_steps: 50000 # budget of one Fig. 5 run
 max_total_steps: 400000000

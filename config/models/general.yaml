@@ -10,8 +10,8 @@ training:
     workspace_seeds:
     - 1
     - 60
-    phase1_steps: 1128345
-    total_steps: 59642183
+    phase1_steps: 1024663
+    total_steps: 108573963
     hidden_units: 8
     candidates: 4
     workspaces:
@@ -19,122 +19,122 @@ training:
       obstacles: 3
       starts: 14
       obstructed: 6
-      learned: 9
-      kept: 0
-      steps: 964593
+      learned: 5
+      kept: 3
+      steps: 511667
       memory:
         starts: 14
         goal: 13
         collision: 1
-        spl: 12.00697253340053
+        spl: 12.105381058340196
     - seed: 1
       obstacles: 5
       starts: 4
       obstructed: 0
-      learned: 4
+      learned: 3
       kept: 1
-      steps: 560524
+      steps: 425724
       memory:
         starts: 18
         goal: 17
         collision: 1
-        spl: 15.71013754562148
+        spl: 15.830801033864049
     - seed: 2
       obstacles: 7
       starts: 4
       obstructed: 2
-      learned: 3
-      kept: 0
-      steps: 379205
+      learned: 2
+      kept: 1
+      steps: 217778
       memory:
         starts: 22
         goal: 21
         collision: 1
-        spl: 19.34161502903965
+        spl: 18.951677219357205
     - seed: 3
       obstacles: 6
       starts: 4
       obstructed: 1
       learned: 4
       kept: 0
-      steps: 525625
+      steps: 450671
       memory:
         starts: 26
         goal: 24
         collision: 2
-        spl: 21.891009893607784
+        spl: 21.29825379552606
     - seed: 4
       obstacles: 7
       starts: 4
       obstructed: 0
       learned: 1
-      kept: 1
-      steps: 51435
+      kept: 0
+      steps: 112847
       memory:
         starts: 30
-        goal: 28
-        collision: 2
-        spl: 26.3359150255646
+        goal: 27
+        collision: 3
+        spl: 24.29825379552606
     - seed: 5
       obstacles: 6
       starts: 4
       obstructed: 1
       learned: 2
-      kept: 0
-      steps: 61651
+      kept: 1
+      steps: 321104
       memory:
         starts: 34
-        goal: 31
-        collision: 3
-        spl: 29.178113653770648
+        goal: 30
+        collision: 4
+        spl: 28.15772781623111
     - seed: 6
       obstacles: 6
       starts: 4
       obstructed: 4
       learned: 4
-      kept: 1
-      steps: 590946
+      kept: 2
+      steps: 748007
       memory:
         starts: 38
-        goal: 33
-        collision: 5
-        spl: 30.34124443763713
+        goal: 34
+        collision: 4
+        spl: 32.18974753240654
     - seed: 7
       obstacles: 3
       starts: 4
       obstructed: 0
-      learned: 1
+      learned: 0
       kept: 0
-      steps: 45529
+      steps: 0
       memory:
         starts: 42
-        goal: 37
-        collision: 5
-        spl: 34.325054209681056
+        goal: 38
+        collision: 4
+        spl: 36.18974753240654
     - seed: 8
       obstacles: 7
       starts: 4
       obstructed: 1
-      learned: 3
-      kept: 1
-      steps: 281422
+      learned: 4
+      kept: 0
+      steps: 425533
       memory:
         starts: 46
-        goal: 42
-        collision: 4
-        spl: 39.4973501341732
+        goal: 41
+        collision: 5
+        spl: 39.12228482822262
     - seed: 9
       obstacles: 3
       starts: 4
       obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 232694
+      learned: 3
+      kept: 1
+      steps: 556971
       memory:
         starts: 50
-        goal: 45
-        collision: 5
-        spl: 42.41784625520132
+        goal: 46
+        collision: 4
+        spl: 42.10816737955448
     - seed: 10
       obstacles: 3
       starts: 4
@@ -144,642 +144,642 @@ training:
       steps: 0
       memory:
         starts: 54
-        goal: 49
-        collision: 5
-        spl: 46.41627234055364
+        goal: 50
+        collision: 4
+        spl: 46.10816737955448
     - seed: 11
       obstacles: 7
       starts: 4
       obstructed: 0
-      learned: 3
+      learned: 2
       kept: 0
-      steps: 106415
+      steps: 310426
       memory:
         starts: 58
         goal: 53
         collision: 5
-        spl: 50.209587915114774
+        spl: 49.00299114335458
     - seed: 12
       obstacles: 7
       starts: 4
       obstructed: 1
-      learned: 3
+      learned: 4
       kept: 0
-      steps: 204283
+      steps: 610328
       memory:
         starts: 62
         goal: 57
         collision: 5
-        spl: 53.837699715167126
+        spl: 52.10890869427886
     - seed: 13
       obstacles: 7
       starts: 4
       obstructed: 0
-      learned: 3
-      kept: 0
-      steps: 208360
+      learned: 4
+      kept: 1
+      steps: 735946
       memory:
         starts: 66
-        goal: 61
-        collision: 5
-        spl: 57.56410834000198
+        goal: 62
+        collision: 4
+        spl: 55.461665962385155
     - seed: 14
       obstacles: 11
       starts: 4
       obstructed: 1
-      learned: 4
-      kept: 0
-      steps: 181010
+      learned: 3
+      kept: 1
+      steps: 369021
       memory:
         starts: 70
         goal: 65
         collision: 5
-        spl: 61.09990452053437
+        spl: 59.288810804305555
     - seed: 15
       obstacles: 6
       starts: 4
       obstructed: 0
-      learned: 2
+      learned: 3
       kept: 0
-      steps: 39220
+      steps: 518324
       memory:
         starts: 74
         goal: 69
         collision: 5
-        spl: 65.04171799284339
+        spl: 62.96669896607886
     - seed: 16
       obstacles: 12
       starts: 4
       obstructed: 1
-      learned: 4
-      kept: 1
-      steps: 312697
+      learned: 1
+      kept: 0
+      steps: 183889
       memory:
         starts: 78
-        goal: 74
-        collision: 4
-        spl: 69.26135250421663
+        goal: 73
+        collision: 5
+        spl: 66.79525285124437
     - seed: 17
       obstacles: 8
       starts: 4
       obstructed: 0
       learned: 4
       kept: 0
-      steps: 347709
+      steps: 578833
       memory:
         starts: 82
-        goal: 78
-        collision: 4
-        spl: 72.9111435266946
+        goal: 77
+        collision: 5
+        spl: 70.45290538976822
     - seed: 18
       obstacles: 9
       starts: 4
       obstructed: 1
-      learned: 3
+      learned: 2
       kept: 0
-      steps: 219292
+      steps: 395214
       memory:
         starts: 86
-        goal: 82
-        collision: 4
-        spl: 76.50553429795514
+        goal: 80
+        collision: 6
+        spl: 73.21603891452895
     - seed: 19
       obstacles: 7
       starts: 4
       obstructed: 0
-      learned: 4
+      learned: 1
       kept: 0
-      steps: 272501
+      steps: 199945
       memory:
         starts: 90
-        goal: 86
-        collision: 4
-        spl: 79.93881717832582
+        goal: 84
+        collision: 6
+        spl: 77.2074540764646
     - seed: 20
       obstacles: 3
       starts: 4
       obstructed: 0
-      learned: 2
-      kept: 0
-      steps: 137169
+      learned: 1
+      kept: 1
+      steps: 150029
       memory:
         starts: 94
-        goal: 90
-        collision: 4
-        spl: 83.80404317400247
+        goal: 88
+        collision: 6
+        spl: 81.38176388214752
     - seed: 21
       obstacles: 10
       starts: 4
       obstructed: 3
-      learned: 4
+      learned: 3
       kept: 0
-      steps: 439397
+      steps: 571296
       memory:
         starts: 98
-        goal: 92
-        collision: 6
-        spl: 85.47597110191543
+        goal: 89
+        collision: 9
+        spl: 82.37843572681888
     - seed: 22
       obstacles: 3
       starts: 4
       obstructed: 1
-      learned: 3
-      kept: 0
-      steps: 121419
+      learned: 4
+      kept: 1
+      steps: 619018
       memory:
         starts: 102
-        goal: 96
-        collision: 6
-        spl: 89.07464683873513
+        goal: 91
+        collision: 11
+        spl: 86.14767466137705
     - seed: 23
       obstacles: 8
       starts: 4
       obstructed: 1
-      learned: 3
-      kept: 0
-      steps: 513736
+      learned: 4
+      kept: 1
+      steps: 700792
       memory:
         starts: 106
-        goal: 100
-        collision: 6
-        spl: 92.83099092626739
+        goal: 93
+        collision: 13
+        spl: 90.30239325804364
     - seed: 24
       obstacles: 11
       starts: 4
       obstructed: 1
-      learned: 4
-      kept: 0
-      steps: 21152
+      learned: 2
+      kept: 1
+      steps: 144167
       memory:
         starts: 110
-        goal: 104
-        collision: 6
-        spl: 96.44215780012017
+        goal: 98
+        collision: 12
+        spl: 94.42667652637732
     - seed: 25
       obstacles: 3
       starts: 4
       obstructed: 0
-      learned: 1
-      kept: 0
-      steps: 73540
+      learned: 2
+      kept: 2
+      steps: 303346
       memory:
         starts: 114
-        goal: 108
-        collision: 6
-        spl: 100.40417684777795
+        goal: 102
+        collision: 12
+        spl: 98.79321546554726
     - seed: 26
       obstacles: 4
       starts: 4
       obstructed: 2
-      learned: 4
+      learned: 3
       kept: 0
-      steps: 211585
+      steps: 554317
       memory:
         starts: 118
-        goal: 112
-        collision: 6
-        spl: 103.98745482973095
+        goal: 106
+        collision: 12
+        spl: 102.48618725072319
     - seed: 27
       obstacles: 8
       starts: 4
       obstructed: 1
-      learned: 3
-      kept: 0
-      steps: 227691
+      learned: 2
+      kept: 1
+      steps: 355567
       memory:
         starts: 122
-        goal: 116
-        collision: 6
-        spl: 107.6552144935746
+        goal: 109
+        collision: 13
+        spl: 106.18705443002442
     - seed: 28
       obstacles: 5
       starts: 4
       obstructed: 2
-      learned: 4
-      kept: 0
-      steps: 361615
+      learned: 1
+      kept: 1
+      steps: 200005
       memory:
         starts: 126
-        goal: 120
-        collision: 6
-        spl: 111.14581073736845
+        goal: 113
+        collision: 13
+        spl: 110.12054906637178
     - seed: 29
       obstacles: 10
       starts: 4
       obstructed: 4
       learned: 2
       kept: 0
-      steps: 53661
+      steps: 343536
       memory:
         starts: 130
-        goal: 124
-        collision: 6
-        spl: 114.7913970756593
+        goal: 117
+        collision: 13
+        spl: 114.06957282283409
     - seed: 30
       obstacles: 11
       starts: 4
       obstructed: 2
       learned: 3
       kept: 0
-      steps: 255486
+      steps: 600208
       memory:
         starts: 134
-        goal: 126
-        collision: 8
-        spl: 116.74142038334527
+        goal: 119
+        collision: 15
+        spl: 116.02853313132418
     - seed: 31
       obstacles: 7
       starts: 4
       obstructed: 1
-      learned: 3
+      learned: 2
       kept: 0
-      steps: 327752
+      steps: 400030
       memory:
         starts: 138
-        goal: 130
-        collision: 8
-        spl: 120.48360417109257
+        goal: 122
+        collision: 16
+        spl: 119.0272915201894
     - seed: 32
       obstacles: 8
       starts: 4
       obstructed: 4
       learned: 4
       kept: 0
-      steps: 662409
+      steps: 791967
       memory:
         starts: 142
-        goal: 134
-        collision: 8
-        spl: 124.12386035179725
+        goal: 126
+        collision: 16
+        spl: 122.80938543505069
     - seed: 33
       obstacles: 9
       starts: 4
       obstructed: 4
-      learned: 2
+      learned: 3
       kept: 0
-      steps: 172357
+      steps: 592490
       memory:
         starts: 146
-        goal: 137
-        collision: 9
-        spl: 126.76637017526582
+        goal: 129
+        collision: 17
+        spl: 125.73246018389477
     - seed: 34
       obstacles: 6
       starts: 4
       obstructed: 1
       learned: 2
       kept: 0
-      steps: 134265
+      steps: 353343
       memory:
         starts: 150
-        goal: 141
-        collision: 9
-        spl: 130.6518906177216
+        goal: 132
+        collision: 18
+        spl: 128.6901347384299
     - seed: 35
       obstacles: 4
       starts: 4
       obstructed: 1
       learned: 1
       kept: 0
-      steps: 86394
+      steps: 200026
       memory:
         starts: 154
-        goal: 144
-        collision: 10
-        spl: 133.6518906177216
+        goal: 136
+        collision: 18
+        spl: 132.65281094807156
     - seed: 36
       obstacles: 8
       starts: 4
       obstructed: 3
-      learned: 4
+      learned: 3
       kept: 0
-      steps: 514375
+      steps: 600023
       memory:
         starts: 158
-        goal: 147
-        collision: 11
-        spl: 136.2614578085029
+        goal: 138
+        collision: 20
+        spl: 134.46581876795727
     - seed: 37
       obstacles: 9
       starts: 4
       obstructed: 2
       learned: 3
       kept: 0
-      steps: 48379
+      steps: 591992
       memory:
         starts: 162
-        goal: 151
-        collision: 11
-        spl: 139.81074087709158
+        goal: 141
+        collision: 21
+        spl: 137.11192787008207
     - seed: 38
       obstacles: 7
       starts: 4
       obstructed: 3
-      learned: 1
+      learned: 2
       kept: 0
-      steps: 122569
+      steps: 400020
       memory:
         starts: 166
-        goal: 155
-        collision: 11
-        spl: 143.58917872142524
+        goal: 143
+        collision: 23
+        spl: 139.07387214060049
     - seed: 39
       obstacles: 4
       starts: 4
       obstructed: 0
-      learned: 2
+      learned: 1
       kept: 0
-      steps: 15762
+      steps: 181155
       memory:
         starts: 170
-        goal: 159
-        collision: 11
-        spl: 147.52893883295562
+        goal: 147
+        collision: 23
+        spl: 143.04272302704607
     - seed: 40
       obstacles: 9
       starts: 4
       obstructed: 3
-      learned: 4
+      learned: 3
       kept: 0
-      steps: 463382
+      steps: 594016
       memory:
         starts: 174
-        goal: 162
-        collision: 12
-        spl: 150.05403907721694
+        goal: 148
+        collision: 26
+        spl: 144.02797032618219
     - seed: 41
       obstacles: 12
       starts: 4
       obstructed: 3
       learned: 4
       kept: 0
-      steps: 781142
+      steps: 800078
       memory:
         starts: 178
-        goal: 162
-        collision: 16
-        spl: 150.05403907721694
+        goal: 148
+        collision: 30
+        spl: 144.02797032618219
     - seed: 42
       obstacles: 4
       starts: 4
       obstructed: 1
       learned: 2
       kept: 0
-      steps: 69288
+      steps: 400023
       memory:
         starts: 182
-        goal: 166
-        collision: 16
-        spl: 153.79217814210998
+        goal: 152
+        collision: 30
+        spl: 147.89189197195523
     - seed: 43
       obstacles: 11
       starts: 4
       obstructed: 3
       learned: 4
       kept: 0
-      steps: 636716
+      steps: 797939
       memory:
         starts: 186
-        goal: 166
-        collision: 20
-        spl: 153.79217814210998
+        goal: 153
+        collision: 33
+        spl: 148.67032615058525
     - seed: 44
       obstacles: 9
       starts: 4
       obstructed: 1
-      learned: 1
-      kept: 1
-      steps: 170077
+      learned: 2
+      kept: 0
+      steps: 400012
       memory:
         starts: 190
-        goal: 171
-        collision: 19
-        spl: 160.35927418478838
+        goal: 157
+        collision: 33
+        spl: 151.60147154581472
     - seed: 45
       obstacles: 7
       starts: 4
       obstructed: 1
-      learned: 2
+      learned: 4
       kept: 0
-      steps: 148895
+      steps: 798104
       memory:
         starts: 194
-        goal: 175
-        collision: 19
-        spl: 164.29314993952954
+        goal: 161
+        collision: 33
+        spl: 155.5585804209917
     - seed: 46
       obstacles: 12
       starts: 4
       obstructed: 3
       learned: 4
       kept: 0
-      steps: 106060
+      steps: 794936
       memory:
         starts: 198
-        goal: 178
-        collision: 20
-        spl: 166.80711036412856
+        goal: 165
+        collision: 33
+        spl: 159.14204283374997
     - seed: 47
       obstacles: 11
       starts: 4
       obstructed: 1
-      learned: 4
+      learned: 2
       kept: 0
-      steps: 342309
+      steps: 400014
       memory:
         starts: 202
-        goal: 181
-        collision: 21
-        spl: 169.53108749027064
+        goal: 168
+        collision: 34
+        spl: 162.08713047058092
     - seed: 48
       obstacles: 8
       starts: 4
       obstructed: 4
       learned: 4
       kept: 0
-      steps: 543129
+      steps: 800031
       memory:
         starts: 206
-        goal: 181
-        collision: 25
-        spl: 169.53108749027064
+        goal: 171
+        collision: 35
+        spl: 165.0399820338951
     - seed: 49
       obstacles: 3
       starts: 4
       obstructed: 2
-      learned: 3
+      learned: 1
       kept: 0
-      steps: 271972
+      steps: 200006
       memory:
         starts: 210
-        goal: 185
-        collision: 25
-        spl: 173.19974063123024
+        goal: 174
+        collision: 36
+        spl: 168.02130191495712
     - seed: 50
       obstacles: 6
       starts: 4
       obstructed: 0
       learned: 2
       kept: 0
-      steps: 222358
+      steps: 366170
       memory:
         starts: 214
-        goal: 189
-        collision: 25
-        spl: 177.1282397245738
+        goal: 178
+        collision: 36
+        spl: 171.95688762937593
     - seed: 51
       obstacles: 5
       starts: 4
       obstructed: 0
-      learned: 1
+      learned: 0
       kept: 0
-      steps: 83357
+      steps: 0
       memory:
         starts: 218
-        goal: 193
-        collision: 25
-        spl: 181.07305789757984
+        goal: 182
+        collision: 36
+        spl: 175.95688762937593
     - seed: 52
       obstacles: 3
       starts: 4
       obstructed: 0
-      learned: 4
+      learned: 0
       kept: 0
-      steps: 417750
+      steps: 0
       memory:
         starts: 222
-        goal: 197
-        collision: 25
-        spl: 184.67202184910806
+        goal: 186
+        collision: 36
+        spl: 179.95283988075192
     - seed: 53
       obstacles: 7
       starts: 4
       obstructed: 1
-      learned: 4
+      learned: 0
       kept: 0
-      steps: 305383
+      steps: 0
       memory:
         starts: 226
-        goal: 201
-        collision: 25
-        spl: 188.22510927818982
+        goal: 190
+        collision: 36
+        spl: 183.92550295551519
     - seed: 54
-      obstacles: 7
-      starts: 4
-      obstructed: 1
-      learned: 4
-      kept: 1
-      steps: 343543
-      memory:
-        starts: 230
-        goal: 209
-        collision: 21
-        spl: 190.56813577329282
-    - seed: 55
-      obstacles: 4
-      starts: 4
-      obstructed: 1
-      learned: 3
-      kept: 0
-      steps: 252314
-      memory:
-        starts: 234
-        goal: 213
-        collision: 21
-        spl: 194.0345816765523
-    - seed: 56
       obstacles: 7
       starts: 4
       obstructed: 1
       learned: 2
       kept: 0
-      steps: 183554
+      steps: 386032
       memory:
-        starts: 238
-        goal: 217
-        collision: 21
-        spl: 197.6789053459775
-    - seed: 57
-      obstacles: 12
+        starts: 230
+        goal: 194
+        collision: 36
+        spl: 187.87743192323785
+    - seed: 55
+      obstacles: 4
       starts: 4
-      obstructed: 4
-      learned: 4
+      obstructed: 1
+      learned: 1
       kept: 0
-      steps: 210016
+      steps: 200007
       memory:
-        starts: 242
-        goal: 219
-        collision: 23
-        spl: 199.443040568161
-    - seed: 58
-      obstacles: 3
+        starts: 234
+        goal: 197
+        collision: 37
+        spl: 190.85172588691623
+    - seed: 56
+      obstacles: 7
       starts: 4
       obstructed: 1
       learned: 3
       kept: 0
-      steps: 180799
+      steps: 593426
+      memory:
+        starts: 238
+        goal: 201
+        collision: 37
+        spl: 194.79605588242885
+    - seed: 57
+      obstacles: 12
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600015
+      memory:
+        starts: 242
+        goal: 203
+        collision: 39
+        spl: 196.76798777577184
+    - seed: 58
+      obstacles: 3
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 192283
       memory:
         starts: 246
-        goal: 223
-        collision: 23
-        spl: 203.13298990010628
+        goal: 207
+        collision: 39
+        spl: 200.65995524642338
     - seed: 59
       obstacles: 12
       starts: 4
       obstructed: 1
-      learned: 4
+      learned: 1
       kept: 0
-      steps: 220564
+      steps: 200031
       memory:
         starts: 250
-        goal: 227
-        collision: 23
-        spl: 206.5829684788989
+        goal: 211
+        collision: 39
+        spl: 204.59006411033755
     - seed: 60
       obstacles: 4
       starts: 4
       obstructed: 1
       learned: 1
       kept: 0
-      steps: 112306
+      steps: 200014
+      memory:
+        starts: 254
+        goal: 214
+        collision: 40
+        spl: 207.59006411033755
+    passes:
+    - pass: 2
+      learned: 135
+      kept: 4
+      steps: 26044886
+      memory:
+        starts: 254
+        goal: 227
+        collision: 27
+        spl: 216.04695694621128
+    - pass: 3
+      learned: 139
+      kept: 2
+      steps: 27167635
+      memory:
+        starts: 254
+        goal: 228
+        collision: 26
+        spl: 216.80665044147895
+    - pass: 4
+      learned: 149
+      kept: 2
+      steps: 29288087
       memory:
         starts: 254
         goal: 231
         collision: 23
-        spl: 210.48963458195288
-    passes:
-    - pass: 2
-      learned: 169
-      kept: 4
-      steps: 15068021
-      memory:
-        starts: 254
-        goal: 234
-        collision: 20
-        spl: 215.55784814852268
-    - pass: 3
-      learned: 170
-      kept: 1
-      steps: 14274498
-      memory:
-        starts: 254
-        goal: 233
-        collision: 21
-        spl: 217.69047044908731
-    - pass: 4
-      learned: 166
-      kept: 0
-      steps: 13020581
-      memory:
-        starts: 254
-        goal: 233
-        collision: 21
-        spl: 217.69047044908731
+        spl: 217.73480728229887
     memory:
       starts: 254
-      goal: 233
-      collision: 21
-      spl: 217.69047044908731
+      goal: 231
+      collision: 23
+      spl: 217.73480728229887
     budget_exhausted: false
 constants:
   signals:
@@ -810,6 +810,7 @@ constants:
     critic_init_range: 0.5
     hidden_units: 8
     hidden_init_range: 0.5
+    hidden_inputs: repulsion
   criteria:
     k_acc_length: 1.5
     k_acc_clear: 0.15
@@ -828,120 +829,128 @@ constants:
     k_qo_length_unobstructed: 1.05
     k_qo_length_obstructed: 1.15
     enough_experience: 3
+    limit_of_iterations: 2
     max_recovery_rounds: 10
-    max_start_steps: 400000
+    recovery_stops_when_stalled: true
+    recovery_learns_stochastically: true
+    reinit: restore_weights
+    start_budget_includes_recovery: true
+    revert_on: fewer_starts
+    passes: 1
+    max_start_steps: 20000
     max_run_steps: 5000000
 generator:
   direct:
-  - - 12.703085984208382
-    - -0.3829924292080503
-    - 7.391434765961827
-    - 8.876358965591178
-    - 6.932030490796921
-    - -1.2027007198041126
-  - - 1.8070068638540115
-    - -4.590217023245948
-    - 1.5952414302624047
-    - -0.9354868282695296
-    - 4.672016650813954
-    - -1.4976076874512367
+  - - 20.47810688677598
+    - 1.7846653370591286
+    - -0.3837616722246726
+    - -2.0124288026319914
+    - 12.216667335805504
+    - 21.23765179408445
+  - - 1.0491482875483602
+    - -0.5815403626565194
+    - -0.24329260978037406
+    - -2.2283562809129345
+    - 3.2843037621168194
+    - -0.7395005296552049
   hidden:
     principle: EH
+    inputs: repulsion
     input:
-    - - -3.705295755428746
-      - 1.2580872143653252
-      - -2.162215086256825
-      - -3.130767032735207
-      - -0.2429427695724138
-      - 0.2641496221676535
-    - - 4.338981072480473
-      - 0.5295618560683941
-      - 3.33092688363089
-      - 3.279483718392922
-      - -1.9470675530837596
-      - -3.726249388486599
-    - - -7.185087372697979
-      - 0.10173336908275507
-      - -3.1296205855457764
-      - -1.8059943609132176
-      - 2.8792337456735697
-      - -3.966494288211124
-    - - 0.09439795233072411
-      - -0.896362361403511
-      - 1.220603519062432
-      - 0.4682433642129499
-      - -0.257650603292785
-      - 2.3204260611658545
-    - - 4.105241455579958
-      - -0.07822015899058603
-      - 1.3323560158620642
-      - 0.2904595962345944
-      - 0.07597609320521652
-      - -0.07175503035341922
-    - - 8.166035316318492
-      - 3.1793428097940506
-      - 3.2723465512243384
-      - 3.526955752316711
-      - -2.9684816814193367
-      - -0.5208183081478354
-    - - 1.3976262616782018
-      - 4.424684328782328
-      - 1.6235494914694666
-      - 1.871174295684728
-      - 0.48791177081530596
-      - 5.643482390459644
-    - - 7.208116670883192
-      - 0.7534827961904382
-      - 2.607438068762562
-      - 2.4452894448317424
-      - 0.024495651050126667
-      - 3.229700707618865
+    - - 0.0
+      - -0.20449263807448007
+      - 0.17218483778273852
+      - -1.6419287822699111
+      - 1.3694913368536927
+      - 0.0
+    - - 0.0
+      - 1.1711617538363652
+      - -0.9860806827107226
+      - 0.7332656580898849
+      - 3.0590310806535674
+      - 0.0
+    - - 0.0
+      - -0.5782109582981058
+      - 2.1543020169745284
+      - -2.359815462035243
+      - 0.49253700137215906
+      - 0.0
+    - - 0.0
+      - -2.3882345633769475
+      - -1.438876797887214
+      - 2.2009678706721845
+      - 0.2626422799113728
+      - 0.0
+    - - 0.0
+      - -4.158133409835288
+      - 0.7426442147309212
+      - -1.5877147010573514
+      - 0.2908044548895745
+      - 0.0
+    - - 0.0
+      - -1.325736134241988
+      - -2.1942311834656874
+      - 1.2061200314348535
+      - -0.5779732548316455
+      - 0.0
+    - - 0.0
+      - 3.4632139581925854
+      - 1.4614272756722648
+      - -1.2283013998327887
+      - -1.7411231084294476
+      - 0.0
+    - - 0.0
+      - -6.348005252072334
+      - 0.22449469981126477
+      - 2.110388646215226
+      - -3.564208977097385
+      - 0.0
     output:
-    - - -2.275845322724848
-      - -5.143472319687087
-      - 0.3321763629418856
-      - 5.105512413433304
-      - -3.170696628333482
-      - -5.059595996877318
-      - 0.12359188325353296
-      - -1.943953249454189
-    - - 1.332613197101661
-      - 2.0143488707657773
-      - -2.0329580187761978
-      - -4.2573928808618735
-      - -0.7301490077858955
-      - -0.7876527772734613
-      - 4.619028135057851
-      - -2.37812693113156
+    - - -19.967652162521503
+      - -0.5853414533877374
+      - -17.98811075500384
+      - 12.886201687351381
+      - -3.5147290209040722
+      - 0.31203563112604094
+      - -11.156836572201042
+      - 36.294244156816276
+    - - -4.037109536036439
+      - -5.269143398325782
+      - 3.2224744937638015
+      - 5.722543075114356
+      - -3.0935136466639968
+      - -4.221171022619714
+      - -7.535290038147199
+      - -3.0691438946465395
 critic:
   hidden:
-  - - -2.788279248940722
-    - -0.485373299849578
-    - 1.576565703189453
-    - 2.0285388192363687
-    - -2.6493324040615525
-    - -2.463654655696554
-  - - -3.589694096186515
-    - 3.8563424118333947
-    - 0.3596025119726981
-    - -3.2167077093559544
-    - -2.3528787780140035
-    - -3.9510399093688093
-  - - -3.2274264285720378
-    - 0.7917335797791343
-    - -0.6831822629854828
-    - -4.604250529072579
-    - 2.352837152146454
-    - 1.7935647831474357
-  - - 6.916305761713199
-    - -5.903877350986397
-    - -1.4102969640889538
-    - 4.616733548026565
-    - -4.733486483797242
-    - 2.5136526027150117
+  - - -6.237175571499754
+    - -1.5079316956197457
+    - -2.1538589830601094
+    - -3.8296114193308544
+    - -4.153792571447455
+    - -3.1859807172364922
+  - - 6.878259924960247
+    - -3.7785569211577954
+    - 3.902660696515839
+    - 0.877590344099999
+    - 7.068196437591675
+    - -11.685454864824099
+  - - -6.3891141403640015
+    - 6.218489132314594
+    - 4.970143334590868
+    - -0.43731852561533135
+    - -3.1548419191269987
+    - -7.053378131203619
+  - - 16.564258811613943
+    - 0.3873193280503846
+    - -0.5160084642222404
+    - -1.3684838583767411
+    - -1.754777276800892
+    - -17.31504363401678
   output:
-  - -1.9254695747828054
-  - -5.623497454824614
-  - -1.6386064964523563
-  - 5.060490206801802
-  - -2.7082926491053962
+  - 4.756405839246658
+  - -5.5104177878515515
+  - -6.7221523442183155
+  - 9.9008463679707
+  - 1.413804406099942
