@@ -80,6 +80,15 @@ fn one_or_two_threads_give_the_same_model_bytes() {
     assert_eq!(st.memory.starts, 9);
     assert!(st.total_steps > 0 && st.total_steps <= 60000 + 3 * 4000 * 3);
     assert!(!m.training.command.contains("--threads"));
+    // The hidden units are fed as constants.yaml's `learning.hidden_inputs` says (§5.2 reading).
+    let hidden = m.generator.hidden.as_ref().expect("a hidden layer");
+    assert_eq!(hidden.inputs, m.constants.learning.hidden_inputs);
+    assert_eq!(
+        hidden.inputs,
+        reflex_nav::config::Constants::paper()
+            .learning
+            .hidden_inputs
+    );
     // Another learning seed gives another path-finder.
     let other = tmp("tiny-seed.yaml");
     std::fs::write(&other, TINY.replacen("seed: 5", "seed: 6", 1)).expect("write");
