@@ -726,8 +726,12 @@ mod tests {
         rng: &mut Rng,
     ) -> (Decision, EpisodeReport) {
         l.new_goal();
+        // An obstacle beside A's straight line: the shipped model's hidden units are fed by
+        // the repulsion signals only (learning.hidden_inputs), so with nothing perceived
+        // they are silent and the deterministic phase could change no weight.
+        let obstacles = [Circle::new(2.5, 1.9, 0.5)];
         let d = l
-            .decide(start, goal, goal, &[], rng)
+            .decide(start, goal, goal, &obstacles, rng)
             .unwrap_or_else(|| panic!("an episode begins"));
         let (to, z, clearance, collision) = match end {
             End::Qo => (goal, 1.0, 1.0, false),
