@@ -8,7 +8,7 @@
 //! `safety_margin` from every obstacle.
 
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::Model;
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::{Drive, NodeParams};
 use reflex_nav::ros::wire::messages::*;
@@ -57,8 +57,11 @@ fn wire(x: f64, y: f64) -> reflex_nav::ros::wire::messages::Point {
 
 /// Drives the robot from (3, 3) facing +x to the paper's goal (8, 8) for at most 60 s.
 fn run(drive: Drive, max_speed: f64, shield: bool) -> Run {
-    let model = Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL))
-        .unwrap_or_else(|e| panic!("{e}"));
+    // The paper model the issue measured the collision with (before the §5.2 readings).
+    let model = Model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/paper-before-5.2.yaml"),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     let params = NodeParams {
         drive,
         max_speed,

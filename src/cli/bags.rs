@@ -60,13 +60,16 @@ pub fn samples(root: &Path) -> Result<Vec<(String, SimRun, bool)>> {
 }
 
 /// The node's parameters for the samples: 10 Hz, the shipped model; with `learning`, on-line
-/// learning from seed 7.
+/// learning from seed 7. The samples show the path-finder's own steps, so the safety shield
+/// (on by default in the node) is off: it holds the robot in `dynamic_from_1_2`, where it does
+/// not extrapolate the obstacles' velocities.
 pub fn sample_params(learning: bool) -> NodeParams {
     NodeParams {
         control_rate_hz: 10.0,
         max_speed: 5.0,
         learning,
         seed: if learning { 7 } else { 0 },
+        safety_shield: false,
         ..NodeParams::default()
     }
 }
