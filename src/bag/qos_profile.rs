@@ -197,15 +197,69 @@ fn parse_value(
         .collect()
 }
 
-fn parse_profile(index: usize, item: &serde_yaml::Value) -> Result<QosProfile, QosParseError> {
-    let get = |key: &'static str| item.get(key).ok_or(QosParseError::BadKey { index, key });
-    let uint = |key: &'static str| -> Result<u64, QosParseError> {
-        get(key)?
+/// The policies' names in rmw enum order: an integer (v8) is the position, a name (v9) the
+/// entry, compared case-insensitively.
+const HISTORY: &[(&str, History)] = &[
+    ("system_default", History::SystemDefault),
+    ("keep_last", History::KeepLast),
+    ("keep_all", History::KeepAll),
+    ("unknown", History::Unknown),
+];
+const RELIABILITY: &[(&str, Reliability)] = &[
+    ("system_default", Reliability::SystemDefault),
+    ("reliable", Reliability::Reliable),
+    ("best_effort", Reliability::BestEffort),
+    ("unknown", Reliability::Unknown),
+    ("best_available", Reliability::BestAvailable),
+];
+const DURABILITY: &[(&str, Durability)] = &[
+    ("system_default", Durability::SystemDefault),
+    ("transient_local", Durability::TransientLocal),
+    ("volatile", Durability::Volatile),
+    ("unknown", Durability::Unknown),
+    ("best_available", Durability::BestAvailable),
+];
+const LIVELINESS: &[(&str, Liveliness)] = &[
+    ("system_default", Liveliness::SystemDefault),
+    ("automatic", Liveliness::Automatic),
+    ("manual_by_node", Liveliness::ManualByNode),
+    ("manual_by_topic", Liveliness::ManualByTopic),
+    ("unknown", Liveliness::Unknown),
+    ("best_available", Liveliness::BestAvailable),
+];
+
+/// One entry of the profile list, with the index its errors name.
+struct ProfileItem<'a> {
+    index: usize,
+    item: &'a serde_yaml::Value,
+}
+
+impl ProfileItem<'_> {
+    fn bad_key(&self, key: &'static str) -> QosParseError {
+        QosParseError::BadKey {
+            index: self.index,
+            key,
+        }
+    }
+
+    fn get(&self, key: &'static str) -> Result<&serde_yaml::Value, QosParseError> {
+        self.item.get(key).ok_or_else(|| self.bad_key(key))
+    }
+
+    fn depth(&self) -> Result<u32, QosParseError> {
+        let n = self
+            .get("depth")?
             .as_u64()
-            .ok_or(QosParseError::BadKey { index, key })
-    };
-    let duration = |key: &'static str| -> Result<QosDuration, QosParseError> {
-        let d = get(key)?;
+            .ok_or_else(|| self.bad_key("depth"))?;
+        u32::try_from(n).map_err(|_| QosParseError::BadValue {
+            index: self.index,
+            key: "depth",
+            value: "out of range".into(),
+        })
+    }
+
+    fn duration(&self, key: &'static str) -> Result<QosDuration, QosParseError> {
+        let d = self.get(key)?;
         let sec = d.get("sec").and_then(|v| v.as_i64());
         let nsec = d
             .get("nsec")
@@ -213,94 +267,35 @@ fn parse_profile(index: usize, item: &serde_yaml::Value) -> Result<QosProfile, Q
             .and_then(|v| u32::try_from(v).ok());
         match (sec, nsec) {
             (Some(sec), Some(nsec)) => Ok(QosDuration { sec, nsec }),
-            _ => Err(QosParseError::BadKey { index, key }),
+            _ => Err(self.bad_key(key)),
         }
-    };
-    // An enum is an integer (v8) or a lower/upper-case name (v9).
-    let policy = |key: &'static str, names: &[&str]| -> Result<u8, QosParseError> {
-        let v = get(key)?;
+    }
+
+    /// An enum policy: an integer (v8) or a lower/upper-case name (v9).
+    fn policy<T: Copy>(&self, key: &'static str, table: &[(&str, T)]) -> Result<T, QosParseError> {
+        let v = self.get(key)?;
         let bad = || QosParseError::BadValue {
-            index,
+            index: self.index,
             key,
             value: format!("{v:?}"),
         };
-        if let Some(n) = v.as_u64() {
-            return u8::try_from(n)
-                .ok()
-                .filter(|&n| (n as usize) < names.len())
-                .ok_or_else(bad);
-        }
-        let s = v.as_str().ok_or_else(bad)?.to_ascii_lowercase();
-        names
-            .iter()
-            .position(|n| *n == s)
-            .map(|n| n as u8)
-            .ok_or_else(bad)
-    };
-    let history = match policy(
-        "history",
-        &["system_default", "keep_last", "keep_all", "unknown"],
-    )? {
-        0 => History::SystemDefault,
-        1 => History::KeepLast,
-        2 => History::KeepAll,
-        _ => History::Unknown,
-    };
-    let reliability = match policy(
-        "reliability",
-        &[
-            "system_default",
-            "reliable",
-            "best_effort",
-            "unknown",
-            "best_available",
-        ],
-    )? {
-        0 => Reliability::SystemDefault,
-        1 => Reliability::Reliable,
-        2 => Reliability::BestEffort,
-        4 => Reliability::BestAvailable,
-        _ => Reliability::Unknown,
-    };
-    let durability = match policy(
-        "durability",
-        &[
-            "system_default",
-            "transient_local",
-            "volatile",
-            "unknown",
-            "best_available",
-        ],
-    )? {
-        0 => Durability::SystemDefault,
-        1 => Durability::TransientLocal,
-        2 => Durability::Volatile,
-        4 => Durability::BestAvailable,
-        _ => Durability::Unknown,
-    };
-    let liveliness = match policy(
-        "liveliness",
-        &[
-            "system_default",
-            "automatic",
-            "manual_by_node",
-            "manual_by_topic",
-            "unknown",
-            "best_available",
-        ],
-    )? {
-        0 => Liveliness::SystemDefault,
-        1 => Liveliness::Automatic,
-        2 => Liveliness::ManualByNode,
-        3 => Liveliness::ManualByTopic,
-        5 => Liveliness::BestAvailable,
-        _ => Liveliness::Unknown,
-    };
-    let depth = u32::try_from(uint("depth")?).map_err(|_| QosParseError::BadValue {
-        index,
-        key: "depth",
-        value: "out of range".into(),
-    })?;
+        let found = match (v.as_u64(), v.as_str()) {
+            (Some(n), _) => usize::try_from(n).ok().and_then(|n| table.get(n)),
+            (None, Some(s)) => table.iter().find(|(name, _)| name.eq_ignore_ascii_case(s)),
+            (None, None) => None,
+        };
+        found.map(|&(_, policy)| policy).ok_or_else(bad)
+    }
+}
+
+fn parse_profile(index: usize, item: &serde_yaml::Value) -> Result<QosProfile, QosParseError> {
+    let p = ProfileItem { index, item };
+    // Checked in the order the fields were always checked, so errors name the same key.
+    let history = p.policy("history", HISTORY)?;
+    let reliability = p.policy("reliability", RELIABILITY)?;
+    let durability = p.policy("durability", DURABILITY)?;
+    let liveliness = p.policy("liveliness", LIVELINESS)?;
+    let depth = p.depth()?;
     let avoid = item
         .get("avoid_ros_namespace_conventions")
         .and_then(|v| v.as_bool())
@@ -310,10 +305,10 @@ fn parse_profile(index: usize, item: &serde_yaml::Value) -> Result<QosProfile, Q
         depth,
         reliability,
         durability,
-        deadline: duration("deadline")?,
-        lifespan: duration("lifespan")?,
+        deadline: p.duration("deadline")?,
+        lifespan: p.duration("lifespan")?,
         liveliness,
-        liveliness_lease_duration: duration("liveliness_lease_duration")?,
+        liveliness_lease_duration: p.duration("liveliness_lease_duration")?,
         avoid_ros_namespace_conventions: avoid,
     })
 }
