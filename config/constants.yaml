@@ -41,18 +41,21 @@ strategy:                # Fig. 5 (D11)
   max_stochastic_paths: 100    # stochastic phase: paths without an acceptable one => failed alternation
   limit_of_iterations: 4       # phase alternations before both networks are reinitialised
   enough_experience: 1         # acceptable paths that end the stochastic phase (§5.1)
+  deterministic_patience: 0    # paths in a row no closer to a qo-path that end the deterministic phase (0: never)
   max_run_steps: 3000000       # budget of one run; a run that exceeds it is reported as a failure
 incremental:             # §5.2: overrides for the incremental multi-start training
   k_sigma: 1.0
   k_qo_length_unobstructed: 1.05
   k_qo_length_obstructed: 1.15
   enough_experience: 3
+  deterministic_patience: 20   # §5.2: the deterministic phase also ends after 20 paths in a row no closer to a qo-path
   limit_of_iterations: 2       # Fig. 5 in §5.2: alternations before a reinitialisation (D11, not given)
   max_recovery_rounds: 10      # rounds of "recover the previous starts" per new start
   recovery_stops_when_stalled: true # a repeated deterministic path / a round without progress ends recovery
   recovery_learns_stochastically: true # recover a lost start by Fig. 5 in full, not deterministic units only
   reinit: restore_weights           # restore (weights and learning state) or restore_weights (fresh h-hat, traces)
   start_budget_includes_recovery: true # max_start_steps also bounds the recovery after a new start
+  keep_best_state: true        # keep the best path-finder seen while a start is learnt and the others recovered
   revert_on: fewer_starts      # undo a new start when it leaves fewer starts mastered (fewer_starts) or loses any (any_loss)
   passes: 1                    # passes over a phase's starts (later ones retry the unsolved)
   max_start_steps: 20000       # budget of one new start (its Fig. 5 and the recovery after it)

@@ -112,6 +112,9 @@ pub struct StrategyConstants {
     pub limit_of_iterations: usize,
     /// Acceptable paths that end the stochastic phase (§5.1: 1).
     pub enough_experience: usize,
+    /// The deterministic phase also ends after this many paths in a row that come no
+    /// closer to a qo-path than the best of the phase (0: never; §5.1 keeps 0).
+    pub deterministic_patience: usize,
     /// Steps after which a run gives up and is reported as a failure.
     pub max_run_steps: u64,
 }
@@ -130,6 +133,9 @@ pub struct IncrementalConstants {
     pub enough_experience: usize,
     /// Fig. 5's `limit_of_iterations` in §5.2 (D11: not given; §5.1 keeps the strategy's).
     pub limit_of_iterations: usize,
+    /// `strategy.deterministic_patience` in §5.2: a deterministic phase that stopped
+    /// approaching a qo-path ends ("detected as quickly as possible", §4.2).
+    pub deterministic_patience: usize,
     /// Rounds of "recover the previous starts" allowed after each new start.
     pub max_recovery_rounds: usize,
     /// "Detected as quickly as possible" (§4.2) in the recovery of previous starts: a
@@ -145,6 +151,10 @@ pub struct IncrementalConstants {
     /// `max_start_steps` bounds a new start's own learning and, when true, also the
     /// recovery of the previous starts that follows it.
     pub start_budget_includes_recovery: bool,
+    /// Keep the best path-finder seen while a new start is learnt and the previous ones
+    /// recovered (most training starts mastered), not the last one (§4.2: "a new state at
+    /// least as good"); with `revert_on: fewer_starts` only.
+    pub keep_best_state: bool,
     /// When the path-finder goes back to its state before a new start.
     pub revert_on: RevertRule,
     /// Passes over a phase's starts: later passes retry the starts still without a qo-path

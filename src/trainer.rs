@@ -88,6 +88,8 @@ pub fn deterministic_phase(
     rng: &mut Rng,
 ) -> bool {
     let st = agent.constants.strategy;
+    let mut best = f64::INFINITY;
+    let mut since_best = 0;
     for _ in 0..st.max_deterministic_paths {
         if stats.steps >= task.max_steps {
             return false;
@@ -98,6 +100,16 @@ pub fn deterministic_phase(
         if path.qo(&task.criteria) {
             return true;
         }
+        let shortfall = qo_shortfall(&path, &task.criteria);
+        if shortfall < best {
+            best = shortfall;
+            since_best = 0;
+        } else {
+            since_best += 1;
+        }
+        if st.deterministic_patience > 0 && since_best >= st.deterministic_patience {
+            return false;
+        }
         if let Some(d) = delta {
             agent.generator.add(&d);
         }
@@ -106,6 +118,16 @@ pub fn deterministic_phase(
         }
     }
     false
+}
+
+/// How far a path is from a qo-path (eq. 13): the excess length over k_qo_length·d plus the
+/// missing clearance, both relative; 0 for a qo-path, infinite when it misses the goal.
+fn qo_shortfall(p: &PathResult, c: &PathCriteria) -> f64 {
+    if p.outcome != crate::simulator::Outcome::Goal {
+        return f64::INFINITY;
+    }
+    let d = p.start_distance.max(f64::MIN_POSITIVE);
+    (p.length / d - c.k_qo_length).max(0.0) + (c.k_qo_clear - p.min_clearance).max(0.0)
 }
 
 /// The stochastic phase: stochastic units, immediate learning, until `enough_experience`
@@ -366,6 +388,20 @@ fn learn_start(
         total.absorb(&run);
     }
     progress.steps(total.steps);
+    // With `keep_best_state`, the best path-finder seen after this start's learning and each
+    // recovery (most starts mastered, the later on a tie) is the one kept (§4.2).
+    let keep_best = inc.keep_best_state && inc.revert_on == RevertRule::FewerStarts;
+    let mastered = |a: &Agent| learned.iter().filter(|s| qo(a, **s)).count();
+    let mut best: Option<(usize, Agent)> = keep_best.then(|| (mastered(agent), agent.clone()));
+    let remember = |a: &Agent, best: &mut Option<(usize, Agent)>| {
+        if let Some((n, b)) = best {
+            let m = mastered(a);
+            if m >= *n {
+                *n = m;
+                *b = a.clone();
+            }
+        }
+    };
     // Recover the previous starts "using directly deterministic units" (§5.2).
     let mut failing_before = usize::MAX;
     for _ in 0..inc.max_recovery_rounds {
@@ -385,7 +421,14 @@ fn learn_start(
             recovery_phase(agent, ws, &t, &mut run, rng);
             total.absorb(&run);
             progress.steps(total.steps);
+            remember(agent, &mut best);
         }
+    }
+    if let Some((_, b)) = best {
+        // The learning state (ĥ, traces) goes on from where the training is.
+        let state = agent.state.clone();
+        *agent = b;
+        agent.state = state;
     }
     // Keep a path-finder at least as good as before this start (§4.2's remedy for bad
     // states): go back to the snapshot if it lost what it mastered (`revert_on`).
@@ -426,6 +469,7 @@ pub fn train_incremental(
     let mut c = constants;
     c.learning.k_sigma = c.incremental.k_sigma;
     c.strategy.limit_of_iterations = c.incremental.limit_of_iterations;
+    c.strategy.deterministic_patience = c.incremental.deterministic_patience;
     let mut agent = Agent::fresh(version, c, rng);
     let mut stats = IncrementalStats::default();
     let budget = c.incremental.max_run_steps;
@@ -517,6 +561,7 @@ mod tests {
     use super::*;
     use crate::agent::LearningState;
     use crate::rng::seeded;
+    use crate::simulator::Outcome;
     use crate::version::Version;
 
     /// A start 0.005 in front of the edge of the obstacle at (6, 6), on the line to the goal
@@ -558,6 +603,52 @@ mod tests {
             );
             assert_eq!(stats.steps, paths as u64);
         }
+    }
+
+    #[test]
+    fn a_deterministic_phase_that_comes_no_closer_to_a_qo_path_ends_after_the_patience() {
+        // Zero weights: every deterministic path is the same one-step collision, so no path
+        // comes closer to a qo-path than the first (Table 3's phase, patience 0, runs all).
+        let mut c = Constants::paper();
+        for (patience, paths) in [(3, 3), (0, c.strategy.max_deterministic_paths)] {
+            c.strategy.deterministic_patience = patience;
+            let (ws, task) = collision_task(&c);
+            let mut agent = Agent::fresh(Version::BEST, c, &mut seeded(1));
+            let mut stats = RunStats::default();
+            assert!(!deterministic_phase(
+                &mut agent,
+                &ws,
+                &task,
+                &mut stats,
+                &mut seeded(2)
+            ));
+            assert_eq!(
+                stats.deterministic_paths, paths as u64,
+                "patience {patience}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_shortfall_is_zero_for_a_qo_path_and_grows_with_length_and_missing_clearance() {
+        let c = Constants::paper().criteria;
+        let path = |outcome, length: f64, min_clearance| PathResult {
+            outcome,
+            steps: 5,
+            length,
+            min_clearance,
+            start_distance: 10.0,
+            points: Vec::new(),
+        };
+        assert_eq!(qo_shortfall(&path(Outcome::Goal, 11.0, 0.5), &c), 0.0);
+        let long = qo_shortfall(&path(Outcome::Goal, 12.0, 0.5), &c);
+        assert!((long - (1.2 - c.k_qo_length)).abs() < 1e-12, "{long}");
+        let near = qo_shortfall(&path(Outcome::Goal, 12.0, 0.1), &c);
+        assert!((near - long - (c.k_qo_clear - 0.1)).abs() < 1e-12, "{near}");
+        assert_eq!(
+            qo_shortfall(&path(Outcome::Collision, 1.0, 0.0), &c),
+            f64::INFINITY
+        );
     }
 
     #[test]
