@@ -38,11 +38,10 @@ fn shipped_model_produces_the_qo_paths_its_statistics_claim() {
         qo += usize::from(p.qo(&crit));
     }
     assert_eq!(qo, stats.qo_starts);
-    // The median seed of 1–5 by total steps (README's seed rule) is seed 4: qo-paths from 11
-    // of the 14 starts (issue 9's target of 12 is met by the median of seeds 6–40, not by
-    // this seed: docs/RESULTS.md), at most 2× the paper's 77,315 steps.
-    assert_eq!(model.seed, 4, "the median seed of 1–5 by total steps");
-    assert!(qo >= 11, "{qo} of {} training starts", stats.starts.len());
+    // Issue 9's target for the median seed of 1–5 (the seed rule of README's shipped-model
+    // section): qo-paths from at least 12 of the 14 starts, at most 2× the paper's 77,315.
+    assert_eq!(model.seed, 2, "the median seed of 1–5 by total steps");
+    assert!(qo >= 12, "{qo} of {} training starts", stats.starts.len());
     assert!(
         stats.total_steps <= 2 * 77_315,
         "{} steps",

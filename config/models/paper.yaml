@@ -1,28 +1,28 @@
 format: reflex-nav-model
 format_version: 1
 version: 4,5
-seed: 4
+seed: 2
 training:
-  command: reflex-nav train --workspace config/workspaces/paper.yaml --version 4,5 --seed 4 --out config/models/paper.yaml
+  command: reflex-nav train --workspace config/workspaces/paper.yaml --version 4,5 --seed 2 --out config/models/paper.yaml
   workspace: paper
   kind: incremental
   incremental:
-    phase1_steps: 107
-    total_steps: 90789
-    reinitialisations: 98
-    recovery_rounds: 6
+    phase1_steps: 45
+    total_steps: 99104
+    reinitialisations: 11
+    recovery_rounds: 5
     starts:
     - start:
       - 1.0
       - 9.0
       obstructed: false
       phase: 1
-      steps: 107
+      steps: 45
       qo: true
       learned_qo: true
       reverted: false
-      length: 7.272215648543288
-      min_clearance: 1.0
+      length: 7.274002179285104
+      min_clearance: 0.928972361311704
       outcome: goal
     - start:
       - 9.0
@@ -33,8 +33,8 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 7.369334155430254
-      min_clearance: 0.8464558444448012
+      length: 7.235947374328768
+      min_clearance: 0.9715037589015514
       outcome: goal
     - start:
       - 5.0
@@ -45,7 +45,7 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 3.3176454756043063
+      length: 3.290015032919386
       min_clearance: 1.0
       outcome: goal
     - start:
@@ -57,7 +57,7 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 3.2914870764137514
+      length: 3.2424471533981056
       min_clearance: 1.0
       outcome: goal
     - start:
@@ -69,8 +69,8 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 6.297959806693125
-      min_clearance: 0.6003921509549734
+      length: 6.150032929813434
+      min_clearance: 0.7568879150510581
       outcome: goal
     - start:
       - 2.0
@@ -81,8 +81,8 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 6.263894084255184
-      min_clearance: 1.3349607729682784
+      length: 6.29995292553949
+      min_clearance: 1.2742304441763501
       outcome: goal
     - start:
       - 9.0
@@ -93,7 +93,7 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 1.8397294288006878
+      length: 1.8477621498036698
       min_clearance: 0.5
       outcome: goal
     - start:
@@ -105,7 +105,7 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 1.8397294288006876
+      length: 1.847762149803671
       min_clearance: 0.5
       outcome: goal
     - start:
@@ -113,60 +113,60 @@ training:
       - 3.0
       obstructed: true
       phase: 2
-      steps: 2604
+      steps: 14546
       qo: true
       learned_qo: true
       reverted: false
-      length: 7.66914681947968
-      min_clearance: 0.24076524563374047
+      length: 7.836808792499843
+      min_clearance: 0.4356948453208207
       outcome: goal
     - start:
       - 1.0
       - 5.0
+      obstructed: true
+      phase: 2
+      steps: 4509
+      qo: false
+      learned_qo: false
+      reverted: true
+      length: 2.3244780167431114
+      min_clearance: 0.0
+      outcome: collision
+    - start:
+      - 5.0
+      - 1.0
+      obstructed: true
+      phase: 2
+      steps: 20001
+      qo: false
+      learned_qo: false
+      reverted: true
+      length: 4.719487811592444
+      min_clearance: 0.0
+      outcome: collision
+    - start:
+      - 1.0
+      - 2.0
       obstructed: true
       phase: 2
       steps: 20002
-      qo: false
-      learned_qo: true
-      reverted: true
-      length: 2.525079312993531
-      min_clearance: 0.0
-      outcome: collision
-    - start:
-      - 5.0
-      - 1.0
-      obstructed: true
-      phase: 2
-      steps: 20005
-      qo: false
-      learned_qo: true
-      reverted: true
-      length: 5.428878651149601
-      min_clearance: 0.0
-      outcome: collision
-    - start:
-      - 1.0
-      - 2.0
-      obstructed: true
-      phase: 2
-      steps: 14239
       qo: true
-      learned_qo: true
-      reverted: false
-      length: 9.865838067608225
-      min_clearance: 0.2348844203417958
+      learned_qo: false
+      reverted: true
+      length: 9.81836633063118
+      min_clearance: 0.20904441721181932
       outcome: goal
     - start:
       - 2.0
       - 1.0
       obstructed: true
       phase: 2
-      steps: 13831
+      steps: 20000
       qo: true
       learned_qo: true
-      reverted: false
-      length: 9.931174928329156
-      min_clearance: 0.23773126198439654
+      reverted: true
+      length: 10.095929785553851
+      min_clearance: 0.45397912345937463
       outcome: goal
     - start:
       - 4.5
@@ -174,14 +174,14 @@ training:
       obstructed: true
       phase: 2
       steps: 20001
-      qo: false
+      qo: true
       learned_qo: false
       reverted: true
-      length: 2.687507909023458
-      min_clearance: 0.0
-      outcome: collision
-    qo_starts: 11
-    reverted_starts: 3
+      length: 5.6904871662121455
+      min_clearance: 0.3174906198774916
+      outcome: goal
+    qo_starts: 12
+    reverted_starts: 5
     budget_exhausted: false
 constants:
   signals:
@@ -225,7 +225,6 @@ constants:
     max_stochastic_paths: 100
     limit_of_iterations: 2
     enough_experience: 1
-    deterministic_patience: 20
     max_run_steps: 3000000
   incremental:
     k_sigma: 1.0
@@ -233,97 +232,95 @@ constants:
     k_qo_length_obstructed: 1.15
     enough_experience: 3
     limit_of_iterations: 2
-    deterministic_patience: 20
     max_recovery_rounds: 10
     recovery_stops_when_stalled: true
     recovery_learns_stochastically: true
     reinit: restore_weights
     start_budget_includes_recovery: true
-    keep_best_state: true
     revert_on: fewer_starts
     passes: 1
     max_start_steps: 20000
     max_run_steps: 5000000
 generator:
   direct:
-  - - 1.4844213436828535
+  - - 1.0082293942880558
     - 0.0
     - 0.0
-    - 1.2145868948088858
-    - 0.023191425572145853
-    - 2.815396915099095
-  - - 0.15031806212705282
+    - -0.09722238165241433
+    - 0.6498729389834478
+    - 1.923764339193622
+  - - 0.14358971948027105
     - 0.0
     - 0.0
-    - 0.4677052147537852
-    - 0.4314670064119656
-    - 0.35993100658318333
+    - 0.2598339115827669
+    - 0.3868820405885605
+    - 0.37435426408956607
   hidden:
     principle: EH
     inputs: repulsion
     input:
     - - 0.0
-      - -0.28514337210397483
-      - 0.026641080530305405
-      - -1.5446470734171363
-      - 1.636962995142037
+      - -1.0397127362668823
+      - 0.5087141074654294
+      - -0.21061807977229535
+      - 3.243775497197167
       - 0.0
     - - 0.0
-      - 1.6308216541174603
-      - 1.5444658065688999
-      - 0.38485493546496446
-      - 0.25802870243620957
+      - 0.23003695279656575
+      - -0.5197142933459821
+      - -1.465108277635604
+      - -1.4641475001776123
       - 0.0
     - - 0.0
-      - 1.2555615032957677
-      - 0.011521724467338287
-      - 1.2839184722915793
-      - 1.6967102620391579
+      - 0.20705080917094565
+      - 1.5659092547701712
+      - 0.358880795737684
+      - 5.70228576634547
       - 0.0
     - - 0.0
-      - 0.3164123332470399
-      - -1.6050938313564558
-      - -1.2923733918954767
-      - -1.2301795329408132
+      - -0.6840266272651211
+      - 1.06853996488586
+      - 0.04101895259130705
+      - 2.770239020661937
       - 0.0
     output:
-    - - -0.036431791973582685
-      - -0.3229514786013048
-      - 0.15812637757005285
-      - 0.6117806100907769
-    - - -0.5103837230875682
-      - 0.9070962808656745
-      - 0.9310715079425201
-      - -1.5487515485657968
+    - - -1.467992292883875
+      - 0.9269110798822987
+      - -1.9462759778715124
+      - -1.008899846152814
+    - - -0.18531053524260127
+      - -0.08291980027408218
+      - -0.3548685856815472
+      - 0.24478688261130416
 critic:
   hidden:
-  - - -0.38758699676223135
-    - -0.670713062855358
-    - 0.35282912080162837
-    - 0.1462039833423155
-    - -0.5546647034674864
-    - -0.8285760176467952
-  - - -1.8461827073093067
-    - -1.461345233579207
-    - 3.363886647075404
-    - 0.40785365169825055
-    - 1.9532887343257472
-    - -1.162018904588644
-  - - 0.754838961852749
-    - 0.0031004584261050774
-    - -1.2894142337394274
-    - -0.0939688914417972
-    - -0.4574620030769466
-    - -0.2532074933352844
-  - - -0.2259063160217779
-    - -0.5983879643309977
-    - -0.2365169163506336
-    - 0.12233678184937245
-    - -0.10819820856854384
-    - -1.1415762374786338
+  - - 2.4480553862320558
+    - 0.7496149349082393
+    - -2.246323826155665
+    - 0.22886228655599733
+    - -6.054620561265066
+    - 0.9840713939710427
+  - - -0.3451906041873997
+    - -0.4444229223786948
+    - -0.9550063079943677
+    - -0.2416366484388398
+    - -0.5819979300032636
+    - -0.919994964378893
+  - - -7.35143909059838
+    - -0.29850591823131056
+    - -1.1493160079082907
+    - -0.23819833641725652
+    - 4.700865452857938
+    - -1.4435745385622532
+  - - -0.056715969024304105
+    - 0.09308732874888083
+    - -0.14634672963062656
+    - 0.0409220068067411
+    - -0.5900298295706942
+    - -1.421977530552533
   output:
-  - 0.13748943007184716
-  - -3.715073311455403
-  - 1.6337633102073505
-  - 0.3471351000387459
-  - 1.8207602076485103
+  - 5.429097925561064
+  - -0.30102802271778195
+  - 5.555244360452942
+  - -0.46470396633309924
+  - -2.1527612297132457
