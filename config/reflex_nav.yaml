@@ -23,7 +23,7 @@ reflex_nav:
     log_path: ""                           # read-only; MCAP log ("" = none)
     room: [0.0, 0.0, 10.0, 10.0]           # m; walls for clearance and collisions
     service_mapping: auto                  # read-only; auto | fastrtps | cyclonedds | both
-    use_sim_time: false                    # read-only; simulated time is not supported
+    use_sim_time: false                    # read-only; true: time from /clock (stamps, timeouts, watchdog)
     # On a robot (docs/node.md, "TF and laser"): global_frame and robot_base_frame are
     # Nav2's names for frame_id and base_frame_id (either name sets the same value).
     pose_source: topic                     # read-only; topic (pose, odom) | tf (frame_id -> base_frame_id)

@@ -92,20 +92,51 @@ pub fn secs(t_ns: u64) -> f64 {
 pub const LOG_TIMES_KEY: &str = "reflex_nav.log_times";
 pub const PROCESSING_TIMES: &str = "node processing";
 
-/// The node thread's clock for its logic and its log: wall-clock ns since the epoch, made
-/// strictly increasing, so that sorting the log by log time gives the processing order even
-/// when two events fall in one clock tick or the wall clock steps back.
+/// The node thread's clock for its logic and its log: wall-clock ns since the epoch, or
+/// with `use_sim_time` the last `/clock` (0 before the first), made strictly increasing, so
+/// that sorting the log by log time gives the processing order even when two events fall
+/// in one clock tick or the clock steps back.
 #[derive(Debug, Default)]
 pub struct NodeClock {
     last: std::cell::Cell<u64>,
+    /// `use_sim_time`: the last `/clock` (ns), None before the first.
+    sim: Option<std::cell::Cell<Option<u64>>>,
 }
 
 impl NodeClock {
+    /// A clock that follows `/clock` ([`set_sim_time`](Self::set_sim_time)).
+    pub fn sim() -> NodeClock {
+        NodeClock {
+            sim: Some(std::cell::Cell::new(None)),
+            ..NodeClock::default()
+        }
+    }
+
     /// The time of the next event (ns).
     pub fn next(&self) -> u64 {
-        let t = now_ns().max(self.last.get() + 1);
+        let base = match &self.sim {
+            None => now_ns(),
+            Some(c) => c.get().unwrap_or(0),
+        };
+        let t = base.max(self.last.get() + 1);
         self.last.set(t);
         t
+    }
+
+    pub fn is_sim(&self) -> bool {
+        self.sim.is_some()
+    }
+
+    /// Simulated time with no `/clock` yet.
+    pub fn waiting_for_sim_time(&self) -> bool {
+        self.sim.as_ref().is_some_and(|c| c.get().is_none())
+    }
+
+    /// A `/clock` message (ns); ignored without `use_sim_time`.
+    pub fn set_sim_time(&self, t_ns: u64) {
+        if let Some(c) = &self.sim {
+            c.set(Some(t_ns));
+        }
     }
 }
 

@@ -8,6 +8,7 @@ use super::follow_path::FollowPath;
 use super::follow_path_dds::ActionEndpoints;
 use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
+use super::sim_time::SimTime;
 use super::tf_scan_task::{TfScanIo, TfScanSubs};
 use crate::ros::wire::dual_service::{
     DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
@@ -19,6 +20,7 @@ use crate::ros::wire::messages::{
     SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
 };
 use crate::ros::wire::ros_args::{Names, RosArgsError};
+use crate::ros::wire::sim_messages::Clock;
 use futures::{FutureExt, StreamExt};
 use ros2_client::dds::rustdds::{GUID, QosPolicies};
 use ros2_client::log::LogLevel;
@@ -442,7 +444,11 @@ impl Outputs {
             learning_events,
             bag,
             names: log_names,
-            clock: NodeClock::default(),
+            clock: if logic.params().use_sim_time {
+                NodeClock::sim()
+            } else {
+                NodeClock::default()
+            },
             log_watch: std::cell::Cell::new((0.0, false)),
         })
     }
@@ -709,6 +715,8 @@ pub fn run(
     let (ctx, mut node, log) = join(setup.domain_id, names, setup.log_level)?;
     let inputs = Inputs::subscribe(&mut node, names)?;
     let (tf_scan, tf_scan_subs) = TfScanIo::new(&mut node, names, logic.params())?;
+    let p = logic.params();
+    let sim_time = SimTime::new(&mut node, names, p.use_sim_time, p.control_rate_hz)?;
     let mut outputs = Outputs::advertise(&mut node, names, &logic)?;
     let events = ParamEvents::advertise(&ctx, &mut node, names)?;
     let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
@@ -739,6 +747,7 @@ pub fn run(
         inputs,
         tf_scan,
         tf_scan_subs,
+        sim_time,
         outputs: &outputs,
         services: &services,
         action: &action,
@@ -792,6 +801,8 @@ struct NodeIo<'a> {
     inputs: Inputs,
     tf_scan: TfScanIo,
     tf_scan_subs: TfScanSubs,
+    /// `use_sim_time`: the watchdog on `/clock`, and its subscription.
+    sim_time: (SimTime, Option<Subscription<Clock>>),
     outputs: &'a Outputs,
     services: &'a Services,
     action: &'a ActionEndpoints,
@@ -806,6 +817,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         inputs,
         mut tf_scan,
         tf_scan_subs,
+        sim_time: (mut sim, clock_sub),
         outputs,
         services,
         action,
@@ -827,6 +839,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     let tf_s = optional(tf_scan_subs.tf.as_ref().map(|s| s.async_stream()));
     let tf_static_s = optional(tf_scan_subs.tf_static.as_ref().map(|s| s.async_stream()));
     let scan_s = optional(tf_scan_subs.scan.as_ref().map(|s| s.async_stream()));
+    let clock_s = optional(clock_sub.as_ref().map(|s| s.async_stream()));
     let set_learning_s = services.set_learning.requests();
     let save_model_s = services.save_model.requests();
     let list_s = services.list.requests();
@@ -846,6 +859,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         tf_s,
         tf_static_s,
         scan_s,
+        clock_s,
         set_learning_s,
         save_model_s,
         list_s,
@@ -885,9 +899,15 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 Ok((msg, _)) => tf_scan.on_scan(msg, logic, log, secs(outputs.clock.next())),
                 Err(e) => rejected(logic.on_unreadable("scan", e.to_string(), secs(outputs.clock.next())), log),
             },
-            _ = timer.select_next_some() => {
+            m = clock_s.select_next_some() => if let Ok((c, _)) = m && sim.on_clock(&c, &outputs.clock, log) {
                 tf_scan.on_tick(logic, log, secs(outputs.clock.next()));
                 ticked = true;
+            },
+            _ = timer.select_next_some() => {
+                if sim.on_wall_timer(&outputs.clock, log) {
+                    tf_scan.on_tick(logic, log, secs(outputs.clock.next()));
+                    ticked = true;
+                }
                 outputs.watch_log(log, false);
             }
             r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
@@ -935,7 +955,8 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             },
             _ = stop => break,
         }
-        if ticked {
+        // With use_sim_time, nothing steps before the first /clock.
+        if ticked && !outputs.clock.waiting_for_sim_time() {
             let t = outputs.clock.next();
             let out = guarded_tick(logic, log, t);
             let fx = follow.on_tick(out.as_ref(), secs(t), logic);

@@ -303,18 +303,20 @@ impl<R> FollowPath<R> {
             return fx;
         };
         let tolerance = logic.params().failure_tolerance;
-        if logic.pose_fresh(now) {
-            self.no_pose_since = None;
-        } else if now - *self.no_pose_since.get_or_insert(now) > tolerance {
-            let msg = format!("no usable robot pose for more than {tolerance} s");
-            self.end(
-                id,
-                GoalStatus::ABORTED,
-                result(FollowPathResult::TF_ERROR, &msg),
-                logic,
-                &mut fx,
-            );
-            return fx;
+        match logic.pose_problem(now) {
+            None => self.no_pose_since = None,
+            Some(why) if now - *self.no_pose_since.get_or_insert(now) > tolerance => {
+                let msg = format!("no usable robot pose for more than {tolerance} s: {why}");
+                self.end(
+                    id,
+                    GoalStatus::ABORTED,
+                    result(FollowPathResult::TF_ERROR, &msg),
+                    logic,
+                    &mut fx,
+                );
+                return fx;
+            }
+            Some(_) => {}
         }
         let Some(out) = out else {
             return fx;
@@ -455,6 +457,52 @@ mod tests {
         let fx = hold_at(&mut fp, &mut n, (0.15, 0.15), 0.0, 5.0);
         let e = ended(&fx);
         assert_eq!(e, vec![(GoalStatus::ABORTED, 106)], "{:?}", fx.last());
+    }
+
+    #[test]
+    fn a_tf_hold_for_failure_tolerance_is_102_with_the_tf_reason() {
+        let mut n = node();
+        n.set_param(
+            "failure_tolerance",
+            &crate::ros::node::params::ParamValue::Double(1.0),
+        )
+        .unwrap();
+        let mut fp = FollowPath::<u8>::default();
+        fp.send_goal(&goal(5, &[(8.0, 8.0)]), 0.0, &mut n);
+        let mut ends = Vec::new();
+        let mut t = 0.0;
+        while t < 3.0 {
+            // A fresh pose from TF until t = 1, then TF is stale (the robot is held).
+            if t < 1.0 {
+                n.on_tf_pose(
+                    Ok(crate::ros::wire::adapters::PoseUnits {
+                        position: crate::geometry::Point::new(2.0, 2.0 + t),
+                        yaw: 0.0,
+                        stamp: Time::from_secs_f64(t),
+                    }),
+                    t,
+                );
+            } else {
+                n.on_tf_pose(Err("TF `map` <- `base_link` is stale".into()), t);
+            }
+            let out = n.tick(t);
+            let fx = fp.on_tick(out.as_ref(), t, &mut n);
+            ends.extend(fx.ended.into_iter().map(|(_, s, r)| (t, s, r)));
+            t += 0.05;
+        }
+        assert_eq!(ends.len(), 1, "{ends:?}");
+        let (at, status, res) = &ends[0];
+        assert_eq!((*status, res.error_code), (GoalStatus::ABORTED, 102));
+        assert!(
+            (2.0..2.15).contains(at),
+            "ended at {at}, not 1 s after TF went stale"
+        );
+        assert!(
+            res.error_msg
+                .contains("no pose from TF: TF `map` <- `base_link` is stale"),
+            "{}",
+            res.error_msg
+        );
     }
 
     #[test]

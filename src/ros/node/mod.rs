@@ -8,5 +8,6 @@ pub mod follow_path;
 pub mod follow_path_dds;
 pub mod logic;
 pub mod params;
+pub mod sim_time;
 pub mod tf_scan;
 pub mod tf_scan_task;

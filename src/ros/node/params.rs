@@ -365,9 +365,9 @@ pub const SPECS: &[ParamSpec] = &[
     },
     ParamSpec {
         name: "use_sim_time",
-        description: "Use /clock (not supported: must be false)",
+        description: "Time from /clock: stamps, timeouts and the watchdog in simulated time; no step before the first /clock",
         read_only: true,
-        constraints: "false",
+        constraints: "bool",
     },
     ParamSpec {
         name: "safety_shield",
@@ -687,14 +687,6 @@ impl Given<'_> {
             _ => Err(self.wrong("integer")),
         }
     }
-
-    /// `use_sim_time` is accepted only as false.
-    fn no_sim_time(&self) -> Result<(), ParamError> {
-        if self.boolean()? {
-            return Err(self.invalid("simulated time is not supported".into()));
-        }
-        Ok(())
-    }
 }
 
 impl NodeParams {
@@ -818,7 +810,7 @@ impl NodeParams {
             "log_path" => next.log_path = v.optional_path()?,
             "room" => next.room = v.room()?,
             "service_mapping" => next.service_mapping = v.service_mapping()?,
-            "use_sim_time" => v.no_sim_time()?,
+            "use_sim_time" => next.use_sim_time = v.boolean()?,
             "online_sigma_initial" => next.online.sigma_initial = positive(name, v.double()?)?,
             "online_sigma_max" => next.online.sigma_max = positive(name, v.double()?)?,
             "online_situation_radius" => {

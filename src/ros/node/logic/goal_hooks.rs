@@ -12,11 +12,21 @@ impl NodeLogic {
         self.blocked_since = None;
     }
 
-    /// Whether a pose has been received and is younger than `pose_timeout_s` at `now`.
-    pub fn pose_fresh(&self, now: f64) -> bool {
-        self.pose
-            .as_ref()
-            .is_some_and(|p| now - p.at <= self.params.pose_timeout_s)
+    /// Why there is no usable pose at `now` (None: there is one): the reason TF gives
+    /// (`pose_source: tf`), no pose yet, or a pose older than `pose_timeout_s`.
+    pub fn pose_problem(&self, now: f64) -> Option<String> {
+        if let Some(reason) = &self.tf_hold {
+            return Some(reason.clone());
+        }
+        match &self.pose {
+            None => Some(self.no_pose_reason()),
+            Some(p) if now - p.at > self.params.pose_timeout_s => Some(format!(
+                "pose is {:.3} s old (pose_timeout_s {})",
+                now - p.at,
+                self.params.pose_timeout_s
+            )),
+            Some(_) => None,
+        }
     }
 
     /// Metres left along the plan from the last pose: to the current subgoal, then along
