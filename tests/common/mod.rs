@@ -3,6 +3,7 @@
 
 pub mod node_proc;
 pub mod pyenv;
+pub mod robot_peer;
 pub mod test_msgs;
 
 use std::path::Path;

@@ -1,0 +1,96 @@
+//! `use_sim_time` (issue 10 §6) over DDS: a Cyclone DDS peer (tests/py/robot_peer.py
+//! `sim_time`) publishes `/clock` at 0.4 × wall time from 1000 s, and `/tf`, `/tf_static`
+//! and a LaserScan stamped with it; the node runs with `use_sim_time:=true` on TF and the
+//! scan. Checked: no step before the first `/clock` (and the node says it waits); step
+//! stamps in simulated time; `transform_tolerance`, `failure_tolerance` (FollowPath
+//! TF_ERROR) and `stuck_timeout_s` (FAILED_TO_MAKE_PROGRESS) measured in simulated seconds,
+//! so 2.5 times as long in wall time. Domain 214.
+
+mod common;
+
+use common::node_proc::trained_model;
+use common::robot_peer::{f, i, run};
+
+const ABORTED: i64 = 6;
+const SUCCEEDED: i64 = 4;
+
+#[test]
+fn with_use_sim_time_stamps_and_timeouts_follow_clock_not_the_wall() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = format!("model_path:={}", trained_model(dir.path()).display());
+    let args = [
+        "use_sim_time:=true",
+        "pose_source:=tf",
+        "obstacle_source:=scan",
+        "drive:=holonomic",
+        "failure_tolerance:=1.0",
+        "stuck_timeout_s:=2.0",
+        &model,
+    ];
+    let ros_args: Vec<&str> = args.iter().flat_map(|a| ["-p", a]).collect();
+    let (v, log) = run(214, "sim_time", &ros_args);
+    let ctx = format!("{v}\nnode log:\n{log}");
+
+    // Before the first /clock: /tf, scan and a goal's worth of waiting, and no step.
+    let before = &v["before_clock"];
+    assert_eq!(i(&before["steps"]), 0, "stepped before /clock: {ctx}");
+    assert_eq!(
+        before["said"], true,
+        "no 'waiting for /clock' on /rosout: {ctx}"
+    );
+
+    // On /clock the path is followed; every step is stamped in simulated time (1000 s on).
+    let reach = &v["reach"];
+    assert_eq!(i(&reach["status"]), SUCCEEDED, "{ctx}");
+    assert!(i(&reach["feedback"]) > 3, "{ctx}");
+    let end = f(&reach["clock_at_end"]);
+    for s in reach["stamps"].as_array().unwrap() {
+        assert!(
+            (1000.0..=end).contains(&f(s)),
+            "a stamp off the simulated clock: {s}: {ctx}"
+        );
+    }
+
+    // /tf stops: the robot is stopped after transform_tolerance (0.5 s) of simulated time,
+    // 1.25 s of wall time (on the wall clock it would have been 0.5 s).
+    let tf = &v["tf_stops"];
+    let first = &tf["first_stop"];
+    assert!(first.is_object(), "no stopped step naming TF: {ctx}");
+    let (sim, wall) = (f(&first["clock_after"]), f(&first["wall_after"]));
+    assert!(
+        (0.45..0.9).contains(&sim),
+        "stopped {sim} s of /clock after /tf ended: {ctx}"
+    );
+    assert!(
+        wall > 1.0,
+        "stopped {wall} s of wall time after /tf ended: {ctx}"
+    );
+    // ... and the goal ends TF_ERROR (102) failure_tolerance (1 s) of simulated time later.
+    assert_eq!(
+        (i(&tf["status"]), i(&tf["error_code"])),
+        (ABORTED, 102),
+        "{ctx}"
+    );
+    let msg = tf["error_msg"].as_str().unwrap();
+    assert!(msg.contains("no pose from TF"), "{msg}");
+    let (sim, wall) = (f(&tf["clock_after"]), f(&tf["wall_after"]));
+    assert!(
+        (1.45..2.2).contains(&sim),
+        "TF_ERROR {sim} s of /clock after /tf ended: {ctx}"
+    );
+    assert!(wall > 3.0, "TF_ERROR after {wall} s of wall time: {ctx}");
+
+    // Wheels blocked: FAILED_TO_MAKE_PROGRESS after stuck_timeout_s (2 s) of /clock, 5 s wall.
+    let stuck = &v["stuck"];
+    assert_eq!(
+        (i(&stuck["status"]), i(&stuck["error_code"])),
+        (ABORTED, 105),
+        "{ctx}"
+    );
+    let (sim, wall) = (f(&stuck["clock_after"]), f(&stuck["wall_after"]));
+    assert!(
+        (1.95..2.8).contains(&sim),
+        "stuck after {sim} s of /clock: {ctx}"
+    );
+    assert!(wall > 4.5, "stuck after {wall} s of wall time: {ctx}");
+}
