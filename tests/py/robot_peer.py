@@ -163,6 +163,16 @@ class FollowPathClient:
             self.services[name] = (w, r)
         self.feedback_r = DataReader(dp, Topic(dp, "rt" + base + "feedback", FollowPathFeedbackMessage), qos=RELIABLE)
         self.feedback = {}
+        inner = robot.tick
+
+        def tick():  # feedback is taken on every period of the robot, not only in calls
+            inner()
+            for f in self.feedback_r.take(N=50):
+                if isinstance(f, FollowPathFeedbackMessage):
+                    self.feedback.setdefault(bytes(f.goal_id), []).append(
+                        [f.feedback.distance_to_goal, f.feedback.speed])
+
+        robot.tick = tick
 
     def matched(self):
         return all(w.get_matched_subscriptions() and r.get_matched_publications() for (w, r) in self.services.values())
@@ -180,10 +190,6 @@ class FollowPathClient:
             if name != "get_result" and time.monotonic() > resend:
                 w.write(req)  # the node may have matched our writer late (volatile)
                 resend = time.monotonic() + 2.0
-            for f in self.feedback_r.take(N=50):
-                if isinstance(f, FollowPathFeedbackMessage):
-                    self.feedback.setdefault(bytes(f.goal_id), []).append(
-                        [f.feedback.distance_to_goal, f.feedback.speed])
             self.robot.run_for(DT)
         fail(f"no reply to {name}")
 
