@@ -15,7 +15,7 @@ use crate::ros::wire::sim_messages::Clock;
 use ros2_client::{Node, Subscription};
 
 /// How often (wall s) the node repeats that it waits for `/clock`.
-const WAIT_REPORT_PERIOD_S: f64 = 5.0;
+const WAIT_REPORT_PERIOD_S: f64 = 2.0;
 
 /// The `/clock` side of the node: nothing without `use_sim_time`.
 pub struct SimTime {
