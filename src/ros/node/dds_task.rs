@@ -146,6 +146,13 @@ impl Outputs {
         }
     }
 
+    /// Logs an input at the node's time of its handling, now; returns that time (s).
+    fn logged_now<M: RosMessage>(&self, topic: &str, msg: &M) -> f64 {
+        let t = self.clock.next();
+        self.logged(topic, msg, t);
+        secs(t)
+    }
+
     /// Publishes first and logs after, so that logging adds nothing to the pose → command
     /// latency (the log only needs a copy). `t_ns`: the tick that produced `out`.
     fn publish(&self, out: Output, base_frame: &str, log: &Logger, t_ns: u64) {
@@ -417,6 +424,9 @@ fn resolve_log_names(names: &Names) -> Result<LogNames, NodeError> {
         pose: names.resolve("pose")?,
         obstacles: names.resolve("obstacles")?,
         plan: names.resolve("plan")?,
+        tf: names.resolve("/tf")?,
+        tf_static: names.resolve("/tf_static")?,
+        scan: names.resolve("scan")?,
         step: names.resolve("step")?,
         cmd_vel: names.resolve("cmd_vel")?,
         learning_events: names.resolve("~/learning_events")?,
@@ -888,26 +898,20 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
             },
             m = tf_s.select_next_some() => match m {
-                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, false, logic, log, secs(outputs.clock.next())),
+                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, false, logic, log, outputs.logged_now(&names.tf, &msg)),
                 Err(e) => rejected(logic.on_unreadable("/tf", e.to_string(), secs(outputs.clock.next())), log),
             },
             m = tf_static_s.select_next_some() => match m {
-                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, true, logic, log, secs(outputs.clock.next())),
+                Ok((msg, _)) => ticked = tf_scan.on_tf(&msg, true, logic, log, outputs.logged_now(&names.tf_static, &msg)),
                 Err(e) => rejected(logic.on_unreadable("/tf_static", e.to_string(), secs(outputs.clock.next())), log),
             },
             m = scan_s.select_next_some() => match m {
-                Ok((msg, _)) => tf_scan.on_scan(msg, logic, log, secs(outputs.clock.next())),
+                Ok((msg, _)) => { let t = outputs.logged_now(&names.scan, &msg); tf_scan.on_scan(msg, logic, log, t) }
                 Err(e) => rejected(logic.on_unreadable("scan", e.to_string(), secs(outputs.clock.next())), log),
             },
-            m = clock_s.select_next_some() => if let Ok((c, _)) = m && sim.on_clock(&c, &outputs.clock, log) {
-                tf_scan.on_tick(logic, log, secs(outputs.clock.next()));
-                ticked = true;
-            },
+            m = clock_s.select_next_some() => ticked = matches!(m, Ok((c, _)) if sim.on_clock(&c, &outputs.clock, log)),
             _ = timer.select_next_some() => {
-                if sim.on_wall_timer(&outputs.clock, log) {
-                    tf_scan.on_tick(logic, log, secs(outputs.clock.next()));
-                    ticked = true;
-                }
+                ticked = sim.on_wall_timer(&outputs.clock, log);
                 outputs.watch_log(log, false);
             }
             r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
@@ -958,6 +962,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         // With use_sim_time, nothing steps before the first /clock.
         if ticked && !outputs.clock.waiting_for_sim_time() {
             let t = outputs.clock.next();
+            tf_scan.on_tick(logic, log, secs(t));
             let out = guarded_tick(logic, log, t);
             let fx = follow.on_tick(out.as_ref(), secs(t), logic);
             if let Some(out) = out {

@@ -4,6 +4,7 @@
 //! transform at the scan's stamp), and goals or plans in another frame moved into
 //! `global_frame`. The DDS task hands what comes out to [`super::logic::NodeLogic`].
 
+use super::logic::NodeLogic;
 use super::params::NodeParams;
 use crate::geometry::{Circle, Point};
 use crate::ros::wire::adapters::PoseUnits;
@@ -169,6 +170,90 @@ impl TfScanInputs {
         } else {
             self.buffer
                 .at(&p.frame_id, &h.frame_id, t, p.transform_tolerance)
+        }
+    }
+}
+
+/// What the DDS side must say or publish after a TF or scan input went to the logic.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Fed {
+    /// For /rosout (throttled there).
+    pub warnings: Vec<String>,
+    /// Circles of a scan that were handed to the logic, to publish.
+    pub circles: Option<ScanCircles>,
+    /// The logic got a new pose from TF (a tick is due).
+    pub pose: bool,
+}
+
+/// The node's TF and scan steps on [`NodeLogic`], the same live (`tf_scan_task`) and in
+/// replay (`ros::replay::node_replay`), so that a log of the messages in the order they
+/// were handled repeats every step. Time-dependent work happens only on an input or at a
+/// tick, never on a tick that can pass unlogged: a waiting scan is retried on `/tf`.
+impl TfScanInputs {
+    /// `/tf` or `/tf_static`: stored; a waiting scan retried; the robot's pose handed to
+    /// the logic (`pose_source: tf`).
+    pub fn feed_tf(
+        &mut self,
+        msg: &TFMessage,
+        is_static: bool,
+        logic: &mut NodeLogic,
+        now: f64,
+    ) -> Fed {
+        let mut fed = Fed::default();
+        if let Some(e) = self.on_tf(msg, is_static).first() {
+            fed.warnings.push(format!("ignored a TF edge: {e}"));
+        }
+        if let Some(o) = self.retry_pending(logic.params(), now) {
+            Self::scan_outcome(o, logic, now, &mut fed);
+        }
+        if !logic.pose_from_topics() {
+            let pose = self.pose(logic.params(), now).map_err(|e| e.to_string());
+            fed.pose = pose.is_ok();
+            Self::pose_outcome(pose, logic, now, &mut fed);
+        }
+        fed
+    }
+
+    /// `scan`: its circles to the logic, or kept for its transform.
+    pub fn feed_scan(&mut self, msg: LaserScan, logic: &mut NodeLogic, now: f64) -> Fed {
+        let mut fed = Fed::default();
+        let o = self.on_scan(msg, logic.params(), now);
+        Self::scan_outcome(o, logic, now, &mut fed);
+        fed
+    }
+
+    /// Before every tick: a transform that went stale stops the robot.
+    pub fn check_pose(&self, logic: &mut NodeLogic, now: f64) -> Fed {
+        let mut fed = Fed::default();
+        if !logic.pose_from_topics()
+            && let Err(e) = self.pose(logic.params(), now)
+        {
+            Self::pose_outcome(Err(e.to_string()), logic, now, &mut fed);
+        }
+        fed
+    }
+
+    fn pose_outcome(
+        pose: Result<PoseUnits, String>,
+        logic: &mut NodeLogic,
+        now: f64,
+        fed: &mut Fed,
+    ) {
+        if let Err(e) = &pose {
+            fed.warnings
+                .push(format!("robot stopped: no pose from TF: {e}"));
+        }
+        logic.on_tf_pose(pose, now);
+    }
+
+    fn scan_outcome(o: ScanOutcome, logic: &mut NodeLogic, now: f64, fed: &mut Fed) {
+        match o {
+            ScanOutcome::Circles(c) => {
+                logic.on_scan_circles(c.circles.clone(), now);
+                fed.circles = Some(c);
+            }
+            ScanOutcome::Waiting => {}
+            ScanOutcome::Rejected(why) => fed.warnings.push(format!("ignored a scan: {why}")),
         }
     }
 }

@@ -8,7 +8,7 @@
 
 use super::logic::NodeLogic;
 use super::params::{NodeParams, ObstacleSource, PoseSource};
-use super::tf_scan::{ScanOutcome, TfScanInputs, is_foreign};
+use super::tf_scan::{Fed, TfScanInputs, is_foreign};
 use crate::ros::wire::endpoints::{EndpointError, advertise, best_effort, subscribe};
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{CircleObstacleArray, Path, PoseStamped};
@@ -105,8 +105,8 @@ impl TfScanIo {
         }
     }
 
-    /// `/tf` or `/tf_static`: stored; the robot's pose handed to the logic (`pose_source:
-    /// tf`); a waiting scan retried. True when the logic got a pose (a tick is due).
+    /// `/tf` or `/tf_static` ([`TfScanInputs::feed_tf`]). True when the logic got a pose
+    /// (a tick is due).
     pub fn on_tf(
         &mut self,
         msg: &TFMessage,
@@ -115,65 +115,34 @@ impl TfScanIo {
         log: &Logger,
         now: f64,
     ) -> bool {
-        if let Some(e) = self.inputs.on_tf(msg, is_static).first() {
-            self.report(log, &format!("ignored a TF edge: {e}"), now);
-        }
-        if let Some(o) = self.inputs.retry_pending(logic.params(), now) {
-            self.scan_outcome(o, logic, log, now);
-        }
-        if logic.pose_from_topics() {
-            return false;
-        }
-        let pose = self.inputs.pose(logic.params(), now);
-        let got = pose.is_ok();
-        self.pose_outcome(pose.map_err(|e| e.to_string()), logic, log, now);
-        got
+        let fed = self.inputs.feed_tf(msg, is_static, logic, now);
+        self.done(fed, log, now)
     }
 
-    /// On the watchdog: a transform that went stale stops the robot.
+    /// Before every tick ([`TfScanInputs::check_pose`]).
     pub fn on_tick(&mut self, logic: &mut NodeLogic, log: &Logger, now: f64) {
-        if logic.pose_from_topics() || !self.tf_on {
-            return;
-        }
-        if let Err(e) = self.inputs.pose(logic.params(), now) {
-            self.pose_outcome(Err(e.to_string()), logic, log, now);
-        }
-        if let Some(o) = self.inputs.retry_pending(logic.params(), now) {
-            self.scan_outcome(o, logic, log, now);
+        if self.tf_on {
+            let fed = self.inputs.check_pose(logic, now);
+            self.done(fed, log, now);
         }
     }
 
-    fn pose_outcome(
-        &mut self,
-        pose: Result<crate::ros::wire::adapters::PoseUnits, String>,
-        logic: &mut NodeLogic,
-        log: &Logger,
-        now: f64,
-    ) {
-        if let Err(e) = &pose {
-            self.report(log, &format!("robot stopped: no pose from TF: {e}"), now);
-        }
-        logic.on_tf_pose(pose, now);
-    }
-
-    /// `scan`: circles to the logic and published, or kept for its transform.
+    /// `scan` ([`TfScanInputs::feed_scan`]).
     pub fn on_scan(&mut self, msg: LaserScan, logic: &mut NodeLogic, log: &Logger, now: f64) {
-        let o = self.inputs.on_scan(msg, logic.params(), now);
-        self.scan_outcome(o, logic, log, now);
+        let fed = self.inputs.feed_scan(msg, logic, now);
+        self.done(fed, log, now);
     }
 
-    fn scan_outcome(&mut self, o: ScanOutcome, logic: &mut NodeLogic, log: &Logger, now: f64) {
-        match o {
-            ScanOutcome::Circles(c) => {
-                if let Some((obst, mark)) = &self.out {
-                    let _ = obst.publish(circles_message(&c.circles, &c.header));
-                    let _ = mark.publish(markers(&c.circles, &c.header));
-                }
-                logic.on_scan_circles(c.circles, now);
-            }
-            ScanOutcome::Waiting => {}
-            ScanOutcome::Rejected(why) => self.report(log, &format!("ignored a scan: {why}"), now),
+    /// Reports what went wrong and publishes the circles; whether a pose came.
+    fn done(&mut self, fed: Fed, log: &Logger, now: f64) -> bool {
+        if let Some(w) = fed.warnings.first() {
+            self.report(log, w, now);
         }
+        if let (Some(c), Some((obst, mark))) = (&fed.circles, &self.out) {
+            let _ = obst.publish(circles_message(&c.circles, &c.header));
+            let _ = mark.publish(markers(&c.circles, &c.header));
+        }
+        fed.pose
     }
 
     /// A goal in another frame moved into `frame_id` through TF (unchanged otherwise, or

@@ -12,11 +12,13 @@ pub use crate::ros::node::bag_log::secs;
 use crate::ros::node::bag_log::{LOG_TIMES_KEY, PROCESSING_TIMES, cdr_bytes, from_cdr_bytes};
 use crate::ros::node::logic::{NodeLogic, Output, SHUTDOWN_REASON};
 use crate::ros::node::params::{NodeParams, ParamValue};
+use crate::ros::node::tf_scan::TfScanInputs;
 use crate::ros::wire::messages::{
     CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
     StepCommand, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
+use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
@@ -29,6 +31,10 @@ pub enum Role {
     Odom,
     Obstacles,
     Plan,
+    /// `/tf`, `/tf_static`, `scan` (`pose_source: tf`, `obstacle_source` scan or both).
+    Tf,
+    TfStatic,
+    Scan,
     Step,
     CmdVel,
     LearningEvents,
@@ -45,6 +51,9 @@ impl Role {
             ("odom", "nav_msgs/Odometry") => Role::Odom,
             ("obstacles", "reflex_nav_msgs/CircleObstacleArray") => Role::Obstacles,
             ("plan", "nav_msgs/Path") => Role::Plan,
+            ("tf", "tf2_msgs/TFMessage") => Role::Tf,
+            ("tf_static", "tf2_msgs/TFMessage") => Role::TfStatic,
+            ("scan", "sensor_msgs/LaserScan") => Role::Scan,
             ("step", "reflex_nav_msgs/StepCommand") => Role::Step,
             ("cmd_vel", "geometry_msgs/Twist" | "geometry_msgs/TwistStamped") => Role::CmdVel,
             ("learning_events", "reflex_nav_msgs/LearningEvent") => Role::LearningEvents,
@@ -55,7 +64,14 @@ impl Role {
     pub fn is_input(self) -> bool {
         matches!(
             self,
-            Role::Goal | Role::Pose | Role::Odom | Role::Obstacles | Role::Plan
+            Role::Goal
+                | Role::Pose
+                | Role::Odom
+                | Role::Obstacles
+                | Role::Plan
+                | Role::Tf
+                | Role::TfStatic
+                | Role::Scan
         )
     }
 }
@@ -72,6 +88,8 @@ pub struct NodeDriver {
     /// The ticks are given ([`NodeDriver::tick_as_recorded`]): no watchdog, no tick after a
     /// pose.
     recorded_ticks: bool,
+    /// The TF buffer and the waiting scan, fed as the live node feeds them.
+    tf_scan: TfScanInputs,
 }
 
 impl NodeDriver {
@@ -82,6 +100,7 @@ impl NodeDriver {
             period_ns,
             next_watchdog: None,
             recorded_ticks: false,
+            tf_scan: TfScanInputs::default(),
         }
     }
 
@@ -100,7 +119,7 @@ impl NodeDriver {
         if recorded.mode == StepCommand::MODE_STOPPED && recorded.reason == SHUTDOWN_REASON {
             Some(self.logic.shutdown_output(secs(t_ns)))
         } else {
-            self.logic.tick(secs(t_ns))
+            self.tick(t_ns)
         }
     }
 
@@ -110,15 +129,38 @@ impl NodeDriver {
         if self.recorded_ticks {
             return out;
         }
-        let next = self.next_watchdog.get_or_insert(t_ns + self.period_ns);
-        while *next < t_ns {
-            let at = *next;
-            *next += self.period_ns;
-            if let Some(o) = self.logic.tick(secs(at)) {
+        let mut next = *self.next_watchdog.get_or_insert(t_ns + self.period_ns);
+        while next < t_ns {
+            let at = next;
+            next += self.period_ns;
+            if let Some(o) = self.tick(at) {
                 out.push((at, o));
             }
         }
+        self.next_watchdog = Some(next);
         out
+    }
+
+    /// A tick of the logic, after the live node's check of the TF pose.
+    fn tick(&mut self, t_ns: u64) -> Option<Output> {
+        self.tf_scan.check_pose(&mut self.logic, secs(t_ns));
+        self.logic.tick(secs(t_ns))
+    }
+
+    /// `/tf`, `/tf_static` or `scan`, as `tf_scan_task` hands them to the logic; whether a
+    /// pose came (None: undecodable).
+    fn tf_scan_input(&mut self, role: Role, data: &[u8], t: f64) -> Option<bool> {
+        let l = &mut self.logic;
+        Some(match role {
+            Role::Tf | Role::TfStatic => {
+                let m = from_cdr_bytes::<TFMessage>(data).ok()?;
+                self.tf_scan.feed_tf(&m, role == Role::TfStatic, l, t).pose
+            }
+            _ => {
+                let m = from_cdr_bytes::<LaserScan>(data).ok()?;
+                self.tf_scan.feed_scan(m, l, t).pose
+            }
+        })
     }
 
     /// One input message of `role` (CDR bytes) at `t_ns`; returns whether it was accepted
@@ -128,6 +170,11 @@ impl NodeDriver {
             from_cdr_bytes::<M>(d)
         }
         let t = secs(t_ns);
+        if matches!(role, Role::Tf | Role::TfStatic | Role::Scan) {
+            let pose = self.tf_scan_input(role, data, t);
+            let tick = pose == Some(true) && !self.recorded_ticks;
+            return (pose.is_some(), if tick { self.tick(t_ns) } else { None });
+        }
         let l = &mut self.logic;
         let (name, r): (&'static str, Result<Result<(), _>, String>) = match role {
             Role::Goal => (
@@ -152,7 +199,7 @@ impl NodeDriver {
             }
         };
         let tick = accepted && !self.recorded_ticks && matches!(role, Role::Pose | Role::Odom);
-        (accepted, if tick { l.tick(t) } else { None })
+        (accepted, if tick { self.tick(t_ns) } else { None })
     }
 }
 
