@@ -4,11 +4,14 @@
 //! scan. Checked: no step before the first `/clock` (and the node says it waits); step
 //! stamps in simulated time; `transform_tolerance`, `failure_tolerance` (FollowPath
 //! TF_ERROR) and `stuck_timeout_s` (FAILED_TO_MAKE_PROGRESS) measured in simulated seconds,
-//! so 2.5 times as long in wall time. Domain 214.
+//! so 2.5 times as long in wall time. And a sim-time run's `log_path` bag replays step for
+//! step. Domains 214, 220.
 
 mod common;
 
-use common::node_proc::trained_model;
+use std::process::Command;
+
+use common::node_proc::{binary, trained_model};
 use common::robot_peer::{f, i, run};
 
 const ABORTED: i64 = 6;
@@ -93,4 +96,48 @@ fn with_use_sim_time_stamps_and_timeouts_follow_clock_not_the_wall() {
         "stuck after {sim} s of /clock: {ctx}"
     );
     assert!(wall > 4.5, "stuck after {wall} s of wall time: {ctx}");
+}
+
+#[test]
+fn a_sim_time_run_replays_every_step_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("live");
+    let model = format!("model_path:={}", trained_model(dir.path()).display());
+    let log_path = format!("log_path:={}", bag.display());
+    let args = [
+        "use_sim_time:=true",
+        "pose_source:=tf",
+        "obstacle_source:=scan",
+        "drive:=holonomic",
+        &model,
+        &log_path,
+    ];
+    let ros_args: Vec<&str> = args.iter().flat_map(|a| ["-p", a]).collect();
+    let (v, log) = run(220, "sim_time_drive", &ros_args);
+    assert_eq!(v["reached"], true, "{v}\n{log}");
+    assert_eq!(i(&v["steps_before_clock"]), 0, "{v}");
+    let out = Command::new(binary())
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .arg("replay")
+        .arg(&bag)
+        .arg("--out")
+        .arg(dir.path().join("replayed"))
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rep: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(rep["outcome"], "goal reached", "{rep}");
+    let s = &rep["steps"];
+    eprintln!("replay of the live sim-time log: {s}");
+    assert!(s["recorded"].as_u64().unwrap() >= 5, "{rep}");
+    for k in ["new", "paired", "identical"] {
+        assert_eq!(s[k], s["recorded"], "{k}: {rep}");
+    }
+    // The steps are stamped on /clock (from 1000 s), not the wall clock.
+    assert!(log.contains("use_sim_time: first /clock 1000."), "{log}");
 }

@@ -83,6 +83,7 @@ fn a_live_tf_and_scan_run_replays_every_step_byte_for_byte() {
     assert_eq!(rep["outcome"], "goal reached", "{rep}");
     assert_eq!(rep["ticks"], "recorded: the node's processing times");
     let s = &rep["steps"];
+    eprintln!("replay of the live TF/scan log: {s}");
     assert!(s["recorded"].as_u64().unwrap() >= 20, "{rep}");
     for k in ["new", "paired", "identical"] {
         assert_eq!(s[k], s["recorded"], "{k}: {rep}");

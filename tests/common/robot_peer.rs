@@ -10,7 +10,8 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 
 /// Runs `scenario` with the node started by `reflex-nav node --ros-args <ros_args>` after
-/// the peer's static transforms; returns the report and the node's log.
+/// the peer's static transforms, stopped with SIGTERM after it; returns the report and the
+/// node's log.
 pub fn run(domain: u16, scenario: &str, ros_args: &[&str]) -> (Value, String) {
     let dir = tempfile::tempdir().unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/robot_peer.py");
@@ -27,16 +28,19 @@ pub fn run(domain: u16, scenario: &str, ros_args: &[&str]) -> (Value, String) {
     out.read_line(&mut line).unwrap();
     assert_eq!(line.trim(), "static-sent", "peer did not start: {line}");
     std::thread::sleep(std::time::Duration::from_millis(300));
-    let node = NodeProc::start(domain, dir.path(), ros_args, &[]);
+    let mut node = NodeProc::start(domain, dir.path(), ros_args, &[]);
     let mut rest = String::new();
     out.read_to_string(&mut rest).unwrap();
     let st = peer.wait().unwrap();
+    // SIGTERM: the node finishes its log_path bag, if it has one.
+    let code = node.terminate();
     let mut err = String::new();
     if let Some(mut e) = peer.stderr.take() {
         e.read_to_string(&mut err).unwrap();
     }
     let log = node.log_text();
     assert!(st.success(), "peer failed: {rest}\n{err}\nnode log:\n{log}");
+    assert_eq!(code, Some(0), "node exit: {log}");
     let v: Value = serde_json::from_str(rest.trim())
         .unwrap_or_else(|e| panic!("peer JSON: {e}: {rest}\n{err}\nnode log:\n{log}"));
     (v, log)

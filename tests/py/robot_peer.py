@@ -361,5 +361,29 @@ def scenario_sim_time():
     return out
 
 
+def scenario_sim_time_drive():
+    """goal_pose (4.2, 2.2) from (3, 3) on a /clock at 0.4 x wall time that starts 1.5 s
+    after the node's topics matched, until the node says goal reached (or 40 s)."""
+    dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+    clock = PeerClock(factor=0.4, t0=1000.0)
+    robot = Robot(dp, clock)
+    goal_w = DataWriter(dp, Topic(dp, "rt/goal_pose", PoseStamped), qos=RELIABLE)
+    wait_for("the node's topics", lambda: robot.tf_w.get_matched_subscriptions()
+             and robot.clock_w.get_matched_subscriptions() and goal_w.get_matched_subscriptions())
+    goal = PoseStamped(header=Header(stamp=Time(), frame_id="map"),
+                       pose=Pose(position=Point(x=4.2, y=2.2), orientation=quat(0.0)))
+    for _ in range(3):
+        goal_w.write(goal)
+        robot.run_for(0.5)
+    before = len(robot.steps)
+    clock.start()
+    robot.clock_running = True
+    reached = lambda: any(s["mode"] == MODE_GOAL_REACHED for s in robot.steps)
+    robot.run_for(40.0, reached)
+    robot.run_for(0.5)
+    return {"steps_before_clock": before, "reached": reached(), "steps": len(robot.steps),
+            "collision": robot.collision}
+
+
 if __name__ == "__main__":
     print(json.dumps(globals()["scenario_" + sys.argv[1]]()), flush=True)
