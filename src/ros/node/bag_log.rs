@@ -3,13 +3,14 @@
 //! checks (rejected ones are not), outputs as published. The control loop never waits on
 //! the disk: a full queue drops messages and counts them (in `metadata.yaml`).
 
-use super::params::{NodeParams, ParamValue, SPECS};
+use super::params::{NodeParams, ObstacleSource, ParamValue, PoseSource, SPECS};
 use crate::bag::{BagWriter, BagWriterOptions, QosProfile, TopicHandle, TopicSpec};
 use crate::ros::wire::messages::{
     CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
     StepCommand, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
+use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
 use ros2_client::dds::rustdds::serialization;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -92,20 +93,51 @@ pub fn secs(t_ns: u64) -> f64 {
 pub const LOG_TIMES_KEY: &str = "reflex_nav.log_times";
 pub const PROCESSING_TIMES: &str = "node processing";
 
-/// The node thread's clock for its logic and its log: wall-clock ns since the epoch, made
-/// strictly increasing, so that sorting the log by log time gives the processing order even
-/// when two events fall in one clock tick or the wall clock steps back.
+/// The node thread's clock for its logic and its log: wall-clock ns since the epoch, or
+/// with `use_sim_time` the last `/clock` (0 before the first), made strictly increasing, so
+/// that sorting the log by log time gives the processing order even when two events fall
+/// in one clock tick or the clock steps back.
 #[derive(Debug, Default)]
 pub struct NodeClock {
     last: std::cell::Cell<u64>,
+    /// `use_sim_time`: the last `/clock` (ns), None before the first.
+    sim: Option<std::cell::Cell<Option<u64>>>,
 }
 
 impl NodeClock {
+    /// A clock that follows `/clock` ([`set_sim_time`](Self::set_sim_time)).
+    pub fn sim() -> NodeClock {
+        NodeClock {
+            sim: Some(std::cell::Cell::new(None)),
+            ..NodeClock::default()
+        }
+    }
+
     /// The time of the next event (ns).
     pub fn next(&self) -> u64 {
-        let t = now_ns().max(self.last.get() + 1);
+        let base = match &self.sim {
+            None => now_ns(),
+            Some(c) => c.get().unwrap_or(0),
+        };
+        let t = base.max(self.last.get() + 1);
         self.last.set(t);
         t
+    }
+
+    pub fn is_sim(&self) -> bool {
+        self.sim.is_some()
+    }
+
+    /// Simulated time with no `/clock` yet.
+    pub fn waiting_for_sim_time(&self) -> bool {
+        self.sim.as_ref().is_some_and(|c| c.get().is_none())
+    }
+
+    /// A `/clock` message (ns); ignored without `use_sim_time`.
+    pub fn set_sim_time(&self, t_ns: u64) {
+        if let Some(c) = &self.sim {
+            c.set(Some(t_ns));
+        }
     }
 }
 
@@ -130,6 +162,10 @@ pub struct LogTopics {
     pub pose: String,
     pub obstacles: String,
     pub plan: String,
+    /// Logged with `pose_source: tf` or `obstacle_source` scan or both.
+    pub tf: String,
+    pub tf_static: String,
+    pub scan: String,
     pub step: String,
     pub cmd_vel: String,
     pub learning_events: String,
@@ -153,6 +189,11 @@ impl NodeLog {
         log.add::<PoseStamped>(&n.pose, QosProfile::best_effort(5))?;
         log.add::<CircleObstacleArray>(&n.obstacles, QosProfile::best_effort(5))?;
         log.add::<PathMsg>(&n.plan, QosProfile::reliable(1))?;
+        if params.pose_source == PoseSource::Tf || params.obstacle_source != ObstacleSource::Topic {
+            log.add::<TFMessage>(&n.tf, QosProfile::reliable(100))?;
+            log.add::<TFMessage>(&n.tf_static, QosProfile::reliable(100).transient_local())?;
+            log.add::<LaserScan>(&n.scan, QosProfile::best_effort(5))?;
+        }
         log.add::<StepCommand>(&n.step, QosProfile::reliable(10))?;
         if stamped_cmd_vel {
             log.add::<TwistStamped>(&n.cmd_vel, QosProfile::reliable(10))?;
