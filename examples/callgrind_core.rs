@@ -7,8 +7,10 @@
 //!
 //! Modes: `learn` (two-layer learning steps along stochastic paths from (3, 3), as training
 //! runs them), `hidden` (the same with the shipped hidden-layer model), `decide` (encode +
-//! deterministic forward pass at the paper's 3 obstacles). Run it with N and 2N and divide
-//! the difference of the totals by N: the per-step cost without the set-up.
+//! deterministic forward pass at the paper's 3 obstacles), `grid` (Table 3's work: Fig. 5
+//! from (3, 3) for each of the 25 versions, each run cut at N steps; prints the steps
+//! taken). Run it with N and 2N and divide the difference of the totals by the difference of
+//! the steps printed: the per-step cost without the set-up.
 
 use reflex_nav::agent::Agent;
 use reflex_nav::config::Constants;
@@ -17,6 +19,7 @@ use reflex_nav::model::Model;
 use reflex_nav::network::Units;
 use reflex_nav::rng::seeded;
 use reflex_nav::simulator::{Learning, PathOptions, generate_path};
+use reflex_nav::trainer::train_single_start;
 use reflex_nav::version::Version;
 use reflex_nav::workspace::Workspace;
 use std::hint::black_box;
@@ -45,6 +48,22 @@ fn learn(agent: &mut Agent, n: usize) -> usize {
             .steps;
     }
     done
+}
+
+/// Fig. 5 from (3, 3) for each of the 25 versions (seeds 1..=25), each run cut at `n` steps:
+/// Table 3's kind of work (both phases, every version's rule), whatever its mix.
+fn grid(n: u64) -> u64 {
+    let mut k = Constants::paper();
+    k.strategy.max_run_steps = n;
+    let ws = Workspace::paper();
+    Version::all()
+        .zip(1..)
+        .map(|(v, seed)| {
+            train_single_start(&ws, Point::new(3.0, 3.0), v, k, &mut seeded(seed))
+                .1
+                .steps
+        })
+        .sum()
 }
 
 fn main() {
@@ -76,6 +95,7 @@ fn main() {
             }
             println!("{acc}");
         }
-        _ => eprintln!("modes: learn N | hidden N | decide N [hidden]"),
+        "grid" => println!("{}", grid(n as u64)),
+        _ => eprintln!("modes: learn N | hidden N | decide N [hidden] | grid N"),
     }
 }

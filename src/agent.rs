@@ -215,6 +215,13 @@ impl Agent {
         };
         match delayed {
             Some(acc) => changes(&self.generator, &mut self.state.traces, acc),
+            // The two-layer generator's changes fit on the stack (no hidden layer to allocate):
+            // the same zeroed accumulator and the same additions, without the thread-local.
+            None if self.generator.hidden.is_none() => {
+                let mut acc = StepGenerator::zeros();
+                changes(&self.generator, &mut self.state.traces, &mut acc);
+                self.generator.add(&acc);
+            }
             None => SCRATCH.with(|c| {
                 let mut slot = c.borrow_mut();
                 if !slot.as_ref().is_some_and(|s| s.same_shape(&self.generator)) {

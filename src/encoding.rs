@@ -124,14 +124,17 @@ impl Frame {
     }
 
     /// eqs. 28–38 for one obstacle.
-    #[inline]
+    #[inline(always)]
     fn factors(&self, obstacle: &Circle, k: &SignalConstants) -> ObstacleFactors {
         let (robot, goal, len2) = (self.robot, self.goal, self.len2);
         let o = obstacle.center;
         let radius = obstacle.radius;
+        // robot → centre, for eq. 30, the quadrant and the collision case (‖robot − centre‖
+        // is the same number: negation is exact).
+        let v = o - robot;
         // eq. 30: the SPV point nearest to the centre (p_c = 0 when the robot is at the goal).
         let pc = if len2 > 0.0 {
-            box1(-((o.x - robot.x) * self.back.x + (o.y - robot.y) * self.back.y) / len2)
+            box1(-(v.x * self.back.x + v.y * self.back.y) / len2)
         } else {
             0.0
         };
@@ -157,8 +160,9 @@ impl Frame {
             ra,
             rb,
             rc,
-            quadrant: quadrant(self.spv, o - robot),
-            inside: obstacle.contains(robot),
+            quadrant: quadrant(self.spv, v),
+            // Circle::contains(robot)
+            inside: v.norm() < radius,
         }
     }
 }
@@ -195,12 +199,26 @@ pub fn squash(x: f64, k: &SignalConstants) -> f64 {
 /// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`.
 #[inline]
 pub fn encode(robot: Point, goal: Point, obstacles: &[Circle], k: &SignalConstants) -> Signals {
+    encode_with_distance(robot, goal, obstacles, k).0
+}
+
+/// [`encode`] and the robot's distance to the goal (eq. 2's x), which the reinforcement's
+/// goal test needs too.
+#[inline]
+pub(crate) fn encode_with_distance(
+    robot: Point,
+    goal: Point,
+    obstacles: &[Circle],
+    k: &SignalConstants,
+) -> (Signals, f64) {
     let frame = Frame::new(robot, goal);
-    encode_factors(
-        attraction((goal - robot).norm(), k),
+    let distance = (goal - robot).norm();
+    let signals = encode_factors(
+        attraction(distance, k),
         obstacles.iter().map(|o| frame.factors(o, k)),
         k,
-    )
+    );
+    (signals, distance)
 }
 
 /// eqs. 39–40 over precomputed factors; lets the noise experiment (Fig. 10, D13) perturb

@@ -2,7 +2,7 @@
 //! step clearance and the collision test it rests on.
 
 use crate::config::SignalConstants;
-use crate::encoding::{Signals, encode};
+use crate::encoding::{Signals, encode_with_distance};
 use crate::geometry::{Circle, Point, Room};
 
 /// What one step `from → to` earned.
@@ -58,8 +58,8 @@ pub fn reinforce(
     room: &Room,
     k: &SignalConstants,
 ) -> StepOutcome {
-    let signals = encode(to, goal, obstacles, k);
-    let goal_reached = (goal - to).norm() < k.goal_epsilon;
+    let (signals, distance) = encode_with_distance(to, goal, obstacles, k);
+    let goal_reached = distance < k.goal_epsilon;
     match step_clearance(from, to, obstacles, room) {
         None => StepOutcome {
             z: -1.0,
