@@ -11,10 +11,11 @@ use crate::output::displacement;
 use crate::reinforcement::StepOutcome;
 use crate::rng::Rng;
 use crate::version::{Baseline, Version};
+use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 
 /// The learning state that is not weights: reset when the networks are reinitialised.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LearningState {
     /// eq. 20: ĥ, the trace of |h| (ĥ(0) = h_hat_initial, D8).
     pub h_hat: f64,
@@ -59,8 +60,9 @@ pub struct Decision {
     pub activity: Activity,
 }
 
-/// The path-finder: step generator + critic + version + learning state.
-#[derive(Clone, Debug, PartialEq)]
+/// The path-finder: step generator + critic + version + learning state (serialisable so
+/// that a shard can record the path-finders it trained, docs/scale-out.md).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Agent {
     pub generator: StepGenerator,
     pub critic: Critic,

@@ -128,7 +128,7 @@ pub fn eligibility_factor(
 }
 
 /// eq. 25: the per-weight traces et_ij of the Hebbian rule (eligibility 2).
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Traces {
     pub direct: [[f64; INPUTS]; OUTPUTS],
     pub hidden_input: Vec<[f64; INPUTS]>,

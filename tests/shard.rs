@@ -128,6 +128,24 @@ fn noise_and_dynamic_in_two_shards_merge_to_the_unsharded_output() {
 }
 
 #[test]
+fn trained_path_finders_in_two_shards_merge_to_the_unsharded_output() {
+    // fig6, table5 and fig9 --train record the path-finders their runs train.
+    sharded_equals_whole("fig6", &["--runs", "3"], 2);
+    sharded_equals_whole("table5", &["--runs", "2"], 2);
+    sharded_equals_whole("fig9", &["--train", "--runs", "2"], 2);
+}
+
+#[test]
+fn generalization_and_evaluate_in_shards_merge_to_the_unsharded_output() {
+    let repo = env!("CARGO_MANIFEST_DIR");
+    let model = format!("{repo}/config/models/paper.yaml");
+    // Three relearning jobs and two random variants over two shards (one shard gets two
+    // relearnings and one variant); evaluate's episodes over three.
+    sharded_equals_whole("generalization", &["--runs", "2", "--model", &model], 2);
+    sharded_equals_whole("evaluate", &["--runs", "5"], 3);
+}
+
+#[test]
 fn merge_refuses_incomplete_or_mixed_partials_and_shard_needs_a_shardable_experiment() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let settings = small_settings(tmp.path());
@@ -159,7 +177,7 @@ fn merge_refuses_incomplete_or_mixed_partials_and_shard_needs_a_shardable_experi
     shard("1/2", "2", "b");
     assert!(fails(&["experiment", "merge", "a", "b"]).contains("does not belong"));
     assert!(
-        fails(&["experiment", "fig9", "--shard", "0/2", "--out", "c"])
+        fails(&["experiment", "tune", "--shard", "0/2", "--out", "c"])
             .contains("cannot be sharded")
     );
     assert!(fails(&["experiment", "table3", "--shard", "2/2", "--out", "c"]).contains("K/N"));

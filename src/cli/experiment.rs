@@ -53,13 +53,19 @@ pub enum Name {
 }
 
 /// The experiments whose runs can be sharded.
-const SHARDABLE: [Name; 6] = [
+const SHARDABLE: [Name; 12] = [
     Name::Table3,
     Name::Table4,
     Name::Variance,
     Name::Limits,
+    Name::Table5,
+    Name::Fig6,
+    Name::Fig8,
+    Name::Fig9,
     Name::Noise,
+    Name::Generalization,
     Name::Dynamic,
+    Name::Evaluate,
 ];
 
 #[derive(Args, Debug)]
@@ -108,8 +114,8 @@ pub struct ExperimentArgs {
     #[arg(long)]
     report: Option<PathBuf>,
     /// Compute only shard K of N (0 <= K < N) of the runs (job j of each batch is shard
-    /// j mod N's) and write the partial result NAME.shard-K-of-N.yaml to --out. For table3,
-    /// table4, variance, limits, noise and dynamic.
+    /// j mod N's) and write the partial result NAME.shard-K-of-N.yaml to --out. For every
+    /// experiment but `all` and `tune`.
     #[arg(long, value_name = "K/N")]
     shard: Option<Shard>,
     /// `merge`: directories (or files) holding the partial results of every shard.

@@ -10,7 +10,7 @@
 
 use super::maps::path_with;
 use super::stats::mean;
-use super::{OutFile, Params, Report, Ticker, par_runs};
+use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::agent::Agent;
 use crate::dwa::{Dwa, drive};
 use crate::experiments::settings::PotentialFieldSettings;
@@ -330,12 +330,17 @@ fn row_name(c: Controller, model: &Model) -> String {
 pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     let agent = model.to_agent();
     let b = Baselines::of(p);
-    let runs = par_runs(p, 1700, p.runs, tick, |i, _| {
-        let e = episode(p, i);
-        let (paths, planned) = run_episode(&agent, &b, p, &e);
-        (e, paths, planned)
-    });
-    let eps: Vec<Episode> = runs.iter().map(|r| r.0.clone()).collect();
+    // The episodes are drawn from their seeds (the same everywhere); the controllers' paths
+    // are the shardable jobs (batch `runs1700`).
+    let eps: Vec<Episode> = (0..p.runs).into_par_iter().map(|i| episode(p, i)).collect();
+    let runs: Vec<(&Episode, Vec<PathResult>, bool)> =
+        par_runs_sharded(p, 1700, p.runs, tick, |i, _| {
+            run_episode(&agent, &b, p, &eps[i])
+        })
+        .into_iter()
+        .zip(&eps)
+        .map(|((paths, planned), e)| (e, paths, planned))
+        .collect();
     let planned = runs.iter().filter(|r| r.2).count();
     let mut rows = Vec::new();
     let mut columns: Vec<Vec<PathResult>> = Vec::new();

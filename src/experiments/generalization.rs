@@ -3,7 +3,7 @@
 //! three changes drawn at random `--runs` times, for rates.
 
 use super::maps::{Rates, behaviour_panels, circle, grid_rates, path_legend, valid_starts};
-use super::{OutFile, Params, Report, Ticker, par_runs};
+use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::agent::Agent;
 use crate::geometry::{Circle, Point};
 use crate::model::Model;
@@ -13,14 +13,14 @@ use crate::svg::Figure;
 use crate::trainer::{Reinit, Task, discover_stable_qo_path, start_criteria};
 use crate::workspace::Workspace;
 use rand::RngExt;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
 /// The three kinds of change.
 pub const FAMILIES: [&str; 3] = ["new goal", "more obstacles", "new goal and more obstacles"];
 
 /// What the light additional learning did.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Relearning {
     pub steps: u64,
     pub qo_before: usize,
@@ -161,23 +161,28 @@ pub fn random_variant(p: &Params, family: usize, rng: &mut Rng) -> Workspace {
 pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     let agent = model.to_agent();
     let budget = p.settings.generalization.relearn_steps;
-    let fixed: Vec<(Workspace, Rates, Relearning, Rates, Agent)> = {
-        use rayon::prelude::*;
-        scenarios(p)
-            .into_par_iter()
-            .enumerate()
-            .map(|(i, ws)| {
-                let mut ws = ws;
-                ws.training_starts = valid_starts(&ws, p);
-                let before = grid_rates(&agent, &ws, p);
-                let mut rng = p.rng(1300, i);
-                let (a2, rl) = relearn(&agent, &ws, &ws.training_starts, budget, &mut rng);
-                let after = grid_rates(&a2, &ws, p);
-                tick(1);
-                (ws, before, rl, after, a2)
-            })
-            .collect()
-    };
+    let workspaces: Vec<Workspace> = scenarios(p)
+        .into_iter()
+        .map(|mut ws| {
+            ws.training_starts = valid_starts(&ws, p);
+            ws
+        })
+        .collect();
+    // Job i of batch `relearn`: scenario i's rates and relearning (shardable).
+    let learned = super::shard::run_jobs(&p.jobs, "relearn", workspaces.len(), &|_| 0.0, &|i| {
+        let ws = &workspaces[i];
+        let before = grid_rates(&agent, ws, p);
+        let mut rng = p.rng(1300, i);
+        let (a2, rl) = relearn(&agent, ws, &ws.training_starts, budget, &mut rng);
+        let after = grid_rates(&a2, ws, p);
+        tick(1);
+        (before, rl, after, a2)
+    });
+    let fixed: Vec<(Workspace, Rates, Relearning, Rates, Agent)> = workspaces
+        .into_iter()
+        .zip(learned)
+        .map(|(ws, (before, rl, after, a2))| (ws, before, rl, after, a2))
+        .collect();
     let mut files = Vec::new();
     let mut md = String::from(
         "The trained path-finder in changed workspaces (no learning), then after the light \
@@ -235,7 +240,7 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         );
     }
     // Random variants: `runs` of each family, rates without learning.
-    let variants = par_runs(p, 1400, p.runs, tick, |_, rng| {
+    let variants = par_runs_sharded(p, 1400, p.runs, tick, |_, rng| {
         let r: Vec<Rates> = (0..3)
             .map(|f| {
                 let ws = random_variant(p, f, rng);

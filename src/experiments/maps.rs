@@ -3,7 +3,7 @@
 //! the rates (goal / qo / collision) over a grid of starts used by the later experiments.
 
 use super::stats::mean;
-use super::{OutFile, Params, Report, Ticker, fmt_num, par_runs, ratio};
+use super::{OutFile, Params, Report, Ticker, fmt_num, par_runs_sharded, ratio};
 use crate::agent::Agent;
 use crate::geometry::{Circle, Point};
 use crate::model::Model;
@@ -15,7 +15,7 @@ use crate::trainer::{
     IncrementalOptions, IncrementalStats, Quiet, start_criteria, train_incremental,
 };
 use crate::workspace::Workspace;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
 /// Fig. 6's cost in the paper: 515 steps.
@@ -131,7 +131,7 @@ pub fn path_with(
 }
 
 /// Rates of a set of paths.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Rates {
     pub paths: usize,
     pub goal: f64,
@@ -278,7 +278,7 @@ fn first_pathfinder(p: &Params, rng: &mut crate::rng::Rng) -> (Agent, Incrementa
 /// Fig. 6: the first path-finder (two layers, §5.2.1) after learning qo-paths from the
 /// unobstructed training starts; its cost in steps (the paper's: 515).
 pub fn fig6(p: &Params, tick: Ticker<'_>) -> Report {
-    let runs = par_runs(p, 600, p.runs, tick, |_, rng| first_pathfinder(p, rng));
+    let runs = par_runs_sharded(p, 600, p.runs, tick, |_, rng| first_pathfinder(p, rng));
     let ws = &p.workspace;
     let costs: Vec<f64> = runs.iter().map(|(_, s)| s.phase1_steps as f64).collect();
     let qo: Vec<f64> = runs
@@ -383,7 +383,7 @@ pub fn fig9(p: &Params, model: Option<&Model>, tick: Ticker<'_>) -> Report {
             )
         }
         None => {
-            let runs = par_runs(p, 900, p.runs, tick, |_, rng| {
+            let runs = par_runs_sharded(p, 900, p.runs, tick, |_, rng| {
                 train_incremental(
                     ws,
                     p.constants.strategy.version,

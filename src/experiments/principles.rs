@@ -15,7 +15,6 @@ use crate::network::Principle;
 use crate::svg::Figure;
 use crate::trainer::{IncrementalOptions, IncrementalStats, Quiet, train_incremental};
 use crate::workspace::Workspace;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -90,9 +89,10 @@ pub fn run(p: &Params, tick: Ticker<'_>) -> Principles {
     .into_iter()
     .flat_map(|pr| (0..p.runs).map(move |i| (pr, i)))
     .collect();
-    let out: Vec<(Agent, IncrementalStats)> = jobs
-        .par_iter()
-        .map(|(principle, i)| {
+    // Job j of batch `principles` (shardable: docs/scale-out.md).
+    let out: Vec<(Agent, IncrementalStats)> =
+        super::shard::run_jobs(&p.jobs, "principles", jobs.len(), &|_| 0.0, &|j| {
+            let (principle, i) = &jobs[j];
             let mut rng = p.rng(500, *i);
             let r = train_incremental(
                 &ws,
@@ -107,8 +107,7 @@ pub fn run(p: &Params, tick: Ticker<'_>) -> Principles {
             );
             tick(1);
             r
-        })
-        .collect();
+        });
     let (eh, mf) = out.split_at(p.runs);
     Principles {
         runs: p.runs,
