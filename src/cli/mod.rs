@@ -11,6 +11,7 @@ mod run;
 mod sim;
 mod train;
 mod train_curriculum;
+mod train_seeds;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};

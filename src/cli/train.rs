@@ -50,6 +50,25 @@ pub struct TrainArgs {
     /// Worker threads for --curriculum (default: all cores). The model does not depend on it.
     #[arg(long)]
     threads: Option<usize>,
+    /// --curriculum: train every learning seed FIRST..FIRST+COUNT-1 in place of the file's,
+    /// each model written to --out (a directory) as curriculum-seed-S.yaml.
+    #[arg(long, value_name = "FIRST,COUNT", requires = "curriculum",
+          value_parser = super::train_seeds::parse_seeds)]
+    seeds: Option<[u64; 2]>,
+    /// With --seeds: train only shard K of N (seed j, counted from 0, is shard j mod N's).
+    #[arg(long, value_name = "K/N", requires = "seeds")]
+    shard: Option<reflex_nav::experiments::shard::Shard>,
+    /// --curriculum: of the models in these directories (curriculum-seed-*.yaml, or files),
+    /// copy to --out the one with the best success on held-out validation workspaces (then
+    /// SPL, fewer collisions, the lower seed); nothing is trained.
+    #[arg(long, num_args = 1.., value_name = "DIR", requires = "curriculum",
+          conflicts_with = "seeds")]
+    pick: Vec<PathBuf>,
+    /// With --pick: the validation workspace seeds FIRST,COUNT of `evaluate`'s generator
+    /// (disjoint from the training and evaluation seeds).
+    #[arg(long, value_name = "FIRST,COUNT", default_value = "500000,200",
+          value_parser = super::train_seeds::parse_seeds)]
+    validation: [u64; 2],
 }
 
 pub(super) struct Bar(pub(super) ProgressBar);
@@ -62,14 +81,15 @@ impl Progress for Bar {
     }
 }
 
-/// The command line as recorded in the model file (`--threads` left out: it changes nothing).
+/// The command line as recorded in the model file (`--threads` and `--shard` left out: they
+/// change nothing in a model).
 fn recorded_command() -> String {
     let mut out = vec!["reflex-nav".to_string()];
     let mut args = std::env::args().skip(1);
     while let Some(x) = args.next() {
-        if x == "--threads" {
+        if x == "--threads" || x == "--shard" {
             args.next();
-        } else if !x.starts_with("--threads=") {
+        } else if !(x.starts_with("--threads=") || x.starts_with("--shard=")) {
             out.push(x);
         }
     }
@@ -89,6 +109,14 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
     }
     let constants = super::load_constants(a.constants.as_deref())?;
     if let Some(file) = &a.curriculum {
+        if !a.pick.is_empty() {
+            return super::train_seeds::pick_main(&a.pick, &a.out, a.validation, a.json);
+        }
+        if let Some(seeds) = a.seeds {
+            return super::train_seeds::train_seeds(
+                file, &a.out, seeds, a.shard, a.version, constants,
+            );
+        }
         return super::train_curriculum::main(file, &a.out, a.version, a.json, constants);
     }
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;

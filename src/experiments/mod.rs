@@ -11,6 +11,7 @@ pub mod evaluate;
 pub mod generalization;
 pub mod maps;
 pub mod noise;
+pub mod pick;
 pub mod principles;
 pub mod results;
 pub mod settings;
