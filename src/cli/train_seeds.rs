@@ -120,10 +120,10 @@ pub fn pick_main(
     let mut p = Params::paper(0, 0);
     p.constants = first.constants;
     let evaluation = [p.settings.evaluate.first_seed, 200];
-    if let Some(Some(t)) = trained_on(first) {
-        if pick::overlap(validation, t) {
-            bail!("validation seeds {validation:?} overlap the training workspaces' {t:?}");
-        }
+    if let Some(Some(t)) = trained_on(first)
+        && pick::overlap(validation, t)
+    {
+        bail!("validation seeds {validation:?} overlap the training workspaces' {t:?}");
     }
     if pick::overlap(validation, evaluation) {
         bail!("validation seeds {validation:?} overlap the evaluation's {evaluation:?}");
