@@ -2,8 +2,16 @@
 //! improves the model instead of destroying it.
 //!
 //! An *episode* is one goal: it ends at the goal, at a collision, at the step limit
-//! (`strategy.max_path_steps`), or when it is interrupted (a new goal, a hold, learning
-//! switched off). A *situation* is a start and a goal (each within
+//! (`strategy.max_path_steps`), by the safety shield (it held the robot, or cut a step that
+//! would have collided: [`OnlineLearner::hold`], [`OnlineLearner::learn_shielded`]), or when
+//! it is interrupted (a new goal, an input hold, learning switched off). After the step
+//! limit or the shield the best model drives, without learning, until a new goal.
+//!
+//! With a shield (on a robot, issue 10 §4) a step the shield changed is learnt from as the
+//! path-finder proposed it: its reinforcement (eqs. 5–6) is judged on the known obstacles
+//! where the proposed step would have ended, not where the shortened one did. Otherwise a
+//! step into an obstacle that the shield cut short would be rewarded, and the learnt
+//! path-finder would rely on the shield instead of avoiding the obstacle by itself. A *situation* is a start and a goal (each within
 //! [`OnlineConfig::situation_radius`] of one seen before). In every situation:
 //!
 //! - the deterministic units run first ("deterministic phase", delayed learning): the summed
@@ -27,7 +35,8 @@
 //! situation also returns it to the best model at once.
 //!
 //! Episode score (stated in README's "How the paper is read"): 1 for a qo-path, 0.5 for the
-//! goal reached otherwise, 0 for the step limit or an interruption, −1 for a collision. The
+//! goal reached otherwise, 0 for the step limit, a shield hold or an interruption, −1 for a
+//! collision (the path-finder's, whether the shield prevented it or not). The
 //! best model's scores per situation only rise. No I/O, no clock; randomness is passed in.
 
 use crate::agent::{Agent, Decision};
@@ -107,8 +116,32 @@ impl Phase {
 pub enum Ending {
     Goal,
     Collision,
+    /// The proposed step would have collided; the shield shortened it.
+    #[serde(rename = "prevented_collision")]
+    PreventedCollision,
+    /// The shield held the robot (what was left of the step would not keep the margin).
+    Held,
     StepLimit,
     Interrupted,
+}
+
+impl Ending {
+    /// For the logs.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Ending::Goal => "at the goal",
+            Ending::Collision => "by a collision",
+            Ending::PreventedCollision => "by a collision the safety shield prevented",
+            Ending::Held => "by the safety shield holding the robot",
+            Ending::StepLimit => "at the step limit",
+            Ending::Interrupted => "interrupted",
+        }
+    }
+
+    /// Ended by the shield: the best model drives on without learning.
+    pub fn by_shield(self) -> bool {
+        matches!(self, Ending::PreventedCollision | Ending::Held)
+    }
 }
 
 /// The episode score (see the module doc).
@@ -116,8 +149,8 @@ pub fn score(ending: Ending, qo: bool) -> f64 {
     match ending {
         Ending::Goal if qo => 1.0,
         Ending::Goal => 0.5,
-        Ending::StepLimit | Ending::Interrupted => 0.0,
-        Ending::Collision => -1.0,
+        Ending::StepLimit | Ending::Held | Ending::Interrupted => 0.0,
+        Ending::Collision | Ending::PreventedCollision => -1.0,
     }
 }
 
@@ -146,8 +179,16 @@ pub struct OnlineStats {
     pub goals: u64,
     pub collisions: u64,
     pub exploring_episodes: u64,
-    /// Collisions of exploring (stochastic) episodes.
+    /// Collisions of exploring (stochastic) episodes (real: the shield did not prevent them).
     pub exploration_collisions: u64,
+    /// Episodes with a collision the shield prevented (of them, while exploring).
+    pub prevented_collisions: u64,
+    pub exploration_prevented_collisions: u64,
+    /// Episodes ended by the shield holding the robot (of them, while exploring).
+    pub holds: u64,
+    pub exploration_holds: u64,
+    /// Steps learnt from as proposed because the shield changed them.
+    pub shielded_steps: u64,
     pub delayed_updates: u64,
     pub promotions: u64,
     pub reverts: u64,
@@ -182,6 +223,8 @@ struct Episode {
     length: f64,
     min_clearance: f64,
     delayed: Option<StepGenerator>,
+    /// Proposed steps that would have collided (the shield cut them short).
+    prevented: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -206,7 +249,8 @@ pub struct OnlineLearner {
     probation: Option<Probation>,
     situations: Vec<Situation>,
     episode: Option<Episode>,
-    /// An episode ended at the step limit: no new one until [`OnlineLearner::new_goal`].
+    /// An episode ended at the step limit or by the shield: no new one until
+    /// [`OnlineLearner::new_goal`].
     awaiting_goal: bool,
     stats: OnlineStats,
     notes: Vec<String>,
@@ -289,10 +333,19 @@ impl OnlineLearner {
         self.interrupt()
     }
 
-    /// The running episode ends as interrupted (a hold, learning switched off).
+    /// The running episode ends as interrupted (an input hold, learning switched off).
     pub fn interrupt(&mut self) -> Option<EpisodeReport> {
         self.episode.as_ref()?;
         Some(self.finish(Ending::Interrupted))
+    }
+
+    /// The safety shield holds the robot: the running episode ends (its held step is not
+    /// learnt from: the robot did not make it, and what blocks it is inside the margin, not
+    /// a collision), and the best model drives on without learning until a new goal.
+    pub fn hold(&mut self) -> Option<EpisodeReport> {
+        self.episode.as_ref()?;
+        self.awaiting_goal = true;
+        Some(self.finish(Ending::Held))
     }
 
     fn situation_of(&mut self, start: Point, goal: Point) -> usize {
@@ -368,6 +421,7 @@ impl OnlineLearner {
             length: 0.0,
             min_clearance: f64::INFINITY,
             delayed,
+            prevented: 0,
         });
     }
 
@@ -410,6 +464,31 @@ impl OnlineLearner {
         from: Point,
         to: Point,
     ) -> Option<EpisodeReport> {
+        self.learn_step(decision, outcome, from, to, false)
+    }
+
+    /// [`OnlineLearner::learn`] for a step the shield changed: `to` and `outcome` are the
+    /// proposed step's (the module doc), and a collision there ends the episode as
+    /// prevented by the shield; the best model drives on until a new goal.
+    pub fn learn_shielded(
+        &mut self,
+        decision: &Decision,
+        outcome: &StepOutcome,
+        from: Point,
+        to: Point,
+    ) -> Option<EpisodeReport> {
+        self.learn_step(decision, outcome, from, to, true)
+    }
+
+    fn learn_step(
+        &mut self,
+        decision: &Decision,
+        outcome: &StepOutcome,
+        from: Point,
+        to: Point,
+        shielded: bool,
+    ) -> Option<EpisodeReport> {
+        self.stats.shielded_steps += u64::from(shielded && self.episode.is_some());
         let ep = self.episode.as_mut()?;
         ep.steps += 1;
         ep.length += (to - from).norm();
@@ -424,7 +503,15 @@ impl OnlineLearner {
             Phase::Best | Phase::Probation => {}
         }
         let k = self.learner.constants;
-        let ending = if outcome.collision {
+        let prevented = outcome.collision && shielded;
+        ep.prevented += usize::from(prevented);
+        // Exploring goes on under the shield (more to learn from in one episode); the
+        // deterministic phases end there, as a path ends at a collision (§4.2).
+        let ending = if prevented && ep.phase != Phase::Stochastic {
+            Some(Ending::PreventedCollision)
+        } else if prevented {
+            None
+        } else if outcome.collision {
             Some(Ending::Collision)
         } else if (ep.goal - to).norm() < k.signals.goal_epsilon {
             Some(Ending::Goal)
@@ -434,7 +521,7 @@ impl OnlineLearner {
             None
         };
         let ending = ending?;
-        if ending == Ending::StepLimit {
+        if ending == Ending::StepLimit || ending.by_shield() {
             self.awaiting_goal = true;
         }
         Some(self.finish(ending))
@@ -449,7 +536,7 @@ impl OnlineLearner {
         let path = PathResult {
             outcome: match ending {
                 Ending::Goal => Outcome::Goal,
-                Ending::Collision => Outcome::Collision,
+                Ending::Collision | Ending::PreventedCollision => Outcome::Collision,
                 _ => Outcome::Timeout,
             },
             steps: ep.steps,
@@ -458,17 +545,26 @@ impl OnlineLearner {
             start_distance: (ep.goal - ep.start).norm(),
             points: Vec::new(),
         };
-        let qo = path.qo(&criteria);
-        let acceptable = path.acceptable(&criteria);
-        let sc = score(ending, qo);
+        // A path the shield kept from colliding is the path-finder's collision.
+        let qo = path.qo(&criteria) && ep.prevented == 0;
+        let acceptable = path.acceptable(&criteria) && ep.prevented == 0;
+        let sc = if ep.prevented > 0 {
+            score(Ending::PreventedCollision, false)
+        } else {
+            score(ending, qo)
+        };
         self.stats.episodes += 1;
         self.stats.goals += u64::from(ending == Ending::Goal);
         self.stats.collisions += u64::from(ending == Ending::Collision);
+        self.stats.prevented_collisions += u64::from(ep.prevented > 0);
+        self.stats.holds += u64::from(ending == Ending::Held);
         if ep.phase == Phase::Stochastic {
             self.stats.exploring_episodes += 1;
             self.stats.exploration_collisions += u64::from(ending == Ending::Collision);
+            self.stats.exploration_prevented_collisions += u64::from(ep.prevented > 0);
+            self.stats.exploration_holds += u64::from(ending == Ending::Held);
         }
-        let note = match ep.phase {
+        let mut note = match ep.phase {
             _ if ending == Ending::Interrupted && ep.phase != Phase::Stochastic => {
                 "interrupted: nothing learnt".to_string()
             }
@@ -477,6 +573,13 @@ impl OnlineLearner {
             Phase::Stochastic => self.after_stochastic(ep.situation, acceptable),
             Phase::Probation => self.after_probation(ep.situation, sc),
         };
+        if ep.prevented > 0 {
+            let n = ep.prevented;
+            note.push_str(&format!("; {n} collision(s) prevented by the shield"));
+        }
+        if ending.by_shield() {
+            note.push_str("; the best model drives on, without learning, until a new goal");
+        }
         let report = EpisodeReport {
             index: self.stats.episodes,
             situation: ep.situation,

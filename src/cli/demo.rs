@@ -171,6 +171,11 @@ struct RoundTally {
     exploring: usize,
     /// Collisions of exploring episodes.
     exploration_collisions: usize,
+    /// Steps the node's safety shield changed (shortened, slid, slowed) and its holds.
+    shield_steps: usize,
+    shield_holds: usize,
+    /// Exploring episodes in which the shield stepped in.
+    shielded_exploring: usize,
 }
 
 fn rounds(r: &DemoReport, per_round: usize) -> Vec<RoundTally> {
@@ -189,9 +194,30 @@ fn rounds(r: &DemoReport, per_round: usize) -> Vec<RoundTally> {
                 collisions: eps.iter().filter(collided).count(),
                 exploring: eps.iter().filter(exploring).count(),
                 exploration_collisions: eps.iter().filter(|e| exploring(e) && collided(e)).count(),
+                shield_steps: eps.iter().map(|e| e.shield_steps).sum(),
+                shield_holds: eps.iter().map(|e| e.shield_holds).sum(),
+                shielded_exploring: eps
+                    .iter()
+                    .filter(|e| exploring(e) && e.shield_steps + e.shield_holds > 0)
+                    .count(),
             }
         })
         .collect()
+}
+
+/// (goals, qo-paths) of `model`'s deterministic paths from `starts` in `ws`: the
+/// path-finder by itself (the core simulator, no shield), judged as `reflex-nav run` paths.
+fn alone(model: &Model, ws: &Workspace, starts: &[Point]) -> (usize, usize) {
+    let agent = model.to_agent();
+    let c = model.constants.criteria;
+    let max = model.constants.strategy.max_path_steps;
+    starts.iter().fold((0, 0), |(g, q), s| {
+        let p = reflex_nav::simulator::run_path(&agent, ws, *s, max);
+        (
+            g + usize::from(p.outcome == Outcome::Goal),
+            q + usize::from(p.qo(&c)),
+        )
+    })
 }
 
 /// Colour of the planner's waypoints.
@@ -298,6 +324,14 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         }
     }
     let r = run_demo(&o)?;
+    // What learning left: the saved model's own paths (no shield) beside the first model's.
+    let alone = match &r.saved_model {
+        Some(p) => {
+            let saved = Model::load(Path::new(p)).context("loading the saved model")?;
+            Some((alone(&o.model, &ws, &o.starts), alone(&saved, &ws, &o.starts)))
+        }
+        None => None,
+    };
 
     let model_name = o.model_path.file_name().map_or_else(
         || o.model_path.display().to_string(),
@@ -332,7 +366,15 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             "collisions": t.collisions,
             "exploring_episodes": t.exploring,
             "exploration_collisions": t.exploration_collisions,
+            "shield_steps": t.shield_steps,
+            "shield_holds": t.shield_holds,
+            "shielded_exploring_episodes": t.shielded_exploring,
         })).collect::<Vec<_>>(),
+        "path_finder_alone": alone.as_ref().map(|(before, after)| serde_json::json!({
+            "starts": o.starts.len(),
+            "start_model": {"goals": before.0, "qo_paths": before.1},
+            "saved_model": {"goals": after.0, "qo_paths": after.1},
+        })),
         "episodes": r.episodes.iter().enumerate().map(|(i, e)| serde_json::json!({
             "round": 1 + i / o.starts.len(),
             "start": [e.start.x, e.start.y],
@@ -344,6 +386,8 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             "min_clearance": e.min_clearance,
             "waypoints": e.waypoints.len(),
             "exploring_steps": e.exploring_steps,
+            "shield_steps": e.shield_steps,
+            "shield_holds": e.shield_holds,
             "path": e.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
     });
@@ -383,18 +427,35 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             );
         }
         if a.learning {
-            println!("round  goals  collisions  exploring  exploration collisions");
+            println!(
+                "round  goals  collisions  exploring  exploration collisions  \
+                 shield: steps  holds  exploring episodes"
+            );
             for t in rounds(&r, o.starts.len()) {
                 println!(
-                    "{:<6} {:>2}/{:<3} {:>10} {:>10} {:>23}",
+                    "{:<6} {:>2}/{:<3} {:>10} {:>10} {:>23} {:>14} {:>6} {:>19}",
                     t.round,
                     t.goals,
                     t.episodes,
                     t.collisions,
                     t.exploring,
-                    t.exploration_collisions
+                    t.exploration_collisions,
+                    t.shield_steps,
+                    t.shield_holds,
+                    t.shielded_exploring
                 );
             }
+        }
+        if let Some((before, after)) = &alone {
+            println!(
+                "the path-finder alone (core simulator, no shield) from these {} starts: \
+                 the model it started from {} goals, {} qo-paths; the saved model {} goals, {} qo-paths",
+                o.starts.len(),
+                before.0,
+                before.1,
+                after.0,
+                after.1
+            );
         }
         let reached = r
             .episodes

@@ -14,7 +14,8 @@ use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point, Room};
 use crate::model::Model;
-use crate::online_learning::OnlineLearner;
+use crate::online_learning::{OnlineLearner, Phase};
+use shielding::ShieldAction;
 use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
@@ -33,6 +34,11 @@ pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
 /// While the robot is held (stopped, goal reached) and no new pose comes in, the same
 /// hold is repeated at most this often (s), not at the full control rate.
 pub const HOLD_REPEAT_PERIOD_S: f64 = 1.0;
+
+/// The reason of a learning node's steps after an episode ended at the step limit or by the
+/// shield: the best model drives, without learning, until a new goal.
+pub const AFTER_EPISODE_REASON: &str =
+    "on-line learning: the episode ended; the best model drives until a new goal";
 
 /// The reason of the step the node sends as it shuts down.
 pub const SHUTDOWN_REASON: &str = "node shutting down";
@@ -81,6 +87,20 @@ struct Received<T> {
     at: f64,
 }
 
+/// Where a step is decided from (metres for `pose` and `obstacles_m`, workspace units for
+/// the rest).
+struct Here<'a> {
+    now: f64,
+    pose: &'a PoseUnits,
+    robot: Point,
+    subgoal: Point,
+    goal: Point,
+    obstacles: &'a [Circle],
+    obstacles_m: &'a [Circle],
+    /// Why the robot counts as stuck (`stuck_timeout_s`), if it does.
+    stuck: Option<String>,
+}
+
 /// The previous step, kept until the next pose tells where it led.
 #[derive(Debug, Clone)]
 struct Previous {
@@ -89,6 +109,9 @@ struct Previous {
     goal: Point,
     decision: Decision,
     learning: bool,
+    /// The path-finder's own target (workspace units) when the shield changed its step:
+    /// learning judges the step it proposed (`online_learning`'s module doc).
+    proposed: Option<Point>,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -524,13 +547,23 @@ impl NodeLogic {
         let k = self.agent.constants.signals;
         let mut learning_event = None;
         if let Some(prev) = self.previous.take() {
-            let outcome = reinforce(prev.from, robot, prev.goal, obstacles, room, &k);
-            self.last_z = outcome.z;
+            let made = reinforce(prev.from, robot, prev.goal, obstacles, room, &k);
+            self.last_z = made.z;
             if prev.learning
                 && self.params.learning
                 && let Some(online) = self.online.as_mut()
             {
-                let report = online.learn(&prev.decision, &outcome, prev.from, robot);
+                // A step the shield changed is learnt as proposed (unless the robot collided
+                // all the same, e.g. with an obstacle that moved).
+                let proposed = prev.proposed.filter(|_| !made.collision);
+                let (outcome, to) = match proposed {
+                    Some(p) => (reinforce(prev.from, p, prev.goal, obstacles, room, &k), p),
+                    None => (made, robot),
+                };
+                let report = match proposed {
+                    Some(_) => online.learn_shielded(&prev.decision, &outcome, prev.from, to),
+                    None => online.learn(&prev.decision, &outcome, prev.from, to),
+                };
                 let note = online.take_notes().join("; ");
                 let phase = report.as_ref().map(|r| r.phase).or(online.phase());
                 self.learning_steps += 1;
@@ -541,7 +574,7 @@ impl NodeLogic {
                     },
                     step_index: self.learning_steps,
                     start: adapters::to_point(prev.from, u),
-                    end: adapters::to_point(robot, u),
+                    end: adapters::to_point(to, u),
                     signals: prev.decision.signals.as_array(),
                     output: prev.decision.output,
                     reinforcement: outcome.z,
@@ -555,7 +588,7 @@ impl NodeLogic {
                     phase: phase.map_or("", |p| p.name()).to_string(),
                     note,
                 });
-                if outcome.collision {
+                if made.collision {
                     self.halted =
                         Some("collision while learning: stopped until a new goal".to_string());
                 }
@@ -621,59 +654,147 @@ impl NodeLogic {
         let dist_m = (subgoal - robot).norm() / u;
         let stuck_for = self.stuck_for(dist_m, now);
 
-        let (decision, learning, phase) = self.next_decision(robot, subgoal, goal, &obstacles);
+        let stuck = (self.params.stuck_timeout_s > 0.0 && stuck_for >= self.params.stuck_timeout_s)
+            .then(|| {
+                format!(
+                    "no progress towards subgoal {} for {stuck_for:.1} s (stuck_timeout_s {})",
+                    plan_index, self.params.stuck_timeout_s
+                )
+            });
+        let at = Here {
+            now,
+            pose: &pose.value,
+            robot,
+            subgoal,
+            goal,
+            obstacles: &obstacles,
+            obstacles_m: &obstacles_m,
+            stuck,
+        };
+        let mut learning = learning_event;
+        let (mut step, mut twist, action) = match self.propose(&at) {
+            Ok(s) => s,
+            Err(out) => return Some(out),
+        };
+        // A shield hold ends a learning episode; the best model takes over from here.
+        if action == ShieldAction::Held && self.end_by_hold(robot, pose.value.stamp, &mut learning)
+        {
+            match self.propose(&at) {
+                Ok((s, t, _)) => (step, twist) = (s, t),
+                Err(mut out) => {
+                    out.learning = learning;
+                    return Some(out);
+                }
+            }
+        }
+        Some(Output {
+            step,
+            twist,
+            learning,
+        })
+    }
+
+    /// The path-finder's step from `at`, through the shield: the step command, the twist and
+    /// what the shield did; or, for a step that is not finite, the output that holds the
+    /// robot. Keeps the decision as `previous` to learn from with the next pose.
+    fn propose(&mut self, at: &Here) -> Result<(StepCommand, Twist, ShieldAction), Output> {
+        let u = self.params.units_per_metre;
+        let (decision, learning, phase) =
+            self.next_decision(at.robot, at.subgoal, at.goal, at.obstacles);
         // Inputs that are finite but extreme (a radius of 1e300) can overflow the encoding;
         // such a step is never sent.
         if !is_finite(&decision) {
-            return Some(self.stopped(
-                now,
+            return Err(self.stopped(
+                at.now,
                 StepCommand::MODE_STOPPED,
                 "the step is not finite (inputs out of range); holding still".into(),
             ));
         }
         self.previous = Some(Previous {
-            from: robot,
-            goal: subgoal,
+            from: at.robot,
+            goal: at.subgoal,
             decision,
             learning,
+            proposed: None,
         });
 
-        let mut step = self.base_step(now);
-        step.header.stamp = pose.value.stamp;
+        let mut step = self.base_step(at.now);
+        step.header.stamp = at.pose.stamp;
         step.target = adapters::to_point(decision.target, u);
         step.displacement = adapters::to_vector(decision.displacement, u);
         step.signals = decision.signals.as_array();
         step.output = decision.output;
         // MODE_LEARNING: stochastic units (exploring); otherwise deterministic units.
-        step.mode = if phase == Some(crate::online_learning::Phase::Stochastic) {
+        step.mode = if phase == Some(Phase::Stochastic) {
             StepCommand::MODE_LEARNING
         } else {
             StepCommand::MODE_DETERMINISTIC
         };
         if let Some(p) = phase {
             step.reason = format!("on-line learning: {} phase", p.name());
+        } else if self.params.learning {
+            step.reason = AFTER_EPISODE_REASON.into();
         }
-        if self.params.stuck_timeout_s > 0.0 && stuck_for >= self.params.stuck_timeout_s {
+        if let Some(why) = &at.stuck {
             step.mode = StepCommand::MODE_STUCK;
-            step.reason = format!(
-                "no progress towards subgoal {} for {stuck_for:.1} s (stuck_timeout_s {})",
-                plan_index, self.params.stuck_timeout_s
-            );
+            step.reason = why.clone();
         }
-        let twist = self.twist(decision.displacement / u, pose.value.yaw);
-        let twist = self.shield(
-            pose.value.position,
-            pose.value.yaw,
-            &obstacles_m,
+        let twist = self.twist(decision.displacement / u, at.pose.yaw);
+        let (twist, action) = self.shield(
+            at.pose.position,
+            at.pose.yaw,
+            at.obstacles_m,
             &mut step,
             twist,
-            now,
+            at.now,
         );
-        Some(Output {
-            step,
-            twist,
-            learning: learning_event,
-        })
+        if action == ShieldAction::Changed
+            && let Some(p) = self.previous.as_mut()
+        {
+            p.proposed = Some(decision.target);
+        }
+        Ok((step, twist, action))
+    }
+
+    /// The shield held the robot: a running learning episode ends, said in `event` (this
+    /// tick's learning event, or a new one for the hold). True if one ended.
+    fn end_by_hold(
+        &mut self,
+        robot: Point,
+        stamp: m::Time,
+        event: &mut Option<LearningEvent>,
+    ) -> bool {
+        let u = self.params.units_per_metre;
+        let Some(online) = self.online.as_mut().filter(|_| self.params.learning) else {
+            return false;
+        };
+        let Some(phase) = online.phase() else {
+            return false;
+        };
+        let Some(report) = online.hold() else {
+            return false;
+        };
+        let note = online.take_notes().join("; ");
+        match event {
+            Some(e) if !e.note.is_empty() => e.note = format!("{}; {note}", e.note),
+            Some(e) => e.note = note,
+            None => {
+                *event = Some(LearningEvent {
+                    header: m::Header {
+                        stamp,
+                        frame_id: self.params.frame_id.clone(),
+                    },
+                    step_index: self.learning_steps,
+                    start: adapters::to_point(robot, u),
+                    end: adapters::to_point(robot, u),
+                    episode: report.index,
+                    phase: phase.name().to_string(),
+                    note,
+                    ..Default::default()
+                })
+            }
+        }
+        true
     }
 
     /// The step: from the on-line learner while learning (its phase), else from the
@@ -685,7 +806,7 @@ impl NodeLogic {
         subgoal: Point,
         goal: Point,
         obstacles: &[Circle],
-    ) -> (Decision, bool, Option<crate::online_learning::Phase>) {
+    ) -> (Decision, bool, Option<Phase>) {
         if let Some(online) = self.online.as_mut().filter(|_| self.params.learning) {
             if let Some(d) = online.decide(robot, subgoal, goal, obstacles, &mut self.rng) {
                 return (d, true, online.phase());

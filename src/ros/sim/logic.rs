@@ -134,6 +134,10 @@ pub struct EpisodeSummary {
     pub goal_end: Point,
     /// Steps received in `MODE_LEARNING` (stochastic units: on-line exploration).
     pub exploring_steps: usize,
+    /// Steps applied that the node's safety shield changed (reason `shield: ...`).
+    pub shield_steps: usize,
+    /// Holds of the node's safety shield received (reason `blocked: ...`).
+    pub shield_holds: usize,
 }
 
 impl EpisodeSummary {
@@ -226,6 +230,8 @@ impl SimLogic {
                 goal_start: goal,
                 goal_end: goal,
                 exploring_steps: 0,
+            shield_steps: 0,
+            shield_holds: 0,
             },
             twist: None,
             outcome: None,
@@ -299,6 +305,8 @@ impl SimLogic {
             goal_start: goal,
             goal_end: goal,
             exploring_steps: 0,
+            shield_steps: 0,
+            shield_holds: 0,
         };
         Ok(())
     }
@@ -506,6 +514,12 @@ impl SimLogic {
             StepCommand::MODE_DETERMINISTIC
             | StepCommand::MODE_LEARNING
             | StepCommand::MODE_STUCK => {}
+            // A hold of the node's safety shield is a step of zero length (its target is
+            // where the robot is): time goes on, as a robot's odometry does, so that the
+            // node's stuck report and the step limit end the episode instead of a stall.
+            StepCommand::MODE_STOPPED if step.reason.contains("blocked:") => {
+                self.summary.shield_holds += 1;
+            }
             // A moving goal: the node may judge with the goal message before the last one.
             StepCommand::MODE_GOAL_REACHED if at_a_goal => {
                 self.outcome = Some(Outcome::Goal);
@@ -532,6 +546,9 @@ impl SimLogic {
         let target = Point::new(t.x, t.y);
         if step.mode == StepCommand::MODE_LEARNING {
             self.summary.exploring_steps += 1;
+        }
+        if step.reason.contains("shield:") {
+            self.summary.shield_steps += 1;
         }
         let event = self.world.step_to(target);
         self.last_stamp = None;

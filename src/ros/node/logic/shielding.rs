@@ -7,7 +7,21 @@
 use super::{Drive, NodeLogic, StepCommand, Twist};
 use crate::geometry::{Circle, Point};
 use crate::ros::wire::adapters;
-use crate::safety_shield::{Motion, Shield, TwistVerdict};
+use crate::safety_shield::{Limiter, Motion, Shield, TwistVerdict};
+
+/// The outward part added to a slid step, as a share of its length (a 3° turn).
+pub const SLIDE_OUTWARDS: f64 = 0.05;
+
+/// What the shield did to a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShieldAction {
+    /// Nothing: the step goes out as the path-finder proposed it.
+    Kept,
+    /// Slid, shortened or slowed down.
+    Changed,
+    /// Held (zero twist, `MODE_STOPPED`).
+    Held,
+}
 
 /// A differential robot's twist is checked over this many control periods (the arc it draws
 /// until a command after the next one would correct it); a holonomic step over one.
@@ -71,9 +85,15 @@ impl NodeLogic {
             margin: self.params.safety_margin,
             ttc_s: self.params.safety_ttc_s,
         };
-        let slid = shield.slide(robot_m, proposed, v.limiter?, obstacles_m);
+        let limiter = v.limiter?;
+        let mut slid = shield.slide(robot_m, proposed, limiter, obstacles_m);
         if slid.norm() < crate::safety_shield::BLOCKED_BELOW {
-            return None;
+            slid = around(robot_m, proposed, limiter, obstacles_m)?;
+        }
+        // The tangent of the margin's circle leaves it, but only just: rounding can make it
+        // look inwards and hold the robot. A little outwards keeps it sliding.
+        if let Some(n) = outward(robot_m, limiter, obstacles_m) {
+            slid += n * (SLIDE_OUTWARDS * slid.norm());
         }
         let twist = self.twist(slid, yaw);
         let verdict = self.shield_verdict(robot_m, yaw, &twist, obstacles_m);
@@ -84,7 +104,7 @@ impl NodeLogic {
     /// scaled down (the step shortened alike), slid along what blocks it, or held (zero
     /// twist, `MODE_STOPPED`, reason `blocked`; a differential robot still turns in place
     /// towards the slid step). Held steps are not learned from (the robot did not make
-    /// them).
+    /// them). Also says what it did.
     pub(super) fn shield(
         &mut self,
         robot_m: Point,
@@ -93,11 +113,12 @@ impl NodeLogic {
         step: &mut StepCommand,
         twist: Twist,
         now: f64,
-    ) -> Twist {
+    ) -> (Twist, ShieldAction) {
         if !self.params.safety_shield {
             self.blocked_since = None;
-            return twist;
+            return (twist, ShieldAction::Kept);
         }
+        let mut changed = false;
         let mut v = self.shield_verdict(robot_m, yaw, &twist, obstacles_m);
         let mut twist = twist;
         let what = v.limiter.map_or("nothing".to_string(), |l| l.to_string());
@@ -109,6 +130,7 @@ impl NodeLogic {
             {
                 turn = slid_twist.angular.z;
                 if !slid_v.blocked {
+                    changed = true;
                     append(&mut step.reason, format!("shield: sliding along {what}"));
                     step.displacement = adapters::to_vector(slid, 1.0);
                     twist = slid_twist;
@@ -135,11 +157,29 @@ impl NodeLogic {
             if turning {
                 held.angular.z = turn;
             }
-            return held;
+            return (held, ShieldAction::Held);
         }
         self.blocked_since = None;
+        // A robot that follows step targets moves the whole step, not one period of the
+        // twist: its segment must keep the margin too (issue 10 §4).
+        let whole = Point::new(step.displacement.x, step.displacement.y);
+        let seg = Shield {
+            margin: self.params.safety_margin,
+            ttc_s: self.params.safety_ttc_s,
+        }
+        .limit_step(robot_m, whole, obstacles_m, &self.params.room);
+        if seg.fraction < 1.0 {
+            changed = true;
+            step.displacement = adapters::to_vector(seg.step, 1.0);
+            let by = seg.limiter.map_or("nothing".to_string(), |l| l.to_string());
+            append(
+                &mut step.reason,
+                format!("shield: step shortened to {:.3} of it ({by})", seg.fraction),
+            );
+        }
         let k = v.scale;
         if k < 1.0 {
+            changed = true;
             step.displacement.x *= k;
             step.displacement.y *= k;
             append(
@@ -160,8 +200,34 @@ impl NodeLogic {
         t.linear.x *= k;
         t.linear.y *= k;
         t.angular.z *= k;
-        t
+        let action = if changed {
+            ShieldAction::Changed
+        } else {
+            ShieldAction::Kept
+        };
+        (t, action)
     }
+}
+
+/// A step straight at the centre of the obstacle that blocks it (nothing left to slide
+/// along: the path-finder heading for a goal behind the obstacle's centre would be held
+/// there for ever) turned a quarter counter-clockwise, so that the robot goes round it; a
+/// fixed side, so that it does not dither between sides. None for walls and zero steps.
+fn around(from: Point, step: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
+    let n = outward(from, limiter, obstacles)?;
+    if step.norm() < crate::safety_shield::BLOCKED_BELOW {
+        return None;
+    }
+    Some(Point::new(-n.y, n.x) * step.norm())
+}
+
+/// The unit vector from the centre of the obstacle `limiter` to `from` (None for walls).
+fn outward(from: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
+    let Limiter::Obstacle(i) = limiter else {
+        return None;
+    };
+    let away = from - obstacles.get(i)?.center;
+    (away.norm() > 0.0).then(|| away.normalize())
 }
 
 /// Adds `note` to a step's reason.
