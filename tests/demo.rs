@@ -126,9 +126,15 @@ fn qo_starts(model: &Model, ws: &Workspace) -> usize {
         .count()
 }
 
+/// The paper's model (explicitly: whichever model is the default).
+fn paper_model() -> (Model, PathBuf) {
+    let p = root().join("config/models/paper.yaml");
+    (Model::load(&p).unwrap_or_else(|e| panic!("{e}")), p)
+}
+
 #[test]
 fn on_line_learning_over_rounds_does_not_degrade_and_saves_the_best_model() {
-    let (model, path) = shipped();
+    let (model, path) = paper_model();
     let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
     let saved = dir.path().join("learned.yaml");
     let ws = workspace("changed");
@@ -143,29 +149,56 @@ fn on_line_learning_over_rounds_does_not_degrade_and_saves_the_best_model() {
     assert!(answer.starts_with("learning on"), "{answer}");
     assert_eq!(r.saved_model.as_deref(), Some(saved.to_str().unwrap_or("")));
     assert_eq!(r.episodes.len(), 3 * starts.len());
+    // The shield stays on while learning: exploring or not, nothing collides.
+    for e in &r.episodes {
+        assert_ne!(e.outcome, Outcome::Collision, "{e:?}");
+        assert!(
+            e.min_clearance >= 0.2 - 1e-9,
+            "{:?}: {}",
+            e.start,
+            e.min_clearance
+        );
+    }
     let goals: Vec<usize> = r
         .episodes
         .chunks(starts.len())
         .map(|round| round.iter().filter(|e| e.outcome == Outcome::Goal).count())
         .collect();
     assert!(goals.iter().all(|g| *g >= goals[0]), "per round: {goals:?}");
-    // Round 1 runs the deterministic units: the shipped model's paths, point for point.
+    // Round 1 runs the deterministic units: the paper model's own paths, point for point,
+    // wherever the shield did not step in; it steps in wherever they collide by themselves.
     let agent = model.to_agent();
+    let own = |s: Point| run_path(&agent, &ws, s, 500);
+    let colliding: Vec<Point> = starts
+        .iter()
+        .copied()
+        .filter(|s| own(*s).outcome == Outcome::Collision)
+        .collect();
+    assert!(
+        !colliding.is_empty(),
+        "the new obstacle is in some start's way"
+    );
     for e in &r.episodes[..starts.len()] {
         assert_eq!(e.exploring_steps, 0);
-        let mut det = run_path(&agent, &ws, e.start, 500).points;
-        if e.outcome == Outcome::Collision {
-            // The simulator keeps the colliding step's target apart.
-            assert_eq!(e.collision_at, det.pop(), "{:?}", e.start);
+        if colliding.contains(&e.start) {
+            assert!(e.shield_steps > 0, "{:?}", e.start);
+        } else if e.shield_steps == 0 && e.shield_holds == 0 {
+            assert_eq!(e.path, own(e.start).points, "{:?}", e.start);
         }
-        assert_eq!(e.path, det, "{:?}", e.start);
     }
-    // The shipped model collides from (9, 1) and (8, 2) there: later rounds explore.
+    // Later rounds explore where the paper model collides by itself, and only there.
+    let later = &r.episodes[starts.len()..];
     assert!(
-        r.episodes[starts.len()..]
+        later
             .iter()
-            .any(|e| e.exploring_steps > 0)
+            .any(|e| e.exploring_steps > 0 && colliding.contains(&e.start))
     );
+    for e in later
+        .iter()
+        .filter(|e| own(e.start).qo(&model.constants.criteria))
+    {
+        assert_eq!(e.exploring_steps, 0, "{:?}", e.start);
+    }
     let learned = Model::load(&saved).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(learned.constants, model.constants);
     let paper = Workspace::paper();

@@ -7,7 +7,9 @@ use reflex_nav::encoding::encode;
 use reflex_nav::geometry::{Circle, Point};
 use reflex_nav::model::{Model, TrainingRecord};
 use reflex_nav::rng;
-use reflex_nav::ros::node::logic::{NodeLogic, Output, REJECT_REPORT_PERIOD_S};
+use reflex_nav::ros::node::logic::{
+    AFTER_EPISODE_REASON, NodeLogic, Output, REJECT_REPORT_PERIOD_S,
+};
 use reflex_nav::ros::node::params::{Drive, NodeParams, ParamError, ParamValue};
 use reflex_nav::ros::wire::adapters::InputError;
 use reflex_nav::ros::wire::messages::*;
@@ -421,20 +423,32 @@ fn no_progress_for_stuck_timeout_is_reported_as_stuck() {
     assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
 }
 
-/// Drives the robot to each step's target from (x, y) until the node stops it; the outputs.
-fn drive_until_stopped(n: &mut NodeLogic, x: f64, y: f64, t0: f64) -> Vec<Output> {
+/// Drives the robot to each step's target from (x, y) until a learning event says that the
+/// episode ended; the outputs.
+fn drive_until_episode_ends(n: &mut NodeLogic, x: f64, y: f64, t0: f64) -> Vec<Output> {
     let mut outs = Vec::new();
     let mut p = Point::new(x, y);
     for i in 0..200 {
         let out = step_at(n, p.x, p.y, 0.0, t0 + i as f64 * 0.1);
-        let stopped = out.step.mode == StepCommand::MODE_STOPPED;
+        let ended = out
+            .learning
+            .as_ref()
+            .is_some_and(|e| e.note.contains("ended:"));
         p = Point::new(out.step.target.x, out.step.target.y);
         outs.push(out);
-        if stopped {
+        if ended {
             return outs;
         }
     }
-    panic!("the robot was never stopped");
+    panic!("the episode never ended");
+}
+
+/// Clearance of `p` from the paper's obstacles.
+fn clearance(p: &reflex_nav::ros::wire::messages::Point) -> f64 {
+    PAPER_OBSTACLES
+        .iter()
+        .map(|(x, y, r)| ((p.x - x).powi(2) + (p.y - y).powi(2)).sqrt() - r)
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[test]
@@ -444,30 +458,62 @@ fn learning_runs_the_deterministic_units_first_then_explores_where_they_failed()
             seed: 11,
             ..Default::default()
         });
+        let margin = n.params().safety_margin;
+        assert!(n.params().safety_shield, "the shield is on while learning");
         assert!(n.set_learning(true).contains("learning on"));
         let before = n.agent().generator.clone();
-        // Episode 1: the deterministic units from (3, 3) run into the obstacle at (6, 6).
-        let outs = drive_until_stopped(&mut n, 3.0, 3.0, 0.0);
+        // Episode 1: the deterministic units from (3, 3) run into the obstacle at (6, 6);
+        // the shield shortens that step, and learning judges the step as proposed.
+        let outs = drive_until_episode_ends(&mut n, 3.0, 3.0, 0.0);
         let (last, steps) = outs.split_last().unwrap();
         for (i, out) in steps.iter().enumerate() {
             assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC, "step {i}");
-            assert_eq!(out.step.reason, "on-line learning: deterministic phase");
+            assert!(
+                out.step
+                    .reason
+                    .starts_with("on-line learning: deterministic phase"),
+                "{}",
+                out.step.reason
+            );
             assert_eq!(
                 out.learning.is_some(),
                 i > 0,
                 "an event per step seen through"
             );
+            assert!(clearance(&out.step.target) >= margin - 1e-9, "step {i}");
         }
-        let ev = last.learning.clone().unwrap();
-        assert!(ev.collision && last.step.reason.contains("collision"));
-        assert_eq!((ev.episode, ev.phase.as_str()), (1, "deterministic"));
+        let cut = steps.last().unwrap();
         assert!(
-            ev.note.contains("delayed weight changes applied"),
+            cut.step.reason.contains("shield: step shortened"),
             "{}",
-            ev.note
+            cut.step.reason
         );
+        let ev = last.learning.clone().unwrap();
+        assert!(ev.collision, "the proposed step collides");
+        assert!(
+            clearance(&ev.end) < 0.0,
+            "learnt where the proposed step ended"
+        );
+        assert_eq!((ev.episode, ev.phase.as_str()), (1, "deterministic"));
+        for want in [
+            "PreventedCollision",
+            "delayed weight changes applied",
+            "the best model drives on",
+        ] {
+            assert!(ev.note.contains(want), "{want}: {}", ev.note);
+        }
         assert_eq!(ev.sigma, 0.0, "deterministic units");
+        // The robot did not collide: it is not stopped, the best model drives on.
+        assert_eq!(last.step.mode, StepCommand::MODE_DETERMINISTIC);
+        assert!(
+            last.step.reason.starts_with(AFTER_EPISODE_REASON),
+            "{}",
+            last.step.reason
+        );
+        assert!(clearance(&last.step.target) >= margin - 1e-9);
         let online = n.online().unwrap();
+        assert_eq!(online.stats().prevented_collisions, 1);
+        assert_eq!(online.stats().collisions, 0);
         assert_ne!(
             online.learner().generator,
             before,
@@ -493,10 +539,69 @@ fn learning_runs_the_deterministic_units_first_then_explores_where_they_failed()
 }
 
 #[test]
+fn without_the_shield_the_same_learning_episode_ends_in_a_real_collision() {
+    let mut n = ready(NodeParams {
+        seed: 11,
+        safety_shield: false,
+        ..Default::default()
+    });
+    n.set_learning(true);
+    let outs = drive_until_episode_ends(&mut n, 3.0, 3.0, 0.0);
+    let last = outs.last().unwrap();
+    assert_eq!(last.step.mode, StepCommand::MODE_STOPPED);
+    assert!(
+        last.step.reason.contains("collision"),
+        "{}",
+        last.step.reason
+    );
+    let ev = last.learning.clone().unwrap();
+    assert!(
+        ev.collision && ev.note.contains("ended: Collision"),
+        "{}",
+        ev.note
+    );
+    assert_eq!(n.online().unwrap().stats().collisions, 1);
+}
+
+#[test]
+fn a_shield_hold_ends_the_learning_episode_and_the_best_model_takes_over() {
+    let mut n = ready(NodeParams::default());
+    n.set_learning(true);
+    // In a pocket: discs at the margin's edge all round the upper half, the goal above.
+    // Whatever the step towards it, the shield holds the robot.
+    let margin = n.params().safety_margin;
+    let d = 0.5 + margin;
+    let pocket: Vec<(f64, f64, f64)> = (0..=8)
+        .map(|k| {
+            let a = std::f64::consts::PI * k as f64 / 8.0;
+            (5.0 + d * a.cos(), 5.0 + d * a.sin(), 0.5)
+        })
+        .collect();
+    n.on_obstacles(&obstacles(&pocket), 0.0).unwrap();
+    n.on_goal(&pose(5.0, 9.0, 0.0), 0.0).unwrap();
+    let out = step_at(&mut n, 5.0, 5.0, 0.0, 0.0);
+    let ev = out.learning.clone().expect("the hold's learning event");
+    assert!(ev.note.contains("ended: Held"), "{}", ev.note);
+    assert_eq!((ev.episode, ev.phase.as_str()), (1, "deterministic"));
+    let online = n.online().unwrap();
+    assert_eq!((online.stats().holds, online.stats().episodes), (1, 1));
+    assert_eq!(online.phase(), None, "no episode runs until a new goal");
+    // The best model, from the same pose, is held too (nothing learnt from the hold).
+    assert_eq!(online.learner().generator, online.best().generator);
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(
+        out.step.reason.starts_with(AFTER_EPISODE_REASON) && out.step.reason.contains("blocked"),
+        "{}",
+        out.step.reason
+    );
+    assert_eq!(out.twist, Twist::default());
+}
+
+#[test]
 fn switching_learning_off_drives_the_best_model() {
     let mut n = ready(NodeParams::default());
     n.set_learning(true);
-    drive_until_stopped(&mut n, 3.0, 3.0, 0.0);
+    drive_until_episode_ends(&mut n, 3.0, 3.0, 0.0);
     let msg = n.set_learning(false);
     assert!(
         msg.contains("1 episodes") && msg.contains("best model"),

@@ -328,7 +328,10 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     let alone = match &r.saved_model {
         Some(p) => {
             let saved = Model::load(Path::new(p)).context("loading the saved model")?;
-            Some((alone(&o.model, &ws, &o.starts), alone(&saved, &ws, &o.starts)))
+            Some((
+                alone(&o.model, &ws, &o.starts),
+                alone(&saved, &ws, &o.starts),
+            ))
         }
         None => None,
     };

@@ -15,12 +15,12 @@ use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point, Room};
 use crate::model::Model;
 use crate::online_learning::{OnlineLearner, Phase};
-use shielding::ShieldAction;
 use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
 use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
+use shielding::ShieldAction;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
