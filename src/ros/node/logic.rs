@@ -674,14 +674,15 @@ impl NodeLogic {
         let mut learning = learning_event;
         let (mut step, mut twist, action) = match self.propose(&at) {
             Ok(s) => s,
-            Err(out) => return Some(out),
+            Err(why) => return Some(self.stopped(now, StepCommand::MODE_STOPPED, why)),
         };
         // A shield hold ends a learning episode; the best model takes over from here.
         if action == ShieldAction::Held && self.end_by_hold(robot, pose.value.stamp, &mut learning)
         {
             match self.propose(&at) {
                 Ok((s, t, _)) => (step, twist) = (s, t),
-                Err(mut out) => {
+                Err(why) => {
+                    let mut out = self.stopped(now, StepCommand::MODE_STOPPED, why);
                     out.learning = learning;
                     return Some(out);
                 }
@@ -695,20 +696,16 @@ impl NodeLogic {
     }
 
     /// The path-finder's step from `at`, through the shield: the step command, the twist and
-    /// what the shield did; or, for a step that is not finite, the output that holds the
-    /// robot. Keeps the decision as `previous` to learn from with the next pose.
-    fn propose(&mut self, at: &Here) -> Result<(StepCommand, Twist, ShieldAction), Output> {
+    /// what the shield did; or, for a step that is not finite, why the robot is held. Keeps
+    /// the decision as `previous` to learn from with the next pose.
+    fn propose(&mut self, at: &Here) -> Result<(StepCommand, Twist, ShieldAction), String> {
         let u = self.params.units_per_metre;
         let (decision, learning, phase) =
             self.next_decision(at.robot, at.subgoal, at.goal, at.obstacles);
         // Inputs that are finite but extreme (a radius of 1e300) can overflow the encoding;
         // such a step is never sent.
         if !is_finite(&decision) {
-            return Err(self.stopped(
-                at.now,
-                StepCommand::MODE_STOPPED,
-                "the step is not finite (inputs out of range); holding still".into(),
-            ));
+            return Err("the step is not finite (inputs out of range); holding still".into());
         }
         self.previous = Some(Previous {
             from: at.robot,
