@@ -919,6 +919,66 @@ mod tests {
     }
 
     #[test]
+    fn exploration_goes_on_past_a_prevented_collision_and_the_path_does_not_count() {
+        let mut rng = seeded(6);
+        let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+        episode(&mut l, A, End::Collision, &mut rng);
+        l.new_goal();
+        let (start, goal) = A;
+        let d = l
+            .decide(start, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        assert_eq!(l.phase(), Some(Phase::Stochastic));
+        let hit = StepOutcome {
+            z: -1.0,
+            clearance: 0.0,
+            collision: true,
+            goal_reached: false,
+            signals: d.signals,
+        };
+        let before = l.learner().generator.clone();
+        assert!(l.learn_shielded(&d, &hit, start, d.target).is_none());
+        assert_ne!(
+            l.learner().generator,
+            before,
+            "learnt from the proposed step"
+        );
+        let d = l
+            .decide(start, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        let there = StepOutcome {
+            z: 1.0,
+            clearance: 1.0,
+            collision: false,
+            goal_reached: true,
+            signals: d.signals,
+        };
+        let r = l
+            .learn(&d, &there, start, goal)
+            .unwrap_or_else(|| panic!("the episode ends at the goal"));
+        assert_eq!((r.ending, r.score), (Ending::Goal, -1.0));
+        assert!(!r.acceptable && !r.qo);
+        assert!(r.note.contains("1 collision(s) prevented"), "{}", r.note);
+        let s = l.stats();
+        assert_eq!((s.collisions, s.exploration_collisions), (1, 0));
+        assert_eq!(s.exploration_prevented_collisions, 1);
+        // In a deterministic episode the same step ends it; the best model drives on.
+        let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+        l.new_goal();
+        let d = l
+            .decide(start, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        let r = l
+            .learn_shielded(&d, &hit, start, d.target)
+            .unwrap_or_else(|| panic!("a prevented collision ends it"));
+        assert_eq!(
+            (r.phase, r.ending),
+            (Phase::Deterministic, Ending::PreventedCollision)
+        );
+        assert!(l.decide(start, goal, goal, &[], &mut rng).is_none());
+    }
+
+    #[test]
     fn sigma_stays_below_sigma_max_while_exploring() {
         let mut rng = seeded(4);
         let config = OnlineConfig {

@@ -1,8 +1,8 @@
 # The paper's workspace changed after training (Fig. 12's kind of change, on line): a new
 # obstacle of radius 0.5 at (8, 5) stands in the way of the starts in the south-east.
 # `reflex-nav demo --learning --rounds 10 --workspace config/workspaces/changed.yaml`
-# shows on-line learning there. The shipped model's deterministic paths from (9, 1) and
-# (8, 2) collide with it; the other four starts keep their qo-paths.
+# shows on-line learning there. The paper model's (config/models/paper.yaml, §5.2)
+# deterministic path from (9, 1) collides with it; the other five starts keep their qo-paths.
 name: changed
 room: [0.0, 0.0, 10.0, 10.0]
 goal: [8.0, 8.0]
