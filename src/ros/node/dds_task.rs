@@ -12,7 +12,7 @@ use super::tf_scan_task::{TfScanIo, TfScanSubs};
 use crate::ros::wire::dual_service::{
     DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
 };
-use crate::ros::wire::endpoints::{advertise, best_effort, join, reliable, subscribe};
+use crate::ros::wire::endpoints::{Publisher, advertise, best_effort, join, reliable, subscribe};
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{
     CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
@@ -24,7 +24,7 @@ use ros2_client::dds::rustdds::{GUID, QosPolicies};
 use ros2_client::log::LogLevel;
 use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
 use ros2_client::rcl_interfaces as rcl;
-use ros2_client::{Context, Node, Publisher, Subscription};
+use ros2_client::{Context, Node, Subscription};
 use std::time::Duration;
 
 // ros2-client's services and clients want its `Message` marker on their types.
@@ -498,7 +498,7 @@ impl Outputs {
 
 /// `/parameter_events`: what the node announces when parameters appear or change.
 struct ParamEvents {
-    publisher: Publisher<raw::ParameterEvent>,
+    publisher: ros2_client::Publisher<raw::ParameterEvent>,
     node: String,
 }
 

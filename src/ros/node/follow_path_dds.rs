@@ -17,13 +17,15 @@ use crate::ros::wire::action_messages::{
 use crate::ros::wire::dual_service::{DualServer, Mappings, ReplyTo, ServiceError, ServiceHost};
 use crate::ros::wire::endpoints::reliable;
 use crate::ros::wire::logging::Logger;
+use crate::ros::wire::security::Padded;
 use ros2_client::dds::rustdds::{
     self, GUID, QosPolicies, RTPSEntity, TopicKind, no_key::DataWriter,
     serialization::CDRSerializerAdapter,
 };
 use ros2_client::qos::{Durability, History};
 
-type CdrWriter<T> = DataWriter<T, CDRSerializerAdapter<T, byteorder::LittleEndian>>;
+/// CDR-padded (`security::Padded`: RustDDS's secured readers need it).
+type CdrWriter<T> = DataWriter<Padded<T>, CDRSerializerAdapter<Padded<T>, byteorder::LittleEndian>>;
 
 /// The action's DDS endpoints.
 pub struct ActionEndpoints {
@@ -60,7 +62,7 @@ fn writer<T: serde::Serialize>(
         )
         .map_err(|e| err(&e))?;
     host.publisher
-        .create_datawriter_no_key_cdr::<T>(&t, Some(qos.clone()))
+        .create_datawriter_no_key_cdr::<Padded<T>>(&t, Some(qos.clone()))
         .map_err(|e| err(&e))
 }
 
@@ -148,12 +150,12 @@ impl ActionEndpoints {
             }
         }
         if let Some(f) = fx.feedback
-            && let Err(e) = self.feedback.write(f, None)
+            && let Err(e) = self.feedback.write(Padded(f), None)
         {
             log.warn(&format!("{}: cannot publish feedback: {e}", self.name));
         }
         if fx.status_changed
-            && let Err(e) = self.status.write(status(), None)
+            && let Err(e) = self.status.write(Padded(status()), None)
         {
             log.warn(&format!("{}: cannot publish status: {e}", self.name));
         }

@@ -9,14 +9,14 @@
 use super::logic::NodeLogic;
 use super::params::{NodeParams, ObstacleSource, PoseSource};
 use super::tf_scan::{ScanOutcome, TfScanInputs, is_foreign};
-use crate::ros::wire::endpoints::{EndpointError, advertise, best_effort, subscribe};
+use crate::ros::wire::endpoints::{EndpointError, Publisher, advertise, best_effort, subscribe};
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{CircleObstacleArray, Path, PoseStamped};
 use crate::ros::wire::ros_args::Names;
 use crate::ros::wire::tf_scan_adapters::{circles_message, markers};
 use crate::ros::wire::tf_scan_messages::{LaserScan, MarkerArray, TFMessage};
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
-use ros2_client::{Node, Publisher, Subscription};
+use ros2_client::{Node, Subscription};
 
 macro_rules! ros2_message {
     ($($t:ident),*) => { $(impl ros2_client::Message for crate::ros::wire::tf_scan_messages::$t {})* };

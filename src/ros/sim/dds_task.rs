@@ -12,7 +12,7 @@ use super::laser_tf::{static_tf, tf_and_scan};
 use super::logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
 use crate::ros::node::bag_log::cdr_bytes;
 use crate::ros::node::tf_scan_task::tf_qos;
-use crate::ros::wire::endpoints::{advertise, join, reliable, subscribe};
+use crate::ros::wire::endpoints::{Publisher, advertise, join, reliable, subscribe};
 use crate::ros::wire::messages::Time;
 use crate::ros::wire::messages::{
     CircleObstacleArray, Odometry, Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand,
@@ -25,7 +25,7 @@ use crate::simulator::Outcome;
 use crate::world::Event;
 use futures::{FutureExt, StreamExt};
 use ros2_client::log::LogLevel;
-use ros2_client::{Context, Name, Node, Publisher, ServiceMapping, ServiceTypeName, Subscription};
+use ros2_client::{Context, Name, Node, ServiceMapping, ServiceTypeName, Subscription};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 /// Why the simulator could not start or had to stop.

@@ -196,14 +196,17 @@ pub fn encode_reply<Resp: Serialize>(
 ) -> Result<(Vec<u8>, Option<SampleIdentity>), String> {
     let body =
         serialization::to_vec::<Resp, byteorder::LittleEndian>(resp).map_err(|e| e.to_string())?;
-    Ok(match to {
+    let (mut out, id) = match to {
         ReplyTo::Enhanced(id) => (body, Some(*id)),
         ReplyTo::Cyclone(header) => {
             let mut out = header.to_vec();
             out.extend_from_slice(&body);
             (out, None)
         }
-    })
+    };
+    // SROS2: RustDDS's secured readers need the payload padded (security::Padded).
+    super::security::pad_to_4(&mut out);
+    Ok((out, id))
 }
 
 /// The DDS participant, publisher and subscriber that a node's services share.

@@ -5,12 +5,11 @@
 use super::logging::Logger;
 use super::messages::RosMessage;
 use super::ros_args::{Names, RosArgsError};
-use super::security::{Join, SecuritySettings};
+use super::security::{Join, Padded, SecuritySettings};
 use ros2_client::log::LogLevel;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};
 use ros2_client::{
-    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
-    Subscription,
+    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Subscription,
 };
 
 /// Why an endpoint could not be made.
@@ -75,7 +74,25 @@ pub fn advertise<M: RosMessage>(
     qos: QosProfile,
 ) -> Result<Publisher<M>, EndpointError> {
     let t = topic::<M>(node, names, name, &qos)?;
-    node.create_publisher::<M>(&t, Some(qos)).map_err(dds(name))
+    node.create_publisher::<Padded<M>>(&t, Some(qos))
+        .map(Publisher)
+        .map_err(dds(name))
+}
+
+/// A ros2-client publisher whose messages go out CDR-padded to a multiple of 4 bytes
+/// (`security::Padded`: without it RustDDS's secured readers cannot decrypt them).
+pub struct Publisher<M: serde::Serialize>(ros2_client::Publisher<Padded<M>>);
+
+impl<M: serde::Serialize> Publisher<M> {
+    /// Publishes `message`; the error says why not.
+    pub fn publish(&self, message: M) -> Result<(), String> {
+        self.0.publish(Padded(message)).map_err(|e| e.to_string())
+    }
+
+    /// The DDS writer's GUID.
+    pub fn guid(&self) -> ros2_client::dds::rustdds::GUID {
+        self.0.guid()
+    }
 }
 
 /// The context options for `domain_id` with SROS2 as the environment and `--enclave` ask
@@ -110,6 +127,7 @@ pub fn join(
     names: &Names,
     min: LogLevel,
 ) -> Result<(Context, Node, Logger), EndpointError> {
+    super::security::install_dds_log_from_env();
     let (options, note) = context_options(domain_id, names)?;
     let ctx = Context::with_options(options).map_err(dds("context"))?;
     let node_name = NodeName::new(&names.namespace, &names.node).map_err(dds("node name"))?;

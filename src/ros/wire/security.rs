@@ -144,6 +144,112 @@ pub fn check_enclave(dir: &Path) -> Result<(), String> {
     }
 }
 
+/// A message serialized with CDR padding to a multiple of 4 bytes (0-3 zero bytes after
+/// it, as RTPS pads a submessage). Why: RustDDS 0.15's secure receiver
+/// (`decode_serialized_payload`) takes the CryptoFooter from the last 20 bytes of the DATA
+/// submessage, padding included; a payload whose length is not a multiple of 4 (a message
+/// ending in a string, `u8` or `bool`, like `StepCommand`) is sent padded, its footer is
+/// read 1-3 bytes off, and the AES-GCM tag check fails ("ring ... 'Unspecified'"): with
+/// SROS2's `data_protection_kind ENCRYPT` such messages never arrive (docs/security.md).
+/// CDR readers (RustDDS, Fast-CDR, Cyclone's) ignore trailing padding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Padded<M>(pub M);
+
+impl<M: serde::Serialize> serde::Serialize for Padded<M> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{Error, SerializeTuple};
+        let len =
+            ros2_client::dds::rustdds::serialization::to_vec::<M, byteorder::LittleEndian>(&self.0)
+                .map_err(S::Error::custom)?
+                .len();
+        let pad = (4 - len % 4) % 4;
+        let mut t = s.serialize_tuple(1 + pad)?;
+        t.serialize_element(&self.0)?;
+        for _ in 0..pad {
+            t.serialize_element(&0u8)?;
+        }
+        t.end()
+    }
+}
+
+/// Pads a serialized CDR body (raw writers: service replies) to a multiple of 4 bytes, for
+/// the reason given at [`Padded`].
+pub fn pad_to_4(bytes: &mut Vec<u8>) {
+    bytes.resize(bytes.len().div_ceil(4) * 4, 0);
+}
+
+/// RustDDS's own log (authentication, access control, crypto) on stderr, as
+/// `REFLEX_DDS_LOG` asks: `LEVEL` or `TARGET=LEVEL,...` (`rustdds::security=debug,warn`;
+/// the longest matching target prefix wins). Unset: nothing is installed. For finding why
+/// secured participants do not talk (docs/security.md).
+pub fn install_dds_log_from_env() {
+    let Ok(spec) = std::env::var("REFLEX_DDS_LOG") else {
+        return;
+    };
+    let logger = DdsLog::parse(&spec);
+    let max = logger.max();
+    if log::set_boxed_logger(Box::new(logger)).is_ok() {
+        log::set_max_level(max);
+    }
+}
+
+/// `REFLEX_DDS_LOG`'s filter: (target prefix, level), the empty prefix for the default.
+struct DdsLog(Vec<(String, log::LevelFilter)>);
+
+impl DdsLog {
+    fn parse(spec: &str) -> Self {
+        let rules = spec
+            .split(',')
+            .filter_map(|part| {
+                let (target, level) = part.rsplit_once('=').unwrap_or(("", part));
+                let level = level.trim().parse::<log::LevelFilter>().ok()?;
+                Some((target.trim().to_string(), level))
+            })
+            .collect();
+        DdsLog(rules)
+    }
+
+    fn level(&self, target: &str) -> log::LevelFilter {
+        self.0
+            .iter()
+            .filter(|(t, _)| target.starts_with(t.as_str()))
+            .max_by_key(|(t, _)| t.len())
+            .map_or(log::LevelFilter::Off, |(_, l)| *l)
+    }
+
+    fn max(&self) -> log::LevelFilter {
+        self.0
+            .iter()
+            .map(|(_, l)| *l)
+            .max()
+            .unwrap_or(log::LevelFilter::Off)
+    }
+}
+
+impl log::Log for DdsLog {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= self.level(m.target())
+    }
+
+    fn log(&self, r: &log::Record) {
+        if self.enabled(r.metadata()) {
+            let t = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .unwrap_or_default();
+            eprintln!(
+                "[{}.{:06}] DDS {} {}: {}",
+                t.as_secs(),
+                t.subsec_micros(),
+                r.level(),
+                r.target(),
+                r.args()
+            );
+        }
+    }
+
+    fn flush(&self) {}
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -219,5 +325,32 @@ mod tests {
         std::fs::write(enclave.join("permissions.p7s"), "x").unwrap();
         assert_eq!(on("Enforce").join(), Ok(Join::Secured(enclave)));
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn padded_messages_are_a_multiple_of_4_bytes_and_read_back() {
+        use byteorder::LittleEndian;
+        use ros2_client::dds::rustdds::RepresentationIdentifier;
+        use ros2_client::dds::rustdds::serialization::{deserialize_from_cdr_with_rep_id, to_vec};
+        for text in ["", "a", "ab", "abc", "abcd", "no obstacle message yet"] {
+            let msg = (7u8, text.to_string());
+            let plain = to_vec::<_, LittleEndian>(&msg).unwrap();
+            let padded = to_vec::<_, LittleEndian>(&Padded(msg.clone())).unwrap();
+            assert_eq!(padded.len() % 4, 0, "{text:?}");
+            assert!(padded.len() - plain.len() < 4);
+            assert_eq!(padded[..plain.len()], plain[..]);
+            assert!(padded[plain.len()..].iter().all(|b| *b == 0));
+            let (back, _) = deserialize_from_cdr_with_rep_id::<(u8, String)>(
+                &padded,
+                RepresentationIdentifier::CDR_LE,
+            )
+            .unwrap();
+            assert_eq!(back, msg);
+        }
+        let mut v = vec![1u8; 5];
+        pad_to_4(&mut v);
+        assert_eq!(v, [1, 1, 1, 1, 1, 0, 0, 0]);
+        pad_to_4(&mut v);
+        assert_eq!(v.len(), 8);
     }
 }
