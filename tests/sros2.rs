@@ -87,8 +87,13 @@ fn enforce_without_a_usable_enclave_refuses_to_start_and_permissive_runs_open() 
     assert!(node.alive());
 }
 
-/// `reflex-nav sim --once` with `env` and `--enclave /reflex_sim`, run for `secs` s.
-fn secured_sim(domain: u16, env: &[(&'static str, String)], secs: u64) {
+/// `reflex-nav sim --once --json` from (3,3) with `env` and `--enclave /reflex_sim`: its
+/// episode (JSON), or None if it did not end within `secs` s.
+fn secured_sim(
+    domain: u16,
+    env: &[(&'static str, String)],
+    secs: u64,
+) -> Option<serde_json::Value> {
     let mut cmd = Command::new(binary());
     cmd.current_dir(root())
         .args(["sim", "--once", "--json", "--start", "3,3"])
@@ -96,19 +101,27 @@ fn secured_sim(domain: u16, env: &[(&'static str, String)], secs: u64) {
         .env("ROS_DOMAIN_ID", domain.to_string())
         .env_remove("RMW_IMPLEMENTATION")
         .stdin(Stdio::null())
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::null());
     for (k, v) in env {
         cmd.env(k, v);
     }
     let mut child = cmd.spawn().unwrap();
-    std::thread::sleep(Duration::from_secs(secs));
+    let end = Instant::now() + Duration::from_secs(secs);
+    while Instant::now() < end {
+        if child.try_wait().unwrap().is_some() {
+            let out = child.wait_with_output().unwrap();
+            return serde_json::from_slice(&out.stdout).ok();
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
     let _ = child.kill();
     let _ = child.wait();
+    None
 }
 
 #[test]
-fn on_a_secured_domain_the_simulators_goal_reaches_the_node_and_an_outsiders_does_not() {
+fn on_a_secured_domain_the_simulator_drives_the_node_to_the_goal_and_an_outsider_cannot() {
     let dir = tempfile::tempdir().unwrap();
     let ks = keystore(dir.path());
     let env = secured(&ks, "Enforce");
@@ -134,9 +147,15 @@ fn on_a_secured_domain_the_simulators_goal_reaches_the_node_and_an_outsiders_doe
     );
     assert!(!node.log_text().contains("new goal"), "{}", node.log_text());
 
-    // The simulator in its own enclave: authenticated, its goal reaches the node (the
-    // node's answers do not reach the simulator yet: docs/security.md, "Status").
-    secured_sim(85, &env, 10);
+    // The simulator in its own enclave: both ways encrypted, it drives the node from (3,3)
+    // to the goal (8,8) through the paper's workspace (the node's steps reach it: before
+    // security::Padded they never did).
+    let episode = secured_sim(85, &env, 120).expect("the secured simulator's episode");
+    assert_eq!(episode["outcome"], "goal", "{episode}");
+    let steps = episode["steps"].as_u64().unwrap();
+    assert!(steps > 0, "{episode}");
+    let path = episode["path"].as_array().unwrap();
+    assert_eq!(path.len() as u64, steps + 1, "{episode}");
     assert!(node.log_text().contains("new goal"), "{}", node.log_text());
     assert!(node.alive());
 }
