@@ -159,3 +159,96 @@ fn on_a_secured_domain_the_simulator_drives_the_node_to_the_goal_and_an_outsider
     assert!(node.log_text().contains("new goal"), "{}", node.log_text());
     assert!(node.alive());
 }
+
+/// Installs Debian's Cyclone DDS 0.10 with its security plugins if missing (no-op when
+/// present).
+fn setup_cyclone() {
+    let out = Command::new("bash")
+        .arg(root().join("tests/sros2/setup-cyclone.sh"))
+        .output()
+        .expect("run tests/sros2/setup-cyclone.sh");
+    assert!(
+        out.status.success(),
+        "tests/sros2/setup-cyclone.sh: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A secured Cyclone DDS peer (`tests/sros2/cyclone-peer.sh`) in `enclave` for `secs` s:
+/// Cyclone's trace.
+fn cyclone_peer(ks: &Path, enclave: &str, domain: u16, secs: u32, optional: bool) -> String {
+    let trace = ks.join(format!(
+        "{}-{optional}.trace",
+        enclave.trim_start_matches('/')
+    ));
+    let st = Command::new("bash")
+        .arg(root().join("tests/sros2/cyclone-peer.sh"))
+        .arg(ks)
+        .arg(enclave)
+        .arg(domain.to_string())
+        .arg(secs.to_string())
+        .arg(&trace)
+        .arg(optional.to_string())
+        .status()
+        .expect("run tests/sros2/cyclone-peer.sh");
+    assert!(st.success(), "tests/sros2/cyclone-peer.sh failed");
+    std::fs::read_to_string(&trace).unwrap_or_default()
+}
+
+/// Cyclone DDS 0.10 ↔ RustDDS 0.15, both secured with the same keystore: no handshake, in
+/// either role, for the reasons docs/security.md gives ("Cyclone DDS 0.10 and RustDDS").
+/// This asserts those precise failures (RustDDS's errors, Cyclone's resends): once RustDDS
+/// accepts Cyclone's tokens it fails, and should become a test that they talk. Who starts a
+/// handshake follows from the GUIDs, whose first 48 bits hash the certificate's subject:
+/// CN=/cyclone_peer (8232e541…) is below the node's CN=/reflex_nav (c2b57670…), so Cyclone
+/// sends the HandshakeRequest; CN=/cyclone_responder (c4f8fa10…) is above, so the node does.
+#[test]
+fn a_secured_cyclone_peer_and_the_node_fail_the_handshake_as_documented() {
+    setup_cyclone();
+    let dir = tempfile::tempdir().unwrap();
+    let ks = keystore(dir.path());
+    let mut env = secured(&ks, "Enforce");
+    env.push((
+        "REFLEX_DDS_LOG",
+        "rustdds::security::authentication=error,rustdds::discovery::secure_discovery=info".into(),
+    ));
+    let mut node = start_node(86, dir.path(), &env);
+    assert!(
+        wait_log(&mut node, "SROS2: secured, enclave", 20),
+        "{}",
+        node.log_text()
+    );
+    let authenticated = |log: &str, prefix: &str| {
+        log.lines()
+            .any(|l| l.contains("Authenticated successfully") && l.contains(prefix))
+    };
+
+    // Cyclone initiates: its HandshakeRequest names c.kagree_algo with a terminating NUL
+    // (21 octets), which RustDDS compares byte for byte with its 20-octet name.
+    let trace = cyclone_peer(&ks, "/cyclone_peer", 86, 6, false);
+    assert!(trace.contains("begin_handshake_request"), "{trace}");
+    assert!(trace.contains("handshake resend"), "{trace}");
+    let log = node.log_text();
+    assert!(
+        log.contains(r#"Unexpected c_kagree_algo in handshake request: b"ECDH+prime256v1-CEUM\0""#),
+        "{log}"
+    );
+    assert!(!authenticated(&log, "8232e541"), "{log}");
+
+    // The node initiates: Cyclone answers (begin_handshake_reply), and RustDDS rejects the
+    // reply: without Cyclone's optional fields for lack of dh1, with them for the NUL in
+    // c.dsign_algo ("ECDSA-SHA256\0").
+    let trace = cyclone_peer(&ks, "/cyclone_responder", 86, 5, false);
+    assert!(trace.contains("begin_handshake_reply"), "{trace}");
+    assert!(
+        node.log_text().contains("dh1 not found"),
+        "{}",
+        node.log_text()
+    );
+    let trace = cyclone_peer(&ks, "/cyclone_responder", 86, 5, true);
+    assert!(trace.contains("begin_handshake_reply"), "{trace}");
+    let log = node.log_text();
+    assert!(log.contains("Unknown signature algorithm name"), "{log}");
+    assert!(!authenticated(&log, "c4f8fa10"), "{log}");
+    assert!(node.alive());
+}
