@@ -204,7 +204,7 @@ pub fn encode_reply<Resp: Serialize>(
             (out, None)
         }
     };
-    // SROS2: RustDDS's secured readers need the payload padded (security::Padded).
+    // On a secured domain RustDDS's readers need the payload padded (security::Padded).
     super::security::pad_to_4(&mut out);
     Ok((out, id))
 }
@@ -443,18 +443,12 @@ mod tests {
             success: true,
             message: "ok".into(),
         };
-        // The body, then zero padding to a multiple of 4 bytes (security::Padded's reason).
-        let padded = |mut v: Vec<u8>| {
-            v.resize(v.len().div_ceil(4) * 4, 0);
-            v
-        };
-        assert_ne!(le(&resp).len() % 4, 0);
         let (b, rel) = encode_reply(&ReplyTo::Cyclone([3; 16]), &resp).unwrap();
         assert_eq!(&b[..16], &[3; 16]);
-        assert_eq!(&b[16..], &padded(le(&resp))[..]);
+        assert_eq!(&b[16..], &le(&resp)[..]);
         assert_eq!(rel, None);
         let (b, rel) = encode_reply(&ReplyTo::Enhanced(id(9)), &resp).unwrap();
-        assert_eq!(b, padded(le(&resp)));
+        assert_eq!(b, le(&resp));
         assert_eq!(rel, Some(id(9)));
     }
 }

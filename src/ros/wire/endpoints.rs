@@ -111,6 +111,7 @@ fn context_options(
         #[cfg(feature = "sros2")]
         Join::Secured(dir) => {
             let note = format!("SROS2: secured, enclave {}", dir.display());
+            super::security::set_padding(true);
             // SROS2's keys are not encrypted: no password.
             (options.enable_security(&dir, String::new()), Some(note))
         }

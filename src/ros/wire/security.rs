@@ -151,12 +151,38 @@ pub fn check_enclave(dir: &Path) -> Result<(), String> {
 /// ending in a string, `u8` or `bool`, like `StepCommand`) is sent padded, its footer is
 /// read 1-3 bytes off, and the AES-GCM tag check fails ("ring ... 'Unspecified'"): with
 /// SROS2's `data_protection_kind ENCRYPT` such messages never arrive (docs/security.md).
-/// CDR readers (RustDDS, Fast-CDR, Cyclone's) ignore trailing padding.
+/// CDR readers (RustDDS, Fast-CDR, Cyclone's) ignore trailing padding. Only on a secured
+/// domain ([`set_padding`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Padded<M>(pub M);
 
+/// Whether [`Padded`] and [`pad_to_4`] pad: on once the process joined a secured domain
+/// (unsecured, the bytes on the wire are as before).
+static PADDING: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Turns the padding on (a secured domain) or off.
+pub fn set_padding(on: bool) {
+    PADDING.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Whether messages are padded (see [`set_padding`]).
+pub fn padding() -> bool {
+    PADDING.load(std::sync::atomic::Ordering::Relaxed)
+}
+
 impl<M: serde::Serialize> serde::Serialize for Padded<M> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if padding() {
+            self.serialize_padded(s)
+        } else {
+            self.0.serialize(s)
+        }
+    }
+}
+
+impl<M: serde::Serialize> Padded<M> {
+    /// The message, then 0-3 zero bytes to a multiple of 4.
+    fn serialize_padded<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::{Error, SerializeTuple};
         let len =
             ros2_client::dds::rustdds::serialization::to_vec::<M, byteorder::LittleEndian>(&self.0)
@@ -173,9 +199,11 @@ impl<M: serde::Serialize> serde::Serialize for Padded<M> {
 }
 
 /// Pads a serialized CDR body (raw writers: service replies) to a multiple of 4 bytes, for
-/// the reason given at [`Padded`].
+/// the reason given at [`Padded`], when [`padding`] is on.
 pub fn pad_to_4(bytes: &mut Vec<u8>) {
-    bytes.resize(bytes.len().div_ceil(4) * 4, 0);
+    if padding() {
+        bytes.resize(bytes.len().div_ceil(4) * 4, 0);
+    }
 }
 
 /// RustDDS's own log (authentication, access control, crypto) on stderr, as
@@ -327,6 +355,14 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
     }
 
+    /// `Padded` as it serializes on a secured domain (no global switch: tests run at once).
+    struct AlwaysPadded<M>(Padded<M>);
+    impl<M: serde::Serialize> serde::Serialize for AlwaysPadded<M> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            self.0.serialize_padded(s)
+        }
+    }
+
     #[test]
     fn padded_messages_are_a_multiple_of_4_bytes_and_read_back() {
         use byteorder::LittleEndian;
@@ -335,7 +371,7 @@ mod tests {
         for text in ["", "a", "ab", "abc", "abcd", "no obstacle message yet"] {
             let msg = (7u8, text.to_string());
             let plain = to_vec::<_, LittleEndian>(&msg).unwrap();
-            let padded = to_vec::<_, LittleEndian>(&Padded(msg.clone())).unwrap();
+            let padded = to_vec::<_, LittleEndian>(&AlwaysPadded(Padded(msg.clone()))).unwrap();
             assert_eq!(padded.len() % 4, 0, "{text:?}");
             assert!(padded.len() - plain.len() < 4);
             assert_eq!(padded[..plain.len()], plain[..]);
@@ -347,10 +383,5 @@ mod tests {
             .unwrap();
             assert_eq!(back, msg);
         }
-        let mut v = vec![1u8; 5];
-        pad_to_4(&mut v);
-        assert_eq!(v, [1, 1, 1, 1, 1, 0, 0, 0]);
-        pad_to_4(&mut v);
-        assert_eq!(v.len(), 8);
     }
 }
