@@ -356,6 +356,31 @@ fn goal_reached_gives_a_zero_twist_until_a_new_goal() {
     );
 }
 
+/// The demo's stall (seen once under load): the next episode's start pose arrived before its
+/// goal (the same goal again), was answered "goal reached" by the latch, and once the goal
+/// came the node waited for a pose that the simulator had already sent.
+#[test]
+fn a_pose_answered_by_the_goal_latch_is_answered_again_when_the_goal_comes() {
+    let mut n = ready(NodeParams::default());
+    assert_eq!(
+        step_at(&mut n, 7.99, 8.0, 0.0, 0.0).step.mode,
+        StepCommand::MODE_GOAL_REACHED
+    );
+    let latched = step_at(&mut n, 3.0, 3.0, 0.0, 1.0);
+    assert_eq!(latched.step.mode, StepCommand::MODE_GOAL_REACHED);
+    assert!(n.tick(1.1).is_none(), "the same pose is not answered twice");
+    n.on_goal(&pose(8.0, 8.0, 0.0), 1.15).unwrap();
+    let again = n.tick(1.2).expect("the pose is answered for the new goal");
+    assert_eq!(again.step.mode, StepCommand::MODE_DETERMINISTIC);
+    assert_eq!(again.step.header.stamp, latched.step.header.stamp);
+    assert!(n.tick(1.3).is_none(), "and only once");
+    // At the goal, a repeated goal does not repeat the answer.
+    let mut n = ready(NodeParams::default());
+    step_at(&mut n, 7.99, 8.0, 0.0, 0.0);
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.1).unwrap();
+    assert!(n.tick(0.2).is_none());
+}
+
 #[test]
 fn plan_waypoints_are_subgoals_in_order_and_a_goal_replaces_the_plan() {
     let mut n = node(NodeParams::default());

@@ -143,6 +143,9 @@ pub struct NodeLogic {
     /// Set by a collision while learning; cleared by a new goal.
     halted: Option<String>,
     goal_reached: bool,
+    /// The pose used last was answered "goal reached" by the latch alone, away from the
+    /// goal (the robot was moved: a new episode's start heard before its goal).
+    latched_away: bool,
     /// (best distance to the subgoal in metres, when it was reached).
     progress: Option<(f64, f64)>,
     rejections: BTreeMap<&'static str, RejectCount>,
@@ -182,6 +185,7 @@ impl NodeLogic {
             previous: None,
             halted: None,
             goal_reached: false,
+            latched_away: false,
             progress: None,
             rejections: BTreeMap::new(),
             learning_steps: 0,
@@ -246,6 +250,10 @@ impl NodeLogic {
         self.plan = Some(Subgoals::new(waypoints, self.params.subgoal_tolerance));
         self.halted = None;
         self.goal_reached = false;
+        if std::mem::take(&mut self.latched_away) {
+            // That pose is answered again, for the new goal.
+            self.used_pose_seq = self.pose_seq.wrapping_sub(1);
+        }
         self.progress = None;
         self.previous = None;
         if let Some(l) = &mut self.online {
@@ -634,6 +642,7 @@ impl NodeLogic {
         let goal = plan.waypoints[plan.waypoints.len() - 1] * u;
         if self.goal_reached || (goal - robot).norm() < k.goal_epsilon {
             self.goal_reached = true;
+            self.latched_away = (goal - robot).norm() >= k.goal_epsilon;
             let mut out = self.stopped(
                 now,
                 StepCommand::MODE_GOAL_REACHED,
