@@ -173,6 +173,49 @@ fn a_directory_without_metadata_reads_its_files_in_split_order() {
     assert_eq!(times, (0..3000).collect::<Vec<_>>());
 }
 
+/// A long log with small chunks rotates by chunk count (the MCAP writer's in-memory chunk
+/// index is bounded per file, docs/soak.md), not only by size: each file has at most
+/// `max_file_chunks` chunks, and the whole bag reads back in order.
+#[test]
+fn files_rotate_after_max_file_chunks() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("chunks");
+    let options = BagWriterOptions {
+        chunk_bytes: 512,
+        max_file_bytes: None,
+        max_file_chunks: Some(4),
+        ..BagWriterOptions::default()
+    };
+    let mut bag = BagDirWriter::create(&dir, options).unwrap();
+    let t = bag.add_topic(spec("/t", STRING)).unwrap();
+    for i in 0..2000u64 {
+        bag.write(t, i, i, &test_msgs::encode_string(&format!("{i:06}")))
+            .unwrap();
+    }
+    let chunks = bag.chunks_flushed();
+    let summary = bag.close().unwrap();
+    // close() may finish one more chunk (the pending one).
+    assert!(chunks >= 40, "{chunks} chunks");
+    let files = summary.files.len() as u64;
+    assert!(
+        files >= chunks / 4 && files <= chunks / 4 + 2,
+        "{files} files for {chunks} chunks"
+    );
+    for f in &summary.files {
+        let data = std::fs::read(f).unwrap();
+        let summary = mcap::Summary::read(&data).unwrap().unwrap();
+        assert!(
+            summary.chunk_indexes.len() <= 4,
+            "{f:?}: {} chunks",
+            summary.chunk_indexes.len()
+        );
+    }
+    let got = BagReader::open(&dir).unwrap().read_all();
+    assert!(!got.is_partial());
+    let times: Vec<u64> = got.messages.iter().map(|m| m.log_time).collect();
+    assert_eq!(times, (0..2000).collect::<Vec<_>>());
+}
+
 /// A full disk (the next split file is /dev/full) stops the writer, not the caller: writes
 /// keep returning at once and are counted as dropped, the error is reported, and the files
 /// finished before stay whole.

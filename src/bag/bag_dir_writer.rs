@@ -49,6 +49,11 @@ pub struct BagWriterOptions {
     pub chunk_interval: Duration,
     /// Start a new file when the current one reaches this size (`None`: never).
     pub max_file_bytes: Option<u64>,
+    /// Start a new file after this many chunks (`None`: never). The MCAP writer keeps an
+    /// index entry per chunk (about 330 bytes) in memory until its file is finished, for
+    /// the file's summary; at a chunk every `chunk_interval` a long log would grow by that
+    /// without bound (the soak, docs/soak.md: 0.08 MiB a minute) if only size rotated it.
+    pub max_file_chunks: Option<u64>,
     /// zstd level (1 fastest .. 19); 0 means zstd's default (3).
     pub compression_level: u32,
     /// At most this often, rewrite `metadata.yaml` with what is flushed so far.
@@ -66,6 +71,8 @@ impl Default for BagWriterOptions {
             chunk_bytes: 512 * 1024,
             chunk_interval: Duration::from_millis(250),
             max_file_bytes: Some(512 * 1024 * 1024),
+            // ~0.33 MiB of chunk index; a file every ~4.3 minutes at 4 chunks a second.
+            max_file_chunks: Some(1024),
             compression_level: 0,
             metadata_interval: Duration::from_secs(1),
             custom_data: BTreeMap::new(),
@@ -217,6 +224,8 @@ struct OpenFile {
     pending: Counts,
     pending_bytes: u64,
     pending_since: Option<Instant>,
+    /// Chunks finished in this file.
+    chunks: u64,
 }
 
 /// Counts of what a bag holds, as written into `metadata.yaml`.
@@ -357,6 +366,7 @@ impl BagDirWriter {
             pending: Counts::default(),
             pending_bytes: 0,
             pending_since: None,
+            chunks: 0,
         });
         for topic in 0..self.topics.len() {
             self.channel(topic)?;
@@ -465,6 +475,8 @@ impl BagDirWriter {
         file.flushed.merge(&pending);
         file.pending_bytes = 0;
         file.pending_since = None;
+        file.chunks += 1;
+        let chunks = file.chunks;
         self.chunks_flushed += 1;
         self.metadata_dirty = true;
         let size = std::fs::metadata(&file.path)
@@ -473,7 +485,12 @@ impl BagDirWriter {
                 source,
             })?
             .len();
-        if self.options.max_file_bytes.is_some_and(|max| size >= max) {
+        let full = self.options.max_file_bytes.is_some_and(|max| size >= max)
+            || self
+                .options
+                .max_file_chunks
+                .is_some_and(|max| chunks >= max);
+        if full {
             self.finish_file()?;
             self.open_next_file()?;
         } else if self
@@ -516,8 +533,10 @@ impl BagDirWriter {
 
     fn flush_chunk_no_rotate(&mut self) -> Result<(), BagWriteError> {
         let max = self.options.max_file_bytes.take();
+        let max_chunks = self.options.max_file_chunks.take();
         let r = self.flush_chunk();
         self.options.max_file_bytes = max;
+        self.options.max_file_chunks = max_chunks;
         r
     }
 
