@@ -33,12 +33,63 @@ struct Sample {
     t: f64,
     cpu_s: f64,
     rss_kib: u64,
+    /// Of `rss_kib`: anonymous pages (the heap, thread stacks) and file pages (the binary).
+    anon_kib: u64,
+    file_kib: u64,
+}
+
+/// Kills these processes (SIGKILL) when dropped; harmless for those already gone.
+struct KillOnDrop(Vec<u32>);
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        for pid in &self.0 {
+            // SAFETY: kill(2) with a pid this bench started.
+            unsafe { libc::kill(*pid as i32, libc::SIGKILL) };
+        }
+    }
+}
+
+/// A `/proc/PID/status` field in KiB (0 if absent).
+fn status_kib(pid: u32, field: &str) -> u64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    status
+        .lines()
+        .find(|l| l.starts_with(field))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
+}
+
+/// The pid of the child of `parent` whose command is `name` (heaptrack's child), waiting
+/// for it up to 10 s; `parent` if none.
+fn child_named(parent: u32, name: &str) -> u32 {
+    let end = Instant::now() + Duration::from_secs(10);
+    while Instant::now() < end {
+        let found = std::fs::read_dir("/proc").ok().and_then(|d| {
+            d.filter_map(|e| e.ok()?.file_name().to_str()?.parse::<u32>().ok())
+                .find(|pid| {
+                    let stat =
+                        std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
+                    let ppid = stat
+                        .rsplit_once(')')
+                        .and_then(|(_, r)| r.split_whitespace().nth(1));
+                    stat.contains(&format!("({name})")) && ppid == Some(&parent.to_string())
+                })
+        });
+        if let Some(pid) = found {
+            return pid;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    parent
 }
 
 fn main() {
     let seconds = env_or("SOAK_SECONDS", 600.0);
     let rate = env_or("SOAK_RATE", 100.0);
     let obstacles = env_or("SOAK_OBSTACLES", 1000.0) as usize;
+    let beams = env_or("SOAK_SCAN_BEAMS", 720.0) as usize;
     let python = pyenv::python();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let out_dir = root.join("target/soak");
@@ -46,7 +97,18 @@ fn main() {
     std::fs::create_dir_all(&out_dir).expect("target/soak");
     let log_dir = out_dir.join("node-log");
     let node_out = std::fs::File::create(out_dir.join("node.log")).expect("node.log");
-    let mut node = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+    // SOAK_HEAPTRACK=FILE: the node runs under heaptrack (its own child; sampled as such).
+    let heaptrack = std::env::var("SOAK_HEAPTRACK").ok();
+    let mut node = match &heaptrack {
+        Some(file) => {
+            let mut c = Command::new("heaptrack");
+            c.args(["-o", file]).arg(env!("CARGO_BIN_EXE_reflex-nav"));
+            c
+        }
+        None => Command::new(env!("CARGO_BIN_EXE_reflex-nav")),
+    };
+    let obstacle_source = if beams > 0 { "both" } else { "topic" };
+    let mut node = node
         .current_dir(root)
         .args(["node", "--ros-args", "-p"])
         .arg(format!("log_path:={}", log_dir.display()))
@@ -57,13 +119,19 @@ fn main() {
             "stuck_timeout_s:=0.0",
             "-p",
             "pose_timeout_s:=5.0",
+            "-p",
         ])
+        .arg(format!("obstacle_source:={obstacle_source}"))
         .env("ROS_DOMAIN_ID", DOMAIN.to_string())
         .stdout(node_out.try_clone().expect("log"))
         .stderr(node_out)
         .spawn()
         .expect("start the node");
-    let pid = node.id();
+    let pid = if heaptrack.is_some() {
+        child_named(node.id(), "reflex-nav")
+    } else {
+        node.id()
+    };
     let mut peer = Command::new(&python)
         .arg(root.join("tests/py/fault_peer.py"))
         .arg("soak")
@@ -74,15 +142,20 @@ fn main() {
             &rate.to_string(),
         ])
         .args(["--obstacles", &obstacles.to_string()])
+        .args(["--scan-beams", &beams.to_string()])
         .env("ROS_DOMAIN_ID", DOMAIN.to_string())
         .stdout(Stdio::piped())
         .spawn()
         .expect("start the peer");
+    // A panic below must not leave the node (and the peer) running on the soak's domain.
+    let _guard = KillOnDrop(vec![pid, node.id(), peer.id()]);
     let mut lines = std::io::BufReader::new(peer.stdout.take().expect("stdout")).lines();
     let ready = lines.next().expect("peer ready line").expect("read");
     assert!(ready.contains("ready"), "{ready}");
     let start = Instant::now();
-    eprintln!("soak: {seconds} s at {rate} Hz, {obstacles} obstacles; node pid {pid}");
+    eprintln!(
+        "soak: {seconds} s at {rate} Hz, {obstacles} obstacles, {beams}-beam scan at 10 Hz; node pid {pid}"
+    );
 
     // Sample the node every 5 s while the peer runs (its result is the next line).
     let (tx, rx) = std::sync::mpsc::channel();
@@ -97,6 +170,8 @@ fn main() {
             t: start.elapsed().as_secs_f64(),
             cpu_s,
             rss_kib,
+            anon_kib: status_kib(pid, "RssAnon:"),
+            file_kib: status_kib(pid, "RssFile:"),
         });
         if let Ok(line) = rx.recv_timeout(Duration::from_secs(5)) {
             break line;
@@ -205,12 +280,39 @@ fn report(
         rss_last as f64 - rss_first as f64,
         rss_max as f64 - rss_first as f64
     );
+    let (first, last) = (after.first(), after.last());
+    let growth = |f: fn(&Sample) -> u64| match (first, last) {
+        (Some(a), Some(b)) => f(b) as f64 - f(a) as f64,
+        _ => f64::NAN,
+    };
+    println!(
+        "of which anonymous (heap, stacks) {:+.0} KiB, file-backed (the binary's pages) {:+.0} KiB",
+        growth(|s| s.anon_kib),
+        growth(|s| s.file_kib)
+    );
+    // Settling (the allocator's arenas reaching their working size) shows as growth early
+    // and none late; a leak grows the same in both halves.
+    let mid = (warm + seconds) / 2.0;
+    let half = |from: f64, to: f64| {
+        let at = |t: f64| {
+            after
+                .iter()
+                .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+                .map_or(0, |s| s.rss_kib)
+        };
+        at(to) as f64 - at(from) as f64
+    };
+    println!(
+        "RSS growth by half: {warm:.0}-{mid:.0} s {:+.0} KiB, {mid:.0}-{seconds:.0} s {:+.0} KiB",
+        half(warm, mid),
+        half(mid, seconds)
+    );
     println!("node log: {summary}");
     println!("metadata.yaml: {dropped_meta}");
     let all = serde_json::json!({
         "seconds": seconds, "rate_hz": rate, "obstacles": obstacles, "minutes": rows,
         "rss_after_warmup_kib": {"first": rss_first, "last": rss_last, "max": rss_max},
-        "samples": samples.iter().map(|s| serde_json::json!([s.t, s.cpu_s, s.rss_kib])).collect::<Vec<_>>(),
+        "samples": samples.iter().map(|s| serde_json::json!([s.t, s.cpu_s, s.rss_kib, s.anon_kib, s.file_kib])).collect::<Vec<_>>(),
         "log_summary": summary, "metadata_dropped": dropped_meta,
     });
     let _ = std::fs::write(

@@ -29,7 +29,8 @@ import ros_msgs as np_
 from ros_msgs import (
     RELIABLE, CircleObstacleArray, Header, Odometry, Path, PoseStamped, PoseWithCovariance,
     StepCommand, Twist, TriggerRequest, TriggerResponse, Parameter, SetParametersRequest,
-    SetParametersResponse,
+    SetParametersResponse, LaserScan, TFMessage, TransformStamped, Transform, Vector3, Quaternion,
+    TF_STATIC, SENSOR_DATA,
 )
 from node_peer import (
     TIMEOUT, Peer, join, obstacles_msg, pose_msg, prime, pv, stamp, step_json, twist_json,
@@ -79,8 +80,8 @@ class GoodRobot:
         self.seen_twists = []
         self.k = 0
 
-    def prime(self, obstacles=PAPER_OBSTACLES):
-        prime(self.goal_w, self.obst_w, self.pose, self.steps, obstacles)
+    def prime(self, obstacles=PAPER_OBSTACLES, blocked_ok=False):
+        prime(self.goal_w, self.obst_w, self.pose, self.steps, obstacles, blocked_ok=blocked_ok)
         self.take_twists()
 
     def take_twists(self):
@@ -248,7 +249,12 @@ def scenario_soak(peer):
                           listener=Listener(on_data_available=on_data))
     wait_until(lambda: len(listener.get_matched_publications()) > 0, "a writer of step")
     robot = GoodRobot(peer)
-    robot.prime(obs)
+    # The scan (obstacle_source both) goes at 10 Hz from before priming to the end.
+    stop = threading.Event()
+    scans = threading.Thread(target=soak_scans, args=(peer, peer.args.scan_beams, stop), daemon=True)
+    scans.start()
+    # With the scan, the shield may hold the robot at (3, 3): still a full step to answer.
+    robot.prime(obs, blocked_ok=peer.args.scan_beams > 0)
     print(json.dumps({"ready": True}), flush=True)
     period = 1.0 / peer.args.rate
     n = int(peer.args.seconds * peer.args.rate)
@@ -268,10 +274,56 @@ def scenario_soak(peer):
         sent[k] = time.perf_counter()
         robot.pose.write(msg)
     time.sleep(1.0)
+    stop.set()
+    scans.join()
     with lock:
         lat = [round(1000 * (received[k] - sent[k]), 4) if k in received else None for k in range(n)]
     return {"rate": peer.args.rate, "obstacles": len(obs), "send_s": [round(t - start, 4) for t in sent],
             "latency_ms": lat}
+
+
+def soak_scans(peer, beams, stop):
+    """The soak's scan (obstacle_source both), until `stop`: /tf_static map -> laser with
+    the laser at the robot's (3, 3), and at 10 Hz a `beams`-beam LaserScan of the paper's
+    obstacles and the 10 x 10 room seen from there (the ranges computed once; stamped at
+    each send). Nothing when beams is 0."""
+    if beams <= 0:
+        return
+    static_w = DataWriter(peer.dp, Topic(peer.dp, "rt/tf_static", TFMessage), qos=TF_STATIC)
+    static_w.write(TFMessage(transforms=[TransformStamped(
+        header=Header(stamp=stamp(), frame_id="map"), child_frame_id="laser",
+        transform=Transform(translation=Vector3(x=3.0, y=3.0), rotation=Quaternion(w=1.0)))]))
+    scan_w = DataWriter(peer.dp, Topic(peer.dp, "rt" + join(peer.ns, "scan"), LaserScan), qos=SENSOR_DATA)
+    wait_until(lambda: len(scan_w.get_matched_subscriptions()) > 0, "the node's scan reader")
+    inc = 2 * math.pi / beams
+    ranges = [soak_ray(3.0, 3.0, -math.pi + i * inc) for i in range(beams)]
+    scan = LaserScan(header=Header(stamp=stamp(), frame_id="laser"), angle_min=-math.pi,
+                     angle_max=-math.pi + (beams - 1) * inc, angle_increment=inc,
+                     range_min=0.05, range_max=12.0, ranges=ranges, intensities=[])
+    next_scan = time.perf_counter()
+    while not stop.is_set():
+        scan.header.stamp = stamp()
+        scan_w.write(scan)
+        next_scan += 0.1
+        stop.wait(max(0.0, next_scan - time.perf_counter()))
+    del static_w
+
+
+def soak_ray(ox, oy, a):
+    """Range from (ox, oy) along angle a to the first paper obstacle or room wall."""
+    dx, dy = math.cos(a), math.sin(a)
+    best = math.inf
+    for (cx, cy, r) in PAPER_OBSTACLES:
+        fx, fy = ox - cx, oy - cy
+        b = fx * dx + fy * dy
+        disc = b * b - (fx * fx + fy * fy - r * r)
+        if disc >= 0 and -b - math.sqrt(disc) > 0:
+            best = min(best, -b - math.sqrt(disc))
+    for (d, o) in ((dx, ox), (dy, oy)):
+        for w in (0.0, 10.0):
+            if d != 0 and (w - o) / d > 0:
+                best = min(best, (w - o) / d)
+    return best
 
 
 def soak_obstacles(n):
@@ -469,6 +521,7 @@ def main():
     ap.add_argument("--rate", type=float, default=1000.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--obstacles", type=int, default=3)
+    ap.add_argument("--scan-beams", type=int, default=0)
     ap.add_argument("--save", action="append", default=[])
     args = ap.parse_args()
     peer = Peer(args)

@@ -167,8 +167,9 @@ def twist_json(t):
     return [t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z]
 
 
-def prime(goal_w, obst_w, pose_w, steps, obstacles, goal=(8.0, 8.0)):
-    """Sends goal and obstacles until the node answers a pose with a real step.
+def prime(goal_w, obst_w, pose_w, steps, obstacles, goal=(8.0, 8.0), blocked_ok=False):
+    """Sends goal and obstacles until the node answers a pose with a real step (with
+    blocked_ok, also a step the safety shield blocked: the node had all its inputs).
 
     Volatile topics lose what is written before both sides have matched, and the writer's
     side may match first; so the first goal or obstacles can be lost (ROS2-WIRE.md)."""
@@ -181,7 +182,7 @@ def prime(goal_w, obst_w, pose_w, steps, obstacles, goal=(8.0, 8.0)):
         until = time.monotonic() + 0.5
         while time.monotonic() < until:
             got = [s for s in steps.take(N=50) if isinstance(s, StepCommand)]
-            if any(s.mode != 2 for s in got):
+            if any(s.mode != 2 or (blocked_ok and "blocked:" in s.reason) for s in got):
                 time.sleep(0.1)
                 steps.take(N=100)
                 return
