@@ -44,10 +44,20 @@ fuzz_target!(|data: &[u8]| {
         }
         let _ = meta.to_yaml();
     }
-    let dir = reflex_nav_fuzz::scratch_dir("bag");
-    let ok = std::fs::write(dir.join("metadata.yaml"), data).is_ok()
-        && std::fs::write(dir.join("bag_0.mcap"), mcap()).is_ok();
-    if ok {
-        reflex_nav_fuzz::read_bag(&dir);
+    // Only metadata.yaml changes per input: the directory and its MCAP file are made once
+    // per process (the reader writes nothing there).
+    let dir = bag_dir();
+    if std::fs::write(dir.join("metadata.yaml"), data).is_ok() {
+        reflex_nav_fuzz::read_bag(dir);
     }
 });
+
+/// The scratch bag directory holding `bag_0.mcap` (written once).
+fn bag_dir() -> &'static std::path::Path {
+    static DIR: OnceLock<std::path::PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = reflex_nav_fuzz::scratch_dir("bag");
+        std::fs::write(dir.join("bag_0.mcap"), mcap()).expect("write the MCAP file");
+        dir
+    })
+}

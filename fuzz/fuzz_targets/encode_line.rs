@@ -3,6 +3,7 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use reflex_nav::config::Constants;
+use reflex_nav_fuzz as _; // its allocation limit
 use std::sync::OnceLock;
 
 fuzz_target!(|data: &[u8]| {

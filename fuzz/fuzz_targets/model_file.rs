@@ -4,6 +4,7 @@
 use libfuzzer_sys::fuzz_target;
 use reflex_nav::geometry::{Circle, Point};
 use reflex_nav::model::Model;
+use reflex_nav_fuzz as _; // its allocation limit
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {

@@ -5,6 +5,7 @@
 use libfuzzer_sys::fuzz_target;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::wire::ros_args::{self, Names};
+use reflex_nav_fuzz as _; // its allocation limit
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);

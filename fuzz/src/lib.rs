@@ -53,7 +53,8 @@ pub mod cdr {
 
     const SHIPPED: &str = include_str!("../../config/models/paper.yaml");
 
-    fn pose(x: f64, y: f64, sec: i32) -> PoseStamped {
+    /// A pose in `map` facing +x.
+    pub fn pose(x: f64, y: f64, sec: i32) -> PoseStamped {
         PoseStamped {
             header: Header {
                 stamp: m::Time { sec, nanosec: 0 },
@@ -69,10 +70,15 @@ pub mod cdr {
     /// The node with the shipped model, a goal, the paper's obstacles and a first pose.
     fn primed() -> &'static NodeLogic {
         static LOGIC: OnceLock<NodeLogic> = OnceLock::new();
-        LOGIC.get_or_init(|| {
+        LOGIC.get_or_init(|| primed_with(NodeParams::default()))
+    }
+
+    /// As [`primed`], with `params` (once per process: the model is parsed here).
+    pub fn primed_with(params: NodeParams) -> NodeLogic {
+        {
             let model = Model::from_yaml_str(SHIPPED, std::path::Path::new("paper.yaml"))
                 .expect("shipped model");
-            let mut logic = NodeLogic::new(NodeParams::default(), model);
+            let mut logic = NodeLogic::new(params, model);
             logic.on_goal(&pose(8.0, 8.0, 0), 0.0).expect("goal");
             let obstacles = CircleObstacleArray {
                 header: Header {
@@ -89,13 +95,14 @@ pub mod cdr {
                     .collect(),
             };
             logic.on_obstacles(&obstacles, 0.0).expect("obstacles");
-            logic.on_pose(&pose(3.0, 3.0, 0), 0.0).expect("pose");
+            let _ = logic.on_pose(&pose(3.0, 3.0, 0), 0.0);
             let _ = logic.tick(0.0);
             logic
-        })
+        }
     }
 
-    fn check(out: &Output, max_speed: f64) {
+    /// Nothing non-finite in the step or twist, and the twist within `max_speed`.
+    pub fn check(out: &Output, max_speed: f64) {
         let s = &out.step;
         let values = [
             s.target.x,
@@ -157,4 +164,76 @@ pub mod cdr {
             check(&out, max_speed);
         }
     }
+}
+
+/// TF helpers of the scan and TF targets.
+pub mod tf {
+    use reflex_nav::ros::wire::messages::{Header, Quaternion, Time, Vector3};
+    use reflex_nav::ros::wire::tf_scan_messages::{TFMessage, Transform, TransformStamped};
+
+    /// A one-edge TF message: `child` at (x, y, yaw) in `parent`, stamped `t` s.
+    pub fn edge(parent: &str, child: &str, x: f64, y: f64, yaw: f64, t: f64) -> TFMessage {
+        TFMessage {
+            transforms: vec![TransformStamped {
+                header: Header {
+                    stamp: Time::from_secs_f64(t),
+                    frame_id: parent.into(),
+                },
+                child_frame_id: child.into(),
+                transform: Transform {
+                    translation: Vector3 { x, y, z: 0.0 },
+                    rotation: Quaternion::from_yaw(yaw),
+                },
+            }],
+        }
+    }
+
+    /// /tf_static: the laser at (3, 3) in `map`, turned 0.5 rad.
+    pub fn static_laser() -> TFMessage {
+        edge("map", "laser", 3.0, 3.0, 0.5, 0.0)
+    }
+}
+
+/// Issue 11 §1's "no allocation over 256 MiB", checked on every Rust allocation: without a
+/// sanitizer (`-s none`) libFuzzer's `-malloc_limit_mb` is inert, and its RSS limit is
+/// sampled once a second and blind to memory allocated but not touched. An allocation
+/// over the limit aborts, which libFuzzer reports as a crash with the input. (The C in the
+/// decoders, SQLite, zstd and lz4, allocates through libc: only the RSS limit sees it.)
+pub mod alloc_limit {
+    use std::alloc::{GlobalAlloc, Layout, System};
+
+    /// 256 MiB.
+    pub const LIMIT: usize = 256 << 20;
+
+    pub struct Capped;
+
+    fn check(size: usize) {
+        if size > LIMIT {
+            use std::io::Write;
+            let _ = std::io::stderr().write_all(b"==reflex-nav-fuzz== allocation over 256 MiB\n");
+            std::process::abort();
+        }
+    }
+
+    // SAFETY: every call is passed on to the system allocator unchanged.
+    unsafe impl GlobalAlloc for Capped {
+        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+            check(layout.size());
+            unsafe { System.alloc(layout) }
+        }
+        unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+            check(layout.size());
+            unsafe { System.alloc_zeroed(layout) }
+        }
+        unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+            check(new_size);
+            unsafe { System.realloc(ptr, layout, new_size) }
+        }
+        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+            unsafe { System.dealloc(ptr, layout) }
+        }
+    }
+
+    #[global_allocator]
+    static CAPPED: Capped = Capped;
 }
