@@ -58,6 +58,26 @@ fn chunk_claiming_a_huge_uncompressed_size_allocated_it() {
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
 }
 
+/// bag_mcap (allocation over 256 MiB, caught by the fuzz crate's allocation limit): a
+/// chunk whose compression name claims a length of 4 GiB. mcap 0.26 reads the chunk header
+/// with binrw, which reserved the claimed length before reading it; where memory is not
+/// overcommitted that aborts the reader. (The fuzzer's input was 13 KiB; this one is the
+/// same case made small by hand from the seed `tiny_none.mcap`.) Now every length-prefixed field of a chunk, schema or channel record must fit in
+/// the record before mcap parses it.
+#[test]
+fn chunk_compression_name_claiming_4_gib_reserved_it() {
+    let path = corpus("bag_mcap", "chunk_compression_name_claims_4_gib.mcap");
+    peak::reset();
+    let read = BagReader::open(&path).unwrap().read_all();
+    let largest = peak::largest();
+    assert!(
+        read.damage.iter().any(|d| d.what.contains("overruns")),
+        "{:?}",
+        read.damage
+    );
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+}
+
 /// The largest single allocation of this test binary, to show that an input does not make
 /// the reader allocate what it claims.
 mod peak {

@@ -418,6 +418,45 @@ fn check_record_lengths(records: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
+/// `mcap::parse_record`, after checking that every length-prefixed string, byte array and
+/// map of a chunk, schema or channel record fits in the record. (mcap 0.26 reads them with
+/// binrw, which reserves the claimed length, up to 4 GiB, before reading: a 13 KiB file
+/// asked for over 256 MiB, found by the `bag_mcap` fuzz target; where memory is not
+/// overcommitted that aborts the reader.)
+fn parse_record(opcode: u8, body: &[u8]) -> Result<Record<'_>, String> {
+    // Fixed bytes before the first prefixed field, then the prefixed fields ('s' a string
+    // or byte array, 'm' a map of strings).
+    let (fixed, fields): (usize, &[u8]) = match opcode {
+        op::CHUNK => (28, b"s"),
+        op::SCHEMA => (2, b"sss"),
+        op::CHANNEL => (4, b"ssm"),
+        _ => (0, b""),
+    };
+    let mut at = fixed;
+    for kind in fields {
+        let end = prefixed_end(body, at, body.len())?;
+        if *kind == b'm' {
+            let mut entry = at + 4;
+            while entry < end {
+                entry = prefixed_end(body, entry, end)?;
+                entry = prefixed_end(body, entry, end)?;
+            }
+        }
+        at = end;
+    }
+    mcap::parse_record(opcode, body).map_err(|e| e.to_string())
+}
+
+/// The end of the u32-length-prefixed field at `at`, if it ends by `limit`.
+fn prefixed_end(body: &[u8], at: usize, limit: usize) -> Result<usize, String> {
+    body.get(at..at + 4)
+        .and_then(|b| <[u8; 4]>::try_from(b).ok())
+        .map(|b| u32::from_le_bytes(b) as usize)
+        .and_then(|len| (at + 4).checked_add(len))
+        .filter(|&end| end <= limit)
+        .ok_or_else(|| format!("a length at byte {at} of the record overruns it"))
+}
+
 /// Reading state of one file.
 struct FileScan {
     path: PathBuf,
@@ -540,10 +579,7 @@ impl FileScan {
             op::DATA_END | op::FOOTER => false,
             op::SCHEMA | op::CHANNEL | op::MESSAGE => {
                 let mut out = Vec::new();
-                match mcap::parse_record(opcode, &body)
-                    .map_err(|e| e.to_string())
-                    .and_then(|r| self.absorb(r, &mut out, topics))
-                {
+                match parse_record(opcode, &body).and_then(|r| self.absorb(r, &mut out, topics)) {
                     Ok(()) => {
                         self.messages += out.len() as u64;
                         queue.extend(out.into_iter().map(Ok));
@@ -581,9 +617,7 @@ impl FileScan {
         body: &[u8],
         topics: &mut Vec<Arc<ReadTopic>>,
     ) -> Result<Vec<BagMessage>, String> {
-        let Record::Chunk { header, data } =
-            mcap::parse_record(op::CHUNK, body).map_err(|e| e.to_string())?
-        else {
+        let Record::Chunk { header, data } = parse_record(op::CHUNK, body)? else {
             return Err("not a chunk".to_string());
         };
         check_uncompressed_size(&header.compression, header.uncompressed_size, body.len())?;
@@ -609,11 +643,9 @@ impl FileScan {
                 None => break,
                 Some(Err(e)) => return Err(e.to_string()),
                 Some(Ok(LinearReadEvent::ReadRequest(_))) => None,
-                Some(Ok(LinearReadEvent::Record { opcode, data })) => Some(
-                    mcap::parse_record(opcode, data)
-                        .map(Record::into_owned)
-                        .map_err(|e| e.to_string())?,
-                ),
+                Some(Ok(LinearReadEvent::Record { opcode, data })) => {
+                    Some(parse_record(opcode, data).map(Record::into_owned)?)
+                }
             };
             match record {
                 // The whole chunk was given: a request for more is the end of it.
