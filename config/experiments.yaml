@@ -48,7 +48,7 @@ evaluate:
   grid: 0.1                  # resolution of the feasibility / shortest-path grid
   max_draws: 1000            # draws per workspace before giving up
   # Workspace seeds of the evaluation: first_seed .. first_seed + runs - 1 (src/random_workspace.rs).
-  # Training curricula use other seeds (config/curriculum/general.yaml: 1..=60); `evaluate`
+  # Training curricula use other seeds (config/curriculum/general.yaml: 1..=120); `evaluate`
   # refuses a model whose training seeds overlap these.
   first_seed: 1000000
   planner_margins: [0.5, 0.3, 0.15]  # §6 hybrid: planner clearance margins, tried in order
@@ -57,7 +57,7 @@ evaluate:
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
   # repulsion and influence: tuned on the training curriculum's workspaces (the paper's and
-  # seeds 1..=60: 254 starts) by `reflex-nav experiment tune`, never on the evaluation's
+  # seeds 1..=60 then: 254 starts) by `reflex-nav experiment tune`, never on the evaluation's
   # (was 0.25 / 1.5); docs/results/evaluate-tuning.md lists what was tried
   repulsion: 0.1             # eta of F = eta (1/rho - 1/rho0) / rho^2
   influence: 3.0             # rho0: obstacles farther than this (edge distance) do not repel

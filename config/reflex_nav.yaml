@@ -2,7 +2,7 @@
 # Distances in metres, times in seconds. Read-only ones can be set here or with -p only.
 reflex_nav:
   ros__parameters:
-    model_path: config/models/paper.yaml   # read-only; the shipped model
+    model_path: config/models/general.yaml # read-only; the default model (paper.yaml: the paper's)
     save_model_path: ""                    # ~/save_model target; "" = beside model_path, .learned.yaml
     frame_id: map                          # poses, goals, plans and obstacles must be in this frame
     base_frame_id: base_link               # header frame of cmd_vel when cmd_vel_stamped
@@ -29,14 +29,14 @@ reflex_nav:
     pose_source: topic                     # read-only; topic (pose, odom) | tf (frame_id -> base_frame_id)
     transform_tolerance: 0.5               # s; an older transform stops the robot
     obstacle_source: topic                 # read-only; topic (obstacles) | scan (LaserScan) | both
-    scan_min_group_points: 5               # scan -> circles, obstacle_detector's defaults:
+    scan_min_group_points: 5               # scan -> circles, obstacle_detector's defaults but the last two (docs/node.md, "Scan circles"):
     scan_max_group_distance: 0.1           # m
     scan_distance_proportion: 0.00628      # m per m of range
     scan_max_split_distance: 0.2           # m
     scan_max_merge_separation: 0.2         # m
     scan_max_merge_spread: 0.2             # m
-    scan_max_circle_radius: 0.6            # m
-    scan_radius_enlargement: 0.25          # m
+    scan_max_circle_radius: 1.0            # m (obstacle_detector: 0.6, under the paper's 0.75 obstacles)
+    scan_radius_enlargement: 0.1           # m (obstacle_detector: 0.25; add the robot's radius)
     online_sigma_initial: 0.2              # on-line learning: sigma when an exploring episode starts (not h-hat(0) = 0.5)
     online_sigma_max: 0.5                  # on-line learning: cap on sigma while exploring
     online_situation_radius: 0.25          # model units: starts and goals this close are one situation

@@ -11,11 +11,18 @@ use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// The shipped path-finder, relative to the crate root.
-pub const SHIPPED_MODEL: &str = "config/models/paper.yaml";
+/// The paper's path-finder (§5.2, one workspace), relative to the crate root: what the
+/// paper's experiments and the tests that mean "the paper model" use.
+pub const PAPER_MODEL: &str = "config/models/paper.yaml";
 /// The path-finder trained over many workspaces (`train --curriculum`), relative to the
 /// crate root.
 pub const GENERAL_MODEL: &str = "config/models/general.yaml";
+/// The model of `reflex-nav node` and `reflex-nav demo` when none is given: the general
+/// one, since a robot's workspace is not the paper's.
+pub const DEFAULT_MODEL: &str = GENERAL_MODEL;
+/// The former name of [`PAPER_MODEL`] (kept so that code written against it still builds;
+/// new code says [`PAPER_MODEL`] or [`DEFAULT_MODEL`]).
+pub const SHIPPED_MODEL: &str = PAPER_MODEL;
 /// The format tag at the top of every model file.
 pub const FORMAT: &str = "reflex-nav-model";
 /// The model-file format this build reads and writes.

@@ -30,13 +30,41 @@ pub struct ScanParams {
     /// (default 0.2).
     pub max_merge_spread: f64,
     /// A segment whose circle would be at least this large (m) stays a segment (a wall);
-    /// circles merge only below it (default 0.6).
+    /// circles merge only below it (obstacle_detector's 0.6, here 1.0).
     pub max_circle_radius: f64,
-    /// Added to every circle's radius (m, default 0.25).
+    /// Added to every circle's radius (m; obstacle_detector's 0.25, here 0.1: see
+    /// [`ScanParams::default`]).
     pub radius_enlargement: f64,
+    /// How a short segment becomes a circle.
+    pub circle_fit: CircleFit,
+}
+
+/// How a segment's circle is made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CircleFit {
+    /// obstacle_detector's: the circumcircle of the equilateral triangle on the segment
+    /// (radius length/√3). Of an arc of a larger circle seen up close it makes a smaller
+    /// circle nearer the sensor.
+    Triangle,
+    /// The least-squares (Kåsa) circle through the segment's points when they curve away
+    /// from the sensor and it is smaller than `max_circle_radius`, else [`CircleFit::Triangle`]:
+    /// an arc of a round obstacle gives that obstacle's own circle, whatever part is seen.
+    LeastSquares,
 }
 
 impl Default for ScanParams {
+    /// obstacle_detector's defaults but three, for the path-finder's obstacles (radius up to
+    /// 1 m: the paper's 0.75, `experiment evaluate`'s 0.3–1.0) and a point robot behind the
+    /// safety shield (docs/node.md, "Scan circles"):
+    /// - `max_circle_radius` 1.0 (0.6): with 0.6 the arc of a 0.75 obstacle seen from less
+    ///   than about 0.5 m splits into pieces longer than 1.04 m, which stay segments and
+    ///   are dropped: the obstacle vanished just before the robot reached it.
+    /// - `circle_fit` least squares (the triangle): the triangle's circles of a 0.75 arc
+    ///   sit about 0.25 nearer the robot than the true circle, two or three per obstacle, so
+    ///   the path-finder (trained on true circles) and the shield saw other obstacles.
+    /// - `radius_enlargement` 0.1 (0.25): 0.25 is obstacle_detector's allowance for a robot's
+    ///   size; the shield keeps `safety_margin` (0.2) on top, and with both the gaps of the
+    ///   paper's workspace (1.5 m) shrank to under 0.5 m and the robot stalled from (3, 3).
     fn default() -> Self {
         ScanParams {
             min_group_points: 5,
@@ -45,8 +73,21 @@ impl Default for ScanParams {
             max_split_distance: 0.2,
             max_merge_separation: 0.2,
             max_merge_spread: 0.2,
+            max_circle_radius: 1.0,
+            radius_enlargement: 0.1,
+            circle_fit: CircleFit::LeastSquares,
+        }
+    }
+}
+
+impl ScanParams {
+    /// obstacle_detector's own defaults (what issue 10 started from).
+    pub fn obstacle_detector() -> Self {
+        ScanParams {
             max_circle_radius: 0.6,
             radius_enlargement: 0.25,
+            circle_fit: CircleFit::Triangle,
+            ..ScanParams::default()
         }
     }
 }
@@ -228,8 +269,49 @@ fn circle_of(s: &Segment, p: &ScanParams) -> Option<Circle> {
     if n.dot(&mid) < 0.0 {
         n = -n;
     }
-    let center = mid + n * (0.5 * r);
-    Some(Circle::new(center.x, center.y, r + p.radius_enlargement))
+    let fitted = match p.circle_fit {
+        CircleFit::LeastSquares => kasa(&s.points)
+            .filter(|c| c.radius >= r && c.radius < p.max_circle_radius)
+            .filter(|c| (c.center - mid).dot(&n) > 0.0),
+        CircleFit::Triangle => None,
+    };
+    let c = fitted.unwrap_or_else(|| {
+        let center = mid + n * (0.5 * r);
+        Circle::new(center.x, center.y, r)
+    });
+    Some(Circle::new(
+        c.center.x,
+        c.center.y,
+        c.radius + p.radius_enlargement,
+    ))
+}
+
+/// The algebraic least-squares circle (Kåsa 1976): x² + y² + D x + E y + F = 0 fitted to
+/// `points` (centred first for conditioning); None for fewer than 3 points or a line.
+fn kasa(points: &[Point]) -> Option<Circle> {
+    if points.len() < 3 {
+        return None;
+    }
+    let m = points.iter().sum::<Point>() / points.len() as f64;
+    // Normal equations of [x y 1]·[D E F]ᵀ = −(x² + y²) over the centred points.
+    let (mut a, mut b) = ([[0.0f64; 3]; 3], [0.0f64; 3]);
+    for q in points {
+        let (x, y) = (q.x - m.x, q.y - m.y);
+        let row = [x, y, 1.0];
+        let z = -(x * x + y * y);
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] += row[i] * row[j];
+            }
+            b[i] += row[i] * z;
+        }
+    }
+    let sol = nalgebra::Matrix3::from_fn(|i, j| a[i][j])
+        .lu()
+        .solve(&nalgebra::Vector3::new(b[0], b[1], b[2]))?;
+    let (cx, cy) = (-0.5 * sol[0], -0.5 * sol[1]);
+    let r2 = cx * cx + cy * cy - sol[2];
+    (r2.is_finite() && r2 > 0.0).then(|| Circle::new(cx + m.x, cy + m.y, r2.sqrt()))
 }
 
 /// Merges circles until none merge: a circle inside another goes; two that overlap become
@@ -308,7 +390,7 @@ mod tests {
         // Radius 0.2 at (2, 1): its visible arc is one segment (sagitta under 0.2).
         let post = Circle::new(2.0, 1.0, 0.2);
         let ranges = scan_of(&[post], 720, 12.0);
-        let d = detect(&scan(&ranges, 720), &ScanParams::default());
+        let d = detect(&scan(&ranges, 720), &ScanParams::obstacle_detector());
         assert_eq!(d.circles.len(), 1, "{:?}", d.circles);
         let c = d.circles[0];
         // The equilateral-triangle circle of the visible chord (length ≈ 0.4), enlarged.
@@ -326,7 +408,7 @@ mod tests {
         let o = Circle::new(3.0, 0.0, 0.75);
         let ranges = scan_of(&[o], 720, 12.0);
         let s = scan(&ranges, 720);
-        let d = detect(&s, &ScanParams::default());
+        let d = detect(&s, &ScanParams::obstacle_detector());
         assert!(!d.circles.is_empty());
         for c in &d.circles {
             assert!((c.center - o.center).norm() < 0.5, "{c:?}");
@@ -338,6 +420,59 @@ mod tests {
                 assert!(d.circles.iter().any(|c| c.contains(q)), "{q:?} uncovered");
             }
         }
+    }
+
+    #[test]
+    fn the_papers_obstacle_seen_up_close_is_its_own_circle_and_does_not_vanish() {
+        // Radius 0.75, edge 0.45 from the sensor (where the demo's robot collided from
+        // (3, 3)): obstacle_detector's 0.6 keeps no circle of its arc's pieces, which are
+        // over 1.04 long; the defaults fit the true circle, enlarged by 0.1.
+        let o = Circle::new(1.2, 0.2, 0.75);
+        let ranges = scan_of(&[o], 720, 12.0);
+        let s = scan(&ranges, 720);
+        let old = detect(&s, &ScanParams::obstacle_detector());
+        assert!(
+            old.circles
+                .iter()
+                .all(|c| (c.center - o.center).norm() > 1.0),
+            "{:?}",
+            old.circles
+        );
+        let d = detect(&s, &ScanParams::default());
+        assert_eq!(d.circles.len(), 1, "{:?}", d.circles);
+        let c = d.circles[0];
+        assert!((c.center - o.center).norm() < 1e-6, "{c:?}");
+        assert!((c.radius - (0.75 + 0.1)).abs() < 1e-6, "{c:?}");
+        // From farther away, every piece gives the same circle, merged into one.
+        let far = Circle::new(3.0, -1.0, 0.75);
+        let d = detect(
+            &scan(&scan_of(&[far], 720, 12.0), 720),
+            &ScanParams::default(),
+        );
+        assert_eq!(d.circles.len(), 1, "{:?}", d.circles);
+        assert!((d.circles[0].center - far.center).norm() < 1e-6);
+    }
+
+    #[test]
+    fn the_least_squares_circle_by_hand() {
+        // Five points of the circle of radius 2 about (1, -1); three points on a line: none.
+        let pts: Vec<Point> = [0.0f64, 0.3, 0.6, 0.9, 1.2]
+            .iter()
+            .map(|a| Point::new(1.0 + 2.0 * a.cos(), -1.0 + 2.0 * a.sin()))
+            .collect();
+        let c = kasa(&pts).unwrap();
+        assert!((c.center - Point::new(1.0, -1.0)).norm() < 1e-9 && (c.radius - 2.0).abs() < 1e-9);
+        let line = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(2.0, 2.0),
+        ];
+        assert!(
+            kasa(&line).is_none_or(|c| c.radius > 1e6),
+            "{:?}",
+            kasa(&line)
+        );
+        assert!(kasa(&pts[..2]).is_none());
     }
 
     #[test]
@@ -377,7 +512,7 @@ mod tests {
         ranges[2] = 0.01;
         ranges[3] = 1.0;
         ranges[4] = 13.0;
-        let d = detect(&scan(&ranges, 720), &ScanParams::default());
+        let d = detect(&scan(&ranges, 720), &ScanParams::obstacle_detector());
         assert_eq!(d.circles.len(), 1, "{:?}", d.circles);
         assert!((d.circles[0].center - post.center).norm() < 0.1);
     }
@@ -386,7 +521,7 @@ mod tests {
     fn grouping_splitting_and_merging_by_hand() {
         // Beams 0.01 rad apart at range 1 are one group (gap 0.01 < 0.1 + 0.00628); a jump
         // to range 1.2 (gap 0.2) starts another.
-        let p = ScanParams::default();
+        let p = ScanParams::obstacle_detector();
         let ranges = [1.0f32, 1.0, 1.0, 1.2, 1.2];
         let s = Scan {
             angle_min: 0.0,

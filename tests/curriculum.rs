@@ -5,7 +5,7 @@
 use reflex_nav::curriculum::Curriculum;
 use reflex_nav::experiments::evaluate::{self, Controller};
 use reflex_nav::experiments::{Params, no_ticks};
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{Model, PAPER_MODEL};
 use reflex_nav::random_workspace::for_seed;
 use reflex_nav::simulator::Outcome;
 use std::path::{Path, PathBuf};
@@ -147,7 +147,7 @@ fn training_and_evaluation_seeds_are_disjoint_and_overlap_is_refused() {
     let e = for_seed(&spec, eval.start).workspace;
     assert_ne!(t.obstacles, e.obstacles);
     // A model that claims to be trained on evaluation seeds is refused.
-    let mut m = Model::load(&root().join(SHIPPED_MODEL)).expect("shipped model");
+    let mut m = Model::load(&root().join(PAPER_MODEL)).expect("shipped model");
     let mut st = reflex_nav::curriculum::CurriculumStats {
         workspace_seeds: Some([eval.start + 150, 100]),
         ..Default::default()
@@ -186,7 +186,7 @@ fn tmp_model_with_seeds(m: &Model, seeds: [u64; 2]) -> PathBuf {
 #[test]
 fn sampling_baseline_is_safe_on_random_workspaces() {
     let p = Params::paper(40, 1);
-    let agent = Model::load(&root().join(SHIPPED_MODEL))
+    let agent = Model::load(&root().join(PAPER_MODEL))
         .expect("model")
         .to_agent();
     let b = evaluate::Baselines::of(&p);
@@ -203,7 +203,7 @@ fn sampling_baseline_is_safe_on_random_workspaces() {
 #[test]
 fn evaluate_report_has_every_controller_with_and_without_subgoals() {
     let p = Params::paper(5, 1);
-    let m = Model::load(&root().join(SHIPPED_MODEL)).expect("model");
+    let m = Model::load(&root().join(PAPER_MODEL)).expect("model");
     let r = evaluate::run(&p, &m, &no_ticks);
     let j = &r.json;
     assert_eq!(j["episodes"].as_u64(), Some(5));

@@ -6,7 +6,7 @@ use reflex_nav::experiments::evaluate::draw_episode;
 use reflex_nav::experiments::noise::{Noisy, Panel10};
 use reflex_nav::experiments::{self as ex, Params, Report, no_ticks};
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{Model, PAPER_MODEL};
 use reflex_nav::simulator::Perception;
 use reflex_nav::version::Version;
 use serde_json::Value;
@@ -14,7 +14,7 @@ use std::path::Path;
 use std::process::Command;
 
 fn model() -> Model {
-    Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL))
+    Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(PAPER_MODEL))
         .expect("shipped model loads")
 }
 

@@ -163,7 +163,7 @@ mod node {
 
     pub fn primed() -> NodeLogic {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        let model = Model::load(&root.join(reflex_nav::model::SHIPPED_MODEL)).unwrap();
+        let model = Model::load(&root.join(reflex_nav::model::PAPER_MODEL)).unwrap();
         let mut logic = NodeLogic::new(NodeParams::default(), model);
         logic.on_goal(&pose(8.0, 8.0), 0.0).unwrap();
         let obstacles = m::CircleObstacleArray {

@@ -2,7 +2,7 @@
 //! the cup; with the planner's subgoals the same path-finder reaches the goal.
 
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{Model, PAPER_MODEL};
 use reflex_nav::network::Units;
 use reflex_nav::planner::{PlanError, PlannerParams, Subgoals, plan};
 use reflex_nav::reinforcement::step_clearance;
@@ -19,7 +19,7 @@ fn maze() -> Workspace {
 }
 
 fn shipped() -> Model {
-    Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL))
+    Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(PAPER_MODEL))
         .unwrap_or_else(|e| panic!("{e}"))
 }
 

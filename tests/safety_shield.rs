@@ -55,13 +55,19 @@ fn wire(x: f64, y: f64) -> reflex_nav::ros::wire::messages::Point {
     reflex_nav::ros::wire::messages::Point { x, y, z: 0.0 }
 }
 
-/// Drives the robot from (3, 3) facing +x to the paper's goal (8, 8) for at most 60 s.
+/// The paper model issue 10 measured the collision with (before the §5.2 readings).
+const MEASURED_MODEL: &str = "tests/data/paper-before-5.2.yaml";
+
+/// Drives the robot from (3, 3) facing +x to the paper's goal (8, 8) for at most 60 s, with
+/// the node's default model.
 fn run(drive: Drive, max_speed: f64, shield: bool) -> Run {
-    // The paper model the issue measured the collision with (before the §5.2 readings).
-    let model = Model::load(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/paper-before-5.2.yaml"),
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    run_model(reflex_nav::model::DEFAULT_MODEL, drive, max_speed, shield)
+}
+
+/// [`run`] with the model at `model` (relative to the crate root).
+fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
+    let model = Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(model))
+        .unwrap_or_else(|e| panic!("{e}"));
     let params = NodeParams {
         drive,
         max_speed,
@@ -132,7 +138,7 @@ fn run(drive: Drive, max_speed: f64, shield: bool) -> Run {
 #[test]
 fn without_the_shield_the_fast_differential_robot_hits_the_obstacle_at_6_6() {
     // The measurement of issue 10, reproduced: the robot stops where the collision is.
-    let r = run(Drive::Differential, 2.0, false);
+    let r = run_model(MEASURED_MODEL, Drive::Differential, 2.0, false);
     assert_eq!(r.event, Event::Collision, "ended at {:?}", r.at);
     let to_obstacle = (r.at - Point::new(6.0, 6.0)).norm();
     assert!(to_obstacle < 0.75 + 0.1, "collided at {:?}", r.at);

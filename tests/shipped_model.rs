@@ -1,7 +1,7 @@
 //! The shipped model (`config/models/paper.yaml`) does what its statistics claim.
 
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{Model, PAPER_MODEL};
 use reflex_nav::simulator::Outcome;
 use reflex_nav::trainer::{start_criteria, verify};
 use reflex_nav::workspace::Workspace;
@@ -9,7 +9,7 @@ use std::path::Path;
 
 #[test]
 fn shipped_model_produces_the_qo_paths_its_statistics_claim() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(PAPER_MODEL);
     let model = Model::load(&path).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(model.version.to_string(), "4,5");
     assert!(

@@ -7,7 +7,7 @@ mod common;
 
 use common::pyenv;
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{DEFAULT_MODEL, Model};
 use reflex_nav::simulator::run_path;
 use reflex_nav::workspace::Workspace;
 use serde_json::Value;
@@ -240,7 +240,7 @@ fn node_and_simulator_processes_reach_the_goal_by_steps_as_the_core_does() {
     // and may answer a state twice; only the step from the current state moves the robot.
     let e = sim_episode(domain, &["--start", "3,3", "--clock", "--bag", bag_s], 40);
     assert_eq!(e["outcome"], "goal", "{e}");
-    let model = Model::load(&root().join(SHIPPED_MODEL)).unwrap_or_else(|e| panic!("{e}"));
+    let model = Model::load(&root().join(DEFAULT_MODEL)).unwrap_or_else(|e| panic!("{e}"));
     let core = run_path(
         &model.to_agent(),
         &Workspace::paper(),

@@ -60,22 +60,15 @@ fn drive_with_peer(domain: u16, peer_args: &[&str], params: &[&str]) -> (Value, 
     (v, log)
 }
 
-/// The model these tests drive with: the paper model as it was before the §5.2 readings
-/// (issue 9). Known open defect (not hidden here, written in the closing note): the
-/// regenerated config/models/paper.yaml stalls from (3, 3) against the scan's enlarged
-/// circles with the safety shield on (held near (3.3, 4.9)), so these tests check the TF and
-/// scan plumbing with a model that is known to pass between the obstacles.
-const SCAN_MODEL: &str = "tests/data/paper-before-5.2.yaml";
+/// The model these tests drive with: the node's and the demo's default (left unset, as a
+/// user on a robot leaves it), config/models/general.yaml.
+const SCAN_MODEL: &str = reflex_nav::model::DEFAULT_MODEL;
 
-const ON_A_ROBOT: [&str; 4] = [
+/// issue 10's independent check: no model_path, the node's defaults but these.
+const ON_A_ROBOT: [&str; 3] = [
     "pose_source:=tf",
     "obstacle_source:=scan",
     "drive:=holonomic",
-    concat!(
-        "model_path:=",
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/data/paper-before-5.2.yaml"
-    ),
 ];
 
 #[test]
@@ -161,7 +154,7 @@ fn demo_scan_reaches_the_goal_from_the_papers_starts_on_tf_and_the_laser() {
     let out = Command::new(binary())
         .current_dir(root)
         .args(["demo", "--scan", "--no-bag", "--json", "--domain-id", "173"])
-        .args(["--starts", "3,3", "--model", SCAN_MODEL, "--out"])
+        .args(["--starts", "3,3", "--out"])
         .arg(tempfile::tempdir().unwrap().path())
         .output()
         .unwrap();

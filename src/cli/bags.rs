@@ -4,7 +4,7 @@
 use anyhow::{Context, Result};
 use clap::Args;
 use reflex_nav::geometry::Point;
-use reflex_nav::model::SHIPPED_MODEL;
+use reflex_nav::model::PAPER_MODEL;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::sim::recording::{self, SimRun};
 use reflex_nav::workspace::Workspace;
@@ -76,7 +76,7 @@ pub fn sample_params(learning: bool) -> NodeParams {
 
 pub fn main(a: BagsArgs) -> Result<ExitCode> {
     let root = Path::new(".");
-    let model = super::node::load_model(Path::new(SHIPPED_MODEL))?;
+    let model = super::node::load_model(Path::new(PAPER_MODEL))?;
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     for (name, run, learning) in samples(root)? {
         if a.only.as_ref().is_some_and(|o| !name.contains(o.as_str())) {

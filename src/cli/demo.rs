@@ -5,7 +5,7 @@
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{DEFAULT_MODEL, Model};
 use reflex_nav::planner::PlannerParams;
 use reflex_nav::ros::demo::{DemoOptions, DemoReport, run_demo};
 use reflex_nav::simulator::Outcome;
@@ -19,7 +19,7 @@ const PAPER_YAML: &str = include_str!("../../config/workspaces/paper.yaml");
 const MAZE_YAML: &str = include_str!("../../config/workspaces/maze.yaml");
 const DYNAMIC_YAML: &str = include_str!("../../config/workspaces/dynamic.yaml");
 const MOVING_GOAL_YAML: &str = include_str!("../../config/workspaces/moving_goal.yaml");
-const SHIPPED_MODEL_YAML: &str = include_str!("../../config/models/paper.yaml");
+const DEFAULT_MODEL_YAML: &str = include_str!("../../config/models/general.yaml");
 
 /// The paper's starts the demo shows by default: §5.1's (3, 3) and four of §5.2's.
 pub const DEFAULT_STARTS: [[f64; 2]; 5] =
@@ -55,7 +55,7 @@ pub struct DemoArgs {
     /// workspace's training starts with --maze).
     #[arg(long, allow_hyphen_values = true)]
     starts: Option<String>,
-    /// Model file (default: the shipped model).
+    /// Model file (default: config/models/general.yaml, the general model).
     #[arg(long)]
     model: Option<PathBuf>,
     /// Directory for the figures and the JSON summary.
@@ -93,10 +93,10 @@ fn parse_starts(s: &str) -> Result<Vec<Point>> {
 }
 
 fn load_model(path: Option<&Path>) -> Result<(Model, PathBuf)> {
-    let p = path.map_or_else(|| PathBuf::from(SHIPPED_MODEL), Path::to_path_buf);
+    let p = path.map_or_else(|| PathBuf::from(DEFAULT_MODEL), Path::to_path_buf);
     if path.is_none() && !p.exists() {
-        // Run from outside the repository: the shipped model is built in.
-        let m = Model::from_yaml_str(SHIPPED_MODEL_YAML, &p).context("the built-in model")?;
+        // Run from outside the repository: the default model is built in.
+        let m = Model::from_yaml_str(DEFAULT_MODEL_YAML, &p).context("the built-in model")?;
         return Ok((m, p));
     }
     Ok((Model::load(&p).context("loading the model")?, p))

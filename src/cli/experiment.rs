@@ -351,7 +351,7 @@ const SHIPPED_MODEL_TEXT: &str = include_str!("../../config/models/paper.yaml");
 
 /// config/models/paper.yaml when run in the repository, else the built-in copy.
 fn shipped_model() -> Result<Model, String> {
-    let path = Path::new(reflex_nav::model::SHIPPED_MODEL);
+    let path = Path::new(reflex_nav::model::PAPER_MODEL);
     if path.exists() {
         Model::load(path).map_err(|e| e.to_string())
     } else {

@@ -105,5 +105,5 @@ pub fn ensure_parent(path: &Path) -> Result<()> {
 
 #[allow(dead_code)]
 pub fn default_model() -> PathBuf {
-    PathBuf::from(reflex_nav::model::SHIPPED_MODEL)
+    PathBuf::from(reflex_nav::model::PAPER_MODEL)
 }

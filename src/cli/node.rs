@@ -3,7 +3,7 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
+use reflex_nav::model::{DEFAULT_MODEL, Model};
 use reflex_nav::ros::node::dds_task::{self, NodeSetup};
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::NodeParams;
@@ -72,14 +72,14 @@ pub fn domain_id() -> Result<u16> {
     }
 }
 
-/// The shipped model, built in, for a `model_path` left at its default when the node runs
-/// outside the repository.
-const SHIPPED_MODEL_TEXT: &str = include_str!("../../config/models/paper.yaml");
+/// The default model (config/models/general.yaml), built in, for a `model_path` left at its
+/// default when the node runs outside the repository.
+const DEFAULT_MODEL_TEXT: &str = include_str!("../../config/models/general.yaml");
 
 pub fn load_model(path: &Path) -> Result<Model> {
-    if path == Path::new(SHIPPED_MODEL) && !path.exists() {
-        return Model::from_yaml_str(SHIPPED_MODEL_TEXT, path)
-            .context("the built-in shipped model");
+    if path == Path::new(DEFAULT_MODEL) && !path.exists() {
+        return Model::from_yaml_str(DEFAULT_MODEL_TEXT, path)
+            .context("the built-in default model");
     }
     Model::load(path).context("loading model_path")
 }

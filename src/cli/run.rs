@@ -12,7 +12,7 @@ use std::process::ExitCode;
 #[derive(Args, Debug)]
 pub struct RunArgs {
     /// Model file (default: the shipped model).
-    #[arg(long, default_value = reflex_nav::model::SHIPPED_MODEL)]
+    #[arg(long, default_value = reflex_nav::model::PAPER_MODEL)]
     model: PathBuf,
     /// Workspace file (YAML).
     #[arg(long, default_value = "config/workspaces/paper.yaml")]

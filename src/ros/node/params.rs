@@ -6,7 +6,7 @@
 //! everywhere. Distances are metres, rates hertz, times seconds.
 
 use crate::geometry::Room;
-use crate::model::SHIPPED_MODEL;
+use crate::model::DEFAULT_MODEL;
 use crate::online_learning::OnlineConfig;
 use crate::scan_obstacles::ScanParams;
 use crate::version::Version;
@@ -452,7 +452,7 @@ struct RawSection {
 impl Default for NodeParams {
     fn default() -> Self {
         NodeParams {
-            model_path: PathBuf::from(SHIPPED_MODEL),
+            model_path: PathBuf::from(DEFAULT_MODEL),
             save_model_path: PathBuf::new(),
             frame_id: "map".into(),
             base_frame_id: "base_link".into(),
