@@ -18,10 +18,10 @@ generator:              # ... then random workspaces
   room: [0.0, 0.0, 10.0, 10.0]
   obstacles: [3, 12]
   radius: [0.3, 1.0]
-  min_endpoint_clearance: 0.5
+  min_endpoint_clearance: 0.2 # starts nearer obstacles than evaluate's 0.5: the collisions were there (validation 90.5 % vs 86.75 %)
   min_start_goal: 3.0
   starts: 4
   free_margin: 0.05
   grid: 0.1
   max_draws: 1000
-  seeds: [1, 60]        # workspace seeds 1..=60
+  seeds: [1, 120]       # workspace seeds 1..=120 (validation 91.25 % vs 90.5 % with 60)
