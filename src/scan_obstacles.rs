@@ -47,7 +47,8 @@ pub enum CircleFit {
     /// circle nearer the sensor.
     Triangle,
     /// The least-squares (Kåsa) circle through the segment's points when they curve away
-    /// from the sensor and it is smaller than `max_circle_radius`, else [`CircleFit::Triangle`]:
+    /// from the sensor, fit it four times closer than the segment's line, and it is smaller
+    /// than `max_circle_radius`; else [`CircleFit::Triangle`]:
     /// an arc of a round obstacle gives that obstacle's own circle, whatever part is seen.
     LeastSquares,
 }
@@ -272,7 +273,8 @@ fn circle_of(s: &Segment, p: &ScanParams) -> Option<Circle> {
     let fitted = match p.circle_fit {
         CircleFit::LeastSquares => kasa(&s.points)
             .filter(|c| c.radius >= r && c.radius < p.max_circle_radius)
-            .filter(|c| (c.center - mid).dot(&n) > 0.0),
+            .filter(|c| (c.center - mid).dot(&n) > 0.0)
+            .filter(|c| fits_better_than_its_line(c, s)),
         CircleFit::Triangle => None,
     };
     let c = fitted.unwrap_or_else(|| {
@@ -284,6 +286,15 @@ fn circle_of(s: &Segment, p: &ScanParams) -> Option<Circle> {
         c.center.y,
         c.radius + p.radius_enlargement,
     ))
+}
+
+/// Whether the points lie on `c` much closer than on the segment's line: an arc of a round
+/// obstacle does, a wall (a line) or a group mixing two objects does not.
+fn fits_better_than_its_line(c: &Circle, s: &Segment) -> bool {
+    let worst = |f: &dyn Fn(Point) -> f64| s.points.iter().map(|q| f(*q)).fold(0.0, f64::max);
+    let on_line = worst(&|q| line_distance(s.first, s.last, q));
+    let on_circle = worst(&|q| ((q - c.center).norm() - c.radius).abs());
+    on_circle < 0.25 * on_line
 }
 
 /// The algebraic least-squares circle (Kåsa 1976): x² + y² + D x + E y + F = 0 fitted to

@@ -480,9 +480,78 @@ fn markdown(
     }
     md.push_str(
         "\nSPL's shortest path is the grid's (an upper bound of the true one by a few per cent). \
-         Length / d and clearance are over each controller's own successes.\n\n\
-         ![evaluate]({dir}/evaluate.svg)",
+         Length / d and clearance are over each controller's own successes.\n\n",
     );
+    md.push_str(&targets(rows));
+    md.push_str("\n![evaluate]({dir}/evaluate.svg)");
+    md
+}
+
+/// Issue 9's targets for the path-finder, each with by how much it is met or missed.
+fn targets(rows: &[Row]) -> String {
+    let pf = |sub: bool| {
+        rows.iter()
+            .find(|r| r.key == Controller::PathFinder.key() && r.subgoals == sub)
+            .map(|r| r.metrics.clone())
+            .unwrap_or_default()
+    };
+    let (re, sg) = (pf(false), pf(true));
+    let pct = |x: f64| format!("{:.1} %", 100.0 * x);
+    let n = sg.episodes as f64;
+    // (what, target, measured, margin: ≥ 0 met by, < 0 missed by; its text)
+    let lines = [
+        (
+            "reactive: success",
+            "≥ 90 %",
+            pct(re.success),
+            100.0 * (re.success - 0.90),
+            1,
+            " points",
+        ),
+        (
+            "reactive: collisions",
+            "≤ 3 %",
+            pct(re.collision),
+            100.0 * (0.03 - re.collision),
+            1,
+            " points",
+        ),
+        (
+            "reactive: SPL",
+            "≥ 0.85",
+            format!("{:.3}", re.spl),
+            re.spl - 0.85,
+            3,
+            "",
+        ),
+        (
+            "subgoals: success",
+            "≥ 98 %",
+            pct(sg.success),
+            100.0 * (sg.success - 0.98),
+            1,
+            " points",
+        ),
+        (
+            "subgoals: collisions",
+            "0",
+            format!("{} of {}", (sg.collision * n).round(), n),
+            -(sg.collision * n).round(),
+            0,
+            " episodes",
+        ),
+    ];
+    let mut md = String::from(
+        "Issue 9's targets for the path-finder:\n\n| | target | measured | met |\n|---|---|---|---|\n",
+    );
+    for (what, target, measured, margin, digits, unit) in lines {
+        let met = match margin {
+            m if m == 0.0 => "yes".to_string(),
+            m if m > 0.0 => format!("yes, by {m:.digits$}{unit}"),
+            m => format!("no, missed by {:.digits$}{unit}", -m),
+        };
+        let _ = writeln!(md, "| {what} | {target} | {measured} | {met} |");
+    }
     md
 }
 

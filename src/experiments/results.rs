@@ -5,6 +5,11 @@ use super::Params;
 use serde_json::{Map, Value};
 use std::fmt::Write;
 
+/// What the evaluation's numbers cannot say themselves (how the general model was made and
+/// chosen, why targets are missed), written by hand beside the generator so that `experiment
+/// all` keeps it under the generated table.
+const EVALUATE_NOTES: &str = include_str!("../../docs/evaluate-notes.md");
+
 fn title(name: &str) -> &'static str {
     match name {
         "table3" => "Table 3: steps to a stable qo-path (§5.1)",
@@ -269,6 +274,9 @@ pub fn results_markdown(
             p.seed,
             md.trim_end()
         );
+        if name == "evaluate" {
+            let _ = writeln!(s, "{}\n", EVALUATE_NOTES.trim_end());
+        }
     }
     s.push_str("## Where ours differ from the paper, and why\n\n");
     s.push_str(&differences(json));
