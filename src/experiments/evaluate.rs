@@ -545,10 +545,12 @@ fn targets(rows: &[Row]) -> String {
         "Issue 9's targets for the path-finder:\n\n| | target | measured | met |\n|---|---|---|---|\n",
     );
     for (what, target, measured, margin, digits, unit) in lines {
-        let met = match margin {
-            m if m == 0.0 => "yes".to_string(),
-            m if m > 0.0 => format!("yes, by {m:.digits$}{unit}"),
-            m => format!("no, missed by {:.digits$}{unit}", -m),
+        let met = if margin == 0.0 {
+            "yes".to_string()
+        } else if margin > 0.0 {
+            format!("yes, by {margin:.digits$}{unit}")
+        } else {
+            format!("no, missed by {:.digits$}{unit}", -margin)
         };
         let _ = writeln!(md, "| {what} | {target} | {measured} | {met} |");
     }
