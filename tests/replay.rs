@@ -35,7 +35,9 @@ fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -
         .unwrap_or_default();
     let mut params = node_replay::recorded_params(&custom, NodeParams::default()).unwrap();
     edit(&mut params);
-    node_replay::replay(bag, out, params, model()).unwrap()
+    // The model the node ran with, as its recorded parameters name it.
+    let model = Model::load(&root().join(&params.model_path)).unwrap();
+    node_replay::replay(bag, out, params, model).unwrap()
 }
 
 /// The step commands in a bag on `topic`, as CDR bytes.
@@ -110,6 +112,7 @@ fn a_recorded_learning_run_replays_identically_and_another_seed_diverges() {
         control_rate_hz: 10.0,
         learning: true,
         seed: 7,
+        model_path: root().join("config/models/paper.yaml"),
         ..NodeParams::default()
     };
     let run = SimRun {
@@ -737,7 +740,15 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
     let dir = tempfile::tempdir().unwrap();
     let demo = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
         .current_dir(root())
-        .args(["demo", "--domain-id", "82", "--out"])
+        // The paper model: the default one stalls from (4.5, 4.5) without the scan (README).
+        .args([
+            "demo",
+            "--model",
+            "config/models/paper.yaml",
+            "--domain-id",
+            "82",
+            "--out",
+        ])
         .arg(dir.path())
         .output()
         .unwrap();
