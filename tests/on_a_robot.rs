@@ -5,10 +5,9 @@
 //! the node is started exactly as `reflex-nav node --ros-args -p pose_source:=tf -p
 //! obstacle_source:=scan -p drive:=holonomic` (default model and parameters).
 //!
-//! - `drive_to_goal`: goal_pose (8, 8) from (3, 3), reached without a collision. Ignored:
-//!   it fails today with both shipped models (the safety shield holds the robot against
-//!   the scan's enlarged circles: config/models/paper.yaml near (3.3, 4.9),
-//!   config/models/general.yaml near (5.1, 5.2)); run it with `--ignored`.
+//! - `drive_to_goal`: goal_pose (8, 8) from (3, 3), reached without a collision (it failed
+//!   before the scan circles' defaults were fixed: the shield held the robot against the
+//!   enlarged circles near (5.1, 5.2); docs/node.md "Scan circles").
 //! - `follow_path_on_tf`: a FollowPath goal through `follow_path/_action/send_goal`
 //!   (rmw_cyclonedds mapping) with feedback and result NONE, a second goal canceled (the
 //!   robot stops), an empty path (INVALID_PATH, 103).
@@ -33,7 +32,6 @@ const THE_CHECKS_COMMAND: [&str; 6] = [
 ];
 
 #[test]
-#[ignore = "fails with both shipped models: the shield holds the robot against the scan's circles (see the file's doc)"]
 fn the_issue_10_check_tf_and_scan_alone_take_the_robot_to_the_goal() {
     let (d, log) = run(215, "drive_to_goal", &THE_CHECKS_COMMAND);
     let ctx = format!("{d}\nnode log:\n{log}");

@@ -5,7 +5,7 @@
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use reflex_nav::geometry::Point;
-use reflex_nav::model::{DEFAULT_MODEL, Model, PAPER_MODEL};
+use reflex_nav::model::{DEFAULT_MODEL, Model};
 use reflex_nav::planner::PlannerParams;
 use reflex_nav::ros::demo::{DemoOptions, DemoReport, run_demo};
 use reflex_nav::simulator::Outcome;
@@ -20,7 +20,6 @@ const MAZE_YAML: &str = include_str!("../../config/workspaces/maze.yaml");
 const DYNAMIC_YAML: &str = include_str!("../../config/workspaces/dynamic.yaml");
 const MOVING_GOAL_YAML: &str = include_str!("../../config/workspaces/moving_goal.yaml");
 const DEFAULT_MODEL_YAML: &str = include_str!("../../config/models/general.yaml");
-const PAPER_MODEL_YAML: &str = include_str!("../../config/models/paper.yaml");
 
 /// The paper's starts the demo shows by default: §5.1's (3, 3) and four of §5.2's.
 pub const DEFAULT_STARTS: [[f64; 2]; 5] =
@@ -93,15 +92,10 @@ fn parse_starts(s: &str) -> Result<Vec<Point>> {
         .collect()
 }
 
-/// The demo's model: `--model`, else the node's default (general) one on a laser (`--scan`),
-/// else the paper's: the general model collides from (4.5, 4.5) in the paper's workspace
-/// with true circles, where the shield then holds the step-driven robot (README).
-fn load_model(path: Option<&Path>, scan: bool) -> Result<(Model, PathBuf)> {
-    let (default, text) = if scan {
-        (DEFAULT_MODEL, DEFAULT_MODEL_YAML)
-    } else {
-        (PAPER_MODEL, PAPER_MODEL_YAML)
-    };
+/// The demo's model: `--model`, else the node's default (general) one, built in when run
+/// from outside the repository.
+fn load_model(path: Option<&Path>) -> Result<(Model, PathBuf)> {
+    let (default, text) = (DEFAULT_MODEL, DEFAULT_MODEL_YAML);
     let p = path.map_or_else(|| PathBuf::from(default), Path::to_path_buf);
     if path.is_none() && !p.exists() {
         // Run from outside the repository: the default model is built in.
@@ -278,7 +272,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         super::check_start(&ws, *s, "start")?;
     }
     anyhow::ensure!(a.rate.is_finite() && a.rate > 0.0, "--rate must be > 0");
-    let (model, model_path) = load_model(a.model.as_deref(), a.scan)?;
+    let (model, model_path) = load_model(a.model.as_deref())?;
     let domain_id = match a.domain_id {
         Some(d) => d,
         None => super::node::domain_id()?,
