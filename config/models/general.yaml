@@ -1543,6 +1543,7 @@ constants:
     max_stochastic_paths: 100
     limit_of_iterations: 4
     enough_experience: 1
+    deterministic_patience: 0
     max_run_steps: 3000000
   incremental:
     k_sigma: 1.0
@@ -1550,11 +1551,13 @@ constants:
     k_qo_length_obstructed: 1.15
     enough_experience: 3
     limit_of_iterations: 2
+    deterministic_patience: 20
     max_recovery_rounds: 10
     recovery_stops_when_stalled: true
     recovery_learns_stochastically: true
     reinit: restore_weights
     start_budget_includes_recovery: true
+    keep_best_state: true
     revert_on: fewer_starts
     passes: 1
     max_start_steps: 20000
