@@ -529,24 +529,7 @@ fn run_shard(a: &ExperimentArgs, s: Shard) -> Result<ExitCode> {
 
 /// The partial results in `paths` (directories: every `*.shard-K-of-N.yaml` in them).
 fn read_partials(paths: &[PathBuf]) -> Result<Vec<Partial>> {
-    let mut files = Vec::new();
-    for p in paths {
-        if p.is_dir() {
-            let mut here: Vec<PathBuf> = std::fs::read_dir(p)
-                .with_context(|| format!("reading {}", p.display()))?
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|f| {
-                    f.file_name()
-                        .and_then(|n| n.to_str())
-                        .is_some_and(|n| n.contains(".shard-") && n.ends_with(".yaml"))
-                })
-                .collect();
-            here.sort();
-            files.extend(here);
-        } else {
-            files.push(p.clone());
-        }
-    }
+    let files = super::files_in(paths, |n| n.contains(".shard-") && n.ends_with(".yaml"))?;
     files
         .iter()
         .map(|f| {

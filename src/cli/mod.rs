@@ -97,6 +97,26 @@ pub fn check_start(ws: &reflex_nav::workspace::Workspace, p: Point, what: &str) 
 }
 
 /// `--out` default directory creation.
+/// The files named by `paths`: a file as given, a directory as its files whose names
+/// `keep` accepts, sorted by name (the inputs of `experiment merge` and `train --pick`).
+pub fn files_in(paths: &[PathBuf], keep: impl Fn(&str) -> bool) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for p in paths {
+        if !p.is_dir() {
+            files.push(p.clone());
+            continue;
+        }
+        let mut here: Vec<PathBuf> = std::fs::read_dir(p)
+            .with_context(|| format!("reading {}", p.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|f| f.file_name().and_then(|n| n.to_str()).is_some_and(&keep))
+            .collect();
+        here.sort();
+        files.extend(here);
+    }
+    Ok(files)
+}
+
 pub fn ensure_parent(path: &Path) -> Result<()> {
     if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(d).with_context(|| format!("creating {}", d.display()))?;

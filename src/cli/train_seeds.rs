@@ -65,25 +65,9 @@ pub fn train_seeds(
 
 /// The candidate model files in `paths` (directories: every `curriculum-seed-*.yaml`).
 fn candidate_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
-    for p in paths {
-        if p.is_dir() {
-            let mut here: Vec<PathBuf> = std::fs::read_dir(p)
-                .with_context(|| format!("reading {}", p.display()))?
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|f| {
-                    f.file_name()
-                        .and_then(|n| n.to_str())
-                        .is_some_and(|n| n.starts_with("curriculum-seed-") && n.ends_with(".yaml"))
-                })
-                .collect();
-            here.sort();
-            files.extend(here);
-        } else {
-            files.push(p.clone());
-        }
-    }
-    Ok(files)
+    super::files_in(paths, |n| {
+        n.starts_with("curriculum-seed-") && n.ends_with(".yaml")
+    })
 }
 
 /// `--pick DIR...`: validates every candidate on the same held-out episodes, picks one by
