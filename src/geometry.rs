@@ -97,6 +97,12 @@ pub fn segment_point_distance(a: Point, b: Point, p: Point) -> f64 {
 /// The frame of the shortest path vector (robot → goal): its unit vector and the unit vector
 /// to its left (D5). At the goal itself the SPV is taken as +x.
 pub fn spv_frame(robot: Point, goal: Point) -> (Point, Point) {
+    let (e1, e2, _) = spv_frame_and_distance(robot, goal);
+    (e1, e2)
+}
+
+/// [`spv_frame`] and the SPV's length d, from its one norm (eq. 4 needs d too).
+pub fn spv_frame_and_distance(robot: Point, goal: Point) -> (Point, Point, f64) {
     let spv = goal - robot;
     let d = spv.norm();
     let e1 = if d > 0.0 {
@@ -104,7 +110,7 @@ pub fn spv_frame(robot: Point, goal: Point) -> (Point, Point) {
     } else {
         Point::new(1.0, 0.0)
     };
-    (e1, Point::new(-e1.y, e1.x))
+    (e1, Point::new(-e1.y, e1.x), d)
 }
 
 /// The 2-D cross product `u × v` (positive when `v` is counter-clockwise of `u`).

@@ -2,7 +2,7 @@
 //! outputs (Δx along the SPV, Δy to its left) to the robot's displacement in the room.
 
 use crate::config::SignalConstants;
-use crate::geometry::Point;
+use crate::geometry::{Point, spv_frame_and_distance};
 
 /// The robot's displacement for outputs `y = (Δx, Δy)` ∈ [−1, 1]², at `robot` heading for `goal`.
 ///
@@ -10,15 +10,7 @@ use crate::geometry::Point;
 /// radius = min(perception_range, d) (eq. 4), raised to step_ε when shorter. A zero output
 /// steps step_ε along the SPV; at the goal itself the SPV is taken as +x.
 pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants) -> Point {
-    // spv_frame's unit vectors, from the one norm of the SPV that eq. 4 needs too.
-    let spv = goal - robot;
-    let d = spv.norm();
-    let e1 = if d > 0.0 {
-        spv / d
-    } else {
-        Point::new(1.0, 0.0)
-    };
-    let e2 = Point::new(-e1.y, e1.x);
+    let (e1, e2, d) = spv_frame_and_distance(robot, goal);
     let norm = (y[0] * y[0] + y[1] * y[1]).sqrt();
     let length = norm.min(1.0);
     let radius = k.perception_range.min(d); // eq. 4
