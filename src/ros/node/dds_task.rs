@@ -738,6 +738,7 @@ pub fn run(
         ctx.domain_participant(),
         &names.resolve("follow_path")?,
         mappings,
+        logic.params().follow_path_layout,
     )?;
     advertise_in_graph(&ctx, names, &services, &action, &log)?;
     let spinner = node.spinner().map_err(dds("spinner"))?;
@@ -835,7 +836,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         log,
     } = io;
     let mut follow: FollowPath<ReplyTo> = FollowPath::default();
-    let send_goal_s = action.send_goal.requests();
+    let send_goal_s = action.goals();
     let cancel_goal_s = action.cancel_goal.requests();
     let get_result_s = action.get_result.requests();
     let names = &outputs.names;
@@ -945,7 +946,9 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             r = send_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path send_goal", r, log) {
                 log.info(&format!("{} goal {}: a path of {} poses", action.name, super::follow_path_dds::hex(&req.goal_id), req.goal.path.poses.len()));
                 let (resp, fx) = follow.send_goal(&req, secs(outputs.clock.next()), logic);
-                reply(&action.send_goal, &to, resp, log);
+                if let Err(e) = action.reply_goal(&to, &resp) {
+                    log.warn(&e.to_string());
+                }
                 action.apply(fx, || follow.status_array(), log);
             },
             r = cancel_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path cancel_goal", r, log) {

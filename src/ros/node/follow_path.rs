@@ -9,13 +9,13 @@
 //! `failure_tolerance`, INVALID_PATH for an empty or bad path, TF_ERROR when no usable pose
 //! has been had for `failure_tolerance`.
 
-use super::logic::{NodeLogic, Output};
+use super::logic::{NodeLogic, Output, PathTracking};
 use crate::ros::wire::action_messages::{
     CancelGoalRequest, CancelGoalResponse, FeedbackMessage, FollowPathFeedback, FollowPathResult,
     GetResultRequest, GetResultResponse, GoalId, GoalInfo, GoalStatus, GoalStatusArray,
-    SendGoalRequest, SendGoalResponse,
+    RollingFeedbackMessage, SendGoalRequest, SendGoalResponse, TrackingFeedback,
 };
-use crate::ros::wire::messages::{StepCommand, Time};
+use crate::ros::wire::messages::{Header, Pose, PoseStamped, Quaternion, StepCommand, Time};
 
 /// Finished goals kept for late `get_result` requests.
 pub const KEPT_GOALS: usize = 32;
@@ -33,7 +33,7 @@ struct Goal<R> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Effects<R> {
     pub results: Vec<(R, GetResultResponse)>,
-    pub feedback: Option<FeedbackMessage>,
+    pub feedback: Option<Feedback>,
     /// Publish [`FollowPath::status_array`].
     pub status_changed: bool,
     /// Goals that ended: (id, status, result), for the log.
@@ -48,6 +48,45 @@ impl<R> Default for Effects<R> {
             status_changed: false,
             ended: Vec::new(),
         }
+    }
+}
+
+/// One tick's feedback in both layouts (`follow_path_layout` picks the one sent).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Feedback {
+    /// Jazzy/Kilted: `distance_to_goal` is the length left along the path.
+    pub jazzy: FeedbackMessage,
+    /// Rolling: a TrackingFeedback (`distance_to_goal` straight to the last pose).
+    pub rolling: RollingFeedbackMessage,
+}
+
+/// Rolling's TrackingFeedback from where the robot is on the path (all zero but `speed`
+/// without a pose or plan, as Nav2 sends for a path it cannot measure).
+fn tracking_feedback(t: Option<PathTracking>, speed: f64, frame: &str) -> TrackingFeedback {
+    let Some(t) = t else {
+        return TrackingFeedback {
+            speed: speed as f32,
+            ..Default::default()
+        };
+    };
+    let header = Header {
+        stamp: t.stamp,
+        frame_id: frame.into(),
+    };
+    let mut pose = Pose {
+        orientation: Quaternion::from_yaw(t.yaw),
+        ..Default::default()
+    };
+    (pose.position.x, pose.position.y) = (t.position.x, t.position.y);
+    TrackingFeedback {
+        header: header.clone(),
+        position_tracking_error: t.cross_track as f32,
+        heading_tracking_error: t.heading_error as f32,
+        current_path_index: u32::try_from(t.segment).unwrap_or(u32::MAX),
+        robot_pose: PoseStamped { header, pose },
+        distance_to_goal: t.to_goal as f32,
+        speed: speed as f32,
+        remaining_path_length: t.remaining as f32,
     }
 }
 
@@ -322,11 +361,21 @@ impl<R> FollowPath<R> {
             return fx;
         };
         let speed = out.twist.linear.x.hypot(out.twist.linear.y);
-        fx.feedback = Some(FeedbackMessage {
-            goal_id: id,
-            feedback: FollowPathFeedback {
-                distance_to_goal: logic.distance_to_goal().unwrap_or(0.0) as f32,
-                speed: speed as f32,
+        fx.feedback = Some(Feedback {
+            jazzy: FeedbackMessage {
+                goal_id: id,
+                feedback: FollowPathFeedback {
+                    distance_to_goal: logic.distance_to_goal().unwrap_or(0.0) as f32,
+                    speed: speed as f32,
+                },
+            },
+            rolling: RollingFeedbackMessage {
+                goal_id: id,
+                tracking_feedback: tracking_feedback(
+                    logic.tracking(),
+                    speed,
+                    &logic.params().frame_id,
+                ),
             },
         });
         let ending = match out.step.mode {

@@ -5,16 +5,24 @@
 //! `<action>/_action/status` (reliable, transient local, depth 1). The goal logic is
 //! [`super::follow_path::FollowPath`]; nothing here decides anything.
 //!
+//! `follow_path_layout` picks the goal and feedback types (Jazzy/Kilted or Rolling; the DDS
+//! type names are the same): a Rolling goal is handed on without its `path_handler_id`.
+//!
 //! Why not ros2-client's `AsyncActionServer`: it takes one service mapping per server, and
 //! its `abort_executing_goal` never answers `get_result`; this way every goal's end answers
 //! its waiting `get_result` requests, in the mapping each came in.
 
 use super::follow_path::Effects;
+use super::params::FollowPathLayout;
 use crate::ros::wire::action_messages::{
     CancelGoalRequest, CancelGoalResponse, FeedbackMessage, GetResultRequest, GetResultResponse,
-    GoalStatusArray, SendGoalRequest, SendGoalResponse,
+    GoalStatusArray, RollingFeedbackMessage, RollingSendGoalRequest, SendGoalRequest,
+    SendGoalResponse,
 };
-use crate::ros::wire::dual_service::{DualServer, Mappings, ReplyTo, ServiceError, ServiceHost};
+use crate::ros::wire::dual_service::{
+    DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
+};
+use futures::StreamExt;
 use crate::ros::wire::endpoints::reliable;
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::security::Padded;
@@ -27,13 +35,25 @@ use ros2_client::qos::{Durability, History};
 /// CDR-padded (`security::Padded`: RustDDS's secured readers need it).
 type CdrWriter<T> = DataWriter<Padded<T>, CDRSerializerAdapter<Padded<T>, byteorder::LittleEndian>>;
 
+/// `send_goal` in the layout served.
+pub enum SendGoal {
+    Jazzy(DualServer<SendGoalRequest, SendGoalResponse>),
+    Rolling(DualServer<RollingSendGoalRequest, SendGoalResponse>),
+}
+
+/// The feedback writer in the layout served.
+enum Feedback {
+    Jazzy(CdrWriter<FeedbackMessage>),
+    Rolling(CdrWriter<RollingFeedbackMessage>),
+}
+
 /// The action's DDS endpoints.
 pub struct ActionEndpoints {
     pub name: String,
-    pub send_goal: DualServer<SendGoalRequest, SendGoalResponse>,
+    pub send_goal: SendGoal,
     pub cancel_goal: DualServer<CancelGoalRequest, CancelGoalResponse>,
     pub get_result: DualServer<GetResultRequest, GetResultResponse>,
-    feedback: CdrWriter<FeedbackMessage>,
+    feedback: Feedback,
     status: CdrWriter<GoalStatusArray>,
 }
 
@@ -68,11 +88,12 @@ fn writer<T: serde::Serialize>(
 
 impl ActionEndpoints {
     /// The endpoints of the absolute action name `action` (e.g. `/follow_path`) of type
-    /// `nav2_msgs/action/FollowPath`.
+    /// `nav2_msgs/action/FollowPath` in `layout`.
     pub fn new(
         participant: rustdds::DomainParticipant,
         action: &str,
         mappings: Mappings,
+        layout: FollowPathLayout,
     ) -> Result<ActionEndpoints, ServiceError> {
         let services: QosPolicies = (&reliable(10)).into();
         let host = ServiceHost::new(participant, &services)?;
@@ -87,15 +108,34 @@ impl ActionEndpoints {
             .durability(Durability::TransientLocal)
             .history(History::KeepLast { depth: 1 }))
             .into();
+        let send_goal = format!("{base}/send_goal");
+        let feedback = format!("{base}/feedback");
+        let fb_type = "nav2_msgs::action::dds_::FollowPath_FeedbackMessage_";
+        let (send_goal, feedback) = match layout {
+            FollowPathLayout::Jazzy => (
+                SendGoal::Jazzy(DualServer::with_types(
+                    &host,
+                    &send_goal,
+                    ty("SendGoal"),
+                    &services,
+                    mappings,
+                )?),
+                Feedback::Jazzy(writer(&host, &feedback, fb_type, &services)?),
+            ),
+            FollowPathLayout::Rolling => (
+                SendGoal::Rolling(DualServer::with_types(
+                    &host,
+                    &send_goal,
+                    ty("SendGoal"),
+                    &services,
+                    mappings,
+                )?),
+                Feedback::Rolling(writer(&host, &feedback, fb_type, &services)?),
+            ),
+        };
         Ok(ActionEndpoints {
             name: action.into(),
-            send_goal: DualServer::with_types(
-                &host,
-                &format!("{base}/send_goal"),
-                ty("SendGoal"),
-                &services,
-                mappings,
-            )?,
+            send_goal,
             cancel_goal: DualServer::new(
                 &host,
                 &format!("{base}/cancel_goal"),
@@ -111,12 +151,7 @@ impl ActionEndpoints {
                 &services,
                 mappings,
             )?,
-            feedback: writer(
-                &host,
-                &format!("{base}/feedback"),
-                "nav2_msgs::action::dds_::FollowPath_FeedbackMessage_",
-                &services,
-            )?,
+            feedback,
             status: writer(
                 &host,
                 &format!("{base}/status"),
@@ -126,14 +161,41 @@ impl ActionEndpoints {
         })
     }
 
+    /// `send_goal` requests, a Rolling goal as the Jazzy one it extends.
+    pub fn goals(&self) -> futures::stream::Fuse<futures::stream::LocalBoxStream<'_, Incoming<SendGoalRequest>>> {
+        match &self.send_goal {
+            SendGoal::Jazzy(s) => s.requests().boxed_local().fuse(),
+            SendGoal::Rolling(s) => s
+                .requests()
+                .map(|r| r.map(|(q, to)| (q.into(), to)))
+                .boxed_local()
+                .fuse(),
+        }
+    }
+
+    /// Answers a `send_goal` request.
+    pub fn reply_goal(&self, to: &ReplyTo, resp: &SendGoalResponse) -> Result<(), ServiceError> {
+        match &self.send_goal {
+            SendGoal::Jazzy(s) => s.reply(to, resp),
+            SendGoal::Rolling(s) => s.reply(to, resp),
+        }
+    }
+
     /// Readers' and writers' GUIDs, for `ros_discovery_info`.
     pub fn guids(&self) -> (Vec<GUID>, Vec<GUID>) {
-        let (a, b) = self.send_goal.guids();
+        let (a, b) = match &self.send_goal {
+            SendGoal::Jazzy(s) => s.guids(),
+            SendGoal::Rolling(s) => s.guids(),
+        };
+        let feedback = match &self.feedback {
+            Feedback::Jazzy(w) => w.guid(),
+            Feedback::Rolling(w) => w.guid(),
+        };
         let (c, d) = self.cancel_goal.guids();
         let (e, f) = self.get_result.guids();
         (
             vec![a, c, e],
-            vec![b, d, f, self.feedback.guid(), self.status.guid()],
+            vec![b, d, f, feedback, self.status.guid()],
         )
     }
 
@@ -149,9 +211,11 @@ impl ActionEndpoints {
                 log.warn(&e.to_string());
             }
         }
-        if let Some(f) = fx.feedback
-            && let Err(e) = self.feedback.write(Padded(f), None)
-        {
+        let sent = fx.feedback.map(|f| match &self.feedback {
+            Feedback::Jazzy(w) => w.write(Padded(f.jazzy), None).map_err(|e| e.to_string()),
+            Feedback::Rolling(w) => w.write(Padded(f.rolling), None).map_err(|e| e.to_string()),
+        });
+        if let Some(Err(e)) = sent {
             log.warn(&format!("{}: cannot publish feedback: {e}", self.name));
         }
         if fx.status_changed

@@ -25,6 +25,7 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 mod goal_hooks;
+pub use goal_hooks::PathTracking;
 mod shielding;
 mod sources;
 

@@ -58,6 +58,15 @@ pub enum ObstacleSource {
     Both,
 }
 
+/// Which `nav2_msgs/action/FollowPath` the `follow_path` action serves (docs/nav2.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FollowPathLayout {
+    /// Jazzy/Kilted: feedback `distance_to_goal`, `speed`.
+    Jazzy,
+    /// Rolling: goal + `path_handler_id`, feedback a `nav2_msgs/TrackingFeedback`.
+    Rolling,
+}
+
 /// All parameters, validated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NodeParams {
@@ -103,6 +112,7 @@ pub struct NodeParams {
     /// FollowPath: how long (s) the shield may hold the robot, or the pose be missing,
     /// before the goal is aborted (NO_VALID_CONTROL, TF_ERROR).
     pub failure_tolerance: f64,
+    pub follow_path_layout: FollowPathLayout,
 }
 
 /// One row of the parameter table.
@@ -393,6 +403,12 @@ pub const SPECS: &[ParamSpec] = &[
         read_only: false,
         constraints: ">= 0",
     },
+    ParamSpec {
+        name: "follow_path_layout",
+        description: "FollowPath goal and feedback layout: jazzy (Jazzy/Kilted) or rolling (path_handler_id, TrackingFeedback)",
+        read_only: true,
+        constraints: "jazzy | rolling",
+    },
 ];
 
 fn count(n: usize) -> ParamValue {
@@ -483,6 +499,7 @@ impl Default for NodeParams {
             safety_margin: 0.2,
             safety_ttc_s: 1.0,
             failure_tolerance: 2.0,
+            follow_path_layout: FollowPathLayout::Jazzy,
         }
     }
 }
@@ -679,6 +696,14 @@ impl Given<'_> {
         }
     }
 
+    fn follow_path_layout(&self) -> Result<FollowPathLayout, ParamError> {
+        match self.string()?.as_str() {
+            "jazzy" => Ok(FollowPathLayout::Jazzy),
+            "rolling" => Ok(FollowPathLayout::Rolling),
+            other => Err(self.invalid(format!("must be jazzy or rolling, got `{other}`"))),
+        }
+    }
+
     /// An integer of at least 2 (a group of points).
     fn group_points(&self) -> Result<usize, ParamError> {
         match self.value {
@@ -770,6 +795,13 @@ impl NodeParams {
             "safety_margin" => V::Double(self.safety_margin),
             "safety_ttc_s" => V::Double(self.safety_ttc_s),
             "failure_tolerance" => V::Double(self.failure_tolerance),
+            "follow_path_layout" => V::String(
+                match self.follow_path_layout {
+                    FollowPathLayout::Jazzy => "jazzy",
+                    FollowPathLayout::Rolling => "rolling",
+                }
+                .into(),
+            ),
             _ => return None,
         })
     }
@@ -855,6 +887,7 @@ impl NodeParams {
             "safety_margin" => next.safety_margin = non_negative(name, v.double()?)?,
             "safety_ttc_s" => next.safety_ttc_s = non_negative(name, v.double()?)?,
             "failure_tolerance" => next.failure_tolerance = non_negative(name, v.double()?)?,
+            "follow_path_layout" => next.follow_path_layout = v.follow_path_layout()?,
             _ => return Err(ParamError::Unknown(name.into())),
         }
         *self = next;

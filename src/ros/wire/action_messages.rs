@@ -1,8 +1,10 @@
 //! ROS 2 action wire types for `nav2_msgs/action/FollowPath` (Jazzy/Kilted layout,
-//! `msgs/ros2_std/nav2_msgs/action/FollowPath.action`) and `action_msgs`, as plain serde
-//! structs in field order: what rcl's action mapping puts on `<action>/_action/*`.
+//! `msgs/ros2_std/nav2_msgs/action/FollowPath.action`; Rolling's goal and feedback,
+//! `nav2_msgs/rolling/{action/FollowPath.action, msg/TrackingFeedback.msg}`, as `Rolling*`) and
+//! `action_msgs`, as plain serde structs in field order: what rcl's action mapping puts on
+//! `<action>/_action/*`. The result is the same in both layouts.
 
-use super::messages::{Path, Time};
+use super::messages::{Header, Path, PoseStamped, Time};
 use serde::{Deserialize, Serialize};
 
 /// unique_identifier_msgs/UUID: 16 bytes.
@@ -83,6 +85,10 @@ pub struct FollowPathResult {
 
 impl FollowPathResult {
     pub const NONE: u16 = 0;
+    /// Rolling only (set by the BT client, never by a controller).
+    pub const GOAL_REJECTED: u16 = 1;
+    /// Rolling only (set by the BT client, never by a controller).
+    pub const SEND_GOAL_FAILURE: u16 = 2;
     pub const UNKNOWN: u16 = 100;
     pub const INVALID_CONTROLLER: u16 = 101;
     pub const TF_ERROR: u16 = 102;
@@ -91,6 +97,8 @@ impl FollowPathResult {
     pub const FAILED_TO_MAKE_PROGRESS: u16 = 105;
     pub const NO_VALID_CONTROL: u16 = 106;
     pub const CONTROLLER_TIMED_OUT: u16 = 107;
+    /// Rolling only (set by the BT client, never by a controller).
+    pub const TIMEOUT: u16 = 108;
 }
 
 /// nav2_msgs/action/FollowPath feedback.
@@ -132,4 +140,62 @@ pub struct GetResultResponse {
 pub struct FeedbackMessage {
     pub goal_id: GoalId,
     pub feedback: FollowPathFeedback,
+}
+
+/// nav2_msgs/action/FollowPath goal, Rolling layout: + `path_handler_id`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct RollingGoal {
+    pub path: Path,
+    pub controller_id: String,
+    pub goal_checker_id: String,
+    pub progress_checker_id: String,
+    pub path_handler_id: String,
+}
+
+/// FollowPath_SendGoal request, Rolling layout.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct RollingSendGoalRequest {
+    pub goal_id: GoalId,
+    pub goal: RollingGoal,
+}
+
+impl From<RollingSendGoalRequest> for SendGoalRequest {
+    /// The goal without `path_handler_id` (accepted and ignored, as the other ids).
+    fn from(r: RollingSendGoalRequest) -> Self {
+        let g = r.goal;
+        SendGoalRequest {
+            goal_id: r.goal_id,
+            goal: FollowPathGoal {
+                path: g.path,
+                controller_id: g.controller_id,
+                goal_checker_id: g.goal_checker_id,
+                progress_checker_id: g.progress_checker_id,
+            },
+        }
+    }
+}
+
+/// nav2_msgs/msg/TrackingFeedback (Rolling): the robot relative to the path.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct TrackingFeedback {
+    pub header: Header,
+    /// Signed distance (m) from the path's current segment, positive left of it.
+    pub position_tracking_error: f32,
+    /// Path direction minus robot heading (rad, wrapped): positive when the robot is
+    /// rotated to the right of the path.
+    pub heading_tracking_error: f32,
+    pub current_path_index: u32,
+    pub robot_pose: PoseStamped,
+    /// Straight-line distance (m) to the path's last pose.
+    pub distance_to_goal: f32,
+    pub speed: f32,
+    /// Metres left along the path.
+    pub remaining_path_length: f32,
+}
+
+/// FollowPath_FeedbackMessage, Rolling layout (feedback = one TrackingFeedback).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct RollingFeedbackMessage {
+    pub goal_id: GoalId,
+    pub tracking_feedback: TrackingFeedback,
 }

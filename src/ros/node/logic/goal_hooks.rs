@@ -39,3 +39,56 @@ impl NodeLogic {
         Some(first + rest.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>())
     }
 }
+
+/// Where the robot is relative to the plan (Rolling's `nav2_msgs/TrackingFeedback`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathTracking {
+    /// The segment `[k, k + 1]` followed: the one ending at the current subgoal (0 for a
+    /// one-pose path).
+    pub segment: usize,
+    /// Signed distance (m) from that segment, positive to its left (0 for one pose).
+    pub cross_track: f64,
+    /// The segment's direction minus the robot's yaw, wrapped (rad; 0 for one pose).
+    pub heading_error: f64,
+    /// Straight-line metres to the plan's last waypoint.
+    pub to_goal: f64,
+    /// Metres left along the plan ([`NodeLogic::distance_to_goal`]).
+    pub remaining: f64,
+    /// The pose used (metres, `frame_id`).
+    pub position: crate::geometry::Point,
+    pub yaw: f64,
+    pub stamp: crate::ros::wire::messages::Time,
+}
+
+impl NodeLogic {
+    /// The robot relative to the plan (None without a plan or a pose).
+    pub fn tracking(&self) -> Option<PathTracking> {
+        let plan = self.plan.as_ref()?;
+        let pose = &self.pose.as_ref()?.value;
+        let w = &plan.waypoints;
+        let robot = pose.position;
+        let segment = plan.index.saturating_sub(1).min(w.len().saturating_sub(2));
+        let (cross_track, heading_error) = match (w.get(segment), w.get(segment + 1)) {
+            (Some(&a), Some(&b)) => {
+                let d = crate::geometry::segment_point_distance(a, b, robot);
+                let side = crate::geometry::cross(b - a, robot - a);
+                let yaw = (b.y - a.y).atan2(b.x - a.x);
+                (
+                    if side >= 0.0 { d } else { -d },
+                    super::wrap_angle(yaw - pose.yaw),
+                )
+            }
+            _ => (0.0, 0.0),
+        };
+        Some(PathTracking {
+            segment,
+            cross_track,
+            heading_error,
+            to_goal: (*w.last()? - robot).norm(),
+            remaining: self.distance_to_goal()?,
+            position: robot,
+            yaw: pose.yaw,
+            stamp: pose.stamp,
+        })
+    }
+}
