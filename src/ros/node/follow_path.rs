@@ -478,6 +478,48 @@ mod tests {
     }
 
     #[test]
+    fn rolling_feedback_measures_the_robot_against_the_segment_it_follows() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        fp.send_goal(&goal(6, &[(1.0, 1.0), (1.2, 2.0), (1.2, 5.0)]), 0.0, &mut n);
+        let mut at = |x: f64, y: f64, t: f64| {
+            n.on_pose(&pose(x, y, t), t).unwrap();
+            let out = n.tick(t);
+            let f = fp
+                .on_tick(out.as_ref(), t, &mut n)
+                .feedback
+                .expect("feedback");
+            (f.jazzy.feedback, f.rolling.tracking_feedback)
+        };
+        // At pose 0 (passed), then within subgoal_tolerance of pose 1: segment 1, going
+        // north (+y) from (1.2, 2); the robot faces +x, 0.2 m west (left) of it.
+        at(1.0, 1.0, 0.0);
+        let (jazzy, tf) = at(1.0, 2.0, 0.1);
+        let close = |a: f32, b: f64| (f64::from(a) - b).abs() < 1e-5;
+        assert_eq!(tf.current_path_index, 1);
+        assert!(close(tf.position_tracking_error, 0.2), "{tf:?}");
+        assert!(close(
+            tf.heading_tracking_error,
+            std::f64::consts::FRAC_PI_2
+        ));
+        let straight = (0.2f64.powi(2) + 9.0).sqrt();
+        assert!(close(tf.distance_to_goal, straight), "{tf:?}");
+        // Along the path: to pose 2 (the current subgoal) and nothing after it.
+        assert!(close(tf.remaining_path_length, straight));
+        assert_eq!(jazzy.distance_to_goal, tf.remaining_path_length);
+        assert_eq!(jazzy.speed, tf.speed);
+        assert_eq!(
+            (tf.robot_pose.pose.position.x, tf.robot_pose.pose.position.y),
+            (1.0, 2.0)
+        );
+        assert_eq!(tf.header.frame_id, "map");
+        assert_eq!(tf.header.stamp, Time::from_secs_f64(1000.1));
+        // East of the segment: right, negative.
+        let (_, tf) = at(1.4, 2.5, 0.2);
+        assert!(close(tf.position_tracking_error, -0.2), "{tf:?}");
+    }
+
+    #[test]
     fn a_robot_that_does_not_move_is_stuck_105() {
         let mut n = node();
         let mut fp = FollowPath::<u8>::default();

@@ -22,10 +22,10 @@ use crate::ros::wire::action_messages::{
 use crate::ros::wire::dual_service::{
     DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
 };
-use futures::StreamExt;
 use crate::ros::wire::endpoints::reliable;
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::security::Padded;
+use futures::StreamExt;
 use ros2_client::dds::rustdds::{
     self, GUID, QosPolicies, RTPSEntity, TopicKind, no_key::DataWriter,
     serialization::CDRSerializerAdapter,
@@ -162,7 +162,9 @@ impl ActionEndpoints {
     }
 
     /// `send_goal` requests, a Rolling goal as the Jazzy one it extends.
-    pub fn goals(&self) -> futures::stream::Fuse<futures::stream::LocalBoxStream<'_, Incoming<SendGoalRequest>>> {
+    pub fn goals(
+        &self,
+    ) -> futures::stream::Fuse<futures::stream::LocalBoxStream<'_, Incoming<SendGoalRequest>>> {
         match &self.send_goal {
             SendGoal::Jazzy(s) => s.requests().boxed_local().fuse(),
             SendGoal::Rolling(s) => s
@@ -193,10 +195,7 @@ impl ActionEndpoints {
         };
         let (c, d) = self.cancel_goal.guids();
         let (e, f) = self.get_result.guids();
-        (
-            vec![a, c, e],
-            vec![b, d, f, feedback, self.status.guid()],
-        )
+        (vec![a, c, e], vec![b, d, f, feedback, self.status.guid()])
     }
 
     /// Sends what the goal logic asks for: results, feedback, status; logs goal ends.

@@ -1130,6 +1130,15 @@ mod tests {
             p.set("transform_tolerance", &ParamValue::Double(-0.1), true)
                 .is_err()
         );
+        let rolling = ParamValue::String("rolling".into());
+        assert_eq!(
+            p.set("follow_path_layout", &rolling, true),
+            Err(ParamError::ReadOnly("follow_path_layout".into()))
+        );
+        let humble = ParamValue::String("humble".into());
+        assert!(p.set("follow_path_layout", &humble, false).is_err());
+        p.set("follow_path_layout", &rolling, false).unwrap();
+        assert_eq!(p.follow_path_layout, FollowPathLayout::Rolling);
     }
 
     #[test]
