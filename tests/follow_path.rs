@@ -3,7 +3,8 @@
 //! a robot the peer simulates follows a path to its end with feedback and result NONE; a
 //! canceled goal stops the robot and ends canceled; a new goal preempts the running one
 //! (aborted, as Nav2's controller_server); an empty path ends INVALID_PATH (103); the status
-//! topic is transient local.
+//! topic is transient local. The same in Rolling's layout (`follow_path_layout:=rolling`,
+//! the peer's `--rolling`): goals with `path_handler_id`, feedback a TrackingFeedback.
 
 mod common;
 
@@ -18,10 +19,15 @@ const CANCELED: i64 = 5;
 const ABORTED: i64 = 6;
 
 fn action_peer(node: &NodeProc, scenario: &str) -> Value {
+    action_peer_with(node, &[scenario])
+}
+
+fn action_peer_with(node: &NodeProc, args: &[&str]) -> Value {
+    let scenario = args.join(" ");
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/action_peer.py");
     let out = Command::new(pyenv::python())
         .arg(&script)
-        .arg(scenario)
+        .args(args)
         .env("ROS_DOMAIN_ID", node.domain.to_string())
         .output()
         .expect("run action_peer.py");
@@ -39,18 +45,75 @@ fn i(v: &Value) -> i64 {
     v.as_i64().unwrap_or_else(|| panic!("not an integer: {v}"))
 }
 
-#[test]
-fn follow_path_over_the_cyclone_mapping_reaches_cancels_preempts_and_refuses_an_empty_path() {
+/// Runs scenario `follow_path` (in `layout`) against a node on `domain`.
+fn follow_path_scenario(domain: u16, layout: &str) -> Value {
     let dir = tempfile::tempdir().unwrap();
     let model_path = trained_model(dir.path());
     let node = NodeProc::start(
-        83,
+        domain,
         dir.path(),
-        &["-p", &format!("model_path:={}", model_path.display())],
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            &format!("follow_path_layout:={layout}"),
+        ],
         &[],
     );
-    let out = action_peer(&node, "follow_path");
+    let rolling = layout == "rolling";
+    action_peer_with(
+        &node,
+        if rolling {
+            &["follow_path", "--rolling"]
+        } else {
+            &["follow_path"]
+        },
+    )
+}
 
+#[test]
+fn follow_path_over_the_cyclone_mapping_reaches_cancels_preempts_and_refuses_an_empty_path() {
+    check_follow_path(&follow_path_scenario(83, "jazzy"));
+}
+
+#[test]
+fn rolling_layout_takes_path_handler_id_goals_and_sends_tracking_feedback() {
+    let out = follow_path_scenario(97, "rolling");
+    check_follow_path(&out);
+    // [distance_to_goal, speed, remaining_path_length, current_path_index,
+    //  position_tracking_error, heading_tracking_error, x, y, frame_id]
+    let fb = out["reach"]["feedback"].as_array().unwrap();
+    let f = |k: usize, j: usize| fb[k][j].as_f64().unwrap();
+    for (k, e) in fb.iter().enumerate() {
+        assert_eq!(e.as_array().unwrap().len(), 9, "{e}");
+        assert_eq!(e[8], "map", "{e}");
+        // Straight to the last pose (4.2, 2.2) from the pose it reports; never more than
+        // the length left along the path; a two-pose path has one segment.
+        let straight = (4.2 - f(k, 6)).hypot(2.2 - f(k, 7));
+        assert!((f(k, 0) - straight).abs() < 1e-3, "{e}");
+        assert!(f(k, 0) <= f(k, 2) + 1e-4, "{e}");
+        assert_eq!(i(&e[3]), 0, "{e}");
+        assert!(
+            f(k, 4).abs() < 1.0 && f(k, 5).abs() <= std::f64::consts::PI,
+            "{e}"
+        );
+    }
+    // The first from near the start (3, 3): to pose 0 then along segment 0 (0.806 m).
+    let seg = (0.7f64).hypot(0.4);
+    let first = (3.5 - f(0, 6)).hypot(2.6 - f(0, 7)) + seg;
+    assert!((f(0, 2) - first).abs() < 1e-3, "{:?}", fb[0]);
+    let last = fb.len() - 1;
+    assert!(f(0, 2) > f(last, 2) + 0.5, "remaining length falls: {fb:?}");
+    let at = &out["reach"]["at"];
+    let d = (at[0].as_f64().unwrap() - f(last, 6)).hypot(at[1].as_f64().unwrap() - f(last, 7));
+    assert!(
+        d < 0.2,
+        "the last feedback's pose is the robot's: {at} vs {:?}",
+        fb[last]
+    );
+}
+
+fn check_follow_path(out: &Value) {
     let reach = &out["reach"];
     assert_eq!(reach["accepted"], true);
     assert_eq!(i(&reach["status"]), SUCCEEDED, "{out}");

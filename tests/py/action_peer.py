@@ -4,6 +4,10 @@ node's cmd_vel at 20 Hz and publishes its pose and the paper's obstacles.
 
 Scenario `follow_path`: a short path to its end (feedback, result), a second goal canceled,
 a goal preempted by a new one, an empty path; then a late reader of the status topic.
+`--rolling`: the same in Rolling's layout (node run with follow_path_layout:=rolling): goals
+with `path_handler_id`, feedback a TrackingFeedback, recorded as
+[distance_to_goal, speed, remaining_path_length, current_path_index,
+position_tracking_error, heading_tracking_error, robot x, robot y, frame_id].
 Prints one JSON object; the Rust test (tests/follow_path.rs) decides what is right.
 """
 
@@ -24,12 +28,14 @@ from ros_msgs import (
     GoalInfo, GoalStatusArray, FollowPathGoal, FollowPathFeedbackMessage,
     FollowPathSendGoalRequest, FollowPathSendGoalResponse,
     FollowPathGetResultRequest, FollowPathGetResultResponse,
+    FollowPathGoalRolling, FollowPathSendGoalRequestRolling, FollowPathFeedbackMessageRolling,
     CancelGoalRequest, CancelGoalResponse,
     ParticipantEntitiesInfo,
     RELIABLE, LATCHED,
 )
 
 TIMEOUT = 40.0
+ROLLING = "--rolling" in sys.argv
 DT = 0.05
 OBSTACLES = [(3.0, 6.0, 0.75), (6.0, 6.0, 0.75), (6.0, 3.0, 0.75)]
 
@@ -61,13 +67,15 @@ class Peer:
         self.cmd_r = DataReader(self.dp, Topic(self.dp, "rt/cmd_vel", Twist), qos=RELIABLE)
         base = action + "/_action/"
         self.services = {}
-        for name, req, resp in [("send_goal", FollowPathSendGoalRequest, FollowPathSendGoalResponse),
+        send_goal = FollowPathSendGoalRequestRolling if ROLLING else FollowPathSendGoalRequest
+        self.feedback_type = FollowPathFeedbackMessageRolling if ROLLING else FollowPathFeedbackMessage
+        for name, req, resp in [("send_goal", send_goal, FollowPathSendGoalResponse),
                                 ("get_result", FollowPathGetResultRequest, FollowPathGetResultResponse),
                                 ("cancel_goal", CancelGoalRequest, CancelGoalResponse)]:
             w = DataWriter(self.dp, Topic(self.dp, "rq" + base + name + "Request", req), qos=RELIABLE)
             r = DataReader(self.dp, Topic(self.dp, "rr" + base + name + "Reply", resp), qos=RELIABLE)
             self.services[name] = (w, r)
-        self.feedback_r = DataReader(self.dp, Topic(self.dp, "rt" + base + "feedback", FollowPathFeedbackMessage), qos=RELIABLE)
+        self.feedback_r = DataReader(self.dp, Topic(self.dp, "rt" + base + "feedback", self.feedback_type), qos=RELIABLE)
         self.status_topic = Topic(self.dp, "rt" + base + "status", GoalStatusArray)
         self.feedback = {}
         self.pending = {}  # (service, seq) -> reply
@@ -94,7 +102,13 @@ class Peer:
         self.obst_w.write(CircleObstacleArray(header=Header(stamp=stamp(), frame_id="map"),
                                               obstacles=[CircleObstacle(center=Point(x=a, y=b), radius=r) for (a, b, r) in OBSTACLES]))
         for f in self.feedback_r.take(N=50):
-            if isinstance(f, FollowPathFeedbackMessage):
+            if isinstance(f, FollowPathFeedbackMessageRolling):
+                t = f.tracking_feedback
+                self.feedback.setdefault(bytes(f.goal_id), []).append(
+                    [t.distance_to_goal, t.speed, t.remaining_path_length, t.current_path_index,
+                     t.position_tracking_error, t.heading_tracking_error,
+                     t.robot_pose.pose.position.x, t.robot_pose.pose.position.y, t.header.frame_id])
+            elif isinstance(f, FollowPathFeedbackMessage):
                 self.feedback.setdefault(bytes(f.goal_id), []).append([f.feedback.distance_to_goal, f.feedback.speed])
         time.sleep(DT)
 
@@ -119,7 +133,11 @@ class Peer:
     def send_goal(self, points):
         gid = [random.getrandbits(8) for _ in range(16)]
         path = Path(header=Header(stamp=stamp(), frame_id="map"), poses=[pose(x, y) for (x, y) in points])
-        resp = self.call("send_goal", FollowPathSendGoalRequest(goal_id=gid, goal=FollowPathGoal(path=path)))
+        if ROLLING:
+            req = FollowPathSendGoalRequestRolling(goal_id=gid, goal=FollowPathGoalRolling(path=path, path_handler_id="PathHandler"))
+        else:
+            req = FollowPathSendGoalRequest(goal_id=gid, goal=FollowPathGoal(path=path))
+        resp = self.call("send_goal", req)
         return gid, bool(resp.accepted)
 
     def result(self, gid, timeout=TIMEOUT):

@@ -517,6 +517,47 @@ class FollowPathGetResultResponse(IdlStruct, typename="nav2_msgs::action::dds_::
     result: FollowPathResult = field(default_factory=FollowPathResult)
 
 
+# Rolling's FollowPath (follow_path_layout: rolling): same DDS type names, goal +
+# path_handler_id, feedback a nav2_msgs/TrackingFeedback.
+@dataclass
+@annotate.final
+class FollowPathGoalRolling(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_Goal_"):
+    path: Path = field(default_factory=Path)
+    controller_id: str = ""
+    goal_checker_id: str = ""
+    progress_checker_id: str = ""
+    path_handler_id: str = ""
+
+
+@dataclass
+@annotate.final
+class FollowPathSendGoalRequestRolling(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_SendGoal_Request_"):
+    client: uint64 = 0
+    seq: int64 = 0
+    goal_id: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+    goal: FollowPathGoalRolling = field(default_factory=FollowPathGoalRolling)
+
+
+@dataclass
+@annotate.final
+class TrackingFeedback(IdlStruct, typename="nav2_msgs::msg::dds_::TrackingFeedback_"):
+    header: Header = field(default_factory=Header)
+    position_tracking_error: float32 = 0.0
+    heading_tracking_error: float32 = 0.0
+    current_path_index: uint32 = 0
+    robot_pose: PoseStamped = field(default_factory=PoseStamped)
+    distance_to_goal: float32 = 0.0
+    speed: float32 = 0.0
+    remaining_path_length: float32 = 0.0
+
+
+@dataclass
+@annotate.final
+class FollowPathFeedbackMessageRolling(IdlStruct, typename="nav2_msgs::action::dds_::FollowPath_FeedbackMessage_"):
+    goal_id: array[uint8, 16] = field(default_factory=lambda: [0] * 16)
+    tracking_feedback: TrackingFeedback = field(default_factory=TrackingFeedback)
+
+
 @dataclass
 @annotate.final
 class CancelGoalRequest(IdlStruct, typename="action_msgs::srv::dds_::CancelGoal_Request_"):
