@@ -48,3 +48,4 @@ reflex_nav:
     safety_margin: 0.2                     # m
     safety_ttc_s: 1.0                      # s; speed scaled down in proportion under this time to collision (0: never)
     failure_tolerance: 2.0                 # s; FollowPath aborts after the shield holds (106) or the pose is missing (102) this long
+    follow_path_layout: jazzy              # FollowPath goal/feedback layout: jazzy (Jazzy/Kilted) | rolling (read-only)

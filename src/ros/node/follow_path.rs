@@ -61,7 +61,7 @@ pub struct Feedback {
 }
 
 /// Rolling's TrackingFeedback from where the robot is on the path (all zero but `speed`
-/// without a pose or plan, as Nav2 sends for a path it cannot measure).
+/// before the first pose).
 fn tracking_feedback(t: Option<PathTracking>, speed: f64, frame: &str) -> TrackingFeedback {
     let Some(t) = t else {
         return TrackingFeedback {
