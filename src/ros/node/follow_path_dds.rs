@@ -36,7 +36,7 @@ use ros2_client::qos::{Durability, History};
 type CdrWriter<T> = DataWriter<Padded<T>, CDRSerializerAdapter<Padded<T>, byteorder::LittleEndian>>;
 
 /// `send_goal` in the layout served.
-pub enum SendGoal {
+enum SendGoal {
     Jazzy(DualServer<SendGoalRequest, SendGoalResponse>),
     Rolling(DualServer<RollingSendGoalRequest, SendGoalResponse>),
 }
@@ -50,7 +50,7 @@ enum Feedback {
 /// The action's DDS endpoints.
 pub struct ActionEndpoints {
     pub name: String,
-    pub send_goal: SendGoal,
+    send_goal: SendGoal,
     pub cancel_goal: DualServer<CancelGoalRequest, CancelGoalResponse>,
     pub get_result: DualServer<GetResultRequest, GetResultResponse>,
     feedback: Feedback,
