@@ -147,8 +147,27 @@ pub fn drive(
     start: Point,
     max_steps: usize,
     k: &SignalConstants,
-    mut subgoals: Option<Subgoals>,
+    subgoals: Option<Subgoals>,
     controller: &mut dyn FnMut(Point, Point, &[Circle]) -> Point,
+) -> PathResult {
+    drive_until(ws, start, max_steps, k, subgoals, &mut |r, g, o| {
+        Some(controller(r, g, o))
+    })
+}
+
+/// A controller that may give up: (robot, goal it heads for, obstacles) to a displacement
+/// or None.
+pub type Giving<'a> = dyn FnMut(Point, Point, &[Circle]) -> Option<Point> + 'a;
+
+/// [`drive`] for a controller that may give up (None): the path then ends where it is, as
+/// a timeout (not at the goal, no collision).
+pub fn drive_until(
+    ws: &Workspace,
+    start: Point,
+    max_steps: usize,
+    k: &SignalConstants,
+    mut subgoals: Option<Subgoals>,
+    controller: &mut Giving<'_>,
 ) -> PathResult {
     let mut robot = start;
     let mut r = PathResult {
@@ -167,7 +186,10 @@ pub fn drive(
             }
             None => (ws.goal, true),
         };
-        let to = robot + controller(robot, target, &ws.obstacles);
+        let Some(step) = controller(robot, target, &ws.obstacles) else {
+            break;
+        };
+        let to = robot + step;
         let out = reinforce(robot, to, target, &ws.obstacles, &ws.room, k);
         r.steps += 1;
         r.length += (to - robot).norm();

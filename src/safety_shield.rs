@@ -329,6 +329,182 @@ impl Shield {
     }
 }
 
+/// The outward part added to a slid step, as a share of its length (a 3° turn).
+pub const SLIDE_OUTWARDS: f64 = 0.05;
+
+impl Shield {
+    /// The node's defaults (`safety_margin` 0.2 m, `safety_ttc_s` 1 s).
+    pub const NODE_DEFAULT: Shield = Shield {
+        margin: 0.2,
+        ttc_s: 1.0,
+    };
+}
+
+/// How a holonomic robot makes a step: the twist that makes it in one control period,
+/// capped at `max_speed` (the node's `control_rate_hz` and `max_speed`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Holonomic {
+    /// Control period (s).
+    pub period: f64,
+    pub max_speed: f64,
+}
+
+impl Holonomic {
+    /// The node's defaults (`control_rate_hz` 20, `max_speed` 0.5 m/s).
+    pub const NODE_DEFAULT: Holonomic = Holonomic {
+        period: 1.0 / 20.0,
+        max_speed: 0.5,
+    };
+
+    /// The velocity that makes `step` in one period, capped at `max_speed`.
+    pub fn velocity(&self, step: Point) -> Point {
+        let mut v = step / self.period;
+        let speed = v.norm();
+        if speed > self.max_speed {
+            v *= self.max_speed / speed;
+        }
+        v
+    }
+
+    /// The straight motion that velocity draws (world frame).
+    pub fn motion(&self, step: Point) -> Motion {
+        Motion::Straight {
+            velocity: self.velocity(step),
+        }
+    }
+}
+
+/// What the shield did to a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepAction {
+    /// Nothing: the step goes out as proposed.
+    Kept,
+    /// Slid, shortened or slowed down.
+    Changed,
+    /// Held (zero step).
+    Held,
+}
+
+/// A step-target robot's step after the shield ([`Shield::shield_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShieldedStep {
+    /// The step to make (zero when held).
+    pub step: Point,
+    pub action: StepAction,
+    /// The verdict on the proposed step's motion.
+    pub first: TwistVerdict,
+    /// The slid step tried, when the proposed one was blocked and something was left.
+    pub slid: Option<Point>,
+    /// Whether the slid step was taken (its motion not blocked).
+    pub slid_taken: bool,
+    /// The verdict that applies: the slid step's when taken, else `first`.
+    pub verdict: TwistVerdict,
+    /// The whole step's segment check (None when held).
+    pub segment: Option<StepVerdict>,
+}
+
+impl Shield {
+    /// For a blocked `proposed` step: slid along what blocked it ([`Shield::slide`]), or
+    /// turned round an obstacle it heads straight at ([`around`]), plus a little outwards
+    /// ([`SLIDE_OUTWARDS`]: the tangent of the margin's circle leaves it only just, and
+    /// rounding can make it look inwards). None when nothing is left of it.
+    pub fn slid_step(
+        &self,
+        from: Point,
+        proposed: Point,
+        limiter: Limiter,
+        obstacles: &[Circle],
+    ) -> Option<Point> {
+        let mut slid = self.slide(from, proposed, limiter, obstacles);
+        if slid.norm() < BLOCKED_BELOW {
+            slid = around(from, proposed, limiter, obstacles)?;
+        }
+        if let Some(n) = outward(from, limiter, obstacles) {
+            slid += n * (SLIDE_OUTWARDS * slid.norm());
+        }
+        Some(slid)
+    }
+
+    /// The node's shield for a robot that moves to its step's target (issue 10 §4): the
+    /// motion `motion_of(step)` checked over `horizon`; when blocked, the slid step
+    /// ([`Shield::slid_step`]) if its motion is not; held when neither moves; otherwise the
+    /// whole step's segment kept within the margin ([`Shield::limit_step`]) and scaled like
+    /// the motion (time to collision). The node and `experiment evaluate` both call this.
+    pub fn shield_step(
+        &self,
+        from: Point,
+        step: Point,
+        motion_of: &dyn Fn(Point) -> Motion,
+        horizon: f64,
+        obstacles: &[Circle],
+        room: &Room,
+    ) -> ShieldedStep {
+        let verdict_of = |s: Point| self.limit_twist(from, motion_of(s), horizon, obstacles, room);
+        let first = verdict_of(step);
+        let mut out = ShieldedStep {
+            step,
+            action: StepAction::Kept,
+            first,
+            slid: None,
+            slid_taken: false,
+            verdict: first,
+            segment: None,
+        };
+        if first.blocked {
+            out.slid = first
+                .limiter
+                .and_then(|l| self.slid_step(from, step, l, obstacles));
+            if let Some(slid) = out.slid {
+                let v = verdict_of(slid);
+                if !v.blocked {
+                    out.slid_taken = true;
+                    out.step = slid;
+                    out.verdict = v;
+                    out.action = StepAction::Changed;
+                }
+            }
+        }
+        if out.verdict.blocked {
+            out.step = Point::zeros();
+            out.action = StepAction::Held;
+            return out;
+        }
+        let seg = self.limit_step(from, out.step, obstacles, room);
+        if seg.fraction < 1.0 {
+            out.step = seg.step;
+            out.action = StepAction::Changed;
+        }
+        out.segment = Some(seg);
+        let k = out.verdict.scale;
+        if k < 1.0 {
+            out.step *= k;
+            out.action = StepAction::Changed;
+        }
+        out
+    }
+}
+
+/// A step straight at the centre of the obstacle that blocks it (nothing left to slide
+/// along: the path-finder heading for a goal behind the obstacle's centre would be held
+/// there for ever) turned a quarter counter-clockwise, so that the robot goes round it; a
+/// fixed side, so that it does not dither between sides. None for walls and zero steps.
+fn around(from: Point, step: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
+    let n = outward(from, limiter, obstacles)?;
+    if step.norm() < BLOCKED_BELOW {
+        return None;
+    }
+    Some(Point::new(-n.y, n.x) * step.norm())
+}
+
+/// The unit vector from the centre of the obstacle `limiter` to `from` (None for walls).
+fn outward(from: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
+    let Limiter::Obstacle(i) = limiter else {
+        return None;
+    };
+    let away = from - obstacles.get(i)?.center;
+    (away.norm() > 0.0).then(|| away.normalize())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

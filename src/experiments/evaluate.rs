@@ -12,7 +12,7 @@ use super::maps::path_with;
 use super::stats::mean;
 use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::agent::Agent;
-use crate::dwa::{Dwa, drive};
+use crate::dwa::{Dwa, drive, drive_until};
 use crate::experiments::settings::PotentialFieldSettings;
 use crate::geometry::Point;
 use crate::model::Model;
@@ -22,11 +22,12 @@ use crate::planner::{PlannerParams, Subgoals, plan};
 use crate::potential_field::PotentialField;
 use crate::random_workspace::{GeneratorSpec, RandomWorkspace, draw, for_seed};
 use crate::rng::Rng;
+use crate::safety_shield::{Holonomic, Shield, StepAction};
 use crate::simulator::{Learning, Outcome, PathOptions, PathResult, generate_path_with_subgoals};
 use crate::svg::{Figure, Panel, colour};
 use crate::workspace::Workspace;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
 /// One random episode: a workspace, a start, and the shortest collision-free path length.
@@ -293,9 +294,77 @@ pub fn run_controller(
     }
 }
 
-/// Every controller on one episode: reactive paths, then paths with subgoals, in
-/// [`Controller::ALL`]'s order; and whether a plan was made.
-fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<PathResult>, bool) {
+/// What the safety shield did in one episode or, summed, in a row's episodes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ShieldCounts {
+    /// Steps the path-finder proposed.
+    pub steps: usize,
+    /// Steps the shield shortened or slowed down (not slid).
+    pub shortened: usize,
+    /// Blocked steps it slid along (or turned round) what blocked them.
+    pub slid: usize,
+    /// Episodes ended by a hold.
+    pub held: usize,
+}
+
+impl ShieldCounts {
+    fn add(mut self, o: &ShieldCounts) -> ShieldCounts {
+        self.steps += o.steps;
+        self.shortened += o.shortened;
+        self.slid += o.slid;
+        self.held += o.held;
+        self
+    }
+}
+
+/// The path-finder's deterministic steps through the node's safety shield, as the node
+/// applies it for a robot that moves to each step's target ([`Shield::shield_step`] with the
+/// node's defaults: [`Shield::NODE_DEFAULT`], a holonomic drive at [`Holonomic::NODE_DEFAULT`],
+/// one metre per workspace unit, the room's walls). A hold ends the episode as a failure
+/// (a timeout, counted in `held`): in a static workspace the deterministic path-finder
+/// proposes the same step from the same place for ever, and the node would report it stuck.
+pub fn run_shielded(
+    agent: &Agent,
+    e: &Episode,
+    sg: Option<Subgoals>,
+    shield: &Shield,
+    drive: &Holonomic,
+) -> (PathResult, ShieldCounts) {
+    let k = agent.constants.signals;
+    let ws = &e.workspace;
+    let mut n = ShieldCounts::default();
+    let motion_of = |s: Point| drive.motion(s);
+    let path = drive_until(
+        ws,
+        e.start,
+        agent.constants.strategy.max_path_steps,
+        &k,
+        sg,
+        &mut |r, g, o| {
+            let proposed = agent.decide(r, g, o).displacement;
+            let v = shield.shield_step(r, proposed, &motion_of, drive.period, o, &ws.room);
+            n.steps += 1;
+            match v.action {
+                StepAction::Held => {
+                    n.held = 1;
+                    return None;
+                }
+                StepAction::Changed if v.slid_taken => n.slid += 1,
+                StepAction::Changed => n.shortened += 1,
+                StepAction::Kept => {}
+            }
+            Some(v.step)
+        },
+    );
+    (path, n)
+}
+
+/// What one episode gives: every controller's reactive paths, then its paths with subgoals,
+/// in [`Controller::ALL`]'s order, then the path-finder with the shield, reactive and with
+/// subgoals; the shield's counts of those two; and whether a plan was made.
+type EpisodeRuns = (Vec<PathResult>, Vec<ShieldCounts>, bool);
+
+fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> EpisodeRuns {
     let sg = subgoals(p, &e.workspace, e.start);
     let mut out: Vec<PathResult> = Controller::ALL
         .iter()
@@ -304,7 +373,19 @@ fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<Pa
     for c in Controller::ALL {
         out.push(run_controller(c, agent, b, e, sg.clone()));
     }
-    (out, sg.is_some())
+    let mut counts = Vec::new();
+    for with in [None, sg.clone()] {
+        let (path, n) = run_shielded(
+            agent,
+            e,
+            with,
+            &Shield::NODE_DEFAULT,
+            &Holonomic::NODE_DEFAULT,
+        );
+        out.push(path);
+        counts.push(n);
+    }
+    (out, counts, sg.is_some())
 }
 
 /// One row of the table.
@@ -314,6 +395,9 @@ pub struct Row {
     pub key: String,
     pub subgoals: bool,
     pub metrics: Metrics,
+    /// The shield's counts over the row's episodes (rows with the node's shield only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shield: Option<ShieldCounts>,
 }
 
 fn row_name(c: Controller, model: &Model) -> String {
@@ -333,14 +417,9 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     // The episodes are drawn from their seeds (the same everywhere); the controllers' paths
     // are the shardable jobs (batch `runs1700`).
     let eps: Vec<Episode> = (0..p.runs).into_par_iter().map(|i| episode(p, i)).collect();
-    let runs: Vec<(&Episode, Vec<PathResult>, bool)> =
-        par_runs_sharded(p, 1700, p.runs, tick, |i, _| {
-            run_episode(&agent, &b, p, &eps[i])
-        })
-        .into_iter()
-        .zip(&eps)
-        .map(|((paths, planned), e)| (e, paths, planned))
-        .collect();
+    let runs: Vec<EpisodeRuns> = par_runs_sharded(p, 1700, p.runs, tick, |i, _| {
+        run_episode(&agent, &b, p, &eps[i])
+    });
     let planned = runs.iter().filter(|r| r.2).count();
     let mut rows = Vec::new();
     let mut columns: Vec<Vec<PathResult>> = Vec::new();
@@ -350,14 +429,32 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         .chain(Controller::ALL.iter().map(|c| (*c, true)))
         .enumerate()
     {
-        let paths: Vec<PathResult> = runs.iter().map(|r| r.1[j].clone()).collect();
+        let paths: Vec<PathResult> = runs.iter().map(|r| r.0[j].clone()).collect();
         rows.push(Row {
             controller: row_name(c, model),
             key: c.key().into(),
             subgoals: with,
             metrics: metrics(&eps, &paths, p),
+            shield: None,
         });
         columns.push(paths);
+    }
+    let shielded = 2 * Controller::ALL.len();
+    for (j, with) in [false, true].into_iter().enumerate() {
+        let paths: Vec<PathResult> = runs.iter().map(|r| r.0[shielded + j].clone()).collect();
+        let counts = runs
+            .iter()
+            .fold(ShieldCounts::default(), |a, r| a.add(&r.1[j]));
+        rows.push(Row {
+            controller: format!(
+                "{} + node's shield",
+                row_name(Controller::PathFinder, model)
+            ),
+            key: format!("{}_shield", Controller::PathFinder.key()),
+            subgoals: with,
+            metrics: metrics(&eps, &paths, p),
+            shield: Some(counts),
+        });
     }
     let seeds = check_seeds(p, model).unwrap_or(Seeds {
         evaluation: [p.settings.evaluate.first_seed, p.runs as u64],
@@ -375,7 +472,8 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         "rows": rows,
         "baselines": {"potential_field": b.potential_field, "dwa": b.dwa},
     });
-    // The reactive metrics under the controllers' keys; with subgoals under `<key>_subgoals`.
+    // The reactive metrics under the controllers' keys (the shield's rows under
+    // `path_finder_shield`); with subgoals under `<key>_subgoals`.
     for r in &rows {
         let k = if r.subgoals {
             format!("{}_subgoals", r.key)
@@ -466,7 +564,7 @@ fn markdown(
         d.w_heading,
         d.safety,
     );
-    for r in rows {
+    for r in rows.iter().filter(|r| r.shield.is_none()) {
         let m = &r.metrics;
         let _ = writeln!(
             md,
@@ -487,8 +585,59 @@ fn markdown(
         "\nSPL's shortest path is the grid's (an upper bound of the true one by a few per cent). \
          Length / d and clearance are over each controller's own successes.\n\n",
     );
+    md.push_str(&shield_table(rows));
     md.push_str(&targets(rows));
     md.push_str("\n![evaluate]({dir}/evaluate.svg)");
+    md
+}
+
+/// The path-finder's rows with the node's safety shield, apart from its own.
+fn shield_table(rows: &[Row]) -> String {
+    let s = Shield::NODE_DEFAULT;
+    let h = Holonomic::NODE_DEFAULT;
+    let mut md = format!(
+        "**With the node's safety shield** (not the path-finder's own numbers: issue 10 §4). \
+         The same path-finder's steps pass through the shield as `reflex-nav node` applies it \
+         by default to a robot that moves to each step's target (`Shield::shield_step`: \
+         `safety_margin` {} from obstacles and walls, `safety_ttc_s` {} s, a holonomic drive \
+         at {} Hz and `max_speed` {} m/s, one metre per workspace unit): a step is slid along \
+         what blocks it, shortened to keep the margin, slowed as the time to collision \
+         shrinks, or held. The path-finder is deterministic and the workspace static, so a \
+         hold repeats for ever: it ends the episode as a failure (*held*; the node would \
+         report it stuck). *Timeout*: 500 steps without a hold.\n\n\
+         | controller | subgoals | success | collision | held | timeout | SPL | length / d (successes) | min clearance (successes) | steps (successes) | steps shortened | steps slid |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        s.margin,
+        s.ttc_s,
+        1.0 / h.period,
+        h.max_speed
+    );
+    for r in rows {
+        let Some(c) = r.shield else { continue };
+        let m = &r.metrics;
+        let n = m.episodes.max(1) as f64;
+        let held = c.held as f64 / n;
+        let share = |x: usize| format!("{x} ({:.1} %)", 100.0 * x as f64 / c.steps.max(1) as f64);
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.3} | {:.3} | {:.3} | {:.1} | {} | {} |",
+            r.controller,
+            if r.subgoals { "yes" } else { "no" },
+            100.0 * m.success,
+            100.0 * m.collision,
+            100.0 * held,
+            100.0 * (m.timeout - held),
+            m.spl,
+            m.length_ratio,
+            m.min_clearance,
+            m.steps,
+            share(c.shortened),
+            share(c.slid),
+        );
+    }
+    md.push_str(
+        "\nSteps shortened / slid are out of all the steps proposed in the row's episodes.\n\n",
+    );
     md
 }
 
@@ -564,13 +713,16 @@ fn targets(rows: &[Row]) -> String {
 
 fn csv(rows: &[Row]) -> String {
     let mut csv = String::from(
-        "controller,subgoals,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps\n",
+        "controller,subgoals,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps,shield_held,shield_steps,shield_shortened,shield_slid\n",
     );
     for r in rows {
         let m = &r.metrics;
+        let shield = r.shield.map_or(",,,".to_string(), |c| {
+            format!("{},{},{},{}", c.held, c.steps, c.shortened, c.slid)
+        });
         let _ = writeln!(
             csv,
-            "{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2}",
+            "{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2},{shield}",
             r.controller,
             r.subgoals,
             m.episodes,

@@ -841,11 +841,11 @@ impl NodeLogic {
         let mut t = Twist::default();
         match self.params.drive {
             Drive::Holonomic => {
-                let mut v = step_m / period;
-                let speed = v.norm();
-                if speed > self.params.max_speed {
-                    v *= self.params.max_speed / speed;
+                let v = crate::safety_shield::Holonomic {
+                    period,
+                    max_speed: self.params.max_speed,
                 }
+                .velocity(step_m);
                 let (s, c) = yaw.sin_cos();
                 t.linear.x = c * v.x + s * v.y;
                 t.linear.y = -s * v.x + c * v.y;

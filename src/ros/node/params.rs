@@ -954,6 +954,20 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_shield_defaults_that_evaluate_uses_are_the_nodes() {
+        // `experiment evaluate`'s shield rows drive a step-target robot with these.
+        use crate::safety_shield::{Holonomic, Shield};
+        let p = NodeParams::default();
+        assert_eq!(p.safety_margin, Shield::NODE_DEFAULT.margin);
+        assert_eq!(p.safety_ttc_s, Shield::NODE_DEFAULT.ttc_s);
+        assert_eq!(1.0 / p.control_rate_hz, Holonomic::NODE_DEFAULT.period);
+        assert_eq!(p.max_speed, Holonomic::NODE_DEFAULT.max_speed);
+        assert_eq!(p.drive, Drive::Holonomic);
+        assert_eq!(p.units_per_metre, 1.0);
+        assert!(p.safety_shield);
+    }
+
+    #[test]
     fn every_spec_has_a_value_and_round_trips() {
         let p = NodeParams::default();
         for s in SPECS {

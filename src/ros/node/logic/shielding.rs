@@ -7,10 +7,7 @@
 use super::{Drive, NodeLogic, StepCommand, Twist};
 use crate::geometry::{Circle, Point};
 use crate::ros::wire::adapters;
-use crate::safety_shield::{Limiter, Motion, Shield, TwistVerdict};
-
-/// The outward part added to a slid step, as a share of its length (a 3° turn).
-pub const SLIDE_OUTWARDS: f64 = 0.05;
+use crate::safety_shield::{Motion, Shield, StepAction};
 
 /// What the shield did to a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,60 +48,19 @@ impl NodeLogic {
         }
     }
 
-    /// The shield's verdict on `twist` for the robot at `robot_m` (metres).
-    fn shield_verdict(
-        &self,
-        robot_m: Point,
-        yaw: f64,
-        twist: &Twist,
-        obstacles_m: &[Circle],
-    ) -> TwistVerdict {
-        let shield = Shield {
+    /// The shield's settings (`safety_margin`, `safety_ttc_s`).
+    fn shield_settings(&self) -> Shield {
+        Shield {
             margin: self.params.safety_margin,
             ttc_s: self.params.safety_ttc_s,
-        };
-        let horizon = match self.params.drive {
-            Drive::Holonomic => self.period(),
-            Drive::Differential => DIFFERENTIAL_HORIZON_PERIODS * self.period(),
-        };
-        let motion = self.motion(twist, yaw);
-        shield.limit_twist(robot_m, motion, horizon, obstacles_m, &self.params.room)
+        }
     }
 
-    /// For a blocked step: the step slid along what blocked it ([`Shield::slide`]), its
-    /// twist and that twist's verdict; None when nothing is left of it.
-    fn slid(
-        &self,
-        robot_m: Point,
-        yaw: f64,
-        obstacles_m: &[Circle],
-        proposed: Point,
-        v: &TwistVerdict,
-    ) -> Option<(Point, Twist, TwistVerdict)> {
-        let shield = Shield {
-            margin: self.params.safety_margin,
-            ttc_s: self.params.safety_ttc_s,
-        };
-        let limiter = v.limiter?;
-        let mut slid = shield.slide(robot_m, proposed, limiter, obstacles_m);
-        if slid.norm() < crate::safety_shield::BLOCKED_BELOW {
-            slid = around(robot_m, proposed, limiter, obstacles_m)?;
-        }
-        // The tangent of the margin's circle leaves it, but only just: rounding can make it
-        // look inwards and hold the robot. A little outwards keeps it sliding.
-        if let Some(n) = outward(robot_m, limiter, obstacles_m) {
-            slid += n * (SLIDE_OUTWARDS * slid.norm());
-        }
-        let twist = self.twist(slid, yaw);
-        let verdict = self.shield_verdict(robot_m, yaw, &twist, obstacles_m);
-        Some((slid, twist, verdict))
-    }
-
-    /// Applies the shield to the step command and twist of the robot at `robot_m`: unchanged,
-    /// scaled down (the step shortened alike), slid along what blocks it, or held (zero
-    /// twist, `MODE_STOPPED`, reason `blocked`; a differential robot still turns in place
-    /// towards the slid step). Held steps are not learned from (the robot did not make
-    /// them). Also says what it did.
+    /// Applies the shield ([`Shield::shield_step`]) to the step command and twist of the
+    /// robot at `robot_m`: unchanged, scaled down (the step shortened alike), slid along
+    /// what blocks it, or held (zero twist, `MODE_STOPPED`, reason `blocked`; a differential
+    /// robot still turns in place towards the slid step). Held steps are not learned from
+    /// (the robot did not make them). Also says what it did.
     pub(super) fn shield(
         &mut self,
         robot_m: Point,
@@ -118,77 +74,59 @@ impl NodeLogic {
             self.blocked_since = None;
             return (twist, ShieldAction::Kept);
         }
-        let mut changed = false;
-        let mut v = self.shield_verdict(robot_m, yaw, &twist, obstacles_m);
-        let mut twist = twist;
-        let what = v.limiter.map_or("nothing".to_string(), |l| l.to_string());
-        let mut turn = twist.angular.z;
-        if v.blocked {
-            let proposed = Point::new(step.displacement.x, step.displacement.y);
-            if let Some((slid, slid_twist, slid_v)) =
-                self.slid(robot_m, yaw, obstacles_m, proposed, &v)
-            {
-                turn = slid_twist.angular.z;
-                if !slid_v.blocked {
-                    changed = true;
-                    append(&mut step.reason, format!("shield: sliding along {what}"));
-                    step.displacement = adapters::to_vector(slid, 1.0);
-                    twist = slid_twist;
-                    v = slid_v;
-                }
-            }
-        }
-        if v.blocked {
-            self.blocked_since.get_or_insert(now);
-            self.previous = None;
-            step.displacement = Default::default();
-            step.target = adapters::to_point(robot_m, 1.0);
-            let turning = self.params.drive == Drive::Differential && turn != 0.0;
-            let note = format!(
-                "blocked: {what} within safety_margin {} m{}",
-                self.params.safety_margin,
-                if turning { "; turning in place" } else { "" }
+        let horizon = match self.params.drive {
+            Drive::Holonomic => self.period(),
+            Drive::Differential => DIFFERENTIAL_HORIZON_PERIODS * self.period(),
+        };
+        let proposed = Point::new(step.displacement.x, step.displacement.y);
+        let motion_of = |s: Point| self.motion(&self.twist(s, yaw), yaw);
+        let r = self.shield_settings().shield_step(
+            robot_m,
+            proposed,
+            &motion_of,
+            horizon,
+            obstacles_m,
+            &self.params.room,
+        );
+        let what = r
+            .first
+            .limiter
+            .map_or("nothing".to_string(), |l| l.to_string());
+        let slid_twist = r.slid.map(|s| self.twist(s, yaw));
+        if r.action == StepAction::Held {
+            let turn = slid_twist.map_or(twist.angular.z, |t| t.angular.z);
+            return (
+                self.hold(robot_m, step, turn, &what, now),
+                ShieldAction::Held,
             );
-            if step.mode != StepCommand::MODE_STUCK {
-                step.mode = StepCommand::MODE_STOPPED;
-            }
-            append(&mut step.reason, note);
-            let mut held = Twist::default();
-            if turning {
-                held.angular.z = turn;
-            }
-            return (held, ShieldAction::Held);
         }
         self.blocked_since = None;
+        let mut twist = twist;
+        if let (true, Some(t)) = (r.slid_taken, slid_twist) {
+            append(&mut step.reason, format!("shield: sliding along {what}"));
+            twist = t;
+        }
         // A robot that follows step targets moves the whole step, not one period of the
         // twist: its segment must keep the margin too (issue 10 §4).
-        let whole = Point::new(step.displacement.x, step.displacement.y);
-        let seg = Shield {
-            margin: self.params.safety_margin,
-            ttc_s: self.params.safety_ttc_s,
-        }
-        .limit_step(robot_m, whole, obstacles_m, &self.params.room);
-        if seg.fraction < 1.0 {
-            changed = true;
-            step.displacement = adapters::to_vector(seg.step, 1.0);
+        if let Some(seg) = r.segment.filter(|s| s.fraction < 1.0) {
             let by = seg.limiter.map_or("nothing".to_string(), |l| l.to_string());
             append(
                 &mut step.reason,
                 format!("shield: step shortened to {:.3} of it ({by})", seg.fraction),
             );
         }
-        let k = v.scale;
+        let k = r.verdict.scale;
         if k < 1.0 {
-            changed = true;
-            step.displacement.x *= k;
-            step.displacement.y *= k;
             append(
                 &mut step.reason,
                 format!(
                     "shield: speed x{k:.3} ({what}; time to collision {:.2} s)",
-                    v.time_to_collision
+                    r.verdict.time_to_collision
                 ),
             );
+        }
+        if r.action == StepAction::Changed {
+            step.displacement = adapters::to_vector(r.step, 1.0);
         }
         if k < 1.0 || !step.reason.is_empty() {
             step.target = adapters::to_point(
@@ -200,34 +138,43 @@ impl NodeLogic {
         t.linear.x *= k;
         t.linear.y *= k;
         t.angular.z *= k;
-        let action = if changed {
-            ShieldAction::Changed
-        } else {
-            ShieldAction::Kept
+        let action = match r.action {
+            StepAction::Kept => ShieldAction::Kept,
+            _ => ShieldAction::Changed,
         };
         (t, action)
     }
-}
 
-/// A step straight at the centre of the obstacle that blocks it (nothing left to slide
-/// along: the path-finder heading for a goal behind the obstacle's centre would be held
-/// there for ever) turned a quarter counter-clockwise, so that the robot goes round it; a
-/// fixed side, so that it does not dither between sides. None for walls and zero steps.
-fn around(from: Point, step: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
-    let n = outward(from, limiter, obstacles)?;
-    if step.norm() < crate::safety_shield::BLOCKED_BELOW {
-        return None;
+    /// Holds the robot: zero step, `MODE_STOPPED` (unless stuck), reason `blocked`; a
+    /// differential robot turns in place at `turn`. Returns the twist.
+    fn hold(
+        &mut self,
+        robot_m: Point,
+        step: &mut StepCommand,
+        turn: f64,
+        what: &str,
+        now: f64,
+    ) -> Twist {
+        self.blocked_since.get_or_insert(now);
+        self.previous = None;
+        step.displacement = Default::default();
+        step.target = adapters::to_point(robot_m, 1.0);
+        let turning = self.params.drive == Drive::Differential && turn != 0.0;
+        let note = format!(
+            "blocked: {what} within safety_margin {} m{}",
+            self.params.safety_margin,
+            if turning { "; turning in place" } else { "" }
+        );
+        if step.mode != StepCommand::MODE_STUCK {
+            step.mode = StepCommand::MODE_STOPPED;
+        }
+        append(&mut step.reason, note);
+        let mut held = Twist::default();
+        if turning {
+            held.angular.z = turn;
+        }
+        held
     }
-    Some(Point::new(-n.y, n.x) * step.norm())
-}
-
-/// The unit vector from the centre of the obstacle `limiter` to `from` (None for walls).
-fn outward(from: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
-    let Limiter::Obstacle(i) = limiter else {
-        return None;
-    };
-    let away = from - obstacles.get(i)?.center;
-    (away.norm() > 0.0).then(|| away.normalize())
 }
 
 /// Adds `note` to a step's reason.
