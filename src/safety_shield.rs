@@ -3,8 +3,9 @@
 //! to a wall of the room.
 //!
 //! Not part of the paper: its experiments never use it. The node applies it to every
-//! command (`safety_shield`), and [`Shield::limit_step`] is the pure function an
-//! evaluation can apply to the steps of the simulator.
+//! command (`safety_shield`); [`Shield::shield_step`] is the whole of what it does to the
+//! step of a robot that moves to each step's target (slide, shorten, slow down or hold),
+//! pure, so that `experiment evaluate`'s shield rows call the very same function.
 //!
 //! The rule, for a motion that starts at `p`: for each obstacle (and each wall) the robot
 //! may not come closer than `min(margin, clearance at p)`. So a robot outside the margin
@@ -693,5 +694,55 @@ mod tests {
         let v = shield().limit_twist(Point::new(3.6, 5.0), spin, 0.1, &disc, &ROOM);
         assert!(!v.blocked);
         assert_eq!(v.scale, 1.0);
+    }
+
+    /// The node's step-target shield on a holonomic robot at the node's speeds.
+    fn step_target(s: &Shield, from: Point, step: Point, disc: &[Circle]) -> ShieldedStep {
+        let h = Holonomic::NODE_DEFAULT;
+        s.shield_step(from, step, &|d| h.motion(d), h.period, disc, &ROOM)
+    }
+
+    #[test]
+    fn shield_step_shortens_the_whole_segment_then_scales_by_the_time_to_collision() {
+        let s = Shield {
+            margin: 0.5,
+            ttc_s: 2.0,
+        };
+        let disc = [Circle::new(5.0, 5.0, 1.0)];
+        // From (2, 5) by 2 along +x: the margin keeps 1.5 (as limit_step); at 0.5 m/s the
+        // edge is 4 s away, beyond ttc_s: no scaling.
+        let v = step_target(&s, Point::new(2.0, 5.0), Point::new(2.0, 0.0), &disc);
+        assert_eq!(v.action, StepAction::Changed);
+        assert!((v.step - Point::new(1.5, 0.0)).norm() < 1e-12, "{v:?}");
+        assert_eq!(v.verdict.scale, 1.0);
+        // From (3.2, 5) by 0.1: the segment keeps the margin (its floor is 1.5 from the
+        // centre), but the edge is 0.8 m = 1.6 s away at 0.5 m/s: scaled by 1.6 / 2.
+        let v = step_target(&s, Point::new(3.2, 5.0), Point::new(0.1, 0.0), &disc);
+        assert_eq!(v.segment.map(|g| g.fraction), Some(1.0));
+        assert!((v.verdict.time_to_collision - 1.6).abs() < 1e-9, "{v:?}");
+        assert!((v.step - Point::new(0.08, 0.0)).norm() < 1e-12, "{v:?}");
+        // Far from everything: kept as proposed.
+        let v = step_target(&s, Point::new(2.0, 2.0), Point::new(0.0, 0.3), &disc);
+        assert_eq!((v.action, v.step), (StepAction::Kept, Point::new(0.0, 0.3)));
+    }
+
+    #[test]
+    fn shield_step_slides_a_blocked_step_and_holds_one_with_nothing_left() {
+        let disc = [Circle::new(5.0, 5.0, 1.0)];
+        // At the margin left of the disc: (0.2, 0.2) loses its +x part and gains 5 % of the
+        // rest outwards (-x).
+        let v = step_target(&shield(), Point::new(3.5, 5.0), Point::new(0.2, 0.2), &disc);
+        assert!(v.first.blocked && v.slid_taken, "{v:?}");
+        assert_eq!(v.action, StepAction::Changed);
+        let want = Point::new(-SLIDE_OUTWARDS * 0.2, 0.2);
+        assert!((v.step - want).norm() < 1e-12, "{v:?}");
+        // Straight at the centre: turned a quarter counter-clockwise (plus outwards).
+        let v = step_target(&shield(), Point::new(3.5, 5.0), Point::new(0.2, 0.0), &disc);
+        assert!(v.slid_taken);
+        assert!((v.step - Point::new(-SLIDE_OUTWARDS * 0.2, -0.2)).norm() < 1e-12);
+        // Straight into a wall at its margin: nothing to slide along, held.
+        let v = step_target(&shield(), Point::new(9.5, 5.0), Point::new(0.3, 0.0), &[]);
+        assert_eq!(v.action, StepAction::Held);
+        assert_eq!((v.step, v.slid, v.segment), (Point::zeros(), None, None));
     }
 }

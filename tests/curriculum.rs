@@ -5,8 +5,9 @@
 use reflex_nav::curriculum::Curriculum;
 use reflex_nav::experiments::evaluate::{self, Controller};
 use reflex_nav::experiments::{Params, no_ticks};
-use reflex_nav::model::{Model, PAPER_MODEL};
+use reflex_nav::model::{GENERAL_MODEL, Model, PAPER_MODEL};
 use reflex_nav::random_workspace::for_seed;
+use reflex_nav::safety_shield::{Holonomic, Shield};
 use reflex_nav::simulator::Outcome;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -213,11 +214,15 @@ fn evaluate_report_has_every_controller_with_and_without_subgoals() {
     );
     assert!(j["seeds"]["disjoint"].is_boolean());
     let rows = j["rows"].as_array().cloned().unwrap_or_default();
-    assert_eq!(rows.len(), 6);
+    // Three controllers without and with subgoals, then the path-finder with the node's
+    // shield without and with them.
+    assert_eq!(rows.len(), 8);
     for (i, row) in rows.iter().enumerate() {
-        assert_eq!(row["subgoals"].as_bool(), Some(i >= 3));
+        let with = (3..6).contains(&i) || i == 7;
+        assert_eq!(row["subgoals"].as_bool(), Some(with));
+        assert_eq!(row["shield"].is_object(), i >= 6, "row {i}");
         let key = row["key"].as_str().unwrap_or("");
-        let k = if i >= 3 {
+        let k = if with {
             format!("{key}_subgoals")
         } else {
             key.to_string()
@@ -233,7 +238,12 @@ fn evaluate_report_has_every_controller_with_and_without_subgoals() {
             assert!(m[f].is_number(), "{k}.{f}");
         }
     }
-    for k in ["path_finder", "potential_field", "dwa"] {
+    for k in [
+        "path_finder",
+        "potential_field",
+        "dwa",
+        "path_finder_shield",
+    ] {
         assert!(j[k].is_object() && j[format!("{k}_subgoals")].is_object());
     }
     assert!(
@@ -242,4 +252,77 @@ fn evaluate_report_has_every_controller_with_and_without_subgoals() {
             .any(|f| f.name == "evaluate.svg" && f.contents.contains("<svg"))
     );
     assert!(r.markdown.contains("| yes |") && r.markdown.contains("seeds"));
+}
+
+/// With the node's shield (evaluate's shield rows) the general model never collides where
+/// alone it does, a hold ends its episode before the step limit as a failure, and the counts
+/// add up.
+#[test]
+fn the_shield_rows_never_collide_and_end_an_episode_at_a_hold() {
+    let p = Params::paper(60, 1);
+    let agent = Model::load(&root().join(GENERAL_MODEL))
+        .expect("model")
+        .to_agent();
+    let b = evaluate::Baselines::of(&p);
+    let (mut collided_alone, mut held, mut changed) = (0, 0, 0);
+    for i in 0..60 {
+        let e = evaluate::episode(&p, i);
+        let own = evaluate::run_controller(Controller::PathFinder, &agent, &b, &e, None);
+        collided_alone += usize::from(own.outcome == Outcome::Collision);
+        let (r, n) = evaluate::run_shielded(
+            &agent,
+            &e,
+            None,
+            &Shield::NODE_DEFAULT,
+            &Holonomic::NODE_DEFAULT,
+        );
+        assert_ne!(r.outcome, Outcome::Collision, "seed {}", e.seed);
+        assert_eq!(n.steps, r.steps + n.held, "seed {}", e.seed);
+        assert!(n.held <= 1 && n.shortened + n.slid <= n.steps);
+        if n.held == 1 {
+            assert_eq!(r.outcome, Outcome::Timeout);
+            assert!(r.steps < agent.constants.strategy.max_path_steps);
+        }
+        held += n.held;
+        changed += n.shortened + n.slid;
+    }
+    // The comparison means something only if the model alone collides in some of these.
+    assert!(
+        collided_alone > 0 && changed > 0,
+        "{collided_alone} {changed}"
+    );
+    assert!(held < 60, "{held}");
+}
+
+/// A shield that never acts (no margin, no time to collision, no speed limit) leaves the
+/// path-finder's own path of every successful episode as it is: the shield rows differ from
+/// the path-finder's only by what the shield does.
+#[test]
+fn a_shield_that_never_acts_gives_the_path_finders_own_paths() {
+    let p = Params::paper(30, 1);
+    let agent = Model::load(&root().join(GENERAL_MODEL))
+        .expect("model")
+        .to_agent();
+    let b = evaluate::Baselines::of(&p);
+    let idle = Shield {
+        margin: 0.0,
+        ttc_s: 0.0,
+    };
+    let free = Holonomic {
+        period: 1.0,
+        max_speed: f64::INFINITY,
+    };
+    let mut compared = 0;
+    for i in 0..30 {
+        let e = evaluate::episode(&p, i);
+        let own = evaluate::run_controller(Controller::PathFinder, &agent, &b, &e, None);
+        if own.outcome != Outcome::Goal {
+            continue;
+        }
+        let (r, n) = evaluate::run_shielded(&agent, &e, None, &idle, &free);
+        assert_eq!(r.points, own.points, "seed {}", e.seed);
+        assert_eq!((n.shortened, n.slid, n.held), (0, 0, 0));
+        compared += 1;
+    }
+    assert!(compared >= 20, "{compared}");
 }
