@@ -473,13 +473,17 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         "baselines": {"potential_field": b.potential_field, "dwa": b.dwa},
     });
     // The reactive metrics under the controllers' keys (the shield's rows under
-    // `path_finder_shield`); with subgoals under `<key>_subgoals`.
+    // `path_finder_shield`, their counts under `<key>_counts`); with subgoals under
+    // `<key>_subgoals`.
     for r in &rows {
         let k = if r.subgoals {
             format!("{}_subgoals", r.key)
         } else {
             r.key.clone()
         };
+        if let Some(c) = r.shield {
+            json[format!("{k}_counts")] = serde_json::to_value(c).unwrap_or_default();
+        }
         json[k] = serde_json::to_value(&r.metrics).unwrap_or_default();
     }
     Report {

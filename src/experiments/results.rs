@@ -224,13 +224,18 @@ fn differences(json: &Map<String, Value>) -> String {
              goal in {:.0} % of the episodes reactive alone (SPL {:.2}) and {:.0} % with the \
              planner's subgoals; the potential field in {:.0} % (SPL {:.2}), the sampling \
              (DWA-kind) controller in {:.0} %. Both baselines were tuned on the training \
-             workspaces.",
+             workspaces. Through the node's safety shield (not the path-finder's own numbers) \
+             it reaches the goal in {:.0} % reactive alone with {:.0} % collisions, {:.0} % of \
+             the episodes ending held.",
             100.0 * f(x, &["path_finder", "success"]),
             f(x, &["path_finder", "spl"]),
             100.0 * f(x, &["path_finder_subgoals", "success"]),
             100.0 * f(x, &["potential_field", "success"]),
             f(x, &["potential_field", "spl"]),
             100.0 * f(x, &["dwa", "success"]),
+            100.0 * f(x, &["path_finder_shield", "success"]),
+            100.0 * f(x, &["path_finder_shield", "collision"]),
+            100.0 * f(x, &["path_finder_shield_counts", "held"]) / f(x, &["episodes"]),
         );
     }
     s
