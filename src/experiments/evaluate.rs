@@ -6,7 +6,9 @@
 //! collision, timeout and qo rates, length over straight-line distance, minimum clearance
 //! and SPL (success weighted by shortest-path length over path length, Anderson et al.
 //! 2018). Evaluation workspace seeds are `evaluate.first_seed` and up; a model trained on
-//! random workspaces whose seeds overlap them is refused ([`check_seeds`]).
+//! random workspaces whose seeds overlap them is refused ([`check_seeds`]). Apart from those
+//! rows, the path-finder with the node's safety shield ([`run_shielded`], issue 10 §4): what a
+//! robot running the node gets, with the shield's interventions counted.
 
 use super::maps::path_with;
 use super::stats::mean;
