@@ -249,3 +249,22 @@ fn odometry_whose_yaw_overflows_gave_a_nan_cmd_vel() {
     let _ = logic.on_odom(&msg, 0.05);
     node::check(logic.tick(0.05));
 }
+
+/// ros_args: `-r __ns:=//`, a namespace of slashes only. Trimming its trailing slashes left
+/// an empty string, which `Names::new` then sliced from byte 1: a panic of `reflex-nav node`
+/// on its own command line. Now it is the root namespace, as `/a/` is `/a`.
+#[test]
+fn namespace_of_only_slashes_panicked_on_slicing() {
+    use reflex_nav::ros::wire::ros_args::{self, Names};
+    let data = std::fs::read(corpus("ros_args", "namespace_of_only_slashes")).unwrap();
+    let args: Vec<String> = String::from_utf8_lossy(&data)
+        .split('\0')
+        .map(str::to_string)
+        .collect();
+    let ra = ros_args::parse(&args).unwrap();
+    assert_eq!(ra.namespace.as_deref(), Some("//"));
+    let names = Names::new(&ra, "reflex_nav").unwrap();
+    assert_eq!(names.namespace, "/");
+    assert_eq!(names.fully_qualified_node(), "/reflex_nav");
+    assert_eq!(names.resolve("goal_pose").unwrap(), "/goal_pose");
+}

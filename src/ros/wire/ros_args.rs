@@ -159,10 +159,10 @@ impl Names {
         } else {
             format!("/{ns}")
         };
-        let ns = if ns.len() > 1 {
-            ns.trim_end_matches('/').to_string()
-        } else {
-            ns
+        // Trailing slashes trimmed (`/a/` is `/a`); a namespace of slashes only is the root.
+        let ns = match ns.trim_end_matches('/') {
+            "" => "/".to_string(),
+            trimmed => trimmed.to_string(),
         };
         if ns != "/" && !ns[1..].split('/').all(valid_token) {
             return Err(RosArgsError::BadName {
