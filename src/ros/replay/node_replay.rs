@@ -5,7 +5,7 @@
 //! under `/recorded/...`; the report says how the run went and how far the new step
 //! commands are from the recorded ones.
 
-use crate::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
+use crate::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, ReadTopic, TopicSpec};
 use crate::geometry::{Circle, Point, Room};
 use crate::reinforcement::step_clearance;
 pub use crate::ros::node::bag_log::secs;
@@ -357,31 +357,90 @@ pub fn replay(
     {
         return Err(ReplayError::NoGoal(bag.display().to_string()));
     }
-    // Output topic names: the recorded ones if present, else the node's defaults.
-    let mut name_of = HashMap::new();
-    for t in &read.topics {
-        if let Some(r) = Role::of(&t.topic, &t.type_name) {
-            name_of.entry(r).or_insert_with(|| t.topic.clone());
-        }
-    }
-    let step_topic = name_of
-        .get(&Role::Step)
-        .cloned()
-        .unwrap_or_else(|| "/step".into());
-    let cmd_topic = name_of
-        .get(&Role::CmdVel)
-        .cloned()
-        .unwrap_or_else(|| "/cmd_vel".into());
-    let ev_topic = name_of
-        .get(&Role::LearningEvents)
-        .cloned()
-        .unwrap_or_else(|| "/reflex_nav/learning_events".into());
-
     let mut w = BagDirWriter::create(out, BagWriterOptions::default())?;
     w.set_custom_data("reflex_nav.replay_of", &bag.display().to_string());
-    // Inputs and other topics: as recorded; recorded outputs under /recorded.
+    let copied = copy_topics(&read.topics, &mut w, &mut report)?;
+    let mut outputs = NewOutputs::add(&read.topics, &params, &mut w)?;
+    // The node's own steps are in the bag: tick where it ticked.
+    let recorded_ticks = roles.contains(&Some(Role::Step));
+    report.ticks = match (recorded_ticks, processing_times) {
+        (true, true) => "recorded: the node's processing times",
+        (true, false) => "recorded: the log times of the recorded steps",
+        (false, _) => "emulated: after each pose and at control_rate_hz",
+    }
+    .into();
+    let mut run = RunTrace::new(&params);
+    let rate_hz = params.control_rate_hz;
+    let logic = NodeLogic::new(params, model);
+    let mut driver = if recorded_ticks {
+        NodeDriver::with_recorded_ticks(logic)
+    } else {
+        NodeDriver::new(logic)
+    };
+    let mut recorded = RecordedOutputs::default();
+    for (m, role) in read.messages.iter().zip(&roles) {
+        if let Some(&i) = copied.get(&(m.topic.topic.clone(), m.topic.type_name.clone())) {
+            w.write(i, m.log_time, m.publish_time, &m.data)?;
+        }
+        let Some(role) = *role else { continue };
+        let t = m.log_time;
+        match role {
+            Role::Step => {
+                let Ok(s) = from_cdr_bytes::<StepCommand>(&m.data) else {
+                    continue;
+                };
+                if recorded_ticks && let Some(o) = driver.tick_as_recorded(&s, t) {
+                    outputs.judge(&o);
+                    outputs.emit(&mut w, t, o)?;
+                }
+                recorded.step_times.push((t, s.mode));
+                recorded.steps.push((s, m.data.clone()));
+            }
+            Role::LearningEvents => recorded.events.push(m.data.clone()),
+            Role::CmdVel => {}
+            _ => {
+                for (at, o) in driver.advance(t) {
+                    outputs.emit(&mut w, at, o)?;
+                }
+                report.inputs += 1;
+                let (accepted, out) = driver.input(role, &m.data, t);
+                if !accepted {
+                    report.inputs_rejected += 1;
+                    continue;
+                }
+                run.observe(role, &m.data, &mut report);
+                if let Some(o) = out {
+                    outputs.judge(&o);
+                    outputs.emit(&mut w, t, o)?;
+                }
+            }
+        }
+    }
+    w.close()?;
+    run.finish(&mut report, outputs.flags);
+    report.steps = divergence(&recorded.steps, &outputs.steps);
+    report.warnings = rate_warnings(&custom, &recorded.step_times, rate_hz);
+    report.learning_events_recorded = recorded.events.len();
+    report.learning_events_new = outputs.events.len();
+    report.learning_events_identical = recorded
+        .events
+        .iter()
+        .zip(&outputs.events)
+        .filter(|(a, b)| a == b)
+        .count();
+    Ok(report)
+}
+
+/// Adds every recorded topic to the output bag (inputs and other topics as recorded, the
+/// node's recorded outputs under `/recorded`); returns the output index of each
+/// (topic, type) and lists the topics the node neither reads nor writes in `report`.
+fn copy_topics(
+    topics: &[std::sync::Arc<ReadTopic>],
+    w: &mut BagDirWriter,
+    report: &mut ReplayReport,
+) -> Result<HashMap<(String, String), usize>, ReplayError> {
     let mut index = HashMap::new();
-    for t in &read.topics {
+    for t in topics {
         let role = Role::of(&t.topic, &t.type_name);
         let topic = match role {
             Some(r) if !r.is_input() => format!("/recorded{}", t.topic),
@@ -401,63 +460,81 @@ pub fn replay(
         })?;
         index.insert((t.topic.clone(), t.type_name.clone()), i);
     }
-    let stamped = params.cmd_vel_stamped;
-    let base_frame = params.base_frame_id.clone();
-    let step_i = w.add_topic(spec_for::<StepCommand>(
-        &step_topic,
-        QosProfile::reliable(10),
-    )?)?;
-    let cmd_i = if stamped {
-        w.add_topic(spec_for::<TwistStamped>(
-            &cmd_topic,
-            QosProfile::reliable(10),
-        )?)?
-    } else {
-        w.add_topic(spec_for::<Twist>(&cmd_topic, QosProfile::reliable(10))?)?
-    };
-    let ev_i = w.add_topic(spec_for::<LearningEvent>(
-        &ev_topic,
-        QosProfile::reliable(10),
-    )?)?;
+    Ok(index)
+}
 
-    // The node's own steps are in the bag: tick where it ticked.
-    let recorded_ticks = roles.contains(&Some(Role::Step));
-    let frame = params.frame_id.clone();
-    let room = params.room;
-    let rate_hz = params.control_rate_hz;
-    let logic = NodeLogic::new(params, model);
-    let mut driver = if recorded_ticks {
-        NodeDriver::with_recorded_ticks(logic)
-    } else {
-        NodeDriver::new(logic)
-    };
-    report.ticks = match (recorded_ticks, processing_times) {
-        (true, true) => "recorded: the node's processing times",
-        (true, false) => "recorded: the log times of the recorded steps",
-        (false, _) => "emulated: after each pose and at control_rate_hz",
+/// What the recorded node published: its steps (with their log times and modes) and its
+/// learning events, as CDR.
+#[derive(Default)]
+struct RecordedOutputs {
+    step_times: Vec<(u64, u8)>,
+    steps: Vec<(StepCommand, Vec<u8>)>,
+    events: Vec<Vec<u8>>,
+}
+
+/// The replayed node's outputs: their topics in the output bag, and what was written.
+struct NewOutputs {
+    step_i: usize,
+    cmd_i: usize,
+    ev_i: usize,
+    /// `cmd_vel_stamped`, and the frame of a stamped `cmd_vel`.
+    stamped: bool,
+    base_frame: String,
+    steps: Vec<(StepCommand, Vec<u8>)>,
+    events: Vec<Vec<u8>>,
+    /// Goal reached so far, stuck last, stopped last ([`outcome_of`]).
+    flags: (bool, bool, bool),
+}
+
+impl NewOutputs {
+    /// The output topics, named as recorded if the bag has them, else the node's defaults.
+    fn add(
+        topics: &[std::sync::Arc<ReadTopic>],
+        params: &NodeParams,
+        w: &mut BagDirWriter,
+    ) -> Result<NewOutputs, ReplayError> {
+        let mut name_of = HashMap::new();
+        for t in topics {
+            if let Some(r) = Role::of(&t.topic, &t.type_name) {
+                name_of.entry(r).or_insert_with(|| t.topic.clone());
+            }
+        }
+        let name = |r: Role, default: &str| name_of.get(&r).cloned().unwrap_or(default.into());
+        let qos = QosProfile::reliable(10);
+        let step_i = w.add_topic(spec_for::<StepCommand>(&name(Role::Step, "/step"), qos)?)?;
+        let cmd_topic = name(Role::CmdVel, "/cmd_vel");
+        let cmd_spec = if params.cmd_vel_stamped {
+            spec_for::<TwistStamped>(&cmd_topic, qos)?
+        } else {
+            spec_for::<Twist>(&cmd_topic, qos)?
+        };
+        let cmd_i = w.add_topic(cmd_spec)?;
+        let ev_topic = name(Role::LearningEvents, "/reflex_nav/learning_events");
+        let ev_i = w.add_topic(spec_for::<LearningEvent>(&ev_topic, qos)?)?;
+        Ok(NewOutputs {
+            step_i,
+            cmd_i,
+            ev_i,
+            stamped: params.cmd_vel_stamped,
+            base_frame: params.base_frame_id.clone(),
+            steps: Vec::new(),
+            events: Vec::new(),
+            flags: (false, false, false),
+        })
     }
-    .into();
-    let mut recorded_step_times: Vec<(u64, u8)> = Vec::new();
-    let mut recorded_steps: Vec<(StepCommand, Vec<u8>)> = Vec::new();
-    let mut new_steps: Vec<(StepCommand, Vec<u8>)> = Vec::new();
-    let mut recorded_events: Vec<Vec<u8>> = Vec::new();
-    let mut new_events: Vec<Vec<u8>> = Vec::new();
-    let mut last_pose: Option<Point> = None;
-    let mut obstacles: Vec<Circle> = Vec::new();
-    let mut goal: Option<Point> = None;
-    let mut outcome_flags = (false, false, false); // goal reached, stuck, stopped last
 
-    let emit = |w: &mut BagDirWriter,
-                new_steps: &mut Vec<(StepCommand, Vec<u8>)>,
-                new_events: &mut Vec<Vec<u8>>,
-                tn: u64,
-                o: Output|
-     -> Result<(), ReplayError> {
-        let cmd = if stamped {
+    /// The outcome's flags after `o`, a step that answers an input (not a watchdog tick).
+    fn judge(&mut self, o: &Output) {
+        self.flags = outcome_of(self.flags, &o.step);
+    }
+
+    /// Writes one output of the logic at `tn` (cmd_vel, step, learning event) and keeps it.
+    fn emit(&mut self, w: &mut BagDirWriter, tn: u64, o: Output) -> Result<(), ReplayError> {
+        let cmd = if self.stamped {
             cdr_bytes(&TwistStamped {
                 header: crate::ros::wire::messages::Header {
                     stamp: o.step.header.stamp,
-                    frame_id: base_frame.clone(),
+                    frame_id: self.base_frame.clone(),
                 },
                 twist: o.twist,
             })
@@ -465,133 +542,110 @@ pub fn replay(
             cdr_bytes(&o.twist)
         };
         if let Ok(b) = cmd {
-            w.write(cmd_i, tn, tn, &b)?;
+            w.write(self.cmd_i, tn, tn, &b)?;
         }
         if let Ok(b) = cdr_bytes(&o.step) {
-            w.write(step_i, tn, tn, &b)?;
-            new_steps.push((o.step.clone(), b));
+            w.write(self.step_i, tn, tn, &b)?;
+            self.steps.push((o.step, b));
         }
         if let Some(ev) = &o.learning
             && let Ok(b) = cdr_bytes(ev)
         {
-            w.write(ev_i, tn, tn, &b)?;
-            new_events.push(b);
+            w.write(self.ev_i, tn, tn, &b)?;
+            self.events.push(b);
         }
         Ok(())
-    };
+    }
+}
 
-    for (m, role) in read.messages.iter().zip(&roles) {
-        let t = m.log_time;
-        if let Some(&i) = index.get(&(m.topic.topic.clone(), m.topic.type_name.clone())) {
-            w.write(i, m.log_time, m.publish_time, &m.data)?;
+/// The run as the accepted recorded inputs show it (metres, the node's frame): the goal,
+/// the obstacles, the poses' path and clearance.
+struct RunTrace {
+    frame: String,
+    room: Room,
+    last_pose: Option<Point>,
+    obstacles: Vec<Circle>,
+    goal: Option<Point>,
+}
+
+impl RunTrace {
+    fn new(params: &NodeParams) -> RunTrace {
+        RunTrace {
+            frame: params.frame_id.clone(),
+            room: params.room,
+            last_pose: None,
+            obstacles: Vec::new(),
+            goal: None,
         }
-        let Some(role) = *role else { continue };
-        match role {
-            Role::Step => {
-                if let Ok(s) = from_cdr_bytes::<StepCommand>(&m.data) {
-                    if let Some(o) = recorded_ticks
-                        .then(|| driver.tick_as_recorded(&s, t))
-                        .flatten()
-                    {
-                        outcome_flags = outcome_of(outcome_flags, &o.step);
-                        emit(&mut w, &mut new_steps, &mut new_events, t, o)?;
-                    }
-                    recorded_step_times.push((t, s.mode));
-                    recorded_steps.push((s, m.data.clone()));
-                }
-                continue;
-            }
-            Role::LearningEvents => {
-                recorded_events.push(m.data.clone());
-                continue;
-            }
-            Role::CmdVel => continue,
-            _ => {}
-        }
-        for (at, o) in driver.advance(t) {
-            emit(&mut w, &mut new_steps, &mut new_events, at, o)?;
-        }
-        report.inputs += 1;
-        let (accepted, out) = driver.input(role, &m.data, t);
-        if !accepted {
-            report.inputs_rejected += 1;
-            continue;
-        }
-        // The run as the recorded inputs show it (metres, node frame).
+    }
+
+    /// One accepted input of `role`; a pose adds to the path and the clearance in `report`.
+    fn observe(&mut self, role: Role, data: &[u8], report: &mut ReplayReport) {
         match role {
             Role::Goal => {
-                if let Ok(g) = from_cdr_bytes::<PoseStamped>(&m.data) {
-                    goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
+                if let Ok(g) = from_cdr_bytes::<PoseStamped>(data) {
+                    self.goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
                 }
             }
             Role::Plan => {
-                if let Ok(p) = from_cdr_bytes::<PathMsg>(&m.data)
+                if let Ok(p) = from_cdr_bytes::<PathMsg>(data)
                     && let Some(g) = p.poses.last()
                 {
-                    goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
+                    self.goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
                 }
             }
             Role::Obstacles => {
-                if let Ok(o) = from_cdr_bytes::<CircleObstacleArray>(&m.data) {
-                    obstacles =
-                        crate::ros::wire::adapters::obstacles(&o, &frame, 1.0).unwrap_or_default();
+                if let Ok(o) = from_cdr_bytes::<CircleObstacleArray>(data) {
+                    self.obstacles = crate::ros::wire::adapters::obstacles(&o, &self.frame, 1.0)
+                        .unwrap_or_default();
                 }
             }
             Role::Pose | Role::Odom => {
                 let p = if role == Role::Pose {
-                    from_cdr_bytes::<PoseStamped>(&m.data).map(|p| p.pose.position)
+                    from_cdr_bytes::<PoseStamped>(data).map(|p| p.pose.position)
                 } else {
-                    from_cdr_bytes::<Odometry>(&m.data).map(|o| o.pose.pose.position)
+                    from_cdr_bytes::<Odometry>(data).map(|o| o.pose.pose.position)
                 };
                 if let Ok(p) = p {
-                    let p = Point::new(p.x, p.y);
-                    let from = last_pose.unwrap_or(p);
-                    report.path_length_m += (p - from).norm();
-                    match clearance(from, p, &obstacles, &room) {
-                        Some(c) => report.min_clearance_m = report.min_clearance_m.min(c),
-                        None => {
-                            report.collisions += 1;
-                            report.min_clearance_m = 0.0;
-                        }
-                    }
-                    last_pose = Some(p);
+                    self.pose(Point::new(p.x, p.y), report);
                 }
             }
             _ => {}
         }
-        if let Some(o) = out {
-            outcome_flags = outcome_of(outcome_flags, &o.step);
-            emit(&mut w, &mut new_steps, &mut new_events, t, o)?;
-        }
     }
-    w.close()?;
 
-    report.final_distance_to_goal_m = match (last_pose, goal) {
-        (Some(p), Some(g)) => (g - p).norm(),
-        _ => f64::NAN,
-    };
-    report.outcome = if outcome_flags.0 {
-        "goal reached"
-    } else if report.collisions > 0 {
-        "collision"
-    } else if outcome_flags.1 {
-        "stuck"
-    } else if outcome_flags.2 {
-        "stopped"
-    } else {
-        "ended before the goal"
+    fn pose(&mut self, p: Point, report: &mut ReplayReport) {
+        let from = self.last_pose.unwrap_or(p);
+        report.path_length_m += (p - from).norm();
+        match clearance(from, p, &self.obstacles, &self.room) {
+            Some(c) => report.min_clearance_m = report.min_clearance_m.min(c),
+            None => {
+                report.collisions += 1;
+                report.min_clearance_m = 0.0;
+            }
+        }
+        self.last_pose = Some(p);
     }
-    .into();
-    report.steps = divergence(&recorded_steps, &new_steps);
-    report.warnings = rate_warnings(&custom, &recorded_step_times, rate_hz);
-    report.learning_events_recorded = recorded_events.len();
-    report.learning_events_new = new_events.len();
-    report.learning_events_identical = recorded_events
-        .iter()
-        .zip(&new_events)
-        .filter(|(a, b)| a == b)
-        .count();
-    Ok(report)
+
+    /// The final distance to the goal and the outcome, from the new steps' `flags`.
+    fn finish(&self, report: &mut ReplayReport, flags: (bool, bool, bool)) {
+        report.final_distance_to_goal_m = match (self.last_pose, self.goal) {
+            (Some(p), Some(g)) => (g - p).norm(),
+            _ => f64::NAN,
+        };
+        report.outcome = if flags.0 {
+            "goal reached"
+        } else if report.collisions > 0 {
+            "collision"
+        } else if flags.1 {
+            "stuck"
+        } else if flags.2 {
+            "stopped"
+        } else {
+            "ended before the goal"
+        }
+        .into();
+    }
 }
 
 /// The run's flags (goal reached so far, stuck last, stopped last) after a new step.

@@ -111,14 +111,7 @@ pub fn play(
     stop: &AtomicBool,
     mut progress: impl FnMut(Progress),
 ) -> Result<PlayReport, PlayError> {
-    if !(opts.rate.is_finite() && opts.rate > 0.0) {
-        return Err(PlayError::BadRate(opts.rate));
-    }
-    if let Some(hz) = opts.clock_hz
-        && !(hz.is_finite() && hz > 0.0)
-    {
-        return Err(PlayError::BadClock(hz));
-    }
+    check_rates(opts)?;
     let reader = BagReader::open(bag)?;
     let mut read = reader.read_all();
     read.sort_by_log_time();
@@ -127,126 +120,22 @@ pub fn play(
         damage: read.damage.iter().map(|d| d.to_string()).collect(),
         ..Default::default()
     };
-    let first = read.messages.first().map_or(0, |m| m.log_time);
-    let offset_ns = (opts.start_offset_s.max(0.0) * 1e9) as u64;
-    let messages: Vec<&BagMessage> = read
-        .messages
-        .iter()
-        .filter(|m| selected(m, &opts.topics) && m.log_time >= first + offset_ns)
-        .collect();
-    let (Some(t0), Some(t1)) = (messages.first(), messages.last()) else {
-        return Err(PlayError::Nothing {
-            topics: opts.topics.clone(),
-            offset: opts.start_offset_s,
-        });
-    };
-    let (t0, t1) = (t0.log_time, t1.log_time);
-
-    let dds = |e: &dyn std::fmt::Display| PlayError::Dds(e.to_string());
-    let participant = rustdds::DomainParticipant::new(opts.domain_id).map_err(|e| dds(&e))?;
-    let publisher = participant
-        .create_publisher(&QosPolicies::qos_none())
-        .map_err(|e| dds(&e))?;
-    let mut writers: HashMap<(String, String), no_key::DataWriter<RawBody, RawAdapter>> =
-        HashMap::new();
-    for m in &messages {
-        let key = (m.topic.topic.clone(), m.topic.type_name.clone());
-        if writers.contains_key(&key) {
-            continue;
-        }
-        let qos = dds_qos(m.topic.offered_qos.first());
-        let topic = participant
-            .create_topic(
-                format!("rt{}", m.topic.topic),
-                dds_type_name(&m.topic.type_name),
-                &qos,
-                TopicKind::NoKey,
-            )
-            .map_err(|e| dds(&e))?;
-        let w = publisher
-            .create_datawriter_no_key::<RawBody, RawAdapter>(&topic, Some(qos))
-            .map_err(|e| dds(&e))?;
-        writers.insert(key, w);
-    }
-    let clock = match opts.clock_hz {
-        None => None,
-        Some(_) => {
-            let qos = dds_qos(Some(&QosProfile::reliable(1)));
-            let topic = participant
-                .create_topic(
-                    "rt/clock".into(),
-                    "rosgraph_msgs::msg::dds_::Clock_".into(),
-                    &qos,
-                    TopicKind::NoKey,
-                )
-                .map_err(|e| dds(&e))?;
-            Some(
-                publisher
-                    .create_datawriter_no_key::<RawBody, RawAdapter>(&topic, Some(qos))
-                    .map_err(|e| dds(&e))?,
-            )
-        }
-    };
+    let messages = played_messages(&read.messages, opts)?;
+    let (t0, t1) = (messages[0].log_time, messages[messages.len() - 1].log_time);
+    let mut out = Writers::create(opts.domain_id, &messages, opts.clock_hz)?;
     std::thread::sleep(Duration::from_secs_f64(opts.delay_s.max(0.0)));
-
     let total = messages.len() as u64;
     let span_s = (t1 - t0) as f64 * 1e-9;
-    let clock_period = opts.clock_hz.map(|hz| Duration::from_secs_f64(1.0 / hz));
     loop {
         let start = Instant::now();
-        let mut next_clock = start;
+        let mut clock = out.clock.take().map(|w| BagClock::new(w, start, t0, opts));
         let mut last_progress: Option<Instant> = None;
         for (i, m) in messages.iter().enumerate() {
             let due = start + Duration::from_secs_f64((m.log_time - t0) as f64 * 1e-9 / opts.rate);
-            // Sleep until the message is due, publishing /clock on the way.
-            loop {
-                if stop.load(Ordering::Relaxed) {
-                    return Ok(report);
-                }
-                let now = Instant::now();
-                if let (Some(w), Some(p)) = (&clock, clock_period)
-                    && now >= next_clock
-                {
-                    let bag_ns =
-                        t0 + (now.duration_since(start).as_secs_f64() * opts.rate * 1e9) as u64;
-                    let mut bytes = ((bag_ns / 1_000_000_000) as i32).to_le_bytes().to_vec();
-                    bytes.extend_from_slice(&((bag_ns % 1_000_000_000) as u32).to_le_bytes());
-                    if w.write(
-                        RawBody {
-                            bytes,
-                            encoding: RepresentationIdentifier::CDR_LE,
-                        },
-                        None,
-                    )
-                    .is_ok()
-                    {
-                        report.clock_messages += 1;
-                    }
-                    next_clock += p;
-                }
-                if now >= due {
-                    break;
-                }
-                let mut wake = due.min(now + Duration::from_millis(50));
-                if clock.is_some() {
-                    wake = wake.min(next_clock);
-                }
-                std::thread::sleep(wake.saturating_duration_since(now));
+            if !wait_until(due, stop, clock.as_mut(), &mut report) {
+                return Ok(report);
             }
-            let key = (m.topic.topic.clone(), m.topic.type_name.clone());
-            let ok = match (writers.get(&key), m.data.get(..2)) {
-                (Some(w), Some([0, 1])) => w
-                    .write(
-                        RawBody {
-                            bytes: m.data[4.min(m.data.len())..].to_vec(),
-                            encoding: RepresentationIdentifier::CDR_LE,
-                        },
-                        None,
-                    )
-                    .is_ok(),
-                _ => false,
-            };
-            if ok {
+            if out.publish(m) {
                 report.published += 1;
             } else {
                 report.failed += 1;
@@ -264,6 +153,7 @@ pub fn play(
                 });
             }
         }
+        out.clock = clock.map(|c| c.writer);
         report.loops += 1;
         if !opts.looping || stop.load(Ordering::Relaxed) {
             break;
@@ -272,4 +162,183 @@ pub fn play(
     // Give reliable writers time to deliver the last messages.
     std::thread::sleep(Duration::from_millis(300));
     Ok(report)
+}
+
+fn check_rates(opts: &PlayOptions) -> Result<(), PlayError> {
+    if !(opts.rate.is_finite() && opts.rate > 0.0) {
+        return Err(PlayError::BadRate(opts.rate));
+    }
+    if let Some(hz) = opts.clock_hz
+        && !(hz.is_finite() && hz > 0.0)
+    {
+        return Err(PlayError::BadClock(hz));
+    }
+    Ok(())
+}
+
+/// The messages to play (the selected topics, from the start offset on), never empty.
+fn played_messages<'a>(
+    all: &'a [BagMessage],
+    opts: &PlayOptions,
+) -> Result<Vec<&'a BagMessage>, PlayError> {
+    let first = all.first().map_or(0, |m| m.log_time);
+    let offset_ns = (opts.start_offset_s.max(0.0) * 1e9) as u64;
+    let messages: Vec<&BagMessage> = all
+        .iter()
+        .filter(|m| selected(m, &opts.topics) && m.log_time >= first + offset_ns)
+        .collect();
+    if messages.is_empty() {
+        return Err(PlayError::Nothing {
+            topics: opts.topics.clone(),
+            offset: opts.start_offset_s,
+        });
+    }
+    Ok(messages)
+}
+
+type RawWriter = no_key::DataWriter<RawBody, RawAdapter>;
+
+/// One raw writer per played (topic, type), and `/clock`'s when asked for.
+struct Writers {
+    by_topic: HashMap<(String, String), RawWriter>,
+    clock: Option<RawWriter>,
+    /// Kept alive while the writers are.
+    _participant: rustdds::DomainParticipant,
+}
+
+fn dds(e: &dyn std::fmt::Display) -> PlayError {
+    PlayError::Dds(e.to_string())
+}
+
+impl Writers {
+    fn create(
+        domain_id: u16,
+        messages: &[&BagMessage],
+        clock_hz: Option<f64>,
+    ) -> Result<Writers, PlayError> {
+        let participant = rustdds::DomainParticipant::new(domain_id).map_err(|e| dds(&e))?;
+        let publisher = participant
+            .create_publisher(&QosPolicies::qos_none())
+            .map_err(|e| dds(&e))?;
+        let writer = |topic: String, type_name: String, qos: QosPolicies| {
+            let topic = participant
+                .create_topic(topic, type_name, &qos, TopicKind::NoKey)
+                .map_err(|e| dds(&e))?;
+            publisher
+                .create_datawriter_no_key::<RawBody, RawAdapter>(&topic, Some(qos))
+                .map_err(|e| dds(&e))
+        };
+        let mut by_topic = HashMap::new();
+        for m in messages {
+            let key = (m.topic.topic.clone(), m.topic.type_name.clone());
+            if by_topic.contains_key(&key) {
+                continue;
+            }
+            let w = writer(
+                format!("rt{}", m.topic.topic),
+                dds_type_name(&m.topic.type_name),
+                dds_qos(m.topic.offered_qos.first()),
+            )?;
+            by_topic.insert(key, w);
+        }
+        let clock = match clock_hz {
+            None => None,
+            Some(_) => Some(writer(
+                "rt/clock".into(),
+                "rosgraph_msgs::msg::dds_::Clock_".into(),
+                dds_qos(Some(&QosProfile::reliable(1))),
+            )?),
+        };
+        Ok(Writers {
+            by_topic,
+            clock,
+            _participant: participant,
+        })
+    }
+
+    /// Sends `m`'s recorded CDR body; false for big-endian CDR or a failed write.
+    fn publish(&self, m: &BagMessage) -> bool {
+        let key = (m.topic.topic.clone(), m.topic.type_name.clone());
+        match (self.by_topic.get(&key), m.data.get(..2)) {
+            (Some(w), Some([0, 1])) => w
+                .write(
+                    RawBody {
+                        bytes: m.data[4.min(m.data.len())..].to_vec(),
+                        encoding: RepresentationIdentifier::CDR_LE,
+                    },
+                    None,
+                )
+                .is_ok(),
+            _ => false,
+        }
+    }
+}
+
+/// `/clock` carrying the bag time at the playback's rate, published every period.
+struct BagClock {
+    writer: RawWriter,
+    period: Duration,
+    next: Instant,
+    start: Instant,
+    t0: u64,
+    rate: f64,
+}
+
+impl BagClock {
+    fn new(writer: RawWriter, start: Instant, t0: u64, opts: &PlayOptions) -> BagClock {
+        let hz = opts.clock_hz.unwrap_or(1.0);
+        BagClock {
+            writer,
+            period: Duration::from_secs_f64(1.0 / hz),
+            next: start,
+            start,
+            t0,
+            rate: opts.rate,
+        }
+    }
+
+    /// Publishes the bag time if a period is due at `now`.
+    fn publish_due(&mut self, now: Instant, report: &mut PlayReport) {
+        if now < self.next {
+            return;
+        }
+        let bag_ns =
+            self.t0 + (now.duration_since(self.start).as_secs_f64() * self.rate * 1e9) as u64;
+        let mut bytes = ((bag_ns / 1_000_000_000) as i32).to_le_bytes().to_vec();
+        bytes.extend_from_slice(&((bag_ns % 1_000_000_000) as u32).to_le_bytes());
+        let body = RawBody {
+            bytes,
+            encoding: RepresentationIdentifier::CDR_LE,
+        };
+        if self.writer.write(body, None).is_ok() {
+            report.clock_messages += 1;
+        }
+        self.next += self.period;
+    }
+}
+
+/// Sleeps until `due`, publishing `/clock` on the way; false when `stop` was raised.
+fn wait_until(
+    due: Instant,
+    stop: &AtomicBool,
+    mut clock: Option<&mut BagClock>,
+    report: &mut PlayReport,
+) -> bool {
+    loop {
+        if stop.load(Ordering::Relaxed) {
+            return false;
+        }
+        let now = Instant::now();
+        if let Some(c) = clock.as_deref_mut() {
+            c.publish_due(now, report);
+        }
+        if now >= due {
+            return true;
+        }
+        let mut wake = due.min(now + Duration::from_millis(50));
+        if let Some(c) = &clock {
+            wake = wake.min(c.next);
+        }
+        std::thread::sleep(wake.saturating_duration_since(now));
+    }
 }
