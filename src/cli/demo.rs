@@ -235,7 +235,62 @@ fn outcome_name(o: Outcome) -> &'static str {
 }
 
 pub fn main(a: DemoArgs) -> Result<ExitCode> {
-    let (ws, name) = match (&a.workspace, a.maze, a.dynamic) {
+    let (ws, name) = demo_workspace(&a)?;
+    let (o, stem) = demo_options(&a, &ws, name)?;
+    if !a.json {
+        eprintln!(
+            "reflex-nav demo: node + simulator on DDS domain {}, workspace {name}, {} start(s){}{} ...",
+            o.domain_id,
+            o.starts.len(),
+            if a.maze { ", planner subgoals" } else { "" },
+            if a.learning { ", on-line learning" } else { "" },
+        );
+        if a.scan {
+            eprintln!("  the node on TF (map -> odom -> base_link) and a 720-beam laser scan");
+        }
+    }
+    let r = run_demo(&o)?;
+    // What learning left: the saved model's own paths (no shield) beside the first model's.
+    let alone = match &r.saved_model {
+        Some(p) => {
+            let saved = Model::load(Path::new(p)).context("loading the saved model")?;
+            Some((
+                alone(&o.model, &ws, &o.starts),
+                alone(&saved, &ws, &o.starts),
+            ))
+        }
+        None => None,
+    };
+    let model_name = o.model_path.file_name().map_or_else(
+        || o.model_path.display().to_string(),
+        |f| f.to_string_lossy().into_owned(),
+    );
+    let title = format!(
+        "demo: {name}, {model_name}{}",
+        if a.learning { ", learning" } else { "" }
+    );
+    let svg_path = a.out.join(format!("{stem}.svg"));
+    let fig = figure(&title, &ws, &r);
+    reflex_nav::model::write_atomically(&svg_path, fig.render().as_bytes())
+        .with_context(|| format!("writing {}", svg_path.display()))?;
+    let json = report_json(&a, name, &o, &r, alone.as_ref(), &svg_path);
+    let json_path = a.out.join(format!("{stem}.json"));
+    reflex_nav::model::write_atomically(&json_path, format!("{json:#}\n").as_bytes())
+        .with_context(|| format!("writing {}", json_path.display()))?;
+    if a.json {
+        println!("{json}");
+    } else {
+        print_report(&a, &o, &r, alone.as_ref(), [&svg_path, &json_path]);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// (goals, qo-paths) of the first model and of the saved one, each driving alone.
+type Alone = ((usize, usize), (usize, usize));
+
+/// The workspace the flags name, and its name in file names and titles.
+fn demo_workspace(a: &DemoArgs) -> Result<(Workspace, &'static str)> {
+    Ok(match (&a.workspace, a.maze, a.dynamic) {
         _ if a.moving_goal => (
             Workspace::from_yaml_str(MOVING_GOAL_YAML, "config/workspaces/moving_goal.yaml")?,
             "moving_goal",
@@ -256,7 +311,12 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             Workspace::from_yaml_str(PAPER_YAML, "config/workspaces/paper.yaml")?,
             "paper",
         ),
-    };
+    })
+}
+
+/// The demo's options from the flags (starts checked, model loaded, the previous run's
+/// default bags removed), and the stem of its output files.
+fn demo_options(a: &DemoArgs, ws: &Workspace, name: &str) -> Result<(DemoOptions, String)> {
     let starts = match &a.starts {
         Some(s) => parse_starts(s)?,
         None if a.maze || a.workspace.is_some() => ws.training_starts.clone(),
@@ -269,7 +329,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         bail!("no starts: give --starts X,Y;X,Y");
     }
     for s in &starts {
-        super::check_start(&ws, *s, "start")?;
+        super::check_start(ws, *s, "start")?;
     }
     anyhow::ensure!(a.rate.is_finite() && a.rate > 0.0, "--rate must be > 0");
     let (model, model_path) = load_model(a.model.as_deref())?;
@@ -315,43 +375,19 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     if !a.no_bag {
         o.node_log = Some(fresh(a.out.join(format!("{stem}-node-log")))?);
     }
-    if !a.json {
-        eprintln!(
-            "reflex-nav demo: node + simulator on DDS domain {domain_id}, workspace {name}, {} start(s){}{} ...",
-            o.starts.len(),
-            if a.maze { ", planner subgoals" } else { "" },
-            if a.learning { ", on-line learning" } else { "" },
-        );
-        if a.scan {
-            eprintln!("  the node on TF (map -> odom -> base_link) and a 720-beam laser scan");
-        }
-    }
-    let r = run_demo(&o)?;
-    // What learning left: the saved model's own paths (no shield) beside the first model's.
-    let alone = match &r.saved_model {
-        Some(p) => {
-            let saved = Model::load(Path::new(p)).context("loading the saved model")?;
-            Some((
-                alone(&o.model, &ws, &o.starts),
-                alone(&saved, &ws, &o.starts),
-            ))
-        }
-        None => None,
-    };
+    Ok((o, stem))
+}
 
-    let model_name = o.model_path.file_name().map_or_else(
-        || o.model_path.display().to_string(),
-        |f| f.to_string_lossy().into_owned(),
-    );
-    let title = format!(
-        "demo: {name}, {model_name}{}",
-        if a.learning { ", learning" } else { "" }
-    );
-    let svg_path = a.out.join(format!("{stem}.svg"));
-    let fig = figure(&title, &ws, &r);
-    reflex_nav::model::write_atomically(&svg_path, fig.render().as_bytes())
-        .with_context(|| format!("writing {}", svg_path.display()))?;
-    let json = serde_json::json!({
+/// The demo's report as JSON (written beside the figure; `--json` prints it).
+fn report_json(
+    a: &DemoArgs,
+    name: &str,
+    o: &DemoOptions,
+    r: &DemoReport,
+    alone: Option<&Alone>,
+    svg_path: &Path,
+) -> serde_json::Value {
+    serde_json::json!({
         "workspace": name,
         "learning": a.learning,
         "learning_answer": r.learning_answer,
@@ -365,7 +401,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         "episodes_s": r.episodes_s,
         "total_s": r.total_s,
         "figure": svg_path,
-        "rounds": rounds(&r, o.starts.len()).iter().map(|t| serde_json::json!({
+        "rounds": rounds(r, o.starts.len()).iter().map(|t| serde_json::json!({
             "round": t.round,
             "episodes": t.episodes,
             "goals": t.goals,
@@ -376,7 +412,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             "shield_holds": t.shield_holds,
             "shielded_exploring_episodes": t.shielded_exploring,
         })).collect::<Vec<_>>(),
-        "path_finder_alone": alone.as_ref().map(|(before, after)| serde_json::json!({
+        "path_finder_alone": alone.map(|(before, after)| serde_json::json!({
             "starts": o.starts.len(),
             "start_model": {"goals": before.0, "qo_paths": before.1},
             "saved_model": {"goals": after.0, "qo_paths": after.1},
@@ -396,106 +432,107 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
             "shield_holds": e.shield_holds,
             "path": e.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
-    });
-    let json_path = a.out.join(format!("{stem}.json"));
-    reflex_nav::model::write_atomically(&json_path, format!("{json:#}\n").as_bytes())
-        .with_context(|| format!("writing {}", json_path.display()))?;
+    })
+}
 
-    if a.json {
-        println!("{json}");
-    } else {
+/// The episodes' table, the learning rounds and where the outputs went, for a terminal.
+fn print_report(
+    a: &DemoArgs,
+    o: &DemoOptions,
+    r: &DemoReport,
+    alone: Option<&Alone>,
+    [svg_path, json_path]: [&Path; 2],
+) {
+    println!(
+        "{:<5} {:<12} {:<10} {:>6} {:>9} {:>10} {:>10}{}",
+        "round",
+        "start",
+        "outcome",
+        "steps",
+        "length",
+        "length/d",
+        "min clear",
+        if a.learning { "  exploring" } else { "" }
+    );
+    for (i, e) in r.episodes.iter().enumerate() {
         println!(
-            "{:<5} {:<12} {:<10} {:>6} {:>9} {:>10} {:>10}{}",
-            "round",
-            "start",
-            "outcome",
-            "steps",
-            "length",
-            "length/d",
-            "min clear",
-            if a.learning { "  exploring" } else { "" }
-        );
-        for (i, e) in r.episodes.iter().enumerate() {
-            println!(
-                "{:<5} {:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}{}",
-                1 + i / o.starts.len(),
-                format!("({}, {})", e.start.x, e.start.y),
-                outcome_name(e.outcome),
-                e.steps,
-                e.length,
-                e.length_ratio(),
-                e.min_clearance,
-                match (a.learning, e.exploring_steps > 0) {
-                    (false, _) => "",
-                    (true, true) => "  yes",
-                    (true, false) => "  no",
-                }
-            );
-        }
-        if a.learning {
-            println!(
-                "round  goals  collisions  exploring  exploration collisions  \
-                 shield: steps  holds  exploring episodes"
-            );
-            for t in rounds(&r, o.starts.len()) {
-                println!(
-                    "{:<6} {:>2}/{:<3} {:>10} {:>10} {:>23} {:>14} {:>6} {:>19}",
-                    t.round,
-                    t.goals,
-                    t.episodes,
-                    t.collisions,
-                    t.exploring,
-                    t.exploration_collisions,
-                    t.shield_steps,
-                    t.shield_holds,
-                    t.shielded_exploring
-                );
+            "{:<5} {:<12} {:<10} {:>6} {:>9.3} {:>10.3} {:>10.3}{}",
+            1 + i / o.starts.len(),
+            format!("({}, {})", e.start.x, e.start.y),
+            outcome_name(e.outcome),
+            e.steps,
+            e.length,
+            e.length_ratio(),
+            e.min_clearance,
+            match (a.learning, e.exploring_steps > 0) {
+                (false, _) => "",
+                (true, true) => "  yes",
+                (true, false) => "  no",
             }
-        }
-        if let Some((before, after)) = &alone {
-            println!(
-                "the path-finder alone (core simulator, no shield) from these {} starts: \
-                 the model it started from {} goals, {} qo-paths; the saved model {} goals, {} qo-paths",
-                o.starts.len(),
-                before.0,
-                before.1,
-                after.0,
-                after.1
-            );
-        }
-        let reached = r
-            .episodes
-            .iter()
-            .filter(|e| e.outcome == Outcome::Goal)
-            .count();
-        if let Some(ans) = &r.learning_answer {
-            println!("~/set_learning: {ans}");
-        }
-        if let Some(p) = &r.saved_model {
-            println!("~/save_model: wrote {p}");
-        }
-        if let Some(b) = &r.bag {
-            println!(
-                "bag: {} ({} messages on {} topics; `ros2 bag info` / Foxglove open it)",
-                b.dir.display(),
-                b.messages,
-                b.topics.len()
-            );
-            for why in &b.skipped {
-                println!("bag: not recorded: {why}");
-            }
-        }
-        if let Some(l) = &o.node_log {
-            println!("node log: {} (the node's log_path bag)", l.display());
-        }
-        println!(
-            "{reached}/{} reached the goal; episodes {:.2} s, total {:.2} s; figure {}, data {}",
-            r.episodes.len(),
-            r.episodes_s,
-            r.total_s,
-            svg_path.display(),
-            json_path.display()
         );
     }
-    Ok(ExitCode::SUCCESS)
+    if a.learning {
+        println!(
+            "round  goals  collisions  exploring  exploration collisions  \
+                 shield: steps  holds  exploring episodes"
+        );
+        for t in rounds(r, o.starts.len()) {
+            println!(
+                "{:<6} {:>2}/{:<3} {:>10} {:>10} {:>23} {:>14} {:>6} {:>19}",
+                t.round,
+                t.goals,
+                t.episodes,
+                t.collisions,
+                t.exploring,
+                t.exploration_collisions,
+                t.shield_steps,
+                t.shield_holds,
+                t.shielded_exploring
+            );
+        }
+    }
+    if let Some((before, after)) = &alone {
+        println!(
+            "the path-finder alone (core simulator, no shield) from these {} starts: \
+                 the model it started from {} goals, {} qo-paths; the saved model {} goals, {} qo-paths",
+            o.starts.len(),
+            before.0,
+            before.1,
+            after.0,
+            after.1
+        );
+    }
+    let reached = r
+        .episodes
+        .iter()
+        .filter(|e| e.outcome == Outcome::Goal)
+        .count();
+    if let Some(ans) = &r.learning_answer {
+        println!("~/set_learning: {ans}");
+    }
+    if let Some(p) = &r.saved_model {
+        println!("~/save_model: wrote {p}");
+    }
+    if let Some(b) = &r.bag {
+        println!(
+            "bag: {} ({} messages on {} topics; `ros2 bag info` / Foxglove open it)",
+            b.dir.display(),
+            b.messages,
+            b.topics.len()
+        );
+        for why in &b.skipped {
+            println!("bag: not recorded: {why}");
+        }
+    }
+    if let Some(l) = &o.node_log {
+        println!("node log: {} (the node's log_path bag)", l.display());
+    }
+    println!(
+        "{reached}/{} reached the goal; episodes {:.2} s, total {:.2} s; figure {}, data {}",
+        r.episodes.len(),
+        r.episodes_s,
+        r.total_s,
+        svg_path.display(),
+        json_path.display()
+    );
 }
