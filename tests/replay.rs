@@ -817,3 +817,34 @@ fn a_bag_without_the_nodes_parameters_is_reported_as_such() {
     let holds: Vec<(u64, u8)> = (0..10).map(|k| (k * 1_000_000, 2)).collect();
     assert!(node_replay::rate_warnings(&custom, &holds, 50.0).is_empty());
 }
+
+/// Regression: `reflex-nav bags` drove the samples with the paper model but recorded the
+/// node's default model_path (the general model) in their metadata, so a replay without
+/// `--model` ran the other model (2 of 17 steps identical).
+#[test]
+fn sample_bags_recorded_the_default_models_path_while_the_paper_model_drove() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = Command::new(env!("CARGO_BIN_EXE_reflex-nav"))
+        .current_dir(root())
+        .args(["bags", "--only", "paper_from_3_3", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let bag = dir.path().join("paper_from_3_3");
+    let custom = BagReader::open(&bag)
+        .unwrap()
+        .metadata()
+        .unwrap()
+        .custom_data
+        .clone()
+        .unwrap();
+    assert_eq!(
+        custom["reflex_nav.model_path"],
+        "'config/models/paper.yaml'"
+    );
+    let (report, _) = replay_cli(&bag, &dir.path().join("replayed"), &[]);
+    let s = &report["steps"];
+    assert!(s["recorded"].as_u64().unwrap() >= 8, "{report}");
+    assert_eq!(s["identical"], s["recorded"], "{report}");
+}

@@ -70,6 +70,9 @@ pub fn sample_params(learning: bool) -> NodeParams {
         learning,
         seed: if learning { 7 } else { 0 },
         safety_shield: false,
+        // The samples are driven by the paper model: their metadata must say so, or a
+        // replay without --model would run the node's default (general) model.
+        model_path: PathBuf::from(PAPER_MODEL),
         ..NodeParams::default()
     }
 }
