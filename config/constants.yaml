@@ -58,5 +58,6 @@ incremental:             # §5.2: overrides for the incremental multi-start trai
   keep_best_state: true        # keep the best path-finder seen while a start is learnt and the others recovered
   revert_on: fewer_starts      # undo a new start when it leaves fewer starts mastered (fewer_starts) or loses any (any_loss)
   passes: 1                    # passes over a phase's starts (later ones retry the unsolved)
+  obstructed_order: file       # order of the hidden-layer phase's starts: file, or nearest_first (to the goal)
   max_start_steps: 20000       # budget of one new start (its Fig. 5 and the recovery after it)
   max_run_steps: 5000000       # budget of the whole incremental training

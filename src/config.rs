@@ -160,6 +160,9 @@ pub struct IncrementalConstants {
     /// Passes over a phase's starts: later passes retry the starts still without a qo-path
     /// ("repeated until the path-finder is able to generate qo-paths from all", §5.2).
     pub passes: usize,
+    /// The order in which the hidden-layer phase learns the obstructed starts (§5.2 leaves
+    /// it open: "the first starting configuration in the training set", then the second).
+    pub obstructed_order: StartOrder,
     /// Step budget of the learning from one new start (Fig. 5 from it).
     pub max_start_steps: u64,
     /// Step budget of the whole incremental training.
@@ -176,6 +179,18 @@ pub enum ReinitRule {
     /// The weights as they were when this start's learning began, with a fresh learning
     /// state (ĥ = ĥ(0), traces zero), so that the stochastic phase searches widely again.
     RestoreWeights,
+}
+
+/// The order of the obstructed training starts in §5.2's hidden-layer phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StartOrder {
+    /// The workspace file's order.
+    File,
+    /// Nearest to the goal first (a stable sort of the file's order by the distance d):
+    /// the shorter problems first, so that each later start begins from rules tuned on
+    /// the nearer ones.
+    NearestFirst,
 }
 
 /// When a new start of §5.2 is undone (the path-finder goes back to its state before it).

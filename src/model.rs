@@ -228,7 +228,7 @@ impl Model {
 /// units fed by every input, deterministic recovery rounds that run in full, reinitialisation
 /// to the full snapshot, a start budget that excludes its recovery, one pass, undo on fewer
 /// starts. `incremental.limit_of_iterations` was the strategy's (filled separately).
-const LEGACY_KEYS: [(&str, &str, &str); 10] = [
+const LEGACY_KEYS: [(&str, &str, &str); 11] = [
     ("learning", "hidden_inputs", "all"),
     ("incremental", "recovery_stops_when_stalled", "false"),
     ("incremental", "recovery_learns_stochastically", "false"),
@@ -239,6 +239,7 @@ const LEGACY_KEYS: [(&str, &str, &str); 10] = [
     ("strategy", "deterministic_patience", "0"),
     ("incremental", "deterministic_patience", "0"),
     ("incremental", "keep_best_state", "false"),
+    ("incremental", "obstructed_order", "file"),
 ];
 
 /// A model file written before the §5.2 readings records constants without their keys: fill

@@ -2,7 +2,7 @@
 //! the incremental multi-start training of §5.2.
 
 use crate::agent::Agent;
-use crate::config::{Constants, PathCriteria, ReinitRule, RevertRule};
+use crate::config::{Constants, PathCriteria, ReinitRule, RevertRule, StartOrder};
 use crate::geometry::Point;
 use crate::network::{Principle, StepGenerator, Units};
 use crate::rng::Rng;
@@ -473,10 +473,14 @@ pub fn train_incremental(
     let mut agent = Agent::fresh(version, c, rng);
     let mut stats = IncrementalStats::default();
     let budget = c.incremental.max_run_steps;
-    let (unobstructed, obstructed): (Vec<Point>, Vec<Point>) = ws
+    let (unobstructed, mut obstructed): (Vec<Point>, Vec<Point>) = ws
         .training_starts
         .iter()
         .partition(|s| !ws.obstructed(**s, c.criteria.k_qo_clear));
+    if c.incremental.obstructed_order == StartOrder::NearestFirst {
+        // A stable sort: starts at the same distance keep the file's order.
+        obstructed.sort_by(|a, b| (a - ws.goal).norm().total_cmp(&(b - ws.goal).norm()));
+    }
     let mut learned: Vec<Point> = Vec::new();
     let mut total = RunStats::default();
     let mut per_start: Vec<(Point, u8, u64, bool, bool)> = Vec::new();
