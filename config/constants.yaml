@@ -57,7 +57,7 @@ incremental:             # §5.2: overrides for the incremental multi-start trai
   start_budget_includes_recovery: true # max_start_steps also bounds the recovery after a new start
   keep_best_state: true        # keep the best path-finder seen while a start is learnt and the others recovered
   revert_on: fewer_starts      # undo a new start when it leaves fewer starts mastered (fewer_starts) or loses any (any_loss)
-  passes: 1                    # passes over a phase's starts (later ones retry the unsolved)
-  obstructed_order: file       # order of the hidden-layer phase's starts: file, or nearest_first (to the goal)
+  passes: 2                    # §5.2 "repeated until ... all": a second pass retries the starts still without a qo-path
+  obstructed_order: nearest_first # hidden-layer phase: obstructed starts nearest the goal first (or file: the file's order)
   max_start_steps: 20000       # budget of one new start (its Fig. 5 and the recovery after it)
   max_run_steps: 5000000       # budget of the whole incremental training

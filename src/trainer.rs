@@ -681,6 +681,44 @@ mod tests {
     }
 
     #[test]
+    fn nearest_first_learns_the_obstructed_starts_by_distance_to_the_goal_ties_in_file_order() {
+        let ws = Workspace::paper();
+        let opts = IncrementalOptions {
+            principle: Principle::ExtensionHomogeneity,
+            first_phase_only: false,
+        };
+        let file: Vec<[f64; 2]> = ws
+            .training_starts
+            .iter()
+            .map(|s| [s.x, s.y])
+            .collect();
+        for (order, expected) in [
+            (
+                StartOrder::File,
+                vec![[3.0, 3.0], [1.0, 5.0], [5.0, 1.0], [1.0, 2.0], [2.0, 1.0], [4.5, 4.5]],
+            ),
+            (
+                StartOrder::NearestFirst,
+                vec![[4.5, 4.5], [3.0, 3.0], [1.0, 5.0], [5.0, 1.0], [1.0, 2.0], [2.0, 1.0]],
+            ),
+        ] {
+            let mut c = Constants::paper();
+            c.incremental.obstructed_order = order;
+            c.incremental.passes = 1;
+            c.incremental.max_start_steps = 500;
+            let (_, stats) =
+                train_incremental(&ws, Version::BEST, c, opts, &mut seeded(3), &mut Quiet);
+            // `starts` is in the order learnt: the unobstructed ones in the file's order,
+            // then the obstructed ones in `order`.
+            let learnt: Vec<[f64; 2]> = stats.starts.iter().map(|s| s.start).collect();
+            let (clear, obstructed) = learnt.split_at(8);
+            assert!(stats.starts[..8].iter().all(|s| !s.obstructed && s.phase == 1));
+            assert_eq!(clear, &file[..8]);
+            assert_eq!(obstructed, &expected[..], "{order:?}");
+        }
+    }
+
+    #[test]
     fn a_new_start_and_its_recovery_share_one_budget_and_section_5_2_has_its_own_limit() {
         let mut c = Constants::paper();
         c.incremental.max_start_steps = 3000;
@@ -696,10 +734,17 @@ mod tests {
         assert_eq!(agent.constants.strategy.limit_of_iterations, 3);
         assert_eq!(agent.constants.learning.k_sigma, c.incremental.k_sigma);
         // Every phase checks the budget before each path, so a start overshoots it by less
-        // than one path per phase (its own, and one per recovered start).
+        // than one path per phase (its own, and one per recovered start); each pass over
+        // the starts gives an unsolved start a budget of its own.
         let slack = (ws.training_starts.len() * c.strategy.max_path_steps) as u64;
+        let passes = c.incremental.passes as u64;
         for s in &stats.starts {
-            assert!(s.steps < 3000 + slack, "{:?}: {} steps", s.start, s.steps);
+            assert!(
+                s.steps < passes * (3000 + slack),
+                "{:?}: {} steps",
+                s.start,
+                s.steps
+            );
         }
     }
 }
