@@ -687,19 +687,29 @@ mod tests {
             principle: Principle::ExtensionHomogeneity,
             first_phase_only: false,
         };
-        let file: Vec<[f64; 2]> = ws
-            .training_starts
-            .iter()
-            .map(|s| [s.x, s.y])
-            .collect();
+        let file: Vec<[f64; 2]> = ws.training_starts.iter().map(|s| [s.x, s.y]).collect();
         for (order, expected) in [
             (
                 StartOrder::File,
-                vec![[3.0, 3.0], [1.0, 5.0], [5.0, 1.0], [1.0, 2.0], [2.0, 1.0], [4.5, 4.5]],
+                vec![
+                    [3.0, 3.0],
+                    [1.0, 5.0],
+                    [5.0, 1.0],
+                    [1.0, 2.0],
+                    [2.0, 1.0],
+                    [4.5, 4.5],
+                ],
             ),
             (
                 StartOrder::NearestFirst,
-                vec![[4.5, 4.5], [3.0, 3.0], [1.0, 5.0], [5.0, 1.0], [1.0, 2.0], [2.0, 1.0]],
+                vec![
+                    [4.5, 4.5],
+                    [3.0, 3.0],
+                    [1.0, 5.0],
+                    [5.0, 1.0],
+                    [1.0, 2.0],
+                    [2.0, 1.0],
+                ],
             ),
         ] {
             let mut c = Constants::paper();
@@ -712,7 +722,11 @@ mod tests {
             // then the obstructed ones in `order`.
             let learnt: Vec<[f64; 2]> = stats.starts.iter().map(|s| s.start).collect();
             let (clear, obstructed) = learnt.split_at(8);
-            assert!(stats.starts[..8].iter().all(|s| !s.obstructed && s.phase == 1));
+            assert!(
+                stats.starts[..8]
+                    .iter()
+                    .all(|s| !s.obstructed && s.phase == 1)
+            );
             assert_eq!(clear, &file[..8]);
             assert_eq!(obstructed, &expected[..], "{order:?}");
         }
