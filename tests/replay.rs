@@ -26,13 +26,18 @@ fn model() -> Model {
     Model::load(&root().join("config/models/paper.yaml")).unwrap()
 }
 
-/// Replays `bag` with the parameters it recorded (as `reflex-nav replay` does).
-fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -> ReplayReport {
-    let reader = BagReader::open(bag).unwrap();
-    let custom = reader
+/// The bag's metadata `custom_data` (empty without).
+fn custom_data(bag: &Path) -> std::collections::BTreeMap<String, String> {
+    BagReader::open(bag)
+        .unwrap()
         .metadata()
         .and_then(|m| m.custom_data.clone())
-        .unwrap_or_default();
+        .unwrap_or_default()
+}
+
+/// Replays `bag` with the parameters it recorded (as `reflex-nav replay` does).
+fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -> ReplayReport {
+    let custom = custom_data(bag);
     let mut params = node_replay::recorded_params(&custom, NodeParams::default()).unwrap();
     edit(&mut params);
     // The model the node ran with, as its recorded parameters name it.
@@ -758,13 +763,7 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
         String::from_utf8_lossy(&demo.stderr)
     );
     let bag = dir.path().join("paper-bag");
-    let custom = BagReader::open(&bag)
-        .unwrap()
-        .metadata()
-        .unwrap()
-        .custom_data
-        .clone()
-        .unwrap();
+    let custom = custom_data(&bag);
     assert_eq!(custom["reflex_nav.control_rate_hz"], "50.0");
 
     let replayed = dir.path().join("replayed");
@@ -832,13 +831,7 @@ fn sample_bags_recorded_the_default_models_path_while_the_paper_model_drove() {
         .unwrap();
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let bag = dir.path().join("paper_from_3_3");
-    let custom = BagReader::open(&bag)
-        .unwrap()
-        .metadata()
-        .unwrap()
-        .custom_data
-        .clone()
-        .unwrap();
+    let custom = custom_data(&bag);
     assert_eq!(
         custom["reflex_nav.model_path"],
         "'config/models/paper.yaml'"

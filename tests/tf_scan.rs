@@ -12,35 +12,22 @@
 mod common;
 
 use common::node_proc::{NodeProc, binary};
-use common::pyenv;
 use reflex_nav::model::Model;
 use reflex_nav::ros::demo::{DemoOptions, run_demo};
 use reflex_nav::simulator::Outcome;
 use reflex_nav::workspace::Workspace;
 use serde_json::Value;
-use std::io::{BufRead, BufReader};
+use std::io::BufRead;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 /// Starts the peer, waits for its `/tf_static`, starts the node with `params`, and returns
 /// the peer's report and the node's log.
 fn drive_with_peer(domain: u16, peer_args: &[&str], params: &[&str]) -> (Value, String) {
     let dir = tempfile::tempdir().unwrap();
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/tf_scan_peer.py");
-    let mut peer = Command::new(pyenv::python())
-        .arg(&script)
-        .args(peer_args)
-        .env("ROS_DOMAIN_ID", domain.to_string())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start tf_scan_peer.py");
-    let mut out = BufReader::new(peer.stdout.take().unwrap());
-    let mut line = String::new();
-    out.read_line(&mut line).unwrap();
-    assert_eq!(line.trim(), "static-sent", "peer did not start: {line}");
     // The node joins after the static transforms were written (transient local).
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    let (mut peer, mut out) =
+        common::robot_peer::start_static_peer("tf_scan_peer.py", peer_args, domain);
     let mut args = vec![];
     for p in params {
         args.extend(["-p", p]);

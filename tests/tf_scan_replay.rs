@@ -9,30 +9,18 @@
 mod common;
 
 use common::node_proc::{NodeProc, binary};
-use common::pyenv;
 use reflex_nav::bag::BagReader;
-use std::io::{BufRead, BufReader, Read};
+use std::io::Read;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 #[test]
 fn a_live_tf_and_scan_run_replays_every_step_byte_for_byte() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
     let bag = dir.path().join("live");
-    let mut peer = Command::new(pyenv::python())
-        .arg(root.join("tests/py/tf_scan_peer.py"))
-        .args(["--start", "3,3"])
-        .env("ROS_DOMAIN_ID", "219")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start tf_scan_peer.py");
-    let mut out = BufReader::new(peer.stdout.take().unwrap());
-    let mut line = String::new();
-    out.read_line(&mut line).unwrap();
-    assert_eq!(line.trim(), "static-sent", "{line}");
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    let (mut peer, mut out) =
+        common::robot_peer::start_static_peer("tf_scan_peer.py", &["--start", "3,3"], 219);
     let log_path = format!("log_path:={}", bag.display());
     let model = format!(
         "model_path:={}",

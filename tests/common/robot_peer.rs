@@ -7,27 +7,41 @@ use super::pyenv;
 use serde_json::Value;
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::{Child, ChildStdout, Command, Stdio};
+
+/// Starts the Python peer `tests/py/<script>` with `args` on `domain`, waits until it has
+/// written `/tf_static` (it prints `static-sent`) and 300 ms more, so that a node started
+/// next joins the transient-local topic late; returns the peer and the rest of its stdout.
+pub fn start_static_peer(
+    script: &str,
+    args: &[&str],
+    domain: u16,
+) -> (Child, BufReader<ChildStdout>) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/py")
+        .join(script);
+    let mut peer = Command::new(pyenv::python())
+        .arg(&path)
+        .args(args)
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("start {script}: {e}"));
+    let mut out = BufReader::new(peer.stdout.take().expect("piped stdout"));
+    let mut line = String::new();
+    out.read_line(&mut line).expect("the peer's first line");
+    assert_eq!(line.trim(), "static-sent", "{script} did not start: {line}");
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    (peer, out)
+}
 
 /// Runs `scenario` with the node started by `reflex-nav node --ros-args <ros_args>` after
 /// the peer's static transforms, stopped with SIGTERM after it; returns the report and the
 /// node's log.
 pub fn run(domain: u16, scenario: &str, ros_args: &[&str]) -> (Value, String) {
     let dir = tempfile::tempdir().unwrap();
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/robot_peer.py");
-    let mut peer = Command::new(pyenv::python())
-        .arg(&script)
-        .arg(scenario)
-        .env("ROS_DOMAIN_ID", domain.to_string())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start robot_peer.py");
-    let mut out = BufReader::new(peer.stdout.take().unwrap());
-    let mut line = String::new();
-    out.read_line(&mut line).unwrap();
-    assert_eq!(line.trim(), "static-sent", "peer did not start: {line}");
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    let (mut peer, mut out) = start_static_peer("robot_peer.py", &[scenario], domain);
     let mut node = NodeProc::start(domain, dir.path(), ros_args, &[]);
     let mut rest = String::new();
     out.read_to_string(&mut rest).unwrap();
