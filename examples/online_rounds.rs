@@ -1,0 +1,63 @@
+//! On-line learning (Fig. 5 across episodes, src/online_learning.rs) without DDS: rounds of
+//! every training start of a workspace, each episode in the core simulator (no shield),
+//! from a model file. Prints per round the goals and qo-paths, and the best model's.
+//! `cargo run --release --example online_rounds -- MODEL WORKSPACE ROUNDS SEED [STOCHASTIC_EPISODES
+//! [SIGMA_INITIAL]]` (the last two override `online_stochastic_episodes`, `online_sigma_initial`;
+//! `QUIET=1` prints only the end).
+use reflex_nav::model::Model;
+use reflex_nav::online_learning::{OnlineConfig, OnlineLearner, simulate_episode};
+use reflex_nav::rng::seeded;
+use reflex_nav::trainer::verify;
+use reflex_nav::workspace::Workspace;
+use std::path::Path;
+
+fn main() -> anyhow::Result<()> {
+    let a: Vec<String> = std::env::args().collect();
+    if a.len() < 5 {
+        anyhow::bail!(
+            "usage: online_rounds MODEL WORKSPACE ROUNDS SEED [STOCHASTIC_EPISODES [SIGMA_INITIAL]]"
+        );
+    }
+    let model = Model::load(Path::new(&a[1]))?;
+    let ws = Workspace::load(Path::new(&a[2]))?;
+    let rounds: usize = a[3].parse()?;
+    let mut rng = seeded(a[4].parse()?);
+    let agent = model.to_agent();
+    let c = agent.constants.criteria;
+    let qo = |ag: &reflex_nav::agent::Agent| {
+        ws.training_starts
+            .iter()
+            .filter(|s| verify(ag, &ws, **s).qo(&c))
+            .count()
+    };
+    println!(
+        "start model: {} qo of {}",
+        qo(&agent),
+        ws.training_starts.len()
+    );
+    let mut cfg = OnlineConfig::default();
+    if let Some(v) = a.get(5) {
+        cfg.stochastic_episodes = v.parse()?;
+    }
+    if let Some(v) = a.get(6) {
+        cfg.sigma_initial = v.parse()?;
+    }
+    let mut l = OnlineLearner::new(agent, cfg);
+    for r in 1..=rounds {
+        let mut line = String::new();
+        let mut goals = 0;
+        for s in &ws.training_starts {
+            let e = simulate_episode(&mut l, &ws, *s, &mut rng);
+            goals += usize::from(e.ending == reflex_nav::online_learning::Ending::Goal);
+            line += &format!(" {:?}/{:?}/{}", e.phase, e.ending, e.steps);
+        }
+        if std::env::var("QUIET").is_err() {
+            println!(
+                "round {r}: goals {goals}, best model qo {}:{line}",
+                qo(l.best())
+            );
+        }
+    }
+    println!("end: best model qo {} {:?}", qo(l.best()), l.stats());
+    Ok(())
+}
