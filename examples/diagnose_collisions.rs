@@ -72,17 +72,22 @@ fn main() -> anyhow::Result<()> {
         free_margin: e.free_margin,
         grid: e.grid,
         max_draws: e.max_draws,
+        blocked: None,
     };
     let agent = model.to_agent();
     let k = agent.constants.signals;
     let mut classes: BTreeMap<&str, usize> = BTreeMap::new();
     let (mut goal, mut coll, mut longer) = (0, 0, 0);
+    let mut spl = 0.0;
     for seed in first..first + n {
         let w = for_seed(&spec, seed);
         let ws = &w.workspace;
         let start = ws.training_starts[0];
         let r = run_path(&agent, ws, start, agent.constants.strategy.max_path_steps);
         goal += usize::from(r.outcome == Outcome::Goal);
+        if r.outcome == Outcome::Goal {
+            spl += w.shortest[0] / r.length.max(w.shortest[0]);
+        }
         if r.outcome != Outcome::Collision {
             continue;
         }
@@ -128,8 +133,9 @@ fn main() -> anyhow::Result<()> {
         }
     }
     println!(
-        "seeds {first}..{}: goal {goal}, collisions {coll} (step longer than clearance: {longer}); classes {classes:?}",
-        first + n - 1
+        "seeds {first}..{}: goal {goal}, collisions {coll} (step longer than clearance: {longer}), SPL {:.3}; classes {classes:?}",
+        first + n - 1,
+        spl / n.max(1) as f64
     );
     Ok(())
 }

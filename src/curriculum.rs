@@ -14,7 +14,7 @@ use crate::agent::Agent;
 use crate::config::{Constants, PathCriteria};
 use crate::geometry::{Point, Room};
 use crate::network::{Principle, StepGenerator};
-use crate::random_workspace::{GeneratorSpec, RandomWorkspace, for_seed};
+use crate::random_workspace::{BlockedStarts, GeneratorSpec, RandomWorkspace, for_seed};
 use crate::rng::{derive_seed, seeded};
 use crate::simulator::Outcome;
 use crate::trainer::{
@@ -46,6 +46,8 @@ struct RawCurriculum {
     qo_length_over_shortest: f64,
     max_start_steps: u64,
     max_total_steps: u64,
+    #[serde(default)]
+    collision_cost: Option<f64>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -62,6 +64,16 @@ struct RawGenerator {
     max_draws: usize,
     /// First workspace seed and number of workspaces.
     seeds: [u64; 2],
+    #[serde(default)]
+    blocked_starts: Option<RawBlocked>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBlocked {
+    share: f64,
+    ahead: [f64; 2],
+    offset: f64,
 }
 
 /// Where the curriculum's workspaces come from: workspace files first (their training
@@ -95,6 +107,11 @@ pub struct Curriculum {
     pub recovery_rounds: usize,
     pub max_start_steps: u64,
     pub max_total_steps: u64,
+    /// What one collision costs in the keep-rule's score (Σ SPL − this × collisions, §4.2's
+    /// "at least as good"); 1 when not given. Above 1 a run that buys one start's qo-path
+    /// with another start's collision is refused, and turning a collision into a timeout
+    /// counts as a gain.
+    pub collision_cost: f64,
 }
 
 /// Why a curriculum was refused.
@@ -223,6 +240,10 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     if raw.max_start_steps == 0 || raw.max_total_steps == 0 {
         return bad("max_start_steps", "step budgets must be at least 1");
     }
+    let collision_cost = raw.collision_cost.unwrap_or(1.0);
+    if !(collision_cost.is_finite() && (0.0..=100.0).contains(&collision_cost)) {
+        return bad("collision_cost", "must lie in 0..=100");
+    }
     let files = raw.workspaces.unwrap_or_default();
     let generator = raw.generator.map(|g| generator(g, origin)).transpose()?;
     if files.is_empty() && generator.is_none() {
@@ -244,6 +265,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         qo_length_over_shortest: raw.qo_length_over_shortest,
         max_start_steps: raw.max_start_steps,
         max_total_steps: raw.max_total_steps,
+        collision_cost,
     })
 }
 
@@ -287,6 +309,25 @@ fn generator(
             "needs at least one workspace and max_draws >= 1",
         );
     }
+    let blocked = match g.blocked_starts {
+        None => None,
+        Some(b) => {
+            if !(b.share.is_finite() && (0.0..=1.0).contains(&b.share)) {
+                return bad("generator.blocked_starts.share", "must lie in 0..=1");
+            }
+            if !(pos(b.ahead[0]) && b.ahead[0] <= b.ahead[1] && b.ahead[1].is_finite()) {
+                return bad("generator.blocked_starts.ahead", "needs 0 < min <= max");
+            }
+            if !(b.offset.is_finite() && b.offset >= 0.0) {
+                return bad("generator.blocked_starts.offset", "must be >= 0");
+            }
+            Some(BlockedStarts {
+                share: b.share,
+                ahead: b.ahead,
+                offset: b.offset,
+            })
+        }
+    };
     Ok((
         GeneratorSpec {
             room: Room { x0, y0, x1, y1 },
@@ -298,6 +339,7 @@ fn generator(
             free_margin: g.free_margin,
             grid: g.grid,
             max_draws: g.max_draws,
+            blocked,
         },
         (g.seeds[0], g.seeds[1]),
     ))
@@ -322,9 +364,10 @@ pub struct Score {
 }
 
 impl Score {
-    /// The value §4.2's rule keeps from falling: SPL, a collision costing one full success.
-    pub fn value(&self) -> f64 {
-        self.spl - self.collision as f64
+    /// The value §4.2's rule keeps from falling: Σ SPL − `collision_cost` × collisions (the
+    /// curriculum's `collision_cost`; 1: a collision costs one full success beyond its SPL).
+    pub fn value(&self, collision_cost: f64) -> f64 {
+        self.spl - collision_cost * self.collision as f64
     }
 }
 
@@ -531,7 +574,7 @@ fn learn_start(
         enough_experience: c.incremental.enough_experience,
         max_steps: max_steps.min(cur.max_start_steps),
     };
-    let before = score(agent, wss, memory).value();
+    let before = score(agent, wss, memory).value(cur.collision_cost);
     let was_qo = qo_flags(agent, cur, wss, memory);
     let runs: Vec<(Agent, u64, f64)> = (0..cur.candidates)
         .into_par_iter()
@@ -541,7 +584,7 @@ fn learn_start(
             let mut st =
                 discover_stable_qo_path(&mut a, ws, &task, Reinit::Restore(agent), &mut rng);
             recover(&mut a, cur, wss, memory, &was_qo, &task, &mut st, &mut rng);
-            let v = score(&a, wss, memory).value();
+            let v = score(&a, wss, memory).value(cur.collision_cost);
             (a, st.steps, v)
         })
         .collect();
@@ -579,7 +622,10 @@ fn phase1(agent: &mut Agent, cur: &Curriculum, wss: &[RandomWorkspace], pairs: &
         };
         let st = discover_stable_qo_path(agent, ws, &task, reinit, &mut rng);
         steps += st.steps;
-        if !fresh && score(agent, wss, pairs).value() < score(&snapshot, wss, pairs).value() {
+        if !fresh
+            && score(agent, wss, pairs).value(cur.collision_cost)
+                < score(&snapshot, wss, pairs).value(cur.collision_cost)
+        {
             *agent = snapshot;
         }
     }

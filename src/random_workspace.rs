@@ -29,6 +29,26 @@ pub struct GeneratorSpec {
     pub free_margin: f64,
     pub grid: f64,
     pub max_draws: usize,
+    /// Starts put where the reactive path-finder collides (None: every start as `pick`).
+    pub blocked: Option<BlockedStarts>,
+}
+
+/// A share of a curriculum's starts drawn in the geometry of the general model's collisions
+/// (docs/RESULTS.md, "Diagnosis first"): an obstacle on or near the straight line to the goal,
+/// its edge `ahead` in front of the robot — the case the paper names as not handled (§5.2.3:
+/// "an obstacle lies in between the goal and the current robot configuration and is very
+/// close to the latter"). Such starts are rare among `pick`'s uniform ones, so training seldom
+/// sees the one situation where a full-length step (eq. 4: the perception range) collides.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlockedStarts {
+    /// Probability that a start is drawn this way (else as `pick`).
+    pub share: f64,
+    /// The obstacle's edge lies U(ahead[0], ahead[1]) behind the start, seen from the goal.
+    pub ahead: [f64; 2],
+    /// Lateral offset of the start from the goal–centre line, U(−offset, offset) × radius:
+    /// below 1 the straight line to the goal runs through the obstacle, above 1 some pass
+    /// just beside it.
+    pub offset: f64,
 }
 
 /// One random workspace: its starts are `workspace.training_starts`.
@@ -71,6 +91,42 @@ fn pick(spec: &GeneratorSpec, obstacles: &[Circle], rng: &mut Rng) -> Option<Poi
     None
 }
 
+/// A start in the failure geometry of [`BlockedStarts`] behind one of the obstacles, still
+/// obeying `pick`'s rules (room margin, clearance) and `min_start_goal`; None after 200 tries.
+fn pick_blocked(
+    spec: &GeneratorSpec,
+    b: &BlockedStarts,
+    obstacles: &[Circle],
+    goal: Point,
+    rng: &mut Rng,
+) -> Option<Point> {
+    if obstacles.is_empty() {
+        return None;
+    }
+    let r = spec.room;
+    for _ in 0..200 {
+        let o = obstacles[rng.random_range(0..obstacles.len())];
+        let e = rng.random_range(b.ahead[0]..=b.ahead[1]);
+        let lateral = rng.random_range(-b.offset..=b.offset) * o.radius;
+        let away = o.center - goal;
+        let len = away.norm();
+        if len < 1e-9 {
+            continue;
+        }
+        let u = away / len;
+        let n = Point::new(-u.y, u.x);
+        let q = o.center + u * (o.radius + e) + n * lateral;
+        let inside = q.x >= r.x0 + 0.5 && q.x <= r.x1 - 0.5 && q.y >= r.y0 + 0.5 && q.y <= r.y1 - 0.5;
+        if inside
+            && point_clear(q, obstacles, spec.min_endpoint_clearance)
+            && (goal - q).norm() >= spec.min_start_goal
+        {
+            return Some(q);
+        }
+    }
+    None
+}
+
 /// One draw: obstacles, goal, starts, or None when the draw is not usable.
 fn try_draw(spec: &GeneratorSpec, rng: &mut Rng) -> Option<(Workspace, Vec<f64>)> {
     let room = spec.room;
@@ -88,7 +144,15 @@ fn try_draw(spec: &GeneratorSpec, rng: &mut Rng) -> Option<(Workspace, Vec<f64>)
     let goal = pick(spec, &obstacles, rng)?;
     let mut starts = Vec::with_capacity(spec.starts);
     for _ in 0..spec.starts {
-        let s = pick(spec, &obstacles, rng)?;
+        // No draw is spent here without `blocked`: evaluate's workspaces stay as they were.
+        let blocked = match &spec.blocked {
+            Some(b) if rng.random_bool(b.share) => pick_blocked(spec, b, &obstacles, goal, rng),
+            _ => None,
+        };
+        let s = match blocked {
+            Some(s) => s,
+            None => pick(spec, &obstacles, rng)?,
+        };
         if (goal - s).norm() < spec.min_start_goal {
             return None;
         }
@@ -310,6 +374,7 @@ mod tests {
             free_margin: 0.05,
             grid: 0.1,
             max_draws: 1000,
+            blocked: None,
         }
     }
 
@@ -327,6 +392,62 @@ mod tests {
             assert!(point_clear(*st, &w.obstacles, 0.5));
             assert!(*sh >= (w.goal - st).norm());
         }
+    }
+
+    fn seg_dist(p: Point, a: Point, b: Point) -> f64 {
+        let ab = b - a;
+        let t = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+        (p - (a + ab * t)).norm()
+    }
+
+    #[test]
+    fn blocked_starts_have_an_obstacle_across_the_line_just_ahead() {
+        let mut s = spec(4);
+        s.min_endpoint_clearance = 0.2;
+        s.blocked = Some(BlockedStarts {
+            share: 1.0,
+            ahead: [0.5, 2.0],
+            offset: 0.9,
+        });
+        let (mut blocked, mut all) = (0, 0);
+        for seed in 1..=40 {
+            let w = for_seed(&s, seed);
+            assert_eq!(w.workspace, for_seed(&s, seed).workspace);
+            let ws = &w.workspace;
+            for st in &ws.training_starts {
+                all += 1;
+                assert!((ws.goal - st).norm() >= 3.0);
+                assert!(point_clear(*st, &ws.obstacles, 0.2));
+                // Through an obstacle whose edge is 0.5 to 2 (plus the lateral offset's
+                // share) in front: the line passes within 0.9 r of its centre.
+                blocked += usize::from(ws.obstacles.iter().any(|o| {
+                    let edge = (st - o.center).norm() - o.radius;
+                    let far = ((o.radius + 2.0).powi(2) + (0.9 * o.radius).powi(2)).sqrt();
+                    seg_dist(o.center, *st, ws.goal) <= 0.9 * o.radius + 1e-9
+                        && edge >= 0.5 - 1e-9
+                        && edge <= far - o.radius + 1e-9
+                }));
+            }
+        }
+        // A start falls back to a uniform one only when 200 tries found no such place.
+        assert!(blocked * 10 >= all * 9, "{blocked} of {all}");
+        // Uniform starts rarely are: the generator without `blocked`.
+        let plain = spec(4);
+        let mut uniform = 0;
+        for seed in 1..=40 {
+            let ws = for_seed(&plain, seed).workspace;
+            uniform += ws
+                .training_starts
+                .iter()
+                .filter(|st| {
+                    ws.obstacles.iter().any(|o| {
+                        let edge = (*st - o.center).norm() - o.radius;
+                        seg_dist(o.center, **st, ws.goal) <= 0.9 * o.radius && edge <= 2.5
+                    })
+                })
+                .count();
+        }
+        assert!(uniform * 2 < blocked, "{uniform} vs {blocked}");
     }
 
     #[test]

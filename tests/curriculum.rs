@@ -121,6 +121,20 @@ fn bad_curricula_are_refused_with_the_key() {
     assert!(m.contains("generator"), "{m}");
     let m = refused(&TINY.replace("principle: eh", "principle: xx"));
     assert!(m.contains("principle"), "{m}");
+    let m = refused(&format!("{TINY}collision_cost: -1\n"));
+    assert!(m.contains("collision_cost"), "{m}");
+    let blocked = |share: &str, ahead: &str, offset: &str| {
+        format!("{TINY}  blocked_starts:\n    share: {share}\n    ahead: {ahead}\n    offset: {offset}\n")
+    };
+    assert!(refused(&blocked("0.25", "[0.5, 2.0]", "1.2")).is_empty());
+    let m = refused(&blocked("1.5", "[0.5, 2.0]", "1.2"));
+    assert!(m.contains("generator.blocked_starts.share"), "{m}");
+    let m = refused(&blocked("0.25", "[2.0, 0.5]", "1.2"));
+    assert!(m.contains("generator.blocked_starts.ahead"), "{m}");
+    let m = refused(&blocked("0.25", "[0.5, 2.0]", "-1"));
+    assert!(m.contains("generator.blocked_starts.offset"), "{m}");
+    let c = Curriculum::from_yaml_str(&format!("{TINY}collision_cost: 3\n"), "c.yaml");
+    assert_eq!(c.map(|c| c.collision_cost).ok(), Some(3.0));
     assert!(refused(TINY).is_empty());
     // A list of workspace files: a missing one is named when the workspaces are read.
     let files = "seed: 1\nhidden_units: 4\ncandidates: 1\npasses: 1\nrecovery_rounds: 0\n\

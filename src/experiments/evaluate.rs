@@ -58,6 +58,7 @@ pub fn spec(p: &Params) -> GeneratorSpec {
         free_margin: e.free_margin,
         grid: e.grid,
         max_draws: e.max_draws,
+        blocked: None,
     }
 }
 
