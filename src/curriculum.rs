@@ -737,3 +737,36 @@ pub fn train_curriculum(
     stats.memory = score(&agent, wss, &all);
     (agent, stats)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_keep_rules_score_weighs_collisions_by_collision_cost() {
+        // Two timeouts turned into successes (SPL 0.875 each) bought with a collision from a
+        // start that had a path of SPL 0.75: kept at cost 1 (the value does not drop, §4.2's
+        // "at least as good"), refused at cost 3.
+        let before = Score {
+            starts: 3,
+            goal: 1,
+            collision: 0,
+            spl: 0.75,
+        };
+        let after = Score {
+            starts: 3,
+            goal: 2,
+            collision: 1,
+            spl: 1.75,
+        };
+        assert!(after.value(1.0) >= before.value(1.0));
+        assert!(after.value(3.0) < before.value(3.0));
+        assert!((after.value(3.0) - (1.75 - 3.0)).abs() < 1e-12);
+        // A collision turned into a timeout (SPL unchanged) gains the cost.
+        let timeout = Score {
+            collision: 0,
+            ..after
+        };
+        assert!((timeout.value(3.0) - after.value(3.0) - 3.0).abs() < 1e-12);
+    }
+}

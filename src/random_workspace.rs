@@ -116,7 +116,8 @@ fn pick_blocked(
         let u = away / len;
         let n = Point::new(-u.y, u.x);
         let q = o.center + u * (o.radius + e) + n * lateral;
-        let inside = q.x >= r.x0 + 0.5 && q.x <= r.x1 - 0.5 && q.y >= r.y0 + 0.5 && q.y <= r.y1 - 0.5;
+        let inside =
+            q.x >= r.x0 + 0.5 && q.x <= r.x1 - 0.5 && q.y >= r.y0 + 0.5 && q.y <= r.y1 - 0.5;
         if inside
             && point_clear(q, obstacles, spec.min_endpoint_clearance)
             && (goal - q).norm() >= spec.min_start_goal

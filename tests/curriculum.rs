@@ -124,7 +124,9 @@ fn bad_curricula_are_refused_with_the_key() {
     let m = refused(&format!("{TINY}collision_cost: -1\n"));
     assert!(m.contains("collision_cost"), "{m}");
     let blocked = |share: &str, ahead: &str, offset: &str| {
-        format!("{TINY}  blocked_starts:\n    share: {share}\n    ahead: {ahead}\n    offset: {offset}\n")
+        format!(
+            "{TINY}  blocked_starts:\n    share: {share}\n    ahead: {ahead}\n    offset: {offset}\n"
+        )
     };
     assert!(refused(&blocked("0.25", "[0.5, 2.0]", "1.2")).is_empty());
     let m = refused(&blocked("1.5", "[0.5, 2.0]", "1.2"));

@@ -12,6 +12,7 @@ recovery_rounds: 3      # §5.2 recovery of earlier starts a new start broke (wi
 qo_length_over_shortest: 1.1 # obstructed starts: length < max(1.15 d, 1.1 x shortest path)
 max_start_steps: 50000 # budget of one Fig. 5 run
 max_total_steps: 400000000
+# collision_cost: 1.0   # keep-rule score = sum SPL - this x collisions (default 1; 3 tried: validation 90.5 % / 9.5 % vs 91.25 % / 8.75 %)
 workspaces:             # first the paper's workspace and its 14 training starts (§5.2) ...
   - ../workspaces/paper.yaml
 generator:              # ... then random workspaces
@@ -25,3 +26,7 @@ generator:              # ... then random workspaces
   grid: 0.1
   max_draws: 1000
   seeds: [1, 120]       # workspace seeds 1..=120 (validation 91.25 % vs 90.5 % with 60)
+  # blocked_starts:     # a share of starts behind an obstacle on the line to the goal (tried
+  #   share: 0.25       # 0.25 / [0.5, 2] / 1.2: validation 88.5 % / 11.5 %, SPL 0.787: worse)
+  #   ahead: [0.5, 2.0]
+  #   offset: 1.2
