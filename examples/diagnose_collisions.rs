@@ -11,7 +11,9 @@
 //! obstacle and its edge is within 1 of the robot: the paper's named failure); `blocking-far`
 //! (through it, farther); `grazing` (the line to the goal misses the hit obstacle: the step
 //! turned into it or clipped it). `step > clearance` says whether the step was longer than the
-//! robot's distance to the nearest obstacle edge.
+//! robot's distance to the nearest obstacle edge. The summary line also gives the mean SPL over
+//! the episodes (success · shortest / max(length, shortest), the shortest path from the grid),
+//! as `experiment evaluate` computes it.
 
 use reflex_nav::encoding::encode;
 use reflex_nav::experiments::settings::Settings;
