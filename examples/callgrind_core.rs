@@ -7,7 +7,8 @@
 //!
 //! Modes: `learn` (two-layer learning steps along stochastic paths from (3, 3), as training
 //! runs them), `hidden` (the same with the shipped hidden-layer model), `decide` (encode +
-//! deterministic forward pass at the paper's 3 obstacles), `grid` (Table 3's work: Fig. 5
+//! deterministic forward pass at the paper's 3 obstacles, with the critic's evaluation a
+//! decision carries), `step` (the same without the critic: `Agent::decide_step`), `grid` (Table 3's work: Fig. 5
 //! from (3, 3) for each of the 25 versions, each run cut at N steps; prints the steps
 //! taken). Run it with N and 2N and divide the difference of the totals by the difference of
 //! the steps printed: the per-step cost without the set-up.
@@ -95,7 +96,20 @@ fn main() {
             }
             println!("{acc}");
         }
+        "step" => {
+            let a = shipped();
+            let two = Agent::fresh(Version::BEST, Constants::paper(), &mut seeded(1));
+            let ws = Workspace::paper();
+            let hidden_too = args.get(3).is_some_and(|s| s == "hidden");
+            let agent = if hidden_too { &a } else { &two };
+            let mut acc = 0.0;
+            for i in 0..n {
+                let robot = Point::new(3.0 + (i % 7) as f64 * 0.01, 3.0);
+                acc += agent.decide_step(black_box(robot), ws.goal, &ws.obstacles).x;
+            }
+            println!("{acc}");
+        }
         "grid" => println!("{}", grid(n as u64)),
-        _ => eprintln!("modes: learn N | hidden N | decide N [hidden] | grid N"),
+        _ => eprintln!("modes: learn N | hidden N | decide N [hidden] | step N [hidden] | grid N"),
     }
 }

@@ -130,32 +130,65 @@ impl Agent {
         units: Units,
         rng: &mut Rng,
     ) -> Decision {
+        let beta = self.constants.learning.beta;
+        let mut d = self.begin_decision(signals, robot, units);
+        self.generator.forward_into(&mut d.activity, beta, rng);
+        self.finish_decision(&mut d, robot, goal);
+        d
+    }
+
+    /// The decision before the step generator's pass: X(t), the critic's evaluation and σ
+    /// (eqs. 19–19′), the outputs still zero. The decision is built where it is returned
+    /// and filled in place (it is large: the activity has room for a hidden layer).
+    #[inline(always)]
+    fn begin_decision(&self, signals: Signals, robot: Point, units: Units) -> Decision {
         let x = inputs(&signals);
         let critic = self.critic.evaluate(&x);
         let z_hat = critic.z_hat;
         let sigma = self.sigma(z_hat);
-        let activity = self
-            .generator
-            .forward(x, units, sigma, self.constants.learning.beta, rng);
-        let output = activity.s;
-        let d = displacement(output, robot, goal, &self.constants.signals);
         Decision {
             signals,
-            output,
-            displacement: d,
-            target: robot + d,
+            output: [0.0; 2],
+            displacement: Point::zeros(),
+            target: robot,
             z_hat,
             critic,
-            activity,
+            activity: Activity::start(units, sigma, x),
         }
     }
 
-    /// The deterministic step generator's decision (no randomness is drawn).
+    /// The step of a decision whose forward pass is done (eqs. 3–4, D5).
+    #[inline(always)]
+    fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point) {
+        let output = d.activity.s;
+        let disp = displacement(output, robot, goal, &self.constants.signals);
+        d.output = output;
+        d.displacement = disp;
+        d.target = robot + disp;
+    }
+
+    /// The deterministic step generator's decision (no randomness is drawn, so none is
+    /// needed: the same decision that [`Agent::act`] with [`Units::Deterministic`] makes).
     pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
-        // Deterministic units never touch the generator; any will do, and one from a fixed
-        // key skips seed_from_u64's expansion of a seed.
-        let mut unused = <Rng as rand::SeedableRng>::from_seed([0; 32]);
-        self.act(robot, goal, obstacles, Units::Deterministic, &mut unused)
+        let signals = encode(robot, goal, obstacles, &self.constants.signals);
+        let mut d = self.begin_decision(signals, robot, Units::Deterministic);
+        self.generator
+            .deterministic_into(&mut d.activity, self.constants.learning.beta);
+        self.finish_decision(&mut d, robot, goal);
+        d
+    }
+
+    /// Only the step of [`Agent::decide`] (encode + deterministic forward pass, eqs. 3–10):
+    /// its `displacement` (the target is `robot` plus it), without the critic's evaluation
+    /// that a decision carries for learning (ẑ, σ). For callers that drive without
+    /// learning (evaluation, maps).
+    pub fn decide_step(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Point {
+        let signals = encode(robot, goal, obstacles, &self.constants.signals);
+        // σ is not read by deterministic units (a = μ, §4.2).
+        let mut act = Activity::start(Units::Deterministic, 0.0, inputs(&signals));
+        self.generator
+            .deterministic_into(&mut act, self.constants.learning.beta);
+        displacement(act.s, robot, goal, &self.constants.signals)
     }
 
     /// A stochastic decision, exploring around the deterministic one (eq. 9).
@@ -217,13 +250,17 @@ impl Agent {
         };
         match delayed {
             Some(acc) => changes(&self.generator, &mut self.state.traces, acc),
-            // The two-layer generator's changes fit on the stack (no hidden layer to allocate):
-            // the same zeroed accumulator and the same additions, without the thread-local.
-            None if self.generator.hidden.is_none() => {
-                let mut acc = StepGenerator::zeros();
-                changes(&self.generator, &mut self.state.traces, &mut acc);
-                self.generator.add(&acc);
-            }
+            // The two-layer generator: the same additions as through a zeroed accumulator
+            // (learn_direct_now), without one.
+            None if self.generator.hidden.is_none() => self.generator.learn_direct_now(
+                &decision.activity,
+                h,
+                rule,
+                l.alpha,
+                l.beta,
+                &mut self.state.traces,
+                l.gamma,
+            ),
             None => SCRATCH.with(|c| {
                 let mut slot = c.borrow_mut();
                 if !slot.as_ref().is_some_and(|s| s.same_shape(&self.generator)) {

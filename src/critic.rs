@@ -35,11 +35,13 @@ pub struct CriticActivity {
 }
 
 /// Logistic hidden units.
+#[inline]
 pub fn logistic(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
 }
 
 /// Bipolar output in (−1, 1): 2/(1 + e^{−x}) − 1.
+#[inline]
 pub fn bipolar(x: f64) -> f64 {
     2.0 / (1.0 + (-x).exp()) - 1.0
 }
@@ -57,13 +59,14 @@ impl Critic {
         }
     }
 
+    #[inline]
     fn hidden_activity(&self, x: &[f64; INPUTS], s: &mut [f64]) {
         for (sj, v) in s.iter_mut().zip(&self.hidden) {
-            let net: f64 = v.iter().zip(x).map(|(a, b)| a * b).sum();
-            *sj = logistic(net);
+            *sj = logistic(net_input(v, x));
         }
     }
 
+    #[inline]
     fn output_of(&self, s: &[f64]) -> f64 {
         let n = self.hidden.len();
         let net: f64 = s[..n]
@@ -100,6 +103,7 @@ impl Critic {
 
     /// [`Critic::train`] from the activity of an [`Critic::evaluate`] of `x` by these same
     /// weights (the agent evaluates once per step and trains after the step).
+    #[inline]
     pub fn train_from(
         &mut self,
         x: &[f64; INPUTS],
@@ -117,15 +121,33 @@ impl Critic {
             hidden: vec![[0.0; INPUTS]; n],
             output: vec![0.0; n + 1],
         });
-        // Zipped rows instead of indices: the same arithmetic in the same order, without
-        // bounds checks. The hidden rows read the output weights before they change.
-        let rows = self.hidden.iter_mut().zip(m.hidden.iter_mut());
-        for (((v, mv), w), sj) in rows.zip(&self.output[..n]).zip(&s[..n]) {
-            let delta_h = delta_out * w * sj * (1.0 - sj);
-            for ((vk, mk), xk) in v.iter_mut().zip(mv.iter_mut()).zip(x) {
-                let dv = epsilon * delta_h * xk + eta * *mk;
-                *mk = dv;
-                *vk += dv;
+        // The hidden rows read the output weights before they change. The paper's four
+        // hidden units (D10) take fixed-size arrays, which the compiler turns into two-lane
+        // vector code: the same operations on each weight, in the same order, so the same
+        // numbers (IEEE arithmetic lane by lane; Rust fuses or reorders nothing).
+        match (
+            <&mut [[f64; INPUTS]; 4]>::try_from(self.hidden.as_mut_slice()),
+            <&mut [[f64; INPUTS]; 4]>::try_from(m.hidden.as_mut_slice()),
+            <&[f64; 4]>::try_from(&self.output[..n]),
+            <&[f64; 4]>::try_from(&s[..n]),
+        ) {
+            (Ok(v), Ok(mv), Ok(w), Ok(s4)) => {
+                for j in 0..4 {
+                    train_row(
+                        &mut v[j],
+                        &mut mv[j],
+                        x,
+                        delta_out * w[j] * s4[j] * (1.0 - s4[j]),
+                        epsilon,
+                        eta,
+                    );
+                }
+            }
+            _ => {
+                let rows = self.hidden.iter_mut().zip(m.hidden.iter_mut());
+                for (((v, mv), w), sj) in rows.zip(&self.output[..n]).zip(&s[..n]) {
+                    train_row(v, mv, x, delta_out * w * sj * (1.0 - sj), epsilon, eta);
+                }
             }
         }
         let inputs = s[..n].iter().chain(std::iter::once(&1.0));
@@ -136,6 +158,31 @@ impl Critic {
         }
         z_hat
     }
+}
+
+/// One hidden unit's weights, eq. 15: ΔV = ε·δ_h·x + η·ΔV(t−1), V += ΔV.
+#[inline(always)]
+fn train_row(
+    v: &mut [f64; INPUTS],
+    mv: &mut [f64; INPUTS],
+    x: &[f64; INPUTS],
+    delta_h: f64,
+    epsilon: f64,
+    eta: f64,
+) {
+    // ε·δ_h·x_k is (ε·δ_h)·x_k, as the expression has always been evaluated.
+    let g = epsilon * delta_h;
+    let dv: [f64; INPUTS] = std::array::from_fn(|k| g * x[k] + eta * mv[k]);
+    *mv = dv;
+    for k in 0..INPUTS {
+        v[k] += dv[k];
+    }
+}
+
+/// A unit's net input w·x, summed from the first input to the last.
+#[inline(always)]
+fn net_input(w: &[f64; INPUTS], x: &[f64; INPUTS]) -> f64 {
+    w.iter().zip(x).map(|(a, b)| a * b).sum()
 }
 
 #[cfg(test)]

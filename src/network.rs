@@ -104,13 +104,34 @@ pub struct Activity {
     pub s: [f64; OUTPUTS],
 }
 
+impl Activity {
+    /// The activity of a pass not yet made: inputs `x`, `units` and σ set, the rest zero.
+    #[inline(always)]
+    pub fn start(units: Units, sigma: f64, x: [f64; INPUTS]) -> Activity {
+        Activity {
+            units,
+            sigma,
+            x,
+            hidden_count: 0,
+            hidden_mu: [0.0; MAX_UNITS],
+            hidden_a: [0.0; MAX_UNITS],
+            hidden_s: [0.0; MAX_UNITS],
+            mu: [0.0; OUTPUTS],
+            a: [0.0; OUTPUTS],
+            s: [0.0; OUTPUTS],
+        }
+    }
+}
+
 /// eq. 10: f(a) = 2/(1 + e^{−βa}) − 1.
+#[inline]
 pub fn output_function(a: f64, beta: f64) -> f64 {
     2.0 / (1.0 + (-beta * a).exp()) - 1.0
 }
 
 /// The per-unit part of the eligibility e_ij = s_j·factor (eq. 24, rules 1, 3, 4, 5); rule 2
 /// is a per-weight trace and is handled by [`Traces`].
+#[inline]
 pub fn eligibility_factor(
     rule: Eligibility,
     s: f64,
@@ -268,22 +289,37 @@ impl StepGenerator {
         beta: f64,
         rng: &mut Rng,
     ) -> Activity {
-        let mut act = Activity {
-            units,
-            sigma,
-            x,
-            hidden_count: 0,
-            hidden_mu: [0.0; MAX_UNITS],
-            hidden_a: [0.0; MAX_UNITS],
-            hidden_s: [0.0; MAX_UNITS],
-            mu: [0.0; OUTPUTS],
-            a: [0.0; OUTPUTS],
-            s: [0.0; OUTPUTS],
-        };
-        let mut draw = |mu: f64| match units {
-            Units::Stochastic => mu + sigma * rng.sample::<f64, _>(StandardNormal),
-            Units::Deterministic => mu,
-        };
+        let mut act = Activity::start(units, sigma, x);
+        self.forward_into(&mut act, beta, rng);
+        act
+    }
+
+    /// [`StepGenerator::forward`] into `act`, whose `units`, `sigma` and `x` are set and
+    /// whose other fields are zero ([`Activity::start`]): the caller's [`Activity`] is
+    /// filled where it lies (a decision's), not built here and copied.
+    #[inline]
+    pub fn forward_into(&self, act: &mut Activity, beta: f64, rng: &mut Rng) {
+        let sigma = act.sigma;
+        match act.units {
+            Units::Stochastic => self.forward_with(act, beta, |mu| {
+                mu + sigma * rng.sample::<f64, _>(StandardNormal)
+            }),
+            Units::Deterministic => self.deterministic_into(act, beta),
+        }
+    }
+
+    /// The deterministic forward pass (a = μ, §4.2) into `act` ([`Activity::start`] with
+    /// [`Units::Deterministic`]): draws nothing, so it needs no generator.
+    #[inline]
+    pub fn deterministic_into(&self, act: &mut Activity, beta: f64) {
+        self.forward_with(act, beta, |mu| mu);
+    }
+
+    /// eqs. 7–10 with `draw` giving a from μ (eq. 9, or a = μ); the order of the draws is
+    /// hidden units first, then the outputs, as the stream of D14 has always been read.
+    #[inline(always)]
+    fn forward_with(&self, act: &mut Activity, beta: f64, mut draw: impl FnMut(f64) -> f64) {
+        let x = act.x;
         if let Some(h) = &self.hidden {
             act.hidden_count = h.input.len();
             for (j, w) in h.input.iter().enumerate() {
@@ -319,7 +355,6 @@ impl StepGenerator {
             act.a[i] = a;
             act.s[i] = output_function(a, beta);
         }
-        act
     }
 
     /// eq. 11 (and eqs. 26–27 for MF): the weight changes Δw = α·h·e(t−1) for the activity
@@ -356,12 +391,8 @@ impl StepGenerator {
             (None, _) => {
                 for i in 0..OUTPUTS {
                     for k in 0..INPUTS {
-                        let e = if trace {
-                            traces.direct[i][k]
-                        } else {
-                            act.x[k] * out_factor[i]
-                        };
-                        delta.direct[i][k] += alpha * h * e;
+                        delta.direct[i][k] +=
+                            alpha * h * direct_e(trace, traces, act, &out_factor, i, k);
                     }
                 }
             }
@@ -444,6 +475,61 @@ impl StepGenerator {
             (Some(_), None) => {}
         }
     }
+
+    /// Immediate learning of the two-layer generator (eq. 11 applied at once): each weight
+    /// gets w + (0 + α·h·e), exactly what [`StepGenerator::accumulate_changes`] into a zeroed
+    /// accumulator followed by [`StepGenerator::add`] gives (the `0 +` keeps a −0 change
+    /// a +0 one, as the accumulator did), without the accumulator.
+    ///
+    /// Only for a generator without a hidden layer (the direct weights learn).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(crate) fn learn_direct_now(
+        &mut self,
+        act: &Activity,
+        h: f64,
+        rule: Eligibility,
+        alpha: f64,
+        beta: f64,
+        traces: &mut Traces,
+        gamma: f64,
+    ) {
+        debug_assert!(self.hidden.is_none());
+        let rule = match act.units {
+            Units::Deterministic => Eligibility::Hebbian,
+            Units::Stochastic => rule,
+        };
+        let trace = rule == Eligibility::HebbianTrace;
+        let out_factor: [f64; OUTPUTS] = std::array::from_fn(|i| {
+            eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
+        });
+        if trace {
+            update_trace(&mut traces.direct, &act.x, &act.s, gamma);
+        }
+        for i in 0..OUTPUTS {
+            for k in 0..INPUTS {
+                let change = 0.0 + alpha * h * direct_e(trace, traces, act, &out_factor, i, k);
+                self.direct[i][k] += change;
+            }
+        }
+    }
+}
+
+/// e_ik of a direct weight (eq. 24): the trace of rule 2, else s_k times the unit's factor.
+#[inline(always)]
+fn direct_e(
+    trace: bool,
+    traces: &Traces,
+    act: &Activity,
+    out_factor: &[f64; OUTPUTS],
+    i: usize,
+    k: usize,
+) -> f64 {
+    if trace {
+        traces.direct[i][k]
+    } else {
+        act.x[k] * out_factor[i]
+    }
 }
 
 fn update_trace(
@@ -459,12 +545,14 @@ fn update_trace(
     }
 }
 
+#[inline]
 fn add_row(w: &mut [f64; INPUTS], d: &[f64; INPUTS]) {
     for (w, d) in w.iter_mut().zip(d) {
         *w += d;
     }
 }
 
+#[inline]
 fn dot(w: &[f64; INPUTS], x: &[f64; INPUTS]) -> f64 {
     w.iter().zip(x).map(|(a, b)| a * b).sum()
 }

@@ -343,7 +343,7 @@ pub fn run_shielded(
         &k,
         sg,
         &mut |r, g, o| {
-            let proposed = agent.decide(r, g, o).displacement;
+            let proposed = agent.decide_step(r, g, o);
             let v = shield.shield_step(r, proposed, &motion_of, drive.period, o, &ws.room);
             n.steps += 1;
             match v.action {
