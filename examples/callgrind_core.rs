@@ -105,7 +105,9 @@ fn main() {
             let mut acc = 0.0;
             for i in 0..n {
                 let robot = Point::new(3.0 + (i % 7) as f64 * 0.01, 3.0);
-                acc += agent.decide_step(black_box(robot), ws.goal, &ws.obstacles).x;
+                acc += agent
+                    .decide_step(black_box(robot), ws.goal, &ws.obstacles)
+                    .x;
             }
             println!("{acc}");
         }

@@ -131,15 +131,48 @@ impl Agent {
         rng: &mut Rng,
     ) -> Decision {
         let beta = self.constants.learning.beta;
-        let mut d = self.begin_decision(signals, robot, units);
+        let x = inputs(&signals);
+        let critic = self.critic.evaluate(&x);
+        let mut d = Decision {
+            signals,
+            output: [0.0; 2],
+            displacement: Point::zeros(),
+            target: robot,
+            z_hat: critic.z_hat,
+            critic,
+            activity: Activity::start(units, self.sigma(critic.z_hat), x),
+        };
         self.generator.forward_into(&mut d.activity, beta, rng);
         self.finish_decision(&mut d, robot, goal);
         d
     }
 
+    /// [`Agent::act_on`] into `d`, a decision of this agent's step generator (from
+    /// [`Agent::act_on`] or this function): the same decision, written over the previous one
+    /// where it lies rather than built and moved (a decision is large: its activity has room
+    /// for a hidden layer). The path loop reuses one decision for all its steps.
+    #[inline]
+    pub(crate) fn act_on_into(
+        &self,
+        d: &mut Decision,
+        signals: Signals,
+        robot: Point,
+        goal: Point,
+        units: Units,
+        rng: &mut Rng,
+    ) {
+        let x = inputs(&signals);
+        d.signals = signals;
+        d.critic = self.critic.evaluate(&x);
+        d.z_hat = d.critic.z_hat;
+        d.activity.restart(units, self.sigma(d.z_hat), x);
+        self.generator
+            .forward_into(&mut d.activity, self.constants.learning.beta, rng);
+        self.finish_decision(d, robot, goal);
+    }
+
     /// The decision before the step generator's pass: X(t), the critic's evaluation and σ
-    /// (eqs. 19–19′), the outputs still zero. The decision is built where it is returned
-    /// and filled in place (it is large: the activity has room for a hidden layer).
+    /// (eqs. 19–19′), the outputs still zero.
     #[inline(always)]
     fn begin_decision(&self, signals: Signals, robot: Point, units: Units) -> Decision {
         let x = inputs(&signals);

@@ -123,6 +123,24 @@ impl Activity {
     }
 }
 
+impl Activity {
+    /// Makes this activity what [`Activity::start`] returns, for a new pass of the same step
+    /// generator that made it: the hidden entries at and beyond `hidden_count` are already
+    /// zero (a pass writes `hidden_count` of them and nothing else), so only the ones
+    /// before are cleared; μ, a and s are all written by the pass.
+    #[inline(always)]
+    pub(crate) fn restart(&mut self, units: Units, sigma: f64, x: [f64; INPUTS]) {
+        let n = self.hidden_count.min(MAX_UNITS);
+        self.hidden_mu[..n].fill(0.0);
+        self.hidden_a[..n].fill(0.0);
+        self.hidden_s[..n].fill(0.0);
+        self.hidden_count = 0;
+        self.units = units;
+        self.sigma = sigma;
+        self.x = x;
+    }
+}
+
 /// eq. 10: f(a) = 2/(1 + e^{−βa}) − 1.
 #[inline]
 pub fn output_function(a: f64, beta: f64) -> f64 {

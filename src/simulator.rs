@@ -164,6 +164,7 @@ fn path_loop(
     agent.begin_path();
     // X(t+1) is the encoding that the reinforcement of step t already computed.
     let mut perceived: Option<Signals> = None;
+    let mut reused: Option<Decision> = None;
     while result.steps < opts.max_steps {
         // The path-finder's goal: the current subgoal, or the goal. A new subgoal makes the
         // previous step's encoding stale.
@@ -185,7 +186,15 @@ fn path_loop(
             (None, Some(s)) => s,
             (None, None) => crate::encoding::encode(robot, target_goal, &obstacles, &k),
         };
-        let decision = agent.act_on(signals, robot, target_goal, opts.units, rng);
+        // One decision, written over at every step (it is large; building and moving a new
+        // one each step cost more than its arithmetic).
+        let decision: &Decision = match reused.as_mut() {
+            Some(d) => {
+                agent.act_on_into(d, signals, robot, target_goal, opts.units, rng);
+                d
+            }
+            None => reused.insert(agent.act_on(signals, robot, target_goal, opts.units, rng)),
+        };
         let to = decision.target;
         if dynamic {
             for o in obstacles.to_mut().iter_mut() {
@@ -195,13 +204,13 @@ fn path_loop(
         }
         let outcome = reinforce(robot, to, target_goal, &obstacles, &ws.room, &k);
         let h = match opts.learning {
-            Learning::Immediate => Some(agent.learn(&decision, &outcome, None)),
-            Learning::Delayed => Some(agent.learn(&decision, &outcome, delayed.as_mut())),
+            Learning::Immediate => Some(agent.learn(decision, &outcome, None)),
+            Learning::Delayed => Some(agent.learn(decision, &outcome, delayed.as_mut())),
             Learning::Off => None,
         };
         observe(StepRecord {
             from: robot,
-            decision: &decision,
+            decision,
             outcome: &outcome,
             h,
         });
