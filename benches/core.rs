@@ -48,6 +48,12 @@ fn decision(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("shipped_hidden", n), &obs, |b, obs| {
             b.iter(|| hidden.decide(black_box(Point::new(3.0, 3.0)), Point::new(8.0, 8.0), obs))
         });
+        // Encode + forward only (Agent::decide_step: no critic evaluation).
+        g.bench_with_input(BenchmarkId::new("two_layer_step", n), &obs, |b, obs| {
+            b.iter(|| {
+                two_layer.decide_step(black_box(Point::new(3.0, 3.0)), Point::new(8.0, 8.0), obs)
+            })
+        });
     }
     g.finish();
 }
@@ -94,6 +100,32 @@ fn learning_step(c: &mut Criterion) {
                 done += generate_path(&mut trainee, &ws, Point::new(3.0, 3.0), opts, &mut rng)
                     .0
                     .steps;
+            }
+            done
+        })
+    });
+    // The same along paths with the shipped hidden-layer model (its hidden layer learns,
+    // the direct weights are frozen, D12).
+    let mut hidden_trainee = shipped();
+    g.bench_function("10k_steps_along_paths_hidden", |b| {
+        b.iter(|| {
+            let mut done = 0;
+            while done < STEPS {
+                let opts = PathOptions {
+                    units: Units::Stochastic,
+                    learning: Learning::Immediate,
+                    record: false,
+                    max_steps: 500.min(STEPS - done),
+                };
+                done += generate_path(
+                    &mut hidden_trainee,
+                    &ws,
+                    Point::new(3.0, 3.0),
+                    opts,
+                    &mut rng,
+                )
+                .0
+                .steps;
             }
             done
         })

@@ -79,9 +79,29 @@ impl Critic {
     }
 
     /// The hidden units' outputs and ẑ(X) for the inputs `x` (bias input last).
-    #[inline]
+    #[inline(always)]
     pub fn evaluate(&self, x: &[f64; INPUTS]) -> CriticActivity {
         let mut hidden = [0.0; crate::config::MAX_UNITS];
+        // The paper's four hidden units (D10) as fixed-size arrays: no per-unit length tests,
+        // the same sums in the same order.
+        if let (Ok(rows), Ok(w)) = (
+            <&[[f64; INPUTS]; 4]>::try_from(self.hidden.as_slice()),
+            <&[f64; 5]>::try_from(self.output.as_slice()),
+        ) {
+            for j in 0..4 {
+                hidden[j] = logistic(net_input(&rows[j], x));
+            }
+            let net: f64 = hidden[..4]
+                .iter()
+                .zip(&w[..4])
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
+                + w[4];
+            return CriticActivity {
+                hidden,
+                z_hat: bipolar(net),
+            };
+        }
         self.hidden_activity(x, &mut hidden);
         CriticActivity {
             hidden,
@@ -150,11 +170,30 @@ impl Critic {
                 }
             }
         }
-        let inputs = s[..n].iter().chain(std::iter::once(&1.0));
-        for ((w, mw), input) in self.output.iter_mut().zip(m.output.iter_mut()).zip(inputs) {
-            let dv = epsilon * delta_out * input + eta * *mw;
-            *mw = dv;
-            *w += dv;
+        // The output unit's weights (the threshold's input 1 last), fixed-size for four
+        // hidden units as above.
+        match (
+            <&mut [f64; 5]>::try_from(self.output.as_mut_slice()),
+            <&mut [f64; 5]>::try_from(m.output.as_mut_slice()),
+        ) {
+            (Ok(w), Ok(mw)) if n == 4 => {
+                let input = [s[0], s[1], s[2], s[3], 1.0];
+                let g = epsilon * delta_out;
+                let dv: [f64; 5] = std::array::from_fn(|j| g * input[j] + eta * mw[j]);
+                *mw = dv;
+                for j in 0..5 {
+                    w[j] += dv[j];
+                }
+            }
+            _ => {
+                let inputs = s[..n].iter().chain(std::iter::once(&1.0));
+                for ((w, mw), input) in self.output.iter_mut().zip(m.output.iter_mut()).zip(inputs)
+                {
+                    let dv = epsilon * delta_out * input + eta * *mw;
+                    *mw = dv;
+                    *w += dv;
+                }
+            }
         }
         z_hat
     }
