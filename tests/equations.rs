@@ -705,3 +705,95 @@ fn d12_repulsion_fed_hidden_units_never_learn_weights_for_ia_or_the_threshold() 
         }
     }
 }
+
+/// The critic's fixed-size path (four hidden units) gives exactly the numbers of eq. 15
+/// written out plainly, and so does the general path (three hidden units).
+#[test]
+fn critic_fast_path_matches_eq_15_written_out_bit_for_bit() {
+    fn logistic(x: f64) -> f64 {
+        1.0 / (1.0 + (-x).exp())
+    }
+    fn plain_step(c: &mut Critic, x: &[f64; 6], z: f64, eps: f64, eta: f64) -> f64 {
+        let n = c.hidden.len();
+        let s: Vec<f64> = c
+            .hidden
+            .iter()
+            .map(|v| logistic(v.iter().zip(x).map(|(a, b)| a * b).sum()))
+            .collect();
+        let net = s.iter().zip(&c.output).map(|(a, b)| a * b).sum::<f64>() + c.output[n];
+        let z_hat = 2.0 / (1.0 + (-net).exp()) - 1.0;
+        let d_out = (z - z_hat) * 0.5 * (1.0 - z_hat * z_hat);
+        let m = c
+            .momentum
+            .get_or_insert_with(|| reflex_nav::critic::CriticMomentum {
+                hidden: vec![[0.0; 6]; n],
+                output: vec![0.0; n + 1],
+            });
+        for j in 0..n {
+            let d_h = d_out * c.output[j] * s[j] * (1.0 - s[j]);
+            for k in 0..6 {
+                let dv = eps * d_h * x[k] + eta * m.hidden[j][k];
+                m.hidden[j][k] = dv;
+                c.hidden[j][k] += dv;
+            }
+        }
+        for j in 0..=n {
+            let input = if j < n { s[j] } else { 1.0 };
+            let dv = eps * d_out * input + eta * m.output[j];
+            m.output[j] = dv;
+            c.output[j] += dv;
+        }
+        z_hat
+    }
+    for n in [4, 3] {
+        let mut rng = seeded(11);
+        let mut fast = Critic::random(n, 0.5, &mut rng);
+        let mut plain = fast.clone();
+        for t in 0..50 {
+            let f = t as f64;
+            let x = [0.1 * (f % 7.0), 0.3, 0.05 * (f % 3.0), 0.0, 0.7, 1.0];
+            let z = if t % 5 == 0 { -1.0 } else { 0.4 - 0.01 * f };
+            let act = fast.evaluate(&x);
+            let want = plain_step(&mut plain, &x, z, 0.5, 0.5);
+            assert_eq!(act.z_hat.to_bits(), want.to_bits(), "n {n}, step {t}");
+            fast.train_from(&x, &act, z, 0.5, 0.5);
+            assert_eq!(fast, plain, "n {n}, step {t}");
+        }
+    }
+}
+
+/// `decide_step` (encode + forward, no critic) is the displacement of `decide`, bit for bit,
+/// for the shipped hidden-layer model and for a two-layer generator with non-zero weights.
+#[test]
+fn decide_step_is_the_decisions_displacement() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(reflex_nav::model::SHIPPED_MODEL);
+    let shipped = reflex_nav::model::Model::load(&path)
+        .map(|m| m.to_agent())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut two = Agent::fresh(Version::BEST, Constants::paper(), &mut seeded(3));
+    two.generator.direct = [
+        [0.3, -0.2, 0.5, 0.1, -0.4, 0.05],
+        [-0.1, 0.6, -0.3, 0.2, 0.1, -0.02],
+    ];
+    let obstacles = [
+        Circle::new(3.0, 6.0, 0.75),
+        Circle::new(6.0, 6.0, 0.75),
+        Circle::new(6.0, 3.0, 0.75),
+    ];
+    let goal = Point::new(8.0, 8.0);
+    for agent in [&shipped, &two] {
+        let mut moved = 0;
+        for i in 0..20 {
+            for j in 0..20 {
+                let robot = Point::new(0.25 + 0.5 * i as f64, 0.25 + 0.5 * j as f64);
+                let d = agent.decide(robot, goal, &obstacles);
+                let step = agent.decide_step(robot, goal, &obstacles);
+                assert_eq!(step.x.to_bits(), d.displacement.x.to_bits(), "{robot:?}");
+                assert_eq!(step.y.to_bits(), d.displacement.y.to_bits(), "{robot:?}");
+                moved += usize::from(step.norm() > 0.011);
+            }
+        }
+        assert!(moved > 100, "the outputs are not all zero: {moved}");
+    }
+}
