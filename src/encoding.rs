@@ -7,6 +7,7 @@
 //! and squashed onto [0, 1) (eq. 40 with D3). Walls are not part of the encoding (D4).
 
 use crate::config::SignalConstants;
+use crate::exp::exp;
 use crate::geometry::{Circle, Point, cross};
 use serde::{Deserialize, Serialize};
 
@@ -50,8 +51,9 @@ pub struct ObstacleFactors {
 }
 
 /// eq. 2: ia(x) = exp(−k_att·x).
+#[inline(always)]
 pub fn attraction(distance: f64, k: &SignalConstants) -> f64 {
-    (-k.k_att * distance).exp()
+    exp(-k.k_att * distance)
 }
 
 /// eq. 31: box₁ clamps onto [0, 1].
@@ -168,6 +170,7 @@ impl Frame {
 }
 
 /// eq. 39 with D2: ir = exp(−(k_ra·r_a + k_rb·r_b)) + 1/(1 + exp(−k_rc·r_c)) − 1/2.
+#[inline(always)]
 pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
     let distance = k.k_ra * ra + k.k_rb * rb;
     if rc == 0.0 {
@@ -179,21 +182,22 @@ pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
         if distance >= FAR {
             return 0.0;
         }
-        return (-distance).exp() + 0.5 - 0.5;
+        return exp(-distance) + 0.5 - 0.5;
     }
-    let penetration = 1.0 / (1.0 + (-k.k_rc * rc).exp());
-    (-distance).exp() + penetration - 0.5
+    let penetration = 1.0 / (1.0 + exp(-k.k_rc * rc));
+    exp(-distance) + penetration - 0.5
 }
 
 /// See [`intensity`]: beyond this, e^{−distance} vanishes next to ½ in f64.
 const FAR: f64 = 40.0;
 
 /// eq. 40 with D3: rⁱ = 2/(1 + exp(−k_rep·x)) − 1 (0 for an empty quadrant).
+#[inline(always)]
 pub fn squash(x: f64, k: &SignalConstants) -> f64 {
     if x == 0.0 {
         return 0.0; // exactly 2/(1 + e⁰) − 1
     }
-    2.0 / (1.0 + (-k.k_rep * x).exp()) - 1.0
+    2.0 / (1.0 + exp(-k.k_rep * x)) - 1.0
 }
 
 /// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`.

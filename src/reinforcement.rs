@@ -49,7 +49,7 @@ pub fn reinforcement_value(signals: &Signals, clearance: f64, k: &SignalConstant
 
 /// The outcome of the step `from → to` towards `goal` (D6): a collision gives z = −1 even if
 /// the step ends at the goal; otherwise reaching the goal gives z = 1; otherwise eqs. 5–6.
-#[inline]
+#[inline(always)]
 pub fn reinforce(
     from: Point,
     to: Point,
