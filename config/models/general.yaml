@@ -1559,7 +1559,8 @@ constants:
     start_budget_includes_recovery: true
     keep_best_state: true
     revert_on: fewer_starts
-    passes: 1
+    passes: 2
+    obstructed_order: nearest_first
     max_start_steps: 20000
     max_run_steps: 5000000
 generator:
