@@ -2,7 +2,6 @@
 //! reinforcement ẑ that will follow the stimulus X, trained on-line by backpropagation with
 //! momentum after every step.
 
-use crate::exp::exp;
 use crate::rng::Rng;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -38,13 +37,13 @@ pub struct CriticActivity {
 /// Logistic hidden units.
 #[inline]
 pub fn logistic(x: f64) -> f64 {
-    1.0 / (1.0 + exp(-x))
+    1.0 / (1.0 + f64::exp(-x))
 }
 
 /// Bipolar output in (−1, 1): 2/(1 + e^{−x}) − 1.
 #[inline]
 pub fn bipolar(x: f64) -> f64 {
-    2.0 / (1.0 + exp(-x)) - 1.0
+    2.0 / (1.0 + f64::exp(-x)) - 1.0
 }
 
 impl Critic {

@@ -7,7 +7,6 @@
 //! and squashed onto [0, 1) (eq. 40 with D3). Walls are not part of the encoding (D4).
 
 use crate::config::SignalConstants;
-use crate::exp::exp;
 use crate::geometry::{Circle, Point, cross};
 use serde::{Deserialize, Serialize};
 
@@ -53,7 +52,7 @@ pub struct ObstacleFactors {
 /// eq. 2: ia(x) = exp(−k_att·x).
 #[inline(always)]
 pub fn attraction(distance: f64, k: &SignalConstants) -> f64 {
-    exp(-k.k_att * distance)
+    f64::exp(-k.k_att * distance)
 }
 
 /// eq. 31: box₁ clamps onto [0, 1].
@@ -182,10 +181,10 @@ pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
         if distance >= FAR {
             return 0.0;
         }
-        return exp(-distance) + 0.5 - 0.5;
+        return f64::exp(-distance) + 0.5 - 0.5;
     }
-    let penetration = 1.0 / (1.0 + exp(-k.k_rc * rc));
-    exp(-distance) + penetration - 0.5
+    let penetration = 1.0 / (1.0 + f64::exp(-k.k_rc * rc));
+    f64::exp(-distance) + penetration - 0.5
 }
 
 /// See [`intensity`]: beyond this, e^{−distance} vanishes next to ½ in f64.
@@ -197,7 +196,7 @@ pub fn squash(x: f64, k: &SignalConstants) -> f64 {
     if x == 0.0 {
         return 0.0; // exactly 2/(1 + e⁰) − 1
     }
-    2.0 / (1.0 + exp(-k.k_rep * x)) - 1.0
+    2.0 / (1.0 + f64::exp(-k.k_rep * x)) - 1.0
 }
 
 /// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`.

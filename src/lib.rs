@@ -16,7 +16,6 @@ pub mod curriculum;
 pub mod dwa;
 pub mod encode_line;
 pub mod encoding;
-pub mod exp;
 pub mod experiments;
 pub mod geometry;
 pub mod laser;

@@ -7,7 +7,6 @@
 
 use crate::config::MAX_UNITS;
 use crate::critic::{INPUTS, logistic};
-use crate::exp::exp;
 use crate::rng::Rng;
 use crate::version::Eligibility;
 use rand::RngExt;
@@ -145,7 +144,7 @@ impl Activity {
 /// eq. 10: f(a) = 2/(1 + e^{−βa}) − 1.
 #[inline]
 pub fn output_function(a: f64, beta: f64) -> f64 {
-    2.0 / (1.0 + exp(-beta * a)) - 1.0
+    2.0 / (1.0 + f64::exp(-beta * a)) - 1.0
 }
 
 /// The per-unit part of the eligibility e_ij = s_j·factor (eq. 24, rules 1, 3, 4, 5); rule 2
