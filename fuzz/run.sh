@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one fuzz target, bounded, at low priority; prints its figures (docs/fuzzing.md).
-# usage: fuzz/run.sh TARGET SECONDS [extra libFuzzer flags, e.g. -runs=10000000]
+# usage: [FUZZ_NICE=N] fuzz/run.sh TARGET SECONDS [extra libFuzzer flags, e.g. -runs=10000000]
 # The corpus grows in fuzz/corpus/TARGET (from fuzz/seeds/TARGET); crashes go to
 # fuzz/artifacts/TARGET; the whole libFuzzer output to fuzz/logs/TARGET.log.
 set -euo pipefail
@@ -19,8 +19,9 @@ case "$target" in
   cdr_scan) max_len=32768 ;;  # 4,000 beams with intensities
   *) max_len=65536 ;;
 esac
-# One fuzzer at a time on a shared machine: the lowest priority.
-nice -n 19 cargo +nightly fuzz run -O -a -s none "$target" "corpus/$target" "seeds/$target" -- \
+# One fuzzer at a time on a shared machine: the lowest priority by default; FUZZ_NICE=10
+# for the niceness the shared machine's other heavy jobs run at (docs/fuzzing.md).
+nice -n "${FUZZ_NICE:-19}" cargo +nightly fuzz run -O -a -s none "$target" "corpus/$target" "seeds/$target" -- \
   -max_total_time="$seconds" -rss_limit_mb=256 -malloc_limit_mb=256 -timeout=1 \
   -max_len="$max_len" -print_final_stats=1 "$@" > "$log" 2>&1 || status=$?
 status=${status:-0}
