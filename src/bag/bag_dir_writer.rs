@@ -493,6 +493,7 @@ impl BagDirWriter {
         if full {
             self.finish_file()?;
             self.open_next_file()?;
+            release_freed_memory();
         } else if self
             .metadata_written
             .is_none_or(|t| t.elapsed() >= self.options.metadata_interval)
@@ -654,6 +655,20 @@ impl Drop for BagDirWriter {
             let _ = self.finish_file();
             let _ = self.store_metadata();
         }
+    }
+}
+
+/// Hands the memory freed by the finished file back to the OS. Its writer's chunk index
+/// (an entry and a small map per chunk, ~0.3 MiB for 1,024 chunks) is many small blocks
+/// freed together; glibc keeps such freed memory in the arena of the thread that freed
+/// it, so without this the writer's resident memory only ever rises to its high-water
+/// mark (docs/soak.md). `malloc_trim` gives back the whole free pages of every arena;
+/// it runs once a file (minutes apart), on the writer's thread, not the control loop's.
+fn release_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only walks glibc's own free lists (under their locks).
+    unsafe {
+        libc::malloc_trim(0);
     }
 }
 

@@ -84,7 +84,24 @@ pub fn load_model(path: &Path) -> Result<Model> {
     Model::load(path).context("loading model_path")
 }
 
+/// glibc's malloc, left to itself, raises its mmap threshold to the size of each large
+/// mmapped block freed (up to 32 MiB): after the log's first file rotation freed the
+/// file's zstd context (3.5 MiB), every later context, `BufWriter` and chunk-index `Vec`
+/// came from the writer thread's arena instead, which keeps freed memory. In the soak
+/// (docs/soak.md) that was a +1.3 MiB step of the writer's arena at the rotation. Pinned
+/// at glibc's own default (128 KiB), blocks that large are mapped and unmapped whole.
+/// Before the DDS threads start, so that it holds for all of them.
+fn pin_mmap_threshold() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets a parameter of glibc's allocator; M_MMAP_THRESHOLD with
+    // a value below its 32 MiB maximum cannot fail.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 128 * 1024);
+    }
+}
+
 pub fn main(a: NodeArgs) -> Result<ExitCode> {
+    pin_mmap_threshold();
     let (names, mut params, log_level) = configure(&a.ros_args)?;
     if let Some(dir) = a.log {
         params.log_path = Some(dir);
