@@ -78,6 +78,24 @@ fn chunk_compression_name_claiming_4_gib_reserved_it() {
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
 }
 
+/// bag_mcap (finding 8, `allocation over 256 MiB` after 9.9 M executions): a header
+/// record inside a chunk whose string length claims over 256 MiB; fix 6 checked only the
+/// chunk, schema and channel records' prefixed fields before mcap's binrw reserved them.
+/// The input is the fuzzer's (5,424 bytes, not minimised: no time left in that session).
+#[test]
+fn header_record_string_claiming_huge_length_reserved_it() {
+    let path = corpus("bag_mcap", "header_in_chunk_claims_huge_string.mcap");
+    peak::reset();
+    let read = BagReader::open(&path).unwrap().read_all();
+    let largest = peak::largest();
+    assert!(
+        read.damage.iter().any(|d| d.what.contains("overruns")),
+        "{:?}",
+        read.damage
+    );
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+}
+
 /// The largest single allocation of this test binary, to show that an input does not make
 /// the reader allocate what it claims.
 mod peak {

@@ -419,7 +419,9 @@ fn check_record_lengths(records: &[u8]) -> Result<(), String> {
 }
 
 /// `mcap::parse_record`, after checking that every length-prefixed string, byte array and
-/// map of a chunk, schema or channel record fits in the record. (mcap 0.26 reads them with
+/// map of a header, chunk, schema, channel, metadata or metadata-index record fits in the
+/// record (the header, metadata and index ones since fuzz finding 8: a header record inside
+/// a chunk claimed a profile string over 256 MiB). (mcap 0.26 reads them with
 /// binrw, which reserves the claimed length, up to 4 GiB, before reading: a 13 KiB file
 /// asked for over 256 MiB, found by the `bag_mcap` fuzz target; where memory is not
 /// overcommitted that aborts the reader.)
@@ -427,8 +429,11 @@ fn parse_record(opcode: u8, body: &[u8]) -> Result<Record<'_>, String> {
     // Fixed bytes before the first prefixed field, then the prefixed fields ('s' a string
     // or byte array, 'm' a map of strings).
     let (fixed, fields): (usize, &[u8]) = match opcode {
+        op::HEADER => (0, b"ss"),
         op::CHUNK => (28, b"s"),
         op::SCHEMA => (2, b"sss"),
+        op::METADATA => (0, b"sm"),
+        op::METADATA_INDEX => (16, b"s"),
         op::CHANNEL => (4, b"ssm"),
         _ => (0, b""),
     };
