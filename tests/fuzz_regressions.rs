@@ -43,10 +43,7 @@ fn qos_string_that_is_yaml_for_itself_overflowed_the_stack() {
 /// by hand.) Now refused as implausible for its size, without the allocation.
 #[test]
 fn chunk_claiming_a_huge_uncompressed_size_allocated_it() {
-    let path = corpus("bag_mcap", "chunk_claims_900_mib_uncompressed.mcap");
-    peak::reset();
-    let read = BagReader::open(&path).unwrap().read_all();
-    let largest = peak::largest();
+    let (read, largest) = read_mcap_counting("chunk_claims_900_mib_uncompressed.mcap");
     assert!(read.messages.is_empty());
     assert!(
         read.damage
@@ -66,10 +63,7 @@ fn chunk_claiming_a_huge_uncompressed_size_allocated_it() {
 /// the record before mcap parses it.
 #[test]
 fn chunk_compression_name_claiming_4_gib_reserved_it() {
-    let path = corpus("bag_mcap", "chunk_compression_name_claims_4_gib.mcap");
-    peak::reset();
-    let read = BagReader::open(&path).unwrap().read_all();
-    let largest = peak::largest();
+    let (read, largest) = read_mcap_counting("chunk_compression_name_claims_4_gib.mcap");
     assert!(
         read.damage.iter().any(|d| d.what.contains("overruns")),
         "{:?}",
@@ -84,16 +78,22 @@ fn chunk_compression_name_claiming_4_gib_reserved_it() {
 /// The input is the fuzzer's (5,424 bytes, not minimised: no time left in that session).
 #[test]
 fn header_record_string_claiming_huge_length_reserved_it() {
-    let path = corpus("bag_mcap", "header_in_chunk_claims_huge_string.mcap");
-    peak::reset();
-    let read = BagReader::open(&path).unwrap().read_all();
-    let largest = peak::largest();
+    let (read, largest) = read_mcap_counting("header_in_chunk_claims_huge_string.mcap");
     assert!(
         read.damage.iter().any(|d| d.what.contains("overruns")),
         "{:?}",
         read.damage
     );
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+}
+
+/// Reads the bag_mcap corpus file `name` whole; what was read and the largest single
+/// allocation while reading it.
+fn read_mcap_counting(name: &str) -> (reflex_nav::bag::ReadOutcome, usize) {
+    let path = corpus("bag_mcap", name);
+    peak::reset();
+    let read = BagReader::open(&path).unwrap().read_all();
+    (read, peak::largest())
 }
 
 /// The largest single allocation of this test binary, to show that an input does not make
