@@ -87,6 +87,18 @@ fn header_record_string_claiming_huge_length_reserved_it() {
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
 }
 
+/// bag_mcap (finding 9, `allocation over 256 MiB` after 1.77 M executions of the run after
+/// fix 8): a zstd chunk of 4 KiB whose decompressed content (17,734 bytes, a plausible size)
+/// holds a record claiming a length near 1 GiB; mcap's linear reader reserved that length
+/// before decompressing the record. Now no record in a chunk may claim more than the
+/// chunk's content. The input is the fuzzer's (5,523 bytes).
+#[test]
+fn record_in_a_chunk_claiming_more_than_the_chunk_reserved_it() {
+    let (read, largest) = read_mcap_counting("record_in_chunk_claims_more_than_the_chunk.mcap");
+    assert!(!read.damage.is_empty(), "the bad chunk is reported");
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+}
+
 /// Reads the bag_mcap corpus file `name` whole; what was read and the largest single
 /// allocation while reading it.
 fn read_mcap_counting(name: &str) -> (reflex_nav::bag::ReadOutcome, usize) {

@@ -630,12 +630,18 @@ impl FileScan {
             check_record_lengths(&data)?;
         }
         // Decompress and check the CRC of the whole chunk before parsing any record in it,
-        // so that garbage never reaches the record parser.
+        // so that garbage never reaches the record parser. No record inside the chunk can be
+        // longer than the chunk's content: mcap reserves a record's claimed length before it
+        // decompresses it, so without this bound a record claiming 1 GiB in a 17 KiB chunk
+        // allocated it (fuzz finding 9).
+        let limit = (body.len() as u64)
+            .max(header.uncompressed_size)
+            .min(MAX_RECORD);
         let options = LinearReaderOptions::default()
             .with_skip_start_magic(true)
             .with_skip_end_magic(true)
             .with_prevalidate_chunk_crcs(true)
-            .with_record_length_limit(MAX_RECORD as usize);
+            .with_record_length_limit(limit as usize);
         let mut reader = LinearReader::new_with_options(options);
         let buf = reader.insert(9 + body.len());
         buf[0] = op::CHUNK;
