@@ -758,3 +758,22 @@ fn the_same_state_on_pose_and_odom_is_one_pose_not_two() {
     let again = n.tick(0.3).expect("a new pose gets a step");
     assert_eq!(again.step.target, first.step.target);
 }
+
+/// Regression (tests/demo.rs failed under load: "learning was already on"): the simulator's
+/// client repeats a service call after 500 ms without a reply, so a repeated
+/// `~/set_learning` must answer with the state it leaves, as the first call did.
+#[test]
+fn a_repeated_set_learning_answered_learning_was_already_on() {
+    let mut n = node(NodeParams::default());
+    let first = n.set_learning(true);
+    let again = n.set_learning(true);
+    assert!(first.starts_with("learning on"), "{first}");
+    assert!(again.starts_with("learning on"), "{again}");
+    assert!(again.contains("already"), "{again}");
+    assert!(n.params().learning);
+    let off = n.set_learning(false);
+    let off_again = n.set_learning(false);
+    assert!(off.starts_with("learning off"), "{off}");
+    assert!(off_again.starts_with("learning off"), "{off_again}");
+    assert!(!n.params().learning);
+}

@@ -369,8 +369,13 @@ impl NodeLogic {
                     stats.map_or(0, |s| s.episodes)
                 )
             }
-            (_, true) => "learning was already on".into(),
-            (_, false) => "learning was already off".into(),
+            // A retried call (the simulator's client asks again after 500 ms without a
+            // reply) must read as the first answer did: the state, then that it held already.
+            (_, true) => format!(
+                "learning on (it already was; version {})",
+                self.agent.version
+            ),
+            (_, false) => "learning off (it already was)".into(),
         }
     }
 
