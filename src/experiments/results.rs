@@ -10,6 +10,18 @@ use std::fmt::Write;
 /// all` keeps it under the generated table.
 const EVALUATE_NOTES: &str = include_str!("../../docs/evaluate-notes.md");
 
+/// Hand-written notes kept under an experiment's generated section (measurements over many
+/// seeds, choices and their reasons), so that `experiment all` rewrites the report whole
+/// without losing them: (experiment, notes).
+const SECTION_NOTES: &[(&str, &str)] = &[
+    ("table5", include_str!("../../docs/notes/table5.md")),
+    ("fig9", include_str!("../../docs/notes/fig9.md")),
+    ("evaluate", EVALUATE_NOTES),
+];
+
+/// Hand-written, after the differences: where the speed targets stand (issue 12).
+const SPEED_NOTES: &str = include_str!("../../docs/notes/speed.md");
+
 fn title(name: &str) -> &'static str {
     match name {
         "table3" => "Table 3: steps to a stable qo-path (§5.1)",
@@ -44,6 +56,52 @@ fn cell(cells: &Value, b: u64, e: u64) -> Option<&Value> {
         c.get("baseline").and_then(Value::as_u64) == Some(b)
             && c.get("eligibility").and_then(Value::as_u64) == Some(e)
     })
+}
+
+/// The Fig. 9 item of the differences: the cost, and which starts lack a qo-path and why.
+fn fig9_difference(x: &Value) -> String {
+    let r = f(x, &["mean_steps"]) / 77315.0;
+    let starts = x["starts"].as_array().cloned().unwrap_or_default();
+    let qo = starts.iter().filter(|v| v["qo"] == true).count();
+    let goal = starts.iter().filter(|v| v["outcome"] == "goal").count();
+    let misses: Vec<String> = starts
+        .iter()
+        .filter(|v| v["qo"] != true)
+        .map(|v| {
+            format!(
+                "({}, {}) {}, {}, {:.3}·d",
+                v["start"][0],
+                v["start"][1],
+                if v["obstructed"] == true {
+                    "obstructed"
+                } else {
+                    "unobstructed"
+                },
+                v["outcome"].as_str().unwrap_or("?"),
+                f(v, &["length_ratio"])
+            )
+        })
+        .collect();
+    format!(
+        "- **Fig. 9's cost**: {:.0} steps, {r:.1}× the paper's 77,315; the final path-finder \
+         reaches the goal from {goal} and gives qo-paths from {qo} of our {} training starts \
+         (the paper: \"almost all\", failing where \"an obstacle lies in between the goal and \
+         the current robot configuration and is very close to the latter\": (1, 5) and (5, 1), \
+         whose straight line runs through the obstacle at (3, 6) / (6, 3) 1.5 units ahead, are \
+         that case for us). Without a qo-path: {}. The paper gives neither its training \
+         starts nor the incremental strategy's budgets; ours (constants.yaml's `incremental`, \
+         README's \"How the paper is read\") are our readings: hidden units fed by the \
+         repulsion signals only, recovery that stops when it stalls, a reinitialisation to the \
+         start's weights with a fresh learning state, one step budget per new start, a second \
+         pass, the obstructed starts nearest the goal first.",
+        f(x, &["mean_steps"]),
+        starts.len(),
+        if misses.is_empty() {
+            "none".to_string()
+        } else {
+            misses.join("; ")
+        }
+    )
 }
 
 /// The account of differences, from the reports' JSON.
@@ -174,25 +232,7 @@ fn differences(json: &Map<String, Value>) -> String {
         );
     }
     if let Some(x) = json.get("fig9") {
-        let r = f(x, &["mean_steps"]) / 77315.0;
-        let n = x["starts"].as_array().map_or(0, Vec::len);
-        let qo = x["starts"]
-            .as_array()
-            .map_or(0, |a| a.iter().filter(|v| v["qo"] == true).count());
-        let _ = writeln!(
-            s,
-            "- **Fig. 9's cost**: {:.0} steps, {r:.1}× the paper's 77,315; the final path-finder \
-             gives qo-paths from {qo} of our {n} training starts (the paper: \"almost all\", \
-             failing where \"an obstacle lies in between the goal and the current robot \
-             configuration and is very close to the latter\": for us typically (1, 5) and \
-             (5, 1), whose straight line runs through the obstacle at (3, 6) / (6, 3) 1.5 units \
-             ahead). The paper gives neither its training starts nor the incremental \
-             strategy's budgets; ours (constants.yaml's `incremental`, README's \"How the paper \
-             is read\") are our readings: hidden units fed by the repulsion signals only, \
-             recovery that stops when it stalls, a reinitialisation to the start's weights with \
-             a fresh learning state, and one step budget per new start.",
-            f(x, &["mean_steps"])
-        );
+        let _ = writeln!(s, "{}", fig9_difference(x));
     }
     if let Some(x) = json.get("table5") {
         let p = &x["principles"];
@@ -279,8 +319,8 @@ pub fn results_markdown(
             p.seed,
             md.trim_end()
         );
-        if name == "evaluate" {
-            let _ = writeln!(s, "{}\n", EVALUATE_NOTES.trim_end());
+        for (_, notes) in SECTION_NOTES.iter().filter(|(n, _)| n == name) {
+            let _ = writeln!(s, "{}\n", notes.trim_end());
         }
     }
     s.push_str("## Where ours differ from the paper, and why\n\n");
@@ -290,5 +330,6 @@ pub fn results_markdown(
          everything the paper leaves open is a key in config/constants.yaml or \
          config/experiments.yaml.\n",
     );
+    let _ = write!(s, "\n{}\n", SPEED_NOTES.trim_end());
     s
 }
