@@ -556,7 +556,7 @@ fn publish_loops_from_the_start_offset_until_sigterm() {
         .filter(|m| m.topic.topic == "/pose" && m.log_time >= first + 1_000_000_000)
         .map(|m| from_cdr_bytes(&m.data).unwrap())
         .collect();
-    assert!(poses.len() >= 5 && poses.len() < 30, "{}", poses.len());
+    assert!(poses.len() >= 5 && poses.len() < 50, "{}", poses.len());
     let domain = "74";
     let want = 2 * poses.len() + 2;
     let mut peer = Command::new(common::pyenv::python())

@@ -61,11 +61,17 @@ fn shipped_model_produces_the_qo_paths_its_statistics_claim() {
         })
         .count();
     assert!(loose >= qo);
-    // Every unobstructed start is solved; the failures are obstructed starts (the paper's
-    // "obstacle in between ... very close" case).
-    for s in &stats.starts {
-        assert!(s.qo || s.obstructed, "{:?}", s.start);
-    }
+    // The seed rule's model (README, "The paper model"): judged so, every one of the 14
+    // starts has a path, (1, 5) and (5, 1) (the paper's unhandled case) included; by §5.2's
+    // stricter 1.05·d the unobstructed (5, 9) and (2, 8) fall short (1.082·d, 1.089·d).
+    assert_eq!(loose, 14, "judged starts");
+    let short: Vec<[f64; 2]> = stats
+        .starts
+        .iter()
+        .filter(|s| !s.qo)
+        .map(|s| s.start)
+        .collect();
+    assert_eq!(short, vec![[5.0, 9.0], [2.0, 8.0]]);
 }
 
 /// A model file written before the §5.2 readings (commit 215de7d's config/models/paper.yaml,

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 8
   storage_identifier: mcap
   duration:
-    nanoseconds: 1700000000
+    nanoseconds: 1200000000
   starting_time:
     nanoseconds_since_epoch: 1700000000000000000
-  message_count: 84
+  message_count: 59
   topics_with_message_count:
   - topic_metadata:
       name: /goal_pose
@@ -72,7 +72,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 17
+    message_count: 12
   - topic_metadata:
       name: /obstacles
       type: reflex_nav_msgs/msg/CircleObstacleArray
@@ -94,7 +94,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 17
+    message_count: 12
   - topic_metadata:
       name: /plan
       type: nav_msgs/msg/Path
@@ -138,7 +138,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 17
+    message_count: 12
   - topic_metadata:
       name: /cmd_vel
       type: geometry_msgs/msg/Twist
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 17
+    message_count: 12
   - topic_metadata:
       name: /reflex_nav/learning_events
       type: reflex_nav_msgs/msg/LearningEvent
@@ -182,7 +182,7 @@ rosbag2_bagfile_information:
             nsec: 854775807
           avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 15
+    message_count: 10
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -192,8 +192,8 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 1700000000000000000
     duration:
-      nanoseconds: 1700000000
-    message_count: 84
+      nanoseconds: 1200000000
+    message_count: 59
   custom_data:
     reflex_nav.base_frame_id: '''base_link'''
     reflex_nav.cmd_vel_stamped: 'false'
@@ -201,6 +201,7 @@ rosbag2_bagfile_information:
     reflex_nav.drive: '''holonomic'''
     reflex_nav.dropped_messages: '0'
     reflex_nav.failure_tolerance: '2.0'
+    reflex_nav.follow_path_layout: '''jazzy'''
     reflex_nav.frame_id: '''map'''
     reflex_nav.global_frame: '''map'''
     reflex_nav.learning: 'true'
@@ -228,13 +229,13 @@ rosbag2_bagfile_information:
     reflex_nav.safety_ttc_s: '1.0'
     reflex_nav.save_model_path: ''''''
     reflex_nav.scan_distance_proportion: '0.00628'
-    reflex_nav.scan_max_circle_radius: '0.6'
+    reflex_nav.scan_max_circle_radius: '1.0'
     reflex_nav.scan_max_group_distance: '0.1'
     reflex_nav.scan_max_merge_separation: '0.2'
     reflex_nav.scan_max_merge_spread: '0.2'
     reflex_nav.scan_max_split_distance: '0.2'
     reflex_nav.scan_min_group_points: '5'
-    reflex_nav.scan_radius_enlargement: '0.25'
+    reflex_nav.scan_radius_enlargement: '0.1'
     reflex_nav.seed: '7'
     reflex_nav.service_mapping: '''auto'''
     reflex_nav.stuck_timeout_s: '10.0'

@@ -8,9 +8,9 @@ training:
   kind: incremental
   incremental:
     phase1_steps: 45
-    total_steps: 99104
-    reinitialisations: 11
-    recovery_rounds: 5
+    total_steps: 76084
+    reinitialisations: 51
+    recovery_rounds: 7
     starts:
     - start:
       - 1.0
@@ -21,8 +21,8 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 7.274002179285104
-      min_clearance: 0.928972361311704
+      length: 7.331006339654818
+      min_clearance: 0.9289723613057674
       outcome: goal
     - start:
       - 9.0
@@ -33,22 +33,22 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 7.235947374328768
-      min_clearance: 0.9715037589015514
-      outcome: goal
-    - start:
-      - 5.0
-      - 9.0
-      obstructed: false
-      phase: 1
-      steps: 0
-      qo: true
-      learned_qo: true
-      reverted: false
-      length: 3.290015032919386
+      length: 7.323187478824371
       min_clearance: 1.0
       outcome: goal
     - start:
+      - 5.0
+      - 9.0
+      obstructed: false
+      phase: 1
+      steps: 0
+      qo: false
+      learned_qo: true
+      reverted: false
+      length: 3.42173725635229
+      min_clearance: 0.9153346091754493
+      outcome: goal
+    - start:
       - 9.0
       - 5.0
       obstructed: false
@@ -57,7 +57,7 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 3.2424471533981056
+      length: 3.2243756423127765
       min_clearance: 1.0
       outcome: goal
     - start:
@@ -69,8 +69,8 @@ training:
       qo: true
       learned_qo: true
       reverted: false
-      length: 6.150032929813434
-      min_clearance: 0.7568879150510581
+      length: 6.256175902166782
+      min_clearance: 1.4535877047040575
       outcome: goal
     - start:
       - 2.0
@@ -78,11 +78,11 @@ training:
       obstructed: false
       phase: 1
       steps: 0
-      qo: true
+      qo: false
       learned_qo: true
       reverted: false
-      length: 6.29995292553949
-      min_clearance: 1.2742304441763501
+      length: 6.532387621905907
+      min_clearance: 1.0079884464866815
       outcome: goal
     - start:
       - 9.0
@@ -109,52 +109,64 @@ training:
       min_clearance: 0.5
       outcome: goal
     - start:
+      - 4.5
+      - 4.5
+      obstructed: true
+      phase: 2
+      steps: 5395
+      qo: true
+      learned_qo: false
+      reverted: false
+      length: 5.679267389738869
+      min_clearance: 0.3287869703537074
+      outcome: goal
+    - start:
       - 3.0
       - 3.0
       obstructed: true
       phase: 2
-      steps: 14546
+      steps: 1412
       qo: true
       learned_qo: true
       reverted: false
-      length: 7.836808792499843
-      min_clearance: 0.4356948453208207
+      length: 7.898390355980561
+      min_clearance: 0.5181328542241486
       outcome: goal
     - start:
       - 1.0
       - 5.0
       obstructed: true
       phase: 2
-      steps: 4509
-      qo: false
+      steps: 9221
+      qo: true
       learned_qo: false
       reverted: true
-      length: 2.3244780167431114
-      min_clearance: 0.0
-      outcome: collision
+      length: 8.56557667175934
+      min_clearance: 0.44696063570928213
+      outcome: goal
     - start:
       - 5.0
       - 1.0
       obstructed: true
       phase: 2
-      steps: 20001
-      qo: false
-      learned_qo: false
-      reverted: true
-      length: 4.719487811592444
-      min_clearance: 0.0
-      outcome: collision
+      steps: 20005
+      qo: true
+      learned_qo: true
+      reverted: false
+      length: 8.716048781548503
+      min_clearance: 0.4836719561030103
+      outcome: goal
     - start:
       - 1.0
       - 2.0
       obstructed: true
       phase: 2
-      steps: 20002
+      steps: 20006
       qo: true
-      learned_qo: false
-      reverted: true
-      length: 9.81836633063118
-      min_clearance: 0.20904441721181932
+      learned_qo: true
+      reverted: false
+      length: 10.048339729120256
+      min_clearance: 0.43614821633310763
       outcome: goal
     - start:
       - 2.0
@@ -164,24 +176,12 @@ training:
       steps: 20000
       qo: true
       learned_qo: true
-      reverted: true
-      length: 10.095929785553851
-      min_clearance: 0.45397912345937463
-      outcome: goal
-    - start:
-      - 4.5
-      - 4.5
-      obstructed: true
-      phase: 2
-      steps: 20001
-      qo: true
-      learned_qo: false
-      reverted: true
-      length: 5.6904871662121455
-      min_clearance: 0.3174906198774916
+      reverted: false
+      length: 9.821817759715968
+      min_clearance: 0.5615004215848465
       outcome: goal
     qo_starts: 12
-    reverted_starts: 5
+    reverted_starts: 1
     budget_exhausted: false
 constants:
   signals:
@@ -225,6 +225,7 @@ constants:
     max_stochastic_paths: 100
     limit_of_iterations: 2
     enough_experience: 1
+    deterministic_patience: 20
     max_run_steps: 3000000
   incremental:
     k_sigma: 1.0
@@ -232,13 +233,16 @@ constants:
     k_qo_length_obstructed: 1.15
     enough_experience: 3
     limit_of_iterations: 2
+    deterministic_patience: 20
     max_recovery_rounds: 10
     recovery_stops_when_stalled: true
     recovery_learns_stochastically: true
     reinit: restore_weights
     start_budget_includes_recovery: true
+    keep_best_state: true
     revert_on: fewer_starts
-    passes: 1
+    passes: 2
+    obstructed_order: nearest_first
     max_start_steps: 20000
     max_run_steps: 5000000
 generator:
@@ -260,67 +264,67 @@ generator:
     inputs: repulsion
     input:
     - - 0.0
-      - -1.0397127362668823
-      - 0.5087141074654294
-      - -0.21061807977229535
-      - 3.243775497197167
+      - -5.09875713436835
+      - -2.0642175646369605
+      - -0.395088681379408
+      - -0.6376647720863741
       - 0.0
     - - 0.0
-      - 0.23003695279656575
-      - -0.5197142933459821
-      - -1.465108277635604
-      - -1.4641475001776123
+      - -1.2544247028138833
+      - 1.5242006419836303
+      - -1.3538090147520214
+      - 0.47331746606265196
       - 0.0
     - - 0.0
-      - 0.20705080917094565
-      - 1.5659092547701712
-      - 0.358880795737684
-      - 5.70228576634547
+      - -4.284885625700883
+      - -0.33508893555069685
+      - -2.2412737655493338
+      - 5.157918659545144
       - 0.0
     - - 0.0
-      - -0.6840266272651211
-      - 1.06853996488586
-      - 0.04101895259130705
-      - 2.770239020661937
+      - -2.411959697726496
+      - -1.0632025985331912
+      - -0.009162536805590354
+      - 0.7685713874804564
       - 0.0
     output:
-    - - -1.467992292883875
-      - 0.9269110798822987
-      - -1.9462759778715124
-      - -1.008899846152814
-    - - -0.18531053524260127
-      - -0.08291980027408218
-      - -0.3548685856815472
-      - 0.24478688261130416
+    - - 1.9374221694999296
+      - -0.26440868350228985
+      - -1.354241218493515
+      - -0.15356783480119812
+    - - 2.055985320785656
+      - 0.654845119644574
+      - 1.5702366103574152
+      - -0.07936825288218359
 critic:
   hidden:
-  - - 2.4480553862320558
-    - 0.7496149349082393
-    - -2.246323826155665
-    - 0.22886228655599733
-    - -6.054620561265066
-    - 0.9840713939710427
-  - - -0.3451906041873997
-    - -0.4444229223786948
-    - -0.9550063079943677
-    - -0.2416366484388398
-    - -0.5819979300032636
-    - -0.919994964378893
-  - - -7.35143909059838
-    - -0.29850591823131056
-    - -1.1493160079082907
-    - -0.23819833641725652
-    - 4.700865452857938
-    - -1.4435745385622532
-  - - -0.056715969024304105
-    - 0.09308732874888083
-    - -0.14634672963062656
-    - 0.0409220068067411
-    - -0.5900298295706942
-    - -1.421977530552533
+  - - 2.9539405836950734
+    - -2.402252352970306
+    - -0.2324810505906978
+    - -0.2785376477835926
+    - -2.669009048087134
+    - -2.0627664858389667
+  - - 0.4289860364988003
+    - -1.3059719767882694
+    - -0.928070185113057
+    - -0.63436008639868
+    - -0.968809676483012
+    - -1.0133623059350916
+  - - 2.3149829963198143
+    - -1.9969272153670286
+    - -1.5426478717339336
+    - -1.5668360863025748
+    - -2.352320773143859
+    - -1.647791945704621
+  - - -1.3622673139856603
+    - -0.21578828936463143
+    - -0.08876179996136205
+    - 0.48327962092445936
+    - 0.7457181569399896
+    - -1.2614621135617483
   output:
-  - 5.429097925561064
-  - -0.30102802271778195
-  - 5.555244360452942
-  - -0.46470396633309924
-  - -2.1527612297132457
+  - 3.7429012451044863
+  - 0.9891877919906769
+  - 3.036058827834262
+  - -1.0885876085518147
+  - -0.889574178145237
