@@ -1,6 +1,8 @@
 //! On-line learning (Fig. 5 across episodes, src/online_learning.rs) without DDS: rounds of
 //! every training start of a workspace, each episode in the core simulator (no shield),
-//! from a model file. Prints per round the goals and qo-paths, and the best model's.
+//! from a model file. Prints per round the goals and qo-paths, and the best model's; at the
+//! end the goals per round and from how many starts the best model (the one `~/save_model`
+//! writes) reaches the goal on its own.
 //! `cargo run --release --example online_rounds -- MODEL WORKSPACE ROUNDS SEED [STOCHASTIC_EPISODES
 //! [SIGMA_INITIAL]]` (the last two override `online_stochastic_episodes`, `online_sigma_initial`;
 //! `QUIET=1` prints only the end).
@@ -42,7 +44,15 @@ fn main() -> anyhow::Result<()> {
     if let Some(v) = a.get(6) {
         cfg.sigma_initial = v.parse()?;
     }
+    let reached = |ag: &reflex_nav::agent::Agent| {
+        ws.training_starts
+            .iter()
+            .filter(|s| verify(ag, &ws, **s).outcome == reflex_nav::simulator::Outcome::Goal)
+            .count()
+    };
+    let first_goals = reached(&agent);
     let mut l = OnlineLearner::new(agent, cfg);
+    let mut per_round = Vec::new();
     for r in 1..=rounds {
         let mut line = String::new();
         let mut goals = 0;
@@ -51,6 +61,7 @@ fn main() -> anyhow::Result<()> {
             goals += usize::from(e.ending == reflex_nav::online_learning::Ending::Goal);
             line += &format!(" {:?}/{:?}/{}", e.phase, e.ending, e.steps);
         }
+        per_round.push(goals);
         if std::env::var("QUIET").is_err() {
             println!(
                 "round {r}: goals {goals}, best model qo {}:{line}",
@@ -58,6 +69,11 @@ fn main() -> anyhow::Result<()> {
             );
         }
     }
+    println!(
+        "goals per round {per_round:?}; best model reaches the goal from {} of {} (the first model: {first_goals})",
+        reached(l.best()),
+        ws.training_starts.len()
+    );
     println!("end: best model qo {} {:?}", qo(l.best()), l.stats());
     Ok(())
 }
