@@ -55,7 +55,7 @@ pub struct DemoArgs {
     /// workspace's training starts with --maze).
     #[arg(long, allow_hyphen_values = true)]
     starts: Option<String>,
-    /// Model file (default: config/models/general.yaml with --scan, else config/models/paper.yaml).
+    /// Model file (default: config/models/general.yaml, the node's default model; built in when run outside the repository).
     #[arg(long)]
     model: Option<PathBuf>,
     /// Directory for the figures and the JSON summary.
