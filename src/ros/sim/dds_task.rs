@@ -28,6 +28,12 @@ use ros2_client::log::LogLevel;
 use ros2_client::{Context, Name, Node, ServiceMapping, ServiceTypeName, Subscription};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
+/// How long [`SimNode::call`] waits for a reply before it sends the request again.
+pub const CALL_RETRY: Duration = Duration::from_millis(500);
+
+/// How often [`SimNode::call`] looks for a reply.
+const CALL_POLL: Duration = Duration::from_millis(5);
+
 /// Why the simulator could not start or had to stop.
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
@@ -486,6 +492,12 @@ impl SimNode {
 
     /// Calls a node's service (`service`, e.g. `/reflex_nav/set_learning`, of type
     /// `pkg/srv/ty`) in rmw_fastrtps' mapping, waiting up to `timeout` for the answer.
+    ///
+    /// The reply path may be discovered after the request path, so the request is sent
+    /// again every [`CALL_RETRY`] until answered (the node's services are idempotent); a
+    /// reply to any of the requests sent is the answer. (ros2-client's `async_call_service`
+    /// waits for its own request's reply only and drops the others it reads, so retrying with
+    /// it lost a first reply that came after the retry.)
     pub fn call<Req, Resp>(
         &mut self,
         service: &str,
@@ -509,26 +521,33 @@ impl SimNode {
             )
             .map_err(dds(service))?;
         let svc = service.to_string();
+        let fail = |e: String| SimError::Service(svc.clone(), e);
         smol::block_on(async {
             let answer = async {
                 client.wait_for_service(&self.node).await;
-                // The reply path may be discovered after the request path: ask again until
-                // answered (the node's services are idempotent).
+                let mut sent = Vec::new();
+                let mut last_sent: Option<Instant> = None;
                 loop {
-                    let call = client.async_call_service(request.clone());
-                    let retry = smol::Timer::after(Duration::from_millis(500));
-                    futures::select! {
-                        r = Box::pin(call).fuse() => {
-                            break r.map_err(|e| SimError::Service(svc.clone(), format!("{e:?}")));
-                        }
-                        _ = FutureExt::fuse(retry) => continue,
+                    if last_sent.is_none_or(|t| t.elapsed() >= CALL_RETRY) {
+                        let id = client.async_send_request(request.clone()).await;
+                        sent.push(id.map_err(|e| fail(format!("{e:?}")))?);
+                        last_sent = Some(Instant::now());
                     }
+                    while let Some((id, reply)) = client
+                        .receive_response()
+                        .map_err(|e| fail(format!("{e:?}")))?
+                    {
+                        if sent.contains(&id) {
+                            return Ok(reply);
+                        }
+                    }
+                    smol::Timer::after(CALL_POLL).await;
                 }
             };
             let give_up = smol::Timer::after(timeout);
             futures::select! {
                 r = Box::pin(answer).fuse() => r,
-                _ = FutureExt::fuse(give_up) => Err(SimError::Service(svc.clone(), format!("no answer within {timeout:?}"))),
+                _ = FutureExt::fuse(give_up) => Err(fail(format!("no answer within {timeout:?}"))),
             }
         })
     }
