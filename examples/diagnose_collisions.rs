@@ -16,10 +16,11 @@
 //! as `experiment evaluate` computes it.
 
 use reflex_nav::encoding::encode;
+use reflex_nav::experiments::evaluate::spec_in;
 use reflex_nav::experiments::settings::Settings;
 use reflex_nav::geometry::{Circle, Point, Room};
 use reflex_nav::model::Model;
-use reflex_nav::random_workspace::{GeneratorSpec, for_seed};
+use reflex_nav::random_workspace::for_seed;
 use reflex_nav::simulator::{Outcome, run_path};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -63,19 +64,7 @@ fn main() -> anyhow::Result<()> {
         first + n <= 1_000_000 || first >= 1_000_200,
         "evaluation seeds 1000000-1000199 are held out"
     );
-    let e = Settings::default_file().evaluate;
-    let spec = GeneratorSpec {
-        room: Room::PAPER,
-        obstacles: e.obstacles,
-        radius: e.radius,
-        min_endpoint_clearance: e.min_endpoint_clearance,
-        min_start_goal: e.min_start_goal,
-        starts: 1,
-        free_margin: e.free_margin,
-        grid: e.grid,
-        max_draws: e.max_draws,
-        blocked: None,
-    };
+    let spec = spec_in(&Settings::default_file().evaluate, Room::PAPER);
     let agent = model.to_agent();
     let k = agent.constants.signals;
     let mut classes: BTreeMap<&str, usize> = BTreeMap::new();

@@ -19,11 +19,12 @@
 use rand::RngExt;
 use rand_distr::StandardNormal;
 use rayon::prelude::*;
+use reflex_nav::experiments::evaluate::spec_in;
 use reflex_nav::experiments::settings::Settings;
 use reflex_nav::geometry::Room;
 use reflex_nav::model::Model;
 use reflex_nav::network::StepGenerator;
-use reflex_nav::random_workspace::{GeneratorSpec, RandomWorkspace, for_seed};
+use reflex_nav::random_workspace::{RandomWorkspace, for_seed};
 use reflex_nav::rng::seeded;
 use reflex_nav::simulator::{Outcome, run_path};
 use std::path::Path;
@@ -101,19 +102,7 @@ fn main() -> anyhow::Result<()> {
     let iters: usize = args.get(4).map_or(Ok(60), |s| s.parse())?;
     let cost: f64 = args.get(5).map_or(Ok(2.0), |s| s.parse())?;
     let search_seed: u64 = args.get(6).map_or(Ok(7), |s| s.parse())?;
-    let e = Settings::default_file().evaluate;
-    let spec = GeneratorSpec {
-        room: Room::PAPER,
-        obstacles: e.obstacles,
-        radius: e.radius,
-        min_endpoint_clearance: e.min_endpoint_clearance,
-        min_start_goal: e.min_start_goal,
-        starts: 1,
-        free_margin: e.free_margin,
-        grid: e.grid,
-        max_draws: e.max_draws,
-        blocked: None,
-    };
+    let spec = spec_in(&Settings::default_file().evaluate, Room::PAPER);
     let search: Vec<RandomWorkspace> = (3_000_000..3_000_000 + n)
         .map(|s| for_seed(&spec, s))
         .collect();

@@ -47,9 +47,17 @@ pub struct Episode {
 
 /// The generator of the evaluation: `evaluate`'s settings in the workspace's room, one start.
 pub fn spec(p: &Params) -> GeneratorSpec {
-    let e = &p.settings.evaluate;
+    spec_in(&p.settings.evaluate, p.workspace.room)
+}
+
+/// The evaluation's generator from its settings `e`, in `room`, one start per workspace
+/// (also what the diagnostic examples draw their validation workspaces from).
+pub fn spec_in(
+    e: &crate::experiments::settings::EvaluateSettings,
+    room: crate::geometry::Room,
+) -> GeneratorSpec {
     GeneratorSpec {
-        room: p.workspace.room,
+        room,
         obstacles: e.obstacles,
         radius: e.radius,
         min_endpoint_clearance: e.min_endpoint_clearance,
