@@ -337,6 +337,55 @@ fn reflex_nav_messages_match_their_definitions() {
     });
     check_message(&StepCommand::default());
     check_message(&LearningEvent::default());
+    check_message(&FollowPathSendGoal {
+        path: Path {
+            poses: vec![PoseStamped::default()],
+            ..Default::default()
+        },
+        ..Default::default()
+    });
+    check_message(&FollowPathCancelGoal::default());
+}
+
+/// The logged FollowPath records are the action's requests byte for byte (the node logs
+/// what it took; replay decodes it as the request).
+#[test]
+fn follow_path_records_have_the_cdr_of_the_action_requests() {
+    use reflex_nav::ros::node::bag_log::cdr_bytes;
+    use reflex_nav::ros::wire::action_messages::{
+        CancelGoalRequest, FollowPathGoal, GoalInfo, SendGoalRequest,
+    };
+    let req = SendGoalRequest {
+        goal_id: [7; 16],
+        goal: FollowPathGoal {
+            path: Path {
+                poses: vec![PoseStamped::default(); 2],
+                ..Default::default()
+            },
+            controller_id: "FollowPath".into(),
+            goal_checker_id: "g".into(),
+            progress_checker_id: String::new(),
+        },
+    };
+    let rec = FollowPathSendGoal::from(&req);
+    let wire = |m: &SendGoalRequest| {
+        let mut v = vec![0, 1, 0, 0];
+        v.extend(
+            ros2_client::dds::rustdds::serialization::to_vec::<_, byteorder::LittleEndian>(m)
+                .unwrap(),
+        );
+        v
+    };
+    assert_eq!(cdr_bytes(&rec).unwrap(), wire(&req));
+    assert_eq!(SendGoalRequest::from(rec), req);
+    let cancel = CancelGoalRequest {
+        goal_info: GoalInfo {
+            goal_id: [3; 16],
+            stamp: Time { sec: 5, nanosec: 6 },
+        },
+    };
+    let rec = FollowPathCancelGoal::from(&cancel);
+    assert_eq!(CancelGoalRequest::from(rec), cancel);
 }
 
 #[test]

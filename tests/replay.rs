@@ -773,7 +773,21 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
         report["warnings"].as_array().unwrap().is_empty(),
         "{stderr}"
     );
-    assert_all_identical(&report, &pair_steps(&bag, &replayed));
+    // The demo's bag is the simulator's recording: its times are the simulator's (what it
+    // published, when it received a step), not the node's. Where the node took two inputs
+    // in another order than the simulator logged them (an episode's first pose and its
+    // obstacles, sent on different topics), the replay answers that pose differently (seen
+    // under load: 61 of 63 steps paired). Late steps are put back before the next pose
+    // (`causal_order`); the input races stay, so here a few steps may differ, and the node's
+    // own log below is the exact record.
+    let s = &report["steps"];
+    let (recorded, identical) = (
+        s["recorded"].as_u64().unwrap(),
+        s["identical"].as_u64().unwrap(),
+    );
+    assert!(recorded >= 40 && identical + 3 >= recorded, "{report}");
+    let pairs = pair_steps(&bag, &replayed);
+    assert_eq!(pairs["identical"], s["identical"], "{pairs}");
 
     // The node's own log of the same run replays in full, holds and shutdown included.
     let node_log = dir.path().join("paper-node-log");
@@ -840,4 +854,46 @@ fn sample_bags_recorded_the_default_models_path_while_the_paper_model_drove() {
     let s = &report["steps"];
     assert!(s["recorded"].as_u64().unwrap() >= 8, "{report}");
     assert_eq!(s["identical"], s["recorded"], "{report}");
+}
+
+/// Regression: a run driven by the FollowPath action did not replay (the node did not log
+/// the goals it took, and a bag without goal_pose or plan was "nothing to replay"). The
+/// Cyclone peer's whole action scenario (a path to its end, a canceled goal, a preempted
+/// one, an empty path) against a logging node; every recorded step replays identically.
+#[test]
+fn a_follow_path_run_did_not_replay_because_its_goals_were_not_logged() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = common::node_proc::trained_model(dir.path());
+    let bag = dir.path().join("live");
+    let log_path = format!("log_path:={}", bag.display());
+    let model_path = format!("model_path:={}", model.display());
+    let mut node = common::node_proc::NodeProc::start(
+        152,
+        dir.path(),
+        &["-p", &log_path, "-p", &model_path],
+        &[],
+    );
+    let peer = Command::new(common::pyenv::python())
+        .arg(root().join("tests/py/action_peer.py"))
+        .arg("follow_path")
+        .env("ROS_DOMAIN_ID", "152")
+        .output()
+        .unwrap();
+    assert!(
+        peer.status.success(),
+        "{}\n{}",
+        String::from_utf8_lossy(&peer.stderr),
+        node.log_text()
+    );
+    assert_eq!(node.terminate(), Some(0), "{}", node.log_text());
+    let goals = steps_on(&bag, "/reflex_nav/follow_path_goal");
+    assert!(goals.len() >= 4, "{} FollowPath goals logged", goals.len());
+    assert!(!steps_on(&bag, "/reflex_nav/follow_path_cancel").is_empty());
+
+    let replayed = dir.path().join("replayed");
+    let (report, stderr) = replay_cli(&bag, &replayed, &[]);
+    assert_eq!(report["ticks"], "recorded: the node's processing times");
+    let pairs = pair_steps(&bag, &replayed);
+    assert_all_identical(&report, &pairs);
+    assert!(!stderr.contains("error"), "{stderr}");
 }

@@ -6,8 +6,8 @@
 use super::params::{NodeParams, ObstacleSource, ParamValue, PoseSource, SPECS};
 use crate::bag::{BagWriter, BagWriterOptions, QosProfile, TopicHandle, TopicSpec};
 use crate::ros::wire::messages::{
-    CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
-    StepCommand, Twist, TwistStamped,
+    CircleObstacleArray, FollowPathCancelGoal, FollowPathSendGoal, LearningEvent, Odometry,
+    Path as PathMsg, PoseStamped, RosMessage, StepCommand, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
@@ -169,6 +169,16 @@ pub struct LogTopics {
     pub step: String,
     pub cmd_vel: String,
     pub learning_events: String,
+    /// The FollowPath goals and cancel requests the node took (send_goal, cancel_goal), for
+    /// a node that serves the action; None for the simulated recordings.
+    pub follow_path: Option<FollowPathLogTopics>,
+}
+
+/// Where the node logs the FollowPath requests it took.
+#[derive(Debug, Clone)]
+pub struct FollowPathLogTopics {
+    pub send_goal: String,
+    pub cancel_goal: String,
 }
 
 impl NodeLog {
@@ -201,6 +211,10 @@ impl NodeLog {
             log.add::<Twist>(&n.cmd_vel, QosProfile::reliable(10))?;
         }
         log.add::<LearningEvent>(&n.learning_events, QosProfile::reliable(10))?;
+        if let Some(fp) = &n.follow_path {
+            log.add::<FollowPathSendGoal>(&fp.send_goal, QosProfile::reliable(10))?;
+            log.add::<FollowPathCancelGoal>(&fp.cancel_goal, QosProfile::reliable(10))?;
+        }
         Ok(log)
     }
     /// Creates the bag directory `path` (which must not exist or be empty), with the

@@ -10,14 +10,16 @@ use super::logic::{NodeLogic, Output, Rejection};
 use super::params::{MappingChoice, ParamValue, SPECS, spec};
 use super::sim_time::SimTime;
 use super::tf_scan_task::{TfScanIo, TfScanSubs};
+use crate::ros::wire::action_messages::{CancelGoalRequest, SendGoalRequest};
 use crate::ros::wire::dual_service::{
     DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
 };
 use crate::ros::wire::endpoints::{Publisher, advertise, best_effort, join, reliable, subscribe};
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{
-    CircleObstacleArray, Header, LearningEvent, Odometry, Path, PoseStamped, RosMessage,
-    SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest, Twist, TwistStamped,
+    CircleObstacleArray, FollowPathCancelGoal, FollowPathSendGoal, Header, LearningEvent, Odometry,
+    Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest,
+    Twist, TwistStamped,
 };
 use crate::ros::wire::ros_args::{Names, RosArgsError};
 use crate::ros::wire::sim_messages::Clock;
@@ -143,6 +145,23 @@ impl Outputs {
     fn logged<M: RosMessage>(&self, topic: &str, msg: &M, t_ns: u64) {
         if let Some(b) = &self.bag {
             b.log_at(topic, msg, t_ns);
+        }
+    }
+
+    /// Logs a FollowPath goal at the node's time of its handling, now; returns that time.
+    fn logged_follow_path_goal(&self, req: &SendGoalRequest) -> u64 {
+        let t = self.clock.next();
+        if let Some(fp) = &self.names.follow_path {
+            self.logged(&fp.send_goal, &FollowPathSendGoal::from(req), t);
+        }
+        t
+    }
+
+    /// Logs a FollowPath cancel request at the node's time of its handling, now.
+    fn logged_follow_path_cancel(&self, req: &CancelGoalRequest) {
+        let t = self.clock.next();
+        if let Some(fp) = &self.names.follow_path {
+            self.logged(&fp.cancel_goal, &FollowPathCancelGoal::from(req), t);
         }
     }
 
@@ -430,6 +449,10 @@ fn resolve_log_names(names: &Names) -> Result<LogNames, NodeError> {
         step: names.resolve("step")?,
         cmd_vel: names.resolve("cmd_vel")?,
         learning_events: names.resolve("~/learning_events")?,
+        follow_path: Some(super::bag_log::FollowPathLogTopics {
+            send_goal: names.resolve("~/follow_path_goal")?,
+            cancel_goal: names.resolve("~/follow_path_cancel")?,
+        }),
     })
 }
 
@@ -945,13 +968,15 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             },
             r = send_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path send_goal", r, log) {
                 log.info(&format!("{} goal {}: a path of {} poses", action.name, super::follow_path_dds::hex(&req.goal_id), req.goal.path.poses.len()));
-                let (resp, fx) = follow.send_goal(&req, secs(outputs.clock.next()), logic);
+                let t = outputs.logged_follow_path_goal(&req);
+                let (resp, fx) = follow.send_goal(&req, secs(t), logic);
                 if let Err(e) = action.reply_goal(&to, &resp) {
                     log.warn(&e.to_string());
                 }
                 action.apply(fx, || follow.status_array(), log);
             },
             r = cancel_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path cancel_goal", r, log) {
+                outputs.logged_follow_path_cancel(&req);
                 let (resp, fx) = follow.cancel(&req, logic);
                 reply(&action.cancel_goal, &to, resp, log);
                 action.apply(fx, || follow.status_array(), log);

@@ -5,17 +5,21 @@
 //! under `/recorded/...`; the report says how the run went and how far the new step
 //! commands are from the recorded ones.
 
-use crate::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, ReadTopic, TopicSpec};
+use crate::bag::{
+    BagDirWriter, BagMessage, BagReader, BagWriterOptions, QosProfile, ReadTopic, TopicSpec,
+};
 use crate::geometry::{Circle, Point, Room};
 use crate::reinforcement::step_clearance;
 pub use crate::ros::node::bag_log::secs;
 use crate::ros::node::bag_log::{LOG_TIMES_KEY, PROCESSING_TIMES, cdr_bytes, from_cdr_bytes};
+use crate::ros::node::follow_path::FollowPath;
 use crate::ros::node::logic::{NodeLogic, Output, SHUTDOWN_REASON};
 use crate::ros::node::params::{NodeParams, ParamValue};
 use crate::ros::node::tf_scan::TfScanInputs;
+use crate::ros::wire::action_messages::{CancelGoalRequest, SendGoalRequest};
 use crate::ros::wire::messages::{
-    CircleObstacleArray, LearningEvent, Odometry, Path as PathMsg, PoseStamped, RosMessage,
-    StepCommand, Twist, TwistStamped,
+    CircleObstacleArray, FollowPathCancelGoal, FollowPathSendGoal, LearningEvent, Odometry,
+    Path as PathMsg, PoseStamped, RosMessage, StepCommand, Time, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
@@ -38,6 +42,9 @@ pub enum Role {
     Step,
     CmdVel,
     LearningEvents,
+    /// The FollowPath goals and cancel requests the node took (its log of the action).
+    FollowPathGoal,
+    FollowPathCancel,
 }
 
 impl Role {
@@ -57,6 +64,10 @@ impl Role {
             ("step", "reflex_nav_msgs/StepCommand") => Role::Step,
             ("cmd_vel", "geometry_msgs/Twist" | "geometry_msgs/TwistStamped") => Role::CmdVel,
             ("learning_events", "reflex_nav_msgs/LearningEvent") => Role::LearningEvents,
+            ("follow_path_goal", "reflex_nav_msgs/FollowPathSendGoal") => Role::FollowPathGoal,
+            ("follow_path_cancel", "reflex_nav_msgs/FollowPathCancelGoal") => {
+                Role::FollowPathCancel
+            }
             _ => return None,
         })
     }
@@ -72,6 +83,8 @@ impl Role {
                 | Role::Tf
                 | Role::TfStatic
                 | Role::Scan
+                | Role::FollowPathGoal
+                | Role::FollowPathCancel
         )
     }
 }
@@ -90,6 +103,8 @@ pub struct NodeDriver {
     recorded_ticks: bool,
     /// The TF buffer and the waiting scan, fed as the live node feeds them.
     tf_scan: TfScanInputs,
+    /// The FollowPath action's goals as the live node ran them (no replies to send).
+    follow: FollowPath<()>,
 }
 
 impl NodeDriver {
@@ -101,6 +116,7 @@ impl NodeDriver {
             next_watchdog: None,
             recorded_ticks: false,
             tf_scan: TfScanInputs::default(),
+            follow: FollowPath::default(),
         }
     }
 
@@ -141,10 +157,32 @@ impl NodeDriver {
         out
     }
 
-    /// A tick of the logic, after the live node's check of the TF pose.
+    /// A tick of the logic, after the live node's check of the TF pose and before its
+    /// FollowPath goal's check (which may end the goal and halt the logic), as the live node.
     fn tick(&mut self, t_ns: u64) -> Option<Output> {
         self.tf_scan.check_pose(&mut self.logic, secs(t_ns));
-        self.logic.tick(secs(t_ns))
+        let out = self.logic.tick(secs(t_ns));
+        let _ = self
+            .follow
+            .on_tick(out.as_ref(), secs(t_ns), &mut self.logic);
+        out
+    }
+
+    /// A logged FollowPath request, taken as the live node took it; whether it decoded.
+    fn follow_path_input(&mut self, role: Role, data: &[u8], t: f64) -> bool {
+        let l = &mut self.logic;
+        if role == Role::FollowPathGoal {
+            let Ok(m) = from_cdr_bytes::<FollowPathSendGoal>(data) else {
+                return false;
+            };
+            let _ = self.follow.send_goal(&SendGoalRequest::from(m), t, l);
+        } else {
+            let Ok(m) = from_cdr_bytes::<FollowPathCancelGoal>(data) else {
+                return false;
+            };
+            let _ = self.follow.cancel(&CancelGoalRequest::from(m), l);
+        }
+        true
     }
 
     /// `/tf`, `/tf_static` or `scan`, as `tf_scan_task` hands them to the logic; whether a
@@ -174,6 +212,9 @@ impl NodeDriver {
             let pose = self.tf_scan_input(role, data, t);
             let tick = pose == Some(true) && !self.recorded_ticks;
             return (pose.is_some(), if tick { self.tick(t_ns) } else { None });
+        }
+        if matches!(role, Role::FollowPathGoal | Role::FollowPathCancel) {
+            return (self.follow_path_input(role, data, t), None);
         }
         let l = &mut self.logic;
         let (name, r): (&'static str, Result<Result<(), _>, String>) = match role {
@@ -322,6 +363,56 @@ fn clearance(from: Point, to: Point, obstacles: &[Circle], room: &Room) -> Optio
     step_clearance(from, to, obstacles, room)
 }
 
+/// How many of the latest poses a step received late is looked up among.
+const LATE_STEP_WINDOW: usize = 64;
+
+/// The header stamp of a pose or odom input (the stamp the step answering it carries).
+fn pose_stamp(m: &BagMessage, role: Option<Role>) -> Option<Time> {
+    match role? {
+        Role::Pose => from_cdr_bytes::<PoseStamped>(&m.data)
+            .ok()
+            .map(|p| p.header.stamp),
+        Role::Odom => from_cdr_bytes::<Odometry>(&m.data)
+            .ok()
+            .map(|o| o.header.stamp),
+        _ => None,
+    }
+}
+
+/// The order in which the node handled a bag's messages when their log times are receipt
+/// times (a simulator's recording), as (index, time) pairs. The node answers a pose before
+/// it handles the next one, so a step (stamped with the pose it answers) received after the
+/// next pose was logged goes just before that pose, at its time less 1 ns (not before the
+/// message ahead of it). Everything else keeps its log order and time.
+fn causal_order(msgs: &[BagMessage], roles: &[Option<Role>]) -> Vec<(usize, u64)> {
+    let mut order: Vec<(usize, u64)> = Vec::with_capacity(msgs.len());
+    // (position in `order`, stamp) of the poses so far.
+    let mut poses: Vec<(usize, Time)> = Vec::new();
+    for (i, m) in msgs.iter().enumerate() {
+        let answered = (roles[i] == Some(Role::Step))
+            .then(|| from_cdr_bytes::<StepCommand>(&m.data).ok())
+            .flatten()
+            .map(|s| s.header.stamp);
+        let from = poses.len().saturating_sub(LATE_STEP_WINDOW);
+        let late = answered.and_then(|st| {
+            let k = from + poses[from..].iter().rposition(|(_, ps)| *ps == st)?;
+            (k + 1 < poses.len()).then_some(k + 1)
+        });
+        if let Some(next) = late {
+            let at = poses[next].0;
+            let floor = at.checked_sub(1).map_or(0, |p| order[p].1);
+            order.insert(at, (i, order[at].1.saturating_sub(1).max(floor)));
+            poses[next..].iter_mut().for_each(|p| p.0 += 1);
+            continue;
+        }
+        if let Some(st) = pose_stamp(m, roles[i]) {
+            poses.push((order.len(), st));
+        }
+        order.push((i, m.log_time));
+    }
+    order
+}
+
 /// Replays `bag` through a node with `params` and `model`, writing the output bag `out`.
 pub fn replay(
     bag: &Path,
@@ -353,7 +444,7 @@ pub fn replay(
         .collect();
     if !roles
         .iter()
-        .any(|r| matches!(r, Some(Role::Goal | Role::Plan)))
+        .any(|r| matches!(r, Some(Role::Goal | Role::Plan | Role::FollowPathGoal)))
     {
         return Err(ReplayError::NoGoal(bag.display().to_string()));
     }
@@ -378,12 +469,21 @@ pub fn replay(
         NodeDriver::new(logic)
     };
     let mut recorded = RecordedOutputs::default();
-    for (m, role) in read.messages.iter().zip(&roles) {
+    let order = if recorded_ticks && !processing_times {
+        causal_order(&read.messages, &roles)
+    } else {
+        read.messages
+            .iter()
+            .map(|m| m.log_time)
+            .enumerate()
+            .collect()
+    };
+    for (k, t) in order {
+        let (m, role) = (&read.messages[k], roles[k]);
         if let Some(&i) = copied.get(&(m.topic.topic.clone(), m.topic.type_name.clone())) {
             w.write(i, m.log_time, m.publish_time, &m.data)?;
         }
-        let Some(role) = *role else { continue };
-        let t = m.log_time;
+        let Some(role) = role else { continue };
         match role {
             Role::Step => {
                 let Ok(s) = from_cdr_bytes::<StepCommand>(&m.data) else {
@@ -594,6 +694,13 @@ impl RunTrace {
                     self.goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
                 }
             }
+            Role::FollowPathGoal => {
+                if let Ok(p) = from_cdr_bytes::<FollowPathSendGoal>(data)
+                    && let Some(g) = p.path.poses.last()
+                {
+                    self.goal = Some(Point::new(g.pose.position.x, g.pose.position.y));
+                }
+            }
             Role::Obstacles => {
                 if let Ok(o) = from_cdr_bytes::<CircleObstacleArray>(data) {
                     self.obstacles = crate::ros::wire::adapters::obstacles(&o, &self.frame, 1.0)
@@ -750,4 +857,80 @@ pub fn divergence(
         d.mean_target_delta_m = sum / d.paired as f64;
     }
     d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Arc;
+
+    fn msg<M: RosMessage>(topic: &str, m: &M, t: u64) -> BagMessage {
+        BagMessage {
+            topic: Arc::new(ReadTopic {
+                topic: topic.into(),
+                type_name: M::type_name(),
+                schema_encoding: "ros2msg".into(),
+                schema_text: String::new(),
+                message_encoding: "cdr".into(),
+                offered_qos: Vec::new(),
+                qos_error: None,
+            }),
+            log_time: t,
+            publish_time: t,
+            sequence: 0,
+            data: cdr_bytes(m).unwrap_or_default(),
+        }
+    }
+
+    fn pose(sec: i32) -> PoseStamped {
+        let mut p = PoseStamped::default();
+        p.header.stamp = Time { sec, nanosec: 0 };
+        p
+    }
+
+    fn step(sec: i32) -> StepCommand {
+        let mut s = StepCommand::default();
+        s.header.stamp = Time { sec, nanosec: 0 };
+        s
+    }
+
+    #[test]
+    fn a_step_received_after_the_next_pose_goes_back_before_it() {
+        let msgs = vec![
+            msg("/pose", &pose(1), 100),
+            msg("/step", &step(1), 110),
+            msg("/pose", &pose(2), 200),
+            msg("/obstacles", &CircleObstacleArray::default(), 205),
+            msg("/step", &step(2), 230), // answered pose 2 before pose 3: received late
+            msg("/step", &step(2), 231), // a watchdog hold on pose 2, also late
+            msg("/pose", &pose(3), 220),
+            msg("/step", &step(3), 240),
+        ];
+        let mut msgs = msgs;
+        msgs.sort_by_key(|m| m.log_time);
+        let roles: Vec<Option<Role>> = msgs
+            .iter()
+            .map(|m| Role::of(&m.topic.topic, &m.topic.type_name))
+            .collect();
+        let order = causal_order(&msgs, &roles);
+        let names: Vec<(String, u64)> = order
+            .iter()
+            .map(|&(i, t)| (msgs[i].topic.topic.clone(), t))
+            .collect();
+        let want = [
+            ("/pose", 100),
+            ("/step", 110),
+            ("/pose", 200),
+            ("/obstacles", 205),
+            ("/step", 219),
+            ("/step", 219),
+            ("/pose", 220),
+            ("/step", 240),
+        ];
+        let want: Vec<(String, u64)> = want.iter().map(|(n, t)| (n.to_string(), *t)).collect();
+        assert_eq!(names, want);
+        // A step in its place stays where it is.
+        let in_place = causal_order(&msgs[..2], &roles[..2]);
+        assert_eq!(in_place, vec![(0, 100), (1, 110)]);
+    }
 }

@@ -92,6 +92,7 @@ fn log_topics() -> LogTopics {
         step: STEP.into(),
         cmd_vel: CMD_VEL.into(),
         learning_events: LEARNING_EVENTS.into(),
+        follow_path: None,
     }
 }
 

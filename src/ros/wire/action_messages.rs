@@ -199,3 +199,49 @@ pub struct RollingFeedbackMessage {
     pub goal_id: GoalId,
     pub tracking_feedback: TrackingFeedback,
 }
+
+impl From<&SendGoalRequest> for crate::ros::wire::messages::FollowPathSendGoal {
+    fn from(r: &SendGoalRequest) -> Self {
+        crate::ros::wire::messages::FollowPathSendGoal {
+            goal_id: r.goal_id,
+            path: r.goal.path.clone(),
+            controller_id: r.goal.controller_id.clone(),
+            goal_checker_id: r.goal.goal_checker_id.clone(),
+            progress_checker_id: r.goal.progress_checker_id.clone(),
+        }
+    }
+}
+
+impl From<crate::ros::wire::messages::FollowPathSendGoal> for SendGoalRequest {
+    fn from(r: crate::ros::wire::messages::FollowPathSendGoal) -> Self {
+        SendGoalRequest {
+            goal_id: r.goal_id,
+            goal: FollowPathGoal {
+                path: r.path,
+                controller_id: r.controller_id,
+                goal_checker_id: r.goal_checker_id,
+                progress_checker_id: r.progress_checker_id,
+            },
+        }
+    }
+}
+
+impl From<&CancelGoalRequest> for crate::ros::wire::messages::FollowPathCancelGoal {
+    fn from(r: &CancelGoalRequest) -> Self {
+        crate::ros::wire::messages::FollowPathCancelGoal {
+            goal_id: r.goal_info.goal_id,
+            stamp: r.goal_info.stamp,
+        }
+    }
+}
+
+impl From<crate::ros::wire::messages::FollowPathCancelGoal> for CancelGoalRequest {
+    fn from(r: crate::ros::wire::messages::FollowPathCancelGoal) -> Self {
+        CancelGoalRequest {
+            goal_info: GoalInfo {
+                goal_id: r.goal_id,
+                stamp: r.stamp,
+            },
+        }
+    }
+}

@@ -283,6 +283,27 @@ pub struct LearningEvent {
 }
 ros_message!(LearningEvent, "reflex_nav_msgs");
 
+/// reflex_nav_msgs/msg/FollowPathSendGoal: a FollowPath goal as the node took it, logged so
+/// that a run driven by the action replays. The same CDR as the Jazzy send_goal request.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct FollowPathSendGoal {
+    pub goal_id: [u8; 16],
+    pub path: Path,
+    pub controller_id: String,
+    pub goal_checker_id: String,
+    pub progress_checker_id: String,
+}
+ros_message!(FollowPathSendGoal, "reflex_nav_msgs");
+
+/// reflex_nav_msgs/msg/FollowPathCancelGoal: a FollowPath cancel request as the node took
+/// it. The same CDR as action_msgs/srv/CancelGoal's request.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct FollowPathCancelGoal {
+    pub goal_id: [u8; 16],
+    pub stamp: Time,
+}
+ros_message!(FollowPathCancelGoal, "reflex_nav_msgs");
+
 /// std_srvs/srv/SetBool request.
 #[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct SetBoolRequest {

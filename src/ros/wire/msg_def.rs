@@ -26,6 +26,14 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
         include_str!("../../../msgs/reflex_nav_msgs/msg/LearningEvent.msg"),
     ),
     (
+        "reflex_nav_msgs/msg/FollowPathSendGoal",
+        include_str!("../../../msgs/reflex_nav_msgs/msg/FollowPathSendGoal.msg"),
+    ),
+    (
+        "reflex_nav_msgs/msg/FollowPathCancelGoal",
+        include_str!("../../../msgs/reflex_nav_msgs/msg/FollowPathCancelGoal.msg"),
+    ),
+    (
         "builtin_interfaces/msg/Time",
         include_str!("../../../msgs/ros2_std/builtin_interfaces/msg/Time.msg"),
     ),
