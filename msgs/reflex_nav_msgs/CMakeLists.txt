@@ -5,6 +5,7 @@ find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 find_package(builtin_interfaces REQUIRED)
 find_package(geometry_msgs REQUIRED)
+find_package(nav_msgs REQUIRED)
 find_package(std_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
@@ -12,7 +13,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/CircleObstacleArray.msg"
   "msg/StepCommand.msg"
   "msg/LearningEvent.msg"
-  DEPENDENCIES builtin_interfaces geometry_msgs std_msgs
+  "msg/FollowPathSendGoal.msg"
+  "msg/FollowPathCancelGoal.msg"
+  DEPENDENCIES builtin_interfaces geometry_msgs nav_msgs std_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)
