@@ -151,7 +151,7 @@ impl Agent {
     /// [`Agent::act_on`] or this function): the same decision, written over the previous one
     /// where it lies rather than built and moved (a decision is large: its activity has room
     /// for a hidden layer). The path loop reuses one decision for all its steps.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn act_on_into(
         &self,
         d: &mut Decision,
@@ -294,6 +294,16 @@ impl Agent {
                 &mut self.state.traces,
                 l.gamma,
             ),
+            // With a hidden layer, the same additions in place too (learn_hidden_now), except
+            // for the trace rule, which goes through the accumulator.
+            None if self.generator.learn_hidden_now(
+                &decision.activity,
+                h,
+                rule,
+                l.alpha,
+                l.alpha_hidden,
+                l.beta,
+            ) => {}
             None => SCRATCH.with(|c| {
                 let mut slot = c.borrow_mut();
                 if !slot.as_ref().is_some_and(|s| s.same_shape(&self.generator)) {

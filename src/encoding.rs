@@ -74,8 +74,12 @@ pub fn limit(x: f64, k: &SignalConstants) -> f64 {
 /// SPV direction `spv`. Quadrant 1 is φ ∈ [0°, 90°); a vector exactly ahead (or a zero
 /// vector) is in quadrant 1.
 pub fn quadrant(spv: Point, v: Point) -> usize {
-    let u = spv.dot(&v); // ∝ cos φ
-    let w = cross(spv, v); // ∝ sin φ
+    quadrant_of(spv.dot(&v), cross(spv, v))
+}
+
+/// [`quadrant`] from u ∝ cos φ and w ∝ sin φ (only their comparisons with 0 count).
+#[inline(always)]
+fn quadrant_of(u: f64, w: f64) -> usize {
     if u > 0.0 && w >= 0.0 {
         0
     } else if u <= 0.0 && w > 0.0 {
@@ -134,11 +138,13 @@ impl Frame {
         // is the same number: negation is exact).
         let v = o - robot;
         // eq. 30: the SPV point nearest to the centre (p_c = 0 when the robot is at the goal).
-        let pc = if len2 > 0.0 {
-            box1(-(v.x * self.back.x + v.y * self.back.y) / len2)
-        } else {
-            0.0
-        };
+        // num = −v·back, and the quadrant's u = spv·v is the same number, or both are zeros
+        // or both NaN: back = robot − goal is −spv exactly (round-to-nearest is symmetric)
+        // or, where a coordinate difference is 0, both are +0; so each product of v·back is
+        // the negated product of spv·v (or both are zeros), and their sum is the negated sum
+        // (or both zeros). The quadrant only compares u with 0, so it takes num.
+        let num = -(v.x * self.back.x + v.y * self.back.y);
+        let pc = if len2 > 0.0 { box1(num / len2) } else { 0.0 };
         // eq. 28
         let c = robot * (1.0 - pc) + goal * pc;
         let d_oc = (o - c).norm();
@@ -161,7 +167,7 @@ impl Frame {
             ra,
             rb,
             rc,
-            quadrant: quadrant(self.spv, v),
+            quadrant: quadrant_of(num, cross(self.spv, v)),
             // Circle::contains(robot)
             inside: v.norm() < radius,
         }
@@ -242,4 +248,164 @@ pub fn encode_factors(
         r[q] = if inside[q] { 1.0 } else { squash(sum[q], k) };
     }
     Signals { ia, r }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Constants;
+    use rand::RngExt;
+
+    /// eqs. 28–38 for one obstacle as they were written before the exact shortcuts (the
+    /// reference for bit-identity).
+    fn reference_factors(
+        robot: Point,
+        goal: Point,
+        obstacle: &Circle,
+        k: &SignalConstants,
+    ) -> ObstacleFactors {
+        let spv = goal - robot;
+        let back = Point::new(robot.x - goal.x, robot.y - goal.y);
+        let len2 = spv.norm_squared();
+        let o = obstacle.center;
+        let radius = obstacle.radius;
+        let v = o - robot;
+        let pc = if len2 > 0.0 {
+            box1(-(v.x * back.x + v.y * back.y) / len2)
+        } else {
+            0.0
+        };
+        let c = robot * (1.0 - pc) + goal * pc;
+        let d_oc = (o - c).norm();
+        let d_ac = (robot - c).norm();
+        let ra = if d_oc < radius {
+            0.0
+        } else {
+            limit(d_oc - radius, k)
+        };
+        let rb = if d_oc > radius {
+            limit(d_ac, k)
+        } else {
+            limit(d_ac - (radius * radius - d_oc * d_oc).sqrt(), k)
+        };
+        let rc = if d_oc > radius { 0.0 } else { radius - d_oc };
+        ObstacleFactors {
+            ra,
+            rb,
+            rc,
+            quadrant: quadrant(spv, v),
+            inside: v.norm() < radius,
+        }
+    }
+
+    fn reference_encode(
+        robot: Point,
+        goal: Point,
+        obstacles: &[Circle],
+        k: &SignalConstants,
+    ) -> (Signals, f64) {
+        let distance = (goal - robot).norm();
+        let f = obstacles
+            .iter()
+            .map(|o| reference_factors(robot, goal, o, k));
+        (encode_factors(attraction(distance, k), f, k), distance)
+    }
+
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    /// A coordinate: mostly in the room, sometimes an edge value (zeros of both signs,
+    /// tiny, huge, infinite, NaN).
+    fn coord(rng: &mut crate::rng::Rng, edge: bool) -> f64 {
+        if edge && rng.random_range(0..6) == 0 {
+            let e = [
+                0.0,
+                -0.0,
+                1e-300,
+                -1e-300,
+                1e300,
+                -1e300,
+                f64::MAX,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NAN,
+                5.0,
+            ];
+            e[rng.random_range(0..e.len())]
+        } else {
+            rng.random_range(-1.0..11.0)
+        }
+    }
+
+    #[test]
+    fn encoding_shortcuts_give_the_bits_of_the_formulas_as_written() {
+        let mut rng = crate::rng::seeded(12);
+        let mut ks = vec![Constants::paper().signals];
+        let mut odd = Constants::paper().signals;
+        odd.k_pa = 1.0; // no magnification: far obstacles are rare
+        odd.perception_range = 0.5;
+        ks.push(odd);
+        let mut cases = 0;
+        for i in 0..200_000 {
+            let edge = i % 4 == 0;
+            let k = &ks[i % ks.len()];
+            let robot = Point::new(coord(&mut rng, edge), coord(&mut rng, edge));
+            let goal = match i % 7 {
+                0 => robot,
+                1 => robot + Point::new(1e-9, -1e-9),
+                _ => Point::new(coord(&mut rng, edge), coord(&mut rng, edge)),
+            };
+            let n = rng.random_range(0..6usize);
+            let obstacles: Vec<Circle> = (0..n)
+                .map(|j| {
+                    // Beside, behind, beyond, on the robot, on the goal, on the SPV.
+                    let t: f64 = match j % 4 {
+                        0 => rng.random_range(-1.5..2.5),
+                        1 => 0.0,
+                        2 => 1.0,
+                        _ => rng.random_range(0.0..1.0),
+                    };
+                    let on = robot + (goal - robot) * t;
+                    let off = if rng.random_range(0..3) == 0 {
+                        0.0
+                    } else {
+                        rng.random_range(-3.0..3.0)
+                    };
+                    let center = if edge && j == 0 {
+                        Point::new(coord(&mut rng, true), coord(&mut rng, true))
+                    } else {
+                        Point::new(on.x + off, on.y - off * 0.5)
+                    };
+                    let radius = match rng.random_range(0..8) {
+                        0 => 0.0,
+                        _ => rng.random_range(0.01..2.0),
+                    };
+                    Circle {
+                        center,
+                        radius,
+                        velocity: Point::zeros(),
+                    }
+                })
+                .collect();
+            let (s, d) = encode_with_distance(robot, goal, &obstacles, k);
+            let (rs, rd) = reference_encode(robot, goal, &obstacles, k);
+            let ok = same(d, rd)
+                && same(s.ia, rs.ia)
+                && s.r.iter().zip(&rs.r).all(|(a, b)| same(*a, *b));
+            assert!(ok, "{robot:?} {goal:?} {obstacles:?}: {s:?} {d} vs {rs:?} {rd}");
+            for o in &obstacles {
+                let f = obstacle_factors(robot, goal, o, k);
+                let r = reference_factors(robot, goal, o, k);
+                let ok = same(f.ra, r.ra)
+                    && same(f.rb, r.rb)
+                    && same(f.rc, r.rc)
+                    && f.quadrant == r.quadrant
+                    && f.inside == r.inside;
+                assert!(ok, "{robot:?} {goal:?} {o:?}: {f:?} vs {r:?}");
+            }
+            cases += obstacles.len();
+        }
+        assert!(cases > 400_000);
+    }
 }

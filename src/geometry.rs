@@ -66,9 +66,30 @@ impl Room {
 
     /// Distance from the segment `a`–`b` to the nearest wall, when both ends are inside
     /// (the room is convex, so then the whole segment is); `None` when it leaves the room.
+    #[inline]
     pub fn segment_clearance(&self, a: Point, b: Point) -> Option<f64> {
         if !(self.contains(a) && self.contains(b)) {
             return None;
+        }
+        // Exact comparisons in place of f64::min/max (which also handle NaN, and may return
+        // either zero of a ±0 pair), where they give the same bits. The room contains both
+        // ends, so no coordinate is NaN, nor any wall (comparisons with NaN fail). With the
+        // walls' sum finite, the walls and hence the coordinates are finite, so the four
+        // distances are differences of finite numbers: not NaN. With the four coordinates'
+        // product non-zero, none is a zero: two coordinates that compare equal have the same
+        // bits, and no distance is −0 (x − y is −0 only for x = −0, y = +0; the distances
+        // subtract a wall from a coordinate or a coordinate from a wall, and a wall − a
+        // coordinate = −0 needs the coordinate +0). So each min/max below has operands that
+        // are not NaN and, when equal, identical: a comparison picks the same number.
+        // Otherwise (a coordinate 0, an infinite wall, or a product that underflows) the
+        // f64::min/max form runs.
+        let walls = self.x0 + self.x1 + self.y0 + self.y1;
+        if (walls - walls) == 0.0 && a.x * b.x * a.y * b.y != 0.0 {
+            let left = lesser(a.x, b.x) - self.x0;
+            let right = self.x1 - greater(a.x, b.x);
+            let bottom = lesser(a.y, b.y) - self.y0;
+            let top = self.y1 - greater(a.y, b.y);
+            return Some(lesser(lesser(lesser(left, right), bottom), top));
         }
         let left = a.x.min(b.x) - self.x0;
         let right = self.x1 - a.x.max(b.x);
@@ -83,6 +104,18 @@ impl Room {
     }
 }
 
+/// x < y ? x : y: `x.min(y)` for operands that are not NaN and are identical when equal.
+#[inline(always)]
+pub(crate) fn lesser(x: f64, y: f64) -> f64 {
+    if x < y { x } else { y }
+}
+
+/// x > y ? x : y: `x.max(y)` for operands that are not NaN and are identical when equal.
+#[inline(always)]
+fn greater(x: f64, y: f64) -> f64 {
+    if x > y { x } else { y }
+}
+
 /// Shortest distance from `p` to the segment `a`–`b` (a point when `a == b`).
 pub fn segment_point_distance(a: Point, b: Point, p: Point) -> f64 {
     let ab = b - a;
@@ -90,7 +123,23 @@ pub fn segment_point_distance(a: Point, b: Point, p: Point) -> f64 {
     if len2 == 0.0 {
         return (p - a).norm();
     }
-    let t = ((p - a).dot(&ab) / len2).clamp(0.0, 1.0);
+    let pa = p - a;
+    let dot = pa.dot(&ab);
+    // t = clamp(dot / len2, 0, 1), without the division where the clamp decides it. With
+    // len2 > 0 finite, ab is finite. dot ≤ 0 gives a quotient ≤ 0, clamped to ±0, and
+    // a + ab·(±0) is a up to the sign of a zero coordinate, which p − (…) and then the
+    // squares of the norm do not see: ‖p − a‖ is the same distance, bit for bit. dot ≥ len2
+    // gives a quotient ≥ 1 (rounding is monotonic), clamped to exactly 1, and ab·1 = ab.
+    // A NaN dot takes the division, as before.
+    if len2.is_finite() {
+        if dot <= 0.0 {
+            return pa.norm();
+        }
+        if dot >= len2 {
+            return (p - (a + ab)).norm();
+        }
+    }
+    let t = (dot / len2).clamp(0.0, 1.0);
     (p - (a + ab * t)).norm()
 }
 
@@ -129,6 +178,116 @@ mod tests {
         assert_eq!(segment_point_distance(a, b, Point::new(2.0, 3.0)), 3.0);
         assert_eq!(segment_point_distance(a, b, Point::new(7.0, 4.0)), 5.0);
         assert_eq!(segment_point_distance(a, a, Point::new(3.0, 4.0)), 5.0);
+    }
+
+    /// segment_point_distance as written before its exact shortcuts (the reference).
+    fn reference_distance(a: Point, b: Point, p: Point) -> f64 {
+        let ab = b - a;
+        let len2 = ab.norm_squared();
+        if len2 == 0.0 {
+            return (p - a).norm();
+        }
+        let t = ((p - a).dot(&ab) / len2).clamp(0.0, 1.0);
+        (p - (a + ab * t)).norm()
+    }
+
+    #[test]
+    fn segment_distance_shortcuts_give_the_bits_of_the_formula_as_written() {
+        use rand::RngExt;
+        let mut rng = crate::rng::seeded(5);
+        let edges = [
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-300,
+            1e300,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            3.0,
+        ];
+        let c = |rng: &mut crate::rng::Rng, edge: bool| {
+            if edge && rng.random_range(0..5) == 0 {
+                edges[rng.random_range(0..edges.len())]
+            } else {
+                rng.random_range(-1.0..11.0)
+            }
+        };
+        for i in 0..500_000 {
+            let edge = i % 3 == 0;
+            let a = Point::new(c(&mut rng, edge), c(&mut rng, edge));
+            let b = match i % 5 {
+                0 => a,
+                1 => a + Point::new(1e-12, 0.0),
+                _ => Point::new(c(&mut rng, edge), c(&mut rng, edge)),
+            };
+            // Also points whose projection is exactly an end.
+            let p = match i % 4 {
+                0 => a + Point::new(-(b - a).y, (b - a).x),
+                1 => b + Point::new(-(b - a).y, (b - a).x),
+                _ => Point::new(c(&mut rng, edge), c(&mut rng, edge)),
+            };
+            let (x, y) = (segment_point_distance(a, b, p), reference_distance(a, b, p));
+            assert!(
+                x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()),
+                "{a:?} {b:?} {p:?}: {x} vs {y}"
+            );
+        }
+    }
+
+    /// Room::segment_clearance as written before its comparisons (the reference).
+    pub(crate) fn reference_room_clearance(r: &Room, a: Point, b: Point) -> Option<f64> {
+        if !(r.contains(a) && r.contains(b)) {
+            return None;
+        }
+        let left = a.x.min(b.x) - r.x0;
+        let right = r.x1 - a.x.max(b.x);
+        let bottom = a.y.min(b.y) - r.y0;
+        let top = r.y1 - a.y.max(b.y);
+        Some(left.min(right).min(bottom).min(top))
+    }
+
+    #[test]
+    fn room_clearance_comparisons_give_the_bits_of_min_and_max() {
+        use rand::RngExt;
+        let mut rng = crate::rng::seeded(6);
+        let edges = [0.0, -0.0, 10.0, 1e-300, f64::INFINITY, f64::NEG_INFINITY, f64::NAN];
+        let rooms = [
+            Room::PAPER,
+            Room {
+                x0: -0.0,
+                y0: -5.0,
+                x1: 0.0,
+                y1: 5.0,
+            },
+            Room {
+                x0: f64::NEG_INFINITY,
+                y0: 0.0,
+                x1: f64::INFINITY,
+                y1: 10.0,
+            },
+        ];
+        for i in 0..300_000 {
+            let mut c = |edge: bool| {
+                if edge && rng.random_range(0..4) == 0 {
+                    edges[rng.random_range(0..edges.len())]
+                } else {
+                    rng.random_range(-1.0..11.0)
+                }
+            };
+            let edge = i % 2 == 0;
+            let a = Point::new(c(edge), c(edge));
+            let b = if i % 5 == 0 {
+                a
+            } else {
+                Point::new(c(edge), c(edge))
+            };
+            let r = &rooms[i % rooms.len()];
+            let (x, y) = (r.segment_clearance(a, b), reference_room_clearance(r, a, b));
+            assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits), "{r:?} {a:?} {b:?}");
+        }
     }
 
     #[test]

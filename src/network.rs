@@ -533,6 +533,210 @@ impl StepGenerator {
     }
 }
 
+impl StepGenerator {
+    /// Immediate learning of a generator with a hidden layer (eqs. 11, 26–27 applied at
+    /// once), for every rule but the Hebbian trace (eligibility 2, which keeps
+    /// [`StepGenerator::accumulate_changes`]): exactly what `accumulate_changes` into a
+    /// zeroed accumulator followed by [`StepGenerator::add`] gives, without the accumulator.
+    ///
+    /// Why the same bits: every accumulator entry receives exactly one addition `0 + c`
+    /// (its change c, computed by the same expression in the same order as there), and
+    /// `add` then gives w + (0 + c); here each weight gets w + (0 + c) directly (the `0 +`
+    /// kept: it turns a −0 change into +0, as the accumulator did). The changes read
+    /// only the activity and, for MF (eq. 27), the hidden → output weights w_ij(t−1): the
+    /// input → hidden rows are updated first, so those reads still see the weights before
+    /// the step. The frozen direct weights got w + 0 from the accumulator's zero rows; they
+    /// still do (it only turns a −0 weight into +0). Returns false (and changes nothing)
+    /// for the trace rule or a generator without a hidden layer.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(crate) fn learn_hidden_now(
+        &mut self,
+        act: &Activity,
+        h: f64,
+        rule: Eligibility,
+        alpha: f64,
+        alpha_hidden: f64,
+        beta: f64,
+    ) -> bool {
+        let rule = match act.units {
+            Units::Deterministic => Eligibility::Hebbian,
+            Units::Stochastic => rule,
+        };
+        let Some(layer) = self.hidden.as_mut() else {
+            return false;
+        };
+        let n = layer.input.len();
+        // The trace rule, or a layer whose shape is not the one a pass of it records (one
+        // entry per unit, both output rows as long), keeps the accumulator.
+        if rule == Eligibility::HebbianTrace
+            || n != act.hidden_count
+            || n > MAX_UNITS
+            || layer.output.iter().any(|o| o.len() != n)
+        {
+            return false;
+        }
+        let out_factor: [f64; OUTPUTS] = std::array::from_fn(|i| {
+            eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
+        });
+        for row in self.direct.iter_mut() {
+            for w in row.iter_mut() {
+                *w += 0.0;
+            }
+        }
+        let mask = layer.inputs.mask();
+        let hs = &act.hidden_s[..n];
+        let x = &act.x;
+        // Fixed-size work for the common sizes (the shipped models' 4 and 8 units): the
+        // same operations per weight in the same order, without per-unit length tests.
+        let fixed = match n {
+            4 => hidden_rows::<4>(layer, act, &out_factor, h, rule, alpha, alpha_hidden, beta),
+            8 => hidden_rows::<8>(layer, act, &out_factor, h, rule, alpha, alpha_hidden, beta),
+            _ => false,
+        };
+        if !fixed {
+            let [o0, o1] = &layer.output;
+            match layer.principle {
+                Principle::ModularFunctionality => {
+                    for (j, row) in layer.input.iter_mut().enumerate().take(n) {
+                        let w_out = [o0[j], o1[j]];
+                        let delta_j = mf_delta(layer.inputs, hs[j], h, &out_factor, &w_out);
+                        mf_row(row, x, &mask, alpha_hidden, delta_j);
+                    }
+                }
+                Principle::ExtensionHomogeneity => {
+                    for (j, row) in layer.input.iter_mut().enumerate().take(n) {
+                        let f = eligibility_factor(
+                            rule,
+                            hs[j],
+                            act.hidden_mu[j],
+                            act.hidden_a[j],
+                            act.sigma,
+                            beta,
+                        );
+                        eh_row(row, x, &mask, alpha, h, f);
+                    }
+                }
+            }
+            for (row, &factor) in layer.output.iter_mut().zip(&out_factor) {
+                for (w, &s) in row.iter_mut().zip(hs) {
+                    *w += 0.0 + alpha * h * (s * factor);
+                }
+            }
+        }
+        true
+    }
+}
+
+/// [`StepGenerator::learn_hidden_now`] for a layer of exactly `N` hidden units (checked by
+/// the caller): fixed-size rows, the same operations as its general case.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn hidden_rows<const N: usize>(
+    layer: &mut HiddenLayer,
+    act: &Activity,
+    out_factor: &[f64; OUTPUTS],
+    h: f64,
+    rule: Eligibility,
+    alpha: f64,
+    alpha_hidden: f64,
+    beta: f64,
+) -> bool {
+    let mask = layer.inputs.mask();
+    let x = &act.x;
+    let (Ok(rows), [o0, o1]) = (
+        <&mut [[f64; INPUTS]; N]>::try_from(layer.input.as_mut_slice()),
+        &mut layer.output,
+    ) else {
+        return false;
+    };
+    let (Ok(o0), Ok(o1)) = (
+        <&mut [f64; N]>::try_from(o0.as_mut_slice()),
+        <&mut [f64; N]>::try_from(o1.as_mut_slice()),
+    ) else {
+        return false;
+    };
+    let Ok(hs) = <&[f64; N]>::try_from(&act.hidden_s[..N]) else {
+        return false;
+    };
+    match layer.principle {
+        Principle::ModularFunctionality => {
+            for j in 0..N {
+                let delta_j = mf_delta(layer.inputs, hs[j], h, out_factor, &[o0[j], o1[j]]);
+                mf_row(&mut rows[j], x, &mask, alpha_hidden, delta_j);
+            }
+        }
+        Principle::ExtensionHomogeneity => {
+            for j in 0..N {
+                let f = eligibility_factor(
+                    rule,
+                    hs[j],
+                    act.hidden_mu[j],
+                    act.hidden_a[j],
+                    act.sigma,
+                    beta,
+                );
+                eh_row(&mut rows[j], x, &mask, alpha, h, f);
+            }
+        }
+    }
+    for j in 0..N {
+        o0[j] += 0.0 + alpha * h * (hs[j] * out_factor[0]);
+    }
+    for j in 0..N {
+        o1[j] += 0.0 + alpha * h * (hs[j] * out_factor[1]);
+    }
+    true
+}
+
+/// eq. 27 for hidden unit j (not the trace rule): δ_j = (Σ_i h·(e_ij/s_j)·w_ij)·s′_j, the
+/// sum and products in [`StepGenerator::accumulate_changes`]'s order.
+#[inline(always)]
+fn mf_delta(
+    inputs: HiddenInputs,
+    s: f64,
+    h: f64,
+    out_factor: &[f64; OUTPUTS],
+    w_out: &[f64; OUTPUTS],
+) -> f64 {
+    let back: f64 = (0..OUTPUTS).map(|i| h * out_factor[i] * w_out[i]).sum();
+    let slope = match inputs {
+        HiddenInputs::All => s * (1.0 - s),
+        HiddenInputs::Repulsion => 0.5 * (1.0 - s * s),
+    };
+    back * slope
+}
+
+/// eq. 26 applied at once to one input → hidden row: w += 0 + α_h·δ_j·x_k·mask_k.
+#[inline(always)]
+fn mf_row(
+    row: &mut [f64; INPUTS],
+    x: &[f64; INPUTS],
+    mask: &[f64; INPUTS],
+    alpha_hidden: f64,
+    delta_j: f64,
+) {
+    for k in 0..INPUTS {
+        row[k] += 0.0 + alpha_hidden * delta_j * x[k] * mask[k];
+    }
+}
+
+/// eq. 11 applied at once to one EH input → hidden row: w += 0 + α·h·(x_k·f)·mask_k.
+#[inline(always)]
+fn eh_row(
+    row: &mut [f64; INPUTS],
+    x: &[f64; INPUTS],
+    mask: &[f64; INPUTS],
+    alpha: f64,
+    h: f64,
+    f: f64,
+) {
+    for k in 0..INPUTS {
+        let e = x[k] * f;
+        row[k] += 0.0 + alpha * h * e * mask[k];
+    }
+}
+
 /// e_ik of a direct weight (eq. 24): the trace of rule 2, else s_k times the unit's factor.
 #[inline(always)]
 fn direct_e(
@@ -573,4 +777,95 @@ fn add_row(w: &mut [f64; INPUTS], d: &[f64; INPUTS]) {
 #[inline]
 fn dot(w: &[f64; INPUTS], x: &[f64; INPUTS]) -> f64 {
     w.iter().zip(x).map(|(a, b)| a * b).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::seeded;
+
+    fn bits(g: &StepGenerator) -> Vec<u64> {
+        g.weights().map(f64::to_bits).collect()
+    }
+
+    /// learn_hidden_now gives, bit for bit, what the accumulator gave: accumulate_changes
+    /// into a zeroed copy, then add; for both principles, both input sets, 1–8 hidden units
+    /// (the fixed-size 4 and 8 and the general case), both kinds of units and every rule but
+    /// the trace (which it declines, changing nothing).
+    #[test]
+    fn immediate_hidden_learning_in_place_equals_the_accumulator() {
+        let mut rng = seeded(3);
+        let mut first = StepGenerator::zeros();
+        for (i, row) in first.direct.iter_mut().enumerate() {
+            for (k, w) in row.iter_mut().enumerate() {
+                *w = rng.random_range(-1.0..1.0);
+                if (i + k) % 5 == 0 {
+                    *w = -0.0; // the accumulator's zero rows turned it into +0
+                }
+            }
+        }
+        for principle in [
+            Principle::ModularFunctionality,
+            Principle::ExtensionHomogeneity,
+        ] {
+            for inputs in [HiddenInputs::All, HiddenInputs::Repulsion] {
+                for n in [1, 3, 4, 5, 8] {
+                    for rule in crate::version::Eligibility::ALL {
+                        for units in [Units::Stochastic, Units::Deterministic] {
+                            let mut a = StepGenerator::with_hidden_inputs(
+                                &first, principle, n, 0.5, inputs, &mut rng,
+                            );
+                            let mut b = a.clone();
+                            let mut traces = Traces::default();
+                            for step in 0..40 {
+                                let x = std::array::from_fn(|k| {
+                                    if k == INPUTS - 1 {
+                                        1.0
+                                    } else if (step + k) % 4 == 0 {
+                                        0.0
+                                    } else {
+                                        rng.random_range(0.0..1.0)
+                                    }
+                                });
+                                let sigma = rng.random_range(0.01..0.5);
+                                let act = a.forward(x, units, sigma, 1.0, &mut rng);
+                                let h = match step % 9 {
+                                    0 => 0.0,
+                                    1 => -0.0,
+                                    _ => rng.random_range(-1.0..1.0),
+                                };
+                                let mut acc = b.zeroed_like();
+                                b.accumulate_changes(
+                                    &act,
+                                    h,
+                                    rule,
+                                    0.5,
+                                    0.125,
+                                    1.0,
+                                    &mut traces,
+                                    0.2,
+                                    &mut acc,
+                                );
+                                b.add(&acc);
+                                let done = a.learn_hidden_now(&act, h, rule, 0.5, 0.125, 1.0);
+                                let trace = units == Units::Stochastic
+                                    && rule == crate::version::Eligibility::HebbianTrace;
+                                if trace {
+                                    assert!(!done);
+                                    a = b.clone();
+                                } else {
+                                    assert!(done);
+                                }
+                                assert_eq!(
+                                    bits(&a),
+                                    bits(&b),
+                                    "{principle:?} {inputs:?} n={n} {rule:?} {units:?} step {step}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
 }

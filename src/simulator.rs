@@ -99,7 +99,8 @@ pub fn generate_path(
     opts: PathOptions,
     rng: &mut Rng,
 ) -> (PathResult, Option<StepGenerator>) {
-    generate_path_with(agent, ws, start, opts, rng, None, &mut |_| {})
+    // The loop specialised for no observer (no per-step call through a `dyn` pointer).
+    path_loop(agent, ws, start, opts, rng, None, None, &mut |_| {})
 }
 
 /// [`generate_path`] with an optional perception perturbation and a per-step observer.
@@ -130,7 +131,7 @@ pub fn generate_path_with_subgoals(
 }
 
 #[allow(clippy::too_many_arguments)]
-fn path_loop(
+fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
     agent: &mut Agent,
     ws: &Workspace,
     start: Point,
@@ -138,7 +139,7 @@ fn path_loop(
     rng: &mut Rng,
     mut perception: Option<&mut dyn Perception>,
     mut subgoals: Option<&mut Subgoals>,
-    observe: &mut dyn FnMut(StepRecord<'_>),
+    observe: &mut O,
 ) -> (PathResult, Option<StepGenerator>) {
     let k = agent.constants.signals;
     let dynamic = ws.is_dynamic();
