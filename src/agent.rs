@@ -98,7 +98,13 @@ impl Agent {
             Baseline::Null => l.k_sigma * (1.0 - z_hat),
             _ => l.k_sigma * self.state.h_hat,
         };
-        s.max(l.sigma_min)
+        if l.sigma_min > 0.0 {
+            // s.max(σ_min) by comparison: with σ_min > 0 (not NaN, not a zero), a NaN s gives
+            // σ_min either way, and equal operands are identical numbers.
+            if s > l.sigma_min { s } else { l.sigma_min }
+        } else {
+            s.max(l.sigma_min)
+        }
     }
 
     /// The last heuristic reinforcement h(t).
@@ -169,6 +175,30 @@ impl Agent {
         self.generator
             .forward_into(&mut d.activity, self.constants.learning.beta, rng);
         self.finish_decision(d, robot, goal);
+    }
+
+    /// A decision of nobody yet, for [`Agent::act_on_into`] to write its first decision
+    /// into: every field zero, the activity [`Activity::start`]'s (so that the pass finds
+    /// the hidden entries zero, as [`Agent::act_on`] builds them). act_on_into overwrites
+    /// every field act_on sets, so the decision it writes is act_on's, without building
+    /// one and moving it.
+    #[inline(always)]
+    pub(crate) fn blank_decision(units: Units) -> Decision {
+        Decision {
+            signals: Signals {
+                ia: 0.0,
+                r: [0.0; 4],
+            },
+            output: [0.0; 2],
+            displacement: Point::zeros(),
+            target: Point::zeros(),
+            z_hat: 0.0,
+            critic: CriticActivity {
+                hidden: [0.0; crate::config::MAX_UNITS],
+                z_hat: 0.0,
+            },
+            activity: Activity::start(units, 0.0, [0.0; INPUTS]),
+        }
     }
 
     /// The decision before the step generator's pass: X(t), the critic's evaluation and σ
@@ -243,6 +273,7 @@ impl Agent {
     /// (eq. 11) are applied at once (`delayed` = None) or added to `delayed` for the end of
     /// the path (§4.2); ĥ follows eq. 20, bt eq. 18; the critic takes one step of eq. 15 on
     /// (X(t−1), z(t)) whatever the phase (D10). Returns h(t).
+    #[inline]
     pub fn learn(
         &mut self,
         decision: &Decision,

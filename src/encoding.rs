@@ -393,7 +393,10 @@ mod tests {
             let ok = same(d, rd)
                 && same(s.ia, rs.ia)
                 && s.r.iter().zip(&rs.r).all(|(a, b)| same(*a, *b));
-            assert!(ok, "{robot:?} {goal:?} {obstacles:?}: {s:?} {d} vs {rs:?} {rd}");
+            assert!(
+                ok,
+                "{robot:?} {goal:?} {obstacles:?}: {s:?} {d} vs {rs:?} {rd}"
+            );
             for o in &obstacles {
                 let f = obstacle_factors(robot, goal, o, k);
                 let r = reference_factors(robot, goal, o, k);

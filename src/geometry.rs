@@ -253,7 +253,15 @@ mod tests {
     fn room_clearance_comparisons_give_the_bits_of_min_and_max() {
         use rand::RngExt;
         let mut rng = crate::rng::seeded(6);
-        let edges = [0.0, -0.0, 10.0, 1e-300, f64::INFINITY, f64::NEG_INFINITY, f64::NAN];
+        let edges = [
+            0.0,
+            -0.0,
+            10.0,
+            1e-300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
         let rooms = [
             Room::PAPER,
             Room {
@@ -286,7 +294,11 @@ mod tests {
             };
             let r = &rooms[i % rooms.len()];
             let (x, y) = (r.segment_clearance(a, b), reference_room_clearance(r, a, b));
-            assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits), "{r:?} {a:?} {b:?}");
+            assert_eq!(
+                x.map(f64::to_bits),
+                y.map(f64::to_bits),
+                "{r:?} {a:?} {b:?}"
+            );
         }
     }
 

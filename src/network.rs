@@ -576,9 +576,10 @@ impl StepGenerator {
         {
             return false;
         }
-        let out_factor: [f64; OUTPUTS] = std::array::from_fn(|i| {
-            eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
-        });
+        // Written out (std::array::from_fn's closure was not inlined here).
+        let factor =
+            |i: usize| eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta);
+        let out_factor: [f64; OUTPUTS] = [factor(0), factor(1)];
         for row in self.direct.iter_mut() {
             for w in row.iter_mut() {
                 *w += 0.0;

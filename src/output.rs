@@ -12,8 +12,17 @@ use crate::geometry::{Point, spv_frame_and_distance};
 pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants) -> Point {
     let (e1, e2, d) = spv_frame_and_distance(robot, goal);
     let norm = (y[0] * y[0] + y[1] * y[1]).sqrt();
-    let length = norm.min(1.0);
-    let radius = k.perception_range.min(d); // eq. 4
+    // norm.min(1.0) and perception_range.min(d) by comparison, the same numbers: a NaN norm
+    // gives 1 either way and 1 is no zero; d is a norm (never −0, so no ±0 pair with a range
+    // > 0), a NaN d gives the range either way, and equal operands are identical. A range
+    // that is not > 0 (NaN or a zero: not a valid constant) takes f64::min.
+    let length = if norm < 1.0 { norm } else { 1.0 };
+    let pr = k.perception_range;
+    let radius = if pr > 0.0 {
+        if d < pr { d } else { pr }
+    } else {
+        pr.min(d)
+    }; // eq. 4
     let actual = if length * radius > k.step_epsilon {
         length * radius
     } else {

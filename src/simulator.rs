@@ -165,7 +165,7 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
     agent.begin_path();
     // X(t+1) is the encoding that the reinforcement of step t already computed.
     let mut perceived: Option<Signals> = None;
-    let mut reused: Option<Decision> = None;
+    let mut decision = Agent::blank_decision(opts.units);
     while result.steps < opts.max_steps {
         // The path-finder's goal: the current subgoal, or the goal. A new subgoal makes the
         // previous step's encoding stale.
@@ -187,15 +187,11 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
             (None, Some(s)) => s,
             (None, None) => crate::encoding::encode(robot, target_goal, &obstacles, &k),
         };
-        // One decision, written over at every step (it is large; building and moving a new
-        // one each step cost more than its arithmetic).
-        let decision: &Decision = match reused.as_mut() {
-            Some(d) => {
-                agent.act_on_into(d, signals, robot, target_goal, opts.units, rng);
-                d
-            }
-            None => reused.insert(agent.act_on(signals, robot, target_goal, opts.units, rng)),
-        };
+        // One decision, written over at every step, the first included (it is large;
+        // building and moving a new one each step, or each path, cost more than its
+        // arithmetic).
+        agent.act_on_into(&mut decision, signals, robot, target_goal, opts.units, rng);
+        let decision: &Decision = &decision;
         let to = decision.target;
         if dynamic {
             for o in obstacles.to_mut().iter_mut() {
