@@ -201,25 +201,6 @@ impl Agent {
         }
     }
 
-    /// The decision before the step generator's pass: X(t), the critic's evaluation and σ
-    /// (eqs. 19–19′), the outputs still zero.
-    #[inline(always)]
-    fn begin_decision(&self, signals: Signals, robot: Point, units: Units) -> Decision {
-        let x = inputs(&signals);
-        let critic = self.critic.evaluate(&x);
-        let z_hat = critic.z_hat;
-        let sigma = self.sigma(z_hat);
-        Decision {
-            signals,
-            output: [0.0; 2],
-            displacement: Point::zeros(),
-            target: robot,
-            z_hat,
-            critic,
-            activity: Activity::start(units, sigma, x),
-        }
-    }
-
     /// The step of a decision whose forward pass is done (eqs. 3–4, D5).
     #[inline(always)]
     fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point) {
@@ -233,12 +214,27 @@ impl Agent {
     /// The deterministic step generator's decision (no randomness is drawn, so none is
     /// needed: the same decision that [`Agent::act`] with [`Units::Deterministic`] makes).
     pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
-        let signals = encode(robot, goal, obstacles, &self.constants.signals);
-        let mut d = self.begin_decision(signals, robot, Units::Deterministic);
+        // begin_decision, the pass and finish_decision, with the decision built last from
+        // its parts (the same values), so that it is written where it is returned rather
+        // than built in a local and copied there.
+        let k = &self.constants.signals;
+        let signals = encode(robot, goal, obstacles, k);
+        let x = inputs(&signals);
+        let critic = self.critic.evaluate(&x);
+        let mut activity = Activity::start(Units::Deterministic, self.sigma(critic.z_hat), x);
         self.generator
-            .deterministic_into(&mut d.activity, self.constants.learning.beta);
-        self.finish_decision(&mut d, robot, goal);
-        d
+            .deterministic_into(&mut activity, self.constants.learning.beta);
+        let output = activity.s;
+        let disp = displacement(output, robot, goal, k);
+        Decision {
+            signals,
+            output,
+            displacement: disp,
+            target: robot + disp,
+            z_hat: critic.z_hat,
+            critic,
+            activity,
+        }
     }
 
     /// Only the step of [`Agent::decide`] (encode + deterministic forward pass, eqs. 3–10):

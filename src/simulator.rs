@@ -213,7 +213,19 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
         });
         result.steps += 1;
         result.length += (to - robot).norm();
-        result.min_clearance = result.min_clearance.min(outcome.clearance);
+        // min by comparison for a clearance > 0 (not NaN, not a zero): the running minimum
+        // is never NaN (it starts at +∞ and f64::min keeps the non-NaN operand), so the two
+        // operands are not NaN and identical when equal; other clearances take f64::min.
+        let c = outcome.clearance;
+        result.min_clearance = if c > 0.0 {
+            if c < result.min_clearance {
+                c
+            } else {
+                result.min_clearance
+            }
+        } else {
+            result.min_clearance.min(c)
+        };
         robot = to;
         perceived = Some(outcome.signals);
         if opts.record {
