@@ -84,7 +84,7 @@ impl Room {
         // Otherwise (a coordinate 0, an infinite wall, or a product that underflows) the
         // f64::min/max form runs.
         let walls = self.x0 + self.x1 + self.y0 + self.y1;
-        if (walls - walls) == 0.0 && a.x * b.x * a.y * b.y != 0.0 {
+        if walls.abs() < f64::INFINITY && a.x * b.x * a.y * b.y != 0.0 {
             let left = lesser(a.x, b.x) - self.x0;
             let right = self.x1 - greater(a.x, b.x);
             let bottom = lesser(a.y, b.y) - self.y0;
