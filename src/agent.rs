@@ -98,7 +98,13 @@ impl Agent {
             Baseline::Null => l.k_sigma * (1.0 - z_hat),
             _ => l.k_sigma * self.state.h_hat,
         };
-        s.max(l.sigma_min)
+        if l.sigma_min > 0.0 {
+            // s.max(σ_min) by comparison: with σ_min > 0 (not NaN, not a zero), a NaN s gives
+            // σ_min either way, and equal operands are identical numbers.
+            if s > l.sigma_min { s } else { l.sigma_min }
+        } else {
+            s.max(l.sigma_min)
+        }
     }
 
     /// The last heuristic reinforcement h(t).
@@ -151,7 +157,7 @@ impl Agent {
     /// [`Agent::act_on`] or this function): the same decision, written over the previous one
     /// where it lies rather than built and moved (a decision is large: its activity has room
     /// for a hidden layer). The path loop reuses one decision for all its steps.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn act_on_into(
         &self,
         d: &mut Decision,
@@ -171,22 +177,27 @@ impl Agent {
         self.finish_decision(d, robot, goal);
     }
 
-    /// The decision before the step generator's pass: X(t), the critic's evaluation and σ
-    /// (eqs. 19–19′), the outputs still zero.
+    /// A decision of nobody yet, for [`Agent::act_on_into`] to write its first decision
+    /// into: every field zero, the activity [`Activity::start`]'s (so that the pass finds
+    /// the hidden entries zero, as [`Agent::act_on`] builds them). act_on_into overwrites
+    /// every field act_on sets, so the decision it writes is act_on's, without building
+    /// one and moving it.
     #[inline(always)]
-    fn begin_decision(&self, signals: Signals, robot: Point, units: Units) -> Decision {
-        let x = inputs(&signals);
-        let critic = self.critic.evaluate(&x);
-        let z_hat = critic.z_hat;
-        let sigma = self.sigma(z_hat);
+    pub(crate) fn blank_decision(units: Units) -> Decision {
         Decision {
-            signals,
+            signals: Signals {
+                ia: 0.0,
+                r: [0.0; 4],
+            },
             output: [0.0; 2],
             displacement: Point::zeros(),
-            target: robot,
-            z_hat,
-            critic,
-            activity: Activity::start(units, sigma, x),
+            target: Point::zeros(),
+            z_hat: 0.0,
+            critic: CriticActivity {
+                hidden: [0.0; crate::config::MAX_UNITS],
+                z_hat: 0.0,
+            },
+            activity: Activity::start(units, 0.0, [0.0; INPUTS]),
         }
     }
 
@@ -203,12 +214,27 @@ impl Agent {
     /// The deterministic step generator's decision (no randomness is drawn, so none is
     /// needed: the same decision that [`Agent::act`] with [`Units::Deterministic`] makes).
     pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
-        let signals = encode(robot, goal, obstacles, &self.constants.signals);
-        let mut d = self.begin_decision(signals, robot, Units::Deterministic);
+        // begin_decision, the pass and finish_decision, with the decision built last from
+        // its parts (the same values), so that it is written where it is returned rather
+        // than built in a local and copied there.
+        let k = &self.constants.signals;
+        let signals = encode(robot, goal, obstacles, k);
+        let x = inputs(&signals);
+        let critic = self.critic.evaluate(&x);
+        let mut activity = Activity::start(Units::Deterministic, self.sigma(critic.z_hat), x);
         self.generator
-            .deterministic_into(&mut d.activity, self.constants.learning.beta);
-        self.finish_decision(&mut d, robot, goal);
-        d
+            .deterministic_into(&mut activity, self.constants.learning.beta);
+        let output = activity.s;
+        let disp = displacement(output, robot, goal, k);
+        Decision {
+            signals,
+            output,
+            displacement: disp,
+            target: robot + disp,
+            z_hat: critic.z_hat,
+            critic,
+            activity,
+        }
     }
 
     /// Only the step of [`Agent::decide`] (encode + deterministic forward pass, eqs. 3–10):
@@ -243,6 +269,7 @@ impl Agent {
     /// (eq. 11) are applied at once (`delayed` = None) or added to `delayed` for the end of
     /// the path (§4.2); ĥ follows eq. 20, bt eq. 18; the critic takes one step of eq. 15 on
     /// (X(t−1), z(t)) whatever the phase (D10). Returns h(t).
+    #[inline]
     pub fn learn(
         &mut self,
         decision: &Decision,
@@ -294,6 +321,16 @@ impl Agent {
                 &mut self.state.traces,
                 l.gamma,
             ),
+            // With a hidden layer, the same additions in place too (learn_hidden_now), except
+            // for the trace rule, which goes through the accumulator.
+            None if self.generator.learn_hidden_now(
+                &decision.activity,
+                h,
+                rule,
+                l.alpha,
+                l.alpha_hidden,
+                l.beta,
+            ) => {}
             None => SCRATCH.with(|c| {
                 let mut slot = c.borrow_mut();
                 if !slot.as_ref().is_some_and(|s| s.same_shape(&self.generator)) {

@@ -99,7 +99,8 @@ pub fn generate_path(
     opts: PathOptions,
     rng: &mut Rng,
 ) -> (PathResult, Option<StepGenerator>) {
-    generate_path_with(agent, ws, start, opts, rng, None, &mut |_| {})
+    // The loop specialised for no observer (no per-step call through a `dyn` pointer).
+    path_loop(agent, ws, start, opts, rng, None, None, &mut |_| {})
 }
 
 /// [`generate_path`] with an optional perception perturbation and a per-step observer.
@@ -130,7 +131,7 @@ pub fn generate_path_with_subgoals(
 }
 
 #[allow(clippy::too_many_arguments)]
-fn path_loop(
+fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
     agent: &mut Agent,
     ws: &Workspace,
     start: Point,
@@ -138,7 +139,7 @@ fn path_loop(
     rng: &mut Rng,
     mut perception: Option<&mut dyn Perception>,
     mut subgoals: Option<&mut Subgoals>,
-    observe: &mut dyn FnMut(StepRecord<'_>),
+    observe: &mut O,
 ) -> (PathResult, Option<StepGenerator>) {
     let k = agent.constants.signals;
     let dynamic = ws.is_dynamic();
@@ -164,7 +165,7 @@ fn path_loop(
     agent.begin_path();
     // X(t+1) is the encoding that the reinforcement of step t already computed.
     let mut perceived: Option<Signals> = None;
-    let mut reused: Option<Decision> = None;
+    let mut decision = Agent::blank_decision(opts.units);
     while result.steps < opts.max_steps {
         // The path-finder's goal: the current subgoal, or the goal. A new subgoal makes the
         // previous step's encoding stale.
@@ -186,15 +187,11 @@ fn path_loop(
             (None, Some(s)) => s,
             (None, None) => crate::encoding::encode(robot, target_goal, &obstacles, &k),
         };
-        // One decision, written over at every step (it is large; building and moving a new
-        // one each step cost more than its arithmetic).
-        let decision: &Decision = match reused.as_mut() {
-            Some(d) => {
-                agent.act_on_into(d, signals, robot, target_goal, opts.units, rng);
-                d
-            }
-            None => reused.insert(agent.act_on(signals, robot, target_goal, opts.units, rng)),
-        };
+        // One decision, written over at every step, the first included (it is large;
+        // building and moving a new one each step, or each path, cost more than its
+        // arithmetic).
+        agent.act_on_into(&mut decision, signals, robot, target_goal, opts.units, rng);
+        let decision: &Decision = &decision;
         let to = decision.target;
         if dynamic {
             for o in obstacles.to_mut().iter_mut() {
@@ -216,7 +213,19 @@ fn path_loop(
         });
         result.steps += 1;
         result.length += (to - robot).norm();
-        result.min_clearance = result.min_clearance.min(outcome.clearance);
+        // min by comparison for a clearance > 0 (not NaN, not a zero): the running minimum
+        // is never NaN (it starts at +∞ and f64::min keeps the non-NaN operand), so the two
+        // operands are not NaN and identical when equal; other clearances take f64::min.
+        let c = outcome.clearance;
+        result.min_clearance = if c > 0.0 {
+            if c < result.min_clearance {
+                c
+            } else {
+                result.min_clearance
+            }
+        } else {
+            result.min_clearance.min(c)
+        };
         robot = to;
         perceived = Some(outcome.signals);
         if opts.record {
