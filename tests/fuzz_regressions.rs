@@ -99,6 +99,89 @@ fn record_in_a_chunk_claiming_more_than_the_chunk_reserved_it() {
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
 }
 
+/// bag_mcap (finding 10, found by hand from finding 8's note): an attachment record inside
+/// a chunk whose name claims 1 GiB. mcap parses whatever record a chunk holds, and its binrw
+/// reserved the claimed length before reading; fixes 6 and 8 checked the prefixed fields of
+/// other records only. The input is the seed `tiny_none.mcap`'s header and chunk with the
+/// record appended to the chunk (its sizes and CRC made right), then data end and footer.
+#[test]
+fn attachment_in_a_chunk_claiming_a_huge_name_reserved_it() {
+    let (read, largest) = read_mcap_counting("attachment_in_chunk_claims_1_gib_name.mcap");
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+    assert_overrun_reported(&read);
+}
+
+/// bag_mcap (finding 10): the same with an attachment index record (its name, after five
+/// u64s).
+#[test]
+fn attachment_index_in_a_chunk_claiming_a_huge_name_reserved_it() {
+    let (read, largest) = read_mcap_counting("attachment_index_in_chunk_claims_1_gib_name.mcap");
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+    assert_overrun_reported(&read);
+}
+
+/// bag_mcap (finding 10): the same with a chunk index record (its compression name, after
+/// the message index offsets map).
+#[test]
+fn chunk_index_in_a_chunk_claiming_a_huge_compression_reserved_it() {
+    let (read, largest) = read_mcap_counting("chunk_index_in_chunk_claims_1_gib_compression.mcap");
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+    assert_overrun_reported(&read);
+}
+
+/// bag_mcap (finding 11, found by hand with finding 10): an attachment record inside a
+/// chunk that ends right after its data length, with no room for its CRC. mcap 0.26 slices
+/// the data as `body[header_len..body.len() - 4]`, whose start is then past its end: a
+/// panic (`slice index starts at 34 but ends at 30`) that killed the reader. Now the record
+/// must hold its data length and CRC before mcap parses it.
+#[test]
+fn attachment_without_room_for_its_crc_panicked_in_mcap() {
+    let (read, _) = read_mcap_counting("attachment_without_room_for_its_crc.mcap");
+    assert!(
+        read.damage
+            .iter()
+            .any(|d| d.what.contains("ends inside its fixed fields") && !d.skipped_rest),
+        "{:?}",
+        read.damage
+    );
+}
+
+/// Not a bug (finding 10's evidence): a message index inside a chunk whose entries claim
+/// 4 GiB, and a statistics record (inside the chunk, and as the summary that
+/// `message_count_hint` reads) whose channel counts claim 4 GiB. mcap reads such maps entry
+/// by entry, with no reservation by the claim, so they allocate only what is there. Kept
+/// as a guard: a newer mcap that reserved by the claim would fail here.
+#[test]
+fn message_index_and_statistics_maps_allocate_only_what_is_there() {
+    for name in [
+        "message_index_in_chunk_claims_4_gib_of_entries.mcap",
+        "statistics_claims_4_gib_of_channel_counts.mcap",
+    ] {
+        let path = corpus("bag_mcap", name);
+        peak::reset();
+        let reader = BagReader::open(&path).unwrap();
+        let hint = reader.message_count_hint();
+        let read = reader.read_all();
+        let largest = peak::largest();
+        assert!(!read.damage.is_empty(), "{name}: the bad chunk is reported");
+        assert_eq!(hint, None, "{name}: a bad summary gives no count");
+        assert!(
+            largest < 8 << 20,
+            "{name}: largest allocation {largest} bytes"
+        );
+    }
+}
+
+fn assert_overrun_reported(read: &reflex_nav::bag::ReadOutcome) {
+    assert!(
+        read.damage
+            .iter()
+            .any(|d| d.what.contains("overruns") && !d.skipped_rest),
+        "{:?}",
+        read.damage
+    );
+}
+
 /// Reads the bag_mcap corpus file `name` whole; what was read and the largest single
 /// allocation while reading it.
 fn read_mcap_counting(name: &str) -> (reflex_nav::bag::ReadOutcome, usize) {

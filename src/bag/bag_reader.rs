@@ -418,35 +418,80 @@ fn check_record_lengths(records: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
+/// One part of a record's layout, for [`parse_record`]'s check.
+#[derive(Clone, Copy)]
+enum Field {
+    /// Bytes of fixed size.
+    Fixed(usize),
+    /// A u32-length-prefixed string or byte array.
+    Str,
+    /// A u32-byte-length-prefixed map of strings to strings.
+    StrMap,
+    /// A u32-byte-length-prefixed map of fixed-size entries (u16 → u64: 10 bytes).
+    IntMap(usize),
+}
+
 /// `mcap::parse_record`, after checking that every length-prefixed string, byte array and
-/// map of a header, chunk, schema, channel, metadata or metadata-index record fits in the
-/// record (the header, metadata and index ones since fuzz finding 8: a header record inside
-/// a chunk claimed a profile string over 256 MiB). (mcap 0.26 reads them with
-/// binrw, which reserves the claimed length, up to 4 GiB, before reading: a 13 KiB file
-/// asked for over 256 MiB, found by the `bag_mcap` fuzz target; where memory is not
-/// overcommitted that aborts the reader.)
+/// map of a record fits in the record. (mcap 0.26 reads them with binrw, which reserves the
+/// claimed length, up to 4 GiB, before reading: a 13 KiB file asked for over 256 MiB, found
+/// by the `bag_mcap` fuzz target; where memory is not overcommitted that aborts the reader.)
+/// Chunk, schema and channel records since fuzz finding 6; header, metadata and metadata
+/// index since finding 8 (a header record inside a chunk claimed a profile string over
+/// 256 MiB); attachment, attachment index and chunk index since finding 10, found by hand
+/// (records inside a chunk are parsed whatever their opcode). An attachment must also
+/// have room for its data length and CRC: mcap 0.26 slices `body[header..len - 4]`, a
+/// panic when fewer than 4 bytes follow its data length (finding 11). Message index and
+/// statistics need no check: their only prefixed fields are maps of fixed-size entries
+/// that mcap reads entry by entry into a growing `Vec` / `BTreeMap`, with no reservation
+/// by the claimed length (docs/fuzzing.md, finding 10).
 fn parse_record(opcode: u8, body: &[u8]) -> Result<Record<'_>, String> {
-    // Fixed bytes before the first prefixed field, then the prefixed fields ('s' a string
-    // or byte array, 'm' a map of strings).
-    let (fixed, fields): (usize, &[u8]) = match opcode {
-        op::HEADER => (0, b"ss"),
-        op::CHUNK => (28, b"s"),
-        op::SCHEMA => (2, b"sss"),
-        op::METADATA => (0, b"sm"),
-        op::METADATA_INDEX => (16, b"s"),
-        op::CHANNEL => (4, b"ssm"),
-        _ => (0, b""),
+    use Field::{Fixed, IntMap, Str, StrMap};
+    let fields: &[Field] = match opcode {
+        op::HEADER => &[Str, Str],
+        op::CHUNK => &[Fixed(28), Str],
+        op::SCHEMA => &[Fixed(2), Str, Str, Str],
+        op::METADATA => &[Str, StrMap],
+        op::METADATA_INDEX => &[Fixed(16), Str],
+        op::CHANNEL => &[Fixed(4), Str, Str, StrMap],
+        // Log and create time, name, media type, then the data's u64 length (mcap checks
+        // it against what follows) and, after the data, a u32 CRC.
+        op::ATTACHMENT => &[Fixed(16), Str, Str, Fixed(8 + 4)],
+        // Offset, length, log and create time, data size; name, media type.
+        op::ATTACHMENT_INDEX => &[Fixed(40), Str, Str],
+        // Start and end time, chunk offset and length; the message index offsets (u16 →
+        // u64), the message index length; compression; two sizes after it.
+        op::CHUNK_INDEX => &[Fixed(32), IntMap(10), Fixed(8), Str],
+        _ => &[],
     };
-    let mut at = fixed;
-    for kind in fields {
-        let end = prefixed_end(body, at, body.len())?;
-        if *kind == b'm' {
-            let mut entry = at + 4;
-            while entry < end {
-                entry = prefixed_end(body, entry, end)?;
-                entry = prefixed_end(body, entry, end)?;
+    let mut at = 0usize;
+    for field in fields {
+        let end = match *field {
+            Fixed(n) => at
+                .checked_add(n)
+                .filter(|&end| end <= body.len())
+                .ok_or_else(|| format!("the record ends inside its fixed fields at byte {at}"))?,
+            Str => prefixed_end(body, at, body.len())?,
+            StrMap => {
+                let end = prefixed_end(body, at, body.len())?;
+                let mut entry = at + 4;
+                while entry < end {
+                    entry = prefixed_end(body, entry, end)?;
+                    entry = prefixed_end(body, entry, end)?;
+                }
+                end
             }
-        }
+            IntMap(entry) => {
+                let end = prefixed_end(body, at, body.len())?;
+                // mcap reads whole entries until it has read the claimed bytes: a length
+                // that is not whole entries would put what follows elsewhere.
+                if (end - at - 4) % entry != 0 {
+                    return Err(format!(
+                        "a map at byte {at} of the record is not a whole number of entries"
+                    ));
+                }
+                end
+            }
+        };
         at = end;
     }
     mcap::parse_record(opcode, body).map_err(|e| e.to_string())
