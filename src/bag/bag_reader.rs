@@ -484,7 +484,7 @@ fn parse_record(opcode: u8, body: &[u8]) -> Result<Record<'_>, String> {
                 let end = prefixed_end(body, at, body.len())?;
                 // mcap reads whole entries until it has read the claimed bytes: a length
                 // that is not whole entries would put what follows elsewhere.
-                if (end - at - 4) % entry != 0 {
+                if !(end - at - 4).is_multiple_of(entry) {
                     return Err(format!(
                         "a map at byte {at} of the record is not a whole number of entries"
                     ));
