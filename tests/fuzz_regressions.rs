@@ -121,12 +121,25 @@ fn attachment_index_in_a_chunk_claiming_a_huge_name_reserved_it() {
 }
 
 /// bag_mcap (finding 10): the same with a chunk index record (its compression name, after
-/// the message index offsets map).
+/// the message index offsets map); and one whose map claims 5 bytes, where mcap reads a
+/// whole 10-byte entry, so that its compression sits 5 bytes later than the claim says (a
+/// check taking the claim literally finds a length of 0 there and lets mcap reserve 1 GiB).
 #[test]
 fn chunk_index_in_a_chunk_claiming_a_huge_compression_reserved_it() {
     let (read, largest) = read_mcap_counting("chunk_index_in_chunk_claims_1_gib_compression.mcap");
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
     assert_overrun_reported(&read);
+    let (read, largest) = read_mcap_counting(
+        "chunk_index_in_chunk_map_not_whole_entries_hides_1_gib_compression.mcap",
+    );
+    assert!(largest < 8 << 20, "largest allocation {largest} bytes");
+    assert!(
+        read.damage
+            .iter()
+            .any(|d| d.what.contains("not a whole number of entries") && !d.skipped_rest),
+        "{:?}",
+        read.damage
+    );
 }
 
 /// bag_mcap (finding 11, found by hand with finding 10): an attachment record inside a
