@@ -22,14 +22,21 @@ struct Scene {
     room: Option<[f64; 4]>,
 }
 
+/// The largest coordinate or radius a line may give (m): squared distances of such values
+/// stay finite; beyond about 1e154 they overflow and the encoding's eq. 30 divides
+/// infinities (a robot at 3.4e218 gave a NaN signal: fuzz finding 12).
+pub const MAX_ABS: f64 = 1e12;
+
 /// One line's answer: the signals and z, or why the line was refused.
 pub fn answer(line: &str, k: &Constants) -> Result<serde_json::Value, String> {
     let s: Scene = serde_json::from_str(line).map_err(|e| format!("bad JSON: {e}"))?;
     let finite = |what: &str, v: &[f64]| {
-        if v.iter().all(|x| x.is_finite()) {
+        if v.iter().all(|x| x.is_finite() && x.abs() <= MAX_ABS) {
             Ok(())
         } else {
-            Err(format!("{what}: values must be finite"))
+            Err(format!(
+                "{what}: values must be finite and at most {MAX_ABS:e} in magnitude"
+            ))
         }
     };
     finite("robot", &s.robot)?;

@@ -394,3 +394,22 @@ fn namespace_of_only_slashes_panicked_on_slicing() {
     assert_eq!(names.fully_qualified_node(), "/reflex_nav");
     assert_eq!(names.resolve("goal_pose").unwrap(), "/goal_pose");
 }
+
+/// Fuzz finding 12 (encode_line, on 6cff3bd): a robot at x = 3.4e218 is finite, but the
+/// squared distance to the goal overflows and eq. 30 divides infinities: a NaN signal came
+/// back as an answer. Now the line is refused, naming the field.
+#[test]
+fn a_robot_at_3e218_gave_a_nan_signal() {
+    let path = corpus("encode_line", "robot_at_3e218_gave_a_nan_signal.json");
+    let line = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let k = reflex_nav::config::Constants::paper();
+    let e = reflex_nav::encode_line::answer(line.trim(), &k).expect_err("refused");
+    assert!(e.starts_with("robot: "), "{e}");
+    // A large room still encodes, every signal in [0, 1].
+    let ok = r#"{"robot":[1e12,-1e12],"goal":[8,8],"obstacles":[[3,7,0.755]]}"#;
+    let v = reflex_nav::encode_line::answer(ok, &k).unwrap_or_else(|e| panic!("{e}"));
+    for s in v["signals"].as_array().unwrap_or_else(|| panic!("{v}")) {
+        let s = s.as_f64().unwrap_or(f64::NAN);
+        assert!((0.0..=1.0).contains(&s), "{v}");
+    }
+}
