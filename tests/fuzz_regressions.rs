@@ -64,11 +64,7 @@ fn chunk_claiming_a_huge_uncompressed_size_allocated_it() {
 #[test]
 fn chunk_compression_name_claiming_4_gib_reserved_it() {
     let (read, largest) = read_mcap_counting("chunk_compression_name_claims_4_gib.mcap");
-    assert!(
-        read.damage.iter().any(|d| d.what.contains("overruns")),
-        "{:?}",
-        read.damage
-    );
+    assert_overrun_reported(&read);
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
 }
 
@@ -79,11 +75,7 @@ fn chunk_compression_name_claiming_4_gib_reserved_it() {
 #[test]
 fn header_record_string_claiming_huge_length_reserved_it() {
     let (read, largest) = read_mcap_counting("header_in_chunk_claims_huge_string.mcap");
-    assert!(
-        read.damage.iter().any(|d| d.what.contains("overruns")),
-        "{:?}",
-        read.damage
-    );
+    assert_overrun_reported(&read);
     assert!(largest < 8 << 20, "largest allocation {largest} bytes");
 }
 
