@@ -5,7 +5,7 @@
 //! writes) reaches the goal on its own.
 //! `cargo run --release --example online_rounds -- MODEL WORKSPACE ROUNDS SEED [STOCHASTIC_EPISODES
 //! [SIGMA_INITIAL]]` (the last two override `online_stochastic_episodes`, `online_sigma_initial`;
-//! `QUIET=1` prints only the end).
+//! `QUIET=1` prints only the end; `SAVE=FILE` writes the best model).
 use reflex_nav::model::Model;
 use reflex_nav::online_learning::{OnlineConfig, OnlineLearner, simulate_episode};
 use reflex_nav::rng::seeded;
@@ -74,6 +74,26 @@ fn main() -> anyhow::Result<()> {
         reached(l.best()),
         ws.training_starts.len()
     );
+    let paper = Workspace::paper();
+    let on_paper = |ag: &reflex_nav::agent::Agent| {
+        let c = &paper.training_starts;
+        let goal = c
+            .iter()
+            .filter(|s| verify(ag, &paper, **s).outcome == reflex_nav::simulator::Outcome::Goal);
+        let qo = c
+            .iter()
+            .filter(|s| verify(ag, &paper, **s).qo(&ag.constants.criteria));
+        (goal.count(), qo.count())
+    };
+    println!(
+        "on the paper workspace's 14 starts (goal, qo): first model {:?}, best model {:?}",
+        on_paper(&model.to_agent()),
+        on_paper(l.best())
+    );
     println!("end: best model qo {} {:?}", qo(l.best()), l.stats());
+    if let Ok(out) = std::env::var("SAVE") {
+        let m = Model::from_agent(l.best(), model.seed, model.training.clone());
+        m.save(Path::new(&out))?;
+    }
     Ok(())
 }

@@ -27,12 +27,14 @@
 //!
 //! Two path-finders are kept: the *best* model and the *learner* (the best plus what was
 //! learnt since). Situations where the best model scores at least `learn_below` (by
-//! default: it reaches the goal) are driven by the best model and not learnt from. When the learner produces a qo-path where the best model does
-//! not, it becomes a *candidate* on probation: it drives (frozen, deterministic) every
-//! situation the best model has a score for; it replaces the best model only if none scores
-//! lower than the best model did there, otherwise the learner returns to the best model. A
-//! learner's deterministic episode that scores lower than the best model in the same
-//! situation also returns it to the best model at once.
+//! default: it reaches the goal) are driven by the best model and not learnt from. When the
+//! learner produces a qo-path where the best model does not, or reaches the goal where the
+//! best model does not, it becomes a *candidate* on probation: it drives (frozen,
+//! deterministic) every situation the best model has a score for; it replaces the best
+//! model only if none scores lower than the best model did there. A refused candidate keeps
+//! its weights but drives only the situations the best model fails (where it did better),
+//! and is not tried again until it has learnt more. A learner's deterministic episode that
+//! scores lower than the best model in the same situation returns it to the best model.
 //!
 //! Episode score (stated in README's "How the paper is read"): 1 for a qo-path, 0.5 for the
 //! goal reached otherwise, 0 for the step limit, a shield hold or an interruption, −1 for a
@@ -144,11 +146,14 @@ impl Ending {
     }
 }
 
+/// The score of an episode that reached the goal without a qo-path.
+const GOAL_SCORE: f64 = 0.5;
+
 /// The episode score (see the module doc).
 pub fn score(ending: Ending, qo: bool) -> f64 {
     match ending {
         Ending::Goal if qo => 1.0,
-        Ending::Goal => 0.5,
+        Ending::Goal => GOAL_SCORE,
         Ending::StepLimit | Ending::Held | Ending::Interrupted => 0.0,
         Ending::Collision | Ending::PreventedCollision => -1.0,
     }
@@ -229,8 +234,10 @@ struct Episode {
 
 #[derive(Clone, Debug)]
 struct Probation {
-    /// The situation where the candidate found a qo-path the best model lacks.
+    /// The situation where the candidate scored above the best model.
     origin: usize,
+    /// The candidate's score there.
+    origin_score: f64,
     /// Situations with a best-model score not yet driven by the candidate.
     remaining: Vec<usize>,
     /// (situation, candidate's score).
@@ -246,6 +253,9 @@ pub struct OnlineLearner {
     learner: Agent,
     /// The learner's step generator differs from the best model's.
     pending: bool,
+    /// The learner failed its probation and has not changed since: it keeps driving the
+    /// situations the best model fails (where it did better) but is not tried again.
+    refused: bool,
     probation: Option<Probation>,
     situations: Vec<Situation>,
     episode: Option<Episode>,
@@ -264,6 +274,7 @@ impl OnlineLearner {
             best: agent.clone(),
             learner: agent,
             pending: false,
+            refused: false,
             probation: None,
             situations: Vec::new(),
             episode: None,
@@ -628,7 +639,20 @@ impl OnlineLearner {
             if !self.pending {
                 return "qo-path: weights kept".into();
             }
-            return self.start_probation(s);
+            if self.refused {
+                return "qo-path by the refused candidate: it drives here, weights kept".into();
+            }
+            return self.start_probation(s, sc);
+        }
+        if self.pending && sc >= GOAL_SCORE && best.is_some_and(|b| b < GOAL_SCORE) {
+            if self.refused {
+                return "goal by the refused candidate: it drives here, weights kept".into();
+            }
+            // The learner reaches the goal where the best model does not: that is worth
+            // more than any path quality (a qo-path may not exist there).
+            self.situations[s].deterministic_failures = 0;
+            self.situations[s].alternations = 0;
+            return self.start_probation(s, sc);
         }
         if self.pending && best.is_some_and(|b| sc < b) {
             return self.revert(&format!(
@@ -649,6 +673,7 @@ impl OnlineLearner {
         {
             self.learner.generator.add(d);
             self.pending = true;
+            self.refused = false;
             self.stats.delayed_updates += 1;
             note.push_str(": delayed weight changes applied");
         }
@@ -666,6 +691,7 @@ impl OnlineLearner {
 
     fn after_stochastic(&mut self, s: usize, acceptable: bool) -> String {
         self.pending = true;
+        self.refused = false;
         let sit = &mut self.situations[s];
         if acceptable {
             sit.status = Status::Deterministic;
@@ -696,25 +722,33 @@ impl OnlineLearner {
         format!("; {limit} alternations: the learner is reinitialised to the best model")
     }
 
-    fn start_probation(&mut self, origin: usize) -> String {
+    /// The learner scored `sc` in `origin`, better than the best model there (a qo-path
+    /// it lacks, or the goal where it has none): it becomes a candidate on probation.
+    fn start_probation(&mut self, origin: usize, sc: f64) -> String {
         let remaining: Vec<usize> = (0..self.situations.len())
             .filter(|&i| i != origin && self.situations[i].best_score.is_some())
             .collect();
         self.probation = Some(Probation {
             origin,
+            origin_score: sc,
             remaining,
             scores: Vec::new(),
             episodes: 0,
         });
         self.check_probation_done().unwrap_or_else(|| {
-            "qo-path where the best model has none: the learner is a candidate on probation".into()
+            format!(
+                "the learner scores {sc} where the best model scores less: a candidate on probation"
+            )
         })
     }
 
+    /// A candidate must score no lower than the best model in every known situation: a
+    /// qo-path traded for a longer path elsewhere refuses it too (measured: such trades
+    /// also spoilt paths in situations the robot had not driven, stop 17).
     fn after_probation(&mut self, s: usize, sc: f64) -> String {
         let best = self.situations[s].best_score;
         if best.is_some_and(|b| sc < b) {
-            return self.revert(&format!(
+            return self.refuse(&format!(
                 "the candidate scored {sc} where the best model scores {}",
                 best.unwrap_or(sc)
             ));
@@ -734,16 +768,28 @@ impl OnlineLearner {
             return None;
         }
         let p = self.probation.take()?;
-        self.situations[p.origin].best_score = Some(1.0);
+        self.situations[p.origin].best_score = Some(p.origin_score);
         self.situations[p.origin].status = Status::Deterministic;
         for (s, sc) in p.scores {
-            let b = &mut self.situations[s].best_score;
-            *b = Some(b.map_or(sc, |b| b.max(sc)));
+            self.situations[s].best_score = Some(sc);
         }
         self.best = self.learner.clone();
         self.pending = false;
+        self.refused = false;
         self.stats.promotions += 1;
-        Some("the candidate is no worse anywhere and better here: it is the new best model".into())
+        Some(format!(
+            "the candidate scores {} here and no lower anywhere: it is the new best model",
+            p.origin_score
+        ))
+    }
+
+    /// A failed probation: the best model stays; the learner keeps its weights but drives
+    /// only where the best model fails, and is not tried again until it learns more.
+    fn refuse(&mut self, why: &str) -> String {
+        self.stats.reverts += 1;
+        self.probation = None;
+        self.refused = true;
+        format!("{why}: the best model stays; the learner drives only where it fails")
     }
 
     fn revert(&mut self, why: &str) -> String {
@@ -757,6 +803,7 @@ impl OnlineLearner {
         self.learner = self.best.clone();
         self.learner.state = crate::agent::LearningState::new(&self.learner.constants.learning);
         self.pending = false;
+        self.refused = false;
         self.probation = None;
     }
 }
@@ -892,15 +939,84 @@ mod tests {
     fn a_candidate_worse_where_the_best_model_was_good_is_dropped() {
         let mut rng = seeded(3);
         let (mut l, original) = up_to_probation(&mut rng);
+        let learnt = l.learner().generator.clone();
         let (_, r) = episode(&mut l, B, End::Collision, &mut rng);
         assert_eq!(r.phase, Phase::Probation);
-        assert!(r.note.contains("back to the best model"), "{}", r.note);
-        assert_eq!(l.learner().generator, original.generator);
+        assert!(r.note.contains("the best model stays"), "{}", r.note);
         assert_eq!(l.best().generator, original.generator);
+        assert_eq!(
+            l.learner().generator,
+            learnt,
+            "the refused learner keeps what it learnt where the best model fails"
+        );
         assert_eq!((l.stats().reverts, l.stats().promotions), (1, 0));
         assert_eq!(l.stats().exploring_episodes, 1);
         let (_, r) = episode(&mut l, B, End::Qo, &mut rng);
         assert_eq!(r.phase, Phase::Best);
+        let (_, r) = episode(&mut l, A, End::Qo, &mut rng);
+        assert_eq!(r.phase, Phase::Deterministic, "the learner drives A");
+        assert!(r.note.contains("refused candidate"), "{}", r.note);
+        assert_eq!(l.stats().promotions, 0, "not tried again unchanged");
+    }
+
+    #[test]
+    fn a_candidate_that_trades_a_qo_path_for_a_longer_path_is_refused() {
+        let mut rng = seeded(3);
+        let (mut l, original) = up_to_probation(&mut rng);
+        // B: the best model's qo-path (1) becomes a longer path to the goal (0.5).
+        let (_, r) = episode(&mut l, B, End::Acceptable, &mut rng);
+        assert_eq!(r.phase, Phase::Probation);
+        assert!(r.note.contains("the best model stays"), "{}", r.note);
+        assert_eq!(l.best().generator, original.generator);
+    }
+
+    #[test]
+    fn the_goal_where_the_best_model_collides_makes_a_candidate() {
+        let mut rng = seeded(3);
+        let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+        episode(&mut l, A, End::Collision, &mut rng);
+        let (_, r) = episode(&mut l, A, End::Acceptable, &mut rng);
+        assert_eq!(r.phase, Phase::Stochastic);
+        let (_, r) = episode(&mut l, A, End::Acceptable, &mut rng);
+        assert_eq!(r.phase, Phase::Deterministic);
+        // No other situation is known, so the probation is over at once.
+        assert!(r.note.contains("scores 0.5 here"), "{}", r.note);
+        assert_eq!(l.stats().promotions, 1);
+        let (_, r) = episode(&mut l, A, End::Acceptable, &mut rng);
+        assert_eq!(r.phase, Phase::Best, "the goal is the best model's now");
+    }
+
+    /// Stop 16: in the changed workspace the rounds reached the goal from (9, 1) but the
+    /// saved model never did, in none of seeds 1–20: only a qo-path made a candidate, and
+    /// the learner has none there. A goal where the best model collides makes one now.
+    #[test]
+    fn the_saved_model_never_gained_in_the_changed_workspace() {
+        let ws = changed();
+        let paper = Workspace::paper();
+        let goals = |a: &Agent| {
+            let c = &ws.training_starts;
+            c.iter()
+                .filter(|s| verify(a, &ws, **s).outcome == crate::simulator::Outcome::Goal)
+                .count()
+        };
+        let before = goals(&shipped());
+        assert!(before < ws.training_starts.len());
+        let mut gained = 0;
+        for seed in 1..=20 {
+            let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+            let per_round = rounds(&mut l, &ws, 10, &mut seeded(seed));
+            assert!(
+                per_round.iter().all(|g| *g >= per_round[0]),
+                "{per_round:?}"
+            );
+            assert!(goals(l.best()) >= before, "seed {seed}");
+            gained += usize::from(goals(l.best()) > before);
+            assert_eq!(qo_starts(l.best(), &paper), paper.training_starts.len());
+        }
+        assert!(
+            gained >= 2,
+            "the saved model gained in {gained} of 20 seeds"
+        );
     }
 
     #[test]
@@ -1062,6 +1178,13 @@ mod tests {
             let goals = rounds(&mut l, &ws, 4, &mut seeded(2));
             assert!(goals.iter().all(|g| *g >= goals[0]), "{goals:?}");
             assert!(qo_starts(l.best(), &paper) >= qo_starts(&shipped(), &paper));
+            let reached = |a: &Agent| {
+                let c = &ws.training_starts;
+                c.iter()
+                    .filter(|s| verify(a, &ws, **s).outcome == crate::simulator::Outcome::Goal)
+                    .count()
+            };
+            assert!(reached(l.best()) >= reached(&shipped()));
             assert!(qo_starts(l.best(), &ws) >= qo_starts(&shipped(), &ws));
         }
     }

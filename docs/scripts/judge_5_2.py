@@ -6,6 +6,8 @@ length < 1.15·d, distance of every segment to every obstacle's edge > 0.2.
 
 Usage (from the repository, after `cargo build --release`):
     python3 docs/scripts/judge_5_2.py TAG 26-40 [-- --constants FILE]
+    python3 docs/scripts/judge_5_2.py --models MODEL... (judges model files, e.g. a model
+    saved by on-line learning, without training)
 Models go to target/judge_5_2/TAG-S.yaml. Needs PyYAML."""
 import json, math, subprocess, sys, yaml, re, os
 BIN = os.environ.get("BIN", "target/release/reflex-nav")
@@ -29,9 +31,17 @@ def judge(model, s):
     if length >= 1.15*d: why.append(f"len{length/d:.3f}")
     if clear <= 0.2: why.append(f"clr{clear:.3f}")
     return not why, why
+def judge_models(models):
+    for m in models:
+        res = [judge(m, s) for s in ws["training_starts"]]
+        n = sum(ok for ok, _ in res)
+        fails = " ".join(f"({s[0]:g},{s[1]:g}):{'/'.join(w)}" for s, (ok, w) in zip(ws["training_starts"], res) if not ok)
+        print(f"{m}: judged {n:2d}/14  {fails}", flush=True)
 def main():
     extra = []
     args = sys.argv[1:]
+    if args and args[0] == "--models":
+        return judge_models(args[1:])
     if "--" in args:
         i = args.index("--"); extra = args[i+1:]; args = args[:i]
     tag = args[0]; seeds = [int(x) for x in args[1].split(",")] if "," in args[1] else list(range(int(args[1].split("-")[0]), int(args[1].split("-")[1])+1))
@@ -50,4 +60,5 @@ def main():
     st = sorted(r[1] for r in rows); ns = sorted(r[2] for r in rows)
     med = lambda v: (v[len(v)//2] if len(v)%2 else (v[len(v)//2-1]+v[len(v)//2])/2)
     print(f"{tag}: median steps {med(st)}  median judged {med(ns)}  >=12: {sum(n>=12 for n in ns)}/{len(ns)}  mean judged {sum(ns)/len(ns):.2f}")
-main()
+if __name__ == "__main__":
+    main()
