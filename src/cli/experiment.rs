@@ -74,8 +74,9 @@ pub struct ExperimentArgs {
     #[arg(value_enum)]
     name: Name,
     /// Repetitions [default: 20 for table3, table4, variance, limits, fig6, noise and
-    /// generalization; 5 for table5 and fig8 (the paper's); 1 for fig9; 50 for dynamic; 200
-    /// for evaluate].
+    /// generalization; 100 for table5 and fig8 (the paper ran 5: over 5 runs the pair's
+    /// share is known to ±18 points; fig8 draws run 0, the same for any count); 1 for fig9;
+    /// 50 for dynamic; 200 for evaluate].
     #[arg(long)]
     runs: Option<usize>,
     /// Seed; run i of an experiment uses rng::derive_seed of it.
@@ -215,7 +216,7 @@ fn name_str(n: Name) -> String {
 fn default_runs(n: Name) -> usize {
     match n {
         Name::Table3 | Name::Table4 | Name::Variance | Name::Limits => 20,
-        Name::Table5 | Name::Fig8 => 5,
+        Name::Table5 | Name::Fig8 => 100,
         Name::Fig6 => 20,
         Name::Fig9 => 1,
         Name::Noise => 20,
