@@ -5,6 +5,7 @@
 //! with random speeds give the rates.
 
 use super::maps::{Rates, grid_points, outcome_colour, path_legend, path_with, valid_starts};
+use super::settings::DynamicSettings;
 use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::agent::Agent;
 use crate::geometry::{Circle, Point};
@@ -58,31 +59,9 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     let wb = moving_goal(base, g0, vg);
     let mut figure =
         Figure::new("Fig. 14: (a) obstacles moving north-west, (b) goal moving north-east");
-    let mut md = String::new();
+    let mut md = intro(d, vo, g0, vg);
     let mut json = Vec::new();
     let mut csv = String::from("panel,set,paths,goal,qo,acceptable,collision,timeout\n");
-    let _ = writeln!(
-        md,
-        "The trained path-finder, no learning. (a) every obstacle moves by ({}, {}) per step; \
-         (b) the goal starts at ({}, {}) and moves by ({}, {}) per step. Random runs: a random \
-         start and a speed drawn from [{}, {}] (obstacles) or [{}, {}] (goal) units per step in \
-         the same direction. The goal counts as caught when the robot ends a step within \
-         goal_ε of where the goal has moved to; the path-finder steps to where it sees the goal \
-         (no prediction, as the paper notes), so a goal faster than goal_ε per step is never \
-         caught and we keep it slower.\n\n\
-         | panel | paths from | {}\n|---|---|---|---|---|---|---|---|",
-        vo.x,
-        vo.y,
-        g0.x,
-        g0.y,
-        vg.x,
-        vg.y,
-        d.random_speed[0],
-        d.random_speed[1],
-        d.random_goal_speed[0],
-        d.random_goal_speed[1],
-        super::maps::RATES_HEADER
-    );
     for (pi, (label, ws)) in [("(a) obstacles moving", &wa), ("(b) goal moving", &wb)]
         .into_iter()
         .enumerate()
@@ -93,80 +72,12 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             .map(|s| (*s, path_with(&agent, ws, *s, None)))
             .collect();
         let fixed = rates(ws, &agent, &paths);
-        let mut panel = Panel::new(label, ws.room);
-        // Where things started (solid) and where they were at the end of the longest path.
-        let longest = paths.iter().map(|(_, r)| r.steps).max().unwrap_or(0) as f64;
-        for o in &ws.obstacles {
-            panel.obstacle(o, false);
-            if o.velocity != Point::zeros() {
-                let end = Circle::new(
-                    o.center.x + o.velocity.x * longest,
-                    o.center.y + o.velocity.y * longest,
-                    o.radius,
-                );
-                panel.path(&[o.center, end.center], "#888888", true);
-                panel.obstacle(&end, true);
-            }
-        }
-        panel.goal(ws.goal);
-        if ws.goal_velocity != Point::zeros() {
-            let end = ws.goal + ws.goal_velocity * longest;
-            panel.path(&[ws.goal, end], colour::GOAL_MARK, true);
-            panel.dot(end, 4.0, colour::GOAL_MARK);
-        }
-        for (s, r) in &paths {
-            panel.path(&r.points, outcome_colour(r.outcome), false);
-            panel.start(*s);
-        }
-        panel.note(format!(
-            "goal {:.0} %, collisions {:.0} % of {} starts",
-            100.0 * fixed.goal,
-            100.0 * fixed.collision,
-            fixed.paths
-        ));
-        panel.note("dashed: positions after the longest path");
-        figure.panels.push(panel);
-        // Random runs.
-        let dir = if pi == 0 {
-            unit(d.obstacle_velocity)
-        } else {
-            unit(d.goal_velocity)
-        };
-        // The moving workspace of a random speed (rebuilt from the speed, so that a run's
-        // result is only numbers and can be recorded for `--shard`).
-        let world = |speed: f64| {
-            if pi == 0 {
-                moving_obstacles(base, dir * speed)
-            } else {
-                moving_goal(base, g0, dir * speed)
-            }
-        };
-        let random = par_runs_sharded(p, 1500 + pi as u64, p.runs, tick, |_, rng| {
-            let range = if pi == 0 {
-                d.random_speed
-            } else {
-                d.random_goal_speed
-            };
-            let speed = rng.random_range(range[0]..range[1]);
-            let w = world(speed);
-            let cands = grid_points(
-                &w,
-                0.25,
-                p.settings.map.min_start_clearance,
-                p.settings.map.min_goal_distance,
-            );
-            let s = if cands.is_empty() {
-                Point::new(base.room.x0 + 1.0, base.room.y0 + 1.0)
-            } else {
-                cands[rng.random_range(0..cands.len())]
-            };
-            let mut r = path_with(&agent, &w, s, None);
-            r.points.clear();
-            (speed, s, r)
-        });
+        figure.panels.push(panel(label, ws, &paths, &fixed));
+        let moving = Moving::of(pi, base, d);
+        let random = random_runs(p, &agent, &moving, tick);
         let rr: Vec<Rates> = random
             .iter()
-            .map(|(speed, s, r)| rates(&world(*speed), &agent, &[(*s, r.clone())]))
+            .map(|(speed, s, r)| rates(&moving.world(*speed), &agent, &[(*s, r.clone())]))
             .collect();
         let pooled = Rates::pool(&rr);
         let reached = random
@@ -209,4 +120,136 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             },
         ],
     }
+}
+
+/// The text above Fig. 14's table, and its header.
+fn intro(d: &DynamicSettings, vo: Point, g0: Point, vg: Point) -> String {
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "The trained path-finder, no learning. (a) every obstacle moves by ({}, {}) per step; \
+         (b) the goal starts at ({}, {}) and moves by ({}, {}) per step. Random runs: a random \
+         start and a speed drawn from [{}, {}] (obstacles) or [{}, {}] (goal) units per step in \
+         the same direction. The goal counts as caught when the robot ends a step within \
+         goal_ε of where the goal has moved to; the path-finder steps to where it sees the goal \
+         (no prediction, as the paper notes), so a goal faster than goal_ε per step is never \
+         caught and we keep it slower.\n\n\
+         | panel | paths from | {}\n|---|---|---|---|---|---|---|---|",
+        vo.x,
+        vo.y,
+        g0.x,
+        g0.y,
+        vg.x,
+        vg.y,
+        d.random_speed[0],
+        d.random_speed[1],
+        d.random_goal_speed[0],
+        d.random_goal_speed[1],
+        super::maps::RATES_HEADER
+    );
+    md
+}
+
+/// One panel of Fig. 14: the paths from the training starts, where things started (solid)
+/// and where they were at the end of the longest path (dashed).
+fn panel(label: &str, ws: &Workspace, paths: &[(Point, PathResult)], fixed: &Rates) -> Panel {
+    let mut panel = Panel::new(label, ws.room);
+    let longest = paths.iter().map(|(_, r)| r.steps).max().unwrap_or(0) as f64;
+    for o in &ws.obstacles {
+        panel.obstacle(o, false);
+        if o.velocity != Point::zeros() {
+            let end = Circle::new(
+                o.center.x + o.velocity.x * longest,
+                o.center.y + o.velocity.y * longest,
+                o.radius,
+            );
+            panel.path(&[o.center, end.center], "#888888", true);
+            panel.obstacle(&end, true);
+        }
+    }
+    panel.goal(ws.goal);
+    if ws.goal_velocity != Point::zeros() {
+        let end = ws.goal + ws.goal_velocity * longest;
+        panel.path(&[ws.goal, end], colour::GOAL_MARK, true);
+        panel.dot(end, 4.0, colour::GOAL_MARK);
+    }
+    for (s, r) in paths {
+        panel.path(&r.points, outcome_colour(r.outcome), false);
+        panel.start(*s);
+    }
+    panel.note(format!(
+        "goal {:.0} %, collisions {:.0} % of {} starts",
+        100.0 * fixed.goal,
+        100.0 * fixed.collision,
+        fixed.paths
+    ));
+    panel.note("dashed: positions after the longest path");
+    panel
+}
+
+/// Panel `pi`'s moving workspace: 0 moves the obstacles, 1 the goal.
+struct Moving<'a> {
+    pi: usize,
+    base: &'a Workspace,
+    g0: Point,
+    /// The unit direction of the motion.
+    dir: Point,
+    /// The random runs' speeds are drawn from this range.
+    speeds: [f64; 2],
+}
+
+impl Moving<'_> {
+    fn of<'a>(pi: usize, base: &'a Workspace, d: &DynamicSettings) -> Moving<'a> {
+        let g0 = Point::new(d.goal_start[0], d.goal_start[1]);
+        let (v, speeds) = if pi == 0 {
+            (d.obstacle_velocity, d.random_speed)
+        } else {
+            (d.goal_velocity, d.random_goal_speed)
+        };
+        Moving {
+            pi,
+            base,
+            g0,
+            dir: unit(v),
+            speeds,
+        }
+    }
+
+    /// The moving workspace of a random speed (rebuilt from the speed, so that a run's
+    /// result is only numbers and can be recorded for `--shard`).
+    fn world(&self, speed: f64) -> Workspace {
+        if self.pi == 0 {
+            moving_obstacles(self.base, self.dir * speed)
+        } else {
+            moving_goal(self.base, self.g0, self.dir * speed)
+        }
+    }
+}
+
+/// `p.runs` random runs: a random speed, then a random start on a 0.25 grid of the moving
+/// workspace (its path's points dropped: only numbers, for `--shard`).
+fn random_runs(
+    p: &Params,
+    agent: &Agent,
+    m: &Moving<'_>,
+    tick: Ticker<'_>,
+) -> Vec<(f64, Point, PathResult)> {
+    par_runs_sharded(p, 1500 + m.pi as u64, p.runs, tick, |_, rng| {
+        let speed = rng.random_range(m.speeds[0]..m.speeds[1]);
+        let w = m.world(speed);
+        let cands = grid_points(
+            &w,
+            0.25,
+            p.settings.map.min_start_clearance,
+            p.settings.map.min_goal_distance,
+        );
+        let s = if cands.is_empty() {
+            Point::new(m.base.room.x0 + 1.0, m.base.room.y0 + 1.0)
+        } else {
+            cands[rng.random_range(0..cands.len())]
+        };
+        let mut r = path_with(agent, &w, s, None);
+        r.points.clear();
+        (speed, s, r)
+    })
 }
