@@ -558,94 +558,14 @@ pub fn variance_report(g: &Grid) -> Report {
         .iter()
         .filter_map(|(b, e)| g.cell(*b, *e))
         .collect();
-    let mut csv6 = String::from("baseline,eligibility,runs,paper_std_steps,std_steps,ratio\n");
-    let mut md = String::from(
-        "**Table 6**: standard deviation of the steps (divisor n, as eq. 41 needs). Each cell: \
-         **ours / paper (ratio)**.\n\n| baseline \\ eligibility | 3 | 4 | 5 |\n|---|---|---|---|\n",
-    );
-    for b in [1u8, 4, 5] {
-        let _ = write!(md, "| **{b}** |");
-        for e in [3u8, 4, 5] {
-            if let Some(c) = g.cell(b, e) {
-                let p = paper6(b, e);
-                let _ = write!(
-                    md,
-                    " {} / {} ({}) |",
-                    fmt_num(c.std_steps, 0),
-                    p.map_or("–".into(), |x| fmt_num(x, 0)),
-                    ratio(c.std_steps, p)
-                );
-                let _ = writeln!(
-                    csv6,
-                    "{b},{e},{},{},{:.1},{}",
-                    c.runs,
-                    p.unwrap_or(f64::NAN),
-                    c.std_steps,
-                    ratio(c.std_steps, p)
-                );
-            }
-        }
-        md.push('\n');
-    }
+    let (mut md, csv6) = table6(g);
     // Table 7 in the paper's rank order.
     let names: Vec<String> = nine
         .iter()
         .map(|c| format!("v{}{}", c.baseline, c.eligibility))
         .collect();
-    let mut sig = vec![vec![f64::NAN; nine.len()]; nine.len()];
-    let mut csv7 = String::from("sample1,sample2,paper_significance,significance,ratio\n");
-    for (i, a) in nine.iter().enumerate() {
-        for (j, b) in nine.iter().enumerate().skip(i + 1) {
-            let s = significance(
-                a.mean_steps,
-                a.std_steps,
-                a.runs,
-                b.mean_steps,
-                b.std_steps,
-                b.runs,
-            );
-            sig[i][j] = s;
-            let _ = writeln!(
-                csv7,
-                "{},{},{:.4},{:.4},{}",
-                names[i],
-                names[j],
-                PAPER_TABLE7[i][j] / 100.0,
-                s,
-                ratio(s, Some(PAPER_TABLE7[i][j] / 100.0))
-            );
-        }
-    }
-    let _ = write!(
-        md,
-        "\n**Table 7**: significance degree of \"mean of row < mean of column\" by eq. 41 and \
-         the normal distribution, rows and columns in the paper's rank order. Each cell: \
-         **ours % / paper %**; ours below 50 % means the paper's order is reversed here.\n\n| |"
-    );
-    for n in &names {
-        let _ = write!(md, " {n} |");
-    }
-    md.push_str("\n|---|");
-    for _ in &names {
-        md.push_str("---|");
-    }
-    md.push('\n');
-    for i in 0..nine.len() {
-        let _ = write!(md, "| **{}** |", names[i]);
-        for j in 0..nine.len() {
-            if j > i {
-                let _ = write!(
-                    md,
-                    " {:.1} / {:.1} |",
-                    100.0 * sig[i][j],
-                    PAPER_TABLE7[i][j]
-                );
-            } else {
-                md.push_str(" |");
-            }
-        }
-        md.push('\n');
-    }
+    let (sig, csv7) = significances(&nine, &names);
+    md.push_str(&table7_markdown(&names, &sig));
     let mut ranked = nine.clone();
     ranked.sort_by(|a, b| {
         a.mean_steps
@@ -656,16 +576,7 @@ pub fn variance_report(g: &Grid) -> Report {
         .iter()
         .map(|c| format!("v{}{}", c.baseline, c.eligibility))
         .collect();
-    // Our reading of eq. 41, checked on the paper's own numbers.
-    let mut dev = 0.0f64;
-    for (i, (b1, e1)) in PAPER_RANKING.iter().enumerate() {
-        for (j, (b2, e2)) in PAPER_RANKING.iter().enumerate().skip(i + 1) {
-            let m = |b: &u8, e: &u8| PAPER_TABLE3[usize::from(*b) - 1][usize::from(*e) - 1];
-            let sd = |b: &u8, e: &u8| paper6(*b, *e).unwrap_or(f64::NAN);
-            let s = significance(m(b1, e1), sd(b1, e1), 20, m(b2, e2), sd(b2, e2), 20);
-            dev = dev.max((100.0 * s - PAPER_TABLE7[i][j]).abs());
-        }
-    }
+    let dev = eq41_on_the_papers_numbers();
     let _ = writeln!(
         md,
         "\nOur reading of eq. 41 (σ with divisor n, Φ exact) applied to the paper's own Tables 3 \
@@ -705,6 +616,121 @@ pub fn variance_report(g: &Grid) -> Report {
             },
         ],
     }
+}
+
+/// Table 6 (the steps' standard deviations) as Markdown and CSV.
+fn table6(g: &Grid) -> (String, String) {
+    let mut csv6 = String::from("baseline,eligibility,runs,paper_std_steps,std_steps,ratio\n");
+    let mut md = String::from(
+        "**Table 6**: standard deviation of the steps (divisor n, as eq. 41 needs). Each cell: \
+         **ours / paper (ratio)**.\n\n| baseline \\ eligibility | 3 | 4 | 5 |\n|---|---|---|---|\n",
+    );
+    for b in [1u8, 4, 5] {
+        let _ = write!(md, "| **{b}** |");
+        for e in [3u8, 4, 5] {
+            if let Some(c) = g.cell(b, e) {
+                let p = paper6(b, e);
+                let _ = write!(
+                    md,
+                    " {} / {} ({}) |",
+                    fmt_num(c.std_steps, 0),
+                    p.map_or("–".into(), |x| fmt_num(x, 0)),
+                    ratio(c.std_steps, p)
+                );
+                let _ = writeln!(
+                    csv6,
+                    "{b},{e},{},{},{:.1},{}",
+                    c.runs,
+                    p.unwrap_or(f64::NAN),
+                    c.std_steps,
+                    ratio(c.std_steps, p)
+                );
+            }
+        }
+        md.push('\n');
+    }
+    (md, csv6)
+}
+
+/// Eq. 41's significance of "mean of row < mean of column" for each pair of `nine` (upper
+/// triangle), and its CSV.
+fn significances(nine: &[&Cell], names: &[String]) -> (Vec<Vec<f64>>, String) {
+    let mut sig = vec![vec![f64::NAN; nine.len()]; nine.len()];
+    let mut csv7 = String::from("sample1,sample2,paper_significance,significance,ratio\n");
+    for (i, a) in nine.iter().enumerate() {
+        for (j, b) in nine.iter().enumerate().skip(i + 1) {
+            let s = significance(
+                a.mean_steps,
+                a.std_steps,
+                a.runs,
+                b.mean_steps,
+                b.std_steps,
+                b.runs,
+            );
+            sig[i][j] = s;
+            let _ = writeln!(
+                csv7,
+                "{},{},{:.4},{:.4},{}",
+                names[i],
+                names[j],
+                PAPER_TABLE7[i][j] / 100.0,
+                s,
+                ratio(s, Some(PAPER_TABLE7[i][j] / 100.0))
+            );
+        }
+    }
+    (sig, csv7)
+}
+
+/// Table 7 as Markdown: ours and the paper's significance degrees.
+fn table7_markdown(names: &[String], sig: &[Vec<f64>]) -> String {
+    let mut md = String::new();
+    let _ = write!(
+        md,
+        "\n**Table 7**: significance degree of \"mean of row < mean of column\" by eq. 41 and \
+         the normal distribution, rows and columns in the paper's rank order. Each cell: \
+         **ours % / paper %**; ours below 50 % means the paper's order is reversed here.\n\n| |"
+    );
+    for n in names {
+        let _ = write!(md, " {n} |");
+    }
+    md.push_str("\n|---|");
+    for _ in names {
+        md.push_str("---|");
+    }
+    md.push('\n');
+    for i in 0..names.len() {
+        let _ = write!(md, "| **{}** |", names[i]);
+        for j in 0..names.len() {
+            if j > i {
+                let _ = write!(
+                    md,
+                    " {:.1} / {:.1} |",
+                    100.0 * sig[i][j],
+                    PAPER_TABLE7[i][j]
+                );
+            } else {
+                md.push_str(" |");
+            }
+        }
+        md.push('\n');
+    }
+    md
+}
+
+/// Our reading of eq. 41 applied to the paper's own Tables 3 and 6 (n = 20): the largest
+/// difference to its Table 7, in percentage points.
+fn eq41_on_the_papers_numbers() -> f64 {
+    let mut dev = 0.0f64;
+    for (i, (b1, e1)) in PAPER_RANKING.iter().enumerate() {
+        for (j, (b2, e2)) in PAPER_RANKING.iter().enumerate().skip(i + 1) {
+            let m = |b: &u8, e: &u8| PAPER_TABLE3[usize::from(*b) - 1][usize::from(*e) - 1];
+            let sd = |b: &u8, e: &u8| paper6(*b, *e).unwrap_or(f64::NAN);
+            let s = significance(m(b1, e1), sd(b1, e1), 20, m(b2, e2), sd(b2, e2), 20);
+            dev = dev.max((100.0 * s - PAPER_TABLE7[i][j]).abs());
+        }
+    }
+    dev
 }
 
 /// D11: the paper's nine versions with each `limit_of_iterations` of the settings.
