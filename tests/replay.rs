@@ -4,15 +4,14 @@
 
 mod common;
 
-use reflex_nav::bag::{BagDirWriter, BagReader, BagWriterOptions, QosProfile, TopicSpec};
+use reflex_nav::bag::{BagDirWriter, BagReader, BagWriterOptions, TopicSpec};
 use reflex_nav::geometry::Point;
 use reflex_nav::model::Model;
-use reflex_nav::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
+use reflex_nav::ros::node::bag_log::from_cdr_bytes;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::replay::node_replay::{self, ReplayReport};
 use reflex_nav::ros::sim::recording::{self, SimRun};
 use reflex_nav::ros::wire::messages::{PoseStamped, StepCommand};
-use reflex_nav::ros::wire::schema::ros2msg_schema;
 use reflex_nav::workspace::Workspace;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
@@ -180,63 +179,9 @@ fn a_recorded_learning_run_replays_identically_and_another_seed_diverges() {
 
 /// The scene of `bag_peer.py write-scene`, written by our own writer.
 fn own_scene(dir: &Path, n: u64) {
-    let mut w = BagDirWriter::create(dir, BagWriterOptions::default()).unwrap();
-    let spec = |topic: &str, ty: &str| TopicSpec {
-        topic: topic.into(),
-        type_name: ty.into(),
-        schema_text: ros2msg_schema(ty).unwrap(),
-        offered_qos: vec![QosProfile::reliable(10)],
-    };
-    let g = w
-        .add_topic(spec("/goal_pose", "geometry_msgs/msg/PoseStamped"))
-        .unwrap();
-    let o = w
-        .add_topic(spec(
-            "/obstacles",
-            "reflex_nav_msgs/msg/CircleObstacleArray",
-        ))
-        .unwrap();
-    let p = w
-        .add_topic(spec("/pose", "geometry_msgs/msg/PoseStamped"))
-        .unwrap();
-    use reflex_nav::ros::wire::messages as m;
-    let t0: u64 = 1_700_000_000_000_000_000;
-    let hdr = |t: u64| m::Header {
-        stamp: m::Time {
-            sec: (t / 1_000_000_000) as i32,
-            nanosec: (t % 1_000_000_000) as u32,
-        },
-        frame_id: "map".into(),
-    };
-    let pose = |t: u64, x: f64, y: f64| {
-        let mut ps = PoseStamped {
-            header: hdr(t),
-            ..Default::default()
-        };
-        ps.pose.position.x = x;
-        ps.pose.position.y = y;
-        ps
-    };
-    w.write(g, t0, t0, &cdr_bytes(&pose(t0, 8.0, 8.0)).unwrap())
-        .unwrap();
-    for k in 1..=n {
-        let t = t0 + k * 100_000_000;
-        let obs = m::CircleObstacleArray {
-            header: hdr(t),
-            obstacles: [(3.0, 6.0), (6.0, 6.0), (6.0, 3.0)]
-                .iter()
-                .map(|&(x, y)| m::CircleObstacle {
-                    center: m::Point { x, y, z: 0.0 },
-                    radius: 0.75,
-                    velocity: m::Vector3::default(),
-                })
-                .collect(),
-        };
-        w.write(o, t, t, &cdr_bytes(&obs).unwrap()).unwrap();
-        let ps = pose(t, 1.0 + 0.25 * k as f64, 2.0 + 0.125 * k as f64);
-        w.write(p, t, t, &cdr_bytes(&ps).unwrap()).unwrap();
-    }
-    w.close().unwrap();
+    common::scene_bag::write_scene(dir, n, 100_000_000, |k| {
+        (1.0 + 0.25 * k as f64, 2.0 + 0.125 * k as f64)
+    });
 }
 
 #[test]

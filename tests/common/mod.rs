@@ -4,6 +4,7 @@
 pub mod node_proc;
 pub mod pyenv;
 pub mod robot_peer;
+pub mod scene_bag;
 pub mod test_msgs;
 
 use std::path::Path;
