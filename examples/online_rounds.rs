@@ -6,12 +6,26 @@
 //! `cargo run --release --example online_rounds -- MODEL WORKSPACE ROUNDS SEED [STOCHASTIC_EPISODES
 //! [SIGMA_INITIAL]]` (the last two override `online_stochastic_episodes`, `online_sigma_initial`;
 //! `QUIET=1` prints only the end; `SAVE=FILE` writes the best model).
+use reflex_nav::agent::Agent;
 use reflex_nav::model::Model;
 use reflex_nav::online_learning::{OnlineConfig, OnlineLearner, simulate_episode};
 use reflex_nav::rng::seeded;
 use reflex_nav::trainer::verify;
 use reflex_nav::workspace::Workspace;
 use std::path::Path;
+
+/// From how many of `ws`'s training starts `ag`, driving alone, reaches the goal, and by how
+/// many qo-paths (one path per start).
+fn starts(ag: &Agent, ws: &Workspace) -> (usize, usize) {
+    let paths = ws.training_starts.iter().map(|s| verify(ag, ws, *s));
+    paths.fold((0, 0), |(g, q), p| {
+        let goal = p.outcome == reflex_nav::simulator::Outcome::Goal;
+        (
+            g + usize::from(goal),
+            q + usize::from(p.qo(&ag.constants.criteria)),
+        )
+    })
+}
 
 fn main() -> anyhow::Result<()> {
     let a: Vec<String> = std::env::args().collect();
@@ -25,13 +39,7 @@ fn main() -> anyhow::Result<()> {
     let rounds: usize = a[3].parse()?;
     let mut rng = seeded(a[4].parse()?);
     let agent = model.to_agent();
-    let c = agent.constants.criteria;
-    let qo = |ag: &reflex_nav::agent::Agent| {
-        ws.training_starts
-            .iter()
-            .filter(|s| verify(ag, &ws, **s).qo(&c))
-            .count()
-    };
+    let qo = |ag: &Agent| starts(ag, &ws).1;
     println!(
         "start model: {} qo of {}",
         qo(&agent),
@@ -44,12 +52,7 @@ fn main() -> anyhow::Result<()> {
     if let Some(v) = a.get(6) {
         cfg.sigma_initial = v.parse()?;
     }
-    let reached = |ag: &reflex_nav::agent::Agent| {
-        ws.training_starts
-            .iter()
-            .filter(|s| verify(ag, &ws, **s).outcome == reflex_nav::simulator::Outcome::Goal)
-            .count()
-    };
+    let reached = |ag: &Agent| starts(ag, &ws).0;
     let first_goals = reached(&agent);
     let mut l = OnlineLearner::new(agent, cfg);
     let mut per_round = Vec::new();
@@ -75,20 +78,10 @@ fn main() -> anyhow::Result<()> {
         ws.training_starts.len()
     );
     let paper = Workspace::paper();
-    let on_paper = |ag: &reflex_nav::agent::Agent| {
-        let c = &paper.training_starts;
-        let goal = c
-            .iter()
-            .filter(|s| verify(ag, &paper, **s).outcome == reflex_nav::simulator::Outcome::Goal);
-        let qo = c
-            .iter()
-            .filter(|s| verify(ag, &paper, **s).qo(&ag.constants.criteria));
-        (goal.count(), qo.count())
-    };
     println!(
         "on the paper workspace's 14 starts (goal, qo): first model {:?}, best model {:?}",
-        on_paper(&model.to_agent()),
-        on_paper(l.best())
+        starts(&model.to_agent(), &paper),
+        starts(l.best(), &paper)
     );
     println!("end: best model qo {} {:?}", qo(l.best()), l.stats());
     if let Ok(out) = std::env::var("SAVE") {

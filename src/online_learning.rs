@@ -993,12 +993,7 @@ mod tests {
     fn the_saved_model_never_gained_in_the_changed_workspace() {
         let ws = changed();
         let paper = Workspace::paper();
-        let goals = |a: &Agent| {
-            let c = &ws.training_starts;
-            c.iter()
-                .filter(|s| verify(a, &ws, **s).outcome == crate::simulator::Outcome::Goal)
-                .count()
-        };
+        let goals = |a: &Agent| goal_starts(a, &ws);
         let before = goals(&shipped());
         assert!(before < ws.training_starts.len());
         let mut gained = 0;
@@ -1162,6 +1157,14 @@ mod tests {
             .collect()
     }
 
+    /// The training starts from which `agent`, driving alone, reaches the goal.
+    fn goal_starts(agent: &Agent, ws: &Workspace) -> usize {
+        ws.training_starts
+            .iter()
+            .filter(|s| verify(agent, ws, **s).outcome == crate::simulator::Outcome::Goal)
+            .count()
+    }
+
     fn qo_starts(agent: &Agent, ws: &Workspace) -> usize {
         let c = agent.constants.criteria;
         ws.training_starts
@@ -1178,13 +1181,7 @@ mod tests {
             let goals = rounds(&mut l, &ws, 4, &mut seeded(2));
             assert!(goals.iter().all(|g| *g >= goals[0]), "{goals:?}");
             assert!(qo_starts(l.best(), &paper) >= qo_starts(&shipped(), &paper));
-            let reached = |a: &Agent| {
-                let c = &ws.training_starts;
-                c.iter()
-                    .filter(|s| verify(a, &ws, **s).outcome == crate::simulator::Outcome::Goal)
-                    .count()
-            };
-            assert!(reached(l.best()) >= reached(&shipped()));
+            assert!(goal_starts(l.best(), &ws) >= goal_starts(&shipped(), &ws));
             assert!(qo_starts(l.best(), &ws) >= qo_starts(&shipped(), &ws));
         }
     }

@@ -31,11 +31,15 @@ def judge(model, s):
     if length >= 1.15*d: why.append(f"len{length/d:.3f}")
     if clear <= 0.2: why.append(f"clr{clear:.3f}")
     return not why, why
+def judge_starts(model):
+    """How many training starts pass, and the failing ones with why."""
+    res = [judge(model, s) for s in ws["training_starts"]]
+    n = sum(ok for ok, _ in res)
+    fails = " ".join(f"({s[0]:g},{s[1]:g}):{'/'.join(w)}" for s, (ok, w) in zip(ws["training_starts"], res) if not ok)
+    return n, fails
 def judge_models(models):
     for m in models:
-        res = [judge(m, s) for s in ws["training_starts"]]
-        n = sum(ok for ok, _ in res)
-        fails = " ".join(f"({s[0]:g},{s[1]:g}):{'/'.join(w)}" for s, (ok, w) in zip(ws["training_starts"], res) if not ok)
+        n, fails = judge_starts(m)
         print(f"{m}: judged {n:2d}/14  {fails}", flush=True)
 def main():
     extra = []
@@ -52,9 +56,7 @@ def main():
         r = subprocess.run(["nice","-n","10",BIN,"train","--workspace",os.environ.get("TRAINWS",WS),"--version","4,5","--seed",str(S),"--out",m]+extra, capture_output=True, text=True)
         txt = r.stdout + r.stderr
         steps = int(re.search(r"incremental training: (\d+) steps", txt).group(1))
-        res = [judge(m, s) for s in ws["training_starts"]]
-        n = sum(ok for ok, _ in res)
-        fails = " ".join(f"({s[0]:g},{s[1]:g}):{'/'.join(w)}" for s, (ok, w) in zip(ws["training_starts"], res) if not ok)
+        n, fails = judge_starts(m)
         rows.append((S, steps, n))
         print(f"seed {S:3d} steps {steps:7d} judged {n:2d}/14  {fails}", flush=True)
     st = sorted(r[1] for r in rows); ns = sorted(r[2] for r in rows)
