@@ -585,52 +585,27 @@ impl StepGenerator {
                 *w += 0.0;
             }
         }
-        let mask = layer.inputs.mask();
-        let hs = &act.hidden_s[..n];
-        let x = &act.x;
-        // Fixed-size work for the common sizes (the shipped models' 4 and 8 units): the
-        // same operations per weight in the same order, without per-unit length tests.
-        let fixed = match n {
-            4 => hidden_rows::<4>(layer, act, &out_factor, h, rule, alpha, alpha_hidden, beta),
-            8 => hidden_rows::<8>(layer, act, &out_factor, h, rule, alpha, alpha_hidden, beta),
-            _ => false,
-        };
-        if !fixed {
-            let [o0, o1] = &layer.output;
-            match layer.principle {
-                Principle::ModularFunctionality => {
-                    for (j, row) in layer.input.iter_mut().enumerate().take(n) {
-                        let w_out = [o0[j], o1[j]];
-                        let delta_j = mf_delta(layer.inputs, hs[j], h, &out_factor, &w_out);
-                        mf_row(row, x, &mask, alpha_hidden, delta_j);
-                    }
-                }
-                Principle::ExtensionHomogeneity => {
-                    for (j, row) in layer.input.iter_mut().enumerate().take(n) {
-                        let f = eligibility_factor(
-                            rule,
-                            hs[j],
-                            act.hidden_mu[j],
-                            act.hidden_a[j],
-                            act.sigma,
-                            beta,
-                        );
-                        eh_row(row, x, &mask, alpha, h, f);
-                    }
-                }
-            }
-            for (row, &factor) in layer.output.iter_mut().zip(&out_factor) {
-                for (w, &s) in row.iter_mut().zip(hs) {
-                    *w += 0.0 + alpha * h * (s * factor);
-                }
-            }
+        // Fixed-size work for each size (every loop bound known at compile time): the same
+        // operations per weight in the same order, without per-unit length tests. The checks
+        // above make every conversion in hidden_rows succeed.
+        let (f, a, ah) = (&out_factor, alpha, alpha_hidden);
+        match n {
+            0 => hidden_rows::<0>(layer, act, f, h, rule, a, ah, beta),
+            1 => hidden_rows::<1>(layer, act, f, h, rule, a, ah, beta),
+            2 => hidden_rows::<2>(layer, act, f, h, rule, a, ah, beta),
+            3 => hidden_rows::<3>(layer, act, f, h, rule, a, ah, beta),
+            4 => hidden_rows::<4>(layer, act, f, h, rule, a, ah, beta),
+            5 => hidden_rows::<5>(layer, act, f, h, rule, a, ah, beta),
+            6 => hidden_rows::<6>(layer, act, f, h, rule, a, ah, beta),
+            7 => hidden_rows::<7>(layer, act, f, h, rule, a, ah, beta),
+            8 => hidden_rows::<8>(layer, act, f, h, rule, a, ah, beta),
+            _ => unreachable!("n ≤ MAX_UNITS = 8 was checked above"),
         }
-        true
     }
 }
 
 /// [`StepGenerator::learn_hidden_now`] for a layer of exactly `N` hidden units (checked by
-/// the caller): fixed-size rows, the same operations as its general case.
+/// the caller), with fixed-size rows.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn hidden_rows<const N: usize>(
@@ -791,7 +766,7 @@ mod tests {
 
     /// learn_hidden_now gives, bit for bit, what the accumulator gave: accumulate_changes
     /// into a zeroed copy, then add; for both principles, both input sets, 1–8 hidden units
-    /// (the fixed-size 4 and 8 and the general case), both kinds of units and every rule but
+    /// (each size has its own fixed-size instance), both kinds of units and every rule but
     /// the trace (which it declines, changing nothing).
     #[test]
     fn immediate_hidden_learning_in_place_equals_the_accumulator() {
