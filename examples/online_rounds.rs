@@ -5,7 +5,8 @@
 //! writes) reaches the goal on its own.
 //! `cargo run --release --example online_rounds -- MODEL WORKSPACE ROUNDS SEED [STOCHASTIC_EPISODES
 //! [SIGMA_INITIAL]]` (the last two override `online_stochastic_episodes`, `online_sigma_initial`;
-//! `QUIET=1` prints only the end; `SAVE=FILE` writes the best model).
+//! `QUIET=1` prints only the end; `SAVE=FILE` writes the best model; `NOTES=1` prints why each
+//! refused candidate was refused).
 use reflex_nav::agent::Agent;
 use reflex_nav::model::Model;
 use reflex_nav::online_learning::{OnlineConfig, OnlineLearner, simulate_episode};
@@ -65,6 +66,15 @@ fn main() -> anyhow::Result<()> {
             line += &format!(" {:?}/{:?}/{}", e.phase, e.ending, e.steps);
         }
         per_round.push(goals);
+        if std::env::var("NOTES").is_ok() {
+            for n in l
+                .take_notes()
+                .iter()
+                .filter(|n| n.contains("best model stays"))
+            {
+                println!("  {n}");
+            }
+        }
         if std::env::var("QUIET").is_err() {
             println!(
                 "round {r}: goals {goals}, best model qo {}:{line}",
