@@ -4,8 +4,8 @@
 //! scan. Checked: no step before the first `/clock` (and the node says it waits); step
 //! stamps in simulated time; `transform_tolerance`, `failure_tolerance` (FollowPath
 //! TF_ERROR) and `stuck_timeout_s` (FAILED_TO_MAKE_PROGRESS) measured in simulated seconds,
-//! so 2.5 times as long in wall time. And a sim-time run's `log_path` bag replays step for
-//! step. Domains 214, 220.
+//! so 2.5 times as long in wall time. A /clock that goes back is reported and the node holds. And a sim-time run's `log_path` bag replays step for
+//! step. Domains 214, 220, 221.
 
 mod common;
 
@@ -140,4 +140,29 @@ fn a_sim_time_run_replays_every_step_byte_for_byte() {
     }
     // The steps are stamped on /clock (from 1000 s), not the wall clock.
     assert!(log.contains("use_sim_time: first /clock 1000."), "{log}");
+}
+
+/// A `/clock` that went back (a simulation reset) froze the node without a word: its time
+/// stood still at the latest `/clock`, so its output rate limit let no step out (and its
+/// pose and obstacle timeouts could not have run out). It holds on purpose now and says so.
+#[test]
+fn a_clock_that_goes_back_holds_the_node_and_is_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = format!("model_path:={}", trained_model(dir.path()).display());
+    let args = [
+        "use_sim_time:=true",
+        "obstacle_source:=scan",
+        "drive:=holonomic",
+        &model,
+    ];
+    let ros_args: Vec<&str> = args.iter().flat_map(|a| ["-p", a]).collect();
+    let (v, log) = run(221, "sim_time_clock_back", &ros_args);
+    let ctx = format!("{v}\nnode log:\n{log}");
+    assert!(i(&v["steps_before"]) > 5, "no steps on /clock: {ctx}");
+    assert_eq!(v["said"], true, "no '/clock went back' on /rosout: {ctx}");
+    assert_eq!(
+        i(&v["steps_after"]),
+        0,
+        "stepped on a /clock behind the node's time: {ctx}"
+    );
 }

@@ -82,6 +82,8 @@ class Robot:
         self.tf_w = DataWriter(dp, t("rt/tf", TFMessage), qos=TF)
         self.scan_w = DataWriter(dp, t("rt/scan", LaserScan), qos=SENSOR_DATA)
         self.clock_w = DataWriter(dp, t("rt/clock", Clock), qos=CLOCK_QOS) if clock.factor else None
+        # /pose as well when a scenario sets it (the node's pose_source topic).
+        self.pose_w = None
         self.cmd_r = DataReader(dp, t("rt/cmd_vel", Twist), qos=RELIABLE)
         self.step_r = DataReader(dp, t("rt/step", StepCommand), qos=RELIABLE)
         self.log_r = DataReader(dp, t("rt/rosout", Log), qos=RELIABLE)
@@ -103,7 +105,7 @@ class Robot:
             if isinstance(tw, Twist):
                 self.twist, self.twist_at = (tw.linear.x, tw.linear.y, tw.angular.z), now
                 self.twists.append((time.monotonic(), tw.linear.x, tw.linear.y))
-        dt, self.last = now - self.last, now
+        dt, self.last = max(0.0, now - self.last), now  # a clock that went back moves nothing
         if now - self.twist_at < 0.5 and not self.wheels_blocked and self.collision is None:
             x, y, th = self.pose
             c, s = math.cos(th), math.sin(th)
@@ -116,6 +118,10 @@ class Robot:
         if self.publish_tf:
             o = compose(inverse(ODOM_IN_MAP), self.pose)
             self.tf_w.write(TFMessage(transforms=[edge("odom", "base_link", *o, t=now)]))
+        if self.pose_w is not None:
+            x, y, th = self.pose
+            self.pose_w.write(PoseStamped(header=Header(stamp=self.clock.stamp(now), frame_id="map"),
+                                          pose=Pose(position=Point(x=x, y=y), orientation=quat(th))))
         if self.ticks % 2 == 0:
             self.scan_w.write(self.scan(now))
         for st in self.step_r.take(N=50):
@@ -383,6 +389,34 @@ def scenario_sim_time_drive():
     robot.run_for(0.5)
     return {"steps_before_clock": before, "reached": reached(), "steps": len(robot.steps),
             "collision": robot.collision}
+
+
+def scenario_sim_time_clock_back():
+    """/pose and the scan on a /clock at 0.4 x wall time from 1000 s, a goal far away; after
+    2 s of wall time /clock goes back to 5 s (a simulation reset) while /pose goes on. The
+    node must say so and send no step while its time stands still."""
+    dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
+    clock = PeerClock(factor=0.4, t0=1000.0)
+    robot = Robot(dp, clock)
+    robot.pose_w = DataWriter(dp, Topic(dp, "rt/pose", PoseStamped), qos=RELIABLE)
+    goal_w = DataWriter(dp, Topic(dp, "rt/goal_pose", PoseStamped), qos=RELIABLE)
+    wait_for("the node's topics", lambda: robot.pose_w.get_matched_subscriptions()
+             and robot.clock_w.get_matched_subscriptions() and goal_w.get_matched_subscriptions())
+    clock.start()
+    robot.clock_running = True
+    robot.run_for(0.5)
+    goal_w.write(PoseStamped(header=Header(stamp=clock.stamp(), frame_id="map"),
+                             pose=Pose(position=Point(x=9.0, y=9.0), orientation=quat(0.0))))
+    robot.run_for(2.0)
+    before = len(robot.steps)
+    clock.t0, clock.m0 = 5.0, time.monotonic()
+    went_back = lambda: any("/clock went back" in m for m in robot.rosout)
+    robot.run_for(10.0, went_back)
+    # A step the node sent before it heard the jump may still be on its way.
+    w_said = time.monotonic() + 0.2
+    robot.run_for(1.7)
+    return {"steps_before": before, "said": went_back(),
+            "steps_after": sum(1 for s in robot.steps if s["wall"] > w_said), "collision": robot.collision}
 
 
 if __name__ == "__main__":

@@ -987,8 +987,9 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             },
             _ = stop => break,
         }
-        // With use_sim_time, nothing steps before the first /clock.
-        if ticked && !outputs.clock.waiting_for_sim_time() {
+        // With use_sim_time, nothing steps before the first /clock, nor while /clock is
+        // behind the latest time it gave (a reset: the node's time stands still).
+        if ticked && !outputs.clock.waiting_for_sim_time() && !sim.is_behind() {
             let t = outputs.clock.next();
             tf_scan.on_tick(logic, log, secs(t));
             let out = guarded_tick(logic, log, t);

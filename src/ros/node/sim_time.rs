@@ -5,7 +5,9 @@
 //! `obstacles_timeout_s`, `transform_tolerance`), `stuck_timeout_s` and
 //! `failure_tolerance` all run in simulated time: they are measured on the one
 //! [`NodeClock`] that the logic and the log already share, so replay stays exact. Before
-//! the first `/clock` the node takes inputs but does not step, and says why on /rosout.
+//! the first `/clock` the node takes inputs but does not step, and says why on /rosout. A
+//! `/clock` behind the latest one (a simulation reset, a looping bag) is not followed: the
+//! node holds, says so every 2 s, and steps again once `/clock` passes its time.
 
 use super::bag_log::NodeClock;
 use crate::ros::wire::endpoints::{EndpointError, best_effort, subscribe};
@@ -25,6 +27,24 @@ pub struct SimTime {
     next_tick: Option<u64>,
     /// Wall time of the last "waiting for /clock" report.
     last_wait_report: Option<f64>,
+    /// The latest `/clock` so far (ns).
+    latest: Option<u64>,
+    /// While `/clock` is behind `latest`: wall time of the last report of it.
+    last_behind_report: Option<f64>,
+}
+
+/// What a `/clock` message says about the clock going back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Behind {
+    /// At or past the latest `/clock`, as before.
+    No,
+    /// Behind the latest `/clock` (ns): to be reported (the first such message, then every
+    /// WAIT_REPORT_PERIOD_S of wall time while it stays behind).
+    Report(u64),
+    /// Still behind, reported recently.
+    Reported,
+    /// Back at the latest `/clock` after being behind it.
+    CaughtUp,
 }
 
 impl SimTime {
@@ -44,6 +64,8 @@ impl SimTime {
             period_ns: (1e9 / rate_hz).round().max(1.0) as u64,
             next_tick: None,
             last_wait_report: None,
+            latest: None,
+            last_behind_report: None,
         };
         Ok((st, sub))
     }
@@ -59,7 +81,49 @@ impl SimTime {
             ));
         }
         clock.set_sim_time(t);
+        let s = |ns: u64| ns as f64 * 1e-9;
+        match self.behind(t, now_s()) {
+            Behind::Report(latest) => log.warn(&format!(
+                "use_sim_time: /clock went back to {:.3} s from {:.3} s (a simulation reset?): \
+                 the node's time stays at {:.3} s and it sends no step until /clock passes it; \
+                 restart the node to follow the new time",
+                s(t),
+                s(latest),
+                s(latest)
+            )),
+            Behind::CaughtUp => log.info(&format!(
+                "use_sim_time: /clock is at {:.3} s again; stepping",
+                s(t)
+            )),
+            Behind::No | Behind::Reported => {}
+        }
         self.due(t)
+    }
+
+    /// `/clock` is behind the latest one it gave: the node holds (no step), since on a time
+    /// that stands still `pose_timeout_s` and `obstacles_timeout_s` could never run out.
+    pub fn is_behind(&self) -> bool {
+        self.last_behind_report.is_some()
+    }
+
+    /// Whether `/clock` time `t` (ns) is behind the latest one, and whether to say so now
+    /// (wall time `wall`, s).
+    fn behind(&mut self, t: u64, wall: f64) -> Behind {
+        let latest = self.latest.map_or(t, |l| l.max(t));
+        self.latest = Some(latest);
+        if t >= latest {
+            return match self.last_behind_report.take() {
+                Some(_) => Behind::CaughtUp,
+                None => Behind::No,
+            };
+        }
+        match self.last_behind_report {
+            Some(r) if wall - r < WAIT_REPORT_PERIOD_S => Behind::Reported,
+            _ => {
+                self.last_behind_report = Some(wall);
+                Behind::Report(latest)
+            }
+        }
     }
 
     /// Whether the watchdog ticks at simulated time `t` (ns): at the first, then when a
@@ -141,6 +205,8 @@ mod tests {
             period_ns: 50_000_000,
             next_tick: None,
             last_wait_report: None,
+            latest: None,
+            last_behind_report: None,
         };
         let ms = 1_000_000;
         let ticks: Vec<u64> = (0..40)
@@ -153,5 +219,34 @@ mod tests {
         // A jump of 1 s ticks once.
         assert!(st.due(3000 * ms));
         assert!(!st.due(3000 * ms + 49 * ms));
+    }
+
+    /// A `/clock` that went back (a simulation reset) left the node on a time that stood
+    /// still, without a word: it is reported at once, again every 2 s of wall time while
+    /// behind, and when it catches up; meanwhile the node holds.
+    #[test]
+    fn a_clock_that_jumps_back_was_not_reported() {
+        let mut st = SimTime {
+            period_ns: 50_000_000,
+            next_tick: None,
+            last_wait_report: None,
+            latest: None,
+            last_behind_report: None,
+        };
+        let s = 1_000_000_000;
+        assert_eq!(st.behind(1000 * s, 0.0), Behind::No);
+        assert_eq!(st.behind(1001 * s, 0.1), Behind::No);
+        assert!(!st.is_behind());
+        assert_eq!(st.behind(5 * s, 0.2), Behind::Report(1001 * s));
+        assert!(st.is_behind());
+        assert_eq!(st.behind(6 * s, 1.0), Behind::Reported);
+        assert_eq!(st.behind(7 * s, 2.3), Behind::Report(1001 * s));
+        assert_eq!(st.behind(1001 * s, 3.0), Behind::CaughtUp);
+        assert!(!st.is_behind());
+        assert_eq!(st.behind(1002 * s, 3.1), Behind::No);
+        // While behind, the watchdog does not tick (the node holds; it does not step on a
+        // time that stands still).
+        assert!(st.due(1002 * s));
+        assert!(!st.due(5 * s));
     }
 }
