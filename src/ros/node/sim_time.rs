@@ -60,14 +60,18 @@ impl SimTime {
         } else {
             None
         };
-        let st = SimTime {
+        Ok((SimTime::at_rate(rate_hz), sub))
+    }
+
+    /// The watchdog state for a control rate of `rate_hz`, before any `/clock`.
+    fn at_rate(rate_hz: f64) -> SimTime {
+        SimTime {
             period_ns: (1e9 / rate_hz).round().max(1.0) as u64,
             next_tick: None,
             last_wait_report: None,
             latest: None,
             last_behind_report: None,
-        };
-        Ok((st, sub))
+        }
     }
 
     /// A `/clock` message: the node's time moves to it; true when the watchdog is due
@@ -201,13 +205,7 @@ mod tests {
 
     #[test]
     fn the_watchdog_ticks_once_per_period_of_simulated_time() {
-        let mut st = SimTime {
-            period_ns: 50_000_000,
-            next_tick: None,
-            last_wait_report: None,
-            latest: None,
-            last_behind_report: None,
-        };
+        let mut st = SimTime::at_rate(20.0);
         let ms = 1_000_000;
         let ticks: Vec<u64> = (0..40)
             .map(|k| 1000 * ms + k * 10 * ms)
@@ -226,13 +224,7 @@ mod tests {
     /// behind, and when it catches up; meanwhile the node holds.
     #[test]
     fn a_clock_that_jumps_back_was_not_reported() {
-        let mut st = SimTime {
-            period_ns: 50_000_000,
-            next_tick: None,
-            last_wait_report: None,
-            latest: None,
-            last_behind_report: None,
-        };
+        let mut st = SimTime::at_rate(20.0);
         let s = 1_000_000_000;
         assert_eq!(st.behind(1000 * s, 0.0), Behind::No);
         assert_eq!(st.behind(1001 * s, 0.1), Behind::No);
