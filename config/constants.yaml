@@ -12,6 +12,7 @@ signals:                 # Table 1: factors and thresholds used for computing th
   step_epsilon: 0.01     # eq. 3: minimum step length
   k_ar: 0.75             # eq. 6
   rep_epsilon: 0.1       # eq. 6
+  encoding: paper        # the inputs: paper (ia, r1..r4) or free_ahead (beyond the paper: ia, r1, rear, free run ahead, r4)
 learning:                # Table 2: factors used in the learning rules
   beta: 0.4              # eq. 10: output gain
   alpha: 0.125           # eq. 11: step-generator learning rate

@@ -37,6 +37,10 @@ pub struct SignalConstants {
     pub k_ar: f64,
     /// eq. 6 (paper: 0.1).
     pub rep_epsilon: f64,
+    /// What the five inputs hold (default `paper`; `free_ahead` is beyond the paper, see
+    /// [`crate::encoding::Encoding`]). Not written when `paper`.
+    #[serde(default, skip_serializing_if = "crate::encoding::Encoding::is_paper")]
+    pub encoding: crate::encoding::Encoding,
 }
 
 /// Table 2: the factors used in the learning rules, and the open values of D8, D10, D12.

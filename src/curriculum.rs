@@ -12,6 +12,7 @@
 
 use crate::agent::Agent;
 use crate::config::{Constants, PathCriteria};
+use crate::encoding::Encoding;
 use crate::geometry::{Point, Room};
 use crate::network::{Principle, StepGenerator};
 use crate::random_workspace::{BlockedStarts, GeneratorSpec, RandomWorkspace, for_seed};
@@ -48,6 +49,8 @@ struct RawCurriculum {
     max_total_steps: u64,
     #[serde(default)]
     collision_cost: Option<f64>,
+    #[serde(default)]
+    encoding: Encoding,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -112,6 +115,9 @@ pub struct Curriculum {
     /// with another start's collision is refused, and turning a collision into a timeout
     /// counts as a gain.
     pub collision_cost: f64,
+    /// What the networks' inputs hold (`encoding`, default the paper's; constants
+    /// `signals.encoding` of the trained model).
+    pub encoding: Encoding,
 }
 
 /// Why a curriculum was refused.
@@ -266,6 +272,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         max_start_steps: raw.max_start_steps,
         max_total_steps: raw.max_total_steps,
         collision_cost,
+        encoding: raw.encoding,
     })
 }
 
@@ -660,6 +667,7 @@ pub fn train_curriculum(
     let mut c = constants;
     c.learning.k_sigma = c.incremental.k_sigma;
     c.learning.hidden_units = cur.hidden_units;
+    c.signals.encoding = cur.encoding;
     let mut rng = seeded(cur.seed);
     let mut agent = Agent::fresh(version, c, &mut rng);
     let all = pairs_of(wss, 0..wss.len());

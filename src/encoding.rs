@@ -10,7 +10,30 @@ use crate::config::SignalConstants;
 use crate::geometry::{Circle, Point, cross};
 use serde::{Deserialize, Serialize};
 
-/// The input pattern X = (ia, r¹, r², r³, r⁴), every signal in [0, 1].
+/// What the networks' five inputs hold (constants.yaml `signals.encoding`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Encoding {
+    /// The paper's X = (ia, r¹, r², r³, r⁴) (eqs. 2, 40).
+    #[default]
+    Paper,
+    /// Beyond the paper (issue 9, part 2): X = (ia, r¹, r_rear, f, r⁴). The rear quadrants 2
+    /// and 3 share one repulsion (eq. 40 over the sum of both), and the slot of r³ holds how
+    /// free the SPV is ahead ([`free_ahead`]): the distance to what the straight line to the
+    /// goal runs into, which the paper's signals blur with how deep the line cuts it (eq. 39).
+    FreeAhead,
+}
+
+impl Encoding {
+    /// For serde's `skip_serializing_if`: the paper's encoding is not written, so model
+    /// files of the paper's encoding keep their bytes.
+    pub fn is_paper(&self) -> bool {
+        *self == Encoding::Paper
+    }
+}
+
+/// The input pattern X = (ia, r¹, r², r³, r⁴), every signal in [0, 1] (under
+/// [`Encoding::FreeAhead`], r² and r³ hold the rear repulsion and the free run ahead).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Signals {
     /// eq. 2: intensity of the goal's attraction.
@@ -239,15 +262,36 @@ pub fn encode_factors(
 ) -> Signals {
     let mut sum = [0.0f64; 4];
     let mut inside = [false; 4];
+    let mut free = k.perception_range;
     for f in factors {
         sum[f.quadrant] += intensity(f.ra, f.rb, f.rc, k);
         inside[f.quadrant] |= f.inside;
+        if f.rc > 0.0 {
+            free = free.min(f.rb.max(0.0));
+        }
     }
     let mut r = [0.0; 4];
     for q in 0..4 {
         r[q] = if inside[q] { 1.0 } else { squash(sum[q], k) };
     }
+    if k.encoding == Encoding::FreeAhead {
+        r[1] = if inside[1] || inside[2] {
+            1.0
+        } else {
+            squash(sum[1] + sum[2], k)
+        };
+        r[2] = free_ahead(free, k);
+    }
     Signals { ia, r }
+}
+
+/// [`Encoding::FreeAhead`]'s signal: 1 − min(free, perception range)/perception range, where
+/// `free` is how far the robot can go along the SPV before it enters an obstacle (eq. 33's
+/// r_b of the obstacles the SPV cuts, r_c > 0); 0 when nothing blocks the SPV within the
+/// perception range, 1 at an obstacle's edge.
+#[inline]
+pub fn free_ahead(free: f64, k: &SignalConstants) -> f64 {
+    1.0 - free.min(k.perception_range) / k.perception_range
 }
 
 #[cfg(test)]
@@ -336,6 +380,88 @@ mod tests {
         } else {
             rng.random_range(-1.0..11.0)
         }
+    }
+
+    fn circle(x: f64, y: f64, radius: f64) -> Circle {
+        Circle {
+            center: Point::new(x, y),
+            radius,
+            velocity: Point::zeros(),
+        }
+    }
+
+    fn free_ahead_constants() -> SignalConstants {
+        let mut k = Constants::paper().signals;
+        k.encoding = Encoding::FreeAhead;
+        k
+    }
+
+    #[test]
+    fn free_ahead_holds_the_distance_to_what_the_spv_runs_into() {
+        let k = free_ahead_constants();
+        let (robot, goal) = (Point::new(1.0, 1.0), Point::new(8.0, 1.0));
+        // Edge 1.0 ahead on the SPV (centre 1.5 ahead, radius 0.5): 1 − 1/2.
+        let s = encode(robot, goal, &[circle(2.5, 1.0, 0.5)], &k);
+        assert!((s.r[2] - 0.5).abs() < 1e-12, "{s:?}");
+        // The SPV cuts the disc off-centre (0.3 aside, radius 0.5): entry at 1.5 − 0.4.
+        let s = encode(robot, goal, &[circle(2.5, 1.3, 0.5)], &k);
+        assert!((s.r[2] - (1.0 - 1.1 / 2.0)).abs() < 1e-12, "{s:?}");
+        // The nearer of two blocking obstacles counts.
+        let two = [circle(4.0, 1.0, 0.5), circle(2.5, 1.0, 0.5)];
+        assert!((encode(robot, goal, &two, &k).r[2] - 0.5).abs() < 1e-12);
+        // Beside the SPV (it does not cut the disc), beyond the perception range, behind:
+        // nothing blocks the way ahead.
+        for o in [
+            circle(2.5, 1.6, 0.5),
+            circle(5.0, 1.0, 0.5),
+            circle(0.0, 1.0, 0.5),
+        ] {
+            assert_eq!(encode(robot, goal, &[o], &k).r[2], 0.0, "{o:?}");
+        }
+        // At the edge: 1.
+        let s = encode(robot, goal, &[circle(1.5, 1.0, 0.5)], &k);
+        assert!((s.r[2] - 1.0).abs() < 1e-12, "{s:?}");
+    }
+
+    #[test]
+    fn free_ahead_sums_the_rear_quadrants_and_keeps_the_front_ones() {
+        let k = free_ahead_constants();
+        let paper = Constants::paper().signals;
+        let (robot, goal) = (Point::new(5.0, 5.0), Point::new(9.0, 5.0));
+        // Behind-left (quadrant 2), behind-right (3), front-left (1), front-right (4).
+        let obs = [
+            circle(4.0, 6.0, 0.3),
+            circle(4.0, 4.0, 0.4),
+            circle(6.0, 6.5, 0.3),
+            circle(6.0, 3.5, 0.3),
+        ];
+        let s = encode(robot, goal, &obs, &k);
+        let p = encode(robot, goal, &obs, &paper);
+        assert_eq!((s.ia, s.r[0], s.r[3]), (p.ia, p.r[0], p.r[3]));
+        let frame = Frame::new(robot, goal);
+        let rear: f64 = obs[..2]
+            .iter()
+            .map(|o| {
+                let f = frame.factors(o, &k);
+                intensity(f.ra, f.rb, f.rc, &k)
+            })
+            .sum();
+        assert_eq!(s.r[1], squash(rear, &k));
+        assert!(s.r[1] > p.r[1].max(p.r[2]), "{s:?} {p:?}");
+        assert_eq!(s.r[2], 0.0);
+        // Inside a rear obstacle: 1, as eq. 40's collision case.
+        let s = encode(robot, goal, &[circle(4.9, 4.9, 0.3)], &k);
+        assert_eq!(s.r[1], 1.0);
+    }
+
+    #[test]
+    fn the_papers_encoding_is_not_written_to_model_files() {
+        let paper = serde_yaml::to_string(&Constants::paper().signals).unwrap_or_default();
+        assert!(!paper.contains("encoding"), "{paper}");
+        let other = serde_yaml::to_string(&free_ahead_constants()).unwrap_or_default();
+        assert!(other.contains("encoding: free_ahead"), "{other}");
+        let back: SignalConstants = serde_yaml::from_str(&other).expect("reads back");
+        assert_eq!(back.encoding, Encoding::FreeAhead);
     }
 
     #[test]

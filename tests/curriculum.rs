@@ -99,6 +99,29 @@ fn one_or_two_threads_give_the_same_model_bytes() {
     assert_ne!(m3.generator, m.generator);
 }
 
+/// A curriculum's `encoding` (beyond the paper: the free run ahead) is the trained model's,
+/// written to its constants so that `run`, the node and `evaluate` encode as it learnt; an
+/// unknown encoding is refused with the key.
+#[test]
+fn a_curriculums_encoding_is_written_to_its_model() {
+    use reflex_nav::encoding::Encoding;
+    let file = tmp("tiny-free-ahead.yaml");
+    let text = TINY.replace("max_total_steps: 60000", "max_total_steps: 20000");
+    std::fs::write(&file, format!("{text}encoding: free_ahead\n")).expect("write curriculum");
+    let out = tmp("tiny-free-ahead-model.yaml");
+    let r = train(&file, &out, "2");
+    assert!(r.status.code().is_some_and(|c| c == 0 || c == 2), "{r:?}");
+    let m = Model::load(&out).expect("model loads");
+    assert_eq!(m.constants.signals.encoding, Encoding::FreeAhead);
+    let text = std::fs::read_to_string(&out).unwrap_or_default();
+    assert!(text.contains("encoding: free_ahead"), "{text}");
+    // The paper's model files do not name it, and read as the paper's encoding.
+    let paper = Model::load(&root().join(PAPER_MODEL)).expect("shipped model");
+    assert_eq!(paper.constants.signals.encoding, Encoding::Paper);
+    let m = refused(&format!("{TINY}encoding: sonar\n"));
+    assert!(m.contains("encoding") || m.contains("sonar"), "{m}");
+}
+
 fn refused(text: &str) -> String {
     match Curriculum::from_yaml_str(text, "c.yaml") {
         Ok(_) => String::new(),
