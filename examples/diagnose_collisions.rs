@@ -52,6 +52,21 @@ fn hit(from: Point, to: Point, obs: &[Circle], room: &Room) -> Option<usize> {
         })
 }
 
+/// A timeout's last 50 steps: `stalled` if they cover under 0.5 in all (tiny steps in front
+/// of something), `looping` if they cover more but end within 0.5 of where they began.
+fn timeout_class(points: &[Point]) -> &'static str {
+    let tail = &points[points.len().saturating_sub(51)..];
+    let walked: f64 = tail.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+    let net = (tail[tail.len() - 1] - tail[0]).norm();
+    if walked < 0.5 {
+        "stalled"
+    } else if net < 0.5 {
+        "looping"
+    } else {
+        "wandering"
+    }
+}
+
 fn main() -> anyhow::Result<()> {
     let args: Vec<String> = std::env::args().collect();
     let model = Model::load(Path::new(
@@ -68,6 +83,7 @@ fn main() -> anyhow::Result<()> {
     let agent = model.to_agent();
     let k = agent.constants.signals;
     let mut classes: BTreeMap<&str, usize> = BTreeMap::new();
+    let mut timeouts: BTreeMap<&str, usize> = BTreeMap::new();
     let (mut goal, mut coll, mut longer) = (0, 0, 0);
     let mut spl = 0.0;
     for seed in first..first + n {
@@ -78,6 +94,19 @@ fn main() -> anyhow::Result<()> {
         goal += usize::from(r.outcome == Outcome::Goal);
         if r.outcome == Outcome::Goal {
             spl += w.shortest[0] / r.length.max(w.shortest[0]);
+        }
+        if r.outcome == Outcome::Timeout {
+            *timeouts.entry(timeout_class(&r.points)).or_default() += 1;
+            if verbose {
+                let end = r.points[r.points.len() - 1];
+                println!(
+                    "seed {seed} timeout ({}): ends ({:.2},{:.2}), {:.2} from the goal",
+                    timeout_class(&r.points),
+                    end.x,
+                    end.y,
+                    (ws.goal - end).norm()
+                );
+            }
         }
         if r.outcome != Outcome::Collision {
             continue;
@@ -124,7 +153,7 @@ fn main() -> anyhow::Result<()> {
         }
     }
     println!(
-        "seeds {first}..{}: goal {goal}, collisions {coll} (step longer than clearance: {longer}), SPL {:.3}; classes {classes:?}",
+        "seeds {first}..{}: goal {goal}, collisions {coll} (step longer than clearance: {longer}), SPL {:.3}; classes {classes:?}; timeouts {timeouts:?}",
         first + n - 1,
         spl / n.max(1) as f64
     );

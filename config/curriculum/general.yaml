@@ -13,6 +13,7 @@ qo_length_over_shortest: 1.1 # obstructed starts: length < max(1.15 d, 1.1 x sho
 max_start_steps: 50000 # budget of one Fig. 5 run
 max_total_steps: 400000000
 # collision_cost: 1.0   # keep-rule score = sum SPL - this x collisions (default 1; 3 tried: validation 90.5 % / 9.5 % vs 91.25 % / 8.75 %)
+encoding: free_ahead    # beyond the paper: r3's slot holds the free run along the line to the goal, r2's both rear quadrants (validation, learning seeds 1-3: collisions 4.5 % vs 10.75 % with the paper's)
 workspaces:             # first the paper's workspace and its 14 training starts (§5.2) ...
   - ../workspaces/paper.yaml
 generator:              # ... then random workspaces
@@ -26,7 +27,7 @@ generator:              # ... then random workspaces
   grid: 0.1
   max_draws: 1000
   seeds: [1, 120]       # workspace seeds 1..=120 (validation 91.25 % vs 90.5 % with 60)
-  # blocked_starts:     # a share of starts behind an obstacle on the line to the goal (tried
-  #   share: 0.25       # 0.25 / [0.5, 2] / 1.2: validation 88.5 % / 11.5 %, SPL 0.787: worse)
-  #   ahead: [0.5, 2.0]
-  #   offset: 1.2
+  blocked_starts:       # a share of starts behind an obstacle on the line to the goal (with the paper's
+    share: 0.25         # encoding: validation 88.5 % / 11.5 %, worse; with free_ahead, learning seeds 1-3:
+    ahead: [0.5, 2.0]   # 93.25 % / 3.25 % collisions / SPL 0.910 against 90.5 % / 4.5 % / 0.874 without)
+    offset: 1.2

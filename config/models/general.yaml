@@ -10,8 +10,8 @@ training:
     workspace_seeds:
     - 1
     - 120
-    phase1_steps: 147668
-    total_steps: 181257085
+    phase1_steps: 581138
+    total_steps: 137700039
     hidden_units: 8
     candidates: 4
     workspaces:
@@ -20,242 +20,290 @@ training:
       starts: 14
       obstructed: 6
       learned: 4
-      kept: 3
-      steps: 579346
+      kept: 1
+      steps: 494270
       memory:
         starts: 14
         goal: 14
         collision: 0
-        spl: 13.126415768907957
+        spl: 13.101862311489139
     - seed: 1
-      obstacles: 4
+      obstacles: 8
       starts: 4
-      obstructed: 1
-      learned: 2
+      obstructed: 2
+      learned: 1
       kept: 0
-      steps: 371484
+      steps: 123905
       memory:
         starts: 18
         goal: 18
         collision: 0
-        spl: 17.07746076529449
+        spl: 16.571276836508783
     - seed: 2
-      obstacles: 7
+      obstacles: 12
       starts: 4
       obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 368391
+      learned: 3
+      kept: 1
+      steps: 594584
       memory:
         starts: 22
-        goal: 21
-        collision: 1
-        spl: 19.831437610530635
+        goal: 20
+        collision: 2
+        spl: 19.15988798269753
     - seed: 3
-      obstacles: 10
+      obstacles: 6
       starts: 4
       obstructed: 2
-      learned: 1
-      kept: 0
-      steps: 133510
+      learned: 4
+      kept: 3
+      steps: 664666
       memory:
         starts: 26
         goal: 25
-        collision: 1
-        spl: 23.672273773926126
+        collision: 0
+        spl: 22.394621649212123
     - seed: 4
-      obstacles: 7
+      obstacles: 10
       starts: 4
-      obstructed: 0
-      learned: 1
-      kept: 0
-      steps: 200012
+      obstructed: 4
+      learned: 2
+      kept: 1
+      steps: 349208
       memory:
         starts: 30
         goal: 29
         collision: 1
-        spl: 27.616279553721004
+        spl: 26.805561838252157
     - seed: 5
-      obstacles: 6
+      obstacles: 4
       starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200016
+      obstructed: 2
+      learned: 4
+      kept: 1
+      steps: 704262
       memory:
         starts: 34
-        goal: 33
-        collision: 1
-        spl: 31.54736930270514
+        goal: 31
+        collision: 3
+        spl: 28.721312346578813
     - seed: 6
-      obstacles: 6
+      obstacles: 9
       starts: 4
-      obstructed: 4
-      learned: 4
-      kept: 0
-      steps: 752481
-      memory:
-        starts: 38
-        goal: 36
-        collision: 2
-        spl: 33.93100513829362
-    - seed: 7
-      obstacles: 3
-      starts: 4
-      obstructed: 0
+      obstructed: 1
       learned: 0
       kept: 0
       steps: 0
       memory:
-        starts: 42
-        goal: 40
-        collision: 2
-        spl: 37.92575807970246
-    - seed: 8
-      obstacles: 12
-      starts: 4
-      obstructed: 4
-      learned: 3
-      kept: 0
-      steps: 597737
-      memory:
-        starts: 46
-        goal: 41
-        collision: 5
-        spl: 38.91536866854543
-    - seed: 9
+        starts: 38
+        goal: 35
+        collision: 3
+        spl: 32.693280859136934
+    - seed: 7
       obstacles: 3
       starts: 4
       obstructed: 2
       learned: 1
       kept: 0
-      steps: 200020
+      steps: 200013
       memory:
-        starts: 50
-        goal: 44
-        collision: 6
-        spl: 41.91348461781585
-    - seed: 10
+        starts: 42
+        goal: 39
+        collision: 3
+        spl: 36.438015213074216
+    - seed: 8
       obstacles: 11
       starts: 4
       obstructed: 1
-      learned: 3
+      learned: 1
       kept: 0
-      steps: 527279
+      steps: 200165
+      memory:
+        starts: 46
+        goal: 42
+        collision: 4
+        spl: 39.42732907492151
+    - seed: 9
+      obstacles: 7
+      starts: 4
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 339750
+      memory:
+        starts: 50
+        goal: 46
+        collision: 4
+        spl: 43.0390785313251
+    - seed: 10
+      obstacles: 11
+      starts: 4
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 400018
       memory:
         starts: 54
-        goal: 47
-        collision: 7
-        spl: 44.80415379566519
+        goal: 49
+        collision: 5
+        spl: 45.84372816303589
     - seed: 11
       obstacles: 11
       starts: 4
       obstructed: 2
       learned: 3
-      kept: 0
-      steps: 566231
+      kept: 1
+      steps: 562604
       memory:
         starts: 58
-        goal: 49
-        collision: 9
-        spl: 46.62750672427742
+        goal: 50
+        collision: 2
+        spl: 48.34684249587505
     - seed: 12
-      obstacles: 12
-      starts: 4
-      obstructed: 0
-      learned: 4
-      kept: 1
-      steps: 800276
-      memory:
-        starts: 62
-        goal: 54
-        collision: 8
-        spl: 48.99235613101283
-    - seed: 13
-      obstacles: 8
-      starts: 4
-      obstructed: 4
-      learned: 3
-      kept: 2
-      steps: 403055
-      memory:
-        starts: 66
-        goal: 59
-        collision: 7
-        spl: 57.133936549057466
-    - seed: 14
-      obstacles: 11
+      obstacles: 4
       starts: 4
       obstructed: 1
       learned: 2
+      kept: 0
+      steps: 400049
+      memory:
+        starts: 62
+        goal: 54
+        collision: 2
+        spl: 52.12434253487013
+    - seed: 13
+      obstacles: 7
+      starts: 4
+      obstructed: 3
+      learned: 2
       kept: 1
-      steps: 357860
+      steps: 370485
+      memory:
+        starts: 66
+        goal: 60
+        collision: 2
+        spl: 57.342529653610974
+    - seed: 14
+      obstacles: 4
+      starts: 4
+      obstructed: 4
+      learned: 2
+      kept: 0
+      steps: 390716
       memory:
         starts: 70
-        goal: 63
-        collision: 7
-        spl: 61.33199923567946
+        goal: 64
+        collision: 2
+        spl: 60.902498147904424
     - seed: 15
-      obstacles: 5
+      obstacles: 4
       starts: 4
-      obstructed: 0
+      obstructed: 1
       learned: 0
       kept: 0
       steps: 0
       memory:
         starts: 74
-        goal: 67
-        collision: 7
-        spl: 65.33199923567946
+        goal: 68
+        collision: 2
+        spl: 64.86289093386935
     - seed: 16
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 4
-      kept: 0
-      steps: 800203
-      memory:
-        starts: 78
-        goal: 69
-        collision: 9
-        spl: 67.22019397641805
-    - seed: 17
       obstacles: 12
       starts: 4
-      obstructed: 3
+      obstructed: 4
       learned: 2
       kept: 0
-      steps: 400026
+      steps: 400397
+      memory:
+        starts: 78
+        goal: 71
+        collision: 2
+        spl: 67.5407295363807
+    - seed: 17
+      obstacles: 7
+      starts: 4
+      obstructed: 1
+      learned: 2
+      kept: 0
+      steps: 296032
       memory:
         starts: 82
-        goal: 72
-        collision: 10
-        spl: 70.06972488230187
+        goal: 75
+        collision: 2
+        spl: 71.49120000807429
     - seed: 18
-      obstacles: 12
+      obstacles: 10
+      starts: 4
+      obstructed: 3
+      learned: 1
+      kept: 0
+      steps: 200030
+      memory:
+        starts: 86
+        goal: 79
+        collision: 2
+        spl: 75.39795672855621
+    - seed: 19
+      obstacles: 7
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200239
+      memory:
+        starts: 90
+        goal: 83
+        collision: 2
+        spl: 79.38914979463937
+    - seed: 20
+      obstacles: 11
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600098
+      memory:
+        starts: 94
+        goal: 87
+        collision: 2
+        spl: 82.66736873584226
+    - seed: 21
+      obstacles: 11
       starts: 4
       obstructed: 3
       learned: 3
       kept: 0
-      steps: 589472
+      steps: 600196
       memory:
-        starts: 86
-        goal: 76
-        collision: 10
-        spl: 73.9666568724551
-    - seed: 19
-      obstacles: 7
+        starts: 98
+        goal: 90
+        collision: 3
+        spl: 85.54083196928057
+    - seed: 22
+      obstacles: 12
       starts: 4
-      obstructed: 0
+      obstructed: 2
+      learned: 4
+      kept: 0
+      steps: 800338
+      memory:
+        starts: 102
+        goal: 94
+        collision: 3
+        spl: 88.89470691504339
+    - seed: 23
+      obstacles: 5
+      starts: 4
+      obstructed: 1
       learned: 0
       kept: 0
       steps: 0
       memory:
-        starts: 90
-        goal: 80
-        collision: 10
-        spl: 77.96654862097351
-    - seed: 20
+        starts: 106
+        goal: 98
+        collision: 3
+        spl: 92.81346604311418
+    - seed: 24
       obstacles: 3
       starts: 4
       obstructed: 0
@@ -263,226 +311,178 @@ training:
       kept: 0
       steps: 0
       memory:
-        starts: 94
-        goal: 84
-        collision: 10
-        spl: 81.96429485180771
-    - seed: 21
-      obstacles: 10
-      starts: 4
-      obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 400339
-      memory:
-        starts: 98
-        goal: 87
-        collision: 11
-        spl: 84.88323545578295
-    - seed: 22
-      obstacles: 10
-      starts: 4
-      obstructed: 3
-      learned: 3
-      kept: 0
-      steps: 600093
-      memory:
-        starts: 102
-        goal: 90
-        collision: 12
-        spl: 87.62667756127186
-    - seed: 23
-      obstacles: 8
-      starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200009
-      memory:
-        starts: 106
-        goal: 93
-        collision: 13
-        spl: 90.60935759530707
-    - seed: 24
-      obstacles: 11
-      starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200058
-      memory:
         starts: 110
-        goal: 97
-        collision: 13
-        spl: 94.56883195124236
+        goal: 102
+        collision: 3
+        spl: 96.81346604311418
     - seed: 25
-      obstacles: 8
-      starts: 4
-      obstructed: 3
-      learned: 1
-      kept: 0
-      steps: 200010
-      memory:
-        starts: 114
-        goal: 101
-        collision: 13
-        spl: 98.37430378701585
-    - seed: 26
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 3
-      kept: 0
-      steps: 600068
-      memory:
-        starts: 118
-        goal: 104
-        collision: 14
-        spl: 101.14516269847992
-    - seed: 27
-      obstacles: 8
-      starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200029
-      memory:
-        starts: 122
-        goal: 108
-        collision: 14
-        spl: 105.14516269847992
-    - seed: 28
       obstacles: 5
-      starts: 4
-      obstructed: 2
-      learned: 1
-      kept: 0
-      steps: 200023
-      memory:
-        starts: 126
-        goal: 111
-        collision: 15
-        spl: 108.14516269847992
-    - seed: 29
-      obstacles: 5
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400053
-      memory:
-        starts: 130
-        goal: 115
-        collision: 15
-        spl: 112.02254228641623
-    - seed: 30
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 1
-      kept: 0
-      steps: 200007
-      memory:
-        starts: 134
-        goal: 118
-        collision: 16
-        spl: 114.9465870219288
-    - seed: 31
-      obstacles: 7
-      starts: 4
-      obstructed: 1
-      learned: 2
-      kept: 0
-      steps: 400119
-      memory:
-        starts: 138
-        goal: 122
-        collision: 16
-        spl: 118.80115656847053
-    - seed: 32
-      obstacles: 8
       starts: 4
       obstructed: 4
-      learned: 4
+      learned: 2
       kept: 0
-      steps: 800101
+      steps: 400166
       memory:
-        starts: 142
-        goal: 124
-        collision: 18
-        spl: 120.72242877250756
-    - seed: 33
+        starts: 114
+        goal: 104
+        collision: 3
+        spl: 98.78068940964934
+    - seed: 26
+      obstacles: 3
+      starts: 4
+      obstructed: 2
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 118
+        goal: 108
+        collision: 3
+        spl: 102.750679226646
+    - seed: 27
       obstacles: 9
       starts: 4
       obstructed: 4
       learned: 3
       kept: 0
-      steps: 600129
+      steps: 600336
+      memory:
+        starts: 122
+        goal: 110
+        collision: 4
+        spl: 104.28024998935427
+    - seed: 28
+      obstacles: 5
+      starts: 4
+      obstructed: 1
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 126
+        goal: 114
+        collision: 4
+        spl: 108.23685066698263
+    - seed: 29
+      obstacles: 5
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200011
+      memory:
+        starts: 130
+        goal: 118
+        collision: 4
+        spl: 112.03008938652374
+    - seed: 30
+      obstacles: 8
+      starts: 4
+      obstructed: 0
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 134
+        goal: 122
+        collision: 4
+        spl: 116.03008938652374
+    - seed: 31
+      obstacles: 7
+      starts: 4
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 400082
+      memory:
+        starts: 138
+        goal: 125
+        collision: 5
+        spl: 118.9968328578629
+    - seed: 32
+      obstacles: 10
+      starts: 4
+      obstructed: 2
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 142
+        goal: 129
+        collision: 5
+        spl: 122.9968328578629
+    - seed: 33
+      obstacles: 5
+      starts: 4
+      obstructed: 0
+      learned: 0
+      kept: 0
+      steps: 0
       memory:
         starts: 146
-        goal: 127
-        collision: 18
-        spl: 123.70441896341406
+        goal: 133
+        collision: 5
+        spl: 126.9968328578629
     - seed: 34
-      obstacles: 6
+      obstacles: 9
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600055
+      memory:
+        starts: 150
+        goal: 136
+        collision: 6
+        spl: 129.60361618584696
+    - seed: 35
+      obstacles: 11
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400119
+      memory:
+        starts: 154
+        goal: 139
+        collision: 7
+        spl: 132.3591621843474
+    - seed: 36
+      obstacles: 12
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200004
+      memory:
+        starts: 158
+        goal: 142
+        collision: 8
+        spl: 135.3442658667002
+    - seed: 37
+      obstacles: 9
+      starts: 4
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 394060
+      memory:
+        starts: 162
+        goal: 146
+        collision: 8
+        spl: 139.29471001722612
+    - seed: 38
+      obstacles: 12
       starts: 4
       obstructed: 2
       learned: 3
       kept: 0
-      steps: 600050
-      memory:
-        starts: 150
-        goal: 131
-        collision: 18
-        spl: 127.63239653271332
-    - seed: 35
-      obstacles: 12
-      starts: 4
-      obstructed: 4
-      learned: 4
-      kept: 0
-      steps: 800331
-      memory:
-        starts: 154
-        goal: 131
-        collision: 22
-        spl: 127.63239653271332
-    - seed: 36
-      obstacles: 8
-      starts: 4
-      obstructed: 3
-      learned: 4
-      kept: 0
-      steps: 801343
-      memory:
-        starts: 158
-        goal: 134
-        collision: 23
-        spl: 130.4989907130994
-    - seed: 37
-      obstacles: 10
-      starts: 4
-      obstructed: 4
-      learned: 2
-      kept: 0
-      steps: 400247
-      memory:
-        starts: 162
-        goal: 137
-        collision: 24
-        spl: 133.2951183244466
-    - seed: 38
-      obstacles: 7
-      starts: 4
-      obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 400037
+      steps: 600066
       memory:
         starts: 166
-        goal: 141
-        collision: 24
-        spl: 137.25394708270957
+        goal: 149
+        collision: 9
+        spl: 142.1515656264363
     - seed: 39
       obstacles: 4
       starts: 4
@@ -492,742 +492,586 @@ training:
       steps: 0
       memory:
         starts: 170
-        goal: 145
-        collision: 24
-        spl: 141.24142631918932
+        goal: 153
+        collision: 9
+        spl: 146.1515656264363
     - seed: 40
       obstacles: 9
       starts: 4
       obstructed: 3
-      learned: 3
+      learned: 0
       kept: 0
-      steps: 600284
+      steps: 0
       memory:
         starts: 174
-        goal: 148
-        collision: 25
-        spl: 144.02988896180295
+        goal: 157
+        collision: 9
+        spl: 150.12755599727512
     - seed: 41
-      obstacles: 12
-      starts: 4
-      obstructed: 3
-      learned: 4
-      kept: 0
-      steps: 800130
-      memory:
-        starts: 178
-        goal: 149
-        collision: 28
-        spl: 144.95237826390527
-    - seed: 42
       obstacles: 10
       starts: 4
       obstructed: 4
-      learned: 4
+      learned: 3
       kept: 0
-      steps: 800134
+      steps: 600365
+      memory:
+        starts: 178
+        goal: 161
+        collision: 9
+        spl: 153.45197898759105
+    - seed: 42
+      obstacles: 12
+      starts: 4
+      obstructed: 1
+      learned: 4
+      kept: 1
+      steps: 799343
       memory:
         starts: 182
-        goal: 151
-        collision: 30
-        spl: 146.88840570604305
+        goal: 162
+        collision: 9
+        spl: 155.52146178250337
     - seed: 43
-      obstacles: 8
+      obstacles: 5
       starts: 4
-      obstructed: 0
+      obstructed: 1
       learned: 0
       kept: 0
       steps: 0
       memory:
         starts: 186
-        goal: 155
-        collision: 30
-        spl: 150.8774996737144
+        goal: 166
+        collision: 9
+        spl: 159.4264073509882
     - seed: 44
-      obstacles: 9
-      starts: 4
-      obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 400065
-      memory:
-        starts: 190
-        goal: 159
-        collision: 30
-        spl: 154.7061408163448
-    - seed: 45
       obstacles: 7
       starts: 4
-      obstructed: 1
+      obstructed: 3
+      learned: 4
+      kept: 0
+      steps: 800055
+      memory:
+        starts: 190
+        goal: 169
+        collision: 9
+        spl: 162.3547285293151
+    - seed: 45
+      obstacles: 4
+      starts: 4
+      obstructed: 2
       learned: 0
       kept: 0
       steps: 0
       memory:
         starts: 194
-        goal: 163
-        collision: 30
-        spl: 158.7061408163448
+        goal: 173
+        collision: 9
+        spl: 166.25790046334714
     - seed: 46
-      obstacles: 12
-      starts: 4
-      obstructed: 2
-      learned: 4
-      kept: 0
-      steps: 800483
-      memory:
-        starts: 198
-        goal: 165
-        collision: 32
-        spl: 160.66460282543423
-    - seed: 47
-      obstacles: 8
-      starts: 4
-      obstructed: 2
-      learned: 4
-      kept: 0
-      steps: 800105
-      memory:
-        starts: 202
-        goal: 169
-        collision: 32
-        spl: 164.29231969569602
-    - seed: 48
-      obstacles: 8
-      starts: 4
-      obstructed: 4
-      learned: 2
-      kept: 0
-      steps: 400017
-      memory:
-        starts: 206
-        goal: 172
-        collision: 33
-        spl: 167.1193346125161
-    - seed: 49
       obstacles: 3
       starts: 4
-      obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 400457
-      memory:
-        starts: 210
-        goal: 175
-        collision: 34
-        spl: 170.07246637466193
-    - seed: 50
-      obstacles: 12
-      starts: 4
-      obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 400049
-      memory:
-        starts: 214
-        goal: 179
-        collision: 34
-        spl: 173.86714271372452
-    - seed: 51
-      obstacles: 5
-      starts: 4
-      obstructed: 4
-      learned: 1
-      kept: 0
-      steps: 200028
-      memory:
-        starts: 218
-        goal: 182
-        collision: 35
-        spl: 176.79067604464436
-    - seed: 52
-      obstacles: 4
-      starts: 4
-      obstructed: 0
+      obstructed: 2
       learned: 0
       kept: 0
       steps: 0
       memory:
-        starts: 222
-        goal: 186
-        collision: 35
-        spl: 180.77668503478338
-    - seed: 53
-      obstacles: 5
+        starts: 198
+        goal: 177
+        collision: 9
+        spl: 170.16005619389983
+    - seed: 47
+      obstacles: 6
       starts: 4
-      obstructed: 2
+      obstructed: 4
+      learned: 2
+      kept: 0
+      steps: 400298
+      memory:
+        starts: 202
+        goal: 180
+        collision: 10
+        spl: 172.99407146241978
+    - seed: 48
+      obstacles: 8
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600080
+      memory:
+        starts: 206
+        goal: 181
+        collision: 11
+        spl: 173.99407146241978
+    - seed: 49
+      obstacles: 8
+      starts: 4
+      obstructed: 3
       learned: 1
       kept: 0
-      steps: 200036
+      steps: 200010
       memory:
-        starts: 226
-        goal: 189
-        collision: 36
-        spl: 183.71470603470104
-    - seed: 54
+        starts: 210
+        goal: 185
+        collision: 11
+        spl: 177.5796428573829
+    - seed: 50
       obstacles: 7
       starts: 4
-      obstructed: 1
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 400078
+      memory:
+        starts: 214
+        goal: 188
+        collision: 12
+        spl: 180.35851716054967
+    - seed: 51
+      obstacles: 5
+      starts: 4
+      obstructed: 3
       learned: 1
       kept: 0
-      steps: 200028
+      steps: 200016
+      memory:
+        starts: 218
+        goal: 191
+        collision: 12
+        spl: 183.25806397638047
+    - seed: 52
+      obstacles: 11
+      starts: 4
+      obstructed: 1
+      learned: 3
+      kept: 0
+      steps: 600046
+      memory:
+        starts: 222
+        goal: 194
+        collision: 12
+        spl: 186.10235596216327
+    - seed: 53
+      obstacles: 9
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400450
+      memory:
+        starts: 226
+        goal: 197
+        collision: 13
+        spl: 189.10235596216327
+    - seed: 54
+      obstacles: 11
+      starts: 4
+      obstructed: 3
+      learned: 3
+      kept: 0
+      steps: 600063
       memory:
         starts: 230
-        goal: 192
-        collision: 37
-        spl: 186.71130099191998
+        goal: 199
+        collision: 13
+        spl: 190.97585629435716
     - seed: 55
       obstacles: 4
       starts: 4
       obstructed: 1
       learned: 1
       kept: 0
-      steps: 200348
+      steps: 200122
       memory:
         starts: 234
-        goal: 195
-        collision: 38
-        spl: 189.67211817708298
+        goal: 202
+        collision: 14
+        spl: 193.97585629435716
     - seed: 56
       obstacles: 7
       starts: 4
-      obstructed: 1
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 238
-        goal: 199
-        collision: 38
-        spl: 193.66911682951473
-    - seed: 57
-      obstacles: 12
-      starts: 4
-      obstructed: 4
+      obstructed: 2
       learned: 2
       kept: 0
-      steps: 400253
+      steps: 400022
+      memory:
+        starts: 238
+        goal: 205
+        collision: 15
+        spl: 196.85912074141086
+    - seed: 57
+      obstacles: 8
+      starts: 4
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 400059
       memory:
         starts: 242
-        goal: 202
-        collision: 39
-        spl: 196.51294523906287
+        goal: 207
+        collision: 15
+        spl: 198.85912074141086
     - seed: 58
       obstacles: 3
       starts: 4
-      obstructed: 1
+      obstructed: 3
       learned: 0
       kept: 0
       steps: 0
       memory:
         starts: 246
-        goal: 206
-        collision: 39
-        spl: 200.45168478685093
+        goal: 211
+        collision: 15
+        spl: 202.81518160010413
     - seed: 59
+      obstacles: 3
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200019
+      memory:
+        starts: 250
+        goal: 215
+        collision: 15
+        spl: 206.74406488889122
+    - seed: 60
+      obstacles: 6
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400037
+      memory:
+        starts: 254
+        goal: 218
+        collision: 16
+        spl: 209.74406488889122
+    - seed: 61
+      obstacles: 4
+      starts: 4
+      obstructed: 0
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 258
+        goal: 222
+        collision: 16
+        spl: 213.7174890451555
+    - seed: 62
+      obstacles: 11
+      starts: 4
+      obstructed: 2
+      learned: 3
+      kept: 1
+      steps: 592286
+      memory:
+        starts: 262
+        goal: 235
+        collision: 20
+        spl: 220.73751118795036
+    - seed: 63
+      obstacles: 8
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200008
+      memory:
+        starts: 266
+        goal: 239
+        collision: 20
+        spl: 224.4237999326389
+    - seed: 64
+      obstacles: 8
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200018
+      memory:
+        starts: 270
+        goal: 243
+        collision: 20
+        spl: 228.02254199599955
+    - seed: 65
+      obstacles: 3
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600126
+      memory:
+        starts: 274
+        goal: 247
+        collision: 20
+        spl: 231.92395330922514
+    - seed: 66
+      obstacles: 12
+      starts: 4
+      obstructed: 3
+      learned: 3
+      kept: 0
+      steps: 600467
+      memory:
+        starts: 278
+        goal: 248
+        collision: 23
+        spl: 232.92395330922514
+    - seed: 67
+      obstacles: 11
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600157
+      memory:
+        starts: 282
+        goal: 250
+        collision: 25
+        spl: 234.6161326104695
+    - seed: 68
+      obstacles: 4
+      starts: 4
+      obstructed: 3
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 286
+        goal: 254
+        collision: 25
+        spl: 238.61308649319204
+    - seed: 69
+      obstacles: 7
+      starts: 4
+      obstructed: 1
+      learned: 4
+      kept: 0
+      steps: 800539
+      memory:
+        starts: 290
+        goal: 258
+        collision: 25
+        spl: 242.17657020846633
+    - seed: 70
+      obstacles: 5
+      starts: 4
+      obstructed: 2
+      learned: 2
+      kept: 0
+      steps: 400325
+      memory:
+        starts: 294
+        goal: 261
+        collision: 26
+        spl: 245.0798009667327
+    - seed: 71
+      obstacles: 12
+      starts: 4
+      obstructed: 1
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 298
+        goal: 265
+        collision: 26
+        spl: 249.06027124878835
+    - seed: 72
+      obstacles: 11
+      starts: 4
+      obstructed: 3
+      learned: 1
+      kept: 0
+      steps: 200029
+      memory:
+        starts: 302
+        goal: 268
+        collision: 27
+        spl: 252.05740944024183
+    - seed: 73
+      obstacles: 5
+      starts: 4
+      obstructed: 3
+      learned: 1
+      kept: 0
+      steps: 200018
+      memory:
+        starts: 306
+        goal: 272
+        collision: 27
+        spl: 255.85602419936907
+    - seed: 74
+      obstacles: 4
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200019
+      memory:
+        starts: 310
+        goal: 276
+        collision: 27
+        spl: 259.6033899204967
+    - seed: 75
+      obstacles: 6
+      starts: 4
+      obstructed: 4
+      learned: 2
+      kept: 0
+      steps: 400402
+      memory:
+        starts: 314
+        goal: 279
+        collision: 28
+        spl: 262.31088861209884
+    - seed: 76
+      obstacles: 6
+      starts: 4
+      obstructed: 3
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 318
+        goal: 283
+        collision: 28
+        spl: 266.2814429396525
+    - seed: 77
+      obstacles: 6
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200143
+      memory:
+        starts: 322
+        goal: 287
+        collision: 28
+        spl: 270.25747844906033
+    - seed: 78
+      obstacles: 9
+      starts: 4
+      obstructed: 4
+      learned: 4
+      kept: 0
+      steps: 800638
+      memory:
+        starts: 326
+        goal: 288
+        collision: 31
+        spl: 271.1779119270113
+    - seed: 79
+      obstacles: 10
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400054
+      memory:
+        starts: 330
+        goal: 291
+        collision: 32
+        spl: 274.1718011304809
+    - seed: 80
       obstacles: 7
       starts: 4
       obstructed: 1
       learned: 3
       kept: 0
-      steps: 600604
-      memory:
-        starts: 250
-        goal: 210
-        collision: 39
-        spl: 204.26576754080716
-    - seed: 60
-      obstacles: 12
-      starts: 4
-      obstructed: 4
-      learned: 4
-      kept: 0
-      steps: 800092
-      memory:
-        starts: 254
-        goal: 210
-        collision: 43
-        spl: 204.26576754080716
-    - seed: 61
-      obstacles: 12
-      starts: 4
-      obstructed: 4
-      learned: 4
-      kept: 0
-      steps: 800478
-      memory:
-        starts: 258
-        goal: 210
-        collision: 47
-        spl: 204.26576754080716
-    - seed: 62
-      obstacles: 4
-      starts: 4
-      obstructed: 0
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 262
-        goal: 214
-        collision: 47
-        spl: 208.26576754080716
-    - seed: 63
-      obstacles: 10
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400431
-      memory:
-        starts: 266
-        goal: 218
-        collision: 47
-        spl: 212.07249967536325
-    - seed: 64
-      obstacles: 8
-      starts: 4
-      obstructed: 3
-      learned: 2
-      kept: 0
-      steps: 400038
-      memory:
-        starts: 270
-        goal: 220
-        collision: 49
-        spl: 214.0610007624051
-    - seed: 65
-      obstacles: 3
-      starts: 4
-      obstructed: 3
-      learned: 1
-      kept: 0
-      steps: 200013
-      memory:
-        starts: 274
-        goal: 224
-        collision: 49
-        spl: 217.97726659655626
-    - seed: 66
-      obstacles: 5
-      starts: 4
-      obstructed: 2
-      learned: 3
-      kept: 0
-      steps: 600791
-      memory:
-        starts: 278
-        goal: 228
-        collision: 49
-        spl: 221.67013552370938
-    - seed: 67
-      obstacles: 3
-      starts: 4
-      obstructed: 2
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 282
-        goal: 232
-        collision: 49
-        spl: 225.65015524708488
-    - seed: 68
-      obstacles: 4
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400041
-      memory:
-        starts: 286
-        goal: 235
-        collision: 50
-        spl: 228.59092727440233
-    - seed: 69
-      obstacles: 5
-      starts: 4
-      obstructed: 2
-      learned: 1
-      kept: 0
-      steps: 200175
-      memory:
-        starts: 290
-        goal: 239
-        collision: 50
-        spl: 232.53116888385512
-    - seed: 70
-      obstacles: 4
-      starts: 4
-      obstructed: 1
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 294
-        goal: 243
-        collision: 50
-        spl: 236.4904418844044
-    - seed: 71
-      obstacles: 10
-      starts: 4
-      obstructed: 4
-      learned: 2
-      kept: 0
-      steps: 400050
-      memory:
-        starts: 298
-        goal: 246
-        collision: 51
-        spl: 239.34241011424263
-    - seed: 72
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400146
-      memory:
-        starts: 302
-        goal: 249
-        collision: 52
-        spl: 242.29675906742605
-    - seed: 73
-      obstacles: 11
-      starts: 4
-      obstructed: 3
-      learned: 3
-      kept: 0
-      steps: 600453
-      memory:
-        starts: 306
-        goal: 252
-        collision: 53
-        spl: 245.23086178718702
-    - seed: 74
-      obstacles: 12
-      starts: 4
-      obstructed: 0
-      learned: 3
-      kept: 0
-      steps: 600110
-      memory:
-        starts: 310
-        goal: 256
-        collision: 53
-        spl: 249.132800544808
-    - seed: 75
-      obstacles: 10
-      starts: 4
-      obstructed: 4
-      learned: 4
-      kept: 0
-      steps: 800361
-      memory:
-        starts: 314
-        goal: 257
-        collision: 56
-        spl: 250.09280089123064
-    - seed: 76
-      obstacles: 9
-      starts: 4
-      obstructed: 2
-      learned: 1
-      kept: 0
-      steps: 200025
-      memory:
-        starts: 318
-        goal: 261
-        collision: 56
-        spl: 254.00232347889795
-    - seed: 77
-      obstacles: 8
-      starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200022
-      memory:
-        starts: 322
-        goal: 265
-        collision: 56
-        spl: 258.00232347889795
-    - seed: 78
-      obstacles: 10
-      starts: 4
-      obstructed: 0
-      learned: 1
-      kept: 0
-      steps: 200197
-      memory:
-        starts: 326
-        goal: 269
-        collision: 56
-        spl: 261.88095471876983
-    - seed: 79
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400178
-      memory:
-        starts: 330
-        goal: 272
-        collision: 57
-        spl: 264.85046567486444
-    - seed: 80
-      obstacles: 6
-      starts: 4
-      obstructed: 4
-      learned: 1
-      kept: 0
-      steps: 200050
+      steps: 600088
       memory:
         starts: 334
-        goal: 276
-        collision: 57
-        spl: 268.82366410524213
+        goal: 293
+        collision: 33
+        spl: 276.1637773667719
     - seed: 81
-      obstacles: 9
+      obstacles: 3
       starts: 4
-      obstructed: 3
+      obstructed: 1
       learned: 1
       kept: 0
-      steps: 200011
+      steps: 200075
       memory:
         starts: 338
-        goal: 279
-        collision: 58
-        spl: 271.76119653273673
+        goal: 297
+        collision: 33
+        spl: 280.1017133079068
     - seed: 82
       obstacles: 10
       starts: 4
       obstructed: 4
       learned: 4
       kept: 0
-      steps: 800256
+      steps: 800203
       memory:
         starts: 342
-        goal: 280
-        collision: 61
-        spl: 272.74829747484006
+        goal: 300
+        collision: 33
+        spl: 282.57296719708455
     - seed: 83
       obstacles: 11
       starts: 4
       obstructed: 2
-      learned: 4
+      learned: 1
       kept: 0
-      steps: 800197
+      steps: 200192
       memory:
         starts: 346
-        goal: 282
-        collision: 63
-        spl: 274.65224192194864
+        goal: 303
+        collision: 33
+        spl: 285.4995974681688
     - seed: 84
-      obstacles: 10
+      obstacles: 8
       starts: 4
       obstructed: 2
       learned: 3
       kept: 0
-      steps: 600072
+      steps: 600227
       memory:
         starts: 350
-        goal: 285
-        collision: 64
-        spl: 277.41885201642083
+        goal: 306
+        collision: 34
+        spl: 288.2148134987791
     - seed: 85
-      obstacles: 6
+      obstacles: 4
       starts: 4
       obstructed: 1
-      learned: 1
-      kept: 1
-      steps: 200019
+      learned: 0
+      kept: 0
+      steps: 0
       memory:
         starts: 354
-        goal: 297
-        collision: 57
-        spl: 289.91283051312087
+        goal: 310
+        collision: 34
+        spl: 292.12696424764465
     - seed: 86
-      obstacles: 6
+      obstacles: 5
       starts: 4
-      obstructed: 4
+      obstructed: 3
       learned: 2
       kept: 0
-      steps: 400119
+      steps: 400030
       memory:
         starts: 358
-        goal: 301
-        collision: 57
-        spl: 293.8746261456115
+        goal: 314
+        collision: 34
+        spl: 295.7677963896624
     - seed: 87
-      obstacles: 12
+      obstacles: 9
       starts: 4
-      obstructed: 2
-      learned: 3
+      obstructed: 3
+      learned: 4
       kept: 0
-      steps: 600020
+      steps: 800150
       memory:
         starts: 362
-        goal: 304
-        collision: 58
-        spl: 296.71268603359573
+        goal: 317
+        collision: 34
+        spl: 298.55966836091216
     - seed: 88
-      obstacles: 3
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400039
-      memory:
-        starts: 366
-        goal: 306
-        collision: 60
-        spl: 298.71268603359573
-    - seed: 89
-      obstacles: 9
-      starts: 4
-      obstructed: 4
-      learned: 3
-      kept: 0
-      steps: 600066
-      memory:
-        starts: 370
-        goal: 308
-        collision: 62
-        spl: 300.679070366218
-    - seed: 90
-      obstacles: 9
-      starts: 4
-      obstructed: 4
-      learned: 1
-      kept: 0
-      steps: 200012
-      memory:
-        starts: 374
-        goal: 312
-        collision: 62
-        spl: 304.3509111598254
-    - seed: 91
-      obstacles: 8
-      starts: 4
-      obstructed: 2
-      learned: 1
-      kept: 0
-      steps: 200012
-      memory:
-        starts: 378
-        goal: 316
-        collision: 62
-        spl: 308.1959192985516
-    - seed: 92
-      obstacles: 8
-      starts: 4
-      obstructed: 4
-      learned: 1
-      kept: 0
-      steps: 200113
-      memory:
-        starts: 382
-        goal: 319
-        collision: 63
-        spl: 311.1049372211769
-    - seed: 93
-      obstacles: 12
-      starts: 4
-      obstructed: 3
-      learned: 1
-      kept: 0
-      steps: 200004
-      memory:
-        starts: 386
-        goal: 322
-        collision: 64
-        spl: 314.072900783005
-    - seed: 94
-      obstacles: 3
-      starts: 4
-      obstructed: 0
-      learned: 1
-      kept: 0
-      steps: 200283
-      memory:
-        starts: 390
-        goal: 326
-        collision: 64
-        spl: 318.04206803182683
-    - seed: 95
-      obstacles: 12
-      starts: 4
-      obstructed: 0
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 394
-        goal: 330
-        collision: 64
-        spl: 322.04206803182683
-    - seed: 96
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400051
-      memory:
-        starts: 398
-        goal: 333
-        collision: 65
-        spl: 324.9330929506801
-    - seed: 97
-      obstacles: 9
-      starts: 4
-      obstructed: 1
-      learned: 2
-      kept: 0
-      steps: 400065
-      memory:
-        starts: 402
-        goal: 337
-        collision: 65
-        spl: 328.76608054692514
-    - seed: 98
-      obstacles: 3
-      starts: 4
-      obstructed: 0
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 406
-        goal: 341
-        collision: 65
-        spl: 332.76608054692514
-    - seed: 99
-      obstacles: 9
-      starts: 4
-      obstructed: 0
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 410
-        goal: 345
-        collision: 65
-        spl: 336.75765972569263
-    - seed: 100
-      obstacles: 10
-      starts: 4
-      obstructed: 3
-      learned: 0
-      kept: 0
-      steps: 0
-      memory:
-        starts: 414
-        goal: 349
-        collision: 65
-        spl: 340.5740799917345
-    - seed: 101
       obstacles: 4
       starts: 4
       obstructed: 0
@@ -1235,271 +1079,427 @@ training:
       kept: 0
       steps: 0
       memory:
-        starts: 418
-        goal: 353
-        collision: 65
-        spl: 344.5740799917345
-    - seed: 102
+        starts: 366
+        goal: 321
+        collision: 34
+        spl: 302.55966836091216
+    - seed: 89
+      obstacles: 10
+      starts: 4
+      obstructed: 3
+      learned: 1
+      kept: 0
+      steps: 200096
+      memory:
+        starts: 370
+        goal: 324
+        collision: 35
+        spl: 305.46910957066154
+    - seed: 90
       obstacles: 12
       starts: 4
       obstructed: 3
       learned: 3
       kept: 0
-      steps: 600107
+      steps: 600345
       memory:
-        starts: 422
-        goal: 355
-        collision: 67
-        spl: 346.4578559166545
-    - seed: 103
-      obstacles: 7
-      starts: 4
-      obstructed: 4
-      learned: 2
-      kept: 0
-      steps: 400171
-      memory:
-        starts: 426
-        goal: 358
-        collision: 68
-        spl: 349.2852755955757
-    - seed: 104
-      obstacles: 7
+        starts: 374
+        goal: 328
+        collision: 35
+        spl: 309.24847147185704
+    - seed: 91
+      obstacles: 4
       starts: 4
       obstructed: 0
       learned: 0
       kept: 0
       steps: 0
       memory:
-        starts: 430
-        goal: 362
-        collision: 68
-        spl: 353.25318586502885
-    - seed: 105
-      obstacles: 9
+        starts: 378
+        goal: 332
+        collision: 35
+        spl: 313.24847147185704
+    - seed: 92
+      obstacles: 10
       starts: 4
       obstructed: 2
       learned: 1
       kept: 0
-      steps: 200000
+      steps: 200020
       memory:
-        starts: 434
-        goal: 365
-        collision: 69
-        spl: 356.18900246599077
-    - seed: 106
-      obstacles: 6
-      starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200013
-      memory:
-        starts: 438
-        goal: 369
-        collision: 69
-        spl: 360.1100074963055
-    - seed: 107
-      obstacles: 10
-      starts: 4
-      obstructed: 1
-      learned: 1
-      kept: 0
-      steps: 200025
-      memory:
-        starts: 442
-        goal: 373
-        collision: 69
-        spl: 363.9780729903726
-    - seed: 108
-      obstacles: 9
-      starts: 4
-      obstructed: 3
-      learned: 3
-      kept: 0
-      steps: 600146
-      memory:
-        starts: 446
-        goal: 375
-        collision: 71
-        spl: 365.8392514079892
-    - seed: 109
+        starts: 382
+        goal: 336
+        collision: 35
+        spl: 317.2223233170059
+    - seed: 93
       obstacles: 11
       starts: 4
-      obstructed: 3
+      obstructed: 4
       learned: 4
-      kept: 0
-      steps: 800298
+      kept: 1
+      steps: 800078
       memory:
-        starts: 450
-        goal: 376
-        collision: 74
-        spl: 366.7541656376954
-    - seed: 110
-      obstacles: 5
-      starts: 4
-      obstructed: 0
-      learned: 1
-      kept: 0
-      steps: 200013
-      memory:
-        starts: 454
-        goal: 380
-        collision: 74
-        spl: 370.7241003393098
-    - seed: 111
-      obstacles: 9
+        starts: 386
+        goal: 339
+        collision: 21
+        spl: 325.4026037556428
+    - seed: 94
+      obstacles: 3
       starts: 4
       obstructed: 1
       learned: 1
       kept: 0
-      steps: 200025
+      steps: 200014
       memory:
-        starts: 458
-        goal: 383
-        collision: 75
-        spl: 373.7241003393098
-    - seed: 112
+        starts: 390
+        goal: 343
+        collision: 21
+        spl: 329.22400023488956
+    - seed: 95
       obstacles: 8
+      starts: 4
+      obstructed: 2
+      learned: 4
+      kept: 0
+      steps: 800093
+      memory:
+        starts: 394
+        goal: 346
+        collision: 22
+        spl: 332.15718771093395
+    - seed: 96
+      obstacles: 11
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200001
+      memory:
+        starts: 398
+        goal: 349
+        collision: 23
+        spl: 335.15718771093395
+    - seed: 97
+      obstacles: 3
+      starts: 4
+      obstructed: 1
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 402
+        goal: 353
+        collision: 23
+        spl: 339.10753883424877
+    - seed: 98
+      obstacles: 10
+      starts: 4
+      obstructed: 2
+      learned: 3
+      kept: 0
+      steps: 600484
+      memory:
+        starts: 406
+        goal: 357
+        collision: 23
+        spl: 342.97199362645677
+    - seed: 99
+      obstacles: 5
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400084
+      memory:
+        starts: 410
+        goal: 361
+        collision: 23
+        spl: 346.62879332483186
+    - seed: 100
+      obstacles: 3
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400109
+      memory:
+        starts: 414
+        goal: 363
+        collision: 23
+        spl: 348.62879332483186
+    - seed: 101
+      obstacles: 4
       starts: 4
       obstructed: 2
       learned: 2
       kept: 0
-      steps: 400011
+      steps: 400021
       memory:
-        starts: 462
-        goal: 387
-        collision: 75
-        spl: 377.564625607101
-    - seed: 113
+        starts: 418
+        goal: 367
+        collision: 23
+        spl: 352.5182213558048
+    - seed: 102
+      obstacles: 9
+      starts: 4
+      obstructed: 2
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 422
+        goal: 371
+        collision: 23
+        spl: 356.48854767558885
+    - seed: 103
       obstacles: 6
       starts: 4
+      obstructed: 3
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 426
+        goal: 375
+        collision: 23
+        spl: 360.4426809194434
+    - seed: 104
+      obstacles: 7
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200012
+      memory:
+        starts: 430
+        goal: 378
+        collision: 24
+        spl: 363.43793475122357
+    - seed: 105
+      obstacles: 9
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200070
+      memory:
+        starts: 434
+        goal: 382
+        collision: 24
+        spl: 367.31097135460396
+    - seed: 106
+      obstacles: 6
+      starts: 4
+      obstructed: 3
+      learned: 1
+      kept: 0
+      steps: 200031
+      memory:
+        starts: 438
+        goal: 385
+        collision: 24
+        spl: 370.2621333004513
+    - seed: 107
+      obstacles: 3
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200212
+      memory:
+        starts: 442
+        goal: 389
+        collision: 24
+        spl: 374.2296604511064
+    - seed: 108
+      obstacles: 12
+      starts: 4
+      obstructed: 1
+      learned: 2
+      kept: 0
+      steps: 400057
+      memory:
+        starts: 446
+        goal: 393
+        collision: 24
+        spl: 377.8801044823417
+    - seed: 109
+      obstacles: 5
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400051
+      memory:
+        starts: 450
+        goal: 397
+        collision: 24
+        spl: 381.433009360943
+    - seed: 110
+      obstacles: 5
+      starts: 4
       obstructed: 0
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 454
+        goal: 401
+        collision: 24
+        spl: 385.433009360943
+    - seed: 111
+      obstacles: 10
+      starts: 4
+      obstructed: 3
+      learned: 2
+      kept: 0
+      steps: 400033
+      memory:
+        starts: 458
+        goal: 404
+        collision: 25
+        spl: 388.20034035665975
+    - seed: 112
+      obstacles: 3
+      starts: 4
+      obstructed: 2
+      learned: 0
+      kept: 0
+      steps: 0
+      memory:
+        starts: 462
+        goal: 408
+        collision: 25
+        spl: 392.1496938080123
+    - seed: 113
+      obstacles: 5
+      starts: 4
+      obstructed: 1
       learned: 0
       kept: 0
       steps: 0
       memory:
         starts: 466
-        goal: 391
-        collision: 75
-        spl: 381.56146696516873
+        goal: 412
+        collision: 25
+        spl: 396.1119221602809
     - seed: 114
-      obstacles: 10
+      obstacles: 11
       starts: 4
       obstructed: 0
-      learned: 3
+      learned: 2
       kept: 0
-      steps: 600315
+      steps: 400084
       memory:
         starts: 470
-        goal: 395
-        collision: 75
-        spl: 385.3842835043338
+        goal: 416
+        collision: 25
+        spl: 400.0158094737798
     - seed: 115
       obstacles: 12
-      starts: 4
-      obstructed: 3
-      learned: 3
-      kept: 0
-      steps: 600531
-      memory:
-        starts: 474
-        goal: 398
-        collision: 76
-        spl: 388.2757355310698
-    - seed: 116
-      obstacles: 12
-      starts: 4
-      obstructed: 4
-      learned: 4
-      kept: 0
-      steps: 800020
-      memory:
-        starts: 478
-        goal: 399
-        collision: 79
-        spl: 389.2500848447013
-    - seed: 117
-      obstacles: 11
-      starts: 4
-      obstructed: 1
-      learned: 2
-      kept: 0
-      steps: 400009
-      memory:
-        starts: 482
-        goal: 402
-        collision: 80
-        spl: 392.14407673881044
-    - seed: 118
-      obstacles: 11
-      starts: 4
-      obstructed: 2
-      learned: 3
-      kept: 0
-      steps: 600287
-      memory:
-        starts: 486
-        goal: 405
-        collision: 81
-        spl: 395.06005730230896
-    - seed: 119
-      obstacles: 5
-      starts: 4
-      obstructed: 2
-      learned: 2
-      kept: 0
-      steps: 400057
-      memory:
-        starts: 490
-        goal: 409
-        collision: 81
-        spl: 398.94563656502316
-    - seed: 120
-      obstacles: 6
       starts: 4
       obstructed: 1
       learned: 1
       kept: 0
-      steps: 200028
+      steps: 200080
+      memory:
+        starts: 474
+        goal: 419
+        collision: 25
+        spl: 403.0158094737798
+    - seed: 116
+      obstacles: 4
+      starts: 4
+      obstructed: 4
+      learned: 3
+      kept: 0
+      steps: 600447
+      memory:
+        starts: 478
+        goal: 420
+        collision: 25
+        spl: 403.96686913913834
+    - seed: 117
+      obstacles: 5
+      starts: 4
+      obstructed: 1
+      learned: 1
+      kept: 0
+      steps: 200015
+      memory:
+        starts: 482
+        goal: 423
+        collision: 25
+        spl: 406.94397978201215
+    - seed: 118
+      obstacles: 8
+      starts: 4
+      obstructed: 4
+      learned: 1
+      kept: 0
+      steps: 200041
+      memory:
+        starts: 486
+        goal: 426
+        collision: 25
+        spl: 409.7761043995563
+    - seed: 119
+      obstacles: 10
+      starts: 4
+      obstructed: 2
+      learned: 1
+      kept: 0
+      steps: 200055
+      memory:
+        starts: 490
+        goal: 429
+        collision: 25
+        spl: 412.7761043995563
+    - seed: 120
+      obstacles: 6
+      starts: 4
+      obstructed: 1
+      learned: 0
+      kept: 0
+      steps: 0
       memory:
         starts: 494
-        goal: 413
-        collision: 81
-        spl: 402.90724290983565
+        goal: 433
+        collision: 25
+        spl: 416.7410769094776
     passes:
     - pass: 2
-      learned: 218
-      kept: 2
-      steps: 43613844
+      learned: 177
+      kept: 1
+      steps: 35413139
       memory:
         starts: 494
-        goal: 422
-        collision: 72
-        spl: 406.40539927662553
+        goal: 444
+        collision: 23
+        spl: 424.6229147509446
     - pass: 3
-      learned: 232
-      kept: 0
-      steps: 46416922
+      learned: 161
+      kept: 1
+      steps: 32210604
       memory:
         starts: 494
-        goal: 422
-        collision: 72
-        spl: 406.40539927662553
+        goal: 443
+        collision: 23
+        spl: 431.6038810555603
     - pass: 4
-      learned: 232
+      learned: 155
       kept: 0
-      steps: 46418139
+      steps: 31008444
       memory:
         starts: 494
-        goal: 422
-        collision: 72
-        spl: 406.40539927662553
+        goal: 443
+        collision: 23
+        spl: 431.6038810555603
     memory:
       starts: 494
-      goal: 422
-      collision: 72
-      spl: 406.40539927662553
+      goal: 443
+      collision: 23
+      spl: 431.6038810555603
     budget_exhausted: false
 constants:
   signals:
@@ -1514,6 +1514,7 @@ constants:
     step_epsilon: 0.01
     k_ar: 0.75
     rep_epsilon: 0.1
+    encoding: free_ahead
   learning:
     beta: 0.4
     alpha: 0.125
@@ -1565,116 +1566,116 @@ constants:
     max_run_steps: 5000000
 generator:
   direct:
-  - - 2.820462213106008
-    - 0.48975374476636757
-    - -0.9414948275707187
-    - -1.7053834940592878
-    - -0.7503342210506195
-    - 1.060856383083441
-  - - -0.46661510665921707
-    - -0.01935835926288705
-    - 0.8449086289781379
-    - -0.20667588539484208
-    - 0.45969597096561926
-    - 0.10887938944441358
+  - - 5.928741015961655
+    - -3.79796809575632
+    - -0.1188555699615476
+    - -2.2857148451859826
+    - -1.2223032943056564
+    - 0.01164137738721642
+  - - 1.2653767373356812
+    - 0.5987436126869133
+    - -1.601204475852649
+    - 0.3067650839945554
+    - 1.9875514250801207
+    - -1.085856403749155
   hidden:
     principle: EH
     inputs: repulsion
     input:
     - - 0.0
-      - 3.1290235812761096
-      - 0.15993817996139248
-      - -0.6817602583513488
-      - -1.21593456412654
+      - -1.447807769420945
+      - -0.1618942663352647
+      - 0.020786492827049696
+      - 0.37095902266818065
       - 0.0
     - - 0.0
-      - -0.2057320590423577
-      - -0.14571967021789972
-      - -2.0627604034438516
-      - 1.0602923813825476
+      - 6.471104381723973
+      - 0.019043965966078186
+      - -6.185331643554351
+      - 3.670010455972375
       - 0.0
     - - 0.0
-      - 0.15031017331705457
-      - 0.8226406516762389
-      - -4.16600653944033
-      - 1.6939463223925795
+      - 4.704807180632898
+      - -0.5780081152235642
+      - -0.6486163538960755
+      - -1.257067986230071
       - 0.0
     - - 0.0
-      - 3.263621315380711
-      - 0.5288848064850153
-      - 0.555699221034198
-      - -3.031798055202661
+      - 4.495594014788699
+      - 0.1651644235871634
+      - -0.8584329996017543
+      - -1.4823043651733097
       - 0.0
     - - 0.0
-      - -2.8976107298239486
-      - -0.761592711823129
-      - 0.6130979009325208
-      - 2.082742368561919
+      - -0.4517268471023894
+      - -0.37048604508421096
+      - 2.1941593407350197
+      - -0.6662782727242594
       - 0.0
     - - 0.0
-      - -6.597807011293867
-      - -0.2798517899602438
-      - -3.754220683257263
-      - 6.290713340170673
+      - 3.2601452168989042
+      - 1.1083122312493412
+      - -0.7664734918846842
+      - -0.8278401842718114
       - 0.0
     - - 0.0
-      - -3.5174167366459272
-      - -0.4407232590189595
-      - -0.5305796509312126
-      - 4.877408772852801
+      - 4.278672300489648
+      - -2.7299435021666536
+      - 1.0925017280131486
+      - 1.203992981005745
       - 0.0
     - - 0.0
-      - -0.9933717514070428
-      - -0.13715314068823825
-      - -2.2058773823551685
-      - 2.1485533856701715
+      - -1.4007134348428403
+      - -1.7933241838001655
+      - -1.6903650837636761
+      - 5.190852515633974
       - 0.0
     output:
-    - - 0.4894088697997705
-      - 1.184516485047587
-      - 0.44787660375134764
-      - -0.42154922983024296
-      - 0.990127452512404
-      - 1.5922313256940102
-      - -1.6825913851434693
-      - -3.0871363753755396
-    - - -0.3693036784176967
-      - 1.1766629484754227
-      - -0.14675197707106338
-      - 0.02784523786466184
-      - 0.6030651050479567
-      - 0.2589768652238456
-      - 1.1723912621572767
-      - -0.08534569774882275
+    - - -1.9372422905756257
+      - 3.9280102999026454
+      - -1.0149881650938726
+      - 3.750974601613902
+      - 2.6808484176597873
+      - -0.6913326479422441
+      - -1.1871336296266564
+      - -1.648579138092588
+    - - -0.02502771179094306
+      - -0.5732656682110024
+      - 1.023878399930722
+      - -1.1253654409033136
+      - -1.2143595426603406
+      - 2.4812769868969196
+      - -2.8989420464382607
+      - 1.3768485216646684
 critic:
   hidden:
-  - - 8.292555202448934
-    - -5.71797613447718
-    - -0.04448495849857516
-    - 0.7196606109738117
-    - -2.0841534567607733
-    - -5.285859229008814
-  - - -3.4424744962224034
-    - -0.4352510304627123
-    - 0.7855202505730515
-    - 1.1172439204817586
-    - 0.011218602949087695
-    - -2.980424402320104
-  - - -5.475700533093268
-    - -0.3480432191533138
-    - 0.12998812993072587
-    - 1.1424892952012162
-    - 0.8446010261149255
-    - -3.7942174415920187
-  - - 6.611328010464882
-    - -4.641726314347712
-    - 3.6842730876257495
-    - 2.451718168876243
-    - -5.2829760407988156
-    - -7.488539406512388
+  - - 18.390131019124183
+    - -0.6081065974039788
+    - -0.03862122620955789
+    - -3.8764758519161284
+    - 4.354362278709338
+    - -5.833231250966832
+  - - 2.135973688672661
+    - 1.6164431300000595
+    - -5.77383398264104
+    - -5.499896380821327
+    - -3.115255625565072
+    - 6.210447594142735
+  - - 9.951348223094742
+    - 2.1374590781961658
+    - 2.820676894282967
+    - -4.905240540133972
+    - -6.229238387919128
+    - -8.755121334834895
+  - - -5.759700535022781
+    - 1.9982309292332219
+    - -4.556868313589509
+    - -1.751442519819795
+    - -2.6682318090273833
+    - -4.533885086694012
   output:
-  - 3.3120449867526425
-  - 0.3735788397067265
-  - -1.3911845915882277
-  - -5.6061734262745935
-  - 0.13145463469016574
+  - -0.1717494258740429
+  - 5.344450169986735
+  - 4.527545998945609
+  - -3.4722288109296686
+  - -4.440600997462539
