@@ -125,7 +125,7 @@ impl TfScanInputs {
             .circles
             .into_iter()
             .map(|c| moved(&c, &f))
-            .filter(|c| inside(c.center, &p.room))
+            .filter(|c| not_a_wall(c, &p.room))
             .collect();
         Ok(ScanCircles {
             circles,
@@ -270,10 +270,19 @@ fn moved(c: &Circle, f: &Found) -> Circle {
     Circle::new(x, y, c.radius)
 }
 
-/// Circles centred outside the room are the room's own walls seen by the laser (a
-/// segment's circle stands behind it), which the node already counts (D6).
-fn inside(c: Point, room: &crate::geometry::Room) -> bool {
-    c.x > room.x0 && c.x < room.x1 && c.y > room.y0 && c.y < room.y1
+/// Whether a scan circle may be an obstacle rather than the room's own walls, which the
+/// node already counts (D6): a circle centred outside the room is a wall seen from inside (a
+/// segment's circle stands behind it), and so is one that reaches beyond a wall by more than
+/// half its radius: two walls meeting at a corner fit a circle centred near the corner
+/// (measured: (9.81, 0.02), radius 1.09, from the general model's path from (3, 3)), where
+/// an obstacle stands inside the room.
+fn not_a_wall(c: &Circle, room: &crate::geometry::Room) -> bool {
+    let p = c.center;
+    let to_wall = (p.x - room.x0)
+        .min(room.x1 - p.x)
+        .min(p.y - room.y0)
+        .min(room.y1 - p.y);
+    to_wall > 0.0 && to_wall >= 0.5 * c.radius
 }
 
 fn moved_pose(q: &PoseStamped, f: &Found, frame: &str) -> PoseStamped {
@@ -343,6 +352,18 @@ mod tests {
         assert_eq!(pose.stamp, Time::from_secs_f64(100.0));
         let e = i.pose(&p, 100.6).unwrap_err();
         assert!(matches!(e, TfError::Stale { .. }), "{e}");
+    }
+
+    #[test]
+    fn a_circle_fitted_to_a_corner_of_the_room_is_a_wall_not_an_obstacle() {
+        let room = crate::geometry::Room::PAPER;
+        // The corner circle the general model's path from (3, 3) made the scan build.
+        assert!(!not_a_wall(&Circle::new(9.81, 0.02, 1.09), &room));
+        assert!(!not_a_wall(&Circle::new(10.5, 5.0, 0.5), &room));
+        // Obstacles: in the open, touching a wall, or a noisy fit crossing it a little.
+        assert!(not_a_wall(&Circle::new(3.0, 6.0, 0.75), &room));
+        assert!(not_a_wall(&Circle::new(9.25, 5.0, 0.75), &room));
+        assert!(not_a_wall(&Circle::new(9.5, 5.0, 0.75), &room));
     }
 
     #[test]
