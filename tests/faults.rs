@@ -28,6 +28,13 @@ fn modes(steps: &Value) -> Vec<u64> {
         .collect()
 }
 
+/// Driving (mode 0), then possibly at the goal (mode 3) once it is reached: how many steps a
+/// model needs to the goal is the model's, not the fault handling's.
+fn drives_until_the_goal(modes: &[u64]) -> bool {
+    let driving = modes.iter().take_while(|&&m| m == 0).count();
+    driving > 0 && modes[driving..].iter().all(|&m| m == 3)
+}
+
 /// The number in `pose is N s old`.
 fn stated_age(reason: &str) -> f64 {
     let rest = reason
@@ -84,7 +91,11 @@ fn pose_publisher_vanishes_the_node_stops_within_the_timeout_says_why_and_resume
         "{}",
         out["resumed_after_s"]
     );
-    assert_eq!(modes(&out["after"]), vec![0; 4], "{}", out["after"]);
+    assert!(
+        drives_until_the_goal(&modes(&out["after"])),
+        "{}",
+        out["after"]
+    );
     let before = out["before"].as_array().unwrap();
     assert_eq!(
         out["after"][0]["sent"],
