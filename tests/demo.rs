@@ -206,6 +206,38 @@ fn on_line_learning_over_rounds_does_not_degrade_and_saves_the_best_model() {
     assert!(qo_starts(&learned, &ws) >= qo_starts(&model, &ws));
 }
 
+/// Regression: at the step limit the simulator started the next episode before the node had
+/// seen the last state, so the node took the new goal as an interruption and learnt nothing
+/// from a timeout (the general model times out from (9, 1) in the changed workspace: 4 of 6
+/// in every one of 10 rounds, never exploring). Now the simulator waits for the node to see
+/// the end, the node ends the episode at its own step limit, and the next round explores.
+#[test]
+fn a_timeout_at_the_step_limit_is_learnt_from_not_taken_for_an_interruption() {
+    let path = root().join(reflex_nav::model::DEFAULT_MODEL);
+    let model = Model::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let ws = workspace("changed");
+    let start = Point::new(9.0, 1.0);
+    let own = run_path(&model.to_agent(), &ws, start, 500);
+    assert_eq!(
+        own.outcome,
+        Outcome::Timeout,
+        "the test needs a timeout: {own:?}"
+    );
+    let mut o = DemoOptions::new(ws, vec![start], model, path);
+    o.domain_id = 223;
+    o.learning = true;
+    o.rounds = 2;
+    let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.episodes.len(), 2);
+    assert_eq!(r.episodes[0].steps, 500, "{:?}", r.episodes[0].outcome);
+    assert_eq!(r.episodes[0].exploring_steps, 0);
+    assert!(
+        r.episodes[1].exploring_steps > 0,
+        "the timeout taught nothing: {:?}",
+        r.episodes[1].outcome
+    );
+}
+
 #[test]
 fn moving_obstacles_move_on_the_topic_and_in_the_figure_data() {
     let (model, path) = shipped();

@@ -395,11 +395,14 @@ impl SimNode {
                     m = step_s.select_next_some() => match m {
                         Ok((step, _)) => {
                             self.tap("step", &step);
-                            if draining.is_some() && logic.answers_last_state(&step) {
-                                // The node has seen the end (and learnt from the last step).
-                                return Ok(());
+                            if draining.is_some() {
+                                if logic.answers_last_state(&step) {
+                                    // The node has seen the end (and learnt from the last step).
+                                    return Ok(());
+                                }
+                            } else {
+                                moved = self.take_step(logic, &step, reported_outcome, &mut last_word);
                             }
-                            moved = self.take_step(logic, &step, reported_outcome, &mut last_word);
                         }
                         Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable step message: {e}")),
                     },
@@ -473,11 +476,15 @@ impl SimNode {
                         draining = Some(Instant::now());
                     }
                 }
+                // At the step limit the node must see the last state too before the next
+                // episode's goal: it ends its own episode there (its step limit) and learns
+                // from it; a new goal first would interrupt it, and nothing would be learnt.
                 if limits.end_on_outcome
                     && logic.outcome().is_none()
+                    && draining.is_none()
                     && logic.summary().steps >= limits.max_steps
                 {
-                    return Ok(());
+                    draining = Some(Instant::now());
                 }
                 let idle = last_motion.elapsed().as_secs_f64();
                 if limits.idle_timeout_s > 0.0
