@@ -17,21 +17,36 @@ use common::robot_peer::{f, i, run};
 const ABORTED: i64 = 6;
 const SUCCEEDED: i64 = 4;
 
+/// Runs the peer's `scenario` on `domain` against a node with `params` (each passed as
+/// `-p`) and a model trained into `dir`.
+fn run_with(
+    dir: &std::path::Path,
+    domain: u16,
+    scenario: &str,
+    params: &[&str],
+) -> (serde_json::Value, String) {
+    let model = format!("model_path:={}", trained_model(dir).display());
+    let ros_args: Vec<&str> = params
+        .iter()
+        .copied()
+        .chain([model.as_str()])
+        .flat_map(|a| ["-p", a])
+        .collect();
+    run(domain, scenario, &ros_args)
+}
+
 #[test]
 fn with_use_sim_time_stamps_and_timeouts_follow_clock_not_the_wall() {
     let dir = tempfile::tempdir().unwrap();
-    let model = format!("model_path:={}", trained_model(dir.path()).display());
-    let args = [
+    let params = [
         "use_sim_time:=true",
         "pose_source:=tf",
         "obstacle_source:=scan",
         "drive:=holonomic",
         "failure_tolerance:=1.0",
         "stuck_timeout_s:=2.0",
-        &model,
     ];
-    let ros_args: Vec<&str> = args.iter().flat_map(|a| ["-p", a]).collect();
-    let (v, log) = run(214, "sim_time", &ros_args);
+    let (v, log) = run_with(dir.path(), 214, "sim_time", &params);
     let ctx = format!("{v}\nnode log:\n{log}");
 
     // Before the first /clock: /tf, scan and a goal's worth of waiting, and no step.
@@ -102,18 +117,15 @@ fn with_use_sim_time_stamps_and_timeouts_follow_clock_not_the_wall() {
 fn a_sim_time_run_replays_every_step_byte_for_byte() {
     let dir = tempfile::tempdir().unwrap();
     let bag = dir.path().join("live");
-    let model = format!("model_path:={}", trained_model(dir.path()).display());
     let log_path = format!("log_path:={}", bag.display());
-    let args = [
+    let params = [
         "use_sim_time:=true",
         "pose_source:=tf",
         "obstacle_source:=scan",
         "drive:=holonomic",
-        &model,
         &log_path,
     ];
-    let ros_args: Vec<&str> = args.iter().flat_map(|a| ["-p", a]).collect();
-    let (v, log) = run(220, "sim_time_drive", &ros_args);
+    let (v, log) = run_with(dir.path(), 220, "sim_time_drive", &params);
     assert_eq!(v["reached"], true, "{v}\n{log}");
     assert_eq!(i(&v["steps_before_clock"]), 0, "{v}");
     let out = Command::new(binary())
@@ -148,15 +160,12 @@ fn a_sim_time_run_replays_every_step_byte_for_byte() {
 #[test]
 fn a_clock_that_goes_back_holds_the_node_and_is_reported() {
     let dir = tempfile::tempdir().unwrap();
-    let model = format!("model_path:={}", trained_model(dir.path()).display());
-    let args = [
+    let params = [
         "use_sim_time:=true",
         "obstacle_source:=scan",
         "drive:=holonomic",
-        &model,
     ];
-    let ros_args: Vec<&str> = args.iter().flat_map(|a| ["-p", a]).collect();
-    let (v, log) = run(221, "sim_time_clock_back", &ros_args);
+    let (v, log) = run_with(dir.path(), 221, "sim_time_clock_back", &params);
     let ctx = format!("{v}\nnode log:\n{log}");
     assert!(i(&v["steps_before"]) > 5, "no steps on /clock: {ctx}");
     assert_eq!(v["said"], true, "no '/clock went back' on /rosout: {ctx}");
