@@ -277,12 +277,9 @@ fn moved(c: &Circle, f: &Found) -> Circle {
 /// (measured: (9.81, 0.02), radius 1.09, from the general model's path from (3, 3)), where
 /// an obstacle stands inside the room.
 fn not_a_wall(c: &Circle, room: &crate::geometry::Room) -> bool {
-    let p = c.center;
-    let to_wall = (p.x - room.x0)
-        .min(room.x1 - p.x)
-        .min(p.y - room.y0)
-        .min(room.y1 - p.y);
-    to_wall > 0.0 && to_wall >= 0.5 * c.radius
+    // The distance from the centre to the nearest wall (None outside the room).
+    room.segment_clearance(c.center, c.center)
+        .is_some_and(|to_wall| to_wall > 0.0 && to_wall >= 0.5 * c.radius)
 }
 
 fn moved_pose(q: &PoseStamped, f: &Found, frame: &str) -> PoseStamped {
