@@ -270,18 +270,17 @@ pub fn encode_factors(
             free = free.min(f.rb.max(0.0));
         }
     }
-    let mut r = [0.0; 4];
-    for q in 0..4 {
-        r[q] = if inside[q] { 1.0 } else { squash(sum[q], k) };
-    }
-    if k.encoding == Encoding::FreeAhead {
-        r[1] = if inside[1] || inside[2] {
-            1.0
-        } else {
-            squash(sum[1] + sum[2], k)
-        };
-        r[2] = free_ahead(free, k);
-    }
+    // eq. 40 with D3; 1 inside an obstacle of the quadrant(s).
+    let rep = |x: f64, inside: bool| if inside { 1.0 } else { squash(x, k) };
+    let r = match k.encoding {
+        Encoding::Paper => std::array::from_fn(|q| rep(sum[q], inside[q])),
+        Encoding::FreeAhead => [
+            rep(sum[0], inside[0]),
+            rep(sum[1] + sum[2], inside[1] || inside[2]),
+            free_ahead(free, k),
+            rep(sum[3], inside[3]),
+        ],
+    };
     Signals { ia, r }
 }
 
