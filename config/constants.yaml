@@ -13,6 +13,7 @@ signals:                 # Table 1: factors and thresholds used for computing th
   k_ar: 0.75             # eq. 6
   rep_epsilon: 0.1       # eq. 6
   encoding: paper        # the inputs: paper (ia, r1..r4) or free_ahead (beyond the paper: ia, r1, rear, free run ahead, r4)
+  # step_over_clearance: 0.5 # beyond the paper: a step is at most this share of the distance to the nearest obstacle's edge, in (0, 1); absent: eq. 4 only
 learning:                # Table 2: factors used in the learning rules
   beta: 0.4              # eq. 10: output gain
   alpha: 0.125           # eq. 11: step-generator learning rate

@@ -7,7 +7,7 @@ use crate::critic::{Critic, CriticActivity, INPUTS};
 use crate::encoding::{Signals, encode};
 use crate::geometry::{Circle, Point};
 use crate::network::{Activity, StepGenerator, Traces, Units};
-use crate::output::displacement;
+use crate::output::{bounded_by_clearance, displacement};
 use crate::reinforcement::StepOutcome;
 use crate::rng::Rng;
 use crate::version::{Baseline, Version};
@@ -123,7 +123,7 @@ impl Agent {
         rng: &mut Rng,
     ) -> Decision {
         let signals = encode(robot, goal, obstacles, &self.constants.signals);
-        self.act_on(signals, robot, goal, units, rng)
+        self.act_on(signals, robot, goal, obstacles, units, rng)
     }
 
     /// A decision from already computed signals (the noise experiment perturbs them).
@@ -133,6 +133,7 @@ impl Agent {
         signals: Signals,
         robot: Point,
         goal: Point,
+        obstacles: &[Circle],
         units: Units,
         rng: &mut Rng,
     ) -> Decision {
@@ -149,7 +150,7 @@ impl Agent {
             activity: Activity::start(units, self.sigma(critic.z_hat), x),
         };
         self.generator.forward_into(&mut d.activity, beta, rng);
-        self.finish_decision(&mut d, robot, goal);
+        self.finish_decision(&mut d, robot, goal, obstacles);
         d
     }
 
@@ -164,6 +165,7 @@ impl Agent {
         signals: Signals,
         robot: Point,
         goal: Point,
+        obstacles: &[Circle],
         units: Units,
         rng: &mut Rng,
     ) {
@@ -174,7 +176,7 @@ impl Agent {
         d.activity.restart(units, self.sigma(d.z_hat), x);
         self.generator
             .forward_into(&mut d.activity, self.constants.learning.beta, rng);
-        self.finish_decision(d, robot, goal);
+        self.finish_decision(d, robot, goal, obstacles);
     }
 
     /// A decision of nobody yet, for [`Agent::act_on_into`] to write its first decision
@@ -201,11 +203,13 @@ impl Agent {
         }
     }
 
-    /// The step of a decision whose forward pass is done (eqs. 3–4, D5).
+    /// The step of a decision whose forward pass is done (eqs. 3–4, D5, and the bound of
+    /// `signals.step_over_clearance` when set).
     #[inline(always)]
-    fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point) {
+    fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point, obstacles: &[Circle]) {
         let output = d.activity.s;
-        let disp = displacement(output, robot, goal, &self.constants.signals);
+        let k = &self.constants.signals;
+        let disp = bounded_by_clearance(displacement(output, robot, goal, k), robot, obstacles, k);
         d.output = output;
         d.displacement = disp;
         d.target = robot + disp;
@@ -225,7 +229,7 @@ impl Agent {
         self.generator
             .deterministic_into(&mut activity, self.constants.learning.beta);
         let output = activity.s;
-        let disp = displacement(output, robot, goal, k);
+        let disp = bounded_by_clearance(displacement(output, robot, goal, k), robot, obstacles, k);
         Decision {
             signals,
             output,
@@ -247,7 +251,8 @@ impl Agent {
         let mut act = Activity::start(Units::Deterministic, 0.0, inputs(&signals));
         self.generator
             .deterministic_into(&mut act, self.constants.learning.beta);
-        displacement(act.s, robot, goal, &self.constants.signals)
+        let k = &self.constants.signals;
+        bounded_by_clearance(displacement(act.s, robot, goal, k), robot, obstacles, k)
     }
 
     /// A stochastic decision, exploring around the deterministic one (eq. 9).

@@ -41,6 +41,13 @@ pub struct SignalConstants {
     /// [`crate::encoding::Encoding`]). Not written when `paper`.
     #[serde(default, skip_serializing_if = "crate::encoding::Encoding::is_paper")]
     pub encoding: crate::encoding::Encoding,
+    /// Beyond the paper (issue 9): a step is at most this share of the robot's clearance, the
+    /// distance from it to the nearest obstacle's edge (eq. 4 bounds the step by what the
+    /// robot perceives and by the goal; this bounds it by the nearest thing it perceives, so
+    /// that a straight step cannot enter an obstacle). In (0, 1); absent (the default, and the
+    /// paper) = no bound. Not written when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_over_clearance: Option<f64>,
 }
 
 /// Table 2: the factors used in the learning rules, and the open values of D8, D10, D12.
@@ -326,6 +333,15 @@ impl Constants {
             ("criteria.k_acc_clear", c.k_acc_clear),
             ("criteria.k_qo_clear", c.k_qo_clear),
         ];
+        if let Some(v) = s.step_over_clearance
+            && !(v > 0.0 && v < 1.0)
+        {
+            return bad(
+                "signals.step_over_clearance",
+                v.to_string(),
+                "must be a number in (0, 1)",
+            );
+        }
         for (key, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
                 return bad(key, v.to_string(), "must be a finite number >= 0");

@@ -51,6 +51,8 @@ struct RawCurriculum {
     collision_cost: Option<f64>,
     #[serde(default)]
     encoding: Encoding,
+    #[serde(default)]
+    step_over_clearance: Option<f64>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -118,6 +120,10 @@ pub struct Curriculum {
     /// What the networks' inputs hold (`encoding`, default the paper's; constants
     /// `signals.encoding` of the trained model).
     pub encoding: Encoding,
+    /// The bound on a step by the robot's clearance (`step_over_clearance`, default none):
+    /// constants `signals.step_over_clearance` of the trained model, which drives with it;
+    /// the training itself runs without it, and the final score is the bounded model's.
+    pub step_over_clearance: Option<f64>,
 }
 
 /// Why a curriculum was refused.
@@ -246,6 +252,12 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     if raw.max_start_steps == 0 || raw.max_total_steps == 0 {
         return bad("max_start_steps", "step budgets must be at least 1");
     }
+    if raw
+        .step_over_clearance
+        .is_some_and(|v| !(v > 0.0 && v < 1.0))
+    {
+        return bad("step_over_clearance", "must lie in (0, 1)");
+    }
     let collision_cost = raw.collision_cost.unwrap_or(1.0);
     if !(collision_cost.is_finite() && (0.0..=100.0).contains(&collision_cost)) {
         return bad("collision_cost", "must lie in 0..=100");
@@ -273,6 +285,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         max_total_steps: raw.max_total_steps,
         collision_cost,
         encoding: raw.encoding,
+        step_over_clearance: raw.step_over_clearance,
     })
 }
 
@@ -668,6 +681,11 @@ pub fn train_curriculum(
     c.learning.k_sigma = c.incremental.k_sigma;
     c.learning.hidden_units = cur.hidden_units;
     c.signals.encoding = cur.encoding;
+    // Trained without the bound: under it no step reaches an obstacle, so no collision's
+    // z = −1 teaches the generator to keep away, and it learns to stall in front of them
+    // (validation, learning seed 1: 86 % / 88 % goals with shares 0.5 / 0.8 against 94 % for
+    // the same curriculum trained without and driven with the bound).
+    c.signals.step_over_clearance = None;
     let mut rng = seeded(cur.seed);
     let mut agent = Agent::fresh(version, c, &mut rng);
     let all = pairs_of(wss, 0..wss.len());
@@ -742,6 +760,7 @@ pub fn train_curriculum(
     }
     stats.total_steps = total;
     stats.budget_exhausted = total >= cur.max_total_steps;
+    agent.constants.signals.step_over_clearance = cur.step_over_clearance;
     stats.memory = score(&agent, wss, &all);
     (agent, stats)
 }

@@ -2,7 +2,7 @@
 //! outputs (Δx along the SPV, Δy to its left) to the robot's displacement in the room.
 
 use crate::config::SignalConstants;
-use crate::geometry::{Point, spv_frame_and_distance};
+use crate::geometry::{Circle, Point, spv_frame_and_distance};
 
 /// The robot's displacement for outputs `y = (Δx, Δy)` ∈ [−1, 1]², at `robot` heading for `goal`.
 ///
@@ -34,6 +34,32 @@ pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants)
         e1
     };
     dir * actual
+}
+
+/// `disp`, shortened (same direction) to `signals.step_over_clearance` times the robot's
+/// clearance (its distance to the nearest obstacle's edge, 0 inside one) when it is longer;
+/// `disp` itself when the constant is absent (the paper) or the step is within the bound.
+pub fn bounded_by_clearance(
+    disp: Point,
+    robot: Point,
+    obstacles: &[Circle],
+    k: &SignalConstants,
+) -> Point {
+    let Some(share) = k.step_over_clearance else {
+        return disp;
+    };
+    let clearance = obstacles
+        .iter()
+        .map(|o| (robot - o.center).norm() - o.radius)
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0);
+    let bound = share * clearance;
+    let length = disp.norm();
+    if length > bound {
+        disp * (bound / length)
+    } else {
+        disp
+    }
 }
 
 #[cfg(test)]
@@ -87,5 +113,27 @@ mod tests {
             &k(),
         );
         assert!((d - Point::new(1.0, 0.0)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn a_step_longer_than_the_share_of_the_clearance_is_shortened_along_its_direction() {
+        let mut k = k();
+        let obstacles = [Circle::new(3.0, 0.0, 1.0), Circle::new(0.0, 9.0, 1.0)];
+        let robot = Point::new(0.0, 0.0);
+        let disp = Point::new(1.2, 0.9); // length 1.5; clearance 2 (the first obstacle)
+        assert_eq!(bounded_by_clearance(disp, robot, &obstacles, &k), disp);
+        k.step_over_clearance = Some(0.5); // bound 1
+        let b = bounded_by_clearance(disp, robot, &obstacles, &k);
+        assert!((b - Point::new(0.8, 0.6)).norm() < 1e-15, "{b:?}");
+        k.step_over_clearance = Some(0.9); // bound 1.8: within it, unchanged
+        assert_eq!(bounded_by_clearance(disp, robot, &obstacles, &k), disp);
+        // Inside an obstacle the clearance is 0: the step is 0, not a step deeper in.
+        let inside = Point::new(2.5, 0.0);
+        assert_eq!(
+            bounded_by_clearance(disp, inside, &obstacles, &k),
+            Point::zeros()
+        );
+        // No obstacle: nothing bounds the step.
+        assert_eq!(bounded_by_clearance(disp, robot, &[], &k), disp);
     }
 }

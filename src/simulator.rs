@@ -190,7 +190,15 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
         // One decision, written over at every step, the first included (it is large;
         // building and moving a new one each step, or each path, cost more than its
         // arithmetic).
-        agent.act_on_into(&mut decision, signals, robot, target_goal, opts.units, rng);
+        agent.act_on_into(
+            &mut decision,
+            signals,
+            robot,
+            target_goal,
+            &obstacles,
+            opts.units,
+            rng,
+        );
         let decision: &Decision = &decision;
         let to = decision.target;
         if dynamic {

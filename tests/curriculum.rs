@@ -107,7 +107,11 @@ fn a_curriculums_encoding_is_written_to_its_model() {
     use reflex_nav::encoding::Encoding;
     let file = tmp("tiny-free-ahead.yaml");
     let text = TINY.replace("max_total_steps: 60000", "max_total_steps: 20000");
-    std::fs::write(&file, format!("{text}encoding: free_ahead\n")).expect("write curriculum");
+    std::fs::write(
+        &file,
+        format!("{text}encoding: free_ahead\nstep_over_clearance: 0.5\n"),
+    )
+    .expect("write curriculum");
     let out = tmp("tiny-free-ahead-model.yaml");
     let r = train(&file, &out, "2");
     assert!(r.status.code().is_some_and(|c| c == 0 || c == 2), "{r:?}");
@@ -115,11 +119,18 @@ fn a_curriculums_encoding_is_written_to_its_model() {
     assert_eq!(m.constants.signals.encoding, Encoding::FreeAhead);
     let text = std::fs::read_to_string(&out).unwrap_or_default();
     assert!(text.contains("encoding: free_ahead"), "{text}");
-    // The paper's model files do not name it, and read as the paper's encoding.
+    assert_eq!(m.constants.signals.step_over_clearance, Some(0.5));
+    assert!(text.contains("step_over_clearance: 0.5"), "{text}");
+    // The paper's model files name neither, and read as the paper's encoding and eq. 4.
     let paper = Model::load(&root().join(PAPER_MODEL)).expect("shipped model");
     assert_eq!(paper.constants.signals.encoding, Encoding::Paper);
+    assert_eq!(paper.constants.signals.step_over_clearance, None);
     let m = refused(&format!("{TINY}encoding: sonar\n"));
     assert!(m.contains("encoding") || m.contains("sonar"), "{m}");
+    for share in ["0", "1", "1.5", "-0.2", ".nan"] {
+        let m = refused(&format!("{TINY}step_over_clearance: {share}\n"));
+        assert!(m.contains("step_over_clearance"), "{share}: {m}");
+    }
 }
 
 fn refused(text: &str) -> String {
@@ -295,13 +306,16 @@ fn evaluate_report_has_every_controller_with_and_without_subgoals() {
 
 /// With the node's shield (evaluate's shield rows) the general model never collides where
 /// alone it does, a hold ends its episode before the step limit as a failure, and the counts
-/// add up.
+/// add up. The model's own bound (`signals.step_over_clearance`) is taken off here, so that
+/// the shield meets the collisions the learned generator alone would make.
 #[test]
 fn the_shield_rows_never_collide_and_end_an_episode_at_a_hold() {
     let p = Params::paper(60, 1);
-    let agent = Model::load(&root().join(GENERAL_MODEL))
+    let mut agent = Model::load(&root().join(GENERAL_MODEL))
         .expect("model")
         .to_agent();
+    assert!(agent.constants.signals.step_over_clearance.is_some());
+    agent.constants.signals.step_over_clearance = None;
     let b = evaluate::Baselines::of(&p);
     let (mut collided_alone, mut held, mut changed) = (0, 0, 0);
     for i in 0..60 {
@@ -331,6 +345,31 @@ fn the_shield_rows_never_collide_and_end_an_episode_at_a_hold() {
         "{collided_alone} {changed}"
     );
     assert!(held < 60, "{held}");
+}
+
+/// The general model as shipped drives with its steps bounded by the clearance: in the same
+/// episodes where its learned generator alone collides, it collides with nothing (the walls
+/// do not bound a step, and it meets none here), and it still reaches most goals.
+#[test]
+fn the_general_model_with_its_step_bound_collides_in_none_of_the_shield_rows_episodes() {
+    let p = Params::paper(60, 1);
+    let bounded = Model::load(&root().join(GENERAL_MODEL))
+        .expect("model")
+        .to_agent();
+    let mut alone = bounded.clone();
+    alone.constants.signals.step_over_clearance = None;
+    let b = evaluate::Baselines::of(&p);
+    let (mut collided_alone, mut goals) = (0, 0);
+    for i in 0..60 {
+        let e = evaluate::episode(&p, i);
+        let a = evaluate::run_controller(Controller::PathFinder, &alone, &b, &e, None);
+        collided_alone += usize::from(a.outcome == Outcome::Collision);
+        let r = evaluate::run_controller(Controller::PathFinder, &bounded, &b, &e, None);
+        assert_ne!(r.outcome, Outcome::Collision, "seed {}", e.seed);
+        goals += usize::from(r.outcome == Outcome::Goal);
+    }
+    assert!(collided_alone > 0, "the comparison needs collisions without the bound");
+    assert!(goals >= 54, "{goals} of 60");
 }
 
 /// A shield that never acts (no margin, no time to collision, no speed limit) leaves the

@@ -162,6 +162,11 @@ fn constants_out_of_range_values_name_the_key() {
             "strategy.limit_of_iterations",
         ),
         ("k_qo_clear: 0.2", "k_qo_clear: 0.1", "criteria.k_qo_clear"),
+        (
+            "encoding: paper",
+            "encoding: paper\n  step_over_clearance: 1.0",
+            "signals.step_over_clearance",
+        ),
     ] {
         let bad = PAPER_CONSTANTS_YAML.replace(from, to);
         match Constants::from_yaml_str(&bad, "c.yaml") {

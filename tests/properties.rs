@@ -4,7 +4,9 @@
 use proptest::prelude::*;
 use reflex_nav::config::Constants;
 use reflex_nav::encoding::encode;
-use reflex_nav::geometry::{Circle, Point};
+use reflex_nav::geometry::{Circle, Point, Room};
+use reflex_nav::output::{bounded_by_clearance, displacement};
+use reflex_nav::reinforcement::step_clearance;
 
 fn point() -> impl Strategy<Value = Point> {
     (-10.0f64..10.0, -10.0f64..10.0).prop_map(|(x, y)| Point::new(x, y))
@@ -89,5 +91,44 @@ proptest! {
         }
         let b = encode(robot, goal, &obs, &k);
         prop_assert!(close(a.as_array(), b.as_array()));
+    }
+}
+
+/// A robot outside every obstacle (by more than a rounding's worth).
+fn outside(robot: Point, obs: &[Circle]) -> bool {
+    obs.iter()
+        .all(|o| (robot - o.center).norm() - o.radius > 1e-9)
+}
+
+proptest! {
+    /// `signals.step_over_clearance` (beyond the paper): whatever the step generator outputs,
+    /// the bounded step never enters an obstacle, because it is shorter than the distance to
+    /// the nearest obstacle's edge.
+    #[test]
+    fn a_step_bounded_by_the_clearance_never_enters_an_obstacle(
+        robot in point(), goal in point(), obs in obstacles(),
+        y in (-1.0f64..1.0, -1.0f64..1.0), share in 0.05f64..0.99,
+    ) {
+        prop_assume!(outside(robot, &obs));
+        let mut k = Constants::paper().signals;
+        k.step_over_clearance = Some(share);
+        let disp = bounded_by_clearance(displacement([y.0, y.1], robot, goal, &k), robot, &obs, &k);
+        let big = Room { x0: -100.0, y0: -100.0, x1: 100.0, y1: 100.0 };
+        prop_assert!(step_clearance(robot, robot + disp, &obs, &big).is_some());
+        let clearance = obs.iter().map(|o| (robot - o.center).norm() - o.radius).fold(f64::INFINITY, f64::min);
+        prop_assert!(disp.norm() <= share * clearance * (1.0 + 1e-12));
+    }
+
+    /// Without the constant (the paper) the bound changes no step, bit for bit.
+    #[test]
+    fn without_step_over_clearance_the_step_is_eq_4s(
+        robot in point(), goal in point(), obs in obstacles(),
+        y in (-1.0f64..1.0, -1.0f64..1.0),
+    ) {
+        let k = Constants::paper().signals;
+        let disp = displacement([y.0, y.1], robot, goal, &k);
+        let bounded = bounded_by_clearance(disp, robot, &obs, &k);
+        prop_assert_eq!(disp.x.to_bits(), bounded.x.to_bits());
+        prop_assert_eq!(disp.y.to_bits(), bounded.y.to_bits());
     }
 }

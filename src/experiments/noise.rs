@@ -213,6 +213,7 @@ fn noisy_map(panel: &mut Panel, agent: &Agent, p: &Params, n: &mut Noisy<'_>) {
             s,
             q,
             ws.goal,
+            &ws.obstacles,
             crate::network::Units::Deterministic,
             &mut unused,
         );
