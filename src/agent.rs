@@ -159,6 +159,7 @@ impl Agent {
     /// where it lies rather than built and moved (a decision is large: its activity has room
     /// for a hidden layer). The path loop reuses one decision for all its steps.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // act_on's arguments and the decision to write into
     pub(crate) fn act_on_into(
         &self,
         d: &mut Decision,

@@ -368,7 +368,10 @@ fn the_general_model_with_its_step_bound_collides_in_none_of_the_shield_rows_epi
         assert_ne!(r.outcome, Outcome::Collision, "seed {}", e.seed);
         goals += usize::from(r.outcome == Outcome::Goal);
     }
-    assert!(collided_alone > 0, "the comparison needs collisions without the bound");
+    assert!(
+        collided_alone > 0,
+        "the comparison needs collisions without the bound"
+    );
     assert!(goals >= 54, "{goals} of 60");
 }
 
