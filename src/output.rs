@@ -37,8 +37,10 @@ pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants)
 }
 
 /// `disp`, shortened (same direction) to `signals.step_over_clearance` times the robot's
-/// clearance (its distance to the nearest obstacle's edge, 0 inside one) when it is longer;
-/// `disp` itself when the constant is absent (the paper) or the step is within the bound.
+/// clearance (its distance to the nearest obstacle's edge, 0 inside one) when it is longer,
+/// and no step at all when that bound is below eq. 3's step_ε; `disp` itself when the
+/// constant is absent (the paper) or the step is within the bound. Each step then keeps at
+/// least (1 − share) of the clearance, and the robot stops within step_ε / share of an edge.
 pub fn bounded_by_clearance(
     disp: Point,
     robot: Point,
@@ -55,10 +57,14 @@ pub fn bounded_by_clearance(
         .max(0.0);
     let bound = share * clearance;
     let length = disp.norm();
-    if length > bound {
-        disp * (bound / length)
-    } else {
+    if length <= bound {
         disp
+    } else if bound < k.step_epsilon {
+        // Nearer than step_ε / share: no step (the robot holds), so that a geometric
+        // approach cannot end touching the edge through rounding.
+        Point::zeros()
+    } else {
+        disp * (bound / length)
     }
 }
 
@@ -127,6 +133,13 @@ mod tests {
         assert!((b - Point::new(0.8, 0.6)).norm() < 1e-15, "{b:?}");
         k.step_over_clearance = Some(0.9); // bound 1.8: within it, unchanged
         assert_eq!(bounded_by_clearance(disp, robot, &obstacles, &k), disp);
+        // A bound below step_ε (clearance 0.015, bound 0.0075): no step.
+        k.step_over_clearance = Some(0.5);
+        let near = Point::new(1.985, 0.0);
+        assert_eq!(
+            bounded_by_clearance(disp, near, &obstacles, &k),
+            Point::zeros()
+        );
         // Inside an obstacle the clearance is 0: the step is 0, not a step deeper in.
         let inside = Point::new(2.5, 0.0);
         assert_eq!(

@@ -372,7 +372,8 @@ pub fn run_shielded(
 
 /// What one episode gives: every controller's reactive paths, then its paths with subgoals,
 /// in [`Controller::ALL`]'s order, then the path-finder with the shield, reactive and with
-/// subgoals; the shield's counts of those two; and whether a plan was made.
+/// subgoals, then (a model with `signals.step_over_clearance` only) its learned generator
+/// reactive without that bound; the shield's counts of those two; and whether a plan was made.
 type EpisodeRuns = (Vec<PathResult>, Vec<ShieldCounts>, bool);
 
 fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> EpisodeRuns {
@@ -395,6 +396,17 @@ fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> Episode
         );
         out.push(path);
         counts.push(n);
+    }
+    if agent.constants.signals.step_over_clearance.is_some() {
+        let mut unbounded = agent.clone();
+        unbounded.constants.signals.step_over_clearance = None;
+        out.push(run_controller(
+            Controller::PathFinder,
+            &unbounded,
+            b,
+            e,
+            None,
+        ));
     }
     (out, counts, sg.is_some())
 }
@@ -467,6 +479,19 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             shield: Some(counts),
         });
     }
+    if let Some(share) = agent.constants.signals.step_over_clearance {
+        let paths: Vec<PathResult> = runs.iter().map(|r| r.0[shielded + 2].clone()).collect();
+        rows.push(Row {
+            controller: format!(
+                "{} without its step bound ({share} × clearance)",
+                row_name(Controller::PathFinder, model)
+            ),
+            key: format!("{}_unbounded", Controller::PathFinder.key()),
+            subgoals: false,
+            metrics: metrics(&eps, &paths, p),
+            shield: None,
+        });
+    }
     let seeds = check_seeds(p, model).unwrap_or(Seeds {
         evaluation: [p.settings.evaluate.first_seed, p.runs as u64],
         training: None,
@@ -537,6 +562,15 @@ fn markdown(
             model.training.kind
         ),
     };
+    let bound = match model.constants.signals.step_over_clearance {
+        Some(share) => format!(
+            " The path-finder's model also bounds each of its steps to {share} of its \
+             clearance to the nearest obstacle (`signals.step_over_clearance`, beyond the \
+             paper; it was trained without): the row *without its step bound* is its learned \
+             step generator alone."
+        ),
+        None => String::new(),
+    };
     let mut md = format!(
         "{} seeded random workspaces in the paper's 10 × 10 room, workspace seeds {}–{} \
          ({training}): {}–{} obstacles of radius {}–{}, start and goal at least {} from every \
@@ -545,7 +579,7 @@ fn markdown(
          potential field see the goal and the obstacles (not the walls); the sampling \
          controller also knows the walls. All step through the same post-processing limits \
          (eqs. 3–4: at most min(perception range, d) per step) and end at the goal, a \
-         collision or 500 steps. *Subgoals*: the global planner (A*, src/planner.rs) plans \
+         collision or 500 steps.{bound} *Subgoals*: the global planner (A*, src/planner.rs) plans \
          with the first clearance margin of {:?} that gives a plan ({planned} of {} episodes; \
          otherwise the controller is reactive alone) and the controller heads for its \
          waypoints in turn (§6). Potential field: attraction {}, η = {}, ρ₀ = {}. Sampling: {} \
