@@ -230,6 +230,9 @@ struct Episode {
     delayed: Option<StepGenerator>,
     /// Proposed steps that would have collided (the shield cut them short).
     prevented: usize,
+    /// Steps the shield slid along what blocked them: with any, a goal is not the
+    /// path-finder's own (it went where the path-finder did not ask).
+    slid: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -433,6 +436,7 @@ impl OnlineLearner {
             min_clearance: f64::INFINITY,
             delayed,
             prevented: 0,
+            slid: 0,
         });
     }
 
@@ -480,14 +484,20 @@ impl OnlineLearner {
 
     /// [`OnlineLearner::learn`] for a step the shield changed: `to` and `outcome` are the
     /// proposed step's (the module doc), and a collision there ends the episode as
-    /// prevented by the shield; the best model drives on until a new goal.
+    /// prevented by the shield; the best model drives on until a new goal. `slid`: the
+    /// shield slid the step along what blocked it (a new direction, not only a shorter or
+    /// slower step); the episode then scores no goal (the module doc).
     pub fn learn_shielded(
         &mut self,
         decision: &Decision,
         outcome: &StepOutcome,
         from: Point,
         to: Point,
+        slid: bool,
     ) -> Option<EpisodeReport> {
+        if let Some(ep) = self.episode.as_mut() {
+            ep.slid += usize::from(slid);
+        }
         self.learn_step(decision, outcome, from, to, true)
     }
 
@@ -556,11 +566,18 @@ impl OnlineLearner {
             start_distance: (ep.goal - ep.start).norm(),
             points: Vec::new(),
         };
-        // A path the shield kept from colliding is the path-finder's collision.
-        let qo = path.qo(&criteria) && ep.prevented == 0;
-        let acceptable = path.acceptable(&criteria) && ep.prevented == 0;
+        // A path the shield kept from colliding is the path-finder's collision. One it slid
+        // round an obstacle reached no goal of the learner's own: a candidate must do by
+        // itself what the best model may have done with the shield's help (the best model's
+        // scores stand as driven, so that the shield's help does not make it learn).
+        let slid = if ep.phase == Phase::Best { 0 } else { ep.slid };
+        let own = ep.prevented == 0 && slid == 0;
+        let qo = path.qo(&criteria) && own;
+        let acceptable = path.acceptable(&criteria) && own;
         let sc = if ep.prevented > 0 {
             score(Ending::PreventedCollision, false)
+        } else if slid > 0 {
+            score(Ending::StepLimit, false).min(score(ending, false))
         } else {
             score(ending, qo)
         };
@@ -587,6 +604,12 @@ impl OnlineLearner {
         if ep.prevented > 0 {
             let n = ep.prevented;
             note.push_str(&format!("; {n} collision(s) prevented by the shield"));
+        }
+        if slid > 0 {
+            let n = slid;
+            note.push_str(&format!(
+                "; {n} step(s) slid by the shield: no goal of the path-finder's own"
+            ));
         }
         if ending.by_shield() {
             note.push_str("; the best model drives on, without learning, until a new goal");
@@ -1048,7 +1071,7 @@ mod tests {
             signals: d.signals,
         };
         let before = l.learner().generator.clone();
-        assert!(l.learn_shielded(&d, &hit, start, d.target).is_none());
+        assert!(l.learn_shielded(&d, &hit, start, d.target, false).is_none());
         assert_ne!(
             l.learner().generator,
             before,
@@ -1080,13 +1103,82 @@ mod tests {
             .decide(start, goal, goal, &[], &mut rng)
             .unwrap_or_else(|| panic!());
         let r = l
-            .learn_shielded(&d, &hit, start, d.target)
+            .learn_shielded(&d, &hit, start, d.target, false)
             .unwrap_or_else(|| panic!("a prevented collision ends it"));
         assert_eq!(
             (r.phase, r.ending),
             (Phase::Deterministic, Ending::PreventedCollision)
         );
         assert!(l.decide(start, goal, goal, &[], &mut rng).is_none());
+    }
+
+    /// Regression (stop 19): with the general model's step bound no proposed step reaches
+    /// an obstacle, so the shield prevented no collision; it slid the learner's stalled
+    /// steps round obstacles instead, and a candidate that reached goals only so became
+    /// the best model (DDS demo, changed workspace: the saved model then reached 2 of 6
+    /// goals alone, the shipped one 4).
+    #[test]
+    fn a_goal_reached_through_a_slid_step_is_not_the_learners_own() {
+        let mut rng = seeded(6);
+        let (start, goal) = A;
+        let safe = |d: &Decision, at_goal: bool| StepOutcome {
+            z: if at_goal { 1.0 } else { 0.0 },
+            clearance: 1.0,
+            collision: false,
+            goal_reached: at_goal,
+            signals: d.signals,
+        };
+        // A deterministic episode of the learner (the best model fails A first).
+        let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+        episode(&mut l, A, End::Collision, &mut rng);
+        // Explore, reach an acceptable path, then back to the deterministic units.
+        episode(&mut l, A, End::Acceptable, &mut rng);
+        l.new_goal();
+        let d = l
+            .decide(start, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        assert_eq!(l.phase(), Some(Phase::Deterministic));
+        let mid = Point::new(3.0, 1.0);
+        assert!(
+            l.learn_shielded(&d, &safe(&d, false), start, mid, true)
+                .is_none()
+        );
+        let d = l
+            .decide(mid, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        let r = l
+            .learn(&d, &safe(&d, true), mid, goal)
+            .unwrap_or_else(|| panic!("the episode ends at the goal"));
+        assert_eq!((r.ending, r.score), (Ending::Goal, 0.0), "{}", r.note);
+        assert!(!r.qo && !r.acceptable);
+        assert!(
+            r.note.contains("1 step(s) slid by the shield"),
+            "{}",
+            r.note
+        );
+        assert_eq!(l.stats().promotions, 0, "no candidate from a slid goal");
+        // The best model's episodes keep their scores as driven.
+        let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
+        episode(&mut l, B, End::Qo, &mut rng);
+        l.new_goal();
+        let (start, goal) = B;
+        let d = l
+            .decide(start, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        assert_eq!(l.phase(), Some(Phase::Best));
+        let mid = Point::new(3.0, 9.0);
+        assert!(
+            l.learn_shielded(&d, &safe(&d, false), start, mid, true)
+                .is_none()
+        );
+        let d = l
+            .decide(mid, goal, goal, &[], &mut rng)
+            .unwrap_or_else(|| panic!());
+        let r = l
+            .learn(&d, &safe(&d, true), mid, goal)
+            .unwrap_or_else(|| panic!("the episode ends at the goal"));
+        assert_eq!((r.phase, r.ending), (Phase::Best, Ending::Goal));
+        assert!(r.score > 0.0, "{}", r.note);
     }
 
     #[test]

@@ -113,6 +113,9 @@ struct Previous {
     /// The path-finder's own target (workspace units) when the shield changed its step:
     /// learning judges the step it proposed (`online_learning`'s module doc).
     proposed: Option<Point>,
+    /// The shield slid the step (`proposed` is then set): the robot went where the
+    /// path-finder did not ask, and the episode's goal is not its own.
+    slid: bool,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -575,7 +578,9 @@ impl NodeLogic {
                     None => (made, robot),
                 };
                 let report = match proposed {
-                    Some(_) => online.learn_shielded(&prev.decision, &outcome, prev.from, to),
+                    Some(_) => {
+                        online.learn_shielded(&prev.decision, &outcome, prev.from, to, prev.slid)
+                    }
                     None => online.learn(&prev.decision, &outcome, prev.from, to),
                 };
                 let note = online.take_notes().join("; ");
@@ -728,6 +733,7 @@ impl NodeLogic {
             decision,
             learning,
             proposed: None,
+            slid: false,
         });
 
         let mut step = self.base_step(at.now);
@@ -760,10 +766,11 @@ impl NodeLogic {
             twist,
             at.now,
         );
-        if action == ShieldAction::Changed
+        if matches!(action, ShieldAction::Changed | ShieldAction::Slid)
             && let Some(p) = self.previous.as_mut()
         {
             p.proposed = Some(decision.target);
+            p.slid = action == ShieldAction::Slid;
         }
         Ok((step, twist, action))
     }

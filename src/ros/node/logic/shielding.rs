@@ -14,8 +14,10 @@ use crate::safety_shield::{Motion, Shield, StepAction};
 pub enum ShieldAction {
     /// Nothing: the step goes out as the path-finder proposed it.
     Kept,
-    /// Slid, shortened or slowed down.
+    /// Shortened or slowed down (same direction).
     Changed,
+    /// Slid along what blocked it (a new direction), perhaps shortened or slowed too.
+    Slid,
     /// Held (zero twist, `MODE_STOPPED`).
     Held,
 }
@@ -140,6 +142,7 @@ impl NodeLogic {
         t.angular.z *= k;
         let action = match r.action {
             StepAction::Kept => ShieldAction::Kept,
+            _ if r.slid_taken => ShieldAction::Slid,
             _ => ShieldAction::Changed,
         };
         (t, action)
