@@ -38,7 +38,9 @@
 //!
 //! Episode score (stated in README's "How the paper is read"): 1 for a qo-path, 0.5 for the
 //! goal reached otherwise, 0 for the step limit, a shield hold or an interruption, −1 for a
-//! collision (the path-finder's, whether the shield prevented it or not). The
+//! collision (the path-finder's, whether the shield prevented it or not); a learner's or
+//! candidate's episode in which the shield slid a step scores at most 0 (the goal was the
+//! shield's, not the learner's), the best model's as driven. The
 //! best model's scores per situation only rise. No I/O, no clock; randomness is passed in.
 
 use crate::agent::{Agent, Decision};
