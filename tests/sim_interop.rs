@@ -232,7 +232,9 @@ fn an_independent_cyclone_client_drives_the_simulator_step_by_step() {
 #[test]
 fn node_and_simulator_processes_reach_the_goal_by_steps_as_the_core_does() {
     let domain = 147;
-    let _node = node(domain, &["control_rate_hz:=50.0"]);
+    // The core has no shield: with the general model's step bound the path passes within
+    // the shield's 0.2 margin of (6, 6), where the shield would shorten its steps.
+    let _node = node(domain, &["control_rate_hz:=50.0", "safety_shield:=false"]);
     let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
     let bag = dir.path().join("sim-bag");
     let bag_s = bag.to_str().unwrap_or("");

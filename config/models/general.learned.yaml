@@ -1497,9 +1497,9 @@ training:
         spl: 431.6038810555603
     memory:
       starts: 494
-      goal: 443
-      collision: 23
-      spl: 431.6038810555603
+      goal: 447
+      collision: 9
+      spl: 438.82308692784244
     budget_exhausted: false
 constants:
   signals:
@@ -1515,6 +1515,7 @@ constants:
     k_ar: 0.75
     rep_epsilon: 0.1
     encoding: free_ahead
+    step_over_clearance: 0.6
   learning:
     beta: 0.4
     alpha: 0.125
