@@ -1122,35 +1122,13 @@ mod tests {
     #[test]
     fn a_goal_reached_through_a_slid_step_is_not_the_learners_own() {
         let mut rng = seeded(6);
-        let (start, goal) = A;
-        let safe = |d: &Decision, at_goal: bool| StepOutcome {
-            z: if at_goal { 1.0 } else { 0.0 },
-            clearance: 1.0,
-            collision: false,
-            goal_reached: at_goal,
-            signals: d.signals,
-        };
-        // A deterministic episode of the learner (the best model fails A first).
+        // A deterministic episode of the learner: the best model fails A first, then A
+        // explores, reaches an acceptable path, and is back to the deterministic units.
         let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
         episode(&mut l, A, End::Collision, &mut rng);
-        // Explore, reach an acceptable path, then back to the deterministic units.
         episode(&mut l, A, End::Acceptable, &mut rng);
-        l.new_goal();
-        let d = l
-            .decide(start, goal, goal, &[], &mut rng)
-            .unwrap_or_else(|| panic!());
-        assert_eq!(l.phase(), Some(Phase::Deterministic));
-        let mid = Point::new(3.0, 1.0);
-        assert!(
-            l.learn_shielded(&d, &safe(&d, false), start, mid, true)
-                .is_none()
-        );
-        let d = l
-            .decide(mid, goal, goal, &[], &mut rng)
-            .unwrap_or_else(|| panic!());
-        let r = l
-            .learn(&d, &safe(&d, true), mid, goal)
-            .unwrap_or_else(|| panic!("the episode ends at the goal"));
+        let (phase, r) = slid_then_goal(&mut l, A, Point::new(3.0, 1.0), &mut rng);
+        assert_eq!(phase, Phase::Deterministic);
         assert_eq!((r.ending, r.score), (Ending::Goal, 0.0), "{}", r.note);
         assert!(!r.qo && !r.acceptable);
         assert!(
@@ -1162,25 +1140,40 @@ mod tests {
         // The best model's episodes keep their scores as driven.
         let mut l = OnlineLearner::new(shipped(), OnlineConfig::default());
         episode(&mut l, B, End::Qo, &mut rng);
+        let (phase, r) = slid_then_goal(&mut l, B, Point::new(3.0, 9.0), &mut rng);
+        assert_eq!((phase, r.ending), (Phase::Best, Ending::Goal));
+        assert!(r.score > 0.0, "{}", r.note);
+    }
+
+    /// A new episode from `start`: a safe step to `mid` that the shield slid, then a step to
+    /// the goal. The episode's phase and its report.
+    fn slid_then_goal(
+        l: &mut OnlineLearner,
+        (start, goal): (Point, Point),
+        mid: Point,
+        rng: &mut Rng,
+    ) -> (Phase, EpisodeReport) {
+        let safe = |d: &Decision, at_goal: bool| StepOutcome {
+            z: if at_goal { 1.0 } else { 0.0 },
+            clearance: 1.0,
+            collision: false,
+            goal_reached: at_goal,
+            signals: d.signals,
+        };
         l.new_goal();
-        let (start, goal) = B;
         let d = l
-            .decide(start, goal, goal, &[], &mut rng)
-            .unwrap_or_else(|| panic!());
-        assert_eq!(l.phase(), Some(Phase::Best));
-        let mid = Point::new(3.0, 9.0);
-        assert!(
-            l.learn_shielded(&d, &safe(&d, false), start, mid, true)
-                .is_none()
-        );
+            .decide(start, goal, goal, &[], rng)
+            .unwrap_or_else(|| panic!("an episode begins"));
+        let phase = l.phase().unwrap_or_else(|| panic!("an episode runs"));
+        let slid = l.learn_shielded(&d, &safe(&d, false), start, mid, true);
+        assert!(slid.is_none(), "the slid step ends nothing");
         let d = l
-            .decide(mid, goal, goal, &[], &mut rng)
-            .unwrap_or_else(|| panic!());
+            .decide(mid, goal, goal, &[], rng)
+            .unwrap_or_else(|| panic!("the episode goes on"));
         let r = l
             .learn(&d, &safe(&d, true), mid, goal)
             .unwrap_or_else(|| panic!("the episode ends at the goal"));
-        assert_eq!((r.phase, r.ending), (Phase::Best, Ending::Goal));
-        assert!(r.score > 0.0, "{}", r.note);
+        (phase, r)
     }
 
     #[test]
