@@ -107,6 +107,14 @@ impl Agent {
         }
     }
 
+    /// This path-finder with no `signals.step_over_clearance` bound: its learned step
+    /// generator's own steps (eqs. 3–4 only).
+    pub fn without_step_bound(&self) -> Agent {
+        let mut a = self.clone();
+        a.constants.signals.step_over_clearance = None;
+        a
+    }
+
     /// The last heuristic reinforcement h(t).
     pub fn last_heuristic_reinforcement(&self) -> f64 {
         self.state.last_h

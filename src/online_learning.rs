@@ -481,7 +481,7 @@ impl OnlineLearner {
         from: Point,
         to: Point,
     ) -> Option<EpisodeReport> {
-        self.learn_step(decision, outcome, from, to, false)
+        self.learn_step(decision, outcome, from, to, None)
     }
 
     /// [`OnlineLearner::learn`] for a step the shield changed: `to` and `outcome` are the
@@ -497,10 +497,7 @@ impl OnlineLearner {
         to: Point,
         slid: bool,
     ) -> Option<EpisodeReport> {
-        if let Some(ep) = self.episode.as_mut() {
-            ep.slid += usize::from(slid);
-        }
-        self.learn_step(decision, outcome, from, to, true)
+        self.learn_step(decision, outcome, from, to, Some(slid))
     }
 
     fn learn_step(
@@ -509,10 +506,12 @@ impl OnlineLearner {
         outcome: &StepOutcome,
         from: Point,
         to: Point,
-        shielded: bool,
+        shielded: Option<bool>,
     ) -> Option<EpisodeReport> {
-        self.stats.shielded_steps += u64::from(shielded && self.episode.is_some());
+        // `shielded`: the shield changed the step (Some), sliding it (Some(true)).
+        self.stats.shielded_steps += u64::from(shielded.is_some() && self.episode.is_some());
         let ep = self.episode.as_mut()?;
+        ep.slid += usize::from(shielded == Some(true));
         ep.steps += 1;
         ep.length += (to - from).norm();
         ep.min_clearance = ep.min_clearance.min(outcome.clearance);
@@ -526,7 +525,7 @@ impl OnlineLearner {
             Phase::Best | Phase::Probation => {}
         }
         let k = self.learner.constants;
-        let prevented = outcome.collision && shielded;
+        let prevented = outcome.collision && shielded.is_some();
         ep.prevented += usize::from(prevented);
         // Exploring goes on under the shield (more to learn from in one episode); the
         // deterministic phases end there, as a path ends at a collision (§4.2).
@@ -579,7 +578,7 @@ impl OnlineLearner {
         let sc = if ep.prevented > 0 {
             score(Ending::PreventedCollision, false)
         } else if slid > 0 {
-            score(Ending::StepLimit, false).min(score(ending, false))
+            score(ending, false).min(0.0)
         } else {
             score(ending, qo)
         };

@@ -311,11 +311,11 @@ fn evaluate_report_has_every_controller_with_and_without_subgoals() {
 #[test]
 fn the_shield_rows_never_collide_and_end_an_episode_at_a_hold() {
     let p = Params::paper(60, 1);
-    let mut agent = Model::load(&root().join(GENERAL_MODEL))
+    let shipped = Model::load(&root().join(GENERAL_MODEL))
         .expect("model")
         .to_agent();
-    assert!(agent.constants.signals.step_over_clearance.is_some());
-    agent.constants.signals.step_over_clearance = None;
+    assert!(shipped.constants.signals.step_over_clearance.is_some());
+    let agent = shipped.without_step_bound();
     let b = evaluate::Baselines::of(&p);
     let (mut collided_alone, mut held, mut changed) = (0, 0, 0);
     for i in 0..60 {
@@ -356,8 +356,7 @@ fn the_general_model_with_its_step_bound_collides_in_none_of_the_shield_rows_epi
     let bounded = Model::load(&root().join(GENERAL_MODEL))
         .expect("model")
         .to_agent();
-    let mut alone = bounded.clone();
-    alone.constants.signals.step_over_clearance = None;
+    let alone = bounded.without_step_bound();
     let b = evaluate::Baselines::of(&p);
     let (mut collided_alone, mut goals) = (0, 0);
     for i in 0..60 {

@@ -376,7 +376,14 @@ pub fn run_shielded(
 /// reactive without that bound; the shield's counts of those two; and whether a plan was made.
 type EpisodeRuns = (Vec<PathResult>, Vec<ShieldCounts>, bool);
 
-fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> EpisodeRuns {
+/// `unbounded`: the path-finder without its step bound, when it has one.
+fn run_episode(
+    agent: &Agent,
+    unbounded: Option<&Agent>,
+    b: &Baselines,
+    p: &Params,
+    e: &Episode,
+) -> EpisodeRuns {
     let sg = subgoals(p, &e.workspace, e.start);
     let mut out: Vec<PathResult> = Controller::ALL
         .iter()
@@ -397,16 +404,8 @@ fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> Episode
         out.push(path);
         counts.push(n);
     }
-    if agent.constants.signals.step_over_clearance.is_some() {
-        let mut unbounded = agent.clone();
-        unbounded.constants.signals.step_over_clearance = None;
-        out.push(run_controller(
-            Controller::PathFinder,
-            &unbounded,
-            b,
-            e,
-            None,
-        ));
+    if let Some(a) = unbounded {
+        out.push(run_controller(Controller::PathFinder, a, b, e, None));
     }
     (out, counts, sg.is_some())
 }
@@ -436,12 +435,17 @@ fn row_name(c: Controller, model: &Model) -> String {
 /// `p.runs` random episodes, every controller with and without subgoals.
 pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     let agent = model.to_agent();
+    let unbounded = agent
+        .constants
+        .signals
+        .step_over_clearance
+        .map(|_| agent.without_step_bound());
     let b = Baselines::of(p);
     // The episodes are drawn from their seeds (the same everywhere); the controllers' paths
     // are the shardable jobs (batch `runs1700`).
     let eps: Vec<Episode> = (0..p.runs).into_par_iter().map(|i| episode(p, i)).collect();
     let runs: Vec<EpisodeRuns> = par_runs_sharded(p, 1700, p.runs, tick, |i, _| {
-        run_episode(&agent, &b, p, &eps[i])
+        run_episode(&agent, unbounded.as_ref(), &b, p, &eps[i])
     });
     let planned = runs.iter().filter(|r| r.2).count();
     let mut rows = Vec::new();
