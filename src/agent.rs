@@ -107,11 +107,12 @@ impl Agent {
         }
     }
 
-    /// This path-finder with no `signals.step_over_clearance` bound: its learned step
-    /// generator's own steps (eqs. 3–4 only).
+    /// This path-finder with no `signals.step_over_clearance` bound (nor its slide): its
+    /// learned step generator's own steps (eqs. 3–4 only).
     pub fn without_step_bound(&self) -> Agent {
         let mut a = self.clone();
         a.constants.signals.step_over_clearance = None;
+        a.constants.signals.slide_at_edge = false;
         a
     }
 

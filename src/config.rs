@@ -48,6 +48,13 @@ pub struct SignalConstants {
     /// paper) = no bound. Not written when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub step_over_clearance: Option<f64>,
+    /// Beyond the paper (issue 9), with `step_over_clearance` only: where that bound leaves
+    /// no step (the robot at an obstacle's edge), the step is slid along the edge instead of
+    /// held ([`crate::output::bounded_by_clearance`]), so that the robot does not stop for
+    /// good in front of an obstacle it pushes into. Default false (hold); not written when
+    /// false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub slide_at_edge: bool,
 }
 
 /// Table 2: the factors used in the learning rules, and the open values of D8, D10, D12.
@@ -340,6 +347,13 @@ impl Constants {
                 "signals.step_over_clearance",
                 v.to_string(),
                 "must be a number in (0, 1)",
+            );
+        }
+        if s.slide_at_edge && s.step_over_clearance.is_none() {
+            return bad(
+                "signals.slide_at_edge",
+                "true".to_string(),
+                "needs signals.step_over_clearance (it slides where that bound leaves no step)",
             );
         }
         for (key, v) in non_negative {

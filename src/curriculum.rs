@@ -53,6 +53,8 @@ struct RawCurriculum {
     encoding: Encoding,
     #[serde(default)]
     step_over_clearance: Option<f64>,
+    #[serde(default)]
+    slide_at_edge: bool,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -124,6 +126,10 @@ pub struct Curriculum {
     /// constants `signals.step_over_clearance` of the trained model, which drives with it;
     /// the training itself runs without it, and the final score is the bounded model's.
     pub step_over_clearance: Option<f64>,
+    /// Whether that bound slides a step along an obstacle's edge where it leaves none
+    /// (`slide_at_edge`, default false; needs `step_over_clearance`): constants
+    /// `signals.slide_at_edge` of the trained model, like the bound.
+    pub slide_at_edge: bool,
 }
 
 /// Why a curriculum was refused.
@@ -258,6 +264,9 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     {
         return bad("step_over_clearance", "must lie in (0, 1)");
     }
+    if raw.slide_at_edge && raw.step_over_clearance.is_none() {
+        return bad("slide_at_edge", "needs step_over_clearance");
+    }
     let collision_cost = raw.collision_cost.unwrap_or(1.0);
     if !(collision_cost.is_finite() && (0.0..=100.0).contains(&collision_cost)) {
         return bad("collision_cost", "must lie in 0..=100");
@@ -286,6 +295,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         collision_cost,
         encoding: raw.encoding,
         step_over_clearance: raw.step_over_clearance,
+        slide_at_edge: raw.slide_at_edge,
     })
 }
 
@@ -686,6 +696,7 @@ pub fn train_curriculum(
     // (validation, learning seed 1: 86 % / 88 % goals with shares 0.5 / 0.8 against 94 % for
     // the same curriculum trained without and driven with the bound).
     c.signals.step_over_clearance = None;
+    c.signals.slide_at_edge = false;
     let mut rng = seeded(cur.seed);
     let mut agent = Agent::fresh(version, c, &mut rng);
     let all = pairs_of(wss, 0..wss.len());
@@ -761,6 +772,7 @@ pub fn train_curriculum(
     stats.total_steps = total;
     stats.budget_exhausted = total >= cur.max_total_steps;
     agent.constants.signals.step_over_clearance = cur.step_over_clearance;
+    agent.constants.signals.slide_at_edge = cur.slide_at_edge;
     stats.memory = score(&agent, wss, &all);
     (agent, stats)
 }

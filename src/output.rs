@@ -38,9 +38,11 @@ pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants)
 
 /// `disp`, shortened (same direction) to `signals.step_over_clearance` times the robot's
 /// clearance (its distance to the nearest obstacle's edge, 0 inside one) when it is longer,
-/// and no step at all when that bound is below eq. 3's step_ε; `disp` itself when the
-/// constant is absent (the paper) or the step is within the bound. Each step then keeps at
-/// least (1 − share) of the clearance, and the robot stops within step_ε / share of an edge.
+/// and no step at all when that bound is below eq. 3's step_ε, or with
+/// `signals.slide_at_edge` the step slid along that edge ([`slid_at_edge`]); `disp` itself
+/// when the constant is absent (the paper) or the step is within the bound. Each step then
+/// keeps at least (1 − share) of the clearance, and the robot comes within step_ε / share
+/// of an edge only to hold there or slide along it.
 pub fn bounded_by_clearance(
     disp: Point,
     robot: Point,
@@ -50,22 +52,72 @@ pub fn bounded_by_clearance(
     let Some(share) = k.step_over_clearance else {
         return disp;
     };
-    let clearance = obstacles
-        .iter()
-        .map(|o| (robot - o.center).norm() - o.radius)
-        .fold(f64::INFINITY, f64::min)
-        .max(0.0);
-    let bound = share * clearance;
+    let Some((nearest, edge)) = nearest_edge(robot, obstacles) else {
+        return disp; // nothing perceived bounds the step
+    };
+    let bound = share * edge.max(0.0);
     let length = disp.norm();
     if length <= bound {
         disp
-    } else if bound < k.step_epsilon {
+    } else if bound >= k.step_epsilon {
+        disp * (bound / length)
+    } else if k.slide_at_edge && edge > 0.0 {
+        slid_at_edge(disp, robot, nearest, obstacles, share, k.step_epsilon)
+    } else {
         // Nearer than step_ε / share: no step (the robot holds), so that a geometric
         // approach cannot end touching the edge through rounding.
         Point::zeros()
-    } else {
-        disp * (bound / length)
     }
+}
+
+/// The obstacle whose edge is nearest to `p` (its index) and that distance (negative inside
+/// it); None without obstacles.
+fn nearest_edge(p: Point, obstacles: &[Circle]) -> Option<(usize, f64)> {
+    obstacles
+        .iter()
+        .map(|o| (p - o.center).norm() - o.radius)
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// What is left of a step that gives no more than this share of its length when slid: a
+/// push straight at the centre, whose tangent is rounding noise.
+const SLID_SHARE_MIN: f64 = 1e-6;
+
+/// The step of a robot at the edge of obstacle `nearest` (outside it, within step_ε / share):
+/// `disp` without its part towards that obstacle's centre, so that it runs along the edge or
+/// away (a straight line at right angles to the radius, or leaving it, never comes nearer
+/// the circle); then shortened to `share` times the clearance to the other obstacles, and
+/// raised to step_ε when shorter (eq. 3's least step). No step when that bound is below
+/// step_ε, or when the push was straight at the centre.
+fn slid_at_edge(
+    disp: Point,
+    robot: Point,
+    nearest: usize,
+    obstacles: &[Circle],
+    share: f64,
+    step_epsilon: f64,
+) -> Point {
+    let normal = (robot - obstacles[nearest].center).normalize();
+    let towards = disp.dot(&normal);
+    let slid = if towards < 0.0 {
+        disp - normal * towards
+    } else {
+        disp
+    };
+    let others = obstacles
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != nearest)
+        .map(|(_, o)| (robot - o.center).norm() - o.radius)
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0);
+    let bound = share * others;
+    let length = slid.norm();
+    if !(bound >= step_epsilon && length > SLID_SHARE_MIN * disp.norm()) {
+        return Point::zeros();
+    }
+    slid * (length.clamp(step_epsilon, bound) / length)
 }
 
 #[cfg(test)]
@@ -148,5 +200,42 @@ mod tests {
         );
         // No obstacle: nothing bounds the step.
         assert_eq!(bounded_by_clearance(disp, robot, &[], &k), disp);
+    }
+
+    #[test]
+    fn at_an_edge_the_slide_keeps_the_steps_part_along_it() {
+        let mut k = k();
+        k.step_over_clearance = Some(0.5); // holds within 0.02 of an edge
+        let obstacles = [Circle::new(0.0, 0.0, 1.0), Circle::new(0.0, 3.0, 0.5)];
+        let robot = Point::new(1.01, 0.0); // 0.01 from the first edge, 2.67 from the second's
+        let disp = Point::new(-0.6, 0.8); // into the first obstacle, 53° from its radius
+        assert_eq!(
+            bounded_by_clearance(disp, robot, &obstacles, &k),
+            Point::zeros()
+        );
+        k.slide_at_edge = true;
+        // Its part along the radius (−0.6) taken away: 0.8 along the edge, within 0.5 × 2.67.
+        let slid = bounded_by_clearance(disp, robot, &obstacles, &k);
+        assert!((slid - Point::new(0.0, 0.8)).norm() < 1e-15, "{slid:?}");
+        // A longer push is bounded by the other obstacle: 0.5 × its clearance.
+        let far = (Point::new(1.01, 0.0) - Point::new(0.0, 3.0)).norm() - 0.5;
+        let slid = bounded_by_clearance(Point::new(-1.0, 4.0), robot, &obstacles, &k);
+        assert!(
+            (slid.norm() - 0.5 * far).abs() < 1e-12 && slid.x == 0.0,
+            "{slid:?}"
+        );
+        // Away from the edge: the whole step within that bound.
+        let away = Point::new(0.3, -0.4);
+        assert_eq!(bounded_by_clearance(away, robot, &obstacles, &k), away);
+        // A short slid part is raised to step_ε (eq. 3's least step).
+        let slid = bounded_by_clearance(Point::new(-0.5, 0.005), robot, &obstacles, &k);
+        assert!((slid - Point::new(0.0, 0.01)).norm() < 1e-15, "{slid:?}");
+        // Straight at the centre nothing is left: the robot holds.
+        let held = bounded_by_clearance(Point::new(-0.5, 0.0), robot, &obstacles, &k);
+        assert_eq!(held, Point::zeros());
+        // Between two edges (the other one nearer than step_ε / share too): it holds.
+        let pinched = [Circle::new(0.0, 0.0, 1.0), Circle::new(2.02, 0.0, 1.0)];
+        let held = bounded_by_clearance(disp, robot, &pinched, &k);
+        assert_eq!(held, Point::zeros());
     }
 }

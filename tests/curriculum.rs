@@ -109,7 +109,7 @@ fn a_curriculums_encoding_is_written_to_its_model() {
     let text = TINY.replace("max_total_steps: 60000", "max_total_steps: 20000");
     std::fs::write(
         &file,
-        format!("{text}encoding: free_ahead\nstep_over_clearance: 0.5\n"),
+        format!("{text}encoding: free_ahead\nstep_over_clearance: 0.5\nslide_at_edge: true\n"),
     )
     .expect("write curriculum");
     let out = tmp("tiny-free-ahead-model.yaml");
@@ -121,10 +121,15 @@ fn a_curriculums_encoding_is_written_to_its_model() {
     assert!(text.contains("encoding: free_ahead"), "{text}");
     assert_eq!(m.constants.signals.step_over_clearance, Some(0.5));
     assert!(text.contains("step_over_clearance: 0.5"), "{text}");
+    assert!(m.constants.signals.slide_at_edge);
+    assert!(text.contains("slide_at_edge: true"), "{text}");
     // The paper's model files name neither, and read as the paper's encoding and eq. 4.
     let paper = Model::load(&root().join(PAPER_MODEL)).expect("shipped model");
     assert_eq!(paper.constants.signals.encoding, Encoding::Paper);
     assert_eq!(paper.constants.signals.step_over_clearance, None);
+    assert!(!paper.constants.signals.slide_at_edge);
+    let m = refused(&format!("{TINY}slide_at_edge: true\n"));
+    assert!(m.contains("slide_at_edge"), "a slide without a bound: {m}");
     let m = refused(&format!("{TINY}encoding: sonar\n"));
     assert!(m.contains("encoding") || m.contains("sonar"), "{m}");
     for share in ["0", "1", "1.5", "-0.2", ".nan"] {

@@ -167,6 +167,11 @@ fn constants_out_of_range_values_name_the_key() {
             "encoding: paper\n  step_over_clearance: 1.0",
             "signals.step_over_clearance",
         ),
+        (
+            "encoding: paper",
+            "encoding: paper\n  slide_at_edge: true",
+            "signals.slide_at_edge",
+        ),
     ] {
         let bad = PAPER_CONSTANTS_YAML.replace(from, to);
         match Constants::from_yaml_str(&bad, "c.yaml") {

@@ -132,3 +132,43 @@ proptest! {
         prop_assert_eq!(disp.y.to_bits(), bounded.y.to_bits());
     }
 }
+
+proptest! {
+    /// `signals.slide_at_edge` (beyond the paper): a robot put at an obstacle's edge, nearer
+    /// than step_ε / share where the bound leaves no step, either holds or slides: its step
+    /// never enters an obstacle, never comes nearer the centre of the one it is at, is at
+    /// most share × its clearance to every other obstacle, and is at least step_ε when it moves.
+    /// Without the slide it holds.
+    #[test]
+    fn a_step_slid_at_an_edge_never_enters_an_obstacle_nor_nears_the_one_it_is_at(
+        goal in point(), obs in obstacles(), at in 0usize..12, angle in -3.2f64..3.2,
+        depth in 1e-6f64..1.0, y in (-1.0f64..1.0, -1.0f64..1.0), share in 0.05f64..0.99,
+    ) {
+        prop_assume!(!obs.is_empty());
+        let edge = obs[at % obs.len()];
+        let mut k = Constants::paper().signals;
+        k.step_over_clearance = Some(share);
+        let gap = depth * k.step_epsilon / share; // nearer than the bound allows a step
+        let robot = edge.center + Point::new(angle.cos(), angle.sin()) * (edge.radius + gap);
+        let nearest = obs.iter().map(|o| (robot - o.center).norm() - o.radius).fold(f64::INFINITY, f64::min);
+        prop_assume!(outside(robot, &obs) && nearest * share < k.step_epsilon);
+        let disp = displacement([y.0, y.1], robot, goal, &k);
+        prop_assert_eq!(bounded_by_clearance(disp, robot, &obs, &k), Point::zeros());
+        k.slide_at_edge = true;
+        let step = bounded_by_clearance(disp, robot, &obs, &k);
+        if step == Point::zeros() {
+            return Ok(());
+        }
+        let big = Room { x0: -100.0, y0: -100.0, x1: 100.0, y1: 100.0 };
+        prop_assert!(step_clearance(robot, robot + step, &obs, &big).is_some());
+        let (i, _) = obs.iter().enumerate()
+            .map(|(i, o)| (i, (robot - o.center).norm() - o.radius))
+            .min_by(|a, b| a.1.total_cmp(&b.1)).unwrap_or((0, 0.0));
+        let c = obs[i].center;
+        prop_assert!((robot + step - c).norm() >= (robot - c).norm() * (1.0 - 1e-15));
+        let others = obs.iter().enumerate().filter(|&(j, _)| j != i)
+            .map(|(_, o)| (robot - o.center).norm() - o.radius).fold(f64::INFINITY, f64::min);
+        prop_assert!(step.norm() <= share * others * (1.0 + 1e-12));
+        prop_assert!(step.norm() >= k.step_epsilon * (1.0 - 1e-12));
+    }
+}

@@ -14,6 +14,7 @@ max_start_steps: 50000 # budget of one Fig. 5 run
 max_total_steps: 400000000
 # collision_cost: 1.0   # keep-rule score = sum SPL - this x collisions (default 1; 3 tried: validation 90.5 % / 9.5 % vs 91.25 % / 8.75 %)
 step_over_clearance: 0.6 # beyond the paper: the model drives with steps of at most 0.6 x its clearance (trained without: validation 93.75 % / 0 collisions vs 92.5 % / 2.25 %)
+slide_at_edge: true     # beyond the paper: where that bound leaves no step, slide along the obstacle's edge instead of holding (validation, learning seeds 1-3: 95.8 % vs 93.75 %)
 encoding: free_ahead    # beyond the paper: r3's slot holds the free run along the line to the goal, r2's both rear quadrants (validation, learning seeds 1-3: collisions 4.5 % vs 10.75 % with the paper's)
 workspaces:             # first the paper's workspace and its 14 training starts (§5.2) ...
   - ../workspaces/paper.yaml

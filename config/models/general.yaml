@@ -1497,9 +1497,9 @@ training:
         spl: 431.6038810555603
     memory:
       starts: 494
-      goal: 447
+      goal: 454
       collision: 9
-      spl: 438.82308692784244
+      spl: 445.6819377695147
     budget_exhausted: false
 constants:
   signals:
@@ -1516,6 +1516,7 @@ constants:
     rep_epsilon: 0.1
     encoding: free_ahead
     step_over_clearance: 0.6
+    slide_at_edge: true
   learning:
     beta: 0.4
     alpha: 0.125

@@ -566,12 +566,18 @@ fn markdown(
             model.training.kind
         ),
     };
+    let slide = if model.constants.signals.slide_at_edge {
+        ", and where that leaves no step it slides the step along the obstacle's edge \
+         (`signals.slide_at_edge`)"
+    } else {
+        ""
+    };
     let bound = match model.constants.signals.step_over_clearance {
         Some(share) => format!(
             " The path-finder's model also bounds each of its steps to {share} of its \
              clearance to the nearest obstacle (`signals.step_over_clearance`, beyond the \
-             paper; it was trained without): the row *without its step bound* is its learned \
-             step generator alone."
+             paper; it was trained without){slide}: the row *without its step bound* is its \
+             learned step generator alone."
         ),
         None => String::new(),
     };
