@@ -227,6 +227,10 @@ fn a_timeout_at_the_step_limit_is_learnt_from_not_taken_for_an_interruption() {
     o.domain_id = 223;
     o.learning = true;
     o.rounds = 2;
+    // Saved in a scratch directory, not beside the shipped model (it wrote
+    // config/models/general.learned.yaml into the source tree).
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    o.save_model_path = Some(dir.path().join("learned.yaml"));
     let r = run_demo(&o).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(r.episodes.len(), 2);
     assert_eq!(r.episodes[0].steps, 500, "{:?}", r.episodes[0].outcome);
