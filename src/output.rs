@@ -70,6 +70,38 @@ pub fn bounded_by_clearance(
     }
 }
 
+/// What [`bounded_by_clearance`] did to a step: for the node to say why a step is shorter
+/// than eqs. 3–4 make it, or turned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepBound {
+    /// Within the bound (or no bound): eqs. 3–4's step.
+    Kept,
+    /// Shortened along its direction.
+    Shortened,
+    /// Slid along an obstacle's edge (`signals.slide_at_edge`).
+    Slid,
+    /// No step: at an edge, with nothing left to slide.
+    Held,
+}
+
+impl StepBound {
+    /// Compares eqs. 3–4's step `unbounded` with what [`bounded_by_clearance`] made of it.
+    pub fn between(unbounded: Point, bounded: Point) -> StepBound {
+        if bounded == unbounded {
+            StepBound::Kept
+        } else if bounded == Point::zeros() {
+            StepBound::Held
+        } else if crate::geometry::cross(unbounded, bounded).abs()
+            <= 1e-12 * unbounded.norm() * bounded.norm()
+            && unbounded.dot(&bounded) > 0.0
+        {
+            StepBound::Shortened
+        } else {
+            StepBound::Slid
+        }
+    }
+}
+
 /// The obstacle whose edge is nearest to `p` (its index) and that distance (negative inside
 /// it); None without obstacles.
 fn nearest_edge(p: Point, obstacles: &[Circle]) -> Option<(usize, f64)> {

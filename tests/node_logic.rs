@@ -777,3 +777,67 @@ fn a_repeated_set_learning_answered_learning_was_already_on() {
     assert!(off_again.starts_with("learning off"), "{off_again}");
     assert!(!n.params().learning);
 }
+
+/// The model's own step bound (`signals.step_over_clearance`, `slide_at_edge`) says in the
+/// step's reason what it did: shortened, slid along an edge or held; nothing when it
+/// left eqs. 3–4's step alone (and a model without the bound never says so).
+#[test]
+fn the_models_step_bound_says_what_it_did_to_a_step() {
+    let mut m = model();
+    m.constants.signals.step_over_clearance = Some(0.6);
+    m.constants.signals.slide_at_edge = true;
+    let params = NodeParams {
+        safety_shield: false,
+        max_speed: 100.0,
+        ..Default::default()
+    };
+    let mut n = NodeLogic::new(params.clone(), m);
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+    n.on_obstacles(&obstacles(&PAPER_OBSTACLES), 0.0).unwrap();
+    // Far from everything (and beside (3, 6)'s nearest edge by more than a step): kept.
+    let far = step_at(&mut n, 1.0, 1.0, 0.0, 0.0);
+    assert!(!far.step.reason.contains("model:"), "{}", far.step.reason);
+    // (5, 5): 0.66 from (6, 6)'s edge, the model's step (0.78) is cut to 0.6 × that.
+    let near = step_at(&mut n, 5.0, 5.0, 0.0, 0.1);
+    assert!(
+        near.step
+            .reason
+            .contains("model: step shortened to 0.6 x clearance"),
+        "{}",
+        near.step.reason
+    );
+    let d = &near.step.displacement;
+    let clearance = 2f64.sqrt() - 0.75;
+    assert!(((d.x * d.x + d.y * d.y).sqrt() - 0.6 * clearance).abs() < 1e-9);
+    // 0.005 from (6, 6)'s edge on the diagonal: the step (along the SPV, a little left) slides.
+    let at = 6.0 - (0.75 + 0.005) / 2f64.sqrt();
+    let edge = step_at(&mut n, at, at, 0.0, 0.2);
+    assert!(
+        edge.step
+            .reason
+            .contains("model: step slid along an obstacle's edge"),
+        "{}",
+        edge.step.reason
+    );
+    // The same place with a model that holds there.
+    let mut hold = model();
+    hold.constants.signals.step_over_clearance = Some(0.6);
+    let mut n = NodeLogic::new(params, hold);
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+    n.on_obstacles(&obstacles(&PAPER_OBSTACLES), 0.0).unwrap();
+    let held = step_at(&mut n, at, at, 0.0, 0.0);
+    assert!(
+        held.step
+            .reason
+            .contains("model: no step at an obstacle's edge"),
+        "{}",
+        held.step.reason
+    );
+    // Without the bound nothing is said.
+    let mut n = ready(NodeParams {
+        safety_shield: false,
+        ..Default::default()
+    });
+    let out = step_at(&mut n, at, at, 0.0, 0.0);
+    assert!(!out.step.reason.contains("model:"), "{}", out.step.reason);
+}

@@ -15,6 +15,7 @@ use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point, Room};
 use crate::model::Model;
 use crate::online_learning::{OnlineLearner, Phase};
+use crate::output::StepBound;
 use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
@@ -715,6 +716,21 @@ impl NodeLogic {
         })
     }
 
+    /// What the model's own step bound (`signals.step_over_clearance`, `slide_at_edge`) did
+    /// to `decision`'s step, for its reason; None when it left eqs. 3–4's step alone.
+    fn step_bound_note(&self, decision: &Decision, at: &Here) -> Option<String> {
+        let k = &self.agent.constants.signals;
+        let share = k.step_over_clearance?;
+        let own = crate::output::displacement(decision.output, at.robot, at.subgoal, k);
+        let note = match StepBound::between(own, decision.displacement) {
+            StepBound::Kept => return None,
+            StepBound::Shortened => format!("model: step shortened to {share} x clearance"),
+            StepBound::Slid => "model: step slid along an obstacle's edge".into(),
+            StepBound::Held => "model: no step at an obstacle's edge".into(),
+        };
+        Some(note)
+    }
+
     /// The path-finder's step from `at`, through the shield: the step command, the twist and
     /// what the shield did; or, for a step that is not finite, why the robot is held. Keeps
     /// the decision as `previous` to learn from with the next pose.
@@ -756,6 +772,9 @@ impl NodeLogic {
         if let Some(why) = &at.stuck {
             step.mode = StepCommand::MODE_STUCK;
             step.reason = why.clone();
+        }
+        if let Some(note) = self.step_bound_note(&decision, at) {
+            shielding::append(&mut step.reason, note);
         }
         let twist = self.twist(decision.displacement / u, at.pose.yaw);
         let (twist, action) = self.shield(

@@ -104,6 +104,7 @@ impl NodeLogic {
         }
         self.blocked_since = None;
         let mut twist = twist;
+        let said = step.reason.len(); // what the shield adds comes after
         if let (true, Some(t)) = (r.slid_taken, slid_twist) {
             append(&mut step.reason, format!("shield: sliding along {what}"));
             twist = t;
@@ -130,7 +131,7 @@ impl NodeLogic {
         if r.action == StepAction::Changed {
             step.displacement = adapters::to_vector(r.step, 1.0);
         }
-        if k < 1.0 || !step.reason.is_empty() {
+        if k < 1.0 || step.reason.len() != said {
             step.target = adapters::to_point(
                 robot_m + Point::new(step.displacement.x, step.displacement.y),
                 1.0,
@@ -181,7 +182,7 @@ impl NodeLogic {
 }
 
 /// Adds `note` to a step's reason.
-fn append(reason: &mut String, note: String) {
+pub(super) fn append(reason: &mut String, note: String) {
     if reason.is_empty() {
         *reason = note;
     } else {
