@@ -39,6 +39,22 @@ impl Circle {
     pub fn contains(&self, p: Point) -> bool {
         (p - self.center).norm() < self.radius
     }
+
+    /// Distance from `p` to the disc's edge; negative inside it.
+    #[inline]
+    pub fn edge_distance(&self, p: Point) -> f64 {
+        (p - self.center).norm() - self.radius
+    }
+}
+
+/// The obstacle whose edge is nearest to `p` (its index) and that distance (negative inside
+/// it); None without obstacles.
+pub fn nearest_edge(p: Point, obstacles: &[Circle]) -> Option<(usize, f64)> {
+    obstacles
+        .iter()
+        .map(|o| o.edge_distance(p))
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))
 }
 
 /// The axis-aligned rectangular room `[x0, x1] × [y0, y1]`.

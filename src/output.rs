@@ -2,7 +2,7 @@
 //! outputs (Δx along the SPV, Δy to its left) to the robot's displacement in the room.
 
 use crate::config::SignalConstants;
-use crate::geometry::{Circle, Point, spv_frame_and_distance};
+use crate::geometry::{Circle, Point, nearest_edge, spv_frame_and_distance};
 
 /// The robot's displacement for outputs `y = (Δx, Δy)` ∈ [−1, 1]², at `robot` heading for `goal`.
 ///
@@ -102,16 +102,6 @@ impl StepBound {
     }
 }
 
-/// The obstacle whose edge is nearest to `p` (its index) and that distance (negative inside
-/// it); None without obstacles.
-fn nearest_edge(p: Point, obstacles: &[Circle]) -> Option<(usize, f64)> {
-    obstacles
-        .iter()
-        .map(|o| (p - o.center).norm() - o.radius)
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-}
-
 /// What is left of a step that gives no more than this share of its length when slid: a
 /// push straight at the centre, whose tangent is rounding noise.
 const SLID_SHARE_MIN: f64 = 1e-6;
@@ -141,7 +131,7 @@ fn slid_at_edge(
         .iter()
         .enumerate()
         .filter(|&(i, _)| i != nearest)
-        .map(|(_, o)| (robot - o.center).norm() - o.radius)
+        .map(|(_, o)| o.edge_distance(robot))
         .fold(f64::INFINITY, f64::min)
         .max(0.0);
     let bound = share * others;

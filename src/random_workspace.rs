@@ -72,9 +72,7 @@ pub fn for_seed(spec: &GeneratorSpec, seed: u64) -> RandomWorkspace {
 }
 
 fn point_clear(p: Point, obstacles: &[Circle], m: f64) -> bool {
-    obstacles
-        .iter()
-        .all(|o| (p - o.center).norm() - o.radius >= m)
+    obstacles.iter().all(|o| o.edge_distance(p) >= m)
 }
 
 fn pick(spec: &GeneratorSpec, obstacles: &[Circle], rng: &mut Rng) -> Option<Point> {
@@ -422,7 +420,7 @@ mod tests {
                 // Through an obstacle whose edge is 0.5 to 2 (plus the lateral offset's
                 // share) in front: the line passes within 0.9 r of its centre.
                 blocked += usize::from(ws.obstacles.iter().any(|o| {
-                    let edge = (st - o.center).norm() - o.radius;
+                    let edge = o.edge_distance(*st);
                     let far = ((o.radius + 2.0).powi(2) + (0.9 * o.radius).powi(2)).sqrt();
                     seg_dist(o.center, *st, ws.goal) <= 0.9 * o.radius + 1e-9
                         && edge >= 0.5 - 1e-9
@@ -442,7 +440,7 @@ mod tests {
                 .iter()
                 .filter(|st| {
                     ws.obstacles.iter().any(|o| {
-                        let edge = (*st - o.center).norm() - o.radius;
+                        let edge = o.edge_distance(**st);
                         seg_dist(o.center, **st, ws.goal) <= 0.9 * o.radius && edge <= 2.5
                     })
                 })

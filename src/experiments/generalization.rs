@@ -115,11 +115,7 @@ fn random_goal(ws: &Workspace, rng: &mut Rng) -> Point {
             rng.random_range(r.x0 + 1.0..r.x1 - 1.0),
             rng.random_range(r.y0 + 1.0..r.y1 - 1.0),
         );
-        if ws
-            .obstacles
-            .iter()
-            .all(|o| (q - o.center).norm() - o.radius >= 0.5)
-        {
+        if ws.obstacles.iter().all(|o| o.edge_distance(q) >= 0.5) {
             return q;
         }
     }

@@ -42,10 +42,7 @@ pub fn grid_points(ws: &Workspace, step: f64, min_clear: f64, min_goal: f64) -> 
     for j in 1..ny {
         for i in 1..nx {
             let p = Point::new(r.x0 + i as f64 * step, r.y0 + j as f64 * step);
-            let clear = ws
-                .obstacles
-                .iter()
-                .all(|o| (p - o.center).norm() - o.radius >= min_clear);
+            let clear = ws.obstacles.iter().all(|o| o.edge_distance(p) >= min_clear);
             if clear && (p - ws.goal).norm() >= min_goal {
                 v.push(p);
             }
@@ -66,7 +63,7 @@ pub fn valid_starts(ws: &Workspace, p: &Params) -> Vec<Point> {
                 && ws
                     .obstacles
                     .iter()
-                    .all(|o| (s - o.center).norm() - o.radius >= m.min_start_clearance)
+                    .all(|o| o.edge_distance(*s) >= m.min_start_clearance)
                 && (s - ws.goal).norm() >= m.min_goal_distance
         })
         .collect()
