@@ -203,3 +203,25 @@ fn bad_arguments_and_files_fail_with_a_message() {
         assert!(out.status.success() && !out.stdout.is_empty());
     }
 }
+
+/// `encode --model` encodes as the model does: the general model's `free_ahead` puts in r³'s
+/// slot 1 − min(free, 2)/2, `free` being where the line to the goal enters the first obstacle
+/// it cuts; the paper's encoding has r³ = 0 in this scene. A missing model is an error.
+#[test]
+fn encode_with_a_model_uses_its_encoding() {
+    let scene =
+        r#"{"robot":[0,0],"goal":[4,0],"obstacles":[[1,-0.5,0.75],[2,1.5,0.5],[3,0.8,0.5]]}"#;
+    let general = env!("CARGO_MANIFEST_DIR").to_string() + "/config/models/general.yaml";
+    let (out, ok) = run_with_stdin(&["encode", "--model", &general], scene);
+    assert!(ok, "{out}");
+    let v = json_lines(&out);
+    let slot = |i: usize| v[0]["signals"][i].as_f64().unwrap_or(f64::NAN);
+    // The x axis enters the circle at (1, −0.5), r 0.75 at x = 1 − √(0.75² − 0.5²).
+    let free = 1.0 - (0.75f64 * 0.75 - 0.25).sqrt();
+    assert!((slot(3) - (1.0 - free / 2.0)).abs() < 1e-12, "{out}");
+    let (paper, ok) = run_with_stdin(&["encode"], scene);
+    assert!(ok);
+    assert_eq!(json_lines(&paper)[0]["signals"][3].as_f64(), Some(0.0));
+    let (_, ok) = run_with_stdin(&["encode", "--model", "/nonexistent/model.yaml"], scene);
+    assert!(!ok, "a missing model is an error");
+}

@@ -1,6 +1,6 @@
 //! `reflex-nav encode`: JSON Lines in, signals (and z) out (SPEC.md §3).
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::Args;
 use reflex_nav::encode_line::answer;
 use std::io::{BufRead, Write};
@@ -9,12 +9,24 @@ use std::process::ExitCode;
 #[derive(Args, Debug)]
 pub struct EncodeArgs {
     /// Constants file (default: the paper's, config/constants.yaml).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "model")]
     constants: Option<std::path::PathBuf>,
+    /// Encode as this model does: its constants, its `signals.encoding` included (e.g.
+    /// config/models/general.yaml, whose r2 and r3 slots hold the rear quadrants and the
+    /// free run ahead).
+    #[arg(long)]
+    model: Option<std::path::PathBuf>,
 }
 
 pub fn main(args: EncodeArgs) -> Result<ExitCode> {
-    let k = super::load_constants(args.constants.as_deref())?;
+    let k = match &args.model {
+        Some(m) => {
+            reflex_nav::model::Model::load(m)
+                .with_context(|| format!("loading model {}", m.display()))?
+                .constants
+        }
+        None => super::load_constants(args.constants.as_deref())?,
+    };
     let stdin = std::io::stdin();
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
