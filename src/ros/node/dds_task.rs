@@ -1,33 +1,29 @@
 //! The thin DDS task of `reflex-nav node`: ros2-client subscriptions and publishers on the
-//! names and QoS of SPEC §4, the node's services (dual mapping, `ros::wire::dual_service`), the
-//! standard parameter services, /rosout, and a watchdog timer. Every message goes to
-//! [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
+//! names and QoS of SPEC §4, the node's services and parameter services (answered in
+//! [`super::services`]), the FollowPath action, /rosout, and a watchdog timer. Every message
+//! goes to [`NodeLogic`]; every output it returns is published. Nothing here decides anything.
 
 use super::bag_log::{LogTopics, NodeClock, NodeLog, secs};
 use super::follow_path::FollowPath;
 use super::follow_path_dds::ActionEndpoints;
 use super::logic::{NodeLogic, Output, Rejection};
-use super::params::{MappingChoice, ParamValue, SPECS, spec};
+use super::params::{MappingChoice, SPECS};
+use super::services::{Services, bad_request, reply, to_raw};
 use super::sim_time::SimTime;
 use super::tf_scan_task::{TfScanIo, TfScanSubs};
 use crate::ros::wire::action_messages::{CancelGoalRequest, SendGoalRequest};
-use crate::ros::wire::dual_service::{
-    DualServer, Incoming, Mappings, ReplyTo, ServiceError, ServiceHost,
-};
+use crate::ros::wire::dual_service::{Mappings, ReplyTo, ServiceError};
 use crate::ros::wire::endpoints::{Publisher, advertise, best_effort, join, reliable, subscribe};
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{
     CircleObstacleArray, FollowPathCancelGoal, FollowPathSendGoal, Header, LearningEvent, Odometry,
-    Path, PoseStamped, RosMessage, SetBoolRequest, StepCommand, SuccessResponse, TriggerRequest,
-    Twist, TwistStamped,
+    Path, PoseStamped, RosMessage, StepCommand, Twist, TwistStamped,
 };
 use crate::ros::wire::ros_args::{Names, RosArgsError};
 use crate::ros::wire::sim_messages::Clock;
 use futures::{FutureExt, StreamExt};
-use ros2_client::dds::rustdds::{GUID, QosPolicies};
 use ros2_client::log::LogLevel;
-use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
-use ros2_client::rcl_interfaces as rcl;
+use ros2_client::parameters::raw;
 use ros2_client::{Context, Node, Subscription};
 use std::time::Duration;
 
@@ -221,164 +217,6 @@ impl Outputs {
     }
 }
 
-/// The node's services: its own two and the six standard parameter services.
-struct Services {
-    set_learning: DualServer<SetBoolRequest, SuccessResponse>,
-    save_model: DualServer<TriggerRequest, SuccessResponse>,
-    list: DualServer<rcl::ListParametersRequest, rcl::ListParametersResponse>,
-    get: DualServer<rcl::GetParametersRequest, rcl::GetParametersResponse>,
-    get_types: DualServer<rcl::GetParameterTypesRequest, rcl::GetParameterTypesResponse>,
-    set: DualServer<rcl::SetParametersRequest, rcl::SetParametersResponse>,
-    set_atomically: DualServer<rcl::SetParametersRequest, rcl::SetParametersAtomicallyResponse>,
-    describe: DualServer<rcl::DescribeParametersRequest, rcl::DescribeParametersResponse>,
-}
-
-impl Services {
-    /// Their request readers' and reply writers' GUIDs (for `ros_discovery_info`).
-    fn guids(&self) -> (Vec<GUID>, Vec<GUID>) {
-        let all = [
-            self.set_learning.guids(),
-            self.save_model.guids(),
-            self.list.guids(),
-            self.get.guids(),
-            self.get_types.guids(),
-            self.set.guids(),
-            self.set_atomically.guids(),
-            self.describe.guids(),
-        ];
-        all.into_iter().unzip()
-    }
-
-    fn new(ctx: &Context, names: &Names, mappings: Mappings) -> Result<Services, NodeError> {
-        let qos: QosPolicies = (&reliable(10)).into();
-        let host = ServiceHost::new(ctx.domain_participant(), &qos)?;
-        macro_rules! server {
-            ($name:literal, $pkg:literal, $ty:literal) => {
-                DualServer::new(&host, &names.resolve($name)?, $pkg, $ty, &qos, mappings)?
-            };
-        }
-        Ok(Services {
-            set_learning: server!("~/set_learning", "std_srvs", "SetBool"),
-            save_model: server!("~/save_model", "std_srvs", "Trigger"),
-            list: server!("~/list_parameters", "rcl_interfaces", "ListParameters"),
-            get: server!("~/get_parameters", "rcl_interfaces", "GetParameters"),
-            get_types: server!(
-                "~/get_parameter_types",
-                "rcl_interfaces",
-                "GetParameterTypes"
-            ),
-            set: server!("~/set_parameters", "rcl_interfaces", "SetParameters"),
-            set_atomically: server!(
-                "~/set_parameters_atomically",
-                "rcl_interfaces",
-                "SetParametersAtomically"
-            ),
-            describe: server!(
-                "~/describe_parameters",
-                "rcl_interfaces",
-                "DescribeParameters"
-            ),
-        })
-    }
-}
-
-/// A parameter value from the wire.
-pub fn from_raw(v: &raw::ParameterValue) -> Result<ParamValue, String> {
-    Ok(match rparams::ParameterValue::from(v.clone()) {
-        rparams::ParameterValue::Boolean(b) => ParamValue::Bool(b),
-        rparams::ParameterValue::Integer(i) => ParamValue::Integer(i),
-        rparams::ParameterValue::Double(d) => ParamValue::Double(d),
-        rparams::ParameterValue::String(s) => ParamValue::String(s),
-        rparams::ParameterValue::DoubleArray(a) => ParamValue::DoubleArray(a),
-        rparams::ParameterValue::IntegerArray(a) => {
-            ParamValue::DoubleArray(a.into_iter().map(|i| i as f64).collect())
-        }
-        rparams::ParameterValue::NotSet => return Err("cannot unset a parameter".into()),
-        other => {
-            return Err(format!(
-                "unsupported parameter type {:?}",
-                other.to_parameter_type()
-            ));
-        }
-    })
-}
-
-/// A parameter value for the wire.
-pub fn to_raw(v: &ParamValue) -> raw::ParameterValue {
-    let r = match v {
-        ParamValue::Bool(b) => rparams::ParameterValue::Boolean(*b),
-        ParamValue::Integer(i) => rparams::ParameterValue::Integer(*i),
-        ParamValue::Double(d) => rparams::ParameterValue::Double(*d),
-        ParamValue::String(s) => rparams::ParameterValue::String(s.clone()),
-        ParamValue::DoubleArray(a) => rparams::ParameterValue::DoubleArray(a.clone()),
-    };
-    r.into()
-}
-
-fn param_type(v: &ParamValue) -> ParameterType {
-    match v {
-        ParamValue::Bool(_) => ParameterType::Bool,
-        ParamValue::Integer(_) => ParameterType::Integer,
-        ParamValue::Double(_) => ParameterType::Double,
-        ParamValue::String(_) => ParameterType::String,
-        ParamValue::DoubleArray(_) => ParameterType::DoubleArray,
-    }
-}
-
-/// Applies a SetParameters request to `logic`, one result per parameter.
-fn set_each(logic: &mut NodeLogic, params: &[raw::Parameter]) -> Vec<raw::SetParametersResult> {
-    params
-        .iter()
-        .map(|p| {
-            let r = from_raw(&p.value)
-                .and_then(|v| logic.set_param(&p.name, &v).map_err(|e| e.to_string()));
-            raw::SetParametersResult {
-                successful: r.is_ok(),
-                reason: r.err().unwrap_or_default(),
-            }
-        })
-        .collect()
-}
-
-fn describe(logic: &NodeLogic, name: &str) -> raw::ParameterDescriptor {
-    match (spec(name), logic.params().get(name)) {
-        (Some(s), Some(v)) => ParameterDescriptor {
-            name: name.into(),
-            param_type: param_type(&v),
-            description: s.description.into(),
-            additional_constraints: s.constraints.into(),
-            read_only: s.read_only,
-            dynamic_typing: false,
-            range: rparams::NumericRange::NotSpecified,
-        }
-        .into(),
-        _ => ParameterDescriptor::unknown(name).into(),
-    }
-}
-
-fn reply<Req, Resp: serde::Serialize + 'static>(
-    server: &DualServer<Req, Resp>,
-    to: &ReplyTo,
-    resp: Resp,
-    log: &Logger,
-) where
-    Req: serde::de::DeserializeOwned + 'static,
-{
-    if let Err(e) = server.reply(to, &resp) {
-        log.warn(&e.to_string());
-    }
-}
-
-fn bad_request<T>(server: &str, r: Incoming<T>, log: &Logger) -> Option<(T, ReplyTo)> {
-    match r {
-        Ok(x) => Some(x),
-        Err(e) => {
-            log.warn(&format!("ignored a request on {server}: {e}"));
-            None
-        }
-    }
-}
-
 /// Opens the MCAP log at `path` with every topic the node reads or writes.
 fn open_log(path: &std::path::Path, logic: &NodeLogic, n: &LogNames) -> Result<NodeLog, NodeError> {
     let stamped = logic.params().cmd_vel_stamped;
@@ -536,7 +374,7 @@ impl Outputs {
 }
 
 /// `/parameter_events`: what the node announces when parameters appear or change.
-struct ParamEvents {
+pub(super) struct ParamEvents {
     publisher: ros2_client::Publisher<raw::ParameterEvent>,
     node: String,
 }
@@ -552,7 +390,7 @@ impl ParamEvents {
     }
 
     /// Announces the current values of `names`: as new parameters, or as changed ones.
-    fn publish(&self, names: &[&str], logic: &NodeLogic, new: bool) {
+    pub(super) fn publish(&self, names: &[&str], logic: &NodeLogic, new: bool) {
         let params: Vec<raw::Parameter> = names
             .iter()
             .filter_map(|n| {
@@ -622,120 +460,6 @@ fn take_input<M: RosMessage, I, E: std::fmt::Display>(
             None
         }
     }
-}
-
-/// `~/save_model`: writes the model, answers with its path or the reason it failed.
-fn save_model(logic: &NodeLogic, log: &Logger) -> SuccessResponse {
-    match logic.save_model() {
-        Ok(p) => {
-            log.info(&format!("~/save_model wrote {}", p.display()));
-            SuccessResponse {
-                success: true,
-                message: p.display().to_string(),
-            }
-        }
-        Err(e) => {
-            log.warn(&format!("~/save_model failed: {e}"));
-            SuccessResponse {
-                success: false,
-                message: e,
-            }
-        }
-    }
-}
-
-/// `list_parameters`: the names under any of the prefixes (all when none).
-fn list_parameters(req: &rcl::ListParametersRequest) -> rcl::ListParametersResponse {
-    let names: Vec<String> = SPECS
-        .iter()
-        .map(|s| s.name.to_string())
-        .filter(|n| {
-            req.prefixes.is_empty() || req.prefixes.iter().any(|p| n.starts_with(p.as_str()))
-        })
-        .collect();
-    let result = rcl::ListParametersResult {
-        names,
-        prefixes: vec![],
-    };
-    rcl::ListParametersResponse { result }
-}
-
-/// `get_parameters`: each value, `NOT_SET` for an unknown name.
-fn get_parameters(
-    logic: &NodeLogic,
-    req: &rcl::GetParametersRequest,
-) -> rcl::GetParametersResponse {
-    let values = req
-        .names
-        .iter()
-        .map(|n| {
-            logic
-                .params()
-                .get(n)
-                .map_or_else(|| rparams::ParameterValue::NotSet.into(), |v| to_raw(&v))
-        })
-        .collect();
-    rcl::GetParametersResponse { values }
-}
-
-/// `set_parameters`: each parameter on its own; the changed ones announced and logged.
-fn set_parameters(
-    logic: &mut NodeLogic,
-    req: &rcl::SetParametersRequest,
-    events: &ParamEvents,
-    log: &Logger,
-) -> rcl::SetParametersResponse {
-    let results = set_each(logic, &req.parameter);
-    let changed: Vec<&str> = req
-        .parameter
-        .iter()
-        .zip(&results)
-        .filter(|(_, r)| r.successful)
-        .map(|(p, _)| p.name.as_str())
-        .collect();
-    if !changed.is_empty() {
-        events.publish(&changed, logic, false);
-    }
-    for (p, r) in req.parameter.iter().zip(&results) {
-        if r.successful {
-            log.info(&format!("parameter {} set", p.name));
-        } else {
-            log.warn(&format!("parameter {} refused: {}", p.name, r.reason));
-        }
-    }
-    rcl::SetParametersResponse { results }
-}
-
-/// `set_parameters_atomically`: all of them on a trial copy, kept only if every one passed.
-fn set_parameters_atomically(
-    logic: &mut NodeLogic,
-    req: &rcl::SetParametersRequest,
-    events: &ParamEvents,
-) -> rcl::SetParametersAtomicallyResponse {
-    let mut trial = logic.clone();
-    let results = set_each(&mut trial, &req.parameter);
-    let failed: Vec<String> = req
-        .parameter
-        .iter()
-        .zip(&results)
-        .filter(|(_, r)| !r.successful)
-        .map(|(p, r)| format!("{}: {}", p.name, r.reason))
-        .collect();
-    let result = if failed.is_empty() {
-        *logic = trial;
-        let changed: Vec<&str> = req.parameter.iter().map(|p| p.name.as_str()).collect();
-        events.publish(&changed, logic, false);
-        raw::SetParametersResult {
-            successful: true,
-            reason: String::new(),
-        }
-    } else {
-        raw::SetParametersResult {
-            successful: false,
-            reason: failed.join("; "),
-        }
-    };
-    rcl::SetParametersAtomicallyResponse { result }
 }
 
 /// Runs the node until `shutdown` yields; then publishes a zero twist and returns.
@@ -874,14 +598,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     let tf_static_s = optional(tf_scan_subs.tf_static.as_ref().map(|s| s.async_stream()));
     let scan_s = optional(tf_scan_subs.scan.as_ref().map(|s| s.async_stream()));
     let clock_s = optional(clock_sub.as_ref().map(|s| s.async_stream()));
-    let set_learning_s = services.set_learning.requests();
-    let save_model_s = services.save_model.requests();
-    let list_s = services.list.requests();
-    let get_s = services.get.requests();
-    let get_types_s = services.get_types.requests();
-    let set_s = services.set.requests();
-    let set_atomically_s = services.set_atomically.requests();
-    let describe_s = services.describe.requests();
+    let calls_s = services.calls();
     let mut timer = StreamExt::fuse(smol::Timer::interval(period));
     let stop = shutdown.recv().fuse();
     futures::pin_mut!(
@@ -894,14 +611,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         tf_static_s,
         scan_s,
         clock_s,
-        set_learning_s,
-        save_model_s,
-        list_s,
-        get_s,
-        get_types_s,
-        set_s,
-        set_atomically_s,
-        describe_s,
+        calls_s,
         send_goal_s,
         cancel_goal_s,
         get_result_s,
@@ -938,34 +648,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 ticked = sim.on_wall_timer(&outputs.clock, log);
                 outputs.watch_log(log, false);
             }
-            r = set_learning_s.select_next_some() => if let Some((req, to)) = bad_request("set_learning", r, log) {
-                let message = logic.set_learning(req.data);
-                log.info(&format!("~/set_learning {}: {message}", req.data));
-                reply(&services.set_learning, &to, SuccessResponse { success: true, message }, log);
-            },
-            r = save_model_s.select_next_some() => if let Some((_, to)) = bad_request("save_model", r, log) {
-                reply(&services.save_model, &to, save_model(logic, log), log);
-            },
-            r = list_s.select_next_some() => if let Some((req, to)) = bad_request("list_parameters", r, log) {
-                reply(&services.list, &to, list_parameters(&req), log);
-            },
-            r = get_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameters", r, log) {
-                reply(&services.get, &to, get_parameters(logic, &req), log);
-            },
-            r = get_types_s.select_next_some() => if let Some((req, to)) = bad_request("get_parameter_types", r, log) {
-                let values = req.names.iter().map(|n| logic.params().get(n).map_or(0, |v| v.type_id())).collect();
-                reply(&services.get_types, &to, rcl::GetParameterTypesResponse { values }, log);
-            },
-            r = set_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters", r, log) {
-                reply(&services.set, &to, set_parameters(logic, &req, events, log), log);
-            },
-            r = set_atomically_s.select_next_some() => if let Some((req, to)) = bad_request("set_parameters_atomically", r, log) {
-                reply(&services.set_atomically, &to, set_parameters_atomically(logic, &req, events), log);
-            },
-            r = describe_s.select_next_some() => if let Some((req, to)) = bad_request("describe_parameters", r, log) {
-                let values = req.names.iter().map(|n| describe(logic, n)).collect();
-                reply(&services.describe, &to, rcl::DescribeParametersResponse { values }, log);
-            },
+            call = calls_s.select_next_some() => services.answer(call, logic, events, log),
             r = send_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path send_goal", r, log) {
                 log.info(&format!("{} goal {}: a path of {} poses", action.name, super::follow_path_dds::hex(&req.goal_id), req.goal.path.poses.len()));
                 let t = outputs.logged_follow_path_goal(&req);
@@ -1036,27 +719,5 @@ mod tests {
             mappings_for(MappingChoice::CycloneDds, Some("rmw_fastrtps_cpp")),
             Mappings::Cyclone
         );
-    }
-
-    #[test]
-    fn parameter_values_round_trip_through_the_wire_type() {
-        for v in [
-            ParamValue::Bool(true),
-            ParamValue::Integer(-3),
-            ParamValue::Double(0.25),
-            ParamValue::String("map".into()),
-            ParamValue::DoubleArray(vec![0.0, 1.5]),
-        ] {
-            let raw = to_raw(&v);
-            assert_eq!(raw.ptype, v.type_id());
-            assert_eq!(from_raw(&raw), Ok(v));
-        }
-        let ints = to_raw_int_array(&[1, 2]);
-        assert_eq!(from_raw(&ints), Ok(ParamValue::DoubleArray(vec![1.0, 2.0])));
-        assert!(from_raw(&rparams::ParameterValue::NotSet.into()).is_err());
-    }
-
-    fn to_raw_int_array(a: &[i64]) -> raw::ParameterValue {
-        rparams::ParameterValue::IntegerArray(a.to_vec()).into()
     }
 }

@@ -1,5 +1,6 @@
 //! The path-finder node: its parameters ([`params`]), its pure logic ([`logic`]), its bag
-//! log ([`bag_log`]) and the thin DDS task that wires them to ROS 2 ([`dds_task`]).
+//! log ([`bag_log`]), its services ([`services`]) and the thin DDS task that wires them to
+//! ROS 2 ([`dds_task`]).
 
 pub mod bag_log;
 pub mod dds_task;
@@ -8,6 +9,7 @@ pub mod follow_path;
 pub mod follow_path_dds;
 pub mod logic;
 pub mod params;
+pub mod services;
 pub mod sim_time;
 pub mod tf_scan;
 pub mod tf_scan_task;
