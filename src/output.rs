@@ -43,31 +43,14 @@ pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants)
 /// when the constant is absent (the paper) or the step is within the bound. Each step then
 /// keeps at least (1 − share) of the clearance, and the robot comes within step_ε / share
 /// of an edge only to hold there or slide along it.
+#[inline]
 pub fn bounded_by_clearance(
     disp: Point,
     robot: Point,
     obstacles: &[Circle],
     k: &SignalConstants,
 ) -> Point {
-    let Some(share) = k.step_over_clearance else {
-        return disp;
-    };
-    let Some((nearest, edge)) = nearest_edge(robot, obstacles) else {
-        return disp; // nothing perceived bounds the step
-    };
-    let bound = share * edge.max(0.0);
-    let length = disp.norm();
-    if length <= bound {
-        disp
-    } else if bound >= k.step_epsilon {
-        disp * (bound / length)
-    } else if k.slide_at_edge && edge > 0.0 {
-        slid_at_edge(disp, robot, nearest, obstacles, share, k.step_epsilon)
-    } else {
-        // Nearer than step_ε / share: no step (the robot holds), so that a geometric
-        // approach cannot end touching the edge through rounding.
-        Point::zeros()
-    }
+    bound_step(disp, robot, obstacles, k).0
 }
 
 /// What [`bounded_by_clearance`] did to a step: for the node to say why a step is shorter
@@ -84,21 +67,31 @@ pub enum StepBound {
     Held,
 }
 
-impl StepBound {
-    /// Compares eqs. 3–4's step `unbounded` with what [`bounded_by_clearance`] made of it.
-    pub fn between(unbounded: Point, bounded: Point) -> StepBound {
-        if bounded == unbounded {
-            StepBound::Kept
-        } else if bounded == Point::zeros() {
-            StepBound::Held
-        } else if crate::geometry::cross(unbounded, bounded).abs()
-            <= 1e-12 * unbounded.norm() * bounded.norm()
-            && unbounded.dot(&bounded) > 0.0
-        {
-            StepBound::Shortened
-        } else {
-            StepBound::Slid
-        }
+/// [`bounded_by_clearance`]'s step and what it did to `disp`.
+pub fn bound_step(
+    disp: Point,
+    robot: Point,
+    obstacles: &[Circle],
+    k: &SignalConstants,
+) -> (Point, StepBound) {
+    let Some(share) = k.step_over_clearance else {
+        return (disp, StepBound::Kept);
+    };
+    let Some((nearest, edge)) = nearest_edge(robot, obstacles) else {
+        return (disp, StepBound::Kept); // nothing perceived bounds the step
+    };
+    let bound = share * edge.max(0.0);
+    let length = disp.norm();
+    if length <= bound {
+        (disp, StepBound::Kept)
+    } else if bound >= k.step_epsilon {
+        (disp * (bound / length), StepBound::Shortened)
+    } else if k.slide_at_edge && edge > 0.0 {
+        slid_at_edge(disp, robot, nearest, obstacles, share, k.step_epsilon)
+    } else {
+        // Nearer than step_ε / share: no step (the robot holds), so that a geometric
+        // approach cannot end touching the edge through rounding.
+        (Point::zeros(), StepBound::Held)
     }
 }
 
@@ -111,7 +104,7 @@ const SLID_SHARE_MIN: f64 = 1e-6;
 /// away (a straight line at right angles to the radius, or leaving it, never comes nearer
 /// the circle); then shortened to `share` times the clearance to the other obstacles, and
 /// raised to step_ε when shorter (eq. 3's least step). No step when that bound is below
-/// step_ε, or when the push was straight at the centre.
+/// step_ε, or when the push was straight at the centre. With what that did to `disp`.
 fn slid_at_edge(
     disp: Point,
     robot: Point,
@@ -119,7 +112,7 @@ fn slid_at_edge(
     obstacles: &[Circle],
     share: f64,
     step_epsilon: f64,
-) -> Point {
+) -> (Point, StepBound) {
     let normal = (robot - obstacles[nearest].center).normalize();
     let towards = disp.dot(&normal);
     let slid = if towards < 0.0 {
@@ -137,9 +130,17 @@ fn slid_at_edge(
     let bound = share * others;
     let length = slid.norm();
     if !(bound >= step_epsilon && length > SLID_SHARE_MIN * disp.norm()) {
-        return Point::zeros();
+        return (Point::zeros(), StepBound::Held);
     }
-    slid * (length.clamp(step_epsilon, bound) / length)
+    let step = slid * (length.clamp(step_epsilon, bound) / length);
+    let what = if towards < 0.0 {
+        StepBound::Slid
+    } else if step == disp {
+        StepBound::Kept // leaving the edge, within the other obstacles' bound
+    } else {
+        StepBound::Shortened
+    };
+    (step, what)
 }
 
 #[cfg(test)]
@@ -255,6 +256,16 @@ mod tests {
         // Straight at the centre nothing is left: the robot holds.
         let held = bounded_by_clearance(Point::new(-0.5, 0.0), robot, &obstacles, &k);
         assert_eq!(held, Point::zeros());
+        // What the bound did, as the node reports it.
+        let kind = |d: Point, at: Point| bound_step(d, at, &obstacles, &k).1;
+        assert_eq!(kind(disp, robot), StepBound::Slid);
+        assert_eq!(kind(away, robot), StepBound::Kept);
+        assert_eq!(kind(Point::new(-0.5, 0.0), robot), StepBound::Held);
+        assert_eq!(kind(disp, Point::new(2.0, 0.0)), StepBound::Shortened); // bound 0.5
+        assert_eq!(
+            kind(Point::new(0.1, 0.0), Point::new(2.0, 0.0)),
+            StepBound::Kept
+        );
         // Between two edges (the other one nearer than step_ε / share too): it holds.
         let pinched = [Circle::new(0.0, 0.0, 1.0), Circle::new(2.02, 0.0, 1.0)];
         let held = bounded_by_clearance(disp, robot, &pinched, &k);

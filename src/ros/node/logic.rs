@@ -15,7 +15,7 @@ use crate::agent::{Agent, Decision};
 use crate::geometry::{Circle, Point, Room};
 use crate::model::Model;
 use crate::online_learning::{OnlineLearner, Phase};
-use crate::output::StepBound;
+use crate::output::{StepBound, bound_step};
 use crate::planner::Subgoals;
 use crate::reinforcement::reinforce;
 use crate::rng::{self, Rng};
@@ -721,8 +721,9 @@ impl NodeLogic {
     fn step_bound_note(&self, decision: &Decision, at: &Here) -> Option<String> {
         let k = &self.agent.constants.signals;
         let share = k.step_over_clearance?;
+        // The decision's step again, with what the bound did to it (the same inputs).
         let own = crate::output::displacement(decision.output, at.robot, at.subgoal, k);
-        let note = match StepBound::between(own, decision.displacement) {
+        let note = match bound_step(own, at.robot, at.obstacles, k).1 {
             StepBound::Kept => return None,
             StepBound::Shortened => format!("model: step shortened to {share} x clearance"),
             StepBound::Slid => "model: step slid along an obstacle's edge".into(),
