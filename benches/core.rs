@@ -2,16 +2,16 @@
 //! one learning step, and one whole path. `cargo bench --bench core`.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use reflex_nav::agent::Agent;
-use reflex_nav::config::Constants;
-use reflex_nav::geometry::{Circle, Point};
-use reflex_nav::model::Model;
-use reflex_nav::network::Units;
-use reflex_nav::reinforcement::reinforce;
+use reflex_nav::pathfinder::agent::Agent;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::network::Units;
+use reflex_nav::pathfinder::paths::{Learning, PathOptions, generate_path, run_path};
+use reflex_nav::pathfinder::reinforcement::reinforce;
+use reflex_nav::pathfinder::version::Version;
 use reflex_nav::rng::{Rng, seeded};
-use reflex_nav::simulator::{Learning, PathOptions, generate_path, run_path};
-use reflex_nav::version::Version;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::{Circle, Point};
+use reflex_nav::world::workspace::Workspace;
 use std::hint::black_box;
 
 fn obstacles(n: usize, rng: &mut Rng) -> Vec<Circle> {
@@ -28,7 +28,8 @@ fn obstacles(n: usize, rng: &mut Rng) -> Vec<Circle> {
 }
 
 fn shipped() -> Agent {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(reflex_nav::model::SHIPPED_MODEL);
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(reflex_nav::training::model::SHIPPED_MODEL);
     Model::load(&p)
         .map(|m| m.to_agent())
         .unwrap_or_else(|e| panic!("{e}"))

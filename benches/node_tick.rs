@@ -3,10 +3,10 @@
 //! 1,000 obstacles, deterministic and learning. `cargo bench --bench node_tick`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use reflex_nav::model::{Model, SHIPPED_MODEL};
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::wire::messages::*;
+use reflex_nav::training::model::{Model, SHIPPED_MODEL};
 use std::hint::black_box;
 use std::path::Path;
 

@@ -3,9 +3,9 @@
 //! new step commands. Throughput is in input messages per second.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use reflex_nav::model::Model;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::replay::node_replay;
+use reflex_nav::training::model::Model;
 use std::path::Path;
 
 const POSES: u64 = 2_000;

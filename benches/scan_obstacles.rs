@@ -4,10 +4,10 @@
 //! criterion's estimate. `cargo bench --bench scan_obstacles`; the target: under 50 µs.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use reflex_nav::geometry::Point;
-use reflex_nav::laser::{LaserParams, cast};
-use reflex_nav::scan_obstacles::{Scan, ScanParams, detect};
-use reflex_nav::workspace::Workspace;
+use reflex_nav::robot::scan_obstacles::{Scan, ScanParams, detect};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::laser::{LaserParams, cast};
+use reflex_nav::world::workspace::Workspace;
 use std::hint::black_box;
 use std::time::Instant;
 

@@ -13,20 +13,21 @@
 //! taken). Run it with N and 2N and divide the difference of the totals by the difference of
 //! the steps printed: the per-step cost without the set-up.
 
-use reflex_nav::agent::Agent;
-use reflex_nav::config::Constants;
-use reflex_nav::geometry::Point;
-use reflex_nav::model::Model;
-use reflex_nav::network::Units;
+use reflex_nav::pathfinder::agent::Agent;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::network::Units;
+use reflex_nav::pathfinder::paths::{Learning, PathOptions, generate_path};
+use reflex_nav::pathfinder::version::Version;
 use reflex_nav::rng::seeded;
-use reflex_nav::simulator::{Learning, PathOptions, generate_path};
-use reflex_nav::trainer::train_single_start;
-use reflex_nav::version::Version;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::Model;
+use reflex_nav::training::trainer::train_single_start;
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use std::hint::black_box;
 
 fn shipped() -> Agent {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(reflex_nav::model::SHIPPED_MODEL);
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(reflex_nav::training::model::SHIPPED_MODEL);
     Model::load(&p)
         .map(|m| m.to_agent())
         .unwrap_or_else(|e| panic!("{e}"))

@@ -15,13 +15,13 @@
 //! the episodes (success · shortest / max(length, shortest), the shortest path from the grid),
 //! as `experiment evaluate` computes it.
 
-use reflex_nav::encoding::encode;
 use reflex_nav::experiments::evaluate::spec_in;
 use reflex_nav::experiments::settings::Settings;
-use reflex_nav::geometry::{Circle, Point, Room};
-use reflex_nav::model::Model;
-use reflex_nav::random_workspace::for_seed;
-use reflex_nav::simulator::{Outcome, run_path};
+use reflex_nav::pathfinder::encoding::encode;
+use reflex_nav::pathfinder::paths::{Outcome, run_path};
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::{Circle, Point, Room};
+use reflex_nav::world::random_workspace::for_seed;
 use std::collections::BTreeMap;
 use std::path::Path;
 

@@ -7,12 +7,12 @@
 //! [SIGMA_INITIAL]]` (the last two override `online_stochastic_episodes`, `online_sigma_initial`;
 //! `QUIET=1` prints only the end; `SAVE=FILE` writes the best model; `NOTES=1` prints why each
 //! refused candidate was refused).
-use reflex_nav::agent::Agent;
-use reflex_nav::model::Model;
-use reflex_nav::online_learning::{OnlineConfig, OnlineLearner, simulate_episode};
+use reflex_nav::pathfinder::agent::Agent;
 use reflex_nav::rng::seeded;
-use reflex_nav::trainer::verify;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::Model;
+use reflex_nav::training::online_learning::{OnlineConfig, OnlineLearner, simulate_episode};
+use reflex_nav::training::trainer::verify;
+use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
 
 /// From how many of `ws`'s training starts `ag`, driving alone, reaches the goal, and by how
@@ -20,7 +20,7 @@ use std::path::Path;
 fn starts(ag: &Agent, ws: &Workspace) -> (usize, usize) {
     let paths = ws.training_starts.iter().map(|s| verify(ag, ws, *s));
     paths.fold((0, 0), |(g, q), p| {
-        let goal = p.outcome == reflex_nav::simulator::Outcome::Goal;
+        let goal = p.outcome == reflex_nav::pathfinder::paths::Outcome::Goal;
         (
             g + usize::from(goal),
             q + usize::from(p.qo(&ag.constants.criteria)),
@@ -62,7 +62,7 @@ fn main() -> anyhow::Result<()> {
         let mut goals = 0;
         for s in &ws.training_starts {
             let e = simulate_episode(&mut l, &ws, *s, &mut rng);
-            goals += usize::from(e.ending == reflex_nav::online_learning::Ending::Goal);
+            goals += usize::from(e.ending == reflex_nav::training::online_learning::Ending::Goal);
             line += &format!(" {:?}/{:?}/{}", e.phase, e.ending, e.steps);
         }
         per_round.push(goals);

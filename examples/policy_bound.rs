@@ -21,12 +21,12 @@ use rand_distr::StandardNormal;
 use rayon::prelude::*;
 use reflex_nav::experiments::evaluate::spec_in;
 use reflex_nav::experiments::settings::Settings;
-use reflex_nav::geometry::Room;
-use reflex_nav::model::Model;
-use reflex_nav::network::StepGenerator;
-use reflex_nav::random_workspace::{RandomWorkspace, for_seed};
+use reflex_nav::pathfinder::network::StepGenerator;
+use reflex_nav::pathfinder::paths::{Outcome, run_path};
 use reflex_nav::rng::seeded;
-use reflex_nav::simulator::{Outcome, run_path};
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::Room;
+use reflex_nav::world::random_workspace::{RandomWorkspace, for_seed};
 use std::path::Path;
 
 fn params(g: &StepGenerator) -> Vec<f64> {

@@ -2,13 +2,13 @@
 //! configurations, and the held-out evaluation: disjoint seeds, the sampling baseline, the
 //! report's JSON.
 
-use reflex_nav::curriculum::Curriculum;
 use reflex_nav::experiments::evaluate::{self, Controller};
 use reflex_nav::experiments::{Params, no_ticks};
-use reflex_nav::model::{GENERAL_MODEL, Model, PAPER_MODEL};
-use reflex_nav::random_workspace::for_seed;
-use reflex_nav::safety_shield::{Holonomic, Shield};
-use reflex_nav::simulator::Outcome;
+use reflex_nav::pathfinder::paths::Outcome;
+use reflex_nav::robot::safety_shield::{Holonomic, Shield};
+use reflex_nav::training::curriculum::Curriculum;
+use reflex_nav::training::model::{GENERAL_MODEL, Model, PAPER_MODEL};
+use reflex_nav::world::random_workspace::for_seed;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -86,7 +86,7 @@ fn one_or_two_threads_give_the_same_model_bytes() {
     assert_eq!(hidden.inputs, m.constants.learning.hidden_inputs);
     assert_eq!(
         hidden.inputs,
-        reflex_nav::config::Constants::paper()
+        reflex_nav::pathfinder::constants::Constants::paper()
             .learning
             .hidden_inputs
     );
@@ -104,7 +104,7 @@ fn one_or_two_threads_give_the_same_model_bytes() {
 /// unknown encoding is refused with the key.
 #[test]
 fn a_curriculums_encoding_is_written_to_its_model() {
-    use reflex_nav::encoding::Encoding;
+    use reflex_nav::pathfinder::constants::Encoding;
     let file = tmp("tiny-free-ahead.yaml");
     let text = TINY.replace("max_total_steps: 60000", "max_total_steps: 20000");
     std::fs::write(
@@ -204,7 +204,7 @@ fn training_and_evaluation_seeds_are_disjoint_and_overlap_is_refused() {
     assert_ne!(t.obstacles, e.obstacles);
     // A model that claims to be trained on evaluation seeds is refused.
     let mut m = Model::load(&root().join(PAPER_MODEL)).expect("shipped model");
-    let mut st = reflex_nav::curriculum::CurriculumStats {
+    let mut st = reflex_nav::training::curriculum::CurriculumStats {
         workspace_seeds: Some([eval.start + 150, 100]),
         ..Default::default()
     };

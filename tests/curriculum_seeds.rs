@@ -2,7 +2,7 @@
 //! shard training its share) and `train --curriculum --pick DIR...` (the stated rule on
 //! held-out validation workspaces), docs/scale-out.md.
 
-use reflex_nav::model::Model;
+use reflex_nav::training::model::Model;
 use std::path::Path;
 use std::process::{Command, Output};
 

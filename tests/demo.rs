@@ -4,16 +4,16 @@
 
 mod common;
 
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, SHIPPED_MODEL};
-use reflex_nav::network::Units;
-use reflex_nav::planner::{PlannerParams, Subgoals, plan};
-use reflex_nav::rng::seeded;
-use reflex_nav::ros::demo::{DemoOptions, run_demo};
-use reflex_nav::simulator::{
+use reflex_nav::pathfinder::network::Units;
+use reflex_nav::pathfinder::paths::{
     Learning, Outcome, PathOptions, generate_path_with_subgoals, run_path,
 };
-use reflex_nav::workspace::Workspace;
+use reflex_nav::rng::seeded;
+use reflex_nav::ros::demo::{DemoOptions, run_demo};
+use reflex_nav::training::model::{Model, SHIPPED_MODEL};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::planner::{PlannerParams, Subgoals, plan};
+use reflex_nav::world::workspace::Workspace;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -213,7 +213,7 @@ fn on_line_learning_over_rounds_does_not_degrade_and_saves_the_best_model() {
 /// the end, the node ends the episode at its own step limit, and the next round explores.
 #[test]
 fn a_timeout_at_the_step_limit_is_learnt_from_not_taken_for_an_interruption() {
-    let path = root().join(reflex_nav::model::DEFAULT_MODEL);
+    let path = root().join(reflex_nav::training::model::DEFAULT_MODEL);
     let model = Model::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let ws = workspace("changed");
     let start = Point::new(9.0, 1.0);

@@ -1,14 +1,16 @@
 //! D14: the same seed and build give bit-identical training and paths; other seeds differ.
 
-use reflex_nav::config::Constants;
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, TrainingRecord};
-use reflex_nav::network::Principle;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::network::Principle;
+use reflex_nav::pathfinder::paths::run_path;
+use reflex_nav::pathfinder::version::Version;
 use reflex_nav::rng::seeded;
-use reflex_nav::simulator::run_path;
-use reflex_nav::trainer::{IncrementalOptions, Quiet, train_incremental, train_single_start};
-use reflex_nav::version::Version;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::{Model, TrainingRecord};
+use reflex_nav::training::trainer::{
+    IncrementalOptions, Quiet, train_incremental, train_single_start,
+};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 
 fn single(seed: u64) -> (String, Vec<Point>) {
     let ws = Workspace::paper();

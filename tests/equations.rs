@@ -3,20 +3,21 @@
 
 #![allow(clippy::needless_range_loop)]
 
-use reflex_nav::agent::{Agent, Decision};
-use reflex_nav::config::Constants;
-use reflex_nav::critic::Critic;
-use reflex_nav::encoding::{
+use reflex_nav::pathfinder::agent::{Agent, Decision};
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::constants::HiddenInputs;
+use reflex_nav::pathfinder::critic::Critic;
+use reflex_nav::pathfinder::encoding::{
     self, Signals, encode, intensity, limit, obstacle_factors, quadrant, squash,
 };
-use reflex_nav::geometry::{Circle, Point, Room};
-use reflex_nav::network::{
-    Activity, HiddenInputs, HiddenLayer, Principle, StepGenerator, Traces, Units,
-    eligibility_factor, output_function,
+use reflex_nav::pathfinder::network::{
+    Activity, HiddenLayer, Principle, StepGenerator, Traces, Units, eligibility_factor,
+    output_function,
 };
-use reflex_nav::reinforcement::{StepOutcome, reinforce};
+use reflex_nav::pathfinder::reinforcement::{StepOutcome, reinforce};
+use reflex_nav::pathfinder::version::{Baseline, Eligibility, Version};
 use reflex_nav::rng::seeded;
-use reflex_nav::version::{Baseline, Eligibility, Version};
+use reflex_nav::world::geometry::{Circle, Point, Room};
 
 fn k() -> Constants {
     Constants::paper()
@@ -725,7 +726,7 @@ fn critic_fast_path_matches_eq_15_written_out_bit_for_bit() {
         let d_out = (z - z_hat) * 0.5 * (1.0 - z_hat * z_hat);
         let m = c
             .momentum
-            .get_or_insert_with(|| reflex_nav::critic::CriticMomentum {
+            .get_or_insert_with(|| reflex_nav::pathfinder::critic::CriticMomentum {
                 hidden: vec![[0.0; 6]; n],
                 output: vec![0.0; n + 1],
             });
@@ -766,9 +767,9 @@ fn critic_fast_path_matches_eq_15_written_out_bit_for_bit() {
 /// for the shipped hidden-layer model and for a two-layer generator with non-zero weights.
 #[test]
 fn decide_step_is_the_decisions_displacement() {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(reflex_nav::model::SHIPPED_MODEL);
-    let shipped = reflex_nav::model::Model::load(&path)
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(reflex_nav::training::model::SHIPPED_MODEL);
+    let shipped = reflex_nav::training::model::Model::load(&path)
         .map(|m| m.to_agent())
         .unwrap_or_else(|e| panic!("{e}"));
     let mut two = Agent::fresh(Version::BEST, Constants::paper(), &mut seeded(3));

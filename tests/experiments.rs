@@ -5,10 +5,10 @@
 use reflex_nav::experiments::evaluate::draw_episode;
 use reflex_nav::experiments::noise::{Noisy, Panel10};
 use reflex_nav::experiments::{self as ex, Params, Report, no_ticks};
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, PAPER_MODEL};
-use reflex_nav::simulator::Perception;
-use reflex_nav::version::Version;
+use reflex_nav::pathfinder::paths::Perception;
+use reflex_nav::pathfinder::version::Version;
+use reflex_nav::training::model::{Model, PAPER_MODEL};
+use reflex_nav::world::geometry::Point;
 use serde_json::Value;
 use std::path::Path;
 use std::process::Command;
@@ -237,7 +237,7 @@ fn noise_is_multiplicative_bounded_and_clamped() {
     let ws = &p.workspace;
     let k = p.constants.signals;
     let robot = Point::new(4.5, 4.8);
-    let truth = reflex_nav::encoding::encode(robot, ws.goal, &ws.obstacles, &k);
+    let truth = reflex_nav::pathfinder::encoding::encode(robot, ws.goal, &ws.obstacles, &k);
     let mut rng = reflex_nav::rng::seeded(5);
     let mut zero = Noisy {
         panel: Panel10::Sensors,

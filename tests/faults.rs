@@ -8,8 +8,8 @@ mod common;
 
 use common::node_proc::{NodeProc, binary, trained_model};
 use reflex_nav::bag::BagReader;
-use reflex_nav::geometry::{Circle, Point};
-use reflex_nav::model::Model;
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::{Circle, Point};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};

@@ -280,11 +280,11 @@ fn sqlite_rows_whose_ids_do_not_grow_were_read_forever() {
 mod node {
     //! The CDR targets' path: decode as the node does, give it to the node's logic primed
     //! with a goal, obstacles and a pose, tick; nothing non-finite may come out.
-    use reflex_nav::model::Model;
     use reflex_nav::ros::node::bag_log::from_cdr_bytes;
     use reflex_nav::ros::node::logic::NodeLogic;
     use reflex_nav::ros::node::params::NodeParams;
     use reflex_nav::ros::wire::messages::{self as m, PoseStamped};
+    use reflex_nav::training::model::Model;
 
     fn pose(x: f64, y: f64) -> PoseStamped {
         PoseStamped {
@@ -301,7 +301,7 @@ mod node {
 
     pub fn primed() -> NodeLogic {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        let model = Model::load(&root.join(reflex_nav::model::PAPER_MODEL)).unwrap();
+        let model = Model::load(&root.join(reflex_nav::training::model::PAPER_MODEL)).unwrap();
         let mut logic = NodeLogic::new(NodeParams::default(), model);
         logic.on_goal(&pose(8.0, 8.0), 0.0).unwrap();
         let obstacles = m::CircleObstacleArray {
@@ -394,12 +394,12 @@ fn namespace_of_only_slashes_panicked_on_slicing() {
 fn a_robot_at_3e218_gave_a_nan_signal() {
     let path = corpus("encode_line", "robot_at_3e218_gave_a_nan_signal.json");
     let line = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
-    let k = reflex_nav::config::Constants::paper();
-    let e = reflex_nav::encode_line::answer(line.trim(), &k).expect_err("refused");
+    let k = reflex_nav::pathfinder::constants::Constants::paper();
+    let e = reflex_nav::pathfinder::encode_line::answer(line.trim(), &k).expect_err("refused");
     assert!(e.starts_with("robot: "), "{e}");
     // A large room still encodes, every signal in [0, 1].
     let ok = r#"{"robot":[1e12,-1e12],"goal":[8,8],"obstacles":[[3,7,0.755]]}"#;
-    let v = reflex_nav::encode_line::answer(ok, &k).unwrap_or_else(|e| panic!("{e}"));
+    let v = reflex_nav::pathfinder::encode_line::answer(ok, &k).unwrap_or_else(|e| panic!("{e}"));
     for s in v["signals"].as_array().unwrap_or_else(|| panic!("{v}")) {
         let s = s.as_f64().unwrap_or(f64::NAN);
         assert!((0.0..=1.0).contains(&s), "{v}");

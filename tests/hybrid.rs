@@ -1,16 +1,16 @@
 //! The hybrid of §6 on the maze-like workspace: the learned reflexes alone are trapped in
 //! the cup; with the planner's subgoals the same path-finder reaches the goal.
 
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, PAPER_MODEL};
-use reflex_nav::network::Units;
-use reflex_nav::planner::{PlanError, PlannerParams, Subgoals, plan};
-use reflex_nav::reinforcement::step_clearance;
-use reflex_nav::rng::seeded;
-use reflex_nav::simulator::{
+use reflex_nav::pathfinder::network::Units;
+use reflex_nav::pathfinder::paths::{
     Learning, Outcome, PathOptions, generate_path_with_subgoals, run_path,
 };
-use reflex_nav::workspace::Workspace;
+use reflex_nav::rng::seeded;
+use reflex_nav::training::model::{Model, PAPER_MODEL};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::geometry::step_clearance;
+use reflex_nav::world::planner::{PlanError, PlannerParams, Subgoals, plan};
+use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
 
 fn maze() -> Workspace {

@@ -1,14 +1,14 @@
 //! Model and constants files: round trip, atomic save, and clear errors for corrupt,
 //! truncated, incompatible and unknown-key input.
 
-use reflex_nav::config::{ConfigError, Constants, PAPER_CONSTANTS_YAML};
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, ModelError, TrainingRecord};
-use reflex_nav::network::{Principle, StepGenerator};
+use reflex_nav::pathfinder::constants::{ConfigError, Constants, PAPER_CONSTANTS_YAML};
+use reflex_nav::pathfinder::network::{Principle, StepGenerator};
+use reflex_nav::pathfinder::version::Version;
 use reflex_nav::rng::seeded;
-use reflex_nav::trainer::train_single_start;
-use reflex_nav::version::Version;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::{Model, ModelError, TrainingRecord};
+use reflex_nav::training::trainer::train_single_start;
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 
 fn trained() -> Model {
     let ws = Workspace::paper();

@@ -7,10 +7,10 @@ mod common;
 
 use common::node_proc::{NodeProc, trained_model};
 use futures::FutureExt;
-use reflex_nav::encoding::encode;
-use reflex_nav::geometry::{Circle, Point};
-use reflex_nav::model::Model;
+use reflex_nav::pathfinder::encoding::encode;
 use reflex_nav::ros::wire::messages::{SetBoolRequest, StepCommand, SuccessResponse, Twist};
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::{Circle, Point};
 use ros2_client::dds::rustdds::RepresentationIdentifier;
 use ros2_client::dds::rustdds::serialization::deserialize_from_cdr_with_rep_id as decode_cdr;
 use ros2_client::qos::{Durability, History, QosProfile, WhenFull};

@@ -1,11 +1,10 @@
 //! The node's logic without DDS: inputs in, step commands and twists out (SPEC §4, issue 4
 //! items 4-7). Times are given explicitly, so nothing here depends on the clock.
 
-use reflex_nav::agent::Agent;
-use reflex_nav::config::Constants;
-use reflex_nav::encoding::encode;
-use reflex_nav::geometry::{Circle, Point};
-use reflex_nav::model::{Model, TrainingRecord};
+use reflex_nav::pathfinder::agent::Agent;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::encoding::encode;
+use reflex_nav::pathfinder::version::Version;
 use reflex_nav::rng;
 use reflex_nav::ros::node::logic::{
     AFTER_EPISODE_REASON, NodeLogic, Output, REJECT_REPORT_PERIOD_S,
@@ -13,7 +12,8 @@ use reflex_nav::ros::node::logic::{
 use reflex_nav::ros::node::params::{Drive, NodeParams, ParamError, ParamValue};
 use reflex_nav::ros::wire::adapters::InputError;
 use reflex_nav::ros::wire::messages::*;
-use reflex_nav::version::Version;
+use reflex_nav::training::model::{Model, TrainingRecord};
+use reflex_nav::world::geometry::{Circle, Point};
 
 /// A model whose deterministic units step forward along the SPV (threshold weight of y1 > 0)
 /// and a little to the left.

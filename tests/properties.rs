@@ -2,11 +2,11 @@
 //! the SPV swaps r¹↔r⁴ and r²↔r³; rigid motions change nothing; obstacle order changes nothing").
 
 use proptest::prelude::*;
-use reflex_nav::config::Constants;
-use reflex_nav::encoding::encode;
-use reflex_nav::geometry::{Circle, Point, Room};
-use reflex_nav::output::{bounded_by_clearance, displacement};
-use reflex_nav::reinforcement::step_clearance;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::encoding::encode;
+use reflex_nav::pathfinder::output::{bounded_by_clearance, displacement};
+use reflex_nav::world::geometry::step_clearance;
+use reflex_nav::world::geometry::{Circle, Point, Room};
 
 fn point() -> impl Strategy<Value = Point> {
     (-10.0f64..10.0, -10.0f64..10.0).prop_map(|(x, y)| Point::new(x, y))

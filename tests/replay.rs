@@ -5,14 +5,14 @@
 mod common;
 
 use reflex_nav::bag::{BagDirWriter, BagReader, BagWriterOptions, TopicSpec};
-use reflex_nav::geometry::Point;
-use reflex_nav::model::Model;
 use reflex_nav::ros::node::bag_log::from_cdr_bytes;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::replay::node_replay::{self, ReplayReport};
 use reflex_nav::ros::sim::recording::{self, SimRun};
 use reflex_nav::ros::wire::messages::{PoseStamped, StepCommand};
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

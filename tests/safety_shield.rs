@@ -7,13 +7,13 @@
 //! at (5.31, 5.71). With the shield on (the default) it must not collide and must keep
 //! `safety_margin` from every obstacle.
 
-use reflex_nav::geometry::Point;
-use reflex_nav::model::Model;
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::{Drive, NodeParams};
 use reflex_nav::ros::wire::messages::*;
-use reflex_nav::workspace::Workspace;
-use reflex_nav::world::{self, Event, Velocity, World};
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::simulated_world::{self, Event, Velocity, World};
+use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
 
 const PERIOD: f64 = 0.05;
@@ -61,7 +61,12 @@ const MEASURED_MODEL: &str = "tests/data/paper-before-5.2.yaml";
 /// Drives the robot from (3, 3) facing +x to the paper's goal (8, 8) for at most 60 s, with
 /// the node's default model.
 fn run(drive: Drive, max_speed: f64, shield: bool) -> Run {
-    run_model(reflex_nav::model::DEFAULT_MODEL, drive, max_speed, shield)
+    run_model(
+        reflex_nav::training::model::DEFAULT_MODEL,
+        drive,
+        max_speed,
+        shield,
+    )
 }
 
 /// [`run`] with the model at `model` (relative to the crate root).
@@ -77,8 +82,8 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
     let mut node = NodeLogic::new(params, model);
     let ws = Workspace::paper();
     let world_drive = match drive {
-        Drive::Holonomic => world::Drive::Holonomic,
-        Drive::Differential => world::Drive::Differential,
+        Drive::Holonomic => simulated_world::Drive::Holonomic,
+        Drive::Differential => simulated_world::Drive::Differential,
     };
     let mut w = World::new(ws.clone(), Point::new(3.0, 3.0), world_drive, 0.1, 0.05);
     w.heading = 0.0;

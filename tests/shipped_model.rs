@@ -1,10 +1,10 @@
 //! The shipped model (`config/models/paper.yaml`) does what its statistics claim.
 
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, PAPER_MODEL};
-use reflex_nav::simulator::Outcome;
-use reflex_nav::trainer::{start_criteria, verify};
-use reflex_nav::workspace::Workspace;
+use reflex_nav::pathfinder::paths::Outcome;
+use reflex_nav::training::model::{Model, PAPER_MODEL};
+use reflex_nav::training::trainer::{start_criteria, verify};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
 
 #[test]
@@ -79,8 +79,8 @@ fn shipped_model_produces_the_qo_paths_its_statistics_claim() {
 /// with the old behaviour's values filled in and replays the paths it recorded.
 #[test]
 fn model_file_from_before_the_5_2_readings_replays_its_recorded_paths() {
-    use reflex_nav::config::ReinitRule;
-    use reflex_nav::network::HiddenInputs;
+    use reflex_nav::pathfinder::constants::HiddenInputs;
+    use reflex_nav::pathfinder::constants::ReinitRule;
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/paper-before-5.2.yaml");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
     assert!(!text.contains("hidden_inputs"), "the file predates the key");
@@ -115,7 +115,7 @@ fn model_file_from_before_the_5_2_readings_replays_its_recorded_paths() {
 /// config/constants.yaml stays strict: the same keys missing there are refused.
 #[test]
 fn constants_file_without_the_new_keys_is_refused() {
-    use reflex_nav::config::{Constants, PAPER_CONSTANTS_YAML};
+    use reflex_nav::pathfinder::constants::{Constants, PAPER_CONSTANTS_YAML};
     let without: String = PAPER_CONSTANTS_YAML
         .lines()
         .filter(|l| !l.trim_start().starts_with("hidden_inputs:"))

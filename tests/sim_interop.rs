@@ -6,10 +6,10 @@
 mod common;
 
 use common::pyenv;
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{DEFAULT_MODEL, Model};
-use reflex_nav::simulator::run_path;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::pathfinder::paths::run_path;
+use reflex_nav::training::model::{DEFAULT_MODEL, Model};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};

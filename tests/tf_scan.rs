@@ -12,10 +12,10 @@
 mod common;
 
 use common::node_proc::{NodeProc, binary};
-use reflex_nav::model::Model;
+use reflex_nav::pathfinder::paths::Outcome;
 use reflex_nav::ros::demo::{DemoOptions, run_demo};
-use reflex_nav::simulator::Outcome;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::Model;
+use reflex_nav::world::workspace::Workspace;
 use serde_json::Value;
 use std::io::BufRead;
 use std::path::Path;
@@ -49,7 +49,7 @@ fn drive_with_peer(domain: u16, peer_args: &[&str], params: &[&str]) -> (Value, 
 
 /// The model these tests drive with: the node's and the demo's default (left unset, as a
 /// user on a robot leaves it), config/models/general.yaml.
-const SCAN_MODEL: &str = reflex_nav::model::DEFAULT_MODEL;
+const SCAN_MODEL: &str = reflex_nav::training::model::DEFAULT_MODEL;
 
 /// issue 10's independent check: no model_path, the node's defaults but these.
 const ON_A_ROBOT: [&str; 3] = [
@@ -120,11 +120,11 @@ fn demo_scan_reaches_the_goal_from_the_papers_starts_on_tf_and_the_laser() {
     let model = Model::load(&model_path).unwrap();
     let ws = Workspace::paper();
     let starts = vec![
-        reflex_nav::geometry::Point::new(3.0, 3.0),
-        reflex_nav::geometry::Point::new(1.0, 9.0),
-        reflex_nav::geometry::Point::new(9.0, 1.0),
-        reflex_nav::geometry::Point::new(2.0, 8.0),
-        reflex_nav::geometry::Point::new(4.5, 4.5),
+        reflex_nav::world::geometry::Point::new(3.0, 3.0),
+        reflex_nav::world::geometry::Point::new(1.0, 9.0),
+        reflex_nav::world::geometry::Point::new(9.0, 1.0),
+        reflex_nav::world::geometry::Point::new(2.0, 8.0),
+        reflex_nav::world::geometry::Point::new(4.5, 4.5),
     ];
     let mut o = DemoOptions::new(ws.clone(), starts.clone(), model, model_path);
     o.domain_id = 173;

@@ -1,7 +1,7 @@
 //! An arbitrary constants YAML file: parsed and validated.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::config::Constants;
+use reflex_nav::pathfinder::constants::Constants;
 use reflex_nav_fuzz as _; // its allocation limit
 
 fuzz_target!(|data: &[u8]| {

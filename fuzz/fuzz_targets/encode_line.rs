@@ -2,7 +2,7 @@
 //! finite signals in [0, 1] and a z in [-1, 1] (SPEC.md §3).
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::config::Constants;
+use reflex_nav::pathfinder::constants::Constants;
 use reflex_nav_fuzz as _; // its allocation limit
 use std::sync::OnceLock;
 
@@ -12,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(line) = std::str::from_utf8(data) else {
         return;
     };
-    let Ok(v) = reflex_nav::encode_line::answer(line, k) else {
+    let Ok(v) = reflex_nav::pathfinder::encode_line::answer(line, k) else {
         return;
     };
     let signals = v["signals"].as_array().expect("signals");

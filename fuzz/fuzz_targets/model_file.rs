@@ -2,8 +2,8 @@
 //! deterministic decision from the paper's start is finite, as the node relies on).
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::geometry::{Circle, Point};
-use reflex_nav::model::Model;
+use reflex_nav::world::geometry::{Circle, Point};
+use reflex_nav::training::model::Model;
 use reflex_nav_fuzz as _; // its allocation limit
 
 fuzz_target!(|data: &[u8]| {

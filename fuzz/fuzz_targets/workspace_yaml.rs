@@ -1,7 +1,7 @@
 //! An arbitrary workspace YAML file: parsed and validated; one that loads round-trips.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::world::workspace::Workspace;
 use reflex_nav_fuzz as _; // its allocation limit
 
 fuzz_target!(|data: &[u8]| {

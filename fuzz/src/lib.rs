@@ -42,7 +42,7 @@ pub fn read_bag(path: &std::path::Path) {
 /// tick. Whatever the bytes, the node publishes nothing non-finite and never exceeds its
 /// speed cap; and what it would log reads back.
 pub mod cdr {
-    use reflex_nav::model::Model;
+    use reflex_nav::training::model::Model;
     use reflex_nav::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
     use reflex_nav::ros::node::logic::{NodeLogic, Output, Rejection};
     use reflex_nav::ros::node::params::NodeParams;

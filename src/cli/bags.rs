@@ -3,11 +3,11 @@
 
 use anyhow::{Context, Result};
 use clap::Args;
-use reflex_nav::geometry::Point;
-use reflex_nav::model::PAPER_MODEL;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::sim::recording::{self, SimRun};
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::PAPER_MODEL;
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 

@@ -4,13 +4,13 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{DEFAULT_MODEL, Model};
-use reflex_nav::planner::PlannerParams;
+use reflex_nav::figures::svg::{Figure, Panel, colour};
+use reflex_nav::pathfinder::paths::Outcome;
 use reflex_nav::ros::demo::{DemoOptions, DemoReport, run_demo};
-use reflex_nav::simulator::Outcome;
-use reflex_nav::svg::{Figure, Panel, colour};
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::{DEFAULT_MODEL, Model};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::planner::PlannerParams;
+use reflex_nav::world::workspace::Workspace;
 use ros2_client::log::LogLevel;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -105,7 +105,7 @@ fn load_model(path: Option<&Path>) -> Result<(Model, PathBuf)> {
     Ok((Model::load(&p).context("loading the model")?, p))
 }
 
-/// The figure of a report (`reflex_nav::svg`, as the experiments draw theirs): the room,
+/// The figure of a report (`reflex_nav::figures::svg`, as the experiments draw theirs): the room,
 /// the obstacles (dashed where moving ones ended), the goal (where moving goals ended as
 /// dots), the planner's waypoints, and each path from its start, coloured by outcome; a
 /// colliding step is dashed.
@@ -215,7 +215,7 @@ fn alone(model: &Model, ws: &Workspace, starts: &[Point]) -> (usize, usize) {
     let c = model.constants.criteria;
     let max = model.constants.strategy.max_path_steps;
     starts.iter().fold((0, 0), |(g, q), s| {
-        let p = reflex_nav::simulator::run_path(&agent, ws, *s, max);
+        let p = reflex_nav::pathfinder::paths::run_path(&agent, ws, *s, max);
         (
             g + usize::from(p.outcome == Outcome::Goal),
             q + usize::from(p.qo(&c)),
@@ -271,11 +271,11 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     );
     let svg_path = a.out.join(format!("{stem}.svg"));
     let fig = figure(&title, &ws, &r);
-    reflex_nav::model::write_atomically(&svg_path, fig.render().as_bytes())
+    reflex_nav::training::model::write_atomically(&svg_path, fig.render().as_bytes())
         .with_context(|| format!("writing {}", svg_path.display()))?;
     let json = report_json(&a, name, &o, &r, alone.as_ref(), &svg_path);
     let json_path = a.out.join(format!("{stem}.json"));
-    reflex_nav::model::write_atomically(&json_path, format!("{json:#}\n").as_bytes())
+    reflex_nav::training::model::write_atomically(&json_path, format!("{json:#}\n").as_bytes())
         .with_context(|| format!("writing {}", json_path.display()))?;
     if a.json {
         println!("{json}");

@@ -2,7 +2,7 @@
 
 use anyhow::{Context, Result};
 use clap::Args;
-use reflex_nav::encode_line::answer;
+use reflex_nav::pathfinder::encode_line::answer;
 use std::io::{BufRead, Write};
 use std::process::ExitCode;
 
@@ -21,7 +21,7 @@ pub struct EncodeArgs {
 pub fn main(args: EncodeArgs) -> Result<ExitCode> {
     let k = match &args.model {
         Some(m) => {
-            reflex_nav::model::Model::load(m)
+            reflex_nav::training::model::Model::load(m)
                 .with_context(|| format!("loading model {}", m.display()))?
                 .constants
         }

@@ -7,8 +7,8 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use reflex_nav::experiments::shard::{self, Jobs, PARTIAL_FORMAT, Partial, Shard};
 use reflex_nav::experiments::{self as ex, Params, Report, Settings};
-use reflex_nav::model::{Model, write_atomically};
-use reflex_nav::workspace::Workspace;
+use reflex_nav::training::model::{Model, write_atomically};
+use reflex_nav::world::workspace::Workspace;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -358,7 +358,7 @@ const SHIPPED_MODEL_TEXT: &str = include_str!("../../config/models/paper.yaml");
 
 /// config/models/paper.yaml when run in the repository, else the built-in copy.
 fn shipped_model() -> Result<Model, String> {
-    let path = Path::new(reflex_nav::model::PAPER_MODEL);
+    let path = Path::new(reflex_nav::training::model::PAPER_MODEL);
     if path.exists() {
         Model::load(path).map_err(|e| e.to_string())
     } else {
@@ -371,7 +371,7 @@ const GENERAL_MODEL_TEXT: &str = include_str!("../../config/models/general.yaml"
 
 /// config/models/general.yaml when run in the repository, else the built-in copy.
 fn general_model() -> Result<Model, String> {
-    let path = Path::new(reflex_nav::model::GENERAL_MODEL);
+    let path = Path::new(reflex_nav::training::model::GENERAL_MODEL);
     if path.exists() {
         Model::load(path).map_err(|e| e.to_string())
     } else {
@@ -410,7 +410,7 @@ fn relative_dir(dir: &Path, file: &Path) -> String {
 
 /// `tune`: the baselines' best gains on the curriculum's training workspaces.
 fn tune(a: &ExperimentArgs, ctx: &Ctx) -> Result<ExitCode> {
-    let cur = reflex_nav::curriculum::Curriculum::load(&a.curriculum)?;
+    let cur = reflex_nav::training::curriculum::Curriculum::load(&a.curriculum)?;
     let train = cur.workspaces()?;
     let agent = ctx.model()?.to_agent();
     let (best, md) = ex::evaluate::tune(&ctx.params, &agent, &train);

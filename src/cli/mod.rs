@@ -11,12 +11,13 @@ mod run;
 mod sim;
 mod train;
 mod train_curriculum;
+mod train_progress;
 mod train_seeds;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use reflex_nav::config::Constants;
-use reflex_nav::geometry::Point;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::world::geometry::Point;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -86,7 +87,11 @@ pub fn load_constants(path: Option<&Path>) -> Result<Constants> {
 }
 
 /// Checks that a point lies inside the workspace's room and outside its obstacles.
-pub fn check_start(ws: &reflex_nav::workspace::Workspace, p: Point, what: &str) -> Result<()> {
+pub fn check_start(
+    ws: &reflex_nav::world::workspace::Workspace,
+    p: Point,
+    what: &str,
+) -> Result<()> {
     if !ws.room.contains(p) {
         bail!("{what} ({}, {}) is outside the room", p.x, p.y);
     }
@@ -126,5 +131,5 @@ pub fn ensure_parent(path: &Path) -> Result<()> {
 
 #[allow(dead_code)]
 pub fn default_model() -> PathBuf {
-    PathBuf::from(reflex_nav::model::PAPER_MODEL)
+    PathBuf::from(reflex_nav::training::model::PAPER_MODEL)
 }

@@ -3,11 +3,11 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use reflex_nav::model::{DEFAULT_MODEL, Model};
 use reflex_nav::ros::node::dds_task::{self, NodeSetup};
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::wire::ros_args::{self, Names};
+use reflex_nav::training::model::{DEFAULT_MODEL, Model};
 use ros2_client::log::LogLevel;
 use std::path::Path;
 use std::process::ExitCode;

@@ -2,17 +2,17 @@
 
 use anyhow::{Context, Result};
 use clap::Args;
-use reflex_nav::geometry::Point;
-use reflex_nav::model::Model;
-use reflex_nav::simulator::run_path;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::pathfinder::paths::run_path;
+use reflex_nav::training::model::Model;
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
     /// Model file (default: the shipped model).
-    #[arg(long, default_value = reflex_nav::model::PAPER_MODEL)]
+    #[arg(long, default_value = reflex_nav::training::model::PAPER_MODEL)]
     model: PathBuf,
     /// Workspace file (YAML).
     #[arg(long, default_value = "config/workspaces/paper.yaml")]

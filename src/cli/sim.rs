@@ -3,17 +3,17 @@
 
 use anyhow::{Context, Result};
 use clap::Args;
-use reflex_nav::geometry::Point;
-use reflex_nav::laser::LaserParams;
-use reflex_nav::planner::PlannerParams;
+use reflex_nav::pathfinder::paths::Outcome;
 use reflex_nav::ros::node::dds_task::parse_log_level;
 use reflex_nav::ros::sim::dds_task::{LaserSetup, RunLimits, SimError, SimNode, SimSetup, now_s};
 use reflex_nav::ros::sim::logic::{SimLogic, SimMode, SimSettings};
 use reflex_nav::ros::sim::recording::{BagRecorder, SharedBag};
 use reflex_nav::ros::wire::ros_args::{self, Names};
-use reflex_nav::simulator::Outcome;
-use reflex_nav::workspace::Workspace;
-use reflex_nav::world::{Drive, World};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::laser::LaserParams;
+use reflex_nav::world::planner::PlannerParams;
+use reflex_nav::world::simulated_world::{Drive, World};
+use reflex_nav::world::workspace::Workspace;
 use ros2_client::log::LogLevel;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -156,7 +156,11 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     };
     let eps = match a.goal_epsilon {
         Some(e) => e,
-        None => reflex_nav::config::Constants::paper().signals.goal_epsilon,
+        None => {
+            reflex_nav::pathfinder::constants::Constants::paper()
+                .signals
+                .goal_epsilon
+        }
     };
     anyhow::ensure!(positive(eps), "--goal-epsilon must be > 0");
     let world = World::new(ws.clone(), start, a.drive, a.step_period, eps);

@@ -1,15 +1,19 @@
 //! `reflex-nav train`: §5.1's single-start search (`--start`) or §5.2's incremental training.
 
+use super::train_progress::{Bar, recorded_command};
 use anyhow::{Context, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
-use reflex_nav::geometry::Point;
-use reflex_nav::model::{Model, TrainingRecord};
-use reflex_nav::network::Principle;
-use reflex_nav::rng::seeded;
-use reflex_nav::trainer::{IncrementalOptions, Progress, train_incremental, train_single_start};
-use reflex_nav::version::Version;
-use reflex_nav::workspace::Workspace;
+use reflex_nav::pathfinder::agent::Agent;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::network::Principle;
+use reflex_nav::pathfinder::version::Version;
+use reflex_nav::rng::{Rng, seeded};
+use reflex_nav::training::model::{Model, TrainingRecord};
+use reflex_nav::training::trainer::{
+    IncrementalOptions, IncrementalStats, train_incremental, train_single_start,
+};
+use reflex_nav::world::geometry::Point;
+use reflex_nav::world::workspace::Workspace;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -71,35 +75,6 @@ pub struct TrainArgs {
     validation: [u64; 2],
 }
 
-pub(super) struct Bar(pub(super) ProgressBar);
-impl Progress for Bar {
-    fn message(&mut self, msg: &str) {
-        self.0.set_message(msg.to_string());
-    }
-    fn steps(&mut self, total: u64) {
-        self.0.set_position(total);
-    }
-}
-
-/// The command line as recorded in the model file (`--threads` and `--shard` left out: they
-/// change nothing in a model).
-fn recorded_command() -> String {
-    let mut out = vec!["reflex-nav".to_string()];
-    let mut args = std::env::args().skip(1);
-    while let Some(x) = args.next() {
-        if x == "--threads" || x == "--shard" {
-            args.next();
-        } else if !(x.starts_with("--threads=") || x.starts_with("--shard=")) {
-            out.push(x);
-        }
-    }
-    out.join(" ")
-}
-
-pub(super) fn command() -> String {
-    recorded_command()
-}
-
 pub fn main(a: TrainArgs) -> Result<ExitCode> {
     if let Some(n) = a.threads {
         rayon::ThreadPoolBuilder::new()
@@ -122,92 +97,12 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;
     let version = a.version.unwrap_or(constants.strategy.version);
     let mut rng = seeded(a.seed);
-    let command = recorded_command();
     let (agent, record, ok) = match a.start {
         Some(start) => {
             super::check_start(&ws, start, "start")?;
-            let (agent, stats) = train_single_start(&ws, start, version, constants, &mut rng);
-            if !a.json {
-                eprintln!(
-                    "stable qo-path from ({}, {}): {} after {} steps, {} paths, {} reinitialisations",
-                    start.x,
-                    start.y,
-                    if stats.success { "found" } else { "NOT found" },
-                    stats.steps,
-                    stats.paths,
-                    stats.reinitialisations
-                );
-            } else {
-                println!("{}", serde_json::to_string(&stats)?);
-            }
-            let ok = stats.success;
-            let rec = TrainingRecord {
-                command,
-                workspace: ws.name.clone(),
-                kind: "single-start".into(),
-                single: Some(stats),
-                incremental: None,
-                curriculum: None,
-            };
-            (agent, rec, ok)
+            single_start(&a, &ws, start, version, constants, &mut rng)?
         }
-        None => {
-            let bar = ProgressBar::new_spinner();
-            bar.set_style(
-                ProgressStyle::with_template("{spinner} {elapsed} {pos} steps  {msg}")
-                    .unwrap_or_else(|_| ProgressStyle::default_spinner()),
-            );
-            if !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
-                bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-            }
-            let mut progress = Bar(bar);
-            let principle = if a.principle == "mf" {
-                Principle::ModularFunctionality
-            } else {
-                Principle::ExtensionHomogeneity
-            };
-            let opts = IncrementalOptions {
-                principle,
-                first_phase_only: a.first_phase_only,
-            };
-            let (agent, stats) =
-                train_incremental(&ws, version, constants, opts, &mut rng, &mut progress);
-            progress.0.finish_and_clear();
-            if a.json {
-                println!("{}", serde_json::to_string(&stats)?);
-            } else {
-                eprintln!(
-                    "incremental training: {} steps (phase 1: {}), qo-paths from {} of {} training starts",
-                    stats.total_steps,
-                    stats.phase1_steps,
-                    stats.qo_starts,
-                    stats.starts.len()
-                );
-                for s in &stats.starts {
-                    eprintln!(
-                        "  ({:>4.1}, {:>4.1}) phase {} {:<10} {:>7} steps  qo {:<5} length {:.3} clearance {:.3}",
-                        s.start[0],
-                        s.start[1],
-                        s.phase,
-                        if s.obstructed { "obstructed" } else { "clear" },
-                        s.steps,
-                        s.qo,
-                        s.length,
-                        s.min_clearance
-                    );
-                }
-            }
-            let ok = stats.qo_starts > 0;
-            let rec = TrainingRecord {
-                command,
-                workspace: ws.name.clone(),
-                kind: "incremental".into(),
-                single: None,
-                incremental: Some(stats),
-                curriculum: None,
-            };
-            (agent, rec, ok)
-        }
+        None => incremental(&a, &ws, version, constants, &mut rng)?,
     };
     super::ensure_parent(&a.out)?;
     Model::from_agent(&agent, a.seed, record).save(&a.out)?;
@@ -219,4 +114,103 @@ pub fn main(a: TrainArgs) -> Result<ExitCode> {
     } else {
         ExitCode::from(2)
     })
+}
+
+/// A trained path-finder, what the model file records of its training, and whether the
+/// training met its aim.
+type Trained = (Agent, TrainingRecord, bool);
+
+/// §5.1: a stable qo-path from one start.
+fn single_start(
+    a: &TrainArgs,
+    ws: &Workspace,
+    start: Point,
+    version: Version,
+    constants: Constants,
+    rng: &mut Rng,
+) -> Result<Trained> {
+    let (agent, stats) = train_single_start(ws, start, version, constants, rng);
+    if a.json {
+        println!("{}", serde_json::to_string(&stats)?);
+    } else {
+        eprintln!(
+            "stable qo-path from ({}, {}): {} after {} steps, {} paths, {} reinitialisations",
+            start.x,
+            start.y,
+            if stats.success { "found" } else { "NOT found" },
+            stats.steps,
+            stats.paths,
+            stats.reinitialisations
+        );
+    }
+    let ok = stats.success;
+    let rec = TrainingRecord {
+        command: recorded_command(),
+        workspace: ws.name.clone(),
+        kind: "single-start".into(),
+        single: Some(stats),
+        incremental: None,
+        curriculum: None,
+    };
+    Ok((agent, rec, ok))
+}
+
+/// §5.2: the incremental multi-start training, two-layer then with the hidden layer.
+fn incremental(
+    a: &TrainArgs,
+    ws: &Workspace,
+    version: Version,
+    constants: Constants,
+    rng: &mut Rng,
+) -> Result<Trained> {
+    let mut progress = Bar::spinner();
+    let principle = if a.principle == "mf" {
+        Principle::ModularFunctionality
+    } else {
+        Principle::ExtensionHomogeneity
+    };
+    let opts = IncrementalOptions {
+        principle,
+        first_phase_only: a.first_phase_only,
+    };
+    let (agent, stats) = train_incremental(ws, version, constants, opts, rng, &mut progress);
+    progress.finish();
+    if a.json {
+        println!("{}", serde_json::to_string(&stats)?);
+    } else {
+        print_incremental(&stats);
+    }
+    let ok = stats.qo_starts > 0;
+    let rec = TrainingRecord {
+        command: recorded_command(),
+        workspace: ws.name.clone(),
+        kind: "incremental".into(),
+        single: None,
+        incremental: Some(stats),
+        curriculum: None,
+    };
+    Ok((agent, rec, ok))
+}
+
+fn print_incremental(stats: &IncrementalStats) {
+    eprintln!(
+        "incremental training: {} steps (phase 1: {}), qo-paths from {} of {} training starts",
+        stats.total_steps,
+        stats.phase1_steps,
+        stats.qo_starts,
+        stats.starts.len()
+    );
+    for s in &stats.starts {
+        eprintln!(
+            "  ({:>4.1}, {:>4.1}) phase {} {:<10} {:>7} steps  qo {:<5} length {:.3} clearance {:.3}",
+            s.start[0],
+            s.start[1],
+            s.phase,
+            if s.obstructed { "obstructed" } else { "clear" },
+            s.steps,
+            s.qo,
+            s.length,
+            s.min_clearance
+        );
+    }
 }

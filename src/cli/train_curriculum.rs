@@ -1,27 +1,14 @@
 //! `reflex-nav train --curriculum FILE`: one path-finder over many workspaces (beyond the
-//! paper; `reflex_nav::curriculum`).
+//! paper; `reflex_nav::training::curriculum`).
 
-use super::train::Bar;
+use super::train_progress::{Bar, recorded_command};
 use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
-use reflex_nav::config::Constants;
-use reflex_nav::curriculum::{Curriculum, CurriculumStats, train_curriculum};
-use reflex_nav::model::{Model, TrainingRecord};
-use reflex_nav::version::Version;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::version::Version;
+use reflex_nav::training::curriculum::{Curriculum, CurriculumStats, train_curriculum};
+use reflex_nav::training::model::{Model, TrainingRecord};
 use std::path::Path;
 use std::process::ExitCode;
-
-fn bar() -> Bar {
-    let bar = ProgressBar::new_spinner();
-    bar.set_style(
-        ProgressStyle::with_template("{spinner} {elapsed} {pos} steps  {msg}")
-            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
-    );
-    if !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
-        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
-    Bar(bar)
-}
 
 fn print_table(s: &CurriculumStats, secs: f64) {
     eprintln!(
@@ -89,9 +76,9 @@ pub fn main(
         .unwrap_or(constants.strategy.version);
     let wss = cur.workspaces()?;
     let t0 = std::time::Instant::now();
-    let mut progress = bar();
+    let mut progress = Bar::spinner();
     let (agent, stats) = train_curriculum(&cur, &wss, version, constants, &mut progress);
-    progress.0.finish_and_clear();
+    progress.finish();
     let secs = t0.elapsed().as_secs_f64();
     if json {
         println!("{}", serde_json::to_string(&stats)?);
@@ -100,7 +87,7 @@ pub fn main(
     }
     let ok = stats.memory.goal > 0;
     let rec = TrainingRecord {
-        command: super::train::command(),
+        command: recorded_command(),
         workspace: format!("curriculum {}", file.display()),
         kind: "curriculum".into(),
         single: None,

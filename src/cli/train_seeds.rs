@@ -3,15 +3,15 @@
 //! `train --curriculum FILE --pick DIR... --out FILE`: the candidate the stated rule picks on
 //! held-out validation workspaces (`reflex_nav::experiments::pick`, docs/scale-out.md).
 
-use super::train::Bar;
+use super::train_progress::{Bar, recorded_command};
 use anyhow::{Context, Result, bail};
-use reflex_nav::config::Constants;
-use reflex_nav::curriculum::{Curriculum, train_curriculum};
 use reflex_nav::experiments::Params;
 use reflex_nav::experiments::pick::{self, Candidate};
 use reflex_nav::experiments::shard::Shard;
-use reflex_nav::model::{Model, TrainingRecord};
-use reflex_nav::version::Version;
+use reflex_nav::pathfinder::constants::Constants;
+use reflex_nav::pathfinder::version::Version;
+use reflex_nav::training::curriculum::{Curriculum, train_curriculum};
+use reflex_nav::training::model::{Model, TrainingRecord};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -43,14 +43,14 @@ pub fn train_seeds(
             .context("--seeds: the last seed overflows")?;
         let mut c = cur.clone();
         c.seed = seed;
-        let mut progress = Bar(indicatif::ProgressBar::hidden());
+        let mut progress = Bar::hidden();
         let (agent, stats) = train_curriculum(&c, &wss, version, constants, &mut progress);
         eprintln!(
             "seed {seed}: {} steps; all {} training starts: goal {}, collisions {}",
             stats.total_steps, stats.memory.starts, stats.memory.goal, stats.memory.collision
         );
         let rec = TrainingRecord {
-            command: super::train::command(),
+            command: recorded_command(),
             workspace: format!("curriculum {}", file.display()),
             kind: "curriculum".into(),
             single: None,

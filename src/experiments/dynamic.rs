@@ -7,12 +7,12 @@
 use super::maps::{Rates, grid_points, outcome_colour, path_legend, path_with, valid_starts};
 use super::settings::DynamicSettings;
 use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
-use crate::agent::Agent;
-use crate::geometry::{Circle, Point};
-use crate::model::Model;
-use crate::simulator::{Outcome, PathResult};
-use crate::svg::{Figure, Panel, colour};
-use crate::workspace::Workspace;
+use crate::figures::svg::{Figure, Panel, colour};
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::paths::{Outcome, PathResult};
+use crate::training::model::Model;
+use crate::world::geometry::{Circle, Point};
+use crate::world::workspace::Workspace;
 use rand::RngExt;
 use std::fmt::Write;
 

@@ -13,21 +13,24 @@
 use super::maps::path_with;
 use super::stats::mean;
 use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
-use crate::agent::Agent;
-use crate::dwa::{Dwa, drive, drive_until};
+use crate::baselines::drive::{drive, drive_until};
+use crate::baselines::dwa::Dwa;
+use crate::baselines::potential_field::PotentialField;
 use crate::experiments::settings::PotentialFieldSettings;
-use crate::geometry::Point;
-use crate::model::Model;
-use crate::network::Units;
-use crate::output::displacement;
-use crate::planner::{PlannerParams, Subgoals, plan};
-use crate::potential_field::PotentialField;
-use crate::random_workspace::{GeneratorSpec, RandomWorkspace, draw, for_seed};
+use crate::figures::svg::{Figure, Panel, colour};
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::network::Units;
+use crate::pathfinder::output::displacement;
+use crate::pathfinder::paths::{
+    Learning, Outcome, PathOptions, PathResult, generate_path_with_subgoals,
+};
 use crate::rng::Rng;
-use crate::safety_shield::{Holonomic, Shield, StepAction};
-use crate::simulator::{Learning, Outcome, PathOptions, PathResult, generate_path_with_subgoals};
-use crate::svg::{Figure, Panel, colour};
-use crate::workspace::Workspace;
+use crate::robot::safety_shield::{Holonomic, Shield, StepAction};
+use crate::training::model::Model;
+use crate::world::geometry::Point;
+use crate::world::planner::{PlannerParams, Subgoals, plan};
+use crate::world::random_workspace::{GeneratorSpec, RandomWorkspace, draw, for_seed};
+use crate::world::workspace::Workspace;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
@@ -54,7 +57,7 @@ pub fn spec(p: &Params) -> GeneratorSpec {
 /// (also what the diagnostic examples draw their validation workspaces from).
 pub fn spec_in(
     e: &crate::experiments::settings::EvaluateSettings,
-    room: crate::geometry::Room,
+    room: crate::world::geometry::Room,
 ) -> GeneratorSpec {
     GeneratorSpec {
         room,

@@ -4,14 +4,14 @@
 
 use super::maps::{Rates, behaviour_panels, circle, grid_rates, path_legend, valid_starts};
 use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
-use crate::agent::Agent;
-use crate::geometry::{Circle, Point};
-use crate::model::Model;
+use crate::figures::svg::Figure;
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::paths::run_path;
 use crate::rng::Rng;
-use crate::simulator::run_path;
-use crate::svg::Figure;
-use crate::trainer::{Reinit, Task, discover_stable_qo_path, start_criteria};
-use crate::workspace::Workspace;
+use crate::training::model::Model;
+use crate::training::trainer::{Reinit, Task, discover_stable_qo_path, start_criteria};
+use crate::world::geometry::{Circle, Point};
+use crate::world::workspace::Workspace;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;

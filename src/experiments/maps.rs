@@ -4,17 +4,19 @@
 
 use super::stats::mean;
 use super::{OutFile, Params, Report, Ticker, fmt_num, par_runs_sharded, ratio};
-use crate::agent::Agent;
-use crate::geometry::{Circle, Point};
-use crate::model::Model;
-use crate::network::{Principle, Units};
-use crate::reinforcement::step_clearance;
-use crate::simulator::{Learning, Outcome, PathOptions, PathResult, generate_path_with, run_path};
-use crate::svg::{Figure, Panel, colour};
-use crate::trainer::{
+use crate::figures::svg::{Figure, Panel, colour};
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::network::{Principle, Units};
+use crate::pathfinder::paths::{
+    Learning, Outcome, PathOptions, PathResult, generate_path_with, run_path,
+};
+use crate::training::model::Model;
+use crate::training::trainer::{
     IncrementalOptions, IncrementalStats, Quiet, start_criteria, train_incremental,
 };
-use crate::workspace::Workspace;
+use crate::world::geometry::step_clearance;
+use crate::world::geometry::{Circle, Point};
+use crate::world::workspace::Workspace;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
@@ -114,7 +116,7 @@ pub fn path_with(
     agent: &Agent,
     ws: &Workspace,
     start: Point,
-    perception: Option<&mut dyn crate::simulator::Perception>,
+    perception: Option<&mut dyn crate::pathfinder::paths::Perception>,
 ) -> PathResult {
     let mut a = agent.clone();
     let mut rng = crate::rng::seeded(0);

@@ -19,9 +19,9 @@ pub mod shard;
 pub mod stats;
 pub mod table3;
 
-use crate::config::Constants;
+use crate::pathfinder::constants::Constants;
 use crate::rng::{Rng, derive_seed, seeded};
-use crate::workspace::Workspace;
+use crate::world::workspace::Workspace;
 use rayon::prelude::*;
 pub use settings::Settings;
 use std::sync::Arc;

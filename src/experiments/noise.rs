@@ -6,14 +6,14 @@
 
 use super::maps::{Rates, outcome_colour, path_legend, path_with, valid_starts};
 use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
-use crate::agent::Agent;
-use crate::config::SignalConstants;
-use crate::encoding::{Signals, attraction, encode, encode_factors, obstacle_factors};
-use crate::geometry::{Circle, Point};
-use crate::model::Model;
+use crate::figures::svg::{Figure, Panel};
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::constants::SignalConstants;
+use crate::pathfinder::encoding::{Signals, attraction, encode, encode_factors, obstacle_factors};
+use crate::pathfinder::paths::{PathResult, Perception};
 use crate::rng::Rng;
-use crate::simulator::{PathResult, Perception};
-use crate::svg::{Figure, Panel};
+use crate::training::model::Model;
+use crate::world::geometry::{Circle, Point};
 use rand::RngExt;
 use std::fmt::Write;
 
@@ -214,16 +214,16 @@ fn noisy_map(panel: &mut Panel, agent: &Agent, p: &Params, n: &mut Noisy<'_>) {
             q,
             ws.goal,
             &ws.obstacles,
-            crate::network::Units::Deterministic,
+            crate::pathfinder::network::Units::Deterministic,
             &mut unused,
         );
         let drawn = d.displacement / k.perception_range * m.arrow_length;
-        let c = if crate::reinforcement::step_clearance(q, d.target, &ws.obstacles, &ws.room)
+        let c = if crate::world::geometry::step_clearance(q, d.target, &ws.obstacles, &ws.room)
             .is_none()
         {
-            crate::svg::colour::COLLISION
+            crate::figures::svg::colour::COLLISION
         } else {
-            crate::svg::colour::ARROW
+            crate::figures::svg::colour::ARROW
         };
         panel.arrow(q, q + drawn, c);
     }

@@ -9,8 +9,8 @@
 use super::Params;
 use super::evaluate::{Episode, Metrics, episode, metrics};
 use super::maps::path_with;
-use crate::agent::Agent;
-use crate::simulator::PathResult;
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::paths::PathResult;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::cmp::Ordering;

@@ -9,12 +9,12 @@
 use super::maps::{behaviour_panels, path_legend};
 use super::stats::{mean, std_dev};
 use super::{OutFile, Params, Report, Ticker, fmt_num, ratio};
-use crate::agent::Agent;
-use crate::geometry::Point;
-use crate::network::Principle;
-use crate::svg::Figure;
-use crate::trainer::{IncrementalOptions, IncrementalStats, Quiet, train_incremental};
-use crate::workspace::Workspace;
+use crate::figures::svg::Figure;
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::network::Principle;
+use crate::training::trainer::{IncrementalOptions, IncrementalStats, Quiet, train_incremental};
+use crate::world::geometry::Point;
+use crate::world::workspace::Workspace;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -193,7 +193,7 @@ pub fn fig8_report(x: &Principles, p: &Params) -> Report {
     );
     f.panels = vec![a_eh, b_eh, a_mf, b_mf];
     path_legend(&mut f);
-    let crit = |s: &Point| crate::trainer::start_criteria(ws, *s, &x.eh_agent.constants);
+    let crit = |s: &Point| crate::training::trainer::start_criteria(ws, *s, &x.eh_agent.constants);
     let qo_eh = starts
         .iter()
         .zip(&paths_eh)

@@ -100,7 +100,7 @@ pub struct Settings {
     pub evaluate: EvaluateSettings,
     pub potential_field: PotentialFieldSettings,
     /// The sampling (DWA/DWB-kind) baseline of `evaluate`.
-    pub dwa: crate::dwa::Dwa,
+    pub dwa: crate::baselines::dwa::Dwa,
 }
 
 /// Why an experiments file was refused.

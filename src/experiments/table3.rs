@@ -4,10 +4,10 @@
 
 use super::stats::{mean, median, significance, std_dev};
 use super::{OutFile, Params, Report, Ticker, fmt_num, ratio};
-use crate::config::Constants;
-use crate::geometry::Point;
-use crate::trainer::train_single_start;
-use crate::version::{Baseline, Eligibility, Version};
+use crate::pathfinder::constants::Constants;
+use crate::pathfinder::version::{Baseline, Eligibility, Version};
+use crate::training::trainer::train_single_start;
+use crate::world::geometry::Point;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -437,7 +437,7 @@ pub fn table3_report(g: &Grid) -> Report {
         .iter()
         .map(|c| format!("{},{}", c.baseline, c.eligibility))
         .collect();
-    let chart = crate::svg::log_bar_chart(
+    let chart = crate::figures::svg::log_bar_chart(
         "Table 3: mean steps to a stable qo-path, by version B,E",
         "steps (log scale)",
         &labels,
@@ -449,12 +449,12 @@ pub fn table3_report(g: &Grid) -> Report {
             ),
             (
                 "ours (mean)",
-                crate::svg::colour::GOAL,
+                crate::figures::svg::colour::GOAL,
                 g.cells.iter().map(|c| c.mean_steps).collect(),
             ),
             (
                 "ours (median)",
-                crate::svg::colour::TIMEOUT,
+                crate::figures::svg::colour::TIMEOUT,
                 g.cells.iter().map(|c| c.median_steps).collect(),
             ),
         ],

@@ -8,9 +8,6 @@
 //! simulator sends and the steps it receives, [`BagRecorder`]); [`run_demo_recorded`] takes
 //! any other [`Recorder`].
 
-use crate::geometry::Point;
-use crate::model::Model;
-use crate::planner::{PlanError, PlannerParams};
 use crate::ros::node::bag_log::params_custom_data;
 use crate::ros::node::dds_task::{self, NodeSetup};
 use crate::ros::node::logic::NodeLogic;
@@ -19,8 +16,11 @@ use crate::ros::sim::dds_task::{Recorder, RunLimits, SimError, SimNode, SimSetup
 use crate::ros::sim::logic::{EpisodeSummary, SimLogic, SimMode, SimSettings};
 use crate::ros::sim::recording::{BagRecorder, SharedBag};
 use crate::ros::wire::ros_args::{Names, RosArgs, RosArgsError};
-use crate::workspace::Workspace;
-use crate::world::{Drive, World};
+use crate::training::model::Model;
+use crate::world::geometry::Point;
+use crate::world::planner::{PlanError, PlannerParams};
+use crate::world::simulated_world::{Drive, World};
+use crate::world::workspace::Workspace;
 use ros2_client::log::LogLevel;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -242,7 +242,7 @@ fn run_episodes(
         publish_odom: false,
         log_level: o.log_level,
         laser: o.scan.then(|| crate::ros::sim::dds_task::LaserSetup {
-            params: crate::laser::LaserParams::default(),
+            params: crate::world::laser::LaserParams::default(),
             seed: 0,
         }),
     })?;

@@ -7,23 +7,24 @@ use super::bag_log::{LogTopics, NodeClock, NodeLog, secs};
 use super::follow_path::FollowPath;
 use super::follow_path_dds::ActionEndpoints;
 use super::logic::{NodeLogic, Output, Rejection};
+use super::node_error::{NodeError, dds};
+use super::param_events::ParamEvents;
 use super::params::{MappingChoice, SPECS};
-use super::services::{Services, bad_request, reply, to_raw};
+use super::services::{Services, bad_request, reply};
 use super::sim_time::SimTime;
 use super::tf_scan_task::{TfScanIo, TfScanSubs};
 use crate::ros::wire::action_messages::{CancelGoalRequest, SendGoalRequest};
-use crate::ros::wire::dual_service::{Mappings, ReplyTo, ServiceError};
+use crate::ros::wire::dual_service::{Mappings, ReplyTo};
 use crate::ros::wire::endpoints::{Publisher, advertise, best_effort, join, reliable, subscribe};
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{
     CircleObstacleArray, FollowPathCancelGoal, FollowPathSendGoal, Header, LearningEvent, Odometry,
     Path, PoseStamped, RosMessage, StepCommand, Twist, TwistStamped,
 };
-use crate::ros::wire::ros_args::{Names, RosArgsError};
+use crate::ros::wire::ros_args::Names;
 use crate::ros::wire::sim_messages::Clock;
 use futures::{FutureExt, StreamExt};
 use ros2_client::log::LogLevel;
-use ros2_client::parameters::raw;
 use ros2_client::{Context, Node, Subscription};
 use std::time::Duration;
 
@@ -53,32 +54,6 @@ ros2_message!(
     SuccessResponse,
     TriggerRequest
 );
-
-/// Why the node could not start or had to stop.
-#[derive(Debug, thiserror::Error)]
-pub enum NodeError {
-    #[error("DDS: {0}")]
-    Dds(String),
-    #[error(transparent)]
-    Name(#[from] RosArgsError),
-    #[error(transparent)]
-    Service(#[from] ServiceError),
-    #[error("{0}")]
-    Log(String),
-}
-
-impl From<crate::ros::wire::endpoints::EndpointError> for NodeError {
-    fn from(e: crate::ros::wire::endpoints::EndpointError) -> NodeError {
-        match e {
-            crate::ros::wire::endpoints::EndpointError::Dds(m) => NodeError::Dds(m),
-            crate::ros::wire::endpoints::EndpointError::Name(n) => NodeError::Name(n),
-        }
-    }
-}
-
-fn dds<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> NodeError + '_ {
-    move |e| NodeError::Dds(format!("{what}: {e}"))
-}
 
 /// What the node needs besides its logic.
 #[derive(Debug, Clone)]
@@ -370,49 +345,6 @@ impl Outputs {
                 Err(e) => log.warn(&e),
             }
         }
-    }
-}
-
-/// `/parameter_events`: what the node announces when parameters appear or change.
-pub(super) struct ParamEvents {
-    publisher: ros2_client::Publisher<raw::ParameterEvent>,
-    node: String,
-}
-
-impl ParamEvents {
-    fn advertise(ctx: &Context, node: &mut Node, names: &Names) -> Result<ParamEvents, NodeError> {
-        Ok(ParamEvents {
-            publisher: node
-                .create_publisher::<raw::ParameterEvent>(&ctx.get_parameter_events_topic(), None)
-                .map_err(dds("parameter_events"))?,
-            node: names.fully_qualified_node(),
-        })
-    }
-
-    /// Announces the current values of `names`: as new parameters, or as changed ones.
-    pub(super) fn publish(&self, names: &[&str], logic: &NodeLogic, new: bool) {
-        let params: Vec<raw::Parameter> = names
-            .iter()
-            .filter_map(|n| {
-                logic.params().get(n).map(|v| raw::Parameter {
-                    name: n.to_string(),
-                    value: to_raw(&v),
-                })
-            })
-            .collect();
-        let (new_parameters, changed_parameters) = if new {
-            (params, vec![])
-        } else {
-            (vec![], params)
-        };
-        let ev = raw::ParameterEvent {
-            stamp: ros2_client::builtin_interfaces::Time::now(),
-            node: self.node.clone(),
-            new_parameters,
-            changed_parameters,
-            deleted_parameters: vec![],
-        };
-        let _ = self.publisher.publish(ev);
     }
 }
 

@@ -414,7 +414,7 @@ mod tests {
     use crate::ros::wire::messages::{Header, Path, Point, PoseStamped, Quaternion};
 
     fn node() -> NodeLogic {
-        let model = crate::model::Model::load(std::path::Path::new(concat!(
+        let model = crate::training::model::Model::load(std::path::Path::new(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/config/models/paper.yaml"
         )))
@@ -567,7 +567,7 @@ mod tests {
             if t < 1.0 {
                 n.on_tf_pose(
                     Ok(crate::ros::wire::adapters::PoseUnits {
-                        position: crate::geometry::Point::new(2.0, 2.0 + t),
+                        position: crate::world::geometry::Point::new(2.0, 2.0 + t),
                         yaw: 0.0,
                         stamp: Time::from_secs_f64(t),
                     }),

@@ -11,16 +11,16 @@
 //! learning the AS rule (eq. 11) and the critic (eq. 15) on it.
 
 use super::params::{Drive, NodeParams, ParamError, ParamValue};
-use crate::agent::{Agent, Decision};
-use crate::geometry::{Circle, Point, Room};
-use crate::model::Model;
-use crate::online_learning::{OnlineLearner, Phase};
-use crate::output::{StepBound, bound_step};
-use crate::planner::Subgoals;
-use crate::reinforcement::reinforce;
+use crate::pathfinder::agent::{Agent, Decision};
+use crate::pathfinder::output::{StepBound, bound_step};
+use crate::pathfinder::reinforcement::reinforce;
 use crate::rng::{self, Rng};
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
 use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
+use crate::training::model::Model;
+use crate::training::online_learning::{OnlineLearner, Phase};
+use crate::world::geometry::{Circle, Point, Room};
+use crate::world::planner::Subgoals;
 use shielding::ShieldAction;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -722,7 +722,7 @@ impl NodeLogic {
         let k = &self.agent.constants.signals;
         let share = k.step_over_clearance?;
         // The decision's step again, with what the bound did to it (the same inputs).
-        let own = crate::output::displacement(decision.output, at.robot, at.subgoal, k);
+        let own = crate::pathfinder::output::displacement(decision.output, at.robot, at.subgoal, k);
         let note = match bound_step(own, at.robot, at.obstacles, k).1 {
             StepBound::Kept => return None,
             StepBound::Shortened => format!("model: step shortened to {share} x clearance"),
@@ -874,7 +874,7 @@ impl NodeLogic {
         let mut t = Twist::default();
         match self.params.drive {
             Drive::Holonomic => {
-                let v = crate::safety_shield::Holonomic {
+                let v = crate::robot::safety_shield::Holonomic {
                     period,
                     max_speed: self.params.max_speed,
                 }

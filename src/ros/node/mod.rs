@@ -8,6 +8,8 @@ pub mod discovery;
 pub mod follow_path;
 pub mod follow_path_dds;
 pub mod logic;
+pub mod node_error;
+pub mod param_events;
 pub mod params;
 pub mod services;
 pub mod sim_time;

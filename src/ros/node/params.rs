@@ -5,11 +5,11 @@
 //! time — goes through [`NodeParams::set`], so a bad value is refused with the same reason
 //! everywhere. Distances are metres, rates hertz, times seconds.
 
-use crate::geometry::Room;
-use crate::model::DEFAULT_MODEL;
-use crate::online_learning::OnlineConfig;
-use crate::scan_obstacles::ScanParams;
-use crate::version::Version;
+use crate::pathfinder::version::Version;
+use crate::robot::scan_obstacles::ScanParams;
+use crate::training::model::DEFAULT_MODEL;
+use crate::training::online_learning::OnlineConfig;
+use crate::world::geometry::Room;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -52,7 +52,7 @@ pub enum PoseSource {
 pub enum ObstacleSource {
     /// `obstacles` (CircleObstacleArray).
     Topic,
-    /// Circles built from `scan` (LaserScan), see `crate::scan_obstacles`.
+    /// Circles built from `scan` (LaserScan), see `crate::robot::scan_obstacles`.
     Scan,
     /// Both together.
     Both,
@@ -101,9 +101,9 @@ pub struct NodeParams {
     pub obstacle_source: ObstacleSource,
     /// The scan → circles detector (`scan_*` parameters).
     pub scan: ScanParams,
-    /// On-line learning across episodes (`online_*`, [`crate::online_learning`]).
+    /// On-line learning across episodes (`online_*`, [`crate::training::online_learning`]).
     pub online: OnlineConfig,
-    /// The safety shield (issue 10 §4, `crate::safety_shield`): on by default in the node.
+    /// The safety shield (issue 10 §4, `crate::robot::safety_shield`): on by default in the node.
     pub safety_shield: bool,
     /// Clearance (m) the shield keeps from every obstacle and wall.
     pub safety_margin: f64,
@@ -989,7 +989,7 @@ mod tests {
     #[test]
     fn the_shield_defaults_that_evaluate_uses_are_the_nodes() {
         // `experiment evaluate`'s shield rows drive a step-target robot with these.
-        use crate::safety_shield::{Holonomic, Shield};
+        use crate::robot::safety_shield::{Holonomic, Shield};
         let p = NodeParams::default();
         assert_eq!(p.safety_margin, Shield::NODE_DEFAULT.margin);
         assert_eq!(p.safety_ttc_s, Shield::NODE_DEFAULT.ttc_s);

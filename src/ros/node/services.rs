@@ -3,19 +3,21 @@
 //! read as one stream of calls ([`Services::calls`]) and answered from [`NodeLogic`]
 //! ([`Services::answer`]). Nothing here decides anything.
 
-use super::dds_task::{NodeError, ParamEvents};
 use super::logic::NodeLogic;
-use super::params::{ParamValue, SPECS, spec};
+use super::node_error::NodeError;
+use super::param_events::ParamEvents;
+use super::params::{SPECS, spec};
 use crate::ros::wire::dual_service::{DualServer, Incoming, Mappings, ReplyTo, ServiceHost};
 use crate::ros::wire::endpoints::reliable;
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{SetBoolRequest, SuccessResponse, TriggerRequest};
+use crate::ros::wire::param_value::{from_raw, param_type, to_raw};
 use crate::ros::wire::ros_args::Names;
 use futures::StreamExt;
 use futures::stream::{LocalBoxStream, SelectAll};
 use ros2_client::Context;
 use ros2_client::dds::rustdds::{GUID, QosPolicies};
-use ros2_client::parameters::{self as rparams, ParameterDescriptor, ParameterType, raw};
+use ros2_client::parameters::{self as rparams, ParameterDescriptor, raw};
 use ros2_client::rcl_interfaces as rcl;
 
 /// A request to one of the node's services, as read.
@@ -206,49 +208,6 @@ fn get_parameter_types(
     rcl::GetParameterTypesResponse { values }
 }
 
-/// A parameter value from the wire.
-pub fn from_raw(v: &raw::ParameterValue) -> Result<ParamValue, String> {
-    Ok(match rparams::ParameterValue::from(v.clone()) {
-        rparams::ParameterValue::Boolean(b) => ParamValue::Bool(b),
-        rparams::ParameterValue::Integer(i) => ParamValue::Integer(i),
-        rparams::ParameterValue::Double(d) => ParamValue::Double(d),
-        rparams::ParameterValue::String(s) => ParamValue::String(s),
-        rparams::ParameterValue::DoubleArray(a) => ParamValue::DoubleArray(a),
-        rparams::ParameterValue::IntegerArray(a) => {
-            ParamValue::DoubleArray(a.into_iter().map(|i| i as f64).collect())
-        }
-        rparams::ParameterValue::NotSet => return Err("cannot unset a parameter".into()),
-        other => {
-            return Err(format!(
-                "unsupported parameter type {:?}",
-                other.to_parameter_type()
-            ));
-        }
-    })
-}
-
-/// A parameter value for the wire.
-pub fn to_raw(v: &ParamValue) -> raw::ParameterValue {
-    let r = match v {
-        ParamValue::Bool(b) => rparams::ParameterValue::Boolean(*b),
-        ParamValue::Integer(i) => rparams::ParameterValue::Integer(*i),
-        ParamValue::Double(d) => rparams::ParameterValue::Double(*d),
-        ParamValue::String(s) => rparams::ParameterValue::String(s.clone()),
-        ParamValue::DoubleArray(a) => rparams::ParameterValue::DoubleArray(a.clone()),
-    };
-    r.into()
-}
-
-fn param_type(v: &ParamValue) -> ParameterType {
-    match v {
-        ParamValue::Bool(_) => ParameterType::Bool,
-        ParamValue::Integer(_) => ParameterType::Integer,
-        ParamValue::Double(_) => ParameterType::Double,
-        ParamValue::String(_) => ParameterType::String,
-        ParamValue::DoubleArray(_) => ParameterType::DoubleArray,
-    }
-}
-
 /// Applies a SetParameters request to `logic`, one result per parameter.
 fn set_each(logic: &mut NodeLogic, params: &[raw::Parameter]) -> Vec<raw::SetParametersResult> {
     params
@@ -420,6 +379,7 @@ fn set_parameters_atomically(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ros::wire::param_value::ParamValue;
 
     #[test]
     fn parameter_values_round_trip_through_the_wire_type() {

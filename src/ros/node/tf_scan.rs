@@ -6,13 +6,13 @@
 
 use super::logic::NodeLogic;
 use super::params::NodeParams;
-use crate::geometry::{Circle, Point};
+use crate::robot::scan_obstacles::detect;
+use crate::robot::tf_buffer::{Found, TfBuffer, TfError, frame_name};
 use crate::ros::wire::adapters::PoseUnits;
 use crate::ros::wire::messages::{self as m, Path, PoseStamped};
 use crate::ros::wire::tf_scan_adapters as ad;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
-use crate::scan_obstacles::detect;
-use crate::tf_buffer::{Found, TfBuffer, TfError, frame_name};
+use crate::world::geometry::{Circle, Point};
 
 /// Circles from one scan (m, `global_frame`) and the scan's header restamped in that frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -276,7 +276,7 @@ fn moved(c: &Circle, f: &Found) -> Circle {
 /// half its radius: two walls meeting at a corner fit a circle centred near the corner
 /// (measured: (9.81, 0.02), radius 1.09, from the general model's path from (3, 3)), where
 /// an obstacle stands inside the room.
-fn not_a_wall(c: &Circle, room: &crate::geometry::Room) -> bool {
+fn not_a_wall(c: &Circle, room: &crate::world::geometry::Room) -> bool {
     // The distance from the centre to the nearest wall (None outside the room).
     room.segment_clearance(c.center, c.center)
         .is_some_and(|to_wall| to_wall > 0.0 && to_wall >= 0.5 * c.radius)
@@ -304,9 +304,9 @@ fn moved_pose(q: &PoseStamped, f: &Found, frame: &str) -> PoseStamped {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::laser::{LaserParams, cast};
     use crate::ros::wire::messages::{Header, Quaternion, Time, Vector3};
     use crate::ros::wire::tf_scan_messages::{Transform, TransformStamped};
+    use crate::world::laser::{LaserParams, cast};
 
     fn edge(parent: &str, child: &str, x: f64, y: f64, yaw: f64, t: f64) -> TransformStamped {
         TransformStamped {
@@ -353,7 +353,7 @@ mod tests {
 
     #[test]
     fn a_circle_fitted_to_a_corner_of_the_room_is_a_wall_not_an_obstacle() {
-        let room = crate::geometry::Room::PAPER;
+        let room = crate::world::geometry::Room::PAPER;
         // The corner circle the general model's path from (3, 3) made the scan build.
         assert!(!not_a_wall(&Circle::new(9.81, 0.02, 1.09), &room));
         assert!(!not_a_wall(&Circle::new(10.5, 5.0, 0.5), &room));
@@ -369,9 +369,9 @@ mod tests {
         let p = NodeParams::default();
         // A post of radius 0.2 one metre ahead of the robot (map (3, 3)), seen by a laser
         // on base_link, stamped after the newest transform.
-        let post = crate::geometry::Circle::new(1.0, 0.0, 0.2);
+        let post = crate::world::geometry::Circle::new(1.0, 0.0, 0.2);
         let lp = LaserParams::default();
-        let room = crate::geometry::Room {
+        let room = crate::world::geometry::Room {
             x0: -50.0,
             y0: -50.0,
             x1: 50.0,

@@ -8,8 +8,6 @@
 use crate::bag::{
     BagDirWriter, BagMessage, BagReader, BagWriterOptions, QosProfile, ReadTopic, TopicSpec,
 };
-use crate::geometry::{Circle, Point, Room};
-use crate::reinforcement::step_clearance;
 pub use crate::ros::node::bag_log::secs;
 use crate::ros::node::bag_log::{LOG_TIMES_KEY, PROCESSING_TIMES, cdr_bytes, from_cdr_bytes};
 use crate::ros::node::follow_path::FollowPath;
@@ -23,6 +21,8 @@ use crate::ros::wire::messages::{
 };
 use crate::ros::wire::schema::ros2msg_schema;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
+use crate::world::geometry::step_clearance;
+use crate::world::geometry::{Circle, Point, Room};
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
@@ -418,7 +418,7 @@ pub fn replay(
     bag: &Path,
     out: &Path,
     params: NodeParams,
-    model: crate::model::Model,
+    model: crate::training::model::Model,
 ) -> Result<ReplayReport, ReplayError> {
     let reader = BagReader::open(bag)?;
     let custom = reader

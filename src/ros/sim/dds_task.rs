@@ -10,6 +10,7 @@
 
 use super::laser_tf::{static_tf, tf_and_scan};
 use super::logic::{SimLogic, SimMode, StepVerdict, TwistVerdict, collision_cause};
+use crate::pathfinder::paths::Outcome;
 use crate::ros::node::bag_log::cdr_bytes;
 use crate::ros::node::tf_scan_task::tf_qos;
 use crate::ros::wire::endpoints::{Publisher, advertise, join, reliable, subscribe};
@@ -21,8 +22,7 @@ use crate::ros::wire::messages::{
 use crate::ros::wire::ros_args::{Names, RosArgsError};
 use crate::ros::wire::sim_messages::Clock;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
-use crate::simulator::Outcome;
-use crate::world::Event;
+use crate::world::simulated_world::Event;
 use futures::{FutureExt, StreamExt};
 use ros2_client::log::LogLevel;
 use ros2_client::{Context, Name, Node, ServiceMapping, ServiceTypeName, Subscription};
@@ -102,7 +102,7 @@ pub struct SimSetup {
 /// The simulated laser and the seed of its noise.
 #[derive(Debug, Clone, Copy)]
 pub struct LaserSetup {
-    pub params: crate::laser::LaserParams,
+    pub params: crate::world::laser::LaserParams,
     pub seed: u64,
 }
 
@@ -299,7 +299,7 @@ impl SimNode {
         }
     }
 
-    fn report_collision(&self, logic: &SimLogic, from: crate::geometry::Point) {
+    fn report_collision(&self, logic: &SimLogic, from: crate::world::geometry::Point) {
         let why = match logic.summary().collision_at {
             Some(to) => collision_cause(
                 from,

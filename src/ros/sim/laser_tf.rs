@@ -1,14 +1,14 @@
 //! What the simulator publishes with `--scan` in place of `pose`, `odom` and `obstacles`:
 //! `/tf_static` (map → odom, base_link → laser), `/tf` (odom → base_link) and a
-//! `LaserScan` in `laser` of the world's obstacles and walls ([`crate::laser`]). Pure.
+//! `LaserScan` in `laser` of the world's obstacles and walls ([`crate::world::laser`]). Pure.
 
 use super::logic::StateMessages;
-use crate::geometry::Point;
-use crate::laser::{LaserParams, cast};
 use crate::rng::Rng;
 use crate::ros::wire::messages::{Header, Quaternion, Time, Vector3};
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage, Transform, TransformStamped};
-use crate::world::World;
+use crate::world::geometry::Point;
+use crate::world::laser::{LaserParams, cast};
+use crate::world::simulated_world::World;
 
 /// Where odom is in map (x, y, yaw): not the identity, so that a node must compose the
 /// chain to find the robot (as after an odometry drift a localiser corrects).
@@ -111,8 +111,8 @@ pub fn tf_and_scan(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::robot::tf_buffer::TfBuffer;
     use crate::ros::wire::tf_scan_adapters::edge;
-    use crate::tf_buffer::TfBuffer;
 
     #[test]
     fn the_published_chain_gives_back_the_pose_in_map() {

@@ -11,15 +11,15 @@
 //! goal or plan of the current episode: late or duplicated steps are ignored, so a run is
 //! the same sequence of decisions whatever the network timing.
 
-use crate::geometry::{Circle, Point, Room};
-use crate::planner::{PlanError, PlannerParams, plan};
+use crate::pathfinder::paths::Outcome;
 use crate::ros::wire::messages::{
     self as m, CircleObstacle, CircleObstacleArray, Header, Odometry, Path, PoseStamped,
     PoseWithCovariance, Quaternion, StepCommand, Time, Twist, TwistWithCovariance, Vector3,
 };
 use crate::ros::wire::sim_messages::Clock;
-use crate::simulator::Outcome;
-use crate::world::{Event, Velocity, World};
+use crate::world::geometry::{Circle, Point, Room};
+use crate::world::planner::{PlanError, PlannerParams, plan};
+use crate::world::simulated_world::{Event, Velocity, World};
 use serde::Serialize;
 
 /// How the robot is moved.
@@ -655,8 +655,8 @@ impl SimLogic {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::workspace::Workspace;
-    use crate::world::Drive;
+    use crate::world::simulated_world::Drive;
+    use crate::world::workspace::Workspace;
 
     fn logic(mode: SimMode) -> SimLogic {
         let w = World::new(

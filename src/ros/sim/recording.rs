@@ -1,5 +1,5 @@
 //! Simulated runs recorded as the node would log them (`reflex-nav bags`): the simulated
-//! world (`crate::world`) publishes `goal_pose` or `plan`, `obstacles` and `pose`; the node's
+//! world (`crate::world::simulated_world`) publishes `goal_pose` or `plan`, `obstacles` and `pose`; the node's
 //! logic ([`NodeDriver`], the same loop the replay uses) answers with `step` and `cmd_vel`;
 //! the robot moves to each step's target in one control period (the paper's simulation).
 //! Everything is written with the node's own log writer ([`NodeLog`]), at simulated log
@@ -14,9 +14,6 @@ use crate::bag::{
     BagCreateError, BagSummary, BagWriteError, BagWriter, BagWriterOptions, QosProfile,
     TopicHandle, TopicSpec,
 };
-use crate::geometry::Point;
-use crate::model::Model;
-use crate::planner::{self, PlannerParams};
 use crate::ros::node::bag_log::{LogTopics, NodeLog, NodeLogError, cdr_bytes};
 use crate::ros::node::logic::{NodeLogic, Output};
 use crate::ros::node::params::NodeParams;
@@ -26,8 +23,11 @@ use crate::ros::wire::messages::{
     self as m, CircleObstacle, CircleObstacleArray, Path as PathMsg, PoseStamped, StepCommand,
 };
 use crate::ros::wire::schema::ros2msg_schema;
-use crate::workspace::Workspace;
-use crate::world::{Drive, Event, World};
+use crate::training::model::Model;
+use crate::world::geometry::Point;
+use crate::world::planner::{self, PlannerParams};
+use crate::world::simulated_world::{Drive, Event, World};
+use crate::world::workspace::Workspace;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::Path;

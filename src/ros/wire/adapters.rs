@@ -3,7 +3,7 @@
 //! with the reason; nothing here keeps state.
 
 use super::messages::{self as m, CircleObstacleArray, Header, Odometry, PoseStamped};
-use crate::geometry::{Circle, Point};
+use crate::world::geometry::{Circle, Point};
 
 /// A pose in workspace units with its heading.
 #[derive(Debug, Clone, Copy, PartialEq)]

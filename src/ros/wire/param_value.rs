@@ -1,5 +1,7 @@
 //! A parameter value as ROS 2 types it, shared by `--ros-args` (`-p name:=value`), the
-//! node's parameters and its bag log.
+//! node's parameters and its bag log, and its conversions to and from ros2-client's.
+
+use ros2_client::parameters::{self as rparams, ParameterType, raw};
 
 /// A parameter value as ROS 2 types it (rcl_interfaces/msg/ParameterValue).
 #[derive(Debug, Clone, PartialEq)]
@@ -66,5 +68,48 @@ impl ParamValue {
         let v: serde_yaml::Value =
             serde_yaml::from_str(text).map_err(|e| format!("cannot read `{text}`: {e}"))?;
         ParamValue::from_yaml(&v)
+    }
+}
+
+/// A parameter value from the wire.
+pub fn from_raw(v: &raw::ParameterValue) -> Result<ParamValue, String> {
+    Ok(match rparams::ParameterValue::from(v.clone()) {
+        rparams::ParameterValue::Boolean(b) => ParamValue::Bool(b),
+        rparams::ParameterValue::Integer(i) => ParamValue::Integer(i),
+        rparams::ParameterValue::Double(d) => ParamValue::Double(d),
+        rparams::ParameterValue::String(s) => ParamValue::String(s),
+        rparams::ParameterValue::DoubleArray(a) => ParamValue::DoubleArray(a),
+        rparams::ParameterValue::IntegerArray(a) => {
+            ParamValue::DoubleArray(a.into_iter().map(|i| i as f64).collect())
+        }
+        rparams::ParameterValue::NotSet => return Err("cannot unset a parameter".into()),
+        other => {
+            return Err(format!(
+                "unsupported parameter type {:?}",
+                other.to_parameter_type()
+            ));
+        }
+    })
+}
+
+/// A parameter value for the wire.
+pub fn to_raw(v: &ParamValue) -> raw::ParameterValue {
+    let r = match v {
+        ParamValue::Bool(b) => rparams::ParameterValue::Boolean(*b),
+        ParamValue::Integer(i) => rparams::ParameterValue::Integer(*i),
+        ParamValue::Double(d) => rparams::ParameterValue::Double(*d),
+        ParamValue::String(s) => rparams::ParameterValue::String(s.clone()),
+        ParamValue::DoubleArray(a) => rparams::ParameterValue::DoubleArray(a.clone()),
+    };
+    r.into()
+}
+
+pub fn param_type(v: &ParamValue) -> ParameterType {
+    match v {
+        ParamValue::Bool(_) => ParameterType::Bool,
+        ParamValue::Integer(_) => ParameterType::Integer,
+        ParamValue::Double(_) => ParameterType::Double,
+        ParamValue::String(_) => ParameterType::String,
+        ParamValue::DoubleArray(_) => ParameterType::DoubleArray,
     }
 }

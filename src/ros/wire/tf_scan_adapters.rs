@@ -6,9 +6,9 @@
 use super::adapters::InputError;
 use super::messages::{CircleObstacle, CircleObstacleArray, Header, Point, Pose, Vector3};
 use super::tf_scan_messages::{ColorRGBA, LaserScan, Marker, MarkerArray, TransformStamped};
-use crate::geometry::Circle;
-use crate::scan_obstacles::Scan;
-use crate::tf_buffer::Edge;
+use crate::robot::scan_obstacles::Scan;
+use crate::robot::tf_buffer::Edge;
+use crate::world::geometry::Circle;
 
 /// A TF edge: the header's frame is the parent.
 pub fn edge(t: &TransformStamped) -> Edge {

@@ -55,7 +55,7 @@ pub struct PathTracking {
     /// Metres left along the plan ([`NodeLogic::distance_to_goal`]).
     pub remaining: f64,
     /// The pose used (metres, `frame_id`).
-    pub position: crate::geometry::Point,
+    pub position: crate::world::geometry::Point,
     pub yaw: f64,
     pub stamp: crate::ros::wire::messages::Time,
 }
@@ -70,8 +70,8 @@ impl NodeLogic {
         let segment = plan.index.saturating_sub(1).min(w.len().saturating_sub(2));
         let (cross_track, heading_error) = match (w.get(segment), w.get(segment + 1)) {
             (Some(&a), Some(&b)) => {
-                let d = crate::geometry::segment_point_distance(a, b, robot);
-                let side = crate::geometry::cross(b - a, robot - a);
+                let d = crate::world::geometry::segment_point_distance(a, b, robot);
+                let side = crate::world::geometry::cross(b - a, robot - a);
                 let yaw = (b.y - a.y).atan2(b.x - a.x);
                 (
                     if side >= 0.0 { d } else { -d },

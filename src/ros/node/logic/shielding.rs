@@ -1,13 +1,13 @@
 //! The safety shield in the node (issue 10 §4): every twist the path-finder's step gives is
-//! checked by [`crate::safety_shield::Shield`] against the live obstacles and the room's
+//! checked by [`crate::robot::safety_shield::Shield`] against the live obstacles and the room's
 //! walls, in metres, before it goes out. Its decisions are in the step command (mode and
 //! reason, shortened displacement), so the bag log has them and replay, which runs this same
 //! logic, reproduces them.
 
 use super::{Drive, NodeLogic, StepCommand, Twist};
-use crate::geometry::{Circle, Point};
+use crate::robot::safety_shield::{Motion, Shield, StepAction};
 use crate::ros::wire::adapters;
-use crate::safety_shield::{Motion, Shield, StepAction};
+use crate::world::geometry::{Circle, Point};
 
 /// What the shield did to a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

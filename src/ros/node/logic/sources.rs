@@ -2,9 +2,9 @@
 //! topics, or TF and the laser through `super::super::tf_scan`, whose results come in here.
 
 use super::{NodeLogic, Received};
-use crate::geometry::Circle;
 use crate::ros::node::params::{ObstacleSource, PoseSource};
 use crate::ros::wire::adapters::PoseUnits;
+use crate::world::geometry::Circle;
 
 impl NodeLogic {
     /// The robot's pose from TF, or why there is none: a missing or stale transform stops
@@ -69,10 +69,10 @@ impl NodeLogic {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Point;
-    use crate::model::{Model, SHIPPED_MODEL};
     use crate::ros::node::params::NodeParams;
     use crate::ros::wire::messages::{self as m, StepCommand};
+    use crate::training::model::{Model, SHIPPED_MODEL};
+    use crate::world::geometry::Point;
 
     fn tf_scan_node() -> NodeLogic {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL);

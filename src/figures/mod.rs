@@ -1,0 +1,3 @@
+//! Figures as SVG text (no I/O).
+
+pub mod svg;

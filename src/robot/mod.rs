@@ -1,0 +1,6 @@
+//! What a real robot needs around the path-finder, with no middleware: a TF buffer,
+//! circular obstacles from a laser scan, and a safety shield.
+
+pub mod safety_shield;
+pub mod scan_obstacles;
+pub mod tf_buffer;
