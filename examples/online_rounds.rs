@@ -1,4 +1,4 @@
-//! On-line learning (Fig. 5 across episodes, src/online_learning.rs) without DDS: rounds of
+//! On-line learning (Fig. 5 across episodes, src/training/online_learning.rs) without DDS: rounds of
 //! every training start of a workspace, each episode in the core simulator (no shield),
 //! from a model file. Prints per round the goals and qo-paths, and the best model's; at the
 //! end the goals per round and from how many starts the best model (the one `~/save_model`

@@ -14,6 +14,7 @@ use reflex_nav::pathfinder::network::{
     Activity, HiddenLayer, Principle, StepGenerator, Traces, Units, eligibility_factor,
     output_function,
 };
+use reflex_nav::pathfinder::output::StepBound;
 use reflex_nav::pathfinder::reinforcement::{StepOutcome, reinforce};
 use reflex_nav::pathfinder::version::{Baseline, Eligibility, Version};
 use reflex_nav::rng::seeded;
@@ -518,6 +519,7 @@ fn decision_with(agent: &Agent, z_hat: f64) -> Decision {
         output: a.s,
         displacement: Point::new(0.1, 0.0),
         target: Point::new(0.1, 0.0),
+        bound: StepBound::Kept,
         z_hat,
         activity: a,
     }

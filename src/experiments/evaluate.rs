@@ -1,6 +1,6 @@
 //! Beyond the paper: the trained path-finder and two baselines, a Khatib potential field and
-//! a sampling controller of the DWA/DWB kind (src/dwa.rs), on seeded random non-maze-like
-//! workspaces (src/random_workspace.rs: 3–12 obstacles of mixed radii; start and goal at
+//! a sampling controller of the DWA/DWB kind (src/baselines/dwa.rs), on seeded random non-maze-like
+//! workspaces (src/world/random_workspace.rs: 3–12 obstacles of mixed radii; start and goal at
 //! least 0.5 from every obstacle; a workspace with no collision-free path is drawn again),
 //! each reactive alone and following the global planner's subgoals (§6 hybrid). Success,
 //! collision, timeout and qo rates, length over straight-line distance, minimum clearance
@@ -19,11 +19,8 @@ use crate::baselines::potential_field::PotentialField;
 use crate::experiments::settings::PotentialFieldSettings;
 use crate::figures::svg::{Figure, Panel, colour};
 use crate::pathfinder::agent::Agent;
-use crate::pathfinder::network::Units;
 use crate::pathfinder::output::displacement;
-use crate::pathfinder::paths::{
-    Learning, Outcome, PathOptions, PathResult, generate_path_with_subgoals,
-};
+use crate::pathfinder::paths::{Outcome, PathOptions, PathResult, generate_path_with_subgoals};
 use crate::rng::Rng;
 use crate::robot::safety_shield::{Holonomic, Shield, StepAction};
 use crate::training::model::Model;
@@ -269,12 +266,7 @@ pub fn run_controller(
             Some(mut sg) => {
                 let mut a = agent.clone();
                 let mut rng = crate::rng::seeded(0);
-                let opts = PathOptions {
-                    units: Units::Deterministic,
-                    learning: Learning::Off,
-                    record: true,
-                    max_steps: max,
-                };
+                let opts = PathOptions::deterministic(max);
                 generate_path_with_subgoals(
                     &mut a,
                     ws,
@@ -592,7 +584,7 @@ fn markdown(
          potential field see the goal and the obstacles (not the walls); the sampling \
          controller also knows the walls. All step through the same post-processing limits \
          (eqs. 3–4: at most min(perception range, d) per step) and end at the goal, a \
-         collision or 500 steps.{bound} *Subgoals*: the global planner (A*, src/planner.rs) plans \
+         collision or 500 steps.{bound} *Subgoals*: the global planner (A*, src/world/planner.rs) plans \
          with the first clearance margin of {:?} that gives a plan ({planned} of {} episodes; \
          otherwise the controller is reactive alone) and the controller heads for its \
          waypoints in turn (§6). Potential field: attraction {}, η = {}, ρ₀ = {}. Sampling: {} \

@@ -6,10 +6,8 @@ use super::stats::mean;
 use super::{OutFile, Params, Report, Ticker, fmt_num, par_runs_sharded, ratio};
 use crate::figures::svg::{Figure, Panel, colour};
 use crate::pathfinder::agent::Agent;
-use crate::pathfinder::network::{Principle, Units};
-use crate::pathfinder::paths::{
-    Learning, Outcome, PathOptions, PathResult, generate_path_with, run_path,
-};
+use crate::pathfinder::network::Principle;
+use crate::pathfinder::paths::{Outcome, PathOptions, PathResult, generate_path_with, run_path};
 use crate::training::model::Model;
 use crate::training::trainer::{
     IncrementalOptions, IncrementalStats, Quiet, start_criteria, train_incremental,
@@ -120,12 +118,7 @@ pub fn path_with(
 ) -> PathResult {
     let mut a = agent.clone();
     let mut rng = crate::rng::seeded(0);
-    let opts = PathOptions {
-        units: Units::Deterministic,
-        learning: Learning::Off,
-        record: true,
-        max_steps: agent.constants.strategy.max_path_steps,
-    };
+    let opts = PathOptions::deterministic(agent.constants.strategy.max_path_steps);
     generate_path_with(&mut a, ws, start, opts, &mut rng, perception, &mut |_| {}).0
 }
 

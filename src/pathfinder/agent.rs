@@ -6,7 +6,7 @@ use crate::pathfinder::constants::{Constants, LearningConstants};
 use crate::pathfinder::critic::{Critic, CriticActivity};
 use crate::pathfinder::encoding::{Signals, encode};
 use crate::pathfinder::network::{Activity, StepGenerator, Traces, Units};
-use crate::pathfinder::output::{bounded_by_clearance, displacement};
+use crate::pathfinder::output::{StepBound, bound_step, bounded_by_clearance, displacement};
 use crate::pathfinder::reinforcement::StepOutcome;
 use crate::pathfinder::units::INPUTS;
 use crate::pathfinder::version::{Baseline, Version};
@@ -53,6 +53,9 @@ pub struct Decision {
     pub displacement: Point,
     /// robot + displacement.
     pub target: Point,
+    /// What the model's own step bound (`signals.step_over_clearance`) did to eqs. 3–4's
+    /// step, so that a caller can say why the step is shorter or turned.
+    pub bound: StepBound,
     /// ẑ(X(t)), the critic's prediction (the baseline of versions 4 and 5).
     pub z_hat: f64,
     /// The critic's evaluation of X(t), reused by its training step after the move.
@@ -199,6 +202,7 @@ impl Agent {
             output: [0.0; 2],
             displacement: Point::zeros(),
             target: Point::zeros(),
+            bound: StepBound::Kept,
             z_hat: 0.0,
             critic: CriticActivity {
                 hidden: [0.0; crate::pathfinder::units::MAX_UNITS],
@@ -214,10 +218,11 @@ impl Agent {
     fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point, obstacles: &[Circle]) {
         let output = d.activity.s;
         let k = &self.constants.signals;
-        let disp = bounded_by_clearance(displacement(output, robot, goal, k), robot, obstacles, k);
+        let (disp, bound) = bound_step(displacement(output, robot, goal, k), robot, obstacles, k);
         d.output = output;
         d.displacement = disp;
         d.target = robot + disp;
+        d.bound = bound;
     }
 
     /// The deterministic step generator's decision (no randomness is drawn, so none is

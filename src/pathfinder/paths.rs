@@ -134,6 +134,19 @@ pub struct PathOptions {
     pub max_steps: usize,
 }
 
+impl PathOptions {
+    /// A recorded path of the deterministic step generator, learning nothing (what `run`,
+    /// the maps and the evaluation draw).
+    pub fn deterministic(max_steps: usize) -> PathOptions {
+        PathOptions {
+            units: Units::Deterministic,
+            learning: Learning::Off,
+            record: true,
+            max_steps,
+        }
+    }
+}
+
 /// One step as it happened, for callers that watch a path (logs, figures).
 pub struct StepRecord<'a> {
     pub from: Point,
@@ -273,11 +286,12 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
 pub fn run_path(agent: &Agent, ws: &Workspace, start: Point, max_steps: usize) -> PathResult {
     let mut a = agent.clone();
     let mut rng = crate::rng::seeded(0);
-    let opts = PathOptions {
-        units: Units::Deterministic,
-        learning: Learning::Off,
-        record: true,
-        max_steps,
-    };
-    generate_path(&mut a, ws, start, opts, &mut rng).0
+    generate_path(
+        &mut a,
+        ws,
+        start,
+        PathOptions::deterministic(max_steps),
+        &mut rng,
+    )
+    .0
 }

@@ -370,3 +370,62 @@ mod tests {
         assert!(!c.contains(Point::new(6.0, 5.0)));
     }
 }
+
+#[cfg(test)]
+/// The step clearance (eq. 5) against its plain reading.
+mod step_clearance_tests {
+    use super::*;
+    use rand::RngExt;
+
+    /// step_clearance as written before its comparisons (the reference).
+    fn reference(from: Point, to: Point, obstacles: &[Circle], room: &Room) -> Option<f64> {
+        let mut clear = room.segment_clearance(from, to)?;
+        for o in obstacles {
+            let c = o.segment_clearance(from, to);
+            if c < 0.0 {
+                return None;
+            }
+            clear = clear.min(c);
+        }
+        Some(clear)
+    }
+
+    #[test]
+    fn step_clearance_comparisons_give_the_bits_of_min() {
+        let mut rng = crate::rng::seeded(8);
+        let edges = [0.0, -0.0, 10.0, f64::INFINITY, f64::NAN];
+        for i in 0..200_000 {
+            let mut c = |edge: bool| {
+                if edge && rng.random_range(0..6) == 0 {
+                    edges[rng.random_range(0..edges.len())]
+                } else {
+                    rng.random_range(-0.5..10.5)
+                }
+            };
+            let edge = i % 2 == 0;
+            let from = Point::new(c(false), c(false));
+            let to = Point::new(c(false), c(false));
+            let n = (i % 5) + 1;
+            let obstacles: Vec<Circle> = (0..n)
+                .map(|_| Circle::new(c(edge), c(edge), c(edge).abs() * 0.1))
+                .collect();
+            let room = if i % 3 == 0 {
+                Room {
+                    x0: -0.0,
+                    ..Room::PAPER
+                }
+            } else {
+                Room::PAPER
+            };
+            let (x, y) = (
+                step_clearance(from, to, &obstacles, &room),
+                reference(from, to, &obstacles, &room),
+            );
+            assert_eq!(
+                x.map(f64::to_bits),
+                y.map(f64::to_bits),
+                "{from:?} {to:?} {obstacles:?}"
+            );
+        }
+    }
+}

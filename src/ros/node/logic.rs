@@ -12,7 +12,7 @@
 
 use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::pathfinder::agent::{Agent, Decision};
-use crate::pathfinder::output::{StepBound, bound_step};
+use crate::pathfinder::output::StepBound;
 use crate::pathfinder::reinforcement::reinforce;
 use crate::rng::{self, Rng};
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
@@ -718,12 +718,9 @@ impl NodeLogic {
 
     /// What the model's own step bound (`signals.step_over_clearance`, `slide_at_edge`) did
     /// to `decision`'s step, for its reason; None when it left eqs. 3–4's step alone.
-    fn step_bound_note(&self, decision: &Decision, at: &Here) -> Option<String> {
-        let k = &self.agent.constants.signals;
-        let share = k.step_over_clearance?;
-        // The decision's step again, with what the bound did to it (the same inputs).
-        let own = crate::pathfinder::output::displacement(decision.output, at.robot, at.subgoal, k);
-        let note = match bound_step(own, at.robot, at.obstacles, k).1 {
+    fn step_bound_note(&self, decision: &Decision) -> Option<String> {
+        let share = self.agent.constants.signals.step_over_clearance?;
+        let note = match decision.bound {
             StepBound::Kept => return None,
             StepBound::Shortened => format!("model: step shortened to {share} x clearance"),
             StepBound::Slid => "model: step slid along an obstacle's edge".into(),
@@ -774,7 +771,7 @@ impl NodeLogic {
             step.mode = StepCommand::MODE_STUCK;
             step.reason = why.clone();
         }
-        if let Some(note) = self.step_bound_note(&decision, at) {
+        if let Some(note) = self.step_bound_note(&decision) {
             shielding::append(&mut step.reason, note);
         }
         let twist = self.twist(decision.displacement / u, at.pose.yaw);
