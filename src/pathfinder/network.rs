@@ -368,14 +368,7 @@ impl StepGenerator {
         gamma: f64,
         delta: &mut StepGenerator,
     ) {
-        let rule = match act.units {
-            Units::Deterministic => Eligibility::Hebbian,
-            Units::Stochastic => rule,
-        };
-        let trace = rule == Eligibility::HebbianTrace;
-        let out_factor: [f64; OUTPUTS] = std::array::from_fn(|i| {
-            eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
-        });
+        let (rule, trace, out_factor) = output_factors(act, rule, beta);
         let n = act.hidden_count;
         if trace {
             update_trace(&mut traces.direct, &act.x, &act.s, gamma);
@@ -488,14 +481,7 @@ impl StepGenerator {
         gamma: f64,
     ) {
         debug_assert!(self.hidden.is_none());
-        let rule = match act.units {
-            Units::Deterministic => Eligibility::Hebbian,
-            Units::Stochastic => rule,
-        };
-        let trace = rule == Eligibility::HebbianTrace;
-        let out_factor: [f64; OUTPUTS] = std::array::from_fn(|i| {
-            eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
-        });
+        let (_, trace, out_factor) = output_factors(act, rule, beta);
         if trace {
             update_trace(&mut traces.direct, &act.x, &act.s, gamma);
         }
@@ -638,6 +624,25 @@ fn hidden_rows<const N: usize>(
         o1[j] += 0.0 + alpha * h * (hs[j] * out_factor[1]);
     }
     true
+}
+
+/// The rule a pass learns by (deterministic units learn by the Hebbian rule: a = μ leaves
+/// nothing to discover, §4.2), whether it is the Hebbian trace, and the output units'
+/// eligibility factors (eq. 24).
+#[inline(always)]
+fn output_factors(
+    act: &Activity,
+    rule: Eligibility,
+    beta: f64,
+) -> (Eligibility, bool, [f64; OUTPUTS]) {
+    let rule = match act.units {
+        Units::Deterministic => Eligibility::Hebbian,
+        Units::Stochastic => rule,
+    };
+    let factor = std::array::from_fn(|i| {
+        eligibility_factor(rule, act.s[i], act.mu[i], act.a[i], act.sigma, beta)
+    });
+    (rule, rule == Eligibility::HebbianTrace, factor)
 }
 
 /// eq. 27 for hidden unit j (not the trace rule): δ_j = (Σ_i h·(e_ij/s_j)·w_ij)·s′_j, the
