@@ -313,19 +313,27 @@ impl Constants {
 
     /// Checks every value against its meaning; the error names the first bad key.
     pub fn validate(&self, origin: &str) -> Result<(), ConfigError> {
-        let bad = |key: &'static str, value: String, reason: &'static str| {
-            Err(ConfigError::Invalid {
+        self.check_positive()
+            .and_then(|_| self.check_step_bound())
+            .and_then(|_| self.check_non_negative())
+            .and_then(|_| self.check_unit_interval())
+            .and_then(|_| self.check_counts())
+            .and_then(|_| self.check_relations())
+            .map_err(|(key, value, reason)| ConfigError::Invalid {
                 origin: origin.to_string(),
                 key,
                 value,
                 reason,
             })
-        };
-        let s = &self.signals;
-        let l = &self.learning;
-        let c = &self.criteria;
-        let st = &self.strategy;
-        let inc = &self.incremental;
+    }
+
+    fn check_positive(&self) -> Result<(), Refusal> {
+        let (s, l, c, inc) = (
+            &self.signals,
+            &self.learning,
+            &self.criteria,
+            &self.incremental,
+        );
         let positive: [(&'static str, f64); 22] = [
             ("signals.goal_epsilon", s.goal_epsilon),
             ("signals.k_att", s.k_att),
@@ -356,11 +364,37 @@ impl Constants {
                 inc.k_qo_length_obstructed,
             ),
         ];
-        for (key, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return bad(key, v.to_string(), "must be a finite number > 0");
-            }
+        each(
+            positive,
+            |v| v.is_finite() && v > 0.0,
+            "must be a finite number > 0",
+        )
+    }
+
+    /// `signals.step_over_clearance` and the slide that needs it.
+    fn check_step_bound(&self) -> Result<(), Refusal> {
+        let s = &self.signals;
+        if let Some(v) = s.step_over_clearance
+            && !(v > 0.0 && v < 1.0)
+        {
+            return Err((
+                "signals.step_over_clearance",
+                v.to_string(),
+                "must be a number in (0, 1)",
+            ));
         }
+        if s.slide_at_edge && s.step_over_clearance.is_none() {
+            return Err((
+                "signals.slide_at_edge",
+                "true".to_string(),
+                "needs signals.step_over_clearance (it slides where that bound leaves no step)",
+            ));
+        }
+        Ok(())
+    }
+
+    fn check_non_negative(&self) -> Result<(), Refusal> {
+        let (s, l, c) = (&self.signals, &self.learning, &self.criteria);
         let non_negative: [(&'static str, f64); 5] = [
             ("signals.k_ar", s.k_ar),
             ("signals.rep_epsilon", s.rep_epsilon),
@@ -368,27 +402,15 @@ impl Constants {
             ("criteria.k_acc_clear", c.k_acc_clear),
             ("criteria.k_qo_clear", c.k_qo_clear),
         ];
-        if let Some(v) = s.step_over_clearance
-            && !(v > 0.0 && v < 1.0)
-        {
-            return bad(
-                "signals.step_over_clearance",
-                v.to_string(),
-                "must be a number in (0, 1)",
-            );
-        }
-        if s.slide_at_edge && s.step_over_clearance.is_none() {
-            return bad(
-                "signals.slide_at_edge",
-                "true".to_string(),
-                "needs signals.step_over_clearance (it slides where that bound leaves no step)",
-            );
-        }
-        for (key, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
-                return bad(key, v.to_string(), "must be a finite number >= 0");
-            }
-        }
+        each(
+            non_negative,
+            |v| v.is_finite() && v >= 0.0,
+            "must be a finite number >= 0",
+        )
+    }
+
+    fn check_unit_interval(&self) -> Result<(), Refusal> {
+        let (s, l) = (&self.signals, &self.learning);
         let unit: [(&'static str, f64); 6] = [
             ("learning.beta", l.beta),
             ("learning.critic_eta", l.critic_eta),
@@ -397,11 +419,12 @@ impl Constants {
             ("learning.xi", l.xi),
             ("signals.rep_epsilon", s.rep_epsilon),
         ];
-        for (key, v) in unit {
-            if !(0.0..=1.0).contains(&v) {
-                return bad(key, v.to_string(), "must lie in [0, 1]");
-            }
-        }
+        each(unit, |v| (0.0..=1.0).contains(&v), "must lie in [0, 1]")
+    }
+
+    /// Counts of at least 1, and hidden layers that fit the fixed-size networks.
+    fn check_counts(&self) -> Result<(), Refusal> {
+        let (l, st, inc) = (&self.learning, &self.strategy, &self.incremental);
         let counts: [(&'static str, usize); 10] = [
             ("learning.critic_hidden_units", l.critic_hidden_units),
             ("learning.hidden_units", l.hidden_units),
@@ -417,43 +440,50 @@ impl Constants {
             ("incremental.passes", inc.passes),
             ("incremental.limit_of_iterations", inc.limit_of_iterations),
         ];
-        for (key, v) in counts {
-            if v == 0 {
-                return bad(key, v.to_string(), "must be at least 1");
-            }
-        }
-        if l.critic_hidden_units > MAX_UNITS {
-            return bad(
-                "learning.critic_hidden_units",
-                l.critic_hidden_units.to_string(),
-                "must be at most 8 (MAX_UNITS)",
-            );
-        }
-        if l.hidden_units > MAX_UNITS {
-            return bad(
-                "learning.hidden_units",
-                l.hidden_units.to_string(),
-                "must be at most 8 (MAX_UNITS)",
-            );
-        }
+        each(counts, |v| v != 0, "must be at least 1")?;
+        let units = [
+            ("learning.critic_hidden_units", l.critic_hidden_units),
+            ("learning.hidden_units", l.hidden_units),
+        ];
+        each(units, |v| v <= MAX_UNITS, "must be at most 8 (MAX_UNITS)")
+    }
+
+    /// The qo criteria stricter than the acceptable ones (eqs. 12–13), and run budgets.
+    fn check_relations(&self) -> Result<(), Refusal> {
+        let c = &self.criteria;
         if c.k_qo_length > c.k_acc_length {
-            return bad(
+            return Err((
                 "criteria.k_qo_length",
                 c.k_qo_length.to_string(),
                 "must not exceed criteria.k_acc_length (qo must be stricter than acceptable)",
-            );
+            ));
         }
         if c.k_qo_clear < c.k_acc_clear {
-            return bad(
+            return Err((
                 "criteria.k_qo_clear",
                 c.k_qo_clear.to_string(),
                 "must not be below criteria.k_acc_clear (qo must be stricter than acceptable)",
-            );
+            ));
         }
-        if st.max_run_steps == 0 || inc.max_run_steps == 0 {
-            return bad("strategy.max_run_steps", "0".into(), "must be at least 1");
+        if self.strategy.max_run_steps == 0 || self.incremental.max_run_steps == 0 {
+            return Err(("strategy.max_run_steps", "0".into(), "must be at least 1"));
         }
         Ok(())
+    }
+}
+
+/// A refused key: its name, its value as written, and why.
+type Refusal = (&'static str, String, &'static str);
+
+/// The first of `items` that fails `ok`, refused with `reason`.
+fn each<T: Copy + ToString, const N: usize>(
+    items: [(&'static str, T); N],
+    ok: impl Fn(T) -> bool,
+    reason: &'static str,
+) -> Result<(), Refusal> {
+    match items.iter().find(|(_, v)| !ok(*v)) {
+        Some((key, v)) => Err((key, v.to_string(), reason)),
+        None => Ok(()),
     }
 }
 
