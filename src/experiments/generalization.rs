@@ -153,9 +153,63 @@ pub fn random_variant(p: &Params, family: usize, rng: &mut Rng) -> Workspace {
     ws
 }
 
+/// One of Figs. 11–13: a changed workspace, with the trained path-finder's rates in it before
+/// and after the light additional learning phase.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    /// 11, 12 or 13.
+    pub figure: usize,
+    /// The changed workspace, with its valid training starts.
+    pub workspace: Workspace,
+    pub before: Rates,
+    pub relearning: Relearning,
+    pub after: Rates,
+    /// The path-finder after the relearning.
+    pub relearned: Agent,
+}
+
+/// One kind of random change, its rates pooled over the runs (no learning).
+#[derive(Clone, Debug)]
+pub struct Family {
+    pub kind: &'static str,
+    pub rates: Rates,
+}
+
+/// What Figs. 11–13 and the random variants measure.
+#[derive(Clone, Debug)]
+pub struct Generalization {
+    pub runs: usize,
+    pub scenarios: Vec<Scenario>,
+    /// The rates in the unchanged training workspace, for comparison.
+    pub training_workspace: Rates,
+    pub random: Vec<Family>,
+}
+
 /// Figs. 11–13 and the random variants.
 pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     let agent = model.to_agent();
+    let g = measure(p, &agent, tick);
+    Report {
+        name: "generalization".into(),
+        json: json(&g),
+        markdown: markdown(&g, p),
+        files: files(&g, &agent, p),
+    }
+}
+
+/// The fixed scenarios (relearned), the random variants and the training workspace's rates.
+pub fn measure(p: &Params, agent: &Agent, tick: Ticker<'_>) -> Generalization {
+    Generalization {
+        runs: p.runs,
+        scenarios: relearned_scenarios(p, agent, tick),
+        random: random_families(p, agent, tick),
+        training_workspace: grid_rates(agent, &p.workspace, p),
+    }
+}
+
+/// Figs. 11–13's workspaces, each before and after the light relearning. Ticks once per
+/// workspace.
+fn relearned_scenarios(p: &Params, agent: &Agent, tick: Ticker<'_>) -> Vec<Scenario> {
     let budget = p.settings.generalization.relearn_steps;
     let workspaces: Vec<Workspace> = scenarios(p)
         .into_iter()
@@ -167,19 +221,54 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     // Job i of batch `relearn`: scenario i's rates and relearning (shardable).
     let learned = super::shard::run_jobs(&p.jobs, "relearn", workspaces.len(), &|_| 0.0, &|i| {
         let ws = &workspaces[i];
-        let before = grid_rates(&agent, ws, p);
+        let before = grid_rates(agent, ws, p);
         let mut rng = p.rng(1300, i);
-        let (a2, rl) = relearn(&agent, ws, &ws.training_starts, budget, &mut rng);
+        let (a2, rl) = relearn(agent, ws, &ws.training_starts, budget, &mut rng);
         let after = grid_rates(&a2, ws, p);
         tick(1);
         (before, rl, after, a2)
     });
-    let fixed: Vec<(Workspace, Rates, Relearning, Rates, Agent)> = workspaces
+    workspaces
         .into_iter()
         .zip(learned)
-        .map(|(ws, (before, rl, after, a2))| (ws, before, rl, after, a2))
-        .collect();
-    let mut files = Vec::new();
+        .enumerate()
+        .map(
+            |(i, (workspace, (before, relearning, after, relearned)))| Scenario {
+                figure: 11 + i,
+                workspace,
+                before,
+                relearning,
+                after,
+                relearned,
+            },
+        )
+        .collect()
+}
+
+/// `p.runs` random workspaces of each family, their rates pooled. Ticks twice per run.
+fn random_families(p: &Params, agent: &Agent, tick: Ticker<'_>) -> Vec<Family> {
+    let variants = par_runs_sharded(p, 1400, p.runs, tick, |_, rng| {
+        let r: Vec<Rates> = (0..3)
+            .map(|f| {
+                let ws = random_variant(p, f, rng);
+                grid_rates(agent, &ws, p)
+            })
+            .collect();
+        tick(2);
+        r
+    });
+    FAMILIES
+        .iter()
+        .enumerate()
+        .map(|(f, kind)| Family {
+            kind,
+            rates: Rates::pool(&variants.iter().map(|v| v[f].clone()).collect::<Vec<_>>()),
+        })
+        .collect()
+}
+
+/// The two tables: the fixed scenarios before and after, and the random families.
+fn markdown(g: &Generalization, p: &Params) -> String {
     let mut md = String::from(
         "The trained path-finder in changed workspaces (no learning), then after the light \
          additional learning phase: Fig. 5 from each training start that lacks a qo-path, \
@@ -188,102 +277,115 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     );
     md.push_str(super::maps::RATES_HEADER);
     md.push_str(" learning steps | training starts with a qo-path |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
-    let mut json_fixed = Vec::new();
-    let mut csv =
-        String::from("figure,workspace,when,paths,goal,qo,acceptable,collision,timeout\n");
-    for (i, (ws, before, rl, after, a2)) in fixed.iter().enumerate() {
-        let fig = 11 + i;
+    for s in &g.scenarios {
+        let (fig, name, rl) = (s.figure, &s.workspace.name, &s.relearning);
         let _ = writeln!(
             md,
-            "| {fig} | {} | before | {} – | {} of {} |",
-            ws.name,
-            before.md_cells(),
+            "| {fig} | {name} | before | {} – | {} of {} |",
+            s.before.md_cells(),
             rl.qo_before,
             rl.starts
         );
         let _ = writeln!(
             md,
-            "| {fig} | {} | after | {} {} | {} of {} |",
-            ws.name,
-            after.md_cells(),
+            "| {fig} | {name} | after | {} {} | {} of {} |",
+            s.after.md_cells(),
             rl.steps,
             rl.qo_after,
             rl.starts
         );
-        for (when, r) in [("before", before), ("after", after)] {
-            let _ = writeln!(
-                csv,
-                "{fig},{},{when},{},{:.4},{:.4},{:.4},{:.4},{:.4}",
-                ws.name, r.paths, r.goal, r.qo, r.acceptable, r.collision, r.timeout
-            );
-        }
-        let starts = ws.training_starts.clone();
-        let (pa, pb, _) = behaviour_panels(&format!("Fig. {fig} before"), &agent, ws, &starts, p);
-        let (pc, _, _) = behaviour_panels(&format!("Fig. {fig} after"), a2, ws, &starts, p);
-        let mut f = Figure::new(format!(
-            "Fig. {fig}: {} (before and after light relearning)",
-            ws.name
-        ));
-        f.panels = vec![pa, pb, pc];
-        path_legend(&mut f);
-        files.push(OutFile {
-            name: format!("fig{fig}.svg"),
-            contents: f.render(),
-        });
-        json_fixed.push(
-            serde_json::json!({"figure": fig, "workspace": ws.name, "goal": [ws.goal.x, ws.goal.y],
-            "obstacles": ws.obstacles.len(), "before": before, "after": after, "relearning": rl}),
-        );
     }
-    // Random variants: `runs` of each family, rates without learning.
-    let variants = par_runs_sharded(p, 1400, p.runs, tick, |_, rng| {
-        let r: Vec<Rates> = (0..3)
-            .map(|f| {
-                let ws = random_variant(p, f, rng);
-                grid_rates(&agent, &ws, p)
-            })
-            .collect();
-        tick(2);
-        r
-    });
+    let r = &p.settings.generalization;
     let _ = write!(
         md,
         "\n{} random workspaces of each kind (goal anywhere at least 0.5 from the obstacles; {}–{} \
          extra obstacles of radius {}–{}), no learning:\n\n| kind | {}\n|---|---|---|---|---|---|---|\n",
-        p.runs,
-        p.settings.generalization.random_obstacles[0],
-        p.settings.generalization.random_obstacles[1],
-        p.settings.generalization.random_radius[0],
-        p.settings.generalization.random_radius[1],
+        g.runs,
+        r.random_obstacles[0],
+        r.random_obstacles[1],
+        r.random_radius[0],
+        r.random_radius[1],
         super::maps::RATES_HEADER
     );
-    let base = grid_rates(&agent, &p.workspace, p);
-    let _ = writeln!(md, "| the training workspace | {}", base.md_cells());
-    let mut json_random = Vec::new();
-    for (f, name) in FAMILIES.iter().enumerate() {
-        let pooled = Rates::pool(&variants.iter().map(|v| v[f].clone()).collect::<Vec<_>>());
-        let _ = writeln!(md, "| {name} | {}", pooled.md_cells());
-        let _ = writeln!(
-            csv,
-            "random,{name},before,{},{:.4},{:.4},{:.4},{:.4},{:.4}",
-            pooled.paths,
-            pooled.goal,
-            pooled.qo,
-            pooled.acceptable,
-            pooled.collision,
-            pooled.timeout
-        );
-        json_random.push(serde_json::json!({"kind": name, "runs": p.runs, "rates": pooled}));
+    let _ = writeln!(
+        md,
+        "| the training workspace | {}",
+        g.training_workspace.md_cells()
+    );
+    for f in &g.random {
+        let _ = writeln!(md, "| {} | {}", f.kind, f.rates.md_cells());
     }
     md.push_str("\n![Fig. 11]({dir}/fig11.svg)\n\n![Fig. 12]({dir}/fig12.svg)\n\n![Fig. 13]({dir}/fig13.svg)\n");
+    md
+}
+
+/// One CSV row of rates.
+fn csv_row(csv: &mut String, figure: &str, workspace: &str, when: &str, r: &Rates) {
+    let _ = writeln!(
+        csv,
+        "{figure},{workspace},{when},{},{:.4},{:.4},{:.4},{:.4},{:.4}",
+        r.paths, r.goal, r.qo, r.acceptable, r.collision, r.timeout
+    );
+}
+
+/// generalization.csv: the scenarios' rates before and after, then the random families'.
+fn csv(g: &Generalization) -> String {
+    let mut csv =
+        String::from("figure,workspace,when,paths,goal,qo,acceptable,collision,timeout\n");
+    for s in &g.scenarios {
+        let fig = s.figure.to_string();
+        csv_row(&mut csv, &fig, &s.workspace.name, "before", &s.before);
+        csv_row(&mut csv, &fig, &s.workspace.name, "after", &s.after);
+    }
+    for f in &g.random {
+        csv_row(&mut csv, "random", f.kind, "before", &f.rates);
+    }
+    csv
+}
+
+/// A scenario's figure: the trained path-finder's paths and map, and the relearned one's
+/// paths.
+fn figure(s: &Scenario, agent: &Agent, p: &Params) -> OutFile {
+    let (fig, ws) = (s.figure, &s.workspace);
+    let starts = ws.training_starts.clone();
+    let (pa, pb, _) = behaviour_panels(&format!("Fig. {fig} before"), agent, ws, &starts, p);
+    let (pc, _, _) = behaviour_panels(&format!("Fig. {fig} after"), &s.relearned, ws, &starts, p);
+    let mut f = Figure::new(format!(
+        "Fig. {fig}: {} (before and after light relearning)",
+        ws.name
+    ));
+    f.panels = vec![pa, pb, pc];
+    path_legend(&mut f);
+    OutFile {
+        name: format!("fig{fig}.svg"),
+        contents: f.render(),
+    }
+}
+
+/// Figs. 11–13 and generalization.csv.
+fn files(g: &Generalization, agent: &Agent, p: &Params) -> Vec<OutFile> {
+    let mut files: Vec<OutFile> = g.scenarios.iter().map(|s| figure(s, agent, p)).collect();
     files.push(OutFile {
         name: "generalization.csv".into(),
-        contents: csv,
+        contents: csv(g),
     });
-    Report {
-        name: "generalization".into(),
-        json: serde_json::json!({"fixed": json_fixed, "random": json_random, "training_workspace": base}),
-        markdown: md,
-        files,
-    }
+    files
+}
+
+fn json(g: &Generalization) -> serde_json::Value {
+    let fixed: Vec<serde_json::Value> = g
+        .scenarios
+        .iter()
+        .map(|s| {
+            let ws = &s.workspace;
+            serde_json::json!({"figure": s.figure, "workspace": ws.name, "goal": [ws.goal.x, ws.goal.y],
+                "obstacles": ws.obstacles.len(), "before": s.before, "after": s.after, "relearning": s.relearning})
+        })
+        .collect();
+    let random: Vec<serde_json::Value> = g
+        .random
+        .iter()
+        .map(|f| serde_json::json!({"kind": f.kind, "runs": g.runs, "rates": f.rates}))
+        .collect();
+    serde_json::json!({"fixed": fixed, "random": random, "training_workspace": g.training_workspace})
 }

@@ -251,20 +251,57 @@ impl Figure {
     }
 }
 
-fn panel_svg(s: &mut String, p: &Panel, x0: f64, y0: f64) {
-    let (w, h) = p.room.size();
-    let scale = PANEL_PX / w.max(h);
-    let px = |q: Point| {
+/// Where a panel stands on the page and how many pixels a workspace unit is.
+struct View {
+    room: Room,
+    x0: f64,
+    y0: f64,
+    scale: f64,
+}
+
+impl View {
+    fn new(room: Room, x0: f64, y0: f64) -> View {
+        let (w, h) = room.size();
+        View {
+            room,
+            x0,
+            y0,
+            scale: PANEL_PX / w.max(h),
+        }
+    }
+
+    /// A workspace point in page pixels (y pointing down).
+    fn px(&self, q: Point) -> (f64, f64) {
         (
-            x0 + (q.x - p.room.x0) * scale,
-            y0 + (p.room.y1 - q.y) * scale,
+            self.x0 + (q.x - self.room.x0) * self.scale,
+            self.y0 + (self.room.y1 - q.y) * self.scale,
         )
-    };
+    }
+}
+
+/// One panel: its title, the room's frame, what is drawn in it (clipped to the room), and
+/// the notes under it.
+fn panel_svg(s: &mut String, p: &Panel, x0: f64, y0: f64) {
+    let v = View::new(p.room, x0, y0);
+    room_svg(s, &p.title, &v);
+    let _ = writeln!(s, r#"<g clip-path="url(#c{x0:.0})">"#);
+    for it in &p.items {
+        item_svg(s, it, &v);
+    }
+    s.push_str("</g></g>\n");
+    notes_svg(s, &p.notes, &v);
+}
+
+/// The panel's title, the clip path of its room and the room's frame (opens the panel's
+/// group).
+fn room_svg(s: &mut String, title: &str, v: &View) {
+    let (w, h) = v.room.size();
+    let (x0, y0, scale) = (v.x0, v.y0, v.scale);
     let _ = writeln!(
         s,
         r#"<text x="{x0:.1}" y="{:.1}" font-size="13">{}</text>"#,
         y0 - 7.0,
-        esc(&p.title)
+        esc(title)
     );
     let _ = writeln!(
         s,
@@ -274,116 +311,128 @@ fn panel_svg(s: &mut String, p: &Panel, x0: f64, y0: f64) {
         w * scale,
         h * scale
     );
-    let _ = writeln!(s, r#"<g clip-path="url(#c{x0:.0})">"#);
-    for it in &p.items {
-        match it {
-            Item::Disc {
-                c,
-                r,
-                fill,
-                stroke,
-                dashed,
-            } => {
-                let (cx, cy) = px(*c);
-                let dash = if *dashed {
-                    r#" stroke-dasharray="4 3""#
-                } else {
-                    ""
-                };
-                let _ = writeln!(
-                    s,
-                    r#"<circle cx="{cx:.2}" cy="{cy:.2}" r="{:.2}" fill="{fill}" stroke="{stroke}"{dash}/>"#,
-                    r * scale
-                );
-            }
-            Item::Square { c, half, fill } => {
-                let (cx, cy) = px(*c);
-                let hp = half * scale;
-                let _ = writeln!(
-                    s,
-                    r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{fill}" stroke="black"/>"#,
-                    cx - hp,
-                    cy - hp,
-                    2.0 * hp,
-                    2.0 * hp
-                );
-            }
-            Item::Triangle { c, size, fill } => {
-                let (cx, cy) = px(*c);
-                let a = size * scale;
-                let _ = writeln!(
-                    s,
-                    r#"<polygon points="{:.2},{:.2} {:.2},{:.2} {:.2},{:.2}" fill="{fill}"/>"#,
-                    cx,
-                    cy - a,
-                    cx - 0.87 * a,
-                    cy + 0.5 * a,
-                    cx + 0.87 * a,
-                    cy + 0.5 * a
-                );
-            }
-            Item::Line {
-                points,
-                stroke,
-                width,
-                dashed,
-            } => {
-                let pts: Vec<String> = points
-                    .iter()
-                    .map(|q| {
-                        let (x, y) = px(*q);
-                        format!("{x:.2},{y:.2}")
-                    })
-                    .collect();
-                let dash = if *dashed {
-                    r#" stroke-dasharray="5 3""#
-                } else {
-                    ""
-                };
-                let _ = writeln!(
-                    s,
-                    r#"<polyline points="{}" fill="none" stroke="{stroke}" stroke-width="{width}" stroke-linejoin="round"{dash}/>"#,
-                    pts.join(" ")
-                );
-            }
-            Item::Arrow { from, to, stroke } => {
-                let (x1, y1) = px(*from);
-                let (x2, y2) = px(*to);
-                let (dx, dy) = (x2 - x1, y2 - y1);
-                let len = (dx * dx + dy * dy).sqrt();
-                if len < 0.5 {
-                    continue;
-                }
-                let (ux, uy) = (dx / len, dy / len);
-                let head = 4.0f64.min(len * 0.5);
-                let (lx, ly) = (
-                    x2 - head * ux + 0.5 * head * uy,
-                    y2 - head * uy - 0.5 * head * ux,
-                );
-                let (rx, ry) = (
-                    x2 - head * ux - 0.5 * head * uy,
-                    y2 - head * uy + 0.5 * head * ux,
-                );
-                let _ = writeln!(
-                    s,
-                    r#"<path d="M{x1:.2},{y1:.2}L{x2:.2},{y2:.2}M{lx:.2},{ly:.2}L{x2:.2},{y2:.2}L{rx:.2},{ry:.2}" fill="none" stroke="{stroke}" stroke-width="0.9"/>"#
-                );
-            }
-            Item::Dot { c, r_px, fill } => {
-                let (cx, cy) = px(*c);
-                let _ = writeln!(
-                    s,
-                    r#"<circle cx="{cx:.2}" cy="{cy:.2}" r="{r_px:.2}" fill="{fill}"/>"#
-                );
-            }
+}
+
+fn item_svg(s: &mut String, it: &Item, v: &View) {
+    match it {
+        Item::Disc {
+            c,
+            r,
+            fill,
+            stroke,
+            dashed,
+        } => disc_svg(s, v.px(*c), r * v.scale, fill, stroke, *dashed),
+        Item::Square { c, half, fill } => square_svg(s, v.px(*c), half * v.scale, fill),
+        Item::Triangle { c, size, fill } => triangle_svg(s, v.px(*c), size * v.scale, fill),
+        Item::Line {
+            points,
+            stroke,
+            width,
+            dashed,
+        } => line_svg(s, points, v, stroke, *width, *dashed),
+        Item::Arrow { from, to, stroke } => arrow_svg(s, v.px(*from), v.px(*to), stroke),
+        Item::Dot { c, r_px, fill } => {
+            let (cx, cy) = v.px(*c);
+            let _ = writeln!(
+                s,
+                r#"<circle cx="{cx:.2}" cy="{cy:.2}" r="{r_px:.2}" fill="{fill}"/>"#
+            );
         }
     }
-    s.push_str("</g></g>\n");
-    for (i, n) in p.notes.iter().enumerate() {
+}
+
+/// An obstacle of `r` pixels, outlined only when `dashed`.
+fn disc_svg(s: &mut String, (cx, cy): (f64, f64), r: f64, fill: &str, stroke: &str, dashed: bool) {
+    let dash = if dashed {
+        r#" stroke-dasharray="4 3""#
+    } else {
+        ""
+    };
+    let _ = writeln!(
+        s,
+        r#"<circle cx="{cx:.2}" cy="{cy:.2}" r="{r:.2}" fill="{fill}" stroke="{stroke}"{dash}/>"#
+    );
+}
+
+/// The goal's square, `hp` pixels from its centre to a side.
+fn square_svg(s: &mut String, (cx, cy): (f64, f64), hp: f64, fill: &str) {
+    let _ = writeln!(
+        s,
+        r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{fill}" stroke="black"/>"#,
+        cx - hp,
+        cy - hp,
+        2.0 * hp,
+        2.0 * hp
+    );
+}
+
+/// A start's triangle, pointing up, `a` pixels from its centre to its tip.
+fn triangle_svg(s: &mut String, (cx, cy): (f64, f64), a: f64, fill: &str) {
+    let _ = writeln!(
+        s,
+        r#"<polygon points="{:.2},{:.2} {:.2},{:.2} {:.2},{:.2}" fill="{fill}"/>"#,
+        cx,
+        cy - a,
+        cx - 0.87 * a,
+        cy + 0.5 * a,
+        cx + 0.87 * a,
+        cy + 0.5 * a
+    );
+}
+
+/// A path's polyline.
+fn line_svg(s: &mut String, points: &[Point], v: &View, stroke: &str, width: f64, dashed: bool) {
+    let pts: Vec<String> = points
+        .iter()
+        .map(|q| {
+            let (x, y) = v.px(*q);
+            format!("{x:.2},{y:.2}")
+        })
+        .collect();
+    let dash = if dashed {
+        r#" stroke-dasharray="5 3""#
+    } else {
+        ""
+    };
+    let _ = writeln!(
+        s,
+        r#"<polyline points="{}" fill="none" stroke="{stroke}" stroke-width="{width}" stroke-linejoin="round"{dash}/>"#,
+        pts.join(" ")
+    );
+}
+
+/// A situation-action arrow with its head (none when shorter than half a pixel).
+fn arrow_svg(s: &mut String, (x1, y1): (f64, f64), (x2, y2): (f64, f64), stroke: &str) {
+    let (dx, dy) = (x2 - x1, y2 - y1);
+    let len = (dx * dx + dy * dy).sqrt();
+    if len < 0.5 {
+        return;
+    }
+    let (ux, uy) = (dx / len, dy / len);
+    let head = 4.0f64.min(len * 0.5);
+    let (lx, ly) = (
+        x2 - head * ux + 0.5 * head * uy,
+        y2 - head * uy - 0.5 * head * ux,
+    );
+    let (rx, ry) = (
+        x2 - head * ux - 0.5 * head * uy,
+        y2 - head * uy + 0.5 * head * ux,
+    );
+    let _ = writeln!(
+        s,
+        r#"<path d="M{x1:.2},{y1:.2}L{x2:.2},{y2:.2}M{lx:.2},{ly:.2}L{x2:.2},{y2:.2}L{rx:.2},{ry:.2}" fill="none" stroke="{stroke}" stroke-width="0.9"/>"#
+    );
+}
+
+/// The lines of text under the panel.
+fn notes_svg(s: &mut String, notes: &[String], v: &View) {
+    let (_, h) = v.room.size();
+    for (i, n) in notes.iter().enumerate() {
         let _ = writeln!(
             s,
-            r#"<text x="{x0:.1}" y="{:.1}">{}</text>"#,
-            y0 + h * scale + 14.0 + i as f64 * NOTE_PX,
+            r#"<text x="{:.1}" y="{:.1}">{}</text>"#,
+            v.x0,
+            v.y0 + h * v.scale + 14.0 + i as f64 * NOTE_PX,
             esc(n)
         );
     }
