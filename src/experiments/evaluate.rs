@@ -140,7 +140,7 @@ pub fn check_seeds(p: &Params, model: &Model) -> Result<Seeds, EvaluateError> {
 }
 
 /// The metrics of one controller over the episodes.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     pub episodes: usize,
     pub success: f64,
@@ -149,12 +149,16 @@ pub struct Metrics {
     /// eq. 13 with the §5.1 criteria (length < 1.15·d, clearance > 0.2).
     pub qo: f64,
     /// Mean length / straight-line distance over successful episodes.
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub length_ratio: f64,
     /// Mean of the path's minimum step clearance over successful episodes.
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub min_clearance: f64,
     /// Mean over all episodes of S·l/max(p, l), l the grid shortest path.
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub spl: f64,
     /// Mean steps of successful episodes.
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub steps: f64,
 }
 

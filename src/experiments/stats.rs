@@ -1,6 +1,12 @@
 //! Sample statistics of Appendix B: means, standard deviations and the significance degree of
 //! a difference of means by eq. 41 and the normal distribution.
 
+/// Reads back a statistic that serde_json wrote: it writes NaN (the statistic of no samples)
+/// as null, which is read as NaN again.
+pub fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(<Option<f64> as serde::Deserialize>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
 /// The sample mean (NaN for no samples).
 pub fn mean(xs: &[f64]) -> f64 {
     if xs.is_empty() {

@@ -8,7 +8,7 @@ use crate::pathfinder::constants::Constants;
 use crate::pathfinder::version::{Baseline, Eligibility, Version};
 use crate::training::trainer::train_single_start;
 use crate::world::geometry::Point;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 
 /// Table 3 of the paper: mean steps, [baseline − 1][eligibility − 1].
@@ -222,17 +222,21 @@ fn paper9() -> Vec<Version> {
 }
 
 /// The orderings of §5.1 that Table 3 supports, checked on a grid.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Findings {
     /// Mean of the discrepancy-based columns (3–5) over the mean of the intensity-based (1–2).
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub discrepancy_over_intensity: f64,
     /// The same with every cell's median instead of its mean.
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub discrepancy_over_intensity_median: f64,
     /// Rows where Hebbian (1) beats its trace (2).
     pub hebbian_beats_trace_rows: usize,
     /// Mean of rows 2–3 (short/long-term) over the mean of rows 4 (predicted).
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub short_long_over_predicted: f64,
     /// The same with every cell's median instead of its mean.
+    #[serde(deserialize_with = "super::stats::nan_if_null")]
     pub short_long_over_predicted_median: f64,
     /// The row whose mean is lowest (the paper: 4, predicted comparison).
     pub best_baseline: u8,
