@@ -341,13 +341,14 @@ fn item_svg(s: &mut String, it: &Item, v: &View) {
     }
 }
 
+/// `attribute` when `dashed`, else nothing.
+fn dasharray(dashed: bool, attribute: &'static str) -> &'static str {
+    if dashed { attribute } else { "" }
+}
+
 /// An obstacle of `r` pixels, outlined only when `dashed`.
 fn disc_svg(s: &mut String, (cx, cy): (f64, f64), r: f64, fill: &str, stroke: &str, dashed: bool) {
-    let dash = if dashed {
-        r#" stroke-dasharray="4 3""#
-    } else {
-        ""
-    };
+    let dash = dasharray(dashed, r#" stroke-dasharray="4 3""#);
     let _ = writeln!(
         s,
         r#"<circle cx="{cx:.2}" cy="{cy:.2}" r="{r:.2}" fill="{fill}" stroke="{stroke}"{dash}/>"#
@@ -389,11 +390,7 @@ fn line_svg(s: &mut String, points: &[Point], v: &View, stroke: &str, width: f64
             format!("{x:.2},{y:.2}")
         })
         .collect();
-    let dash = if dashed {
-        r#" stroke-dasharray="5 3""#
-    } else {
-        ""
-    };
+    let dash = dasharray(dashed, r#" stroke-dasharray="5 3""#);
     let _ = writeln!(
         s,
         r#"<polyline points="{}" fill="none" stroke="{stroke}" stroke-width="{width}" stroke-linejoin="round"{dash}/>"#,
