@@ -10,6 +10,7 @@ pub mod follow_path_dds;
 pub mod logic;
 pub mod node_error;
 pub mod param_events;
+pub mod param_spec;
 pub mod params;
 pub mod services;
 pub mod sim_time;

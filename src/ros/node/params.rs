@@ -5,6 +5,7 @@
 //! time — goes through [`NodeParams::set`], so a bad value is refused with the same reason
 //! everywhere. Distances are metres, rates hertz, times seconds.
 
+use super::param_spec::{Bound, Interval, ParamSpec, Rule, Slot, Words, slot_of};
 use crate::pathfinder::version::Version;
 use crate::robot::scan_obstacles::ScanParams;
 use crate::training::model::DEFAULT_MODEL;
@@ -14,6 +15,7 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+pub use super::param_spec::ParamError;
 pub use crate::ros::wire::param_value::ParamValue;
 
 /// How the robot is driven from a step.
@@ -115,326 +117,277 @@ pub struct NodeParams {
     pub follow_path_layout: FollowPathLayout,
 }
 
-/// One row of the parameter table.
-#[derive(Debug, Clone, Copy)]
-pub struct ParamSpec {
-    pub name: &'static str,
-    pub description: &'static str,
-    pub read_only: bool,
-    /// Constraint text for `describe`.
-    pub constraints: &'static str,
+/// Read-only: given at start-up only, refused at run time.
+const RO: bool = true;
+/// Settable at run time too.
+const RW: bool = false;
+
+/// One declared parameter: its name, the field its value lives in (`online.sigma_max`),
+/// its [`Rule`], read-only flag, description and, optionally, a note on what it accepts.
+macro_rules! param {
+    ($name:literal, $($at:ident).+, $rule:expr, $ro:expr, $doc:literal $(, note: $note:literal)?) => {
+        ParamSpec {
+            name: $name,
+            description: $doc,
+            read_only: $ro,
+            rule: $rule,
+            note: concat!($($note)?),
+            slot: slot_of(|p: &NodeParams| &p.$($at).+),
+            get: |p| Slot::read(&p.$($at).+),
+            set: |p, given, rule| {
+                p.$($at).+ = Slot::parse(given, rule)?;
+                Ok(())
+            },
+        }
+    };
 }
 
-/// The parameter table, in listing order.
-pub const SPECS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "model_path",
-        description: "Model file (YAML) whose step generator drives the robot",
-        read_only: true,
-        constraints: "a readable reflex-nav model file",
+/// `> lo, <= hi`.
+const fn above_up_to(lo: f64, hi: f64) -> Rule {
+    Rule::Real(Interval {
+        lo: Bound::Open(lo),
+        hi: Bound::Closed(hi),
+    })
+}
+
+const POSITIVE: Rule = Rule::POSITIVE;
+const NON_NEGATIVE: Rule = Rule::NON_NEGATIVE;
+
+/// The parameters, in listing order: the one declaration of each.
+pub const SPECS: &[ParamSpec<NodeParams>] = &[
+    param! {
+        "model_path", model_path, Rule::NonEmpty, RO,
+        "Model file (YAML) whose step generator drives the robot",
+        note: "a readable reflex-nav model file"
     },
-    ParamSpec {
-        name: "save_model_path",
-        description: "Where ~/save_model writes the current model (empty: beside model_path, .learned.yaml)",
-        read_only: false,
-        constraints: "a writable file path",
+    param! {
+        "save_model_path", save_model_path, Rule::Any, RW,
+        "Where ~/save_model writes the current model (empty: beside model_path, .learned.yaml)",
+        note: "a writable file path"
     },
-    ParamSpec {
-        name: "frame_id",
-        description: "Frame of poses, goals, plans and obstacles; other frames are rejected",
-        read_only: false,
-        constraints: "non-empty",
+    param! {
+        "frame_id", frame_id, Rule::Frame, RW,
+        "Frame of poses, goals, plans and obstacles; other frames are rejected"
     },
-    ParamSpec {
-        name: "base_frame_id",
-        description: "Frame of cmd_vel when stamped (the robot's base)",
-        read_only: false,
-        constraints: "non-empty",
+    param! {
+        "base_frame_id", base_frame_id, Rule::Frame, RW,
+        "Frame of cmd_vel when stamped (the robot's base)"
     },
-    ParamSpec {
-        name: "units_per_metre",
-        description: "Model workspace units per metre",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "units_per_metre", units_per_metre, POSITIVE, RW,
+        "Model workspace units per metre"
     },
-    ParamSpec {
-        name: "control_rate_hz",
-        description: "Most steps per second; also the watchdog rate",
-        read_only: true,
-        constraints: "> 0, <= 1000",
+    param! {
+        "control_rate_hz", control_rate_hz, above_up_to(0.0, 1000.0), RO,
+        "Most steps per second; also the watchdog rate"
     },
-    ParamSpec {
-        name: "max_speed",
-        description: "Cap on the linear speed (m/s)",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "max_speed", max_speed, POSITIVE, RW,
+        "Cap on the linear speed (m/s)"
     },
-    ParamSpec {
-        name: "max_angular_speed",
-        description: "Cap on the angular speed of differential drive (rad/s)",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "max_angular_speed", max_angular_speed, POSITIVE, RW,
+        "Cap on the angular speed of differential drive (rad/s)"
     },
-    ParamSpec {
-        name: "drive",
-        description: "holonomic (vx, vy) or differential (v, omega)",
-        read_only: false,
-        constraints: "holonomic | differential",
+    param! {
+        "drive", drive, Rule::Any, RW,
+        "holonomic (vx, vy) or differential (v, omega)"
     },
-    ParamSpec {
-        name: "cmd_vel_stamped",
-        description: "Publish geometry_msgs/TwistStamped instead of Twist",
-        read_only: true,
-        constraints: "bool",
+    param! {
+        "cmd_vel_stamped", cmd_vel_stamped, Rule::Any, RO,
+        "Publish geometry_msgs/TwistStamped instead of Twist"
     },
-    ParamSpec {
-        name: "pose_timeout_s",
-        description: "A pose older than this stops the robot",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "pose_timeout_s", pose_timeout_s, POSITIVE, RW,
+        "A pose older than this stops the robot"
     },
-    ParamSpec {
-        name: "require_obstacles",
-        description: "Stop until an obstacle message has arrived",
-        read_only: false,
-        constraints: "bool",
+    param! {
+        "require_obstacles", require_obstacles, Rule::Any, RW,
+        "Stop until an obstacle message has arrived"
     },
-    ParamSpec {
-        name: "obstacles_timeout_s",
-        description: "Obstacles older than this stop the robot (0: any age)",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "obstacles_timeout_s", obstacles_timeout_s, NON_NEGATIVE, RW,
+        "Obstacles older than this stop the robot (0: any age)"
     },
-    ParamSpec {
-        name: "learning",
-        description: "On-line learning (same as ~/set_learning)",
-        read_only: false,
-        constraints: "bool",
+    param! {
+        "learning", learning, Rule::Any, RW,
+        "On-line learning (same as ~/set_learning)"
     },
-    ParamSpec {
-        name: "version",
-        description: "Learning-rule version B,E (Table 3); empty: the model's",
-        read_only: true,
-        constraints: "B,E with B, E in 1..=5, or empty",
+    param! {
+        "version", version, Rule::Any, RO,
+        "Learning-rule version B,E (Table 3); empty: the model's"
     },
-    ParamSpec {
-        name: "seed",
-        description: "Seed of the stochastic units",
-        read_only: true,
-        constraints: ">= 0",
+    param! {
+        "seed", seed, Rule::AtLeast(0), RO,
+        "Seed of the stochastic units"
     },
-    ParamSpec {
-        name: "subgoal_tolerance",
-        description: "Distance (m) within which a plan waypoint counts as reached",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "subgoal_tolerance", subgoal_tolerance, POSITIVE, RW,
+        "Distance (m) within which a plan waypoint counts as reached"
     },
-    ParamSpec {
-        name: "stuck_timeout_s",
-        description: "No progress for this long is reported as stuck (0: never)",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "stuck_timeout_s", stuck_timeout_s, NON_NEGATIVE, RW,
+        "No progress for this long is reported as stuck (0: never)"
     },
-    ParamSpec {
-        name: "log_path",
-        description: "rosbag2 (MCAP) directory the node logs its inputs and outputs to (empty: none)",
-        read_only: true,
-        constraints: "a directory that does not exist yet (or is empty), or empty",
+    param! {
+        "log_path", log_path, Rule::Any, RO,
+        "rosbag2 (MCAP) directory the node logs its inputs and outputs to (empty: none)",
+        note: "a directory that does not exist yet (or is empty), or empty"
     },
-    ParamSpec {
-        name: "room",
-        description: "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions",
-        read_only: false,
-        constraints: "4 finite numbers, x0 < x1, y0 < y1",
+    param! {
+        "room", room, Rule::Any, RW,
+        "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions"
     },
-    ParamSpec {
-        name: "service_mapping",
-        description: "Service wire mapping: auto (from RMW_IMPLEMENTATION), fastrtps, cyclonedds or both",
-        read_only: true,
-        constraints: "auto | fastrtps | cyclonedds | both",
+    param! {
+        "service_mapping", service_mapping, Rule::Any, RO,
+        "Service wire mapping: auto (from RMW_IMPLEMENTATION), fastrtps, cyclonedds or both"
     },
-    ParamSpec {
-        name: "pose_source",
-        description: "Robot pose from `topic` (pose, odom) or `tf` (global_frame -> robot_base_frame)",
-        read_only: true,
-        constraints: "topic | tf",
+    param! {
+        "pose_source", pose_source, Rule::Any, RO,
+        "Robot pose from `topic` (pose, odom) or `tf` (global_frame -> robot_base_frame)"
     },
-    ParamSpec {
-        name: "global_frame",
-        description: "Nav2's name for frame_id (the same parameter)",
-        read_only: false,
-        constraints: "non-empty",
+    param! {
+        "global_frame", frame_id, Rule::Frame, RW,
+        "Nav2's name for frame_id (the same parameter)"
     },
-    ParamSpec {
-        name: "robot_base_frame",
-        description: "Nav2's name for base_frame_id (the same parameter): the robot's frame in TF",
-        read_only: false,
-        constraints: "non-empty",
+    param! {
+        "robot_base_frame", base_frame_id, Rule::Frame, RW,
+        "Nav2's name for base_frame_id (the same parameter): the robot's frame in TF"
     },
-    ParamSpec {
-        name: "transform_tolerance",
-        description: "A transform older than this (s) stops the robot; a scan may use the newest transform up to this much older",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "transform_tolerance", transform_tolerance, NON_NEGATIVE, RW,
+        "A transform older than this (s) stops the robot; a scan may use the newest transform up to this much older"
     },
-    ParamSpec {
-        name: "obstacle_source",
-        description: "Obstacles from `topic` (obstacles), `scan` (LaserScan -> circles) or `both`",
-        read_only: true,
-        constraints: "topic | scan | both",
+    param! {
+        "obstacle_source", obstacle_source, Rule::Any, RO,
+        "Obstacles from `topic` (obstacles), `scan` (LaserScan -> circles) or `both`"
     },
-    ParamSpec {
-        name: "scan_min_group_points",
-        description: "Scan detector: groups with fewer points are dropped",
-        read_only: false,
-        constraints: ">= 2",
+    param! {
+        "scan_min_group_points", scan.min_group_points, Rule::AtLeast(2), RW,
+        "Scan detector: groups with fewer points are dropped"
     },
-    ParamSpec {
-        name: "scan_max_group_distance",
-        description: "Scan detector: points closer than this (m) + range * scan_distance_proportion are grouped",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "scan_max_group_distance", scan.max_group_distance, POSITIVE, RW,
+        "Scan detector: points closer than this (m) + range * scan_distance_proportion are grouped"
     },
-    ParamSpec {
-        name: "scan_distance_proportion",
-        description: "Scan detector: growth of the grouping distance with the range (m/m)",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "scan_distance_proportion", scan.distance_proportion, NON_NEGATIVE, RW,
+        "Scan detector: growth of the grouping distance with the range (m/m)"
     },
-    ParamSpec {
-        name: "scan_max_split_distance",
-        description: "Scan detector: a group is split where a point is farther than this (m) from its chord",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "scan_max_split_distance", scan.max_split_distance, POSITIVE, RW,
+        "Scan detector: a group is split where a point is farther than this (m) from its chord"
     },
-    ParamSpec {
-        name: "scan_max_merge_separation",
-        description: "Scan detector: segments whose ends are closer than this (m) may merge",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "scan_max_merge_separation", scan.max_merge_separation, NON_NEGATIVE, RW,
+        "Scan detector: segments whose ends are closer than this (m) may merge"
     },
-    ParamSpec {
-        name: "scan_max_merge_spread",
-        description: "Scan detector: ... if their ends lie within this (m) of the joint line",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "scan_max_merge_spread", scan.max_merge_spread, NON_NEGATIVE, RW,
+        "Scan detector: ... if their ends lie within this (m) of the joint line"
     },
-    ParamSpec {
-        name: "scan_max_circle_radius",
-        description: "Scan detector: segments whose circle would be this large (m) stay walls",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "scan_max_circle_radius", scan.max_circle_radius, POSITIVE, RW,
+        "Scan detector: segments whose circle would be this large (m) stay walls"
     },
-    ParamSpec {
-        name: "scan_radius_enlargement",
-        description: "Scan detector: added to each circle's radius (m)",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "scan_radius_enlargement", scan.radius_enlargement, NON_NEGATIVE, RW,
+        "Scan detector: added to each circle's radius (m)"
     },
-    ParamSpec {
-        name: "online_sigma_initial",
-        description: "On-line learning: sigma at the start of an exploring episode (eq. 19; not h-hat(0) = 0.5)",
-        read_only: false,
-        constraints: "> 0 (capped by online_sigma_max)",
+    param! {
+        "online_sigma_initial", online.sigma_initial, POSITIVE, RW,
+        "On-line learning: sigma at the start of an exploring episode (eq. 19; not h-hat(0) = 0.5)",
+        note: "capped by online_sigma_max"
     },
-    ParamSpec {
-        name: "online_sigma_max",
-        description: "On-line learning: sigma never exceeds this while exploring",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "online_sigma_max", online.sigma_max, POSITIVE, RW,
+        "On-line learning: sigma never exceeds this while exploring"
     },
-    ParamSpec {
-        name: "online_situation_radius",
-        description: "On-line learning: starts and goals within this (model units) are one situation",
-        read_only: false,
-        constraints: "> 0",
+    param! {
+        "online_situation_radius", online.situation_radius, POSITIVE, RW,
+        "On-line learning: starts and goals within this (model units) are one situation"
     },
-    ParamSpec {
-        name: "online_deterministic_episodes",
-        description: "On-line learning: failing deterministic episodes of a situation before it explores",
-        read_only: false,
-        constraints: ">= 1",
+    param! {
+        "online_deterministic_episodes", online.deterministic_episodes, Rule::AtLeast(1), RW,
+        "On-line learning: failing deterministic episodes of a situation before it explores"
     },
-    ParamSpec {
-        name: "online_stochastic_episodes",
-        description: "On-line learning: exploring episodes without an acceptable path that make a failed alternation",
-        read_only: false,
-        constraints: ">= 1",
+    param! {
+        "online_stochastic_episodes", online.stochastic_episodes, Rule::AtLeast(1), RW,
+        "On-line learning: exploring episodes without an acceptable path that make a failed alternation"
     },
-    ParamSpec {
-        name: "online_probation_episodes",
-        description: "On-line learning: most episodes a candidate is tested before it becomes the best model",
-        read_only: false,
-        constraints: ">= 1",
+    param! {
+        "online_probation_episodes", online.probation_episodes, Rule::AtLeast(1), RW,
+        "On-line learning: most episodes a candidate is tested before it becomes the best model"
     },
-    ParamSpec {
-        name: "online_learn_below_score",
-        description: "On-line learning: learn a situation only while the best model's episode score there is below this (0.5: collisions and step limits; 1: also goals without a qo-path)",
-        read_only: false,
-        constraints: "> -1, <= 1",
+    param! {
+        "online_learn_below_score", online.learn_below, above_up_to(-1.0, 1.0), RW,
+        "On-line learning: learn a situation only while the best model's episode score there is below this (0.5: collisions and step limits; 1: also goals without a qo-path)"
     },
-    ParamSpec {
-        name: "use_sim_time",
-        description: "Time from /clock: stamps, timeouts and the watchdog in simulated time; no step before the first /clock",
-        read_only: true,
-        constraints: "bool",
+    param! {
+        "use_sim_time", use_sim_time, Rule::Any, RO,
+        "Time from /clock: stamps, timeouts and the watchdog in simulated time; no step before the first /clock"
     },
-    ParamSpec {
-        name: "safety_shield",
-        description: "Never command a motion closer than safety_margin to an obstacle or wall",
-        read_only: false,
-        constraints: "bool",
+    param! {
+        "safety_shield", safety_shield, Rule::Any, RW,
+        "Never command a motion closer than safety_margin to an obstacle or wall"
     },
-    ParamSpec {
-        name: "safety_margin",
-        description: "Clearance (m) the safety shield keeps from obstacles and walls",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "safety_margin", safety_margin, NON_NEGATIVE, RW,
+        "Clearance (m) the safety shield keeps from obstacles and walls"
     },
-    ParamSpec {
-        name: "safety_ttc_s",
-        description: "Time to collision (s) under which the shield scales the speed down (0: never)",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "safety_ttc_s", safety_ttc_s, NON_NEGATIVE, RW,
+        "Time to collision (s) under which the shield scales the speed down (0: never)"
     },
-    ParamSpec {
-        name: "failure_tolerance",
-        description: "FollowPath: seconds the shield may hold the robot (or the pose be missing) before the goal is aborted",
-        read_only: false,
-        constraints: ">= 0",
+    param! {
+        "failure_tolerance", failure_tolerance, NON_NEGATIVE, RW,
+        "FollowPath: seconds the shield may hold the robot (or the pose be missing) before the goal is aborted"
     },
-    ParamSpec {
-        name: "follow_path_layout",
-        description: "FollowPath goal and feedback layout: jazzy (Jazzy/Kilted) or rolling (path_handler_id, TrackingFeedback)",
-        read_only: true,
-        constraints: "jazzy | rolling",
+    param! {
+        "follow_path_layout", follow_path_layout, Rule::Any, RO,
+        "FollowPath goal and feedback layout: jazzy (Jazzy/Kilted) or rolling (path_handler_id, TrackingFeedback)"
     },
 ];
 
-fn count(n: usize) -> ParamValue {
-    ParamValue::Integer(i64::try_from(n).unwrap_or(i64::MAX))
-}
-
 /// Looks a parameter up in the table.
-pub fn spec(name: &str) -> Option<&'static ParamSpec> {
+pub fn spec(name: &str) -> Option<&'static ParamSpec<NodeParams>> {
     SPECS.iter().find(|s| s.name == name)
 }
 
-/// Why a parameter was not set.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ParamError {
-    #[error("no parameter `{0}`")]
-    Unknown(String),
-    #[error("parameter `{0}` is read-only")]
-    ReadOnly(String),
-    #[error("parameter `{name}` is {expected}, got {got}")]
-    WrongType {
-        name: String,
-        expected: &'static str,
-        got: &'static str,
-    },
-    #[error("parameter `{name}`: {reason}")]
-    Invalid { name: String, reason: String },
+impl Words for Drive {
+    const WORDS: &'static [(&'static str, Self)] = &[
+        ("holonomic", Drive::Holonomic),
+        ("differential", Drive::Differential),
+    ];
+}
+
+impl Words for MappingChoice {
+    const WORDS: &'static [(&'static str, Self)] = &[
+        ("auto", MappingChoice::Auto),
+        ("fastrtps", MappingChoice::FastRtps),
+        ("cyclonedds", MappingChoice::CycloneDds),
+        ("both", MappingChoice::Both),
+    ];
+}
+
+impl Words for PoseSource {
+    const WORDS: &'static [(&'static str, Self)] =
+        &[("topic", PoseSource::Topic), ("tf", PoseSource::Tf)];
+}
+
+impl Words for ObstacleSource {
+    const WORDS: &'static [(&'static str, Self)] = &[
+        ("topic", ObstacleSource::Topic),
+        ("scan", ObstacleSource::Scan),
+        ("both", ObstacleSource::Both),
+    ];
+}
+
+impl Words for FollowPathLayout {
+    const WORDS: &'static [(&'static str, Self)] = &[
+        ("jazzy", FollowPathLayout::Jazzy),
+        ("rolling", FollowPathLayout::Rolling),
+    ];
 }
 
 /// Why a `--params-file` could not be applied.
@@ -504,310 +457,15 @@ impl Default for NodeParams {
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(ParamError::Invalid {
-            name: name.into(),
-            reason: format!("must be a finite number > 0, got {v}"),
-        })
-    }
-}
-
-fn non_negative(name: &str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(ParamError::Invalid {
-            name: name.into(),
-            reason: format!("must be a finite number >= 0, got {v}"),
-        })
-    }
-}
-
-/// A value given for a parameter, read as the type and range the parameter wants.
-struct Given<'a> {
-    name: &'a str,
-    value: &'a ParamValue,
-}
-
-impl Given<'_> {
-    fn wrong(&self, expected: &'static str) -> ParamError {
-        ParamError::WrongType {
-            name: self.name.into(),
-            expected,
-            got: self.value.type_name(),
-        }
-    }
-
-    fn invalid(&self, reason: String) -> ParamError {
-        ParamError::Invalid {
-            name: self.name.into(),
-            reason,
-        }
-    }
-
-    /// A double; an integer is taken as one.
-    fn double(&self) -> Result<f64, ParamError> {
-        match self.value {
-            ParamValue::Double(d) => Ok(*d),
-            ParamValue::Integer(i) => Ok(*i as f64),
-            _ => Err(self.wrong("double")),
-        }
-    }
-
-    fn boolean(&self) -> Result<bool, ParamError> {
-        match self.value {
-            ParamValue::Bool(b) => Ok(*b),
-            _ => Err(self.wrong("bool")),
-        }
-    }
-
-    fn string(&self) -> Result<String, ParamError> {
-        match self.value {
-            ParamValue::String(s) => Ok(s.clone()),
-            _ => Err(self.wrong("string")),
-        }
-    }
-
-    fn non_empty_string(&self) -> Result<String, ParamError> {
-        let s = self.string()?;
-        if s.is_empty() {
-            return Err(self.invalid("must not be empty".into()));
-        }
-        Ok(s)
-    }
-
-    /// A frame name, without a leading `/`, not empty.
-    fn frame(&self) -> Result<String, ParamError> {
-        let s = self.string()?;
-        let s = s.trim_start_matches('/').to_string();
-        if s.is_empty() {
-            Err(self.invalid("must not be empty".into()))
-        } else {
-            Ok(s)
-        }
-    }
-
-    /// A positive rate up to 1000 Hz.
-    fn control_rate(&self) -> Result<f64, ParamError> {
-        let r = positive(self.name, self.double()?)?;
-        if r > 1000.0 {
-            return Err(self.invalid(format!("must be <= 1000, got {r}")));
-        }
-        Ok(r)
-    }
-
-    fn drive(&self) -> Result<Drive, ParamError> {
-        match self.string()?.as_str() {
-            "holonomic" => Ok(Drive::Holonomic),
-            "differential" => Ok(Drive::Differential),
-            other => Err(self.invalid(format!("must be holonomic or differential, got `{other}`"))),
-        }
-    }
-
-    /// A version, or none for an empty string.
-    fn version(&self) -> Result<Option<Version>, ParamError> {
-        let s = self.string()?;
-        if s.trim().is_empty() {
-            return Ok(None);
-        }
-        s.parse::<Version>()
-            .map(Some)
-            .map_err(|e| self.invalid(e.to_string()))
-    }
-
-    /// A non-negative integer.
-    fn seed(&self) -> Result<u64, ParamError> {
-        match self.value {
-            ParamValue::Integer(i) if *i >= 0 => Ok(*i as u64),
-            ParamValue::Integer(i) => Err(self.invalid(format!("must be >= 0, got {i}"))),
-            _ => Err(self.wrong("integer")),
-        }
-    }
-
-    /// An integer >= 1.
-    fn count(&self) -> Result<usize, ParamError> {
-        match self.value {
-            ParamValue::Integer(i) if *i >= 1 => {
-                usize::try_from(*i).map_err(|_| self.invalid(format!("must fit in usize, got {i}")))
-            }
-            ParamValue::Integer(i) => Err(self.invalid(format!("must be >= 1, got {i}"))),
-            _ => Err(self.wrong("integer")),
-        }
-    }
-
-    /// A path, or none for an empty string.
-    fn optional_path(&self) -> Result<Option<PathBuf>, ParamError> {
-        let s = self.string()?;
-        Ok(if s.is_empty() {
-            None
-        } else {
-            Some(PathBuf::from(s))
-        })
-    }
-
-    /// `[x0, y0, x1, y1]`, finite, with x0 < x1 and y0 < y1.
-    fn room(&self) -> Result<Room, ParamError> {
-        let v = match self.value {
-            ParamValue::DoubleArray(v) => v,
-            _ => return Err(self.wrong("double array")),
-        };
-        match v.as_slice() {
-            [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => Ok(Room {
-                x0: *x0,
-                y0: *y0,
-                x1: *x1,
-                y1: *y1,
-            }),
-            _ => Err(self.invalid(format!(
-                "must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"
-            ))),
-        }
-    }
-
-    fn service_mapping(&self) -> Result<MappingChoice, ParamError> {
-        match self.string()?.as_str() {
-            "auto" => Ok(MappingChoice::Auto),
-            "fastrtps" => Ok(MappingChoice::FastRtps),
-            "cyclonedds" => Ok(MappingChoice::CycloneDds),
-            "both" => Ok(MappingChoice::Both),
-            other => Err(self.invalid(format!(
-                "must be auto, fastrtps, cyclonedds or both, got `{other}`"
-            ))),
-        }
-    }
-
-    fn pose_source(&self) -> Result<PoseSource, ParamError> {
-        match self.string()?.as_str() {
-            "topic" => Ok(PoseSource::Topic),
-            "tf" => Ok(PoseSource::Tf),
-            other => Err(self.invalid(format!("must be topic or tf, got `{other}`"))),
-        }
-    }
-
-    fn obstacle_source(&self) -> Result<ObstacleSource, ParamError> {
-        match self.string()?.as_str() {
-            "topic" => Ok(ObstacleSource::Topic),
-            "scan" => Ok(ObstacleSource::Scan),
-            "both" => Ok(ObstacleSource::Both),
-            other => Err(self.invalid(format!("must be topic, scan or both, got `{other}`"))),
-        }
-    }
-
-    fn follow_path_layout(&self) -> Result<FollowPathLayout, ParamError> {
-        match self.string()?.as_str() {
-            "jazzy" => Ok(FollowPathLayout::Jazzy),
-            "rolling" => Ok(FollowPathLayout::Rolling),
-            other => Err(self.invalid(format!("must be jazzy or rolling, got `{other}`"))),
-        }
-    }
-
-    /// An integer of at least 2 (a group of points).
-    fn group_points(&self) -> Result<usize, ParamError> {
-        match self.value {
-            ParamValue::Integer(i) if *i >= 2 => Ok(*i as usize),
-            ParamValue::Integer(i) => Err(self.invalid(format!("must be >= 2, got {i}"))),
-            _ => Err(self.wrong("integer")),
-        }
-    }
-}
-
 impl NodeParams {
     /// The value of a parameter.
     pub fn get(&self, name: &str) -> Option<ParamValue> {
-        use ParamValue as V;
-        let path = |p: &Path| V::String(p.display().to_string());
-        Some(match name {
-            "model_path" => path(&self.model_path),
-            "save_model_path" => path(&self.save_model_path),
-            "frame_id" => V::String(self.frame_id.clone()),
-            "base_frame_id" => V::String(self.base_frame_id.clone()),
-            "units_per_metre" => V::Double(self.units_per_metre),
-            "control_rate_hz" => V::Double(self.control_rate_hz),
-            "max_speed" => V::Double(self.max_speed),
-            "max_angular_speed" => V::Double(self.max_angular_speed),
-            "drive" => V::String(match self.drive {
-                Drive::Holonomic => "holonomic".into(),
-                Drive::Differential => "differential".into(),
-            }),
-            "cmd_vel_stamped" => V::Bool(self.cmd_vel_stamped),
-            "pose_timeout_s" => V::Double(self.pose_timeout_s),
-            "require_obstacles" => V::Bool(self.require_obstacles),
-            "obstacles_timeout_s" => V::Double(self.obstacles_timeout_s),
-            "learning" => V::Bool(self.learning),
-            "version" => V::String(self.version.map(|v| v.to_string()).unwrap_or_default()),
-            "seed" => V::Integer(i64::try_from(self.seed).unwrap_or(i64::MAX)),
-            "subgoal_tolerance" => V::Double(self.subgoal_tolerance),
-            "stuck_timeout_s" => V::Double(self.stuck_timeout_s),
-            "log_path" => V::String(
-                self.log_path
-                    .as_ref()
-                    .map(|p| p.display().to_string())
-                    .unwrap_or_default(),
-            ),
-            "room" => V::DoubleArray(vec![self.room.x0, self.room.y0, self.room.x1, self.room.y1]),
-            "service_mapping" => V::String(
-                match self.service_mapping {
-                    MappingChoice::Auto => "auto",
-                    MappingChoice::FastRtps => "fastrtps",
-                    MappingChoice::CycloneDds => "cyclonedds",
-                    MappingChoice::Both => "both",
-                }
-                .into(),
-            ),
-            "use_sim_time" => V::Bool(self.use_sim_time),
-            "online_sigma_initial" => V::Double(self.online.sigma_initial),
-            "online_sigma_max" => V::Double(self.online.sigma_max),
-            "online_situation_radius" => V::Double(self.online.situation_radius),
-            "online_deterministic_episodes" => count(self.online.deterministic_episodes),
-            "online_stochastic_episodes" => count(self.online.stochastic_episodes),
-            "online_probation_episodes" => count(self.online.probation_episodes),
-            "online_learn_below_score" => V::Double(self.online.learn_below),
-            "pose_source" => V::String(
-                match self.pose_source {
-                    PoseSource::Topic => "topic",
-                    PoseSource::Tf => "tf",
-                }
-                .into(),
-            ),
-            "global_frame" => V::String(self.frame_id.clone()),
-            "robot_base_frame" => V::String(self.base_frame_id.clone()),
-            "transform_tolerance" => V::Double(self.transform_tolerance),
-            "obstacle_source" => V::String(
-                match self.obstacle_source {
-                    ObstacleSource::Topic => "topic",
-                    ObstacleSource::Scan => "scan",
-                    ObstacleSource::Both => "both",
-                }
-                .into(),
-            ),
-            "scan_min_group_points" => V::Integer(self.scan.min_group_points as i64),
-            "scan_max_group_distance" => V::Double(self.scan.max_group_distance),
-            "scan_distance_proportion" => V::Double(self.scan.distance_proportion),
-            "scan_max_split_distance" => V::Double(self.scan.max_split_distance),
-            "scan_max_merge_separation" => V::Double(self.scan.max_merge_separation),
-            "scan_max_merge_spread" => V::Double(self.scan.max_merge_spread),
-            "scan_max_circle_radius" => V::Double(self.scan.max_circle_radius),
-            "scan_radius_enlargement" => V::Double(self.scan.radius_enlargement),
-            "safety_shield" => V::Bool(self.safety_shield),
-            "safety_margin" => V::Double(self.safety_margin),
-            "safety_ttc_s" => V::Double(self.safety_ttc_s),
-            "failure_tolerance" => V::Double(self.failure_tolerance),
-            "follow_path_layout" => V::String(
-                match self.follow_path_layout {
-                    FollowPathLayout::Jazzy => "jazzy",
-                    FollowPathLayout::Rolling => "rolling",
-                }
-                .into(),
-            ),
-            _ => return None,
-        })
+        spec(name).map(|s| s.read(self))
     }
 
-    /// Sets a parameter after checking its type and value. `at_run_time` refuses read-only
-    /// parameters (they can be given at start-up only).
+    /// Sets a parameter after checking its type and value; a refused value leaves the
+    /// parameters as they were. `at_run_time` refuses read-only parameters (they can be
+    /// given at start-up only).
     pub fn set(
         &mut self,
         name: &str,
@@ -818,80 +476,7 @@ impl NodeParams {
         if at_run_time && spec.read_only {
             return Err(ParamError::ReadOnly(name.into()));
         }
-        let v = Given { name, value };
-        let mut next = self.clone();
-        match name {
-            "model_path" => next.model_path = PathBuf::from(v.non_empty_string()?),
-            "save_model_path" => next.save_model_path = PathBuf::from(v.string()?),
-            "frame_id" => next.frame_id = v.frame()?,
-            "base_frame_id" => next.base_frame_id = v.frame()?,
-            "units_per_metre" => next.units_per_metre = positive(name, v.double()?)?,
-            "control_rate_hz" => next.control_rate_hz = v.control_rate()?,
-            "max_speed" => next.max_speed = positive(name, v.double()?)?,
-            "max_angular_speed" => next.max_angular_speed = positive(name, v.double()?)?,
-            "drive" => next.drive = v.drive()?,
-            "cmd_vel_stamped" => next.cmd_vel_stamped = v.boolean()?,
-            "pose_timeout_s" => next.pose_timeout_s = positive(name, v.double()?)?,
-            "require_obstacles" => next.require_obstacles = v.boolean()?,
-            "obstacles_timeout_s" => next.obstacles_timeout_s = non_negative(name, v.double()?)?,
-            "learning" => next.learning = v.boolean()?,
-            "version" => next.version = v.version()?,
-            "seed" => next.seed = v.seed()?,
-            "subgoal_tolerance" => next.subgoal_tolerance = positive(name, v.double()?)?,
-            "stuck_timeout_s" => next.stuck_timeout_s = non_negative(name, v.double()?)?,
-            "log_path" => next.log_path = v.optional_path()?,
-            "room" => next.room = v.room()?,
-            "service_mapping" => next.service_mapping = v.service_mapping()?,
-            "use_sim_time" => next.use_sim_time = v.boolean()?,
-            "online_sigma_initial" => next.online.sigma_initial = positive(name, v.double()?)?,
-            "online_sigma_max" => next.online.sigma_max = positive(name, v.double()?)?,
-            "online_situation_radius" => {
-                next.online.situation_radius = positive(name, v.double()?)?
-            }
-            "online_deterministic_episodes" => next.online.deterministic_episodes = v.count()?,
-            "online_stochastic_episodes" => next.online.stochastic_episodes = v.count()?,
-            "online_probation_episodes" => next.online.probation_episodes = v.count()?,
-            "online_learn_below_score" => {
-                let b = v.double()?;
-                if !(b.is_finite() && b > -1.0 && b <= 1.0) {
-                    return Err(v.invalid(format!("must lie in (-1, 1], got {b}")));
-                }
-                next.online.learn_below = b;
-            }
-            "pose_source" => next.pose_source = v.pose_source()?,
-            "global_frame" => next.frame_id = v.frame()?,
-            "robot_base_frame" => next.base_frame_id = v.frame()?,
-            "transform_tolerance" => next.transform_tolerance = non_negative(name, v.double()?)?,
-            "obstacle_source" => next.obstacle_source = v.obstacle_source()?,
-            "scan_min_group_points" => next.scan.min_group_points = v.group_points()?,
-            "scan_max_group_distance" => {
-                next.scan.max_group_distance = positive(name, v.double()?)?
-            }
-            "scan_distance_proportion" => {
-                next.scan.distance_proportion = non_negative(name, v.double()?)?
-            }
-            "scan_max_split_distance" => {
-                next.scan.max_split_distance = positive(name, v.double()?)?
-            }
-            "scan_max_merge_separation" => {
-                next.scan.max_merge_separation = non_negative(name, v.double()?)?
-            }
-            "scan_max_merge_spread" => {
-                next.scan.max_merge_spread = non_negative(name, v.double()?)?
-            }
-            "scan_max_circle_radius" => next.scan.max_circle_radius = positive(name, v.double()?)?,
-            "scan_radius_enlargement" => {
-                next.scan.radius_enlargement = non_negative(name, v.double()?)?
-            }
-            "safety_shield" => next.safety_shield = v.boolean()?,
-            "safety_margin" => next.safety_margin = non_negative(name, v.double()?)?,
-            "safety_ttc_s" => next.safety_ttc_s = non_negative(name, v.double()?)?,
-            "failure_tolerance" => next.failure_tolerance = non_negative(name, v.double()?)?,
-            "follow_path_layout" => next.follow_path_layout = v.follow_path_layout()?,
-            _ => return Err(ParamError::Unknown(name.into())),
-        }
-        *self = next;
-        Ok(())
+        spec.write(self, value)
     }
 
     /// Applies the sections of a ROS 2 params file that address this node: `/**`, `**`,
@@ -985,6 +570,8 @@ impl NodeParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ros::node::param_spec::markdown_table;
+    use ros2_client::parameters::raw;
 
     #[test]
     fn the_shield_defaults_that_evaluate_uses_are_the_nodes() {
@@ -1153,6 +740,61 @@ mod tests {
         assert!(p.set("follow_path_layout", &humble, false).is_err());
         p.set("follow_path_layout", &rolling, false).unwrap();
         assert_eq!(p.follow_path_layout, FollowPathLayout::Rolling);
+    }
+
+    /// The lines between the markers around docs/node.md's parameter table.
+    const TABLE_BEGIN: &str =
+        "<!-- parameter table: generated from SPECS (src/ros/node/params.rs) -->";
+    const TABLE_END: &str = "<!-- end of parameter table -->";
+
+    #[test]
+    fn the_docs_parameter_table_is_the_declarations() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/node.md");
+        let docs = std::fs::read_to_string(path).unwrap();
+        let table = markdown_table(SPECS, &NodeParams::default());
+        let between = docs
+            .split_once(TABLE_BEGIN)
+            .and_then(|(_, rest)| rest.split_once(TABLE_END))
+            .map(|(t, _)| t.trim());
+        assert_eq!(
+            between,
+            Some(table.trim()),
+            "docs/node.md's parameter table differs from the declarations; between \
+             {TABLE_BEGIN} and {TABLE_END} it should read:\n{table}"
+        );
+    }
+
+    #[test]
+    fn numeric_parameters_have_a_numeric_rule_and_describe_its_range() {
+        for s in SPECS {
+            let numeric = matches!(s.rule, Rule::Real(_) | Rule::AtLeast(_));
+            let is_number = matches!(s.type_name(), "double" | "integer");
+            assert_eq!(numeric, is_number, "{}", s.name);
+            let real = matches!(s.rule, Rule::Real(_));
+            assert_eq!(real, s.type_name() == "double", "{}", s.name);
+        }
+        let p = NodeParams::default();
+        let raw =
+            |name: &str| -> raw::ParameterDescriptor { spec(name).unwrap().descriptor(&p).into() };
+        let rate = raw("control_rate_hz");
+        let [r] = rate.floating_point_range.as_slice() else {
+            panic!("one range")
+        };
+        assert_eq!(
+            (r.from_value, r.to_value, r.step),
+            (0.0f64.next_up(), 1000.0, 0.0)
+        );
+        assert!(rate.read_only && rate.integer_range.is_empty());
+        assert_eq!(rate.additional_constraints, "> 0, <= 1000");
+        let group = raw("scan_min_group_points");
+        let [r] = group.integer_range.as_slice() else {
+            panic!("one range")
+        };
+        assert_eq!((r.from_value, r.to_value, r.step), (2, i64::MAX, 1));
+        assert!(!group.read_only);
+        let frame = raw("frame_id");
+        assert!(frame.floating_point_range.is_empty() && frame.integer_range.is_empty());
+        assert_eq!(frame.description, spec("frame_id").unwrap().description);
     }
 
     #[test]

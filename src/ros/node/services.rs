@@ -11,7 +11,7 @@ use crate::ros::wire::dual_service::{DualServer, Incoming, Mappings, ReplyTo, Se
 use crate::ros::wire::endpoints::reliable;
 use crate::ros::wire::logging::Logger;
 use crate::ros::wire::messages::{SetBoolRequest, SuccessResponse, TriggerRequest};
-use crate::ros::wire::param_value::{from_raw, param_type, to_raw};
+use crate::ros::wire::param_value::{from_raw, to_raw};
 use crate::ros::wire::ros_args::Names;
 use futures::StreamExt;
 use futures::stream::{LocalBoxStream, SelectAll};
@@ -223,20 +223,12 @@ fn set_each(logic: &mut NodeLogic, params: &[raw::Parameter]) -> Vec<raw::SetPar
         .collect()
 }
 
+/// `describe_parameters`: the declaration's descriptor (range, read-only, description).
 fn describe(logic: &NodeLogic, name: &str) -> raw::ParameterDescriptor {
-    match (spec(name), logic.params().get(name)) {
-        (Some(s), Some(v)) => ParameterDescriptor {
-            name: name.into(),
-            param_type: param_type(&v),
-            description: s.description.into(),
-            additional_constraints: s.constraints.into(),
-            read_only: s.read_only,
-            dynamic_typing: false,
-            range: rparams::NumericRange::NotSpecified,
-        }
-        .into(),
-        _ => ParameterDescriptor::unknown(name).into(),
-    }
+    spec(name).map_or_else(
+        || ParameterDescriptor::unknown(name).into(),
+        |s| s.descriptor(logic.params()).into(),
+    )
 }
 
 pub(super) fn reply<Req, Resp: serde::Serialize + 'static>(
