@@ -359,6 +359,44 @@ fn check_params(out: &Value, max_speed: f64) {
     assert_eq!(out["describe"][0]["read_only"], true);
     assert_eq!(out["describe"][0]["type"], 2);
     assert_eq!(out["describe"][1]["read_only"], false);
+    let d = &out["describe"];
+    check_described_ranges(json_ranges(&d[2]), json_ranges(&d[3]));
+    assert_eq!(d[2]["constraints"], "> 0, <= 1000");
+    assert_eq!(
+        d[3]["description"],
+        "Scan detector: groups with fewer points are dropped"
+    );
+}
+
+/// A descriptor's floating point and integer ranges, each as (from, to, step).
+type Ranges = (Vec<(f64, f64, f64)>, Vec<(i64, i64, i64)>);
+
+/// The ranges of a descriptor the Cyclone peer printed.
+fn json_ranges(d: &Value) -> Ranges {
+    let rows = |key: &str| d[key].as_array().unwrap().clone();
+    let floats = rows("floating_point_range")
+        .iter()
+        .map(|r| (f(&r[0]), f(&r[1]), f(&r[2])))
+        .collect();
+    let int = |v: &Value| v.as_i64().unwrap();
+    let ints = rows("integer_range")
+        .iter()
+        .map(|r| (int(&r[0]), int(&r[1]), int(&r[2])))
+        .collect();
+    (floats, ints)
+}
+
+/// `control_rate_hz` (a double in (0, 1000]) and `scan_min_group_points` (an integer >= 2)
+/// as describe_parameters sends them: one inclusive range each, of their own type only
+/// (the open end 0 as the nearest double above it).
+fn check_described_ranges(rate: Ranges, points: Ranges) {
+    let [(from, to, step)] = rate.0[..] else {
+        panic!("one floating point range: {rate:?}")
+    };
+    assert!(from > 0.0 && from < 1e-300, "control_rate_hz from {from}");
+    assert_eq!((to, step), (1000.0, 0.0));
+    assert!(rate.1.is_empty(), "{rate:?}");
+    assert_eq!(points, (vec![], vec![(2, i64::MAX, 1)]));
 }
 
 #[test]
@@ -553,6 +591,15 @@ fn fastrtps_mapping_from_a_ros2_client_peer() {
             qos.clone(),
         )
         .unwrap();
+    let describe = node
+        .create_client::<rcl::DescribeParametersRequest, rcl::DescribeParametersResponse>(
+            ServiceMapping::Enhanced,
+            &Name::new("/reflex_nav", "describe_parameters").unwrap(),
+            &ServiceTypeName::new("rcl_interfaces", "DescribeParameters"),
+            qos.clone(),
+            qos.clone(),
+        )
+        .unwrap();
     let cmd_topic = node
         .create_topic(
             &Name::new("/", "cmd_vel").unwrap(),
@@ -627,7 +674,34 @@ fn fastrtps_mapping_from_a_ros2_client_peer() {
             !results[2].0 && results[2].1.contains("read-only"),
             "{results:?}"
         );
+        within(
+            30,
+            "describe_parameters service",
+            describe.wait_for_service(&node),
+        )
+        .await;
+        let req = rcl::DescribeParametersRequest {
+            names: vec!["control_rate_hz".into(), "scan_min_group_points".into()],
+        };
+        let resp = within(30, "describe reply", describe.async_call_service(req))
+            .await
+            .expect("reply");
+        let [rate, points] = &resp.values[..] else {
+            panic!("two descriptors: {resp:?}")
+        };
+        assert!(rate.read_only && !points.read_only);
+        check_described_ranges(raw_ranges(rate), raw_ranges(points));
     });
+}
+
+/// The ranges of a descriptor as ros2-client read it.
+fn raw_ranges(d: &ros2_client::parameters::raw::ParameterDescriptor) -> Ranges {
+    let floats = d.floating_point_range.iter();
+    let ints = d.integer_range.iter();
+    (
+        floats.map(|r| (r.from_value, r.to_value, r.step)).collect(),
+        ints.map(|r| (r.from_value, r.to_value, r.step)).collect(),
+    )
 }
 
 #[test]

@@ -407,7 +407,8 @@ def scenario_params(peer):
         Parameter(name="frame_id", value=pv(3)),
     ])).results
     after = [pv_json(v) for v in peer.call(get, GetParametersRequest(names=["max_speed", "drive", "seed"])).values]
-    d = peer.call(desc, DescribeParametersRequest(names=["seed", "max_speed"])).values
+    d = peer.call(desc, DescribeParametersRequest(
+        names=["seed", "max_speed", "control_rate_hz", "scan_min_group_points"])).values
     time.sleep(0.3)
     changed = [(e.node, [(p.name, pv_json(p.value)) for p in e.changed_parameters])
                for e in events.take(N=100) if isinstance(e, ParameterEvent) and e.changed_parameters]
@@ -418,7 +419,12 @@ def scenario_params(peer):
         "after": after,
         "events": changed,
         "describe": [{"name": x.name, "type": int(x.type), "read_only": x.read_only,
-                      "description": x.description} for x in d],
+                      "description": x.description,
+                      "constraints": x.additional_constraints,
+                      "floating_point_range": [[r.from_value, r.to_value, r.step]
+                                               for r in x.floating_point_range],
+                      "integer_range": [[r.from_value, r.to_value, r.step]
+                                        for r in x.integer_range]} for x in d],
     }
 
 
