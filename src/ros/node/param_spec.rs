@@ -136,22 +136,17 @@ impl Interval {
     /// Why `v` is refused: `must be a finite number > 0` with one end, `must lie in (-1, 1]`
     /// with both.
     fn refusal(&self, v: f64) -> String {
-        match (self.lo, self.hi) {
-            (Bound::Unbounded, _) | (_, Bound::Unbounded) => {
-                format!("must be a finite number {}, got {v}", self.text())
-            }
-            (lo, hi) => {
-                let (open, a) = match lo {
-                    Bound::Open(a) => ('(', a),
-                    _ => ('[', end(lo)),
-                };
-                let (close, b) = match hi {
-                    Bound::Open(b) => (')', b),
-                    _ => (']', end(hi)),
-                };
-                format!("must lie in {open}{a}, {b}{close}, got {v}")
-            }
-        }
+        let (open, a) = match self.lo {
+            Bound::Open(a) => ('(', a),
+            Bound::Closed(a) => ('[', a),
+            Bound::Unbounded => return format!("must be a finite number {}, got {v}", self.text()),
+        };
+        let (close, b) = match self.hi {
+            Bound::Open(b) => (')', b),
+            Bound::Closed(b) => (']', b),
+            Bound::Unbounded => return format!("must be a finite number {}, got {v}", self.text()),
+        };
+        format!("must lie in {open}{a}, {b}{close}, got {v}")
     }
 
     /// The smallest double accepted.
@@ -170,14 +165,6 @@ impl Interval {
             Bound::Open(x) => x.next_down(),
             Bound::Closed(x) => x,
         }
-    }
-}
-
-/// The number at a bounded end.
-fn end(b: Bound) -> f64 {
-    match b {
-        Bound::Open(x) | Bound::Closed(x) => x,
-        Bound::Unbounded => f64::NAN,
     }
 }
 
