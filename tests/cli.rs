@@ -1,6 +1,6 @@
 //! The command line as users and scripts see it (SPEC.md §3).
 
-use std::io::Write;
+use std::io::{ErrorKind, Write};
 use std::process::{Command, Stdio};
 
 fn bin() -> Command {
@@ -9,23 +9,40 @@ fn bin() -> Command {
     c
 }
 
-fn run_with_stdin(args: &[&str], input: &str) -> (String, bool) {
+/// Runs the binary with `args`, `input` on its stdin; returns (stdout, stderr, success).
+/// The input is written from a thread while the output is read, so that neither side
+/// blocks on a full pipe; a child that exits before reading all its input (e.g. on a bad
+/// argument) is a valid outcome, judged by its exit and stderr, not a broken pipe here.
+fn run_with_stdin_and_stderr(args: &[&str], input: &str) -> (String, String, bool) {
     let mut child = bin()
         .args(args)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap_or_else(|e| panic!("spawn: {e}"));
-    if let Some(mut stdin) = child.stdin.take() {
-        stdin
-            .write_all(input.as_bytes())
-            .unwrap_or_else(|e| panic!("{e}"));
-    }
+    let mut stdin = child.stdin.take().unwrap_or_else(|| panic!("no stdin"));
+    let data = input.as_bytes().to_vec();
+    let writer = std::thread::spawn(move || stdin.write_all(&data));
     let out = child.wait_with_output().unwrap_or_else(|e| panic!("{e}"));
+    match writer
+        .join()
+        .unwrap_or_else(|_| panic!("the stdin writer panicked"))
+    {
+        Err(e) if e.kind() != ErrorKind::BrokenPipe => panic!("writing stdin: {e}"),
+        _ => {}
+    }
     (
         String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
         out.status.success(),
     )
+}
+
+/// [`run_with_stdin_and_stderr`] without stderr.
+fn run_with_stdin(args: &[&str], input: &str) -> (String, bool) {
+    let (out, _, ok) = run_with_stdin_and_stderr(args, input);
+    (out, ok)
 }
 
 fn json_lines(s: &str) -> Vec<serde_json::Value> {
@@ -222,6 +239,26 @@ fn encode_with_a_model_uses_its_encoding() {
     let (paper, ok) = run_with_stdin(&["encode"], scene);
     assert!(ok);
     assert_eq!(json_lines(&paper)[0]["signals"][3].as_f64(), Some(0.0));
-    let (_, ok) = run_with_stdin(&["encode", "--model", "/nonexistent/model.yaml"], scene);
+    let (_, err, ok) =
+        run_with_stdin_and_stderr(&["encode", "--model", "/nonexistent/model.yaml"], scene);
     assert!(!ok, "a missing model is an error");
+    assert!(err.contains("/nonexistent/model.yaml"), "{err}");
+}
+
+/// The bug: `encode --model /nonexistent/model.yaml` exits before reading its stdin, and the
+/// test helper panicked on the write's EPIPE instead of judging the exit. More input than a
+/// pipe holds makes the early exit certain to break the pipe.
+#[test]
+fn a_child_exiting_before_reading_its_stdin_is_judged_by_its_exit_not_a_broken_pipe() {
+    let scene = r#"{"robot":[0,0],"goal":[4,0],"obstacles":[[1,-0.5,0.75]]}"#.to_string() + "\n";
+    let input = scene.repeat(1 << 15);
+    assert!(input.len() > 1 << 20, "more than a pipe buffer");
+    let (out, err, ok) =
+        run_with_stdin_and_stderr(&["encode", "--model", "/nonexistent/model.yaml"], &input);
+    assert!(!ok, "a missing model is an error");
+    assert!(out.is_empty(), "{out}");
+    assert!(
+        err.contains("loading model /nonexistent/model.yaml"),
+        "{err}"
+    );
 }
