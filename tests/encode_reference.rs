@@ -3,21 +3,32 @@
 //! five signals and z must agree to 1e-12.
 
 use rand::RngExt;
-use std::io::Write;
+use std::io::{ErrorKind, Write};
 use std::process::{Command, Stdio};
 
+/// Runs `cmd` with `input` on its stdin (written from a thread while its output is read, so
+/// that neither side blocks on a full pipe); its stdout. A child that exits before reading
+/// all its input fails on its exit status, not on the broken pipe.
 fn run(cmd: &mut Command, input: &str) -> String {
     let mut child = cmd
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap_or_else(|e| panic!("spawn {cmd:?}: {e}"));
     let mut stdin = child.stdin.take().unwrap_or_else(|| panic!("no stdin"));
     let data = input.to_string();
     let writer = std::thread::spawn(move || stdin.write_all(data.as_bytes()));
     let out = child.wait_with_output().unwrap_or_else(|e| panic!("{e}"));
-    writer.join().ok();
-    assert!(out.status.success(), "{cmd:?} failed");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{cmd:?} failed: {stderr}");
+    match writer
+        .join()
+        .unwrap_or_else(|_| panic!("the stdin writer panicked"))
+    {
+        Err(e) if e.kind() != ErrorKind::BrokenPipe => panic!("writing stdin: {e}"),
+        _ => {}
+    }
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
