@@ -120,7 +120,9 @@ fn disk_full_while_logging_the_node_drives_on_logging_stops_with_one_error_and_t
     let dir = tempfile::tempdir().unwrap();
     let bag_dir = dir.path().join("log");
     // Every file the node writes (its bag, and its terminal log here) is limited to 48 KiB:
-    // a small disk. The bag (zstd chunks) grows by some 17 KiB/s here: full after ~3 s.
+    // a small disk. The bag (zstd chunks) grows by some 17 KiB/s here: full after ~3 s, or
+    // later on a loaded machine (fewer poses answered per second): the peer streams until the
+    // node says logging stopped, then 3 s more (the node drives on), at most 120 s.
     let limit = 48 * 1024;
     let mut node = NodeProc::start_limited(
         181,
@@ -136,7 +138,23 @@ fn disk_full_while_logging_the_node_drives_on_logging_stops_with_one_error_and_t
         &[],
         Some(limit),
     );
-    let out = node.fault_peer("stream", &["--seconds", "6", "--obstacles", "200"]);
+    let log_file = node.log.to_string_lossy().into_owned();
+    let out = node.fault_peer(
+        "stream",
+        &[
+            "--seconds",
+            "120",
+            "--obstacles",
+            "200",
+            "--until-log",
+            &log_file,
+            "--until-text",
+            "logging stopped",
+            "--after",
+            "3",
+        ],
+    );
+    assert_eq!(out["until_text_seen"], true, "{}", node.log_text());
     let sent = out["sent"].as_u64().unwrap();
     assert!(sent > 50, "{out}");
     assert_eq!(out["answered"], sent, "every pose answered: {out}");

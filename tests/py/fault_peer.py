@@ -198,9 +198,20 @@ def scenario_save_loop(peer):
     return {"sent": n}
 
 
+def log_has(path, text):
+    """Whether the file at `path` (the node's log) contains `text` yet."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return text in f.read()
+    except OSError:
+        return False
+
+
 def scenario_stream(peer):
     """The good robot for --seconds: poses as fast as the node answers, obstacles
-    (--obstacles of them) at 10 Hz. Counts poses answered and non-finite commands."""
+    (--obstacles of them) at 10 Hz. Counts poses answered and non-finite commands.
+    With --until-log FILE --until-text TEXT: stops --after seconds after FILE (the node's
+    log) says TEXT, --seconds being then only the most it waits (a slow machine)."""
     robot = GoodRobot(peer)
     obs = list(PAPER_OBSTACLES)
     i = 0
@@ -214,10 +225,14 @@ def scenario_stream(peer):
     sent = answered = 0
     last_obst = 0.0
     end = time.monotonic() + peer.args.seconds
+    seen_at = None
     while time.monotonic() < end:
         if time.monotonic() - last_obst > 0.1:
             robot.obst_w.write(obstacles_msg(obs))
             last_obst = time.monotonic()
+            if peer.args.until_log and seen_at is None and log_has(peer.args.until_log, peer.args.until_text):
+                seen_at = time.monotonic()
+                end = min(end, seen_at + peer.args.after)
         s = robot.exchange(3.0, 3.0, timeout=2.0)
         sent += 1
         answered += s is not None
@@ -225,7 +240,8 @@ def scenario_stream(peer):
     robot.take_twists()
     bad = [step_json(s) for s in robot.seen_steps if not finite_step(s)]
     bad_twists = [t for t in robot.seen_twists if not all(math.isfinite(v) for v in t)]
-    return {"sent": sent, "answered": answered, "non_finite_steps": bad, "non_finite_twists": bad_twists}
+    return {"sent": sent, "answered": answered, "non_finite_steps": bad, "non_finite_twists": bad_twists,
+            "until_text_seen": seen_at is not None}
 
 
 def scenario_soak(peer):
@@ -523,6 +539,9 @@ def main():
     ap.add_argument("--obstacles", type=int, default=3)
     ap.add_argument("--scan-beams", type=int, default=0)
     ap.add_argument("--save", action="append", default=[])
+    ap.add_argument("--until-log", default=None)
+    ap.add_argument("--until-text", default="")
+    ap.add_argument("--after", type=float, default=0.0)
     args = ap.parse_args()
     peer = Peer(args)
     result = globals()["scenario_" + args.scenario](peer)
