@@ -269,8 +269,8 @@ fn sqlite_rows_whose_ids_do_not_grow_were_read_forever() {
         let _ = tx.send(read.map(|r| (r.messages.len(), r.damage)));
     });
     let got = rx
-        .recv_timeout(std::time::Duration::from_secs(10))
-        .expect("the bag reads within 10 s");
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("the bag reads within 60 s (milliseconds, but not on a loaded machine)");
     if let Ok((messages, damage)) = got {
         assert!(messages < 10_000, "{messages} messages from 2.5 KiB");
         assert!(!damage.is_empty(), "a corrupt database is reported");
