@@ -571,8 +571,23 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
         log,
     };
     let out = node.peer("drive", &["--steps", "6"]);
-    // Chunks older than 250 ms are on disk; give the writer thread ample time, then kill.
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let sent: Vec<[f64; 2]> = out["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            [
+                s["target"][0].as_f64().unwrap(),
+                s["target"][1].as_f64().unwrap(),
+            ]
+        })
+        .collect();
+    // Chunks older than 250 ms go to disk: wait until the bag (read as after a crash) holds
+    // every step the peer got, however slow the machine, then kill.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while std::time::Instant::now() < deadline && !missing_steps(&bag, &sent).is_empty() {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
     node.child.kill().unwrap();
     node.child.wait().unwrap();
 
@@ -583,9 +598,7 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
         .filter(|m| m.topic.topic == "/step")
         .map(|m| from_cdr_bytes(&m.data).unwrap())
         .collect();
-    for s in out["steps"].as_array().unwrap() {
-        let x = s["target"][0].as_f64().unwrap();
-        let y = s["target"][1].as_f64().unwrap();
+    for [x, y] in sent {
         assert!(
             steps
                 .iter()
@@ -596,6 +609,29 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
     let r = replay_recorded(&bag, &dir.path().join("replayed"), |_| {});
     assert!(r.steps.recorded >= 6);
     assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
+}
+
+/// The steps' targets in `sent` that `bag` (as a reader sees it now) has no `/step` for.
+fn missing_steps(bag: &Path, sent: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let steps: Vec<StepCommand> = match BagReader::open(bag) {
+        Ok(reader) => reader
+            .read_all()
+            .messages
+            .iter()
+            .filter(|m| m.topic.topic == "/step")
+            .filter_map(|m| from_cdr_bytes(&m.data).ok())
+            .collect(),
+        Err(_) => Vec::new(),
+    };
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    sent.iter()
+        .filter(|[x, y]| {
+            !steps
+                .iter()
+                .any(|b| near(b.target.x, *x) && near(b.target.y, *y))
+        })
+        .copied()
+        .collect()
 }
 
 /// `reflex-nav replay BAG --out OUT --json` run as a user would; its report and stderr.
