@@ -44,6 +44,20 @@ fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -
     node_replay::replay(bag, out, params, model).unwrap()
 }
 
+/// How many `/step` messages of `bag` were logged less than `secs` after the one before.
+fn steps_received_within(bag: &Path, secs: f64) -> u64 {
+    let mut read = BagReader::open(bag).unwrap().read_all();
+    read.sort_by_log_time();
+    let times: Vec<u64> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/step")
+        .map(|m| m.log_time)
+        .collect();
+    let within = (secs * 1e9) as u64;
+    times.windows(2).filter(|w| w[1] - w[0] < within).count() as u64
+}
+
 /// The step commands in a bag on `topic`, as CDR bytes.
 fn steps_on(bag: &Path, topic: &str) -> Vec<Vec<u8>> {
     let read = BagReader::open(bag).unwrap().read_all();
@@ -760,13 +774,21 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
     // obstacles, sent on different topics), the replay answers that pose differently (seen
     // under load: 61 of 63 steps paired). Late steps are put back before the next pose
     // (`causal_order`); the input races stay, so here a few steps may differ, and the node's
-    // own log below is the exact record.
+    // own log below is the exact record. The replay ticks at the simulator's receipt times,
+    // and the node's logic ticks at most once in 0.9 control periods: where delivery jitter
+    // (a loaded machine) brought two steps closer than that, the second cannot come again;
+    // those are counted from the bag itself (none on an idle machine).
     let s = &report["steps"];
     let (recorded, identical) = (
         s["recorded"].as_u64().unwrap(),
         s["identical"].as_u64().unwrap(),
     );
-    assert!(recorded >= 40 && identical + 3 >= recorded, "{report}");
+    let rate: f64 = custom["reflex_nav.control_rate_hz"].parse().unwrap();
+    let bunched = steps_received_within(&bag, 0.9 / rate);
+    assert!(
+        recorded >= 40 && identical + 3 + bunched >= recorded,
+        "{bunched} steps received within 0.9 periods of the one before: {report}"
+    );
     let pairs = pair_steps(&bag, &replayed);
     assert_eq!(pairs["identical"], s["identical"], "{pairs}");
 
@@ -776,19 +798,34 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
     let (report, _) = replay_cli(&node_log, &replayed_log, &[]);
     assert_all_identical(&report, &pair_steps(&node_log, &replayed_log));
 
-    // At 20 Hz the replay cannot follow the bag's 50 Hz steps: it says so, and how to fix it.
+    // At 20 Hz the replay cannot follow the bag's 50 Hz steps (measured from the simulator's
+    // receipt times: 20 ms apart, more on a loaded machine): it says so, and how to fix it;
+    // the rate it suggests (50 on an idle machine, at most the node's 0.9-period gate's
+    // 55.6 Hz) takes the bag's steps without the warning.
     let (report, stderr) = replay_cli(&bag, &dir.path().join("at20"), &["control_rate_hz:=20.0"]);
     let w = report["warnings"].as_array().unwrap();
     assert_eq!(w.len(), 1, "{report}");
+    let warning = w[0].as_str().unwrap();
     assert!(
-        w[0].as_str().unwrap().contains("-p control_rate_hz:=50"),
-        "{w:?}"
+        warning.starts_with("the bag's steps come every "),
+        "{warning}"
+    );
+    assert!(stderr.contains(&format!("warning: {warning}")), "{stderr}");
+    assert!(report["steps"]["identical"].as_u64() < report["steps"]["recorded"].as_u64());
+    let suggested: u32 = warning
+        .rsplit_once("-p control_rate_hz:=")
+        .and_then(|(_, hz)| hz.parse().ok())
+        .unwrap_or_else(|| panic!("no rate suggested: {warning}"));
+    assert!((21..=56).contains(&suggested), "{warning}");
+    let (report, stderr) = replay_cli(
+        &bag,
+        &dir.path().join("at-suggested"),
+        &[&format!("control_rate_hz:={suggested}")],
     );
     assert!(
-        stderr.contains("warning: the bag's steps come every 20."),
+        report["warnings"].as_array().unwrap().is_empty(),
         "{stderr}"
     );
-    assert!(report["steps"]["identical"].as_u64() < report["steps"]["recorded"].as_u64());
 }
 
 #[test]
