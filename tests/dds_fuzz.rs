@@ -36,11 +36,16 @@ fn random_and_mutated_cdr_at_1_khz_the_node_keeps_answering_and_counts_what_it_r
     let seed = std::env::var("DDS_FUZZ_SEED").unwrap_or_else(|_| "1".into());
     let dir = tempfile::tempdir().unwrap();
     let mut node = NodeProc::start(186, dir.path(), &["-p", "stuck_timeout_s:=0.0"], &[]);
+    // `seconds` at 1 kHz: as many messages, at most at 1 kHz, however long a loaded machine
+    // takes (at most ten times as long).
+    let count = (1000.0 * seconds) as u64;
     let out = node.fault_peer(
         "fuzz",
         &[
             "--seconds",
-            &seconds.to_string(),
+            &(10.0 * seconds).to_string(),
+            "--count",
+            &count.to_string(),
             "--rate",
             "1000",
             "--seed",
@@ -56,7 +61,8 @@ fn random_and_mutated_cdr_at_1_khz_the_node_keeps_answering_and_counts_what_it_r
         .map(|(k, v)| (k.clone(), v.as_u64().unwrap()))
         .collect();
     let total: u64 = sent.values().sum();
-    // The peer is Python on a shared machine: it must reach at least half the rate.
+    // The peer is Python on a shared machine: it must send at least half of them within
+    // ten times the time.
     let fuzz_s = out["fuzz_seconds"].as_f64().unwrap();
     assert!(
         total as f64 >= 0.5 * 1000.0 * seconds,

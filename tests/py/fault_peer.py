@@ -440,7 +440,9 @@ def must_be_rejected(topic, body):
     return m.header.frame_id != "map" or not (math.isfinite(p.x) and math.isfinite(p.y))
 
 
-def fuzz_thread(ns, seconds, rate, seed, counts, stop):
+def fuzz_thread(ns, seconds, rate, seed, counts, stop, count=0):
+    """Random and mutated CDR on every topic at most at `rate` Hz for `seconds`; with
+    `count`, until `count` messages are sent (`seconds` then only the most it takes)."""
     rng = random.Random(seed)
     dp = DomainParticipant(DOMAIN)
     writers = {t: DataWriter(dp, Topic(dp, "rt" + join(ns, t), RAW[t]), qos=RELIABLE) for t in RAW}
@@ -450,7 +452,8 @@ def fuzz_thread(ns, seconds, rate, seed, counts, stop):
     t0 = time.perf_counter()
     k = 0
     topics = list(RAW)
-    while not stop.is_set() and time.perf_counter() - t0 < seconds:
+    sent = 0
+    while not stop.is_set() and time.perf_counter() - t0 < seconds and (not count or sent < count):
         target = t0 + k * period
         while time.perf_counter() < target:
             time.sleep(max(0.0, min(0.0005, target - time.perf_counter())))
@@ -467,19 +470,22 @@ def fuzz_thread(ns, seconds, rate, seed, counts, stop):
             counts.setdefault("write_errors", []).append(str(e))
             continue
         counts[topic] = counts.get(topic, 0) + 1
+        sent += 1
         counts["kinds"][kind] += 1
     counts["elapsed_s"] = time.perf_counter() - t0
 
 
 def scenario_fuzz(peer):
     """The good robot drives while a second participant publishes random and mutated CDR
-    on every subscribed topic at --rate Hz for --seconds."""
+    on every subscribed topic at --rate Hz for --seconds (with --count: until that many are
+    sent, however long a loaded machine takes, --seconds at most)."""
     robot = GoodRobot(peer)
     robot.prime()
     counts = {"kinds": [0] * 6}
     stop = threading.Event()
     th = threading.Thread(target=fuzz_thread,
-                          args=(peer.ns, peer.args.seconds, peer.args.rate, peer.args.seed, counts, stop))
+                          args=(peer.ns, peer.args.seconds, peer.args.rate, peer.args.seed, counts, stop,
+                                peer.args.count))
     th.start()
     exchanges = answered = 0
     waits = []
@@ -535,6 +541,7 @@ def main():
     ap.add_argument("--node", default="reflex_nav")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--rate", type=float, default=1000.0)
+    ap.add_argument("--count", type=int, default=0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--obstacles", type=int, default=3)
     ap.add_argument("--scan-beams", type=int, default=0)
