@@ -44,6 +44,20 @@ fn replay_recorded(bag: &Path, out: &Path, edit: impl FnOnce(&mut NodeParams)) -
     node_replay::replay(bag, out, params, model).unwrap()
 }
 
+/// How many `/step` messages of `bag` were logged less than `secs` after the one before.
+fn steps_received_within(bag: &Path, secs: f64) -> u64 {
+    let mut read = BagReader::open(bag).unwrap().read_all();
+    read.sort_by_log_time();
+    let times: Vec<u64> = read
+        .messages
+        .iter()
+        .filter(|m| m.topic.topic == "/step")
+        .map(|m| m.log_time)
+        .collect();
+    let within = (secs * 1e9) as u64;
+    times.windows(2).filter(|w| w[1] - w[0] < within).count() as u64
+}
+
 /// The step commands in a bag on `topic`, as CDR bytes.
 fn steps_on(bag: &Path, topic: &str) -> Vec<Vec<u8>> {
     let read = BagReader::open(bag).unwrap().read_all();
@@ -571,8 +585,23 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
         log,
     };
     let out = node.peer("drive", &["--steps", "6"]);
-    // Chunks older than 250 ms are on disk; give the writer thread ample time, then kill.
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let sent: Vec<[f64; 2]> = out["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            [
+                s["target"][0].as_f64().unwrap(),
+                s["target"][1].as_f64().unwrap(),
+            ]
+        })
+        .collect();
+    // Chunks older than 250 ms go to disk: wait until the bag (read as after a crash) holds
+    // every step the peer got, however slow the machine, then kill.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while std::time::Instant::now() < deadline && !missing_steps(&bag, &sent).is_empty() {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
     node.child.kill().unwrap();
     node.child.wait().unwrap();
 
@@ -583,9 +612,7 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
         .filter(|m| m.topic.topic == "/step")
         .map(|m| from_cdr_bytes(&m.data).unwrap())
         .collect();
-    for s in out["steps"].as_array().unwrap() {
-        let x = s["target"][0].as_f64().unwrap();
-        let y = s["target"][1].as_f64().unwrap();
+    for [x, y] in sent {
         assert!(
             steps
                 .iter()
@@ -596,6 +623,29 @@ fn a_node_killed_with_sigkill_leaves_a_bag_that_replays() {
     let r = replay_recorded(&bag, &dir.path().join("replayed"), |_| {});
     assert!(r.steps.recorded >= 6);
     assert_eq!(r.steps.max_target_delta_m, 0.0, "{:?}", r.steps);
+}
+
+/// The steps' targets in `sent` that `bag` (as a reader sees it now) has no `/step` for.
+fn missing_steps(bag: &Path, sent: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let steps: Vec<StepCommand> = match BagReader::open(bag) {
+        Ok(reader) => reader
+            .read_all()
+            .messages
+            .iter()
+            .filter(|m| m.topic.topic == "/step")
+            .filter_map(|m| from_cdr_bytes(&m.data).ok())
+            .collect(),
+        Err(_) => Vec::new(),
+    };
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    sent.iter()
+        .filter(|[x, y]| {
+            !steps
+                .iter()
+                .any(|b| near(b.target.x, *x) && near(b.target.y, *y))
+        })
+        .copied()
+        .collect()
 }
 
 /// `reflex-nav replay BAG --out OUT --json` run as a user would; its report and stderr.
@@ -724,13 +774,21 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
     // obstacles, sent on different topics), the replay answers that pose differently (seen
     // under load: 61 of 63 steps paired). Late steps are put back before the next pose
     // (`causal_order`); the input races stay, so here a few steps may differ, and the node's
-    // own log below is the exact record.
+    // own log below is the exact record. The replay ticks at the simulator's receipt times,
+    // and the node's logic ticks at most once in 0.9 control periods: where delivery jitter
+    // (a loaded machine) brought two steps closer than that, the second cannot come again;
+    // those are counted from the bag itself (none on an idle machine).
     let s = &report["steps"];
     let (recorded, identical) = (
         s["recorded"].as_u64().unwrap(),
         s["identical"].as_u64().unwrap(),
     );
-    assert!(recorded >= 40 && identical + 3 >= recorded, "{report}");
+    let rate: f64 = custom["reflex_nav.control_rate_hz"].parse().unwrap();
+    let bunched = steps_received_within(&bag, 0.9 / rate);
+    assert!(
+        recorded >= 40 && identical + 3 + bunched >= recorded,
+        "{bunched} steps received within 0.9 periods of the one before: {report}"
+    );
     let pairs = pair_steps(&bag, &replayed);
     assert_eq!(pairs["identical"], s["identical"], "{pairs}");
 
@@ -740,19 +798,34 @@ fn the_demos_bag_replays_to_the_goal_and_a_mismatched_rate_is_reported() {
     let (report, _) = replay_cli(&node_log, &replayed_log, &[]);
     assert_all_identical(&report, &pair_steps(&node_log, &replayed_log));
 
-    // At 20 Hz the replay cannot follow the bag's 50 Hz steps: it says so, and how to fix it.
+    // At 20 Hz the replay cannot follow the bag's 50 Hz steps (measured from the simulator's
+    // receipt times: 20 ms apart, more on a loaded machine): it says so, and how to fix it;
+    // the rate it suggests (50 on an idle machine, at most the node's 0.9-period gate's
+    // 55.6 Hz) takes the bag's steps without the warning.
     let (report, stderr) = replay_cli(&bag, &dir.path().join("at20"), &["control_rate_hz:=20.0"]);
     let w = report["warnings"].as_array().unwrap();
     assert_eq!(w.len(), 1, "{report}");
+    let warning = w[0].as_str().unwrap();
     assert!(
-        w[0].as_str().unwrap().contains("-p control_rate_hz:=50"),
-        "{w:?}"
+        warning.starts_with("the bag's steps come every "),
+        "{warning}"
+    );
+    assert!(stderr.contains(&format!("warning: {warning}")), "{stderr}");
+    assert!(report["steps"]["identical"].as_u64() < report["steps"]["recorded"].as_u64());
+    let suggested: u32 = warning
+        .rsplit_once("-p control_rate_hz:=")
+        .and_then(|(_, hz)| hz.parse().ok())
+        .unwrap_or_else(|| panic!("no rate suggested: {warning}"));
+    assert!((21..=56).contains(&suggested), "{warning}");
+    let (report, stderr) = replay_cli(
+        &bag,
+        &dir.path().join("at-suggested"),
+        &[&format!("control_rate_hz:={suggested}")],
     );
     assert!(
-        stderr.contains("warning: the bag's steps come every 20."),
+        report["warnings"].as_array().unwrap().is_empty(),
         "{stderr}"
     );
-    assert!(report["steps"]["identical"].as_u64() < report["steps"]["recorded"].as_u64());
 }
 
 #[test]

@@ -198,9 +198,20 @@ def scenario_save_loop(peer):
     return {"sent": n}
 
 
+def log_has(path, text):
+    """Whether the file at `path` (the node's log) contains `text` yet."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return text in f.read()
+    except OSError:
+        return False
+
+
 def scenario_stream(peer):
     """The good robot for --seconds: poses as fast as the node answers, obstacles
-    (--obstacles of them) at 10 Hz. Counts poses answered and non-finite commands."""
+    (--obstacles of them) at 10 Hz. Counts poses answered and non-finite commands.
+    With --until-log FILE --until-text TEXT: stops --after seconds after FILE (the node's
+    log) says TEXT, --seconds being then only the most it waits (a slow machine)."""
     robot = GoodRobot(peer)
     obs = list(PAPER_OBSTACLES)
     i = 0
@@ -214,10 +225,14 @@ def scenario_stream(peer):
     sent = answered = 0
     last_obst = 0.0
     end = time.monotonic() + peer.args.seconds
+    seen_at = None
     while time.monotonic() < end:
         if time.monotonic() - last_obst > 0.1:
             robot.obst_w.write(obstacles_msg(obs))
             last_obst = time.monotonic()
+            if peer.args.until_log and seen_at is None and log_has(peer.args.until_log, peer.args.until_text):
+                seen_at = time.monotonic()
+                end = min(end, seen_at + peer.args.after)
         s = robot.exchange(3.0, 3.0, timeout=2.0)
         sent += 1
         answered += s is not None
@@ -225,7 +240,8 @@ def scenario_stream(peer):
     robot.take_twists()
     bad = [step_json(s) for s in robot.seen_steps if not finite_step(s)]
     bad_twists = [t for t in robot.seen_twists if not all(math.isfinite(v) for v in t)]
-    return {"sent": sent, "answered": answered, "non_finite_steps": bad, "non_finite_twists": bad_twists}
+    return {"sent": sent, "answered": answered, "non_finite_steps": bad, "non_finite_twists": bad_twists,
+            "until_text_seen": seen_at is not None}
 
 
 def scenario_soak(peer):
@@ -424,7 +440,9 @@ def must_be_rejected(topic, body):
     return m.header.frame_id != "map" or not (math.isfinite(p.x) and math.isfinite(p.y))
 
 
-def fuzz_thread(ns, seconds, rate, seed, counts, stop):
+def fuzz_thread(ns, seconds, rate, seed, counts, stop, count=0):
+    """Random and mutated CDR on every topic at most at `rate` Hz for `seconds`; with
+    `count`, until `count` messages are sent (`seconds` then only the most it takes)."""
     rng = random.Random(seed)
     dp = DomainParticipant(DOMAIN)
     writers = {t: DataWriter(dp, Topic(dp, "rt" + join(ns, t), RAW[t]), qos=RELIABLE) for t in RAW}
@@ -434,7 +452,8 @@ def fuzz_thread(ns, seconds, rate, seed, counts, stop):
     t0 = time.perf_counter()
     k = 0
     topics = list(RAW)
-    while not stop.is_set() and time.perf_counter() - t0 < seconds:
+    sent = 0
+    while not stop.is_set() and time.perf_counter() - t0 < seconds and (not count or sent < count):
         target = t0 + k * period
         while time.perf_counter() < target:
             time.sleep(max(0.0, min(0.0005, target - time.perf_counter())))
@@ -451,19 +470,22 @@ def fuzz_thread(ns, seconds, rate, seed, counts, stop):
             counts.setdefault("write_errors", []).append(str(e))
             continue
         counts[topic] = counts.get(topic, 0) + 1
+        sent += 1
         counts["kinds"][kind] += 1
     counts["elapsed_s"] = time.perf_counter() - t0
 
 
 def scenario_fuzz(peer):
     """The good robot drives while a second participant publishes random and mutated CDR
-    on every subscribed topic at --rate Hz for --seconds."""
+    on every subscribed topic at --rate Hz for --seconds (with --count: until that many are
+    sent, however long a loaded machine takes, --seconds at most)."""
     robot = GoodRobot(peer)
     robot.prime()
     counts = {"kinds": [0] * 6}
     stop = threading.Event()
     th = threading.Thread(target=fuzz_thread,
-                          args=(peer.ns, peer.args.seconds, peer.args.rate, peer.args.seed, counts, stop))
+                          args=(peer.ns, peer.args.seconds, peer.args.rate, peer.args.seed, counts, stop,
+                                peer.args.count))
     th.start()
     exchanges = answered = 0
     waits = []
@@ -519,10 +541,14 @@ def main():
     ap.add_argument("--node", default="reflex_nav")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--rate", type=float, default=1000.0)
+    ap.add_argument("--count", type=int, default=0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--obstacles", type=int, default=3)
     ap.add_argument("--scan-beams", type=int, default=0)
     ap.add_argument("--save", action="append", default=[])
+    ap.add_argument("--until-log", default=None)
+    ap.add_argument("--until-text", default="")
+    ap.add_argument("--after", type=float, default=0.0)
     args = ap.parse_args()
     peer = Peer(args)
     result = globals()["scenario_" + args.scenario](peer)
