@@ -13,7 +13,7 @@ use crate::ros::wire::schema::ros2msg_schema;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
 use ros2_client::dds::rustdds::serialization;
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
 /// Why the log could not be started.
@@ -21,6 +21,44 @@ use std::time::{SystemTime, UNIX_EPOCH};
 pub enum NodeLogError {
     #[error("log_path {path}: {message}")]
     Create { path: String, message: String },
+}
+
+/// What a closed node log holds; shown as the one line the node logs at shutdown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NodeLogSummary {
+    pub dir: PathBuf,
+    pub messages: u64,
+    /// Messages not logged (full queue).
+    pub dropped: u64,
+}
+
+impl std::fmt::Display for NodeLogSummary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "log {}: {} messages, {} dropped",
+            self.dir.display(),
+            self.messages,
+            self.dropped
+        )
+    }
+}
+
+/// Why a node log could not be finished; `dropped` messages were not logged.
+#[derive(Debug, thiserror::Error)]
+pub enum NodeLogCloseError {
+    /// A disk error stopped the writer earlier (reported when it was found).
+    #[error(
+        "log {}: incomplete, stopped at the disk error reported then; {dropped} messages not logged",
+        dir.display()
+    )]
+    Incomplete { dir: PathBuf, dropped: u64 },
+    #[error("log {}: {message}; {dropped} messages not logged", dir.display())]
+    Failed {
+        dir: PathBuf,
+        message: String,
+        dropped: u64,
+    },
 }
 
 /// An open node log.
@@ -276,24 +314,26 @@ impl NodeLog {
         self.bag.stats().error
     }
 
-    /// Finishes the bag; returns a one-line summary.
-    pub fn close(self) -> Result<String, String> {
-        let dir = self.bag.dir().display().to_string();
+    /// Finishes the bag: what it holds, or why it is incomplete.
+    pub fn close(self) -> Result<NodeLogSummary, NodeLogCloseError> {
+        let dir = self.bag.dir().to_path_buf();
         let reported = self.failure().is_some();
         let counts = self.bag.sender();
         let closed = self.bag.close();
         let dropped = counts.stats().dropped();
         match closed {
-            Ok(s) => Ok(format!(
-                "log {dir}: {} messages, {dropped} dropped",
-                s.message_count
-            )),
+            Ok(s) => Ok(NodeLogSummary {
+                dir,
+                messages: s.message_count,
+                dropped,
+            }),
             // The error itself was reported when it was found (dds_task's watch_log).
-            Err(_) if reported => Err(format!(
-                "log {dir}: incomplete, stopped at the disk error reported then; \
-                 {dropped} messages not logged"
-            )),
-            Err(e) => Err(format!("log {dir}: {e}; {dropped} messages not logged")),
+            Err(_) if reported => Err(NodeLogCloseError::Incomplete { dir, dropped }),
+            Err(e) => Err(NodeLogCloseError::Failed {
+                dir,
+                message: e.to_string(),
+                dropped,
+            }),
         }
     }
 }

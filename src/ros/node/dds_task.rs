@@ -341,8 +341,8 @@ impl Outputs {
         self.watch_log(log, true);
         if let Some(bag) = self.bag.take() {
             match bag.close() {
-                Ok(summary) => log.info(&summary),
-                Err(e) => log.warn(&e),
+                Ok(summary) => log.info(&summary.to_string()),
+                Err(e) => log.warn(&e.to_string()),
             }
         }
     }

@@ -14,13 +14,14 @@ use crate::bag::{
     BagCreateError, BagSummary, BagWriteError, BagWriter, BagWriterOptions, QosProfile,
     TopicHandle, TopicSpec,
 };
-use crate::ros::node::bag_log::{LogTopics, NodeLog, NodeLogError, cdr_bytes};
+use crate::ros::node::bag_log::{LogTopics, NodeLog, NodeLogCloseError, NodeLogError, cdr_bytes};
 use crate::ros::node::logic::{NodeLogic, Output};
 use crate::ros::node::params::NodeParams;
 use crate::ros::replay::node_replay::{NodeDriver, Role};
 use crate::ros::sim::dds_task::Recorder;
 use crate::ros::wire::messages::{
-    self as m, CircleObstacle, CircleObstacleArray, Path as PathMsg, PoseStamped, StepCommand,
+    self as m, CircleObstacle, CircleObstacleArray, Path as PathMsg, PoseStamped, RosMessage,
+    StepCommand,
 };
 use crate::ros::wire::schema::ros2msg_schema;
 use crate::training::model::Model;
@@ -62,8 +63,8 @@ pub enum SimRecordError {
     Log(#[from] NodeLogError),
     #[error("planner: {0}")]
     Plan(#[from] planner::PlanError),
-    #[error("{0}")]
-    Close(String),
+    #[error(transparent)]
+    Close(#[from] NodeLogCloseError),
     #[error("cannot serialise a message: {0}")]
     Cdr(String),
 }
@@ -142,56 +143,144 @@ pub fn record(
     model: Model,
     dir: &Path,
 ) -> Result<SimSummary, SimRecordError> {
-    let log = open_node_log(dir, &params)?;
-    let frame = params.frame_id.clone();
-    let period = 1.0 / params.control_rate_hz;
-    let period_ns = (1e9 / params.control_rate_hz).round() as u64;
-    let eps = model.constants.signals.goal_epsilon;
-    let mut world = World::new(
-        run.workspace.clone(),
-        run.start,
-        Drive::Holonomic,
-        period,
-        eps,
-    );
-    let mut driver = NodeDriver::new(NodeLogic::new(params, model));
-    let cdr = |b: Result<Vec<u8>, String>| b.map_err(SimRecordError::Cdr);
+    let mut r = Recording::open(run, params, model, dir)?;
+    let waypoints = r.send_goal(run)?;
+    let (steps, outcome) = r.drive(run.max_steps)?;
+    let dropped = r.log.dropped();
+    let closed = r.log.close()?;
+    Ok(SimSummary {
+        steps,
+        outcome,
+        messages: closed.messages,
+        dropped,
+        waypoints,
+    })
+}
 
-    let mut t = SIM_EPOCH_NS;
-    let goal = world.goal();
-    let mut waypoints = 1;
-    if run.use_planner {
+/// The CDR bytes the driver is handed.
+fn cdr<M: RosMessage>(msg: &M) -> Result<Vec<u8>, SimRecordError> {
+    cdr_bytes(msg).map_err(SimRecordError::Cdr)
+}
+
+/// A recording under way: the node's log, the simulated world, and the node's logic
+/// driven at simulated log times.
+struct Recording {
+    log: NodeLog,
+    frame: String,
+    /// The control period (s, ns): one simulation step.
+    period: f64,
+    period_ns: u64,
+    world: World,
+    driver: NodeDriver,
+}
+
+impl Recording {
+    fn open(
+        run: &SimRun,
+        params: NodeParams,
+        model: Model,
+        dir: &Path,
+    ) -> Result<Recording, SimRecordError> {
+        let log = open_node_log(dir, &params)?;
+        let period = 1.0 / params.control_rate_hz;
+        let eps = model.constants.signals.goal_epsilon;
+        let world = World::new(
+            run.workspace.clone(),
+            run.start,
+            Drive::Holonomic,
+            period,
+            eps,
+        );
+        Ok(Recording {
+            log,
+            frame: params.frame_id.clone(),
+            period,
+            period_ns: (1e9 / params.control_rate_hz).round() as u64,
+            world,
+            driver: NodeDriver::new(NodeLogic::new(params, model)),
+        })
+    }
+
+    /// Sends the goal at the first log time: the planner's waypoints as `plan`, or the
+    /// bare `goal_pose`. Returns the number of waypoints (1: the goal alone).
+    fn send_goal(&mut self, run: &SimRun) -> Result<usize, SimRecordError> {
+        let (t, frame) = (SIM_EPOCH_NS, &self.frame);
+        let goal = self.world.goal();
+        if !run.use_planner {
+            let msg = pose_msg(goal, 0.0, t, frame);
+            self.log.log_at(GOAL, &msg, t);
+            self.driver.input(Role::Goal, &cdr(&msg)?, t);
+            return Ok(1);
+        }
         let w = planner::plan(
-            &world.workspace.room,
-            world.obstacles(),
+            &self.world.workspace.room,
+            self.world.obstacles(),
             run.start,
             goal,
             &PlannerParams::default(),
         )?;
-        waypoints = w.len();
         let msg = PathMsg {
-            header: header(t, &frame),
-            poses: w.iter().map(|p| pose_msg(*p, 0.0, t, &frame)).collect(),
+            header: header(t, frame),
+            poses: w.iter().map(|p| pose_msg(*p, 0.0, t, frame)).collect(),
         };
-        log.log_at(PLAN, &msg, t);
-        driver.input(Role::Plan, &cdr(cdr_bytes(&msg))?, t);
-    } else {
-        let msg = pose_msg(goal, 0.0, t, &frame);
-        log.log_at(GOAL, &msg, t);
-        driver.input(Role::Goal, &cdr(cdr_bytes(&msg))?, t);
+        self.log.log_at(PLAN, &msg, t);
+        self.driver.input(Role::Plan, &cdr(&msg)?, t);
+        Ok(w.len())
     }
 
-    let mut outcome = "ended before the goal".to_string();
-    let mut steps = 0;
-    let mut finished = 0;
-    for k in 1..=run.max_steps {
-        t = SIM_EPOCH_NS + k as u64 * period_ns;
-        for (at, o) in driver.advance(t) {
-            log_output(&log, at, &o);
+    /// Control periods 1..=`max_steps`, until one period after the episode ended: the
+    /// robot's steps and the outcome.
+    fn drive(&mut self, max_steps: usize) -> Result<(usize, String), SimRecordError> {
+        let mut outcome = "ended before the goal".to_string();
+        let mut steps = 0;
+        let mut finished = false;
+        for k in 1..=max_steps {
+            let Some(o) = self.period(k)? else { continue };
+            if finished {
+                break;
+            }
+            let end = match o.step.mode {
+                StepCommand::MODE_GOAL_REACHED => Some("goal reached".to_string()),
+                StepCommand::MODE_STOPPED => Some(format!("stopped: {}", o.step.reason)),
+                _ => {
+                    steps += 1;
+                    let target = Point::new(o.step.target.x, o.step.target.y);
+                    (self.world.step_to(target) == Event::Collision).then(|| "collision".into())
+                }
+            };
+            if let Some(e) = end {
+                outcome = e;
+                finished = true;
+            }
         }
-        let obstacles = CircleObstacleArray {
-            header: header(t, &frame),
-            obstacles: world
+        Ok((steps, outcome))
+    }
+
+    /// Control period `k`: the node's due outputs, then the world's obstacles and pose;
+    /// the node's answer to the pose, if it gave one (all logged as the node would).
+    fn period(&mut self, k: usize) -> Result<Option<Output>, SimRecordError> {
+        let t = SIM_EPOCH_NS + k as u64 * self.period_ns;
+        for (at, o) in self.driver.advance(t) {
+            log_output(&self.log, at, &o);
+        }
+        let obstacles = self.obstacles_msg(t);
+        self.log.log_at(OBSTACLES, &obstacles, t);
+        self.driver.input(Role::Obstacles, &cdr(&obstacles)?, t);
+        let pose = pose_msg(self.world.position, self.world.heading, t, &self.frame);
+        self.log.log_at(POSE, &pose, t);
+        let (_, out) = self.driver.input(Role::Pose, &cdr(&pose)?, t);
+        if let Some(o) = &out {
+            log_output(&self.log, t, o);
+        }
+        Ok(out)
+    }
+
+    /// The world's obstacles at `t`, their velocities per second.
+    fn obstacles_msg(&self, t: u64) -> CircleObstacleArray {
+        CircleObstacleArray {
+            header: header(t, &self.frame),
+            obstacles: self
+                .world
                 .obstacles()
                 .iter()
                 .map(|c| CircleObstacle {
@@ -203,57 +292,14 @@ pub fn record(
                     radius: c.radius,
                     // Workspace velocities are per step; the message's are per second.
                     velocity: m::Vector3 {
-                        x: c.velocity.x / period,
-                        y: c.velocity.y / period,
+                        x: c.velocity.x / self.period,
+                        y: c.velocity.y / self.period,
                         z: 0.0,
                     },
                 })
                 .collect(),
-        };
-        log.log_at(OBSTACLES, &obstacles, t);
-        driver.input(Role::Obstacles, &cdr(cdr_bytes(&obstacles))?, t);
-        let pose = pose_msg(world.position, world.heading, t, &frame);
-        log.log_at(POSE, &pose, t);
-        let (_, out) = driver.input(Role::Pose, &cdr(cdr_bytes(&pose))?, t);
-        let Some(o) = out else { continue };
-        log_output(&log, t, &o);
-        if finished > 0 {
-            break;
-        }
-        match o.step.mode {
-            StepCommand::MODE_GOAL_REACHED => {
-                outcome = "goal reached".into();
-                finished = 1;
-            }
-            StepCommand::MODE_STOPPED => {
-                outcome = format!("stopped: {}", o.step.reason);
-                finished = 1;
-            }
-            _ => {
-                steps += 1;
-                let target = Point::new(o.step.target.x, o.step.target.y);
-                if world.step_to(target) == Event::Collision {
-                    outcome = "collision".into();
-                    finished = 1;
-                }
-            }
         }
     }
-    let dropped = log.dropped();
-    let summary = log.close().map_err(SimRecordError::Close)?;
-    let messages = summary
-        .rsplit(": ")
-        .next()
-        .and_then(|s| s.split_whitespace().next())
-        .and_then(|n| n.parse().ok())
-        .unwrap_or(0);
-    Ok(SimSummary {
-        steps,
-        outcome,
-        messages,
-        dropped,
-        waypoints,
-    })
 }
 
 /// A bag being recorded.
