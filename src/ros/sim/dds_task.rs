@@ -315,36 +315,6 @@ impl SimNode {
         );
     }
 
-    /// Moves the robot by a step of the node; true if it moved. A collision is reported
-    /// (unless the episode's outcome was already); a hold's reason becomes `last_word`.
-    fn take_step(
-        &self,
-        logic: &mut SimLogic,
-        step: &StepCommand,
-        reported_outcome: bool,
-        last_word: &mut String,
-    ) -> bool {
-        let from = logic.world.position;
-        match logic.on_step(step) {
-            StepVerdict::Applied(e) => {
-                if e == Event::Collision && !reported_outcome {
-                    self.report_collision(logic, from);
-                }
-                return true;
-            }
-            StepVerdict::Halt { reason, .. } => *last_word = reason,
-            StepVerdict::Rejected(why) => {
-                self.log
-                    .log(LogLevel::Warn, &format!("ignored a step: {why}"));
-            }
-            StepVerdict::Stale
-            | StepVerdict::OtherGoal
-            | StepVerdict::NotDriving
-            | StepVerdict::Ended => {}
-        }
-        false
-    }
-
     /// The episode's summary on reaching the goal.
     fn report_goal(&self, logic: &SimLogic) {
         let s = logic.summary();
@@ -367,9 +337,7 @@ impl SimNode {
         limits: RunLimits,
         stop: &smol::channel::Receiver<()>,
     ) -> Result<(), SimError> {
-        let mode = logic.settings().mode;
         let tick = Duration::from_secs_f64(1.0 / limits.rate_hz);
-        let goal_every = Duration::from_millis(200);
         smol::block_on(async {
             let step_s = self.step.async_stream();
             let cmd_s = self.cmd_vel.async_stream();
@@ -377,121 +345,17 @@ impl SimNode {
             let mut timer = StreamExt::fuse(smol::Timer::interval(tick));
             let stop_f = stop.recv().fuse();
             futures::pin_mut!(step_s, cmd_s, goal_s, stop_f);
-            let mut last_goal_pub: Option<Instant> = None;
-            let mut last_state_pub = Instant::now();
-            let mut last_motion = Instant::now();
-            let mut last_word = String::from("nothing yet");
-            let mut reported_outcome = false;
-            // Set when the episode ended: wait (briefly) for the node to see the last state.
-            let mut draining: Option<Instant> = None;
-            let drain_for = Duration::from_millis(500);
-            self.publish_static_tf(logic);
-            self.publish_goal(logic);
-            last_goal_pub.replace(Instant::now());
-            self.publish_state(logic);
+            let mut ep = Episode::begin(self, logic, limits);
             loop {
-                let mut moved = false;
-                futures::select! {
-                    m = step_s.select_next_some() => match m {
-                        Ok((step, _)) => {
-                            self.tap("step", &step);
-                            if draining.is_some() {
-                                if logic.answers_last_state(&step) {
-                                    // The node has seen the end (and learnt from the last step).
-                                    return Ok(());
-                                }
-                            } else {
-                                moved = self.take_step(logic, &step, reported_outcome, &mut last_word);
-                            }
-                        }
-                        Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable step message: {e}")),
-                    },
-                    m = cmd_s.select_next_some() => match m {
-                        Ok((t, _)) => {
-                            self.tap("cmd_vel", &t);
-                            if mode == SimMode::CmdVel
-                                && let TwistVerdict::Rejected(why) = logic.on_twist(&t, now_s())
-                            {
-                                self.log.log(LogLevel::Warn, &format!("ignored cmd_vel: {why}"));
-                            }
-                        }
-                        Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable cmd_vel message: {e}")),
-                    },
-                    m = goal_s.select_next_some() => match m {
-                        Ok((g, _)) => match logic.on_goal(&g) {
-                            Ok(true) => {
-                                self.info(&format!("new goal ({:.3}, {:.3}) from goal_pose", g.pose.position.x, g.pose.position.y));
-                                reported_outcome = false;
-                                last_goal_pub = None;
-                                if logic.settings().planner.is_some() {
-                                    self.publish_goal(logic);
-                                    last_goal_pub = Some(Instant::now());
-                                }
-                            }
-                            Ok(false) => {}
-                            Err(why) => self.log.log(LogLevel::Warn, &format!("ignored a goal: {why}")),
-                        },
-                        Err(e) => self.log.log(LogLevel::Warn, &format!("unreadable goal_pose message: {e}")),
-                    },
-                    _ = timer.select_next_some() => {
-                        if mode == SimMode::CmdVel {
-                            let from = logic.world.position;
-                            let was = logic.outcome();
-                            let e = logic.tick_cmd_vel(1.0 / limits.rate_hz, now_s());
-                            if was.is_none() && e == Event::Collision {
-                                self.report_collision(logic, from);
-                            }
-                            moved = was.is_none();
-                        } else if draining.is_some_and(|t| t.elapsed() >= drain_for) {
-                            return Ok(());
-                        } else if draining.is_none() && last_state_pub.elapsed() >= tick {
-                            self.publish_state(logic);
-                            last_state_pub = Instant::now();
-                        }
-                        if !logic.goal_confirmed()
-                            && last_goal_pub.is_some_and(|t| t.elapsed() >= goal_every)
-                        {
-                            self.publish_goal(logic);
-                            last_goal_pub = Some(Instant::now());
-                        }
-                    },
+                let flow = futures::select! {
+                    m = step_s.select_next_some() => ep.read("step", m, Episode::on_step),
+                    m = cmd_s.select_next_some() => ep.read("cmd_vel", m, Episode::on_cmd_vel),
+                    m = goal_s.select_next_some() => ep.read("goal_pose", m, Episode::on_goal),
+                    _ = timer.select_next_some() => ep.on_tick(),
                     _ = stop_f => return Err(SimError::Interrupted),
-                }
-                if moved {
-                    last_motion = Instant::now();
-                    if logic.goal_moved() && logic.settings().planner.is_none() {
-                        self.publish_goal(logic);
-                    }
-                    self.publish_state(logic);
-                    last_state_pub = Instant::now();
-                }
-                if let Some(o) = logic.outcome()
-                    && !reported_outcome
-                {
-                    reported_outcome = true;
-                    if o == Outcome::Goal {
-                        self.report_goal(logic);
-                    }
-                    if limits.end_on_outcome {
-                        draining = Some(Instant::now());
-                    }
-                }
-                // At the step limit the node must see the last state too before the next
-                // episode's goal: it ends its own episode there (its step limit) and learns
-                // from it; a new goal first would interrupt it, and nothing would be learnt.
-                if limits.end_on_outcome
-                    && logic.outcome().is_none()
-                    && draining.is_none()
-                    && logic.summary().steps >= limits.max_steps
-                {
-                    draining = Some(Instant::now());
-                }
-                let idle = last_motion.elapsed().as_secs_f64();
-                if limits.idle_timeout_s > 0.0
-                    && idle > limits.idle_timeout_s
-                    && logic.outcome().is_none()
-                {
-                    return Err(SimError::NoResponse(idle, last_word.clone()));
+                };
+                if ep.after(flow)? == Flow::Over {
+                    return Ok(());
                 }
             }
         })
@@ -592,5 +456,267 @@ impl SimNode {
         } else {
             Err(SimError::Service(service.into(), a.message))
         }
+    }
+}
+
+/// How often the goal (or plan) goes out again until the node follows it.
+const GOAL_EVERY: Duration = Duration::from_millis(200);
+
+/// How long an ended episode waits for the node to answer its last state.
+const DRAIN_FOR: Duration = Duration::from_millis(500);
+
+/// What one event of an episode's loop led to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Flow {
+    Idle,
+    /// The robot moved: the state goes out again.
+    Moved,
+    /// The episode is over (the node has seen its end).
+    Over,
+}
+
+impl Flow {
+    fn moved_if(moved: bool) -> Flow {
+        if moved { Flow::Moved } else { Flow::Idle }
+    }
+}
+
+/// One episode of [`SimNode::run`]: the simulator, the logic it drives, and the loop's
+/// state (when the goal and the state last went out, when the robot last moved, the node's
+/// last word, whether the outcome was reported, the drain after the end).
+struct Episode<'a> {
+    sim: &'a SimNode,
+    logic: &'a mut SimLogic,
+    limits: RunLimits,
+    mode: SimMode,
+    /// The state's publishing period (cmd_vel mode: the integration period).
+    tick: Duration,
+    last_goal_pub: Option<Instant>,
+    last_state_pub: Instant,
+    last_motion: Instant,
+    /// A hold's reason, for the error when the node goes silent.
+    last_word: String,
+    reported_outcome: bool,
+    /// Set when the episode ended: wait (briefly) for the node to see the last state.
+    draining: Option<Instant>,
+}
+
+impl<'a> Episode<'a> {
+    /// Starts the episode: `/tf_static` (`--scan`), the goal or plan, the first state.
+    fn begin(sim: &'a SimNode, logic: &'a mut SimLogic, limits: RunLimits) -> Episode<'a> {
+        let now = Instant::now();
+        let mut ep = Episode {
+            sim,
+            mode: logic.settings().mode,
+            logic,
+            limits,
+            tick: Duration::from_secs_f64(1.0 / limits.rate_hz),
+            last_goal_pub: None,
+            last_state_pub: now,
+            last_motion: now,
+            last_word: String::from("nothing yet"),
+            reported_outcome: false,
+            draining: None,
+        };
+        ep.sim.publish_static_tf(ep.logic);
+        ep.publish_goal();
+        ep.sim.publish_state(ep.logic);
+        ep
+    }
+
+    /// A message from a subscription, handed `on`; an unreadable one is logged.
+    fn read<M, I, E: std::fmt::Display>(
+        &mut self,
+        what: &str,
+        m: Result<(M, I), E>,
+        on: fn(&mut Self, M) -> Flow,
+    ) -> Flow {
+        match m {
+            Ok((msg, _)) => on(self, msg),
+            Err(e) => {
+                let text = format!("unreadable {what} message: {e}");
+                self.sim.log.log(LogLevel::Warn, &text);
+                Flow::Idle
+            }
+        }
+    }
+
+    /// A `step` of the node: taken, or after the end, the node's answer to the last state.
+    fn on_step(&mut self, step: StepCommand) -> Flow {
+        self.sim.tap("step", &step);
+        if self.draining.is_none() {
+            Flow::moved_if(self.take_step(&step))
+        } else if self.logic.answers_last_state(&step) {
+            // The node has seen the end (and learnt from the last step).
+            Flow::Over
+        } else {
+            Flow::Idle
+        }
+    }
+
+    /// Moves the robot by a step of the node; true if it moved. A collision is reported
+    /// (unless the episode's outcome was already); a hold's reason becomes the last word.
+    fn take_step(&mut self, step: &StepCommand) -> bool {
+        let from = self.logic.world.position;
+        match self.logic.on_step(step) {
+            StepVerdict::Applied(e) => {
+                if e == Event::Collision && !self.reported_outcome {
+                    self.sim.report_collision(self.logic, from);
+                }
+                return true;
+            }
+            StepVerdict::Halt { reason, .. } => self.last_word = reason,
+            StepVerdict::Rejected(why) => {
+                let text = format!("ignored a step: {why}");
+                self.sim.log.log(LogLevel::Warn, &text);
+            }
+            StepVerdict::Stale
+            | StepVerdict::OtherGoal
+            | StepVerdict::NotDriving
+            | StepVerdict::Ended => {}
+        }
+        false
+    }
+
+    /// A `cmd_vel` of the node: recorded; in cmd_vel mode, the twist to integrate.
+    fn on_cmd_vel(&mut self, t: Twist) -> Flow {
+        self.sim.tap("cmd_vel", &t);
+        if self.mode == SimMode::CmdVel
+            && let TwistVerdict::Rejected(why) = self.logic.on_twist(&t, now_s())
+        {
+            let text = format!("ignored cmd_vel: {why}");
+            self.sim.log.log(LogLevel::Warn, &text);
+        }
+        Flow::Idle
+    }
+
+    /// A `goal_pose` from outside: a new goal starts a new outcome.
+    fn on_goal(&mut self, g: PoseStamped) -> Flow {
+        match self.logic.on_goal(&g) {
+            Ok(true) => {
+                let (x, y) = (g.pose.position.x, g.pose.position.y);
+                self.sim
+                    .info(&format!("new goal ({x:.3}, {y:.3}) from goal_pose"));
+                self.reported_outcome = false;
+                self.last_goal_pub = None;
+                if self.logic.settings().planner.is_some() {
+                    self.publish_goal();
+                }
+            }
+            Ok(false) => {}
+            Err(why) => {
+                let text = format!("ignored a goal: {why}");
+                self.sim.log.log(LogLevel::Warn, &text);
+            }
+        }
+        Flow::Idle
+    }
+
+    /// The timer: cmd_vel mode integrates; step mode ends a drain that is over, or
+    /// publishes the state again (the heartbeat); the goal again until the node follows it.
+    fn on_tick(&mut self) -> Flow {
+        let flow = if self.mode == SimMode::CmdVel {
+            self.integrate()
+        } else if self.draining.is_some_and(|t| t.elapsed() >= DRAIN_FOR) {
+            return Flow::Over;
+        } else {
+            if self.draining.is_none() && self.last_state_pub.elapsed() >= self.tick {
+                self.publish_state();
+            }
+            Flow::Idle
+        };
+        if !self.logic.goal_confirmed()
+            && self
+                .last_goal_pub
+                .is_some_and(|t| t.elapsed() >= GOAL_EVERY)
+        {
+            self.publish_goal();
+        }
+        flow
+    }
+
+    /// cmd_vel mode: the last twist over one tick; a collision is reported.
+    fn integrate(&mut self) -> Flow {
+        let from = self.logic.world.position;
+        let was = self.logic.outcome();
+        let e = self.logic.tick_cmd_vel(1.0 / self.limits.rate_hz, now_s());
+        if was.is_none() && e == Event::Collision {
+            self.sim.report_collision(self.logic, from);
+        }
+        Flow::moved_if(was.is_none())
+    }
+
+    /// After each event: the state out again if the robot moved, the outcome reported
+    /// once, the drain begun at the end or at the step limit; an error if the node has
+    /// not moved the robot for too long.
+    fn after(&mut self, flow: Flow) -> Result<Flow, SimError> {
+        match flow {
+            Flow::Over => return Ok(flow),
+            Flow::Moved => self.moved(),
+            Flow::Idle => {}
+        }
+        self.note_outcome();
+        self.drain_at_step_limit();
+        self.check_idle()?;
+        Ok(flow)
+    }
+
+    /// The robot moved: a moving goal and the state go out again.
+    fn moved(&mut self) {
+        self.last_motion = Instant::now();
+        if self.logic.goal_moved() && self.logic.settings().planner.is_none() {
+            self.sim.publish_goal(self.logic);
+        }
+        self.publish_state();
+    }
+
+    /// The outcome, once: the goal's summary on the terminal, and the drain begins.
+    fn note_outcome(&mut self) {
+        if let Some(o) = self.logic.outcome()
+            && !self.reported_outcome
+        {
+            self.reported_outcome = true;
+            if o == Outcome::Goal {
+                self.sim.report_goal(self.logic);
+            }
+            if self.limits.end_on_outcome {
+                self.draining = Some(Instant::now());
+            }
+        }
+    }
+
+    /// At the step limit the node must see the last state too before the next episode's
+    /// goal: it ends its own episode there (its step limit) and learns from it; a new goal
+    /// first would interrupt it, and nothing would be learnt.
+    fn drain_at_step_limit(&mut self) {
+        if self.limits.end_on_outcome
+            && self.logic.outcome().is_none()
+            && self.draining.is_none()
+            && self.logic.summary().steps >= self.limits.max_steps
+        {
+            self.draining = Some(Instant::now());
+        }
+    }
+
+    /// Gives up when nothing moved the robot for `idle_timeout_s` before the outcome.
+    fn check_idle(&self) -> Result<(), SimError> {
+        let idle = self.last_motion.elapsed().as_secs_f64();
+        if self.limits.idle_timeout_s > 0.0
+            && idle > self.limits.idle_timeout_s
+            && self.logic.outcome().is_none()
+        {
+            return Err(SimError::NoResponse(idle, self.last_word.clone()));
+        }
+        Ok(())
+    }
+
+    fn publish_goal(&mut self) {
+        self.sim.publish_goal(self.logic);
+        self.last_goal_pub = Some(Instant::now());
+    }
+
+    fn publish_state(&mut self) {
+        self.sim.publish_state(self.logic);
+        self.last_state_pub = Instant::now();
     }
 }
