@@ -4,9 +4,9 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use reflex_nav::figures::svg::{Figure, Panel, colour};
 use reflex_nav::pathfinder::paths::Outcome;
 use reflex_nav::ros::demo::{DemoOptions, DemoReport, run_demo};
+use reflex_nav::ros::demo_report::PathFinderAlone;
 use reflex_nav::training::model::{DEFAULT_MODEL, Model};
 use reflex_nav::world::geometry::Point;
 use reflex_nav::world::planner::PlannerParams;
@@ -105,127 +105,6 @@ fn load_model(path: Option<&Path>) -> Result<(Model, PathBuf)> {
     Ok((Model::load(&p).context("loading the model")?, p))
 }
 
-/// The figure of a report (`reflex_nav::figures::svg`, as the experiments draw theirs): the room,
-/// the obstacles (dashed where moving ones ended), the goal (where moving goals ended as
-/// dots), the planner's waypoints, and each path from its start, coloured by outcome; a
-/// colliding step is dashed.
-pub fn figure(title: &str, ws: &Workspace, r: &DemoReport) -> Figure {
-    let reached = r
-        .episodes
-        .iter()
-        .filter(|e| e.outcome == Outcome::Goal)
-        .count();
-    let mut panel = Panel::workspace(
-        format!("{reached}/{} at the goal", r.episodes.len()),
-        ws.room,
-        &ws.obstacles,
-        ws.goal,
-    );
-    if ws.is_dynamic() {
-        for e in &r.episodes {
-            for o in &e.obstacles_end {
-                panel.obstacle(o, true);
-            }
-            if ws.goal_velocity != Point::zeros() {
-                panel.dot(e.goal_end, 3.5, colour::GOAL_MARK);
-            }
-        }
-    }
-    for e in &r.episodes {
-        if e.waypoints.len() > 1 {
-            for w in &e.waypoints {
-                panel.dot(*w, 2.5, WAYPOINT);
-            }
-        }
-    }
-    for e in &r.episodes {
-        let c = match e.outcome {
-            Outcome::Goal => colour::GOAL,
-            Outcome::Collision => colour::COLLISION,
-            Outcome::Timeout => colour::TIMEOUT,
-        };
-        panel.path(&e.path, c, false);
-        for q in &e.path {
-            panel.dot(*q, 1.6, c);
-        }
-        if let (Some(last), Some(hit)) = (e.path.last(), e.collision_at) {
-            panel.path(&[*last, hit], c, true);
-        }
-        panel.start(e.start);
-    }
-    let mut f = Figure::new(title);
-    f.panels.push(panel);
-    f.legend(colour::GOAL, "goal")
-        .legend(colour::COLLISION, "collision")
-        .legend(colour::TIMEOUT, "timeout");
-    if r.episodes.iter().any(|e| e.waypoints.len() > 1) {
-        f.legend(WAYPOINT, "waypoints");
-    }
-    f
-}
-
-/// One round's counts (with `--learning`, exploration apart).
-struct RoundTally {
-    round: usize,
-    episodes: usize,
-    goals: usize,
-    collisions: usize,
-    /// Episodes with stochastic (exploring) steps.
-    exploring: usize,
-    /// Collisions of exploring episodes.
-    exploration_collisions: usize,
-    /// Steps the node's safety shield changed (shortened, slid, slowed) and its holds.
-    shield_steps: usize,
-    shield_holds: usize,
-    /// Exploring episodes in which the shield stepped in.
-    shielded_exploring: usize,
-}
-
-fn rounds(r: &DemoReport, per_round: usize) -> Vec<RoundTally> {
-    r.episodes
-        .chunks(per_round.max(1))
-        .enumerate()
-        .map(|(i, eps)| {
-            let exploring =
-                |e: &&reflex_nav::ros::sim::logic::EpisodeSummary| e.exploring_steps > 0;
-            let collided =
-                |e: &&reflex_nav::ros::sim::logic::EpisodeSummary| e.outcome == Outcome::Collision;
-            RoundTally {
-                round: i + 1,
-                episodes: eps.len(),
-                goals: eps.iter().filter(|e| e.outcome == Outcome::Goal).count(),
-                collisions: eps.iter().filter(collided).count(),
-                exploring: eps.iter().filter(exploring).count(),
-                exploration_collisions: eps.iter().filter(|e| exploring(e) && collided(e)).count(),
-                shield_steps: eps.iter().map(|e| e.shield_steps).sum(),
-                shield_holds: eps.iter().map(|e| e.shield_holds).sum(),
-                shielded_exploring: eps
-                    .iter()
-                    .filter(|e| exploring(e) && e.shield_steps + e.shield_holds > 0)
-                    .count(),
-            }
-        })
-        .collect()
-}
-
-/// (goals, qo-paths) of `model`'s deterministic paths from `starts` in `ws`: the
-/// path-finder by itself (the core simulator, no shield), judged as `reflex-nav run` paths.
-fn alone(model: &Model, ws: &Workspace, starts: &[Point]) -> (usize, usize) {
-    let agent = model.to_agent();
-    let c = model.constants.criteria;
-    let max = model.constants.strategy.max_path_steps;
-    starts.iter().fold((0, 0), |(g, q), s| {
-        let p = reflex_nav::pathfinder::paths::run_path(&agent, ws, *s, max);
-        (
-            g + usize::from(p.outcome == Outcome::Goal),
-            q + usize::from(p.qo(&c)),
-        )
-    })
-}
-
-/// Colour of the planner's waypoints.
-const WAYPOINT: &str = "#9467bd";
-
 fn outcome_name(o: Outcome) -> &'static str {
     match o {
         Outcome::Goal => "goal",
@@ -251,16 +130,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     }
     let r = run_demo(&o)?;
     // What learning left: the saved model's own paths (no shield) beside the first model's.
-    let alone = match &r.saved_model {
-        Some(p) => {
-            let saved = Model::load(Path::new(p)).context("loading the saved model")?;
-            Some((
-                alone(&o.model, &ws, &o.starts),
-                alone(&saved, &ws, &o.starts),
-            ))
-        }
-        None => None,
-    };
+    let alone = r.path_finder_alone(&o).context("loading the saved model")?;
     let model_name = o.model_path.file_name().map_or_else(
         || o.model_path.display().to_string(),
         |f| f.to_string_lossy().into_owned(),
@@ -270,7 +140,7 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
         if a.learning { ", learning" } else { "" }
     );
     let svg_path = a.out.join(format!("{stem}.svg"));
-    let fig = figure(&title, &ws, &r);
+    let fig = r.figure(&title, &ws);
     reflex_nav::training::model::write_atomically(&svg_path, fig.render().as_bytes())
         .with_context(|| format!("writing {}", svg_path.display()))?;
     let json = report_json(&a, name, &o, &r, alone.as_ref(), &svg_path);
@@ -284,9 +154,6 @@ pub fn main(a: DemoArgs) -> Result<ExitCode> {
     }
     Ok(ExitCode::SUCCESS)
 }
-
-/// (goals, qo-paths) of the first model and of the saved one, each driving alone.
-type Alone = ((usize, usize), (usize, usize));
 
 /// The workspace the flags name, and its name in file names and titles.
 fn demo_workspace(a: &DemoArgs) -> Result<(Workspace, &'static str)> {
@@ -384,7 +251,7 @@ fn report_json(
     name: &str,
     o: &DemoOptions,
     r: &DemoReport,
-    alone: Option<&Alone>,
+    alone: Option<&PathFinderAlone>,
     svg_path: &Path,
 ) -> serde_json::Value {
     serde_json::json!({
@@ -401,7 +268,7 @@ fn report_json(
         "episodes_s": r.episodes_s,
         "total_s": r.total_s,
         "figure": svg_path,
-        "rounds": rounds(r, o.starts.len()).iter().map(|t| serde_json::json!({
+        "rounds": r.rounds(o.starts.len()).iter().map(|t| serde_json::json!({
             "round": t.round,
             "episodes": t.episodes,
             "goals": t.goals,
@@ -412,10 +279,10 @@ fn report_json(
             "shield_holds": t.shield_holds,
             "shielded_exploring_episodes": t.shielded_exploring,
         })).collect::<Vec<_>>(),
-        "path_finder_alone": alone.map(|(before, after)| serde_json::json!({
+        "path_finder_alone": alone.map(|pf| serde_json::json!({
             "starts": o.starts.len(),
-            "start_model": {"goals": before.0, "qo_paths": before.1},
-            "saved_model": {"goals": after.0, "qo_paths": after.1},
+            "start_model": {"goals": pf.start_model.goals, "qo_paths": pf.start_model.qo_paths},
+            "saved_model": {"goals": pf.saved_model.goals, "qo_paths": pf.saved_model.qo_paths},
         })),
         "episodes": r.episodes.iter().enumerate().map(|(i, e)| serde_json::json!({
             "round": 1 + i / o.starts.len(),
@@ -440,7 +307,7 @@ fn print_report(
     a: &DemoArgs,
     o: &DemoOptions,
     r: &DemoReport,
-    alone: Option<&Alone>,
+    alone: Option<&PathFinderAlone>,
     [svg_path, json_path]: [&Path; 2],
 ) {
     println!(
@@ -476,7 +343,7 @@ fn print_report(
             "round  goals  collisions  exploring  exploration collisions  \
                  shield: steps  holds  exploring episodes"
         );
-        for t in rounds(r, o.starts.len()) {
+        for t in r.rounds(o.starts.len()) {
             println!(
                 "{:<6} {:>2}/{:<3} {:>10} {:>10} {:>23} {:>14} {:>6} {:>19}",
                 t.round,
@@ -491,22 +358,18 @@ fn print_report(
             );
         }
     }
-    if let Some((before, after)) = &alone {
+    if let Some(pf) = alone {
         println!(
             "the path-finder alone (core simulator, no shield) from these {} starts: \
                  the model it started from {} goals, {} qo-paths; the saved model {} goals, {} qo-paths",
             o.starts.len(),
-            before.0,
-            before.1,
-            after.0,
-            after.1
+            pf.start_model.goals,
+            pf.start_model.qo_paths,
+            pf.saved_model.goals,
+            pf.saved_model.qo_paths
         );
     }
-    let reached = r
-        .episodes
-        .iter()
-        .filter(|e| e.outcome == Outcome::Goal)
-        .count();
+    let reached = r.reached();
     if let Some(ans) = &r.learning_answer {
         println!("~/set_learning: {ans}");
     }

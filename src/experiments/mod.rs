@@ -6,6 +6,7 @@
 //! i))` and results are collected in run order, so every report is the same bit for bit
 //! whatever the number of threads (D14).
 
+pub mod demo;
 pub mod dynamic;
 pub mod evaluate;
 pub mod generalization;
