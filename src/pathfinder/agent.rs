@@ -5,7 +5,7 @@
 use crate::pathfinder::constants::{Constants, LearningConstants};
 use crate::pathfinder::critic::{Critic, CriticActivity};
 use crate::pathfinder::encoding::{Signals, encode};
-use crate::pathfinder::network::{Activity, StepGenerator, Traces, Units};
+use crate::pathfinder::network::{Activity, Principle, StepGenerator, Traces, Units};
 use crate::pathfinder::output::{StepBound, bound_step, bounded_by_clearance, displacement};
 use crate::pathfinder::reinforcement::StepOutcome;
 use crate::pathfinder::units::INPUTS;
@@ -118,6 +118,21 @@ impl Agent {
         a.constants.signals.step_over_clearance = None;
         a.constants.signals.slide_at_edge = false;
         a
+    }
+
+    /// §5.2.2: the second step generator, the first's weights plus a hidden layer of
+    /// `learning.hidden_units` units under `principle` (D12), its new weights from
+    /// U(−hidden_init_range, hidden_init_range), fed by `learning.hidden_inputs`.
+    pub fn add_hidden_layer(&mut self, principle: Principle, rng: &mut Rng) {
+        let l = &self.constants.learning;
+        self.generator = StepGenerator::with_hidden_inputs(
+            &self.generator,
+            principle,
+            l.hidden_units,
+            l.hidden_init_range,
+            l.hidden_inputs,
+            rng,
+        );
     }
 
     /// The last heuristic reinforcement h(t).

@@ -13,7 +13,7 @@
 use crate::pathfinder::agent::Agent;
 use crate::pathfinder::constants::Encoding;
 use crate::pathfinder::constants::{Constants, PathCriteria, Phase};
-use crate::pathfinder::network::{Principle, StepGenerator};
+use crate::pathfinder::network::Principle;
 use crate::pathfinder::paths::Outcome;
 use crate::pathfinder::version::Version;
 use crate::rng::{derive_seed, seeded};
@@ -709,18 +709,10 @@ pub fn train_curriculum(
     };
     let mut total = stats.phase1_steps;
     progress.steps(total);
-    let l = c.learning;
     // §5.2 (constants `learning.hidden_inputs`): with `repulsion` the hidden units are
     // silent where no obstacle is perceived, so learning an obstructed start cannot break
     // the unobstructed ones.
-    agent.generator = StepGenerator::with_hidden_inputs(
-        &agent.generator,
-        cur.principle,
-        l.hidden_units,
-        l.hidden_init_range,
-        l.hidden_inputs,
-        &mut rng,
-    );
+    agent.add_hidden_layer(cur.principle, &mut rng);
     for w in 0..wss.len() {
         let memory = pairs_of(wss, 0..w + 1);
         let ws = &wss[w].workspace;

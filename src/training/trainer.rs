@@ -5,7 +5,7 @@ use crate::pathfinder::agent::Agent;
 use crate::pathfinder::constants::{
     Constants, PathCriteria, Phase, ReinitRule, RevertRule, StartOrder,
 };
-use crate::pathfinder::network::{Principle, StepGenerator, Units};
+use crate::pathfinder::network::{Principle, Units};
 use crate::pathfinder::paths::{Learning, PathOptions, PathResult, generate_path};
 use crate::rng::Rng;
 use crate::world::geometry::Point;
@@ -489,15 +489,7 @@ pub fn train_incremental(
             if opts.first_phase_only || starts.is_empty() {
                 break;
             }
-            let l = c.learning;
-            agent.generator = StepGenerator::with_hidden_inputs(
-                &agent.generator,
-                opts.principle,
-                l.hidden_units,
-                l.hidden_init_range,
-                l.hidden_inputs,
-                rng,
-            );
+            agent.add_hidden_layer(opts.principle, rng);
         }
         let experience = if phase == 1 {
             c.strategy.enough_experience
