@@ -128,50 +128,15 @@ pub struct SimArgs {
 
 pub fn main(a: SimArgs) -> Result<ExitCode> {
     let ws = Workspace::load(&a.workspace).context("loading workspace")?;
-    let positive = |v: f64| v.is_finite() && v > 0.0;
-    let rate = a.rate.unwrap_or(match a.mode {
-        SimMode::Step => 4.0,
-        SimMode::CmdVel => 20.0,
-    });
-    anyhow::ensure!(positive(rate), "--rate must be > 0");
-    anyhow::ensure!(positive(a.step_period), "--step-period must be > 0");
-    anyhow::ensure!(a.beams >= 2, "--beams must be >= 2");
-    anyhow::ensure!(positive(a.range_max), "--range-max must be > 0");
-    anyhow::ensure!(
-        a.range_noise.is_finite() && a.range_noise >= 0.0,
-        "--range-noise must be >= 0"
-    );
-    let start = a
-        .start
-        .or_else(|| ws.training_starts.first().copied())
-        .context("no --start and the workspace has no training_starts")?;
-    super::check_start(&ws, start, "start")?;
-    let goal = a.goal.unwrap_or(ws.goal);
-    super::check_start(&ws, goal, "goal")?;
+    let rate = checked_rate(&a)?;
+    let (start, goal) = start_and_goal(&a, &ws)?;
     let ra = ros_args::parse(&a.ros_args).context("reading --ros-args")?;
     let names = Names::new(&ra, SIM_NAME).context("node name")?;
     let log_level = match &ra.log_level {
         None => LogLevel::Info,
         Some(s) => parse_log_level(s).with_context(|| format!("--log-level `{s}`"))?,
     };
-    let eps = match a.goal_epsilon {
-        Some(e) => e,
-        None => {
-            reflex_nav::pathfinder::constants::Constants::paper()
-                .signals
-                .goal_epsilon
-        }
-    };
-    anyhow::ensure!(positive(eps), "--goal-epsilon must be > 0");
-    let world = World::new(ws.clone(), start, a.drive, a.step_period, eps);
-    let settings = SimSettings {
-        mode: a.mode,
-        stamp_offset_s: if a.clock { 0.0 } else { now_s() },
-        planner: a.plan.then(PlannerParams::default),
-        ..SimSettings::default()
-    };
-    let mut logic = SimLogic::new(world, settings).context("planning")?;
-    logic.start_episode(start, goal).context("planning")?;
+    let mut logic = sim_logic(&a, &ws, start, goal)?;
     let bag = match &a.bag {
         Some(d) => Some(SharedBag::new(
             BagRecorder::create_with(d, node_custom_data(a.node_params_file.as_deref())?)
@@ -179,23 +144,7 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
         )),
         None => None,
     };
-    let mut sim = SimNode::new(SimSetup {
-        names,
-        domain_id: super::node::domain_id()?,
-        clock: a.clock,
-        publish_pose: a.pose_topics != PoseTopics::Odom,
-        publish_odom: a.pose_topics != PoseTopics::Pose,
-        log_level,
-        laser: a.scan.then_some(LaserSetup {
-            params: LaserParams {
-                beams: a.beams,
-                range_max: a.range_max,
-                noise_sd: a.range_noise,
-                ..LaserParams::default()
-            },
-            seed: a.laser_seed,
-        }),
-    })?;
+    let mut sim = SimNode::new(sim_setup(&a, names, log_level)?)?;
     if let Some(b) = &bag {
         sim.set_recorder(Box::new(b.clone()));
     }
@@ -224,13 +173,7 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     };
     let ran = sim.run(&mut logic, limits, &rx);
     drop(sim);
-    if let Some(r) = bag.and_then(|b| b.take()) {
-        for why in r.skipped() {
-            eprintln!("bag: not recorded: {why}");
-        }
-        let s = r.close().context("closing the bag")?;
-        eprintln!("bag: {} ({} messages)", s.dir.display(), s.message_count);
-    }
+    close_bag(bag)?;
     match ran {
         Ok(()) | Err(SimError::Interrupted) => {}
         Err(e) => return Err(e.into()),
@@ -244,4 +187,91 @@ pub fn main(a: SimArgs) -> Result<ExitCode> {
     } else {
         ExitCode::FAILURE
     })
+}
+
+/// The publishing rate (the mode's default unless given), with the other numeric options
+/// checked.
+fn checked_rate(a: &SimArgs) -> Result<f64> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    let rate = a.rate.unwrap_or(match a.mode {
+        SimMode::Step => 4.0,
+        SimMode::CmdVel => 20.0,
+    });
+    anyhow::ensure!(positive(rate), "--rate must be > 0");
+    anyhow::ensure!(positive(a.step_period), "--step-period must be > 0");
+    anyhow::ensure!(a.beams >= 2, "--beams must be >= 2");
+    anyhow::ensure!(positive(a.range_max), "--range-max must be > 0");
+    anyhow::ensure!(
+        a.range_noise.is_finite() && a.range_noise >= 0.0,
+        "--range-noise must be >= 0"
+    );
+    Ok(rate)
+}
+
+/// `--start` (else the workspace's first training start) and `--goal` (else its goal),
+/// each checked to lie in the room and outside the obstacles.
+fn start_and_goal(a: &SimArgs, ws: &Workspace) -> Result<(Point, Point)> {
+    let start = a
+        .start
+        .or_else(|| ws.training_starts.first().copied())
+        .context("no --start and the workspace has no training_starts")?;
+    super::check_start(ws, start, "start")?;
+    let goal = a.goal.unwrap_or(ws.goal);
+    super::check_start(ws, goal, "goal")?;
+    Ok((start, goal))
+}
+
+/// The simulated world and its first episode.
+fn sim_logic(a: &SimArgs, ws: &Workspace, start: Point, goal: Point) -> Result<SimLogic> {
+    let eps = match a.goal_epsilon {
+        Some(e) => e,
+        None => {
+            reflex_nav::pathfinder::constants::Constants::paper()
+                .signals
+                .goal_epsilon
+        }
+    };
+    anyhow::ensure!(eps.is_finite() && eps > 0.0, "--goal-epsilon must be > 0");
+    let world = World::new(ws.clone(), start, a.drive, a.step_period, eps);
+    let settings = SimSettings {
+        mode: a.mode,
+        stamp_offset_s: if a.clock { 0.0 } else { now_s() },
+        planner: a.plan.then(PlannerParams::default),
+        ..SimSettings::default()
+    };
+    let mut logic = SimLogic::new(world, settings).context("planning")?;
+    logic.start_episode(start, goal).context("planning")?;
+    Ok(logic)
+}
+
+fn sim_setup(a: &SimArgs, names: Names, log_level: LogLevel) -> Result<SimSetup> {
+    Ok(SimSetup {
+        names,
+        domain_id: super::node::domain_id()?,
+        clock: a.clock,
+        publish_pose: a.pose_topics != PoseTopics::Odom,
+        publish_odom: a.pose_topics != PoseTopics::Pose,
+        log_level,
+        laser: a.scan.then_some(LaserSetup {
+            params: LaserParams {
+                beams: a.beams,
+                range_max: a.range_max,
+                noise_sd: a.range_noise,
+                ..LaserParams::default()
+            },
+            seed: a.laser_seed,
+        }),
+    })
+}
+
+/// Closes the bag, if one was recorded, and says where it is.
+fn close_bag(bag: Option<SharedBag>) -> Result<()> {
+    if let Some(r) = bag.and_then(|b| b.take()) {
+        for why in r.skipped() {
+            eprintln!("bag: not recorded: {why}");
+        }
+        let s = r.close().context("closing the bag")?;
+        eprintln!("bag: {} ({} messages)", s.dir.display(), s.message_count);
+    }
+    Ok(())
 }
