@@ -6,6 +6,10 @@
 //! unicycle integrating `cmd_vel` from (3, 3) facing +x collided with the obstacle at (6, 6)
 //! at (5.31, 5.71). With the shield on (the default) it must not collide and must keep
 //! `safety_margin` from every obstacle.
+//!
+//! Issue 26: at 600 Hz and more the shield held every step, naming "nothing" as the cause
+//! (a period's step, short by the speed limit, was compared with the blocked threshold).
+//! The same inputs must give the same path at any control rate.
 
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::{Drive, NodeParams};
@@ -16,7 +20,8 @@ use reflex_nav::world::simulated_world::{self, Event, Velocity, World};
 use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
 
-const PERIOD: f64 = 0.05;
+/// The node's default control rate (Hz).
+const DEFAULT_RATE_HZ: f64 = 20.0;
 
 struct Run {
     event: Event,
@@ -26,6 +31,12 @@ struct Run {
     min_obstacle_clearance: f64,
     /// Steps whose reason names the shield.
     shielded: usize,
+    /// Where the robot was after each control period.
+    path: Vec<Point>,
+    /// The reasons of the steps the shield held.
+    holds: Vec<String>,
+    /// Simulated time when the run ended (s).
+    t_end: f64,
 }
 
 fn header(t: f64) -> Header {
@@ -66,17 +77,20 @@ fn run(drive: Drive, max_speed: f64, shield: bool) -> Run {
         drive,
         max_speed,
         shield,
+        DEFAULT_RATE_HZ,
     )
 }
 
-/// [`run`] with the model at `model` (relative to the crate root).
-fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
+/// [`run`] with the model at `model` (relative to the crate root), the node at
+/// `control_rate_hz` `rate_hz` and the robot given a pose every control period.
+fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool, rate_hz: f64) -> Run {
     let model = Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(model))
         .unwrap_or_else(|e| panic!("{e}"));
     let params = NodeParams {
         drive,
         max_speed,
         safety_shield: shield,
+        control_rate_hz: rate_hz,
         ..Default::default()
     };
     let mut node = NodeLogic::new(params, model);
@@ -99,9 +113,14 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
         at: w.position,
         min_obstacle_clearance: f64::INFINITY,
         shielded: 0,
+        path: vec![w.position],
+        holds: Vec::new(),
+        t_end: 0.0,
     };
-    for k in 0..1200 {
-        let t = k as f64 * PERIOD;
+    let period = 1.0 / rate_hz;
+    for k in 0..(60.0 * rate_hz) as usize {
+        let t = k as f64 * period;
+        r.t_end = t;
         let mut p = PoseStamped {
             header: header(t),
             ..Default::default()
@@ -117,13 +136,17 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
         if out.step.reason.contains("shield") || out.step.reason.contains("blocked") {
             r.shielded += 1;
         }
+        if out.step.reason.contains("blocked:") {
+            r.holds.push(out.step.reason.clone());
+        }
         let cmd = Velocity {
             vx: out.twist.linear.x,
             vy: out.twist.linear.y,
             wz: out.twist.angular.z,
         };
-        let e = w.integrate(cmd, PERIOD);
+        let e = w.integrate(cmd, period);
         r.at = w.position;
+        r.path.push(w.position);
         for c in &ws.obstacles {
             r.min_obstacle_clearance = r
                 .min_obstacle_clearance
@@ -132,7 +155,7 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
         if e != Event::Moving {
             r.event = e;
             if e == Event::Collision {
-                r.at = w.position + w.displacement(cmd, PERIOD);
+                r.at = w.position + w.displacement(cmd, period);
             }
             return r;
         }
@@ -143,7 +166,13 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool) -> Run {
 #[test]
 fn without_the_shield_the_fast_differential_robot_hits_the_obstacle_at_6_6() {
     // The measurement of issue 10, reproduced: the robot stops where the collision is.
-    let r = run_model(MEASURED_MODEL, Drive::Differential, 2.0, false);
+    let r = run_model(
+        MEASURED_MODEL,
+        Drive::Differential,
+        2.0,
+        false,
+        DEFAULT_RATE_HZ,
+    );
     assert_eq!(r.event, Event::Collision, "ended at {:?}", r.at);
     let to_obstacle = (r.at - Point::new(6.0, 6.0)).norm();
     assert!(to_obstacle < 0.75 + 0.1, "collided at {:?}", r.at);
@@ -171,4 +200,102 @@ fn with_the_shield_a_fast_holonomic_robot_keeps_the_margin() {
     assert_ne!(r.event, Event::Collision, "collided at {:?}", r.at);
     assert!(r.min_obstacle_clearance >= margin - 1e-9);
     assert_eq!(r.event, Event::GoalReached, "ended at {:?}", r.at);
+}
+
+/// The largest distance from a point of `a` to the polyline `b` (m).
+fn farthest_from(a: &[Point], b: &[Point]) -> f64 {
+    let to_segment = |p: Point, s: Point, e: Point| {
+        let d = e - s;
+        let u = if d.norm_squared() > 0.0 {
+            ((p - s).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (p - (s + d * u)).norm()
+    };
+    a.iter()
+        .map(|&p| {
+            b.windows(2)
+                .map(|w| to_segment(p, w[0], w[1]))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Issue 26: at 600 Hz and more every step was held ("blocked: nothing within
+/// safety_margin"). From (3, 3) to (8, 8) among the paper's obstacles, at the default
+/// `max_speed`, the robot must follow the same path at 20, 50, 200 and 1000 Hz (up to a
+/// 20 Hz period's 25 mm), reach the goal in the same time, and never be held for nothing.
+#[test]
+fn the_shield_does_not_hold_every_step_at_1_khz_the_path_does_not_depend_on_the_rate() {
+    let speed = NodeParams::default().max_speed;
+    let runs: Vec<(f64, Run)> = [20.0, 50.0, 200.0, 1000.0]
+        .into_iter()
+        .map(|hz| {
+            let m = reflex_nav::training::model::DEFAULT_MODEL;
+            (hz, run_model(m, Drive::Holonomic, speed, true, hz))
+        })
+        .collect();
+    let (_, base) = &runs[0];
+    for (hz, r) in &runs {
+        assert_eq!(r.event, Event::GoalReached, "{hz} Hz: ended at {:?}", r.at);
+        assert!(
+            r.holds.iter().all(|h| !h.contains("nothing")),
+            "{hz} Hz: {:?}",
+            r.holds
+        );
+        let apart = farthest_from(&r.path, &base.path).max(farthest_from(&base.path, &r.path));
+        eprintln!(
+            "{hz} Hz: {} periods, {} held, {} shielded, goal at {:.2} s, {apart:.4} m from the 20 Hz path",
+            r.path.len(),
+            r.holds.len(),
+            r.shielded,
+            r.t_end
+        );
+        assert!(apart < 0.025, "{hz} Hz: {apart} m from the 20 Hz path");
+        // The same path in the same time, up to a 20 Hz period per period the robot made
+        // below max_speed (measured: 11 such periods at 20 Hz, where the margin cut a period
+        // short or the step was shorter than 25 mm, none at 1 kHz; 0.31 s apart in all).
+        let late = (r.t_end - base.t_end).abs();
+        assert!(late < 0.5, "{hz} Hz: {} s vs {} s", r.t_end, base.t_end);
+    }
+}
+
+/// Issue 26: a hold names what holds the robot and how near it is, never "nothing". At
+/// (9.85, 9.85), 0.15 m from the walls x1 and y1 (inside `safety_margin` 0.2 m), with the
+/// goal in the corner at (9.95, 9.95): every step goes into a wall, and sliding along it
+/// goes into the other.
+#[test]
+fn a_hold_names_the_wall_that_holds_the_robot_and_how_near_it_is() {
+    let model = Model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(reflex_nav::training::model::DEFAULT_MODEL),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let mut node = NodeLogic::new(NodeParams::default(), model);
+    let mut goal = PoseStamped {
+        header: header(0.0),
+        ..Default::default()
+    };
+    goal.pose.position = wire(9.95, 9.95);
+    node.on_goal(&goal, 0.0).unwrap();
+    let none = CircleObstacleArray {
+        header: header(0.0),
+        obstacles: vec![],
+    };
+    node.on_obstacles(&none, 0.0).unwrap();
+    let mut p = PoseStamped {
+        header: header(0.0),
+        ..Default::default()
+    };
+    p.pose.position = wire(9.85, 9.85);
+    node.on_pose(&p, 0.0).unwrap();
+    let out = node.tick(0.0).expect("a step");
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED, "{:?}", out.step);
+    let r = &out.step.reason;
+    assert!(r.starts_with("blocked: wall "), "{r}");
+    assert!(
+        r.ends_with(" at 0.150 m, within safety_margin 0.2 m"),
+        "{r}"
+    );
+    assert_eq!((out.twist.linear.x, out.twist.linear.y), (0.0, 0.0));
 }

@@ -18,7 +18,10 @@
 
 use crate::world::geometry::{Circle, Point, Room};
 
-/// A shortened motion shorter than this (same units as the positions) counts as blocked.
+/// A motion that the margin stops within this distance (same units as the positions) counts
+/// as blocked. Compared with the room left to the margin's edge, never with a step's own
+/// length: a step the speed limit made short (0.5 mm per period at 1 kHz and 0.5 m/s) is
+/// not blocked by anything (issue 26).
 pub const BLOCKED_BELOW: f64 = 1e-3;
 
 /// Chords per checked arc.
@@ -37,7 +40,31 @@ impl std::fmt::Display for Limiter {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Limiter::Obstacle(i) => write!(f, "obstacle {i}"),
-            Limiter::Wall(_) => write!(f, "a wall"),
+            Limiter::Wall(i) => write!(f, "wall {}", WALL_NAMES[(*i).min(3)]),
+        }
+    }
+}
+
+/// The walls' names, by [`Limiter::Wall`]'s index.
+const WALL_NAMES: [&str; 4] = ["x0", "x1", "y0", "y1"];
+
+impl Limiter {
+    /// How far `from` is from what limits (an obstacle's edge or the wall), as the positions;
+    /// None for an obstacle index out of `obstacles`.
+    pub fn clearance(&self, from: Point, obstacles: &[Circle], room: &Room) -> Option<f64> {
+        match *self {
+            Limiter::Obstacle(i) => obstacles
+                .get(i)
+                .map(|c| (from - c.center).norm() - c.radius),
+            Limiter::Wall(i) => {
+                let d = [
+                    from.x - room.x0,
+                    room.x1 - from.x,
+                    from.y - room.y0,
+                    room.y1 - from.y,
+                ];
+                d.get(i).copied()
+            }
         }
     }
 }
@@ -58,6 +85,7 @@ pub struct StepVerdict {
     pub step: Point,
     /// The part of the proposed step kept, in [0, 1].
     pub fraction: f64,
+    /// Only ever with a `limiter`: the margin leaves less than [`BLOCKED_BELOW`] of it.
     pub blocked: bool,
     /// What shortened it (None: not shortened).
     pub limiter: Option<Limiter>,
@@ -108,7 +136,11 @@ pub struct TwistVerdict {
     /// The time to collision at the proposed speed (s; infinite when none within `ttc_s`
     /// of travel).
     pub time_to_collision: f64,
+    /// What the robot would collide with first (None when the time is infinite).
+    pub collides_with: Option<Limiter>,
+    /// Only ever with a `limiter`: the margin leaves less than [`BLOCKED_BELOW`] to go.
     pub blocked: bool,
+    /// What keeps the horizon's path from its end (None: `fraction` is 1).
     pub limiter: Option<Limiter>,
 }
 
@@ -238,7 +270,7 @@ fn safe_time_fraction(
 impl Shield {
     /// A straight step from `from` (workspace units or metres, as the obstacles): the
     /// proposed one when it keeps the margin, else shortened to the last point that does,
-    /// or zero (blocked) when that is shorter than [`BLOCKED_BELOW`].
+    /// or zero (blocked) when the margin leaves less than [`BLOCKED_BELOW`] of it.
     pub fn limit_step(
         &self,
         from: Point,
@@ -248,7 +280,7 @@ impl Shield {
     ) -> StepVerdict {
         let floors = Floors::at(from, obstacles, room, self.margin);
         let (fraction, limiter) = safe_part(from, from + step, obstacles, room, &floors);
-        let blocked = step.norm() * fraction < BLOCKED_BELOW && step.norm() > 0.0;
+        let blocked = limiter.is_some() && step.norm() * fraction < BLOCKED_BELOW;
         StepVerdict {
             step: if blocked {
                 Point::zeros()
@@ -263,8 +295,10 @@ impl Shield {
 
     /// A twist held for `horizon` seconds from `from`: scaled so that the path it draws over
     /// the horizon keeps the margin, and further so that the time to collision is at least
-    /// `ttc_s` (the speed falls in proportion to it). Blocked when what is left moves less
-    /// than [`BLOCKED_BELOW`] over the horizon.
+    /// `ttc_s` (the speed falls in proportion to it). Blocked when the margin's edge is less
+    /// than [`BLOCKED_BELOW`] along the path: that distance, `fraction` of the horizon's
+    /// path, does not depend on the horizon (the control period), so neither does the
+    /// shield, whatever the speed limit makes of a period's step (issue 26).
     pub fn limit_twist(
         &self,
         from: Point,
@@ -276,15 +310,15 @@ impl Shield {
         let floors = Floors::at(from, obstacles, room, self.margin);
         let (fraction, limiter) =
             safe_time_fraction(from, &motion, horizon, obstacles, room, &floors);
-        let speed = motion.speed();
-        let time_to_collision = self.time_to_collision(from, &motion, obstacles, room);
+        let (time_to_collision, collides_with) = self.collision(from, &motion, obstacles, room);
         let ttc_scale = (time_to_collision / self.ttc_s).min(1.0);
         let scale = fraction.min(ttc_scale);
-        let blocked = speed > 0.0 && speed * horizon * scale < BLOCKED_BELOW;
+        let blocked = limiter.is_some() && motion.speed() * horizon * fraction < BLOCKED_BELOW;
         TwistVerdict {
             scale: if blocked { 0.0 } else { scale },
             fraction,
             time_to_collision,
+            collides_with,
             blocked,
             limiter,
         }
@@ -319,13 +353,24 @@ impl Shield {
         obstacles: &[Circle],
         room: &Room,
     ) -> f64 {
+        self.collision(from, motion, obstacles, room).0
+    }
+
+    /// [`Shield::time_to_collision`] and what the robot would collide with.
+    fn collision(
+        &self,
+        from: Point,
+        motion: &Motion,
+        obstacles: &[Circle],
+        room: &Room,
+    ) -> (f64, Option<Limiter>) {
         if self.ttc_s <= 0.0 {
-            return f64::INFINITY;
+            return (f64::INFINITY, None);
         }
         let floors = Floors::at(from, obstacles, room, 0.0);
         match safe_time_fraction(from, motion, self.ttc_s, obstacles, room, &floors) {
-            (f, Some(_)) => f * self.ttc_s,
-            (_, None) => f64::INFINITY,
+            (f, Some(l)) => (f * self.ttc_s, Some(l)),
+            (_, None) => (f64::INFINITY, None),
         }
     }
 }
@@ -694,6 +739,81 @@ mod tests {
         let v = shield().limit_twist(Point::new(3.6, 5.0), spin, 0.1, &disc, &ROOM);
         assert!(!v.blocked);
         assert_eq!(v.scale, 1.0);
+    }
+
+    /// Issue 26: at 1 kHz and 0.5 m/s a period's motion is 0.5 mm, below [`BLOCKED_BELOW`];
+    /// far from everything nothing limits it, so it is not blocked.
+    #[test]
+    fn a_step_the_speed_limit_made_short_is_not_blocked_at_1_khz() {
+        let h = Holonomic {
+            period: 1e-3,
+            max_speed: 0.5,
+        };
+        let paper = crate::world::workspace::Workspace::paper();
+        let s = Shield::NODE_DEFAULT;
+        let from = Point::new(3.0, 3.0);
+        let step = Point::new(0.3, 0.3);
+        let v = s.limit_twist(from, h.motion(step), h.period, &paper.obstacles, &ROOM);
+        assert_eq!((v.blocked, v.limiter, v.scale), (false, None, 1.0), "{v:?}");
+        let r = s.shield_step(
+            from,
+            step,
+            &|d| h.motion(d),
+            h.period,
+            &paper.obstacles,
+            &ROOM,
+        );
+        assert_eq!((r.action, r.step), (StepAction::Kept, step), "{r:?}");
+        // A step shorter than BLOCKED_BELOW that nothing limits is kept too.
+        let tiny = Point::new(1e-4, 0.0);
+        assert_eq!(s.limit_step(from, tiny, &paper.obstacles, &ROOM).step, tiny);
+    }
+
+    /// Issue 26: a robot driven straight at a disc stops at the margin's edge at every
+    /// control rate (up to [`BLOCKED_BELOW`]), slowed alike by the time to collision.
+    #[test]
+    fn the_margin_stops_a_robot_at_the_same_place_at_every_control_rate() {
+        let disc = [Circle::new(5.0, 5.0, 1.0)];
+        let ends: Vec<(Point, Limiter)> = [20.0, 50.0, 200.0, 1000.0]
+            .iter()
+            .map(|hz| {
+                let h = Holonomic {
+                    period: 1.0 / hz,
+                    max_speed: 0.5,
+                };
+                let mut p = Point::new(1.0, 5.0);
+                for _ in 0..(60.0 * hz) as usize {
+                    let v = shield().limit_twist(
+                        p,
+                        h.motion(Point::new(1.0, 0.0)),
+                        h.period,
+                        &disc,
+                        &ROOM,
+                    );
+                    if v.blocked {
+                        return (p, v.limiter.expect("a blocked motion names its limiter"));
+                    }
+                    p += h.velocity(Point::new(1.0, 0.0)) * (h.period * v.scale);
+                }
+                panic!("never blocked at {hz} Hz: at {p:?}");
+            })
+            .collect();
+        for (p, l) in ends {
+            assert_eq!(l, Limiter::Obstacle(0));
+            assert!((p.x - 3.5).abs() <= BLOCKED_BELOW && p.y == 5.0, "{p:?}");
+        }
+    }
+
+    #[test]
+    fn a_limiter_says_which_wall_and_how_near() {
+        let at = Point::new(9.85, 5.0);
+        assert_eq!(Limiter::Wall(1).to_string(), "wall x1");
+        let d = Limiter::Wall(1).clearance(at, &[], &ROOM).unwrap();
+        assert!((d - 0.15).abs() < 1e-12);
+        let disc = [Circle::new(5.0, 5.0, 1.0)];
+        let d = Limiter::Obstacle(0).clearance(Point::new(3.5, 5.0), &disc, &ROOM);
+        assert_eq!(d, Some(0.5));
+        assert_eq!(Limiter::Obstacle(1).clearance(at, &disc, &ROOM), None);
     }
 
     /// The node's step-target shield on a holonomic robot at the node's speeds.

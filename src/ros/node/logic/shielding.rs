@@ -5,9 +5,9 @@
 //! logic, reproduces them.
 
 use super::{Drive, NodeLogic, StepCommand, Twist};
-use crate::robot::safety_shield::{Motion, Shield, StepAction};
+use crate::robot::safety_shield::{Limiter, Motion, Shield, StepAction};
 use crate::ros::wire::adapters;
-use crate::world::geometry::{Circle, Point};
+use crate::world::geometry::{Circle, Point, Room};
 
 /// What the shield did to a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -90,10 +90,9 @@ impl NodeLogic {
             obstacles_m,
             &self.params.room,
         );
-        let what = r
-            .first
-            .limiter
-            .map_or("nothing".to_string(), |l| l.to_string());
+        let (margin, room) = (self.params.safety_margin, self.params.room);
+        let cause = |l: Option<Limiter>| cause(l, robot_m, obstacles_m, &room, margin);
+        let what = cause(r.first.limiter);
         let slid_twist = r.slid.map(|s| self.twist(s, yaw));
         if r.action == StepAction::Held {
             let turn = slid_twist.map_or(twist.angular.z, |t| t.angular.z);
@@ -112,7 +111,7 @@ impl NodeLogic {
         // A robot that follows step targets moves the whole step, not one period of the
         // twist: its segment must keep the margin too (issue 10 §4).
         if let Some(seg) = r.segment.filter(|s| s.fraction < 1.0) {
-            let by = seg.limiter.map_or("nothing".to_string(), |l| l.to_string());
+            let by = cause(seg.limiter);
             append(
                 &mut step.reason,
                 format!("shield: step shortened to {:.3} of it ({by})", seg.fraction),
@@ -123,7 +122,8 @@ impl NodeLogic {
             append(
                 &mut step.reason,
                 format!(
-                    "shield: speed x{k:.3} ({what}; time to collision {:.2} s)",
+                    "shield: speed x{k:.3} ({}; time to collision {:.2} s)",
+                    cause(r.verdict.limiter.or(r.verdict.collides_with)),
                     r.verdict.time_to_collision
                 ),
             );
@@ -165,7 +165,7 @@ impl NodeLogic {
         step.target = adapters::to_point(robot_m, 1.0);
         let turning = self.params.drive == Drive::Differential && turn != 0.0;
         let note = format!(
-            "blocked: {what} within safety_margin {} m{}",
+            "blocked: {what}, within safety_margin {} m{}",
             self.params.safety_margin,
             if turning { "; turning in place" } else { "" }
         );
@@ -178,6 +178,25 @@ impl NodeLogic {
             held.angular.z = turn;
         }
         held
+    }
+}
+
+/// What limits a step, for its reason: which obstacle or wall and how near the robot at
+/// `robot_m` is to it (m). The shield only ever holds, shortens or slows a step for
+/// something; the bare margin stands in should a verdict ever come without it.
+fn cause(
+    limiter: Option<Limiter>,
+    robot_m: Point,
+    obstacles_m: &[Circle],
+    room: &Room,
+    margin: f64,
+) -> String {
+    let Some(l) = limiter else {
+        return format!("safety_margin {margin} m");
+    };
+    match l.clearance(robot_m, obstacles_m, room) {
+        Some(d) => format!("{l} at {d:.3} m"),
+        None => l.to_string(),
     }
 }
 
