@@ -5,12 +5,15 @@
 //! The peer is Eclipse Cyclone DDS through its Python binding (tests/py/node_peer.py
 //! `latency`, in the test venv): the send time is taken just before the write, the receive
 //! time in a DDS listener callback, so the numbers include the Python peer's own overhead
-//! and are an upper bound on the node's. Run: `cargo bench --bench node_latency` (~40 s).
+//! and are an upper bound on the node's. Run: `cargo bench --bench node_latency` (~40 s);
+//! `-- --test` (or `cargo test --benches`) runs it once short: 20 poses per row.
 
 #[path = "common/proc_stats.rs"]
 mod proc_stats;
 #[path = "../tests/common/pyenv.rs"]
 mod pyenv;
+#[path = "common/smoke.rs"]
+mod smoke;
 use proc_stats::{percentile, proc_usage};
 
 use std::io::BufRead;
@@ -19,7 +22,16 @@ use std::time::{Duration, Instant};
 
 const DOMAIN: u16 = 97;
 
+/// Poses per row (measuring; smoke mode sends 20).
+const POSES: usize = 1000;
+
 fn main() {
+    let smoke = smoke::smoke();
+    let (poses, settle, idle) = if smoke {
+        (20, Duration::from_millis(1500), Duration::from_secs(1))
+    } else {
+        (POSES, Duration::from_secs(2), Duration::from_secs(3))
+    };
     let python = pyenv::python();
     let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/node_peer.py");
     // NODE_LATENCY_LOG=1: the node logs everything to a bag meanwhile (`--log`), to compare.
@@ -51,11 +63,16 @@ fn main() {
         .spawn()
         .expect("start the node");
     let pid = node.id();
-    std::thread::sleep(Duration::from_secs(2));
+    // The peer gives up after 30 s without a step; the bench after this.
+    smoke::watchdog(
+        Duration::from_secs(if smoke { 120 } else { 600 }),
+        vec![pid],
+    );
+    std::thread::sleep(settle);
     let (c0, _) = proc_usage(pid);
-    std::thread::sleep(Duration::from_secs(3));
+    std::thread::sleep(idle);
     let (c1, rss_idle) = proc_usage(pid);
-    let idle_cpu = 100.0 * (c1 - c0) / 3.0;
+    let idle_cpu = 100.0 * (c1 - c0) / idle.as_secs_f64();
 
     let mut rows = Vec::new();
     for n in [3usize, 1000] {
@@ -66,7 +83,7 @@ fn main() {
                 "--obstacles",
                 &n.to_string(),
                 "--poses",
-                "1000",
+                &poses.to_string(),
                 "--rate",
                 "100",
             ])
@@ -98,6 +115,10 @@ fn main() {
             .filter_map(|x| x.as_f64())
             .collect();
         lat.sort_by(f64::total_cmp);
+        assert!(
+            !lat.is_empty(),
+            "{n} obstacles: no step answered a pose: {result}"
+        );
         rows.push(serde_json::json!({
             "obstacles": n,
             "sent": v["sent"],
@@ -117,7 +138,12 @@ fn main() {
     let _ = node.wait();
 
     println!(
-        "reflex-nav node: pose -> step over loopback DDS, 100 Hz input, 1000 poses per row (Cyclone DDS Python peer)"
+        "reflex-nav node: pose -> step over loopback DDS, 100 Hz input, {poses} poses per row (Cyclone DDS Python peer){}",
+        if smoke {
+            "; smoke mode, not a measurement"
+        } else {
+            ""
+        }
     );
     println!(
         "| obstacles | received/sent | p50 ms | p99 ms | max ms | node CPU % | node RSS MiB |"

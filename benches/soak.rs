@@ -7,12 +7,15 @@
 //! The peer is Eclipse Cyclone DDS through its Python binding (tests/py/fault_peer.py
 //! `soak`), so latencies include the peer's own overhead. Run (docs/soak.md):
 //! `nice -n 10 cargo bench --bench soak` (SOAK_SECONDS=600 by default, SOAK_OBSTACLES=1000,
-//! SOAK_RATE=100). Results also go to `target/soak/results.json`.
+//! SOAK_RATE=100). Results also go to `target/soak/results.json`. `-- --test` (or `cargo test
+//! --benches`) runs it once short: 5 s, results in `target/soak-smoke/`.
 
 #[path = "common/proc_stats.rs"]
 mod proc_stats;
 #[path = "../tests/common/pyenv.rs"]
 mod pyenv;
+#[path = "common/smoke.rs"]
+mod smoke;
 use proc_stats::{percentile, proc_usage};
 
 use std::io::BufRead;
@@ -86,13 +89,18 @@ fn child_named(parent: u32, name: &str) -> u32 {
 }
 
 fn main() {
-    let seconds = env_or("SOAK_SECONDS", 600.0);
+    let smoke = smoke::smoke();
+    let seconds = env_or("SOAK_SECONDS", if smoke { 5.0 } else { 600.0 });
     let rate = env_or("SOAK_RATE", 100.0);
     let obstacles = env_or("SOAK_OBSTACLES", 1000.0) as usize;
     let beams = env_or("SOAK_SCAN_BEAMS", 720.0) as usize;
     let python = pyenv::python();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out_dir = root.join("target/soak");
+    let out_dir = root.join(if smoke {
+        "target/soak-smoke"
+    } else {
+        "target/soak"
+    });
     let _ = std::fs::remove_dir_all(&out_dir);
     std::fs::create_dir_all(&out_dir).expect("target/soak");
     let log_dir = out_dir.join("node-log");
@@ -149,6 +157,9 @@ fn main() {
         .expect("start the peer");
     // A panic below must not leave the node (and the peer) running on the soak's domain.
     let _guard = KillOnDrop(vec![pid, node.id(), peer.id()]);
+    // The peer gives up after 30 s without a step; the bench a minute after the soak.
+    let limit = Duration::from_secs_f64(seconds + 60.0);
+    smoke::watchdog(limit, vec![pid, node.id(), peer.id()]);
     let mut lines = std::io::BufReader::new(peer.stdout.take().expect("stdout")).lines();
     let ready = lines.next().expect("peer ready line").expect("read");
     assert!(ready.contains("ready"), "{ready}");
@@ -206,6 +217,7 @@ fn report(
         .iter()
         .map(|x| x.as_f64())
         .collect();
+    assert!(lat.iter().any(Option::is_some), "no step answered a pose");
     let minutes = (seconds / 60.0).ceil().max(1.0) as usize;
     let usage_at = |t: f64| {
         samples
