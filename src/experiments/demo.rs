@@ -3,6 +3,7 @@
 //! episodes. The episodes themselves come from the node and the simulator over DDS
 //! (`ros::demo`); here they are plain paths.
 
+use crate::experiments::maps::outcome_colour;
 use crate::figures::svg::{Figure, Panel, colour};
 use crate::pathfinder::paths::{Outcome, run_path};
 use crate::training::model::Model;
@@ -107,11 +108,7 @@ fn draw_ends(panel: &mut Panel, ws: &Workspace, episodes: &[DrawnEpisode]) {
 
 /// One path from its start, coloured by outcome; the colliding step dashed.
 fn draw_path(panel: &mut Panel, e: &DrawnEpisode) {
-    let c = match e.outcome {
-        Outcome::Goal => colour::GOAL,
-        Outcome::Collision => colour::COLLISION,
-        Outcome::Timeout => colour::TIMEOUT,
-    };
+    let c = outcome_colour(e.outcome);
     panel.path(e.path, c, false);
     for q in e.path {
         panel.dot(*q, 1.6, c);
