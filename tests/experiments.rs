@@ -245,7 +245,7 @@ fn noise_is_multiplicative_bounded_and_clamped() {
         k,
         rng: &mut rng,
     };
-    assert_eq!(zero.perceive(robot, ws.goal, &ws.obstacles), truth);
+    assert_eq!(zero.perceive(robot, ws.goal, ws.scene()), truth);
     let mut rng = reflex_nav::rng::seeded(5);
     let mut a = Noisy {
         panel: Panel10::Signals,
@@ -255,7 +255,7 @@ fn noise_is_multiplicative_bounded_and_clamped() {
     };
     let mut differs = false;
     for _ in 0..100 {
-        let s = a.perceive(robot, ws.goal, &ws.obstacles);
+        let s = a.perceive(robot, ws.goal, ws.scene());
         for (x, t) in s.as_array().iter().zip(truth.as_array()) {
             assert!((0.0..=1.0).contains(x));
             assert!((x - t).abs() <= 0.2 * t + 1e-12, "{x} vs {t}");

@@ -8,8 +8,8 @@ use reflex_nav::pathfinder::paths::{
 use reflex_nav::rng::seeded;
 use reflex_nav::training::model::{Model, PAPER_MODEL};
 use reflex_nav::world::geometry::Point;
-use reflex_nav::world::geometry::step_clearance;
 use reflex_nav::world::planner::{PlanError, PlannerParams, Subgoals, plan};
+use reflex_nav::world::scene::step_clearance;
 use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
 

@@ -5,8 +5,8 @@ use proptest::prelude::*;
 use reflex_nav::pathfinder::constants::Constants;
 use reflex_nav::pathfinder::encoding::encode;
 use reflex_nav::pathfinder::output::{bounded_by_clearance, displacement};
-use reflex_nav::world::geometry::step_clearance;
 use reflex_nav::world::geometry::{Circle, Point, Room};
+use reflex_nav::world::scene::step_clearance;
 
 fn point() -> impl Strategy<Value = Point> {
     (-10.0f64..10.0, -10.0f64..10.0).prop_map(|(x, y)| Point::new(x, y))

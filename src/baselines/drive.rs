@@ -6,8 +6,9 @@
 use crate::pathfinder::constants::SignalConstants;
 use crate::pathfinder::paths::PathResult;
 use crate::pathfinder::reinforcement::reinforce;
-use crate::world::geometry::{Circle, Point};
+use crate::world::geometry::Point;
 use crate::world::planner::Subgoals;
+use crate::world::scene::Scene;
 use crate::world::workspace::Workspace;
 
 /// Drives a controller from `start` in `ws` (a static workspace). With `subgoals` the
@@ -20,7 +21,7 @@ pub fn drive(
     max_steps: usize,
     k: &SignalConstants,
     subgoals: Option<Subgoals>,
-    controller: &mut dyn FnMut(Point, Point, &[Circle]) -> Point,
+    controller: &mut dyn FnMut(Point, Point, Scene<'_>) -> Point,
 ) -> PathResult {
     drive_until(ws, start, max_steps, k, subgoals, &mut |r, g, o| {
         Some(controller(r, g, o))
@@ -29,7 +30,7 @@ pub fn drive(
 
 /// A controller that may give up: (robot, goal it heads for, obstacles) to a displacement
 /// or None.
-pub type Giving<'a> = dyn FnMut(Point, Point, &[Circle]) -> Option<Point> + 'a;
+pub type Giving<'a> = dyn FnMut(Point, Point, Scene<'_>) -> Option<Point> + 'a;
 
 /// [`drive`] for a controller that may give up (None): the path then ends where it is, as
 /// a timeout (not at the goal, no collision).
@@ -48,11 +49,11 @@ pub fn drive_until(
             Some(sg) => sg.heading(robot, ws.goal),
             None => (ws.goal, true),
         };
-        let Some(step) = controller(robot, target, &ws.obstacles) else {
+        let Some(step) = controller(robot, target, ws.scene()) else {
             break;
         };
         let to = robot + step;
-        let out = reinforce(robot, to, target, &ws.obstacles, &ws.room, k);
+        let out = reinforce(robot, to, target, ws.scene(), &ws.room, k);
         let ended = r.add_step(robot, to, &out, last);
         robot = to;
         if ended {

@@ -9,7 +9,8 @@
 //! whose own segment comes closer than `safety` is never taken.
 
 use crate::pathfinder::constants::SignalConstants;
-use crate::world::geometry::{Circle, Point, Room, spv_frame, step_clearance};
+use crate::world::geometry::{Point, Room, spv_frame};
+use crate::world::scene::{Scene, step_clearance};
 use serde::{Deserialize, Serialize};
 
 /// The controller's sampling and critic weights.
@@ -66,7 +67,7 @@ impl Dwa {
     }
 
     /// The score of displacement `d` from `robot`, None when its own segment is unsafe.
-    fn score(&self, robot: Point, goal: Point, d: Point, world: (&[Circle], &Room)) -> Option<f64> {
+    fn score(&self, robot: Point, goal: Point, d: Point, world: (Scene<'_>, &Room)) -> Option<f64> {
         let (obstacles, room) = world;
         let to = robot + d;
         let first = step_clearance(robot, to, obstacles, room)?;
@@ -101,14 +102,15 @@ impl Dwa {
 
     /// The displacement chosen at `robot` for `goal`: the best safe sample; with none safe,
     /// the sample of largest clearance (at worst the shortest step along the SPV).
-    pub fn displacement(
+    pub fn displacement<'a>(
         &self,
         robot: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         room: &Room,
         k: &SignalConstants,
     ) -> Point {
+        let obstacles = obstacles.into();
         let dist = (goal - robot).norm();
         let longest = k.perception_range.min(dist).max(k.step_epsilon);
         let (e1, e2) = spv_frame(robot, goal);
@@ -140,6 +142,7 @@ mod tests {
     use crate::baselines::drive::drive;
     use crate::pathfinder::constants::Constants;
     use crate::pathfinder::paths::{Outcome, PathResult};
+    use crate::world::geometry::Circle;
     use crate::world::workspace::Workspace;
 
     fn dwa() -> Dwa {

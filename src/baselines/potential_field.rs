@@ -7,7 +7,8 @@
 //! whose edge is closer than ρ₀, Khatib's repulsion η·(1/ρ − 1/ρ₀)/ρ² along the outward
 //! normal, ρ being the distance to the obstacle's edge.
 
-use crate::world::geometry::{Circle, Point, spv_frame};
+use crate::world::geometry::{Point, spv_frame};
+use crate::world::scene::Scene;
 use serde::{Deserialize, Serialize};
 
 /// The controller's gains.
@@ -26,7 +27,8 @@ const MIN_RHO: f64 = 1e-3;
 
 impl PotentialField {
     /// The total force at `robot`.
-    pub fn force(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Point {
+    pub fn force<'a>(&self, robot: Point, goal: Point, obstacles: impl Into<Scene<'a>>) -> Point {
+        let obstacles = obstacles.into();
         let to_goal = goal - robot;
         let d = to_goal.norm();
         let mut f = if d > 0.0 {
@@ -34,24 +36,40 @@ impl PotentialField {
         } else {
             Point::zeros()
         };
-        for o in obstacles {
-            let away = robot - o.center;
-            let dist = away.norm();
-            if dist == 0.0 {
-                continue;
-            }
-            let rho = (dist - o.radius).max(MIN_RHO);
-            if rho < self.influence {
-                let mag = self.repulsion * (1.0 / rho - 1.0 / self.influence) / (rho * rho);
-                f += away / dist * mag;
+        let circles = obstacles.circles.iter().map(|o| (o.center, o.radius));
+        let segments = (obstacles.segments.iter()).map(|s| (s.nearest_point(robot), s.radius));
+        for (from, radius) in circles.chain(segments) {
+            if let Some(push) = self.repulsion_from(robot, from, radius) {
+                f += push;
             }
         }
         f
     }
 
+    /// The repulsion of an obstacle whose nearest point (a circle's centre) is `from`, its
+    /// edge `radius` beyond; None beyond the influence (or at that point).
+    fn repulsion_from(&self, robot: Point, from: Point, radius: f64) -> Option<Point> {
+        let away = robot - from;
+        let dist = away.norm();
+        if dist == 0.0 {
+            return None;
+        }
+        let rho = (dist - radius).max(MIN_RHO);
+        if rho >= self.influence {
+            return None;
+        }
+        let mag = self.repulsion * (1.0 / rho - 1.0 / self.influence) / (rho * rho);
+        Some(away / dist * mag)
+    }
+
     /// The force as the step generator's outputs: (Δx along the SPV, Δy to its left), in
     /// units of the attraction and clamped to [−1, 1] like y₁, y₂ (D5).
-    pub fn output(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> [f64; 2] {
+    pub fn output<'a>(
+        &self,
+        robot: Point,
+        goal: Point,
+        obstacles: impl Into<Scene<'a>>,
+    ) -> [f64; 2] {
         let f = self.force(robot, goal, obstacles) / self.attraction;
         let (e1, e2) = spv_frame(robot, goal);
         [f.dot(&e1).clamp(-1.0, 1.0), f.dot(&e2).clamp(-1.0, 1.0)]
@@ -65,6 +83,7 @@ mod tests {
     use crate::pathfinder::constants::Constants;
     use crate::pathfinder::output::displacement;
     use crate::pathfinder::paths::Outcome;
+    use crate::world::geometry::Circle;
     use crate::world::workspace::Workspace;
 
     fn pf() -> PotentialField {

@@ -12,8 +12,8 @@ use crate::training::model::Model;
 use crate::training::trainer::{
     IncrementalOptions, IncrementalStats, Quiet, start_criteria, train_incremental,
 };
-use crate::world::geometry::step_clearance;
 use crate::world::geometry::{Circle, Point};
+use crate::world::scene::step_clearance;
 use crate::world::workspace::Workspace;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;

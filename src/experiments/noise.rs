@@ -9,11 +9,14 @@ use super::{OutFile, Params, Report, Ticker, par_runs_sharded};
 use crate::figures::svg::{Figure, Panel};
 use crate::pathfinder::agent::Agent;
 use crate::pathfinder::constants::SignalConstants;
-use crate::pathfinder::encoding::{Signals, attraction, encode, encode_factors, obstacle_factors};
+use crate::pathfinder::encoding::{
+    Signals, attraction, encode, encode_factors, obstacle_factors, segment_factors,
+};
 use crate::pathfinder::paths::{PathResult, Perception};
 use crate::rng::Rng;
 use crate::training::model::Model;
-use crate::world::geometry::{Circle, Point};
+use crate::world::geometry::Point;
+use crate::world::scene::Scene;
 use rand::RngExt;
 use std::fmt::Write;
 
@@ -45,7 +48,7 @@ impl Noisy<'_> {
 }
 
 impl Perception for Noisy<'_> {
-    fn perceive(&mut self, robot: Point, goal: Point, obstacles: &[Circle]) -> Signals {
+    fn perceive(&mut self, robot: Point, goal: Point, obstacles: Scene<'_>) -> Signals {
         let k = self.k;
         match self.panel {
             Panel10::Signals => {
@@ -58,10 +61,11 @@ impl Perception for Noisy<'_> {
                 let ia = self
                     .nu(attraction((goal - robot).norm(), &k))
                     .clamp(0.0, 1.0);
-                let factors: Vec<_> = obstacles
-                    .iter()
-                    .map(|o| {
-                        let mut f = obstacle_factors(robot, goal, o, &k);
+                let circles = obstacles.circles.iter();
+                let segments = obstacles.segments.iter();
+                let factors: Vec<_> = (circles.map(|o| obstacle_factors(robot, goal, o, &k)))
+                    .chain(segments.map(|s| segment_factors(robot, goal, s, &k)))
+                    .map(|mut f| {
                         f.ra = self.nu(f.ra);
                         f.rb = self.nu(f.rb);
                         f.rc = self.nu(f.rc);
@@ -208,7 +212,7 @@ fn noisy_map(panel: &mut Panel, agent: &Agent, p: &Params, n: &mut Noisy<'_>) {
     let k = agent.constants.signals;
     let mut unused = crate::rng::seeded(0);
     for q in super::maps::grid_points(ws, m.grid_step, 0.05, 0.3) {
-        let s = n.perceive(q, ws.goal, &ws.obstacles);
+        let s = n.perceive(q, ws.goal, ws.scene());
         let d = agent.act_on(
             s,
             q,
@@ -218,7 +222,7 @@ fn noisy_map(panel: &mut Panel, agent: &Agent, p: &Params, n: &mut Noisy<'_>) {
             &mut unused,
         );
         let drawn = d.displacement / k.perception_range * m.arrow_length;
-        let c = if crate::world::geometry::step_clearance(q, d.target, &ws.obstacles, &ws.room)
+        let c = if crate::world::scene::step_clearance(q, d.target, &ws.obstacles, &ws.room)
             .is_none()
         {
             crate::figures::svg::colour::COLLISION

@@ -11,7 +11,8 @@ use crate::pathfinder::reinforcement::StepOutcome;
 use crate::pathfinder::units::INPUTS;
 use crate::pathfinder::version::{Baseline, Version};
 use crate::rng::Rng;
-use crate::world::geometry::{Circle, Point};
+use crate::world::geometry::Point;
+use crate::world::scene::Scene;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 
@@ -142,29 +143,31 @@ impl Agent {
 
     /// A decision for the robot at `robot` heading for `goal` among `obstacles`.
     #[inline]
-    pub fn act(
+    pub fn act<'a>(
         &self,
         robot: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         units: Units,
         rng: &mut Rng,
     ) -> Decision {
+        let obstacles = obstacles.into();
         let signals = encode(robot, goal, obstacles, &self.constants.signals);
         self.act_on(signals, robot, goal, obstacles, units, rng)
     }
 
     /// A decision from already computed signals (the noise experiment perturbs them).
     #[inline]
-    pub fn act_on(
+    pub fn act_on<'a>(
         &self,
         signals: Signals,
         robot: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         units: Units,
         rng: &mut Rng,
     ) -> Decision {
+        let obstacles = obstacles.into();
         let mut d = Agent::blank_decision(units);
         self.act_on_into(&mut d, signals, robot, goal, obstacles, units, rng);
         d
@@ -183,7 +186,7 @@ impl Agent {
         signals: Signals,
         robot: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: Scene<'_>,
         units: Units,
         rng: &mut Rng,
     ) {
@@ -230,7 +233,7 @@ impl Agent {
     /// The step of a decision whose forward pass is done (eqs. 3–4, D5, and the bound of
     /// `signals.step_over_clearance` when set).
     #[inline(always)]
-    fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point, obstacles: &[Circle]) {
+    fn finish_decision(&self, d: &mut Decision, robot: Point, goal: Point, obstacles: Scene<'_>) {
         let output = d.activity.s;
         let k = &self.constants.signals;
         let (disp, bound) = bound_step(displacement(output, robot, goal, k), robot, obstacles, k);
@@ -242,7 +245,13 @@ impl Agent {
 
     /// The deterministic step generator's decision (no randomness is drawn, so none is
     /// needed: the same decision that [`Agent::act`] with [`Units::Deterministic`] makes).
-    pub fn decide(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Decision {
+    pub fn decide<'a>(
+        &self,
+        robot: Point,
+        goal: Point,
+        obstacles: impl Into<Scene<'a>>,
+    ) -> Decision {
+        let obstacles = obstacles.into();
         let signals = encode(robot, goal, obstacles, &self.constants.signals);
         let mut d = Agent::blank_decision(Units::Deterministic);
         self.begin_decision(&mut d, signals, Units::Deterministic);
@@ -256,7 +265,13 @@ impl Agent {
     /// its `displacement` (the target is `robot` plus it), without the critic's evaluation
     /// that a decision carries for learning (ẑ, σ). For callers that drive without
     /// learning (evaluation, maps).
-    pub fn decide_step(&self, robot: Point, goal: Point, obstacles: &[Circle]) -> Point {
+    pub fn decide_step<'a>(
+        &self,
+        robot: Point,
+        goal: Point,
+        obstacles: impl Into<Scene<'a>>,
+    ) -> Point {
+        let obstacles = obstacles.into();
         let signals = encode(robot, goal, obstacles, &self.constants.signals);
         // σ is not read by deterministic units (a = μ, §4.2).
         let mut act = Activity::start(Units::Deterministic, 0.0, inputs(&signals));
@@ -268,11 +283,11 @@ impl Agent {
 
     /// A stochastic decision, exploring around the deterministic one (eq. 9).
     #[inline]
-    pub fn explore(
+    pub fn explore<'a>(
         &self,
         robot: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         rng: &mut Rng,
     ) -> Decision {
         self.act(robot, goal, obstacles, Units::Stochastic, rng)

@@ -4,10 +4,13 @@
 //! The robot perceives the goal's attraction `ia` and one repulsion per quadrant around the
 //! shortest path vector (SPV, robot → goal). Each obstacle contributes one repulsion
 //! intensity (eq. 39) to the quadrant of its centre (D1); a quadrant's intensities are summed
-//! and squashed onto [0, 1) (eq. 40 with D3). Walls are not part of the encoding (D4).
+//! and squashed onto [0, 1) (eq. 40 with D3). The room's walls are not part of the encoding
+//! (D4); perceived walls are, as segments (reading S1, [`segment_factors`]).
 
 use crate::pathfinder::constants::{Encoding, SignalConstants};
 use crate::world::geometry::{Circle, Point, cross};
+use crate::world::scene::Scene;
+use crate::world::segment::{Segment, closest_points};
 use serde::{Deserialize, Serialize};
 
 /// The input pattern X = (ia, r¹, r², r³, r⁴), every signal in [0, 1] (under
@@ -104,6 +107,17 @@ pub fn obstacle_factors(
     Frame::new(robot, goal).factors(obstacle, k)
 }
 
+/// Reading S1: the repulsion factors of a straight obstacle (a capsule of radius ρ around
+/// the segment a–b; README "How the paper is read").
+pub fn segment_factors(
+    robot: Point,
+    goal: Point,
+    segment: &Segment,
+    k: &SignalConstants,
+) -> ObstacleFactors {
+    Frame::new(robot, goal).segment_factors(segment, k)
+}
+
 /// What the factors of every obstacle share: the robot, the goal and the SPV, computed
 /// once per encoding rather than once per obstacle (the same values either way).
 #[derive(Clone, Copy)]
@@ -175,6 +189,53 @@ impl Frame {
     }
 }
 
+impl Frame {
+    /// Reading S1, eqs. 35–37 for a capsule of radius ρ around a–b, as the circle's read
+    /// with the capsule's nearest point in place of the centre: c and o are the closest
+    /// points of the SPV and of a–b (eq. 28's conflict point and the obstacle's point,
+    /// d_oc their distance); r_a = d_oc − ρ (0 when the SPV enters the capsule), r_b the
+    /// distance from the robot to c or, when the SPV enters, to where it enters; r_c the
+    /// least sideways shift of the SPV that clears the capsule, min(max(s_a, s_b) + ρ,
+    /// ρ − min(s_a, s_b)) with s the signed distances of a and b to the left of the SPV
+    /// (a circle's ρ − d_oc); the quadrant (D1) that of o, or when the SPV enters, of the
+    /// point c + n·(s_a + s_b)/2 on the side where the obstacle extends farther (a circle's
+    /// centre).
+    fn segment_factors(&self, seg: &Segment, k: &SignalConstants) -> ObstacleFactors {
+        let (robot, goal, rho) = (self.robot, self.goal, seg.radius);
+        let (c, o, d_oc) = closest_points(robot, goal, seg.a, seg.b);
+        let ra = if d_oc < rho {
+            0.0
+        } else {
+            limit(d_oc - rho, k)
+        };
+        let inside = seg.contains(robot);
+        let (rb, rc, centre) = if d_oc > rho || self.len2 == 0.0 {
+            (limit((robot - c).norm(), k), (rho - d_oc).max(0.0), o)
+        } else {
+            let length = self.len2.sqrt();
+            let n = Point::new(-self.spv.y, self.spv.x) / length;
+            let (sa, sb) = ((seg.a - robot).dot(&n), (seg.b - robot).dot(&n));
+            let (hi, lo) = (sa.max(sb), sa.min(sb));
+            let entry = if inside {
+                0.0
+            } else {
+                seg.entry(robot, goal, rho)
+                    .map_or((robot - c).norm(), |s| s * length)
+            };
+            let rc = (hi + rho).min(rho - lo).max(0.0);
+            (limit(entry, k), rc, c + n * ((hi + lo) / 2.0))
+        };
+        let v = centre - robot;
+        ObstacleFactors {
+            ra,
+            rb,
+            rc,
+            quadrant: quadrant_of(self.spv.dot(&v), cross(self.spv, v)),
+            inside,
+        }
+    }
+}
+
 /// eq. 39 with D2: ir = exp(−(k_ra·r_a + k_rb·r_b)) + 1/(1 + exp(−k_rc·r_c)) − 1/2.
 #[inline(always)]
 pub fn intensity(ra: f64, rb: f64, rc: f64, k: &SignalConstants) -> f64 {
@@ -206,10 +267,16 @@ pub fn squash(x: f64, k: &SignalConstants) -> f64 {
     2.0 / (1.0 + f64::exp(-k.k_rep * x)) - 1.0
 }
 
-/// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`.
+/// The full encoding X(t) of the robot at `robot` heading for `goal` among `obstacles`
+/// (circles, or a [`Scene`] of circles and segments).
 #[inline]
-pub fn encode(robot: Point, goal: Point, obstacles: &[Circle], k: &SignalConstants) -> Signals {
-    encode_with_distance(robot, goal, obstacles, k).0
+pub fn encode<'a>(
+    robot: Point,
+    goal: Point,
+    obstacles: impl Into<Scene<'a>>,
+    k: &SignalConstants,
+) -> Signals {
+    encode_with_distance(robot, goal, obstacles.into(), k).0
 }
 
 /// [`encode`] and the robot's distance to the goal (eq. 2's x), which the reinforcement's
@@ -218,16 +285,17 @@ pub fn encode(robot: Point, goal: Point, obstacles: &[Circle], k: &SignalConstan
 pub(crate) fn encode_with_distance(
     robot: Point,
     goal: Point,
-    obstacles: &[Circle],
+    obstacles: Scene<'_>,
     k: &SignalConstants,
 ) -> (Signals, f64) {
     let frame = Frame::new(robot, goal);
     let distance = (goal - robot).norm();
-    let signals = encode_factors(
-        attraction(distance, k),
-        obstacles.iter().map(|o| frame.factors(o, k)),
-        k,
-    );
+    let circles = obstacles.circles.iter().map(|o| frame.factors(o, k));
+    let segments = obstacles
+        .segments
+        .iter()
+        .map(|s| frame.segment_factors(s, k));
+    let signals = encode_factors(attraction(distance, k), circles.chain(segments), k);
     (signals, distance)
 }
 
@@ -241,13 +309,14 @@ pub fn encode_factors(
     let mut sum = [0.0f64; 4];
     let mut inside = [false; 4];
     let mut free = k.perception_range;
-    for f in factors {
+    // for_each: a chain of circles and segments is walked as two plain loops.
+    factors.into_iter().for_each(|f| {
         sum[f.quadrant] += intensity(f.ra, f.rb, f.rc, k);
         inside[f.quadrant] |= f.inside;
         if f.rc > 0.0 {
             free = free.min(f.rb.max(0.0));
         }
-    }
+    });
     // eq. 40 with D3; 1 inside an obstacle of the quadrant(s).
     let rep = |x: f64, inside: bool| if inside { 1.0 } else { squash(x, k) };
     let r = match k.encoding {
@@ -491,7 +560,7 @@ mod tests {
                     }
                 })
                 .collect();
-            let (s, d) = encode_with_distance(robot, goal, &obstacles, k);
+            let (s, d) = encode_with_distance(robot, goal, (&obstacles).into(), k);
             let (rs, rd) = reference_encode(robot, goal, &obstacles, k);
             let ok = same(d, rd)
                 && same(s.ia, rs.ia)

@@ -2,7 +2,8 @@
 //! outputs (Δx along the SPV, Δy to its left) to the robot's displacement in the room.
 
 use crate::pathfinder::constants::SignalConstants;
-use crate::world::geometry::{Circle, Point, nearest_edge, spv_frame_and_distance};
+use crate::world::geometry::{Point, spv_frame_and_distance};
+use crate::world::scene::{ObstacleRef, Scene};
 
 /// The robot's displacement for outputs `y = (Δx, Δy)` ∈ [−1, 1]², at `robot` heading for `goal`.
 ///
@@ -44,10 +45,10 @@ pub fn displacement(y: [f64; 2], robot: Point, goal: Point, k: &SignalConstants)
 /// keeps at least (1 − share) of the clearance, and the robot comes within step_ε / share
 /// of an edge only to hold there or slide along it.
 #[inline]
-pub fn bounded_by_clearance(
+pub fn bounded_by_clearance<'a>(
     disp: Point,
     robot: Point,
-    obstacles: &[Circle],
+    obstacles: impl Into<Scene<'a>>,
     k: &SignalConstants,
 ) -> Point {
     bound_step(disp, robot, obstacles, k).0
@@ -68,16 +69,17 @@ pub enum StepBound {
 }
 
 /// [`bounded_by_clearance`]'s step and what it did to `disp`.
-pub fn bound_step(
+pub fn bound_step<'a>(
     disp: Point,
     robot: Point,
-    obstacles: &[Circle],
+    obstacles: impl Into<Scene<'a>>,
     k: &SignalConstants,
 ) -> (Point, StepBound) {
     let Some(share) = k.step_over_clearance else {
         return (disp, StepBound::Kept);
     };
-    let Some((nearest, edge)) = nearest_edge(robot, obstacles) else {
+    let obstacles = obstacles.into();
+    let Some((nearest, edge)) = obstacles.nearest_edge(robot) else {
         return (disp, StepBound::Kept); // nothing perceived bounds the step
     };
     let bound = share * edge.max(0.0);
@@ -100,33 +102,29 @@ pub fn bound_step(
 const SLID_SHARE_MIN: f64 = 1e-6;
 
 /// The step of a robot at the edge of obstacle `nearest` (outside it, within step_ε / share):
-/// `disp` without its part towards that obstacle's centre, so that it runs along the edge or
-/// away (a straight line at right angles to the radius, or leaving it, never comes nearer
-/// the circle); then shortened to `share` times the clearance to the other obstacles, and
+/// `disp` without its part towards that obstacle's centre (a segment's nearest point), so
+/// that it runs along the edge or away (a straight line at right angles to the radius, or
+/// leaving it, never comes nearer the circle or the capsule); then shortened to `share` times the clearance to the other obstacles, and
 /// raised to step_ε when shorter (eq. 3's least step). No step when that bound is below
 /// step_ε, or when the push was straight at the centre. With what that did to `disp`.
 fn slid_at_edge(
     disp: Point,
     robot: Point,
-    nearest: usize,
-    obstacles: &[Circle],
+    nearest: ObstacleRef,
+    obstacles: Scene<'_>,
     share: f64,
     step_epsilon: f64,
 ) -> (Point, StepBound) {
-    let normal = (robot - obstacles[nearest].center).normalize();
+    let Some(normal) = obstacles.outward(nearest, robot) else {
+        return (Point::zeros(), StepBound::Held);
+    };
     let towards = disp.dot(&normal);
     let slid = if towards < 0.0 {
         disp - normal * towards
     } else {
         disp
     };
-    let others = obstacles
-        .iter()
-        .enumerate()
-        .filter(|&(i, _)| i != nearest)
-        .map(|(_, o)| o.edge_distance(robot))
-        .fold(f64::INFINITY, f64::min)
-        .max(0.0);
+    let others = others_clearance(robot, nearest, obstacles);
     let bound = share * others;
     let length = slid.norm();
     if !(bound >= step_epsilon && length > SLID_SHARE_MIN * disp.norm()) {
@@ -143,10 +141,26 @@ fn slid_at_edge(
     (step, what)
 }
 
+/// The robot's clearance from every obstacle but `nearest` (circles, then segments), at
+/// least 0.
+fn others_clearance(robot: Point, nearest: ObstacleRef, obstacles: Scene<'_>) -> f64 {
+    let circles = (obstacles.circles.iter().enumerate())
+        .filter(|&(i, _)| ObstacleRef::Circle(i) != nearest)
+        .map(|(_, o)| o.edge_distance(robot));
+    let segments = (obstacles.segments.iter().enumerate())
+        .filter(|&(i, _)| ObstacleRef::Segment(i) != nearest)
+        .map(|(_, s)| s.edge_distance(robot));
+    circles
+        .chain(segments)
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::pathfinder::constants::Constants;
+    use crate::world::geometry::Circle;
 
     fn k() -> SignalConstants {
         Constants::paper().signals

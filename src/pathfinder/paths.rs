@@ -10,6 +10,7 @@ use crate::pathfinder::reinforcement::{StepOutcome, reinforce};
 use crate::rng::Rng;
 use crate::world::geometry::{Circle, Point};
 use crate::world::planner::Subgoals;
+use crate::world::scene::Scene;
 use crate::world::workspace::Workspace;
 use serde::{Deserialize, Serialize};
 use std::borrow::Cow;
@@ -37,7 +38,7 @@ pub enum Learning {
 
 /// A perturbation of what the robot perceives (Fig. 10, D13), applied at every step.
 pub trait Perception {
-    fn perceive(&mut self, robot: Point, goal: Point, obstacles: &[Circle]) -> Signals;
+    fn perceive(&mut self, robot: Point, goal: Point, obstacles: Scene<'_>) -> Signals;
 }
 
 /// A finished path.
@@ -235,10 +236,11 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
             }
             None => (goal, true),
         };
+        let scene = Scene::new(&obstacles, &ws.segments);
         let signals = match (perception.as_deref_mut(), perceived) {
-            (Some(p), _) => p.perceive(robot, target_goal, &obstacles),
+            (Some(p), _) => p.perceive(robot, target_goal, scene),
             (None, Some(s)) => s,
-            (None, None) => crate::pathfinder::encoding::encode(robot, target_goal, &obstacles, &k),
+            (None, None) => crate::pathfinder::encoding::encode(robot, target_goal, scene, &k),
         };
         // One decision, written over at every step, the first included (it is large;
         // building and moving a new one each step, or each path, cost more than its
@@ -248,7 +250,7 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
             signals,
             robot,
             target_goal,
-            &obstacles,
+            scene,
             opts.units,
             rng,
         );
@@ -260,7 +262,8 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
             }
             goal += ws.goal_velocity;
         }
-        let outcome = reinforce(robot, to, target_goal, &obstacles, &ws.room, &k);
+        let scene = Scene::new(&obstacles, &ws.segments);
+        let outcome = reinforce(robot, to, target_goal, scene, &ws.room, &k);
         let h = match opts.learning {
             Learning::Immediate => Some(agent.learn(decision, &outcome, None)),
             Learning::Delayed => Some(agent.learn(decision, &outcome, delayed.as_mut())),

@@ -3,7 +3,8 @@
 
 use crate::pathfinder::constants::SignalConstants;
 use crate::pathfinder::encoding::{Signals, encode_with_distance};
-use crate::world::geometry::{Circle, Point, Room, step_clearance};
+use crate::world::geometry::{Point, Room};
+use crate::world::scene::{Scene, step_clearance};
 
 /// What one step `from → to` earned.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -12,7 +13,7 @@ pub struct StepOutcome {
     pub z: f64,
     /// Shortest distance from the step's segment to any obstacle's edge or wall; 0 on collision.
     pub clearance: f64,
-    /// The segment entered an obstacle's disc or left the room.
+    /// The segment entered an obstacle (a circle's disc, a segment's capsule) or left the room.
     pub collision: bool,
     /// The step ended within goal_ε of the goal (eq. 1).
     pub goal_reached: bool,
@@ -36,14 +37,15 @@ pub fn reinforcement_value(signals: &Signals, clearance: f64, k: &SignalConstant
 /// The outcome of the step `from → to` towards `goal` (D6): a collision gives z = −1 even if
 /// the step ends at the goal; otherwise reaching the goal gives z = 1; otherwise eqs. 5–6.
 #[inline(always)]
-pub fn reinforce(
+pub fn reinforce<'a>(
     from: Point,
     to: Point,
     goal: Point,
-    obstacles: &[Circle],
+    obstacles: impl Into<Scene<'a>>,
     room: &Room,
     k: &SignalConstants,
 ) -> StepOutcome {
+    let obstacles = obstacles.into();
     let (signals, distance) = encode_with_distance(to, goal, obstacles, k);
     let goal_reached = distance < k.goal_epsilon;
     match step_clearance(from, to, obstacles, room) {

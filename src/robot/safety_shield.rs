@@ -16,7 +16,8 @@
 //! (differential); both are checked on their path, the arc on chords fine enough that
 //! the arc's sagitta is below a millimetre at the node's speeds.
 
-use crate::world::geometry::{Circle, Point, Room};
+use crate::world::geometry::{Point, Room};
+use crate::world::scene::{ObstacleRef, Scene};
 
 /// A motion that the margin stops within this distance (same units as the positions) counts
 /// as blocked. Compared with the room left to the margin's edge, never with a step's own
@@ -30,8 +31,10 @@ const ARC_CHORDS: usize = 32;
 /// What limits a motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Limiter {
-    /// The obstacle at this index.
+    /// The obstacle (circle) at this index.
     Obstacle(usize),
+    /// The segment (wall) at this index.
+    Segment(usize),
     /// A wall of the room: 0 x0, 1 x1, 2 y0, 3 y1.
     Wall(usize),
 }
@@ -40,6 +43,7 @@ impl std::fmt::Display for Limiter {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Limiter::Obstacle(i) => write!(f, "obstacle {i}"),
+            Limiter::Segment(i) => write!(f, "segment {i}"),
             Limiter::Wall(i) => write!(f, "wall {}", WALL_NAMES[(*i).min(3)]),
         }
     }
@@ -51,11 +55,19 @@ const WALL_NAMES: [&str; 4] = ["x0", "x1", "y0", "y1"];
 impl Limiter {
     /// How far `from` is from what limits (an obstacle's edge or the wall), as the positions;
     /// None for an obstacle index out of `obstacles`.
-    pub fn clearance(&self, from: Point, obstacles: &[Circle], room: &Room) -> Option<f64> {
+    pub fn clearance<'a>(
+        &self,
+        from: Point,
+        obstacles: impl Into<Scene<'a>>,
+        room: &Room,
+    ) -> Option<f64> {
+        let obstacles = obstacles.into();
         match *self {
             Limiter::Obstacle(i) => obstacles
+                .circles
                 .get(i)
                 .map(|c| (from - c.center).norm() - c.radius),
+            Limiter::Segment(i) => obstacles.edge_distance(ObstacleRef::Segment(i), from),
             Limiter::Wall(i) => {
                 let d = [
                     from.x - room.x0,
@@ -144,23 +156,30 @@ pub struct TwistVerdict {
     pub limiter: Option<Limiter>,
 }
 
-/// The closest each obstacle and wall may come: per obstacle the centre distance, then the
-/// room's four walls (x0, x1, y0, y1) as clearances.
+/// The closest each obstacle and wall may come: per circle the centre distance, per segment
+/// the distance from its axis, then the room's four walls (x0, x1, y0, y1) as clearances.
 struct Floors {
     discs: Vec<f64>,
+    bands: Vec<f64>,
     walls: [f64; 4],
 }
 
 impl Floors {
     /// `min(keep, clearance at p)` for each obstacle and wall.
-    fn at(p: Point, obstacles: &[Circle], room: &Room, keep: f64) -> Floors {
-        let discs = obstacles
-            .iter()
+    fn at(p: Point, obstacles: Scene<'_>, room: &Room, keep: f64) -> Floors {
+        let discs = (obstacles.circles.iter())
             .map(|c| c.radius + keep.min((p - c.center).norm() - c.radius))
+            .collect();
+        let bands = (obstacles.segments.iter())
+            .map(|s| s.radius + keep.min(s.edge_distance(p)))
             .collect();
         let walls =
             [p.x - room.x0, room.x1 - p.x, p.y - room.y0, room.y1 - p.y].map(|d| keep.min(d));
-        Floors { discs, walls }
+        Floors {
+            discs,
+            bands,
+            walls,
+        }
     }
 }
 
@@ -221,16 +240,23 @@ fn wall_normal(i: usize) -> Point {
 fn safe_part(
     a: Point,
     b: Point,
-    obstacles: &[Circle],
+    obstacles: Scene<'_>,
     room: &Room,
     floors: &Floors,
 ) -> (f64, Option<Limiter>) {
     let mut best = (1.0, None);
-    for (i, (c, floor)) in obstacles.iter().zip(&floors.discs).enumerate() {
+    for (i, (c, floor)) in obstacles.circles.iter().zip(&floors.discs).enumerate() {
         if let Some(s) = disc_entry(a, b, c.center, *floor)
             && s < best.0
         {
             best = (s, Some(Limiter::Obstacle(i)));
+        }
+    }
+    for (i, (w, floor)) in obstacles.segments.iter().zip(&floors.bands).enumerate() {
+        if let Some(s) = w.entry(a, b, *floor)
+            && s < best.0
+        {
+            best = (s, Some(Limiter::Segment(i)));
         }
     }
     if let Some((s, i)) = wall_entry(a, b, room, &floors.walls)
@@ -247,7 +273,7 @@ fn safe_time_fraction(
     p: Point,
     motion: &Motion,
     horizon: f64,
-    obstacles: &[Circle],
+    obstacles: Scene<'_>,
     room: &Room,
     floors: &Floors,
 ) -> (f64, Option<Limiter>) {
@@ -271,13 +297,14 @@ impl Shield {
     /// A straight step from `from` (workspace units or metres, as the obstacles): the
     /// proposed one when it keeps the margin, else shortened to the last point that does,
     /// or zero (blocked) when the margin leaves less than [`BLOCKED_BELOW`] of it.
-    pub fn limit_step(
+    pub fn limit_step<'a>(
         &self,
         from: Point,
         step: Point,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         room: &Room,
     ) -> StepVerdict {
+        let obstacles = obstacles.into();
         let floors = Floors::at(from, obstacles, room, self.margin);
         let (fraction, limiter) = safe_part(from, from + step, obstacles, room, &floors);
         let blocked = limiter.is_some() && step.norm() * fraction < BLOCKED_BELOW;
@@ -299,14 +326,15 @@ impl Shield {
     /// than [`BLOCKED_BELOW`] along the path: that distance, `fraction` of the horizon's
     /// path, does not depend on the horizon (the control period), so neither does the
     /// shield, whatever the speed limit makes of a period's step (issue 26).
-    pub fn limit_twist(
+    pub fn limit_twist<'a>(
         &self,
         from: Point,
         motion: Motion,
         horizon: f64,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         room: &Room,
     ) -> TwistVerdict {
+        let obstacles = obstacles.into();
         let floors = Floors::at(from, obstacles, room, self.margin);
         let (fraction, limiter) =
             safe_time_fraction(from, &motion, horizon, obstacles, room, &floors);
@@ -328,13 +356,19 @@ impl Shield {
     /// (or into the wall) taken away, so that the robot slides along the margin's edge
     /// instead of waiting there (the tangent leaves the margin's circle outwards). Not in
     /// the paper; the caller checks the slid step again.
-    pub fn slide(&self, from: Point, step: Point, limiter: Limiter, obstacles: &[Circle]) -> Point {
+    pub fn slide<'a>(
+        &self,
+        from: Point,
+        step: Point,
+        limiter: Limiter,
+        obstacles: impl Into<Scene<'a>>,
+    ) -> Point {
         let normal = match limiter {
-            Limiter::Obstacle(i) => match obstacles.get(i) {
-                Some(c) if (from - c.center).norm() > 0.0 => (from - c.center).normalize(),
-                _ => return Point::zeros(),
-            },
             Limiter::Wall(i) => wall_normal(i),
+            _ => match outward(from, limiter, obstacles.into()) {
+                Some(n) => n,
+                None => return Point::zeros(),
+            },
         };
         let towards = step.dot(&normal);
         if towards >= 0.0 {
@@ -346,13 +380,14 @@ impl Shield {
     /// Time (s) until `motion` from `from` touches an obstacle or wall (floors of zero, or
     /// the present clearance when already closer), looked for over `ttc_s`; infinite when
     /// none is touched in that time.
-    pub fn time_to_collision(
+    pub fn time_to_collision<'a>(
         &self,
         from: Point,
         motion: &Motion,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         room: &Room,
     ) -> f64 {
+        let obstacles = obstacles.into();
         self.collision(from, motion, obstacles, room).0
     }
 
@@ -361,7 +396,7 @@ impl Shield {
         &self,
         from: Point,
         motion: &Motion,
-        obstacles: &[Circle],
+        obstacles: Scene<'_>,
         room: &Room,
     ) -> (f64, Option<Limiter>) {
         if self.ttc_s <= 0.0 {
@@ -454,13 +489,14 @@ impl Shield {
     /// turned round an obstacle it heads straight at ([`around`]), plus a little outwards
     /// ([`SLIDE_OUTWARDS`]: the tangent of the margin's circle leaves it only just, and
     /// rounding can make it look inwards). None when nothing is left of it.
-    pub fn slid_step(
+    pub fn slid_step<'a>(
         &self,
         from: Point,
         proposed: Point,
         limiter: Limiter,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
     ) -> Option<Point> {
+        let obstacles = obstacles.into();
         let mut slid = self.slide(from, proposed, limiter, obstacles);
         if slid.norm() < BLOCKED_BELOW {
             slid = around(from, proposed, limiter, obstacles)?;
@@ -476,15 +512,16 @@ impl Shield {
     /// ([`Shield::slid_step`]) if its motion is not; held when neither moves; otherwise the
     /// whole step's segment kept within the margin ([`Shield::limit_step`]) and scaled like
     /// the motion (time to collision). The node and `experiment evaluate` both call this.
-    pub fn shield_step(
+    pub fn shield_step<'a>(
         &self,
         from: Point,
         step: Point,
         motion_of: &dyn Fn(Point) -> Motion,
         horizon: f64,
-        obstacles: &[Circle],
+        obstacles: impl Into<Scene<'a>>,
         room: &Room,
     ) -> ShieldedStep {
+        let obstacles = obstacles.into();
         let verdict_of = |s: Point| self.limit_twist(from, motion_of(s), horizon, obstacles, room);
         let first = verdict_of(step);
         let mut out = ShieldedStep {
@@ -534,7 +571,7 @@ impl Shield {
 /// along: the path-finder heading for a goal behind the obstacle's centre would be held
 /// there for ever) turned a quarter counter-clockwise, so that the robot goes round it; a
 /// fixed side, so that it does not dither between sides. None for walls and zero steps.
-fn around(from: Point, step: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
+fn around(from: Point, step: Point, limiter: Limiter, obstacles: Scene<'_>) -> Option<Point> {
     let n = outward(from, limiter, obstacles)?;
     if step.norm() < BLOCKED_BELOW {
         return None;
@@ -542,18 +579,21 @@ fn around(from: Point, step: Point, limiter: Limiter, obstacles: &[Circle]) -> O
     Some(Point::new(-n.y, n.x) * step.norm())
 }
 
-/// The unit vector from the centre of the obstacle `limiter` to `from` (None for walls).
-fn outward(from: Point, limiter: Limiter, obstacles: &[Circle]) -> Option<Point> {
-    let Limiter::Obstacle(i) = limiter else {
-        return None;
+/// The unit vector from the centre of the obstacle `limiter` (a segment's nearest point) to
+/// `from` (None for walls).
+fn outward(from: Point, limiter: Limiter, obstacles: Scene<'_>) -> Option<Point> {
+    let at = match limiter {
+        Limiter::Obstacle(i) => ObstacleRef::Circle(i),
+        Limiter::Segment(i) => ObstacleRef::Segment(i),
+        Limiter::Wall(_) => return None,
     };
-    let away = from - obstacles.get(i)?.center;
-    (away.norm() > 0.0).then(|| away.normalize())
+    obstacles.outward(at, from)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::world::geometry::Circle;
 
     const ROOM: Room = Room::PAPER;
 

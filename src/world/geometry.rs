@@ -183,9 +183,15 @@ pub fn cross(u: Point, v: Point) -> f64 {
     u.x * v.y - u.y * v.x
 }
 
-/// eq. 5 (D6): Step clearance: the shortest distance from the segment `from`–`to` to the obstacles'
-/// edges and the room's walls, or `None` when the segment collides.
-pub fn step_clearance(from: Point, to: Point, obstacles: &[Circle], room: &Room) -> Option<f64> {
+/// eq. 5 (D6): Step clearance among circles only: the shortest distance from the segment
+/// `from`–`to` to the circles' edges and the room's walls, or `None` when the segment
+/// collides ([`crate::world::scene::step_clearance`] adds segments).
+pub fn circles_step_clearance(
+    from: Point,
+    to: Point,
+    obstacles: &[Circle],
+    room: &Room,
+) -> Option<f64> {
     let mut clear = room.segment_clearance(from, to)?;
     if clear != 0.0 && !clear.is_nan() {
         // The same minimum by comparison, without f64::min's NaN handling. An obstacle's
@@ -418,7 +424,7 @@ mod step_clearance_tests {
                 Room::PAPER
             };
             let (x, y) = (
-                step_clearance(from, to, &obstacles, &room),
+                circles_step_clearance(from, to, &obstacles, &room),
                 reference(from, to, &obstacles, &room),
             );
             assert_eq!(

@@ -1,9 +1,10 @@
-//! A simulated planar laser: beams from a pose, each the distance to the first circle or
-//! room wall it meets (ray–circle and ray–segment intersection), with optional Gaussian
+//! A simulated planar laser: beams from a pose, each the distance to the first circle,
+//! segment (wall) or room wall it meets (ray–circle and ray–capsule intersection), with optional Gaussian
 //! noise from a seeded generator; no return within range is +inf (REP-117).
 
 use crate::rng::Rng;
 use crate::world::geometry::{Circle, Point, Room};
+use crate::world::scene::Scene;
 use rand_distr::{Distribution, Normal};
 
 /// The laser's parameters.
@@ -69,23 +70,27 @@ fn ray_room(o: Point, d: Point, r: &Room) -> Option<f64> {
 }
 
 /// The ranges (m) seen from `origin` facing `heading` (rad); `rng` only with noise.
-pub fn cast(
+pub fn cast<'a>(
     origin: Point,
     heading: f64,
-    obstacles: &[Circle],
+    obstacles: impl Into<Scene<'a>>,
     room: &Room,
     p: &LaserParams,
     rng: &mut Rng,
 ) -> Vec<f32> {
+    let obstacles = obstacles.into();
     let noise = Normal::new(0.0, p.noise_sd.max(0.0)).ok();
     (0..p.beams)
         .map(|i| {
             let a = heading + p.angle_min() + i as f64 * p.angle_increment();
             let d = Point::new(a.cos(), a.sin());
-            let hit = obstacles
-                .iter()
+            let far = origin + d * p.range_max;
+            let walls = (obstacles.segments.iter())
+                .filter_map(|s| s.entry(origin, far, s.radius).map(|t| t * p.range_max));
+            let hit = (obstacles.circles.iter())
                 .filter_map(|c| ray_circle(origin, d, c))
                 .chain(ray_room(origin, d, room))
+                .chain(walls)
                 .fold(f64::INFINITY, f64::min);
             let r = match &noise {
                 Some(n) if p.noise_sd > 0.0 && hit.is_finite() => hit + n.sample(rng),

@@ -3,8 +3,8 @@
 //! subgoals that the learned reflexes follow, the paper's hybrid of symbolic planning and
 //! subsymbolic obstacle avoidance (Millán & Torras 1991b).
 
-use crate::world::geometry::step_clearance;
 use crate::world::geometry::{Circle, Point, Room};
+use crate::world::scene::step_clearance;
 use serde::{Deserialize, Serialize};
 
 /// Planner settings.

@@ -163,6 +163,8 @@ fn try_draw(spec: &GeneratorSpec, rng: &mut Rng) -> Option<(Workspace, Vec<f64>)
         goal,
         goal_velocity: Point::zeros(),
         obstacles,
+        segments: Vec::new(),
+        solids: Vec::new(),
         training_starts: starts,
     };
     let grid = Grid::new(&ws, spec.grid, spec.free_margin);
@@ -200,6 +202,8 @@ pub fn draw(spec: &GeneratorSpec, rng: &mut Rng) -> RandomWorkspace {
             goal: g,
             goal_velocity: Point::zeros(),
             obstacles: Vec::new(),
+            segments: Vec::new(),
+            solids: Vec::new(),
             training_starts: vec![s; spec.starts.max(1)],
         },
         shortest: vec![(g - s).norm(); spec.starts.max(1)],

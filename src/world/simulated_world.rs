@@ -4,8 +4,8 @@
 //! the goal move with their velocities (Fig. 14); collisions are detected on the swept
 //! segment. Pure: time and commands come in, state and events come out.
 
-use crate::world::geometry::step_clearance;
 use crate::world::geometry::{Circle, Point};
+use crate::world::scene::{Scene, step_clearance};
 use crate::world::workspace::Workspace;
 use serde::{Deserialize, Serialize};
 
@@ -98,9 +98,14 @@ impl World {
         }
     }
 
-    /// The obstacles now.
+    /// The circles now.
     pub fn obstacles(&self) -> &[Circle] {
         &self.workspace.obstacles
+    }
+
+    /// Circles and segments now.
+    pub fn scene(&self) -> Scene<'_> {
+        self.workspace.scene()
     }
 
     pub fn goal(&self) -> Point {
@@ -126,7 +131,7 @@ impl World {
         match step_clearance(
             self.position,
             to,
-            &self.workspace.obstacles,
+            self.workspace.scene(),
             &self.workspace.room,
         ) {
             None => {

@@ -1,7 +1,10 @@
-//! Workspaces: a room, circular obstacles (optionally moving), a goal (optionally moving)
-//! and the training starts of §5.2, read from YAML (SPEC.md §3) and validated.
+//! Workspaces: a room, circular obstacles (optionally moving), straight ones (segments, and
+//! boxes and polygons as their edges; not in the paper), a goal (optionally moving) and the
+//! training starts of §5.2, read from YAML (SPEC.md §3) and validated.
 
 use crate::world::geometry::{Circle, Point, Room};
+use crate::world::scene::Scene;
+use crate::world::segment::{Segment, inside_polygon};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -21,8 +24,57 @@ struct RawWorkspace {
     goal_velocity: Option<[f64; 2]>,
     #[serde(default)]
     obstacles: Vec<RawObstacle>,
+    /// Walls: thin (radius 0) or thick segments.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    segments: Vec<RawSegment>,
+    /// Rectangles, read as their four sides.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    boxes: Vec<RawBox>,
+    /// Closed polygons, read as their edges.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    polygons: Vec<Vec<[f64; 2]>>,
     #[serde(default)]
     training_starts: Vec<[f64; 2]>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSegment {
+    a: [f64; 2],
+    b: [f64; 2],
+    #[serde(default, skip_serializing_if = "is_zero")]
+    radius: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBox {
+    center: [f64; 2],
+    /// Width (along the box's x) and height.
+    size: [f64; 2],
+    /// Counter-clockwise turn (degrees, default 0).
+    #[serde(default)]
+    yaw_deg: f64,
+}
+
+impl RawBox {
+    fn corners(&self) -> Vec<[f64; 2]> {
+        let (s, c) = self.yaw_deg.to_radians().sin_cos();
+        let (hw, hh) = (self.size[0] / 2.0, self.size[1] / 2.0);
+        [(-hw, -hh), (hw, -hh), (hw, hh), (-hw, hh)]
+            .iter()
+            .map(|(x, y)| {
+                [
+                    self.center[0] + c * x - s * y,
+                    self.center[1] + s * x + c * y,
+                ]
+            })
+            .collect()
+    }
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -43,6 +95,10 @@ pub struct Workspace {
     /// Units per step (zero: a static goal).
     pub goal_velocity: Point,
     pub obstacles: Vec<Circle>,
+    /// Straight obstacles: the file's segments, then the boxes' and polygons' edges.
+    pub segments: Vec<Segment>,
+    /// The boxes and polygons as closed outlines (their inside is an obstacle too).
+    pub solids: Vec<Vec<Point>>,
     pub training_starts: Vec<Point>,
 }
 
@@ -135,6 +191,7 @@ impl Workspace {
                 velocity: Point::new(v[0], v[1]),
             });
         }
+        let (segments, solids) = straight_obstacles(&raw).map_err(|(k, r)| bad(k, r))?;
         let mut training_starts = Vec::with_capacity(raw.training_starts.len());
         for (i, s) in raw.training_starts.iter().enumerate() {
             let key = format!("training_starts[{i}]");
@@ -146,6 +203,10 @@ impl Workspace {
             if let Some(j) = obstacles.iter().position(|o| o.contains(p)) {
                 return Err(bad(key, format!("lies inside obstacles[{j}]")));
             }
+            if Scene::new(&[], &segments).contains(p) || solids.iter().any(|s| inside_polygon(s, p))
+            {
+                return Err(bad(key, "lies inside a segment, box or polygon".into()));
+            }
             training_starts.push(p);
         }
         Ok(Workspace {
@@ -154,11 +215,24 @@ impl Workspace {
             goal,
             goal_velocity: Point::new(goal_velocity[0], goal_velocity[1]),
             obstacles,
+            segments,
+            solids,
             training_starts,
         })
     }
 
-    /// The workspace as YAML (the same keys it was read from).
+    /// Circles and segments, for the encoding and the clearances.
+    pub fn scene(&self) -> Scene<'_> {
+        Scene::new(&self.obstacles, &self.segments)
+    }
+
+    /// True when `p` is inside an obstacle: a circle, a segment's capsule, a box or polygon.
+    pub fn occupied(&self, p: Point) -> bool {
+        self.scene().contains(p) || self.solids.iter().any(|s| inside_polygon(s, p))
+    }
+
+    /// The workspace as YAML (the same keys it was read from; boxes and polygons as their
+    /// edges, under `segments`).
     pub fn to_yaml(&self) -> String {
         let raw = RawWorkspace {
             name: Some(self.name.clone()),
@@ -176,6 +250,17 @@ impl Workspace {
                         .then_some([o.velocity.x, o.velocity.y]),
                 })
                 .collect(),
+            segments: self
+                .segments
+                .iter()
+                .map(|s| RawSegment {
+                    a: [s.a.x, s.a.y],
+                    b: [s.b.x, s.b.y],
+                    radius: s.radius,
+                })
+                .collect(),
+            boxes: Vec::new(),
+            polygons: Vec::new(),
             training_starts: self.training_starts.iter().map(|p| [p.x, p.y]).collect(),
         };
         serde_yaml::to_string(&raw).unwrap_or_default()
@@ -187,6 +272,7 @@ impl Workspace {
         self.obstacles
             .iter()
             .any(|o| o.segment_clearance(start, self.goal) < k_qo_clear)
+            || (self.segments.iter()).any(|s| s.segment_clearance(start, self.goal) < k_qo_clear)
     }
 
     /// True when the workspace has moving obstacles or a moving goal.
@@ -194,4 +280,59 @@ impl Workspace {
         self.goal_velocity != Point::zeros()
             || self.obstacles.iter().any(|o| o.velocity != Point::zeros())
     }
+}
+
+/// Segments, and the outlines of boxes and polygons.
+type Straight = (Vec<Segment>, Vec<Vec<Point>>);
+
+/// The file's segments, then each box's and polygon's edges, validated; and the boxes and
+/// polygons as outlines. Errors name the key.
+fn straight_obstacles(raw: &RawWorkspace) -> Result<Straight, (String, String)> {
+    let pt = |key: &str, v: [f64; 2]| {
+        (v[0].is_finite() && v[1].is_finite())
+            .then(|| Point::new(v[0], v[1]))
+            .ok_or_else(|| (key.to_string(), "must be finite numbers".to_string()))
+    };
+    let mut segments = Vec::new();
+    for (i, s) in raw.segments.iter().enumerate() {
+        let key = format!("segments[{i}]");
+        let (a, b) = (pt(&key, s.a)?, pt(&key, s.b)?);
+        if !(s.radius.is_finite() && s.radius >= 0.0) || (a == b && s.radius == 0.0) {
+            return Err((
+                key,
+                "needs a radius >= 0, and a != b or a radius > 0".into(),
+            ));
+        }
+        segments.push(Segment {
+            a,
+            b,
+            radius: s.radius,
+        });
+    }
+    let mut outlines: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
+    for (i, b) in raw.boxes.iter().enumerate() {
+        let key = format!("boxes[{i}]");
+        if !(b.size.iter().all(|x| x.is_finite() && *x > 0.0) && b.yaw_deg.is_finite()) {
+            return Err((key, "needs a size > 0 and a finite yaw_deg".into()));
+        }
+        outlines.push((key, b.corners()));
+    }
+    for (i, p) in raw.polygons.iter().enumerate() {
+        outlines.push((format!("polygons[{i}]"), p.clone()));
+    }
+    let mut solids = Vec::new();
+    for (key, corners) in outlines {
+        if corners.len() < 3 {
+            return Err((key, "needs at least 3 corners".into()));
+        }
+        let points = corners
+            .iter()
+            .map(|c| pt(&key, *c))
+            .collect::<Result<Vec<_>, _>>()?;
+        for (j, a) in points.iter().enumerate() {
+            segments.push(Segment::new(*a, points[(j + 1) % points.len()]));
+        }
+        solids.push(points);
+    }
+    Ok((segments, solids))
 }

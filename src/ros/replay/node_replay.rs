@@ -21,8 +21,8 @@ use crate::ros::wire::messages::{
 };
 use crate::ros::wire::schema::ros2msg_schema;
 use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
-use crate::world::geometry::step_clearance;
 use crate::world::geometry::{Circle, Point, Room};
+use crate::world::scene::step_clearance;
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
