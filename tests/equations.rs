@@ -19,6 +19,8 @@ use reflex_nav::pathfinder::reinforcement::{StepOutcome, reinforce};
 use reflex_nav::pathfinder::version::{Baseline, Eligibility, Version};
 use reflex_nav::rng::seeded;
 use reflex_nav::world::geometry::{Circle, Point, Room};
+use reflex_nav::world::scene::Scene;
+use reflex_nav::world::segment::Segment;
 
 fn k() -> Constants {
     Constants::paper()
@@ -799,4 +801,83 @@ fn decide_step_is_the_decisions_displacement() {
         }
         assert!(moved > 100, "the outputs are not all zero: {moved}");
     }
+}
+
+/// Reading S1 (README "How the paper is read"): a zero-length segment of radius ρ whose
+/// projection falls inside the SPV gives the circle's factors (eqs. 35–37) and quadrant.
+#[test]
+fn s1_a_point_segment_reads_as_the_circle_it_is() {
+    let c = k().signals;
+    let (robot, goal) = (Point::new(0.0, 0.0), Point::new(4.0, 0.0));
+    for (x, y, r) in [
+        (1.0, -0.5, 0.75),
+        (2.0, 1.5, 0.5),
+        (3.0, 0.8, 0.5),
+        (2.5, 0.3, 1.0),
+    ] {
+        let circle = obstacle_factors(robot, goal, &Circle::new(x, y, r), &c);
+        let p = Point::new(x, y);
+        let seg = encoding::segment_factors(robot, goal, &Segment::new(p, p).grown(r), &c);
+        assert!(
+            close(seg.ra, circle.ra),
+            "r_a {x},{y}: {seg:?} vs {circle:?}"
+        );
+        assert!(
+            close(seg.rc, circle.rc),
+            "r_c {x},{y}: {seg:?} vs {circle:?}"
+        );
+        assert_eq!(seg.quadrant, circle.quadrant, "{x},{y}");
+        if circle.rc == 0.0 {
+            assert!(
+                close(seg.rb, circle.rb),
+                "r_b {x},{y}: {seg:?} vs {circle:?}"
+            );
+        } else {
+            // Where the SPV enters: the circle's r_b is eq. 36's d_ac − √(ρ² − d_oc²).
+            assert!(close(seg.rb, circle.rb), "r_b entering {x},{y}");
+        }
+    }
+}
+
+/// Reading S1: a thin wall across the SPV, farther out on the left (3 m) than on the right
+/// (1 m): r_a = 0, r_b = the distance to the crossing, r_c = the shorter side (1), and the
+/// quadrant is the side it extends farther (left, ahead: quadrant 1).
+#[test]
+fn s1_a_wall_across_the_spv_repels_from_its_longer_side() {
+    let c = k().signals;
+    let (robot, goal) = (Point::new(0.0, 0.0), Point::new(4.0, 0.0));
+    let wall = Segment::new(Point::new(2.0, -1.0), Point::new(2.0, 3.0));
+    let f = encoding::segment_factors(robot, goal, &wall, &c);
+    assert_eq!(f.ra, 0.0);
+    assert!(close(f.rb, 2.0), "{f:?}");
+    assert!(close(f.rc, 1.0), "{f:?}");
+    assert_eq!(f.quadrant, 0);
+    assert!(!f.inside);
+    // Mirrored: farther out on the right, quadrant 4; grown by a body of 0.2, r_c = 1.2 and
+    // r_b = 1.8 (the capsule's side is met 0.2 before the wall).
+    let mirrored = Segment::new(Point::new(2.0, 1.0), Point::new(2.0, -3.0)).grown(0.2);
+    let f = encoding::segment_factors(robot, goal, &mirrored, &c);
+    assert_eq!(f.quadrant, 3);
+    assert!(close(f.rc, 1.2) && close(f.rb, 1.8), "{f:?}");
+}
+
+/// Reading S1: a wall beside the SPV: r_a = its distance to the SPV (less ρ), r_b the
+/// distance to the SPV's nearest point, r_c = 0, quadrant of its nearest point; inside the
+/// capsule counts as eq. 40's collision case.
+#[test]
+fn s1_a_wall_beside_the_spv_and_a_robot_inside_one() {
+    let c = k().signals;
+    let (robot, goal) = (Point::new(0.0, 0.0), Point::new(4.0, 0.0));
+    let wall = Segment::new(Point::new(0.5, -1.5), Point::new(1.5, -0.5)).grown(0.1);
+    let f = encoding::segment_factors(robot, goal, &wall, &c);
+    assert!(close(f.ra, 0.4) && close(f.rb, 1.5) && f.rc == 0.0, "{f:?}");
+    assert_eq!(f.quadrant, 3);
+    let hugging = Segment::new(Point::new(-1.0, 0.05), Point::new(1.0, 0.05)).grown(0.1);
+    let f = encoding::segment_factors(robot, goal, &hugging, &c);
+    assert!(f.inside && f.rb == 0.0, "{f:?}");
+    let signals = encoding::encode(robot, goal, Scene::new(&[], &[hugging]), &c);
+    assert_eq!(
+        signals.r[f.quadrant], 1.0,
+        "inside: eq. 40's collision case"
+    );
 }

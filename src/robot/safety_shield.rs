@@ -905,4 +905,24 @@ mod tests {
         assert_eq!(v.action, StepAction::Held);
         assert_eq!((v.step, v.slid, v.segment), (Point::zeros(), None, None));
     }
+
+    /// Walls seen as segments stop the robot at the margin, like circles (before segments
+    /// the robot drove into a wall it could not see at full speed, issue 22).
+    #[test]
+    fn a_step_towards_a_wall_segment_stops_at_the_margin_and_slides_along_it() {
+        use crate::world::segment::Segment;
+        let wall = [Segment::new(Point::new(5.0, 3.0), Point::new(5.0, 7.0))];
+        let scene = Scene::new(&[], &wall);
+        let v = shield().limit_step(Point::new(4.0, 5.0), Point::new(2.0, 0.0), scene, &ROOM);
+        assert_eq!(v.limiter, Some(Limiter::Segment(0)));
+        let stop = 4.0 + v.step.x;
+        assert!((stop - (5.0 - shield().margin)).abs() < 1e-9, "{v:?}");
+        // At the margin, a step into it slides along the wall.
+        let at = Point::new(5.0 - shield().margin, 5.0);
+        let slid = shield().slide(at, Point::new(1.0, 1.0), Limiter::Segment(0), scene);
+        assert!(
+            slid.x.abs() < 1e-12 && (slid.y - 1.0).abs() < 1e-12,
+            "{slid:?}"
+        );
+    }
 }
