@@ -56,6 +56,11 @@ pub struct SignalConstants {
     /// false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub slide_at_edge: bool,
+    /// Beyond the paper: how straight obstacles (walls) enter the encoding (default
+    /// `capsule`, reading S1; `circles` for a chain of circles covering each). Not written
+    /// when `capsule`.
+    #[serde(default, skip_serializing_if = "SegmentReading::is_capsule")]
+    pub segment_reading: SegmentReading,
 }
 
 /// Table 2: the factors used in the learning rules, and the open values of D8, D10, D12.
@@ -506,6 +511,31 @@ impl Encoding {
     /// files of the paper's encoding keep their bytes.
     pub fn is_paper(&self) -> bool {
         *self == Encoding::Paper
+    }
+}
+
+/// How a straight obstacle (a segment's capsule) enters the encoding (`signals.segment_reading`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SegmentReading {
+    /// Reading S1: one obstacle, read like the circle it looks like from the SPV
+    /// ([`crate::pathfinder::encoding::segment_factors`]).
+    #[default]
+    Capsule,
+    /// The alternative S1 is measured against: a chain of circles covering the capsule,
+    /// each an obstacle of eqs. 28–40 ([`crate::world::segment::Segment::covering_circles`],
+    /// circles of radius ρ + [`CHAIN_INFLATION`]).
+    Circles,
+}
+
+/// How much larger than a segment's ρ the circles of [`SegmentReading::Circles`] are (their
+/// spacing then lets them cover the capsule): 0.1.
+pub const CHAIN_INFLATION: f64 = 0.1;
+
+impl SegmentReading {
+    /// For serde's `skip_serializing_if`.
+    pub fn is_capsule(&self) -> bool {
+        *self == SegmentReading::Capsule
     }
 }
 

@@ -7,7 +7,7 @@
 //! and squashed onto [0, 1) (eq. 40 with D3). The room's walls are not part of the encoding
 //! (D4); perceived walls are, as segments (reading S1, [`segment_factors`]).
 
-use crate::pathfinder::constants::{Encoding, SignalConstants};
+use crate::pathfinder::constants::{CHAIN_INFLATION, Encoding, SegmentReading, SignalConstants};
 use crate::world::geometry::{Circle, Point, cross};
 use crate::world::scene::Scene;
 use crate::world::segment::{Segment, closest_points};
@@ -288,6 +288,10 @@ pub(crate) fn encode_with_distance(
     obstacles: Scene<'_>,
     k: &SignalConstants,
 ) -> (Signals, f64) {
+    if k.segment_reading == SegmentReading::Circles && !obstacles.segments.is_empty() {
+        let chain = as_circles(obstacles);
+        return encode_with_distance(robot, goal, Scene::from(&chain), k);
+    }
     let frame = Frame::new(robot, goal);
     let distance = (goal - robot).norm();
     let circles = obstacles.circles.iter().map(|o| frame.factors(o, k));
@@ -297,6 +301,17 @@ pub(crate) fn encode_with_distance(
         .map(|s| frame.segment_factors(s, k));
     let signals = encode_factors(attraction(distance, k), circles.chain(segments), k);
     (signals, distance)
+}
+
+/// [`SegmentReading::Circles`]: the scene's circles, then each segment as circles of radius
+/// ρ + [`CHAIN_INFLATION`] spaced 2·√(R² − ρ²) apart, whose union covers its capsule.
+fn as_circles(obstacles: Scene<'_>) -> Vec<Circle> {
+    let chains = obstacles.segments.iter().flat_map(|s| {
+        let big = s.radius + CHAIN_INFLATION;
+        let spacing = 2.0 * (big * big - s.radius * s.radius).sqrt();
+        s.covering_circles(spacing, CHAIN_INFLATION)
+    });
+    obstacles.circles.iter().copied().chain(chains).collect()
 }
 
 /// eqs. 39–40 over precomputed factors; lets the noise experiment (Fig. 10, D13) perturb
@@ -582,5 +597,27 @@ mod tests {
             cases += obstacles.len();
         }
         assert!(cases > 400_000);
+    }
+
+    #[test]
+    fn the_circles_reading_of_a_wall_is_the_encoding_of_its_covering_chain() {
+        use crate::pathfinder::constants::{CHAIN_INFLATION, SegmentReading};
+        use crate::world::segment::Segment;
+        let mut k = Constants::paper().signals;
+        k.segment_reading = SegmentReading::Circles;
+        let wall = Segment::new(Point::new(2.0, -1.0), Point::new(2.0, 3.0));
+        let chain = wall.covering_circles(2.0 * CHAIN_INFLATION, CHAIN_INFLATION);
+        assert_eq!(chain.len(), 21, "4 m at 0.2 m: 20 gaps");
+        let (robot, goal) = (Point::new(0.0, 0.0), Point::new(4.0, 0.0));
+        let via_reading = encode(robot, goal, Scene::new(&[], &[wall]), &k);
+        let by_hand = encode(robot, goal, &chain, &k);
+        assert_eq!(via_reading, by_hand);
+        let capsule = encode(
+            robot,
+            goal,
+            Scene::new(&[], &[wall]),
+            &Constants::paper().signals,
+        );
+        assert_ne!(capsule, by_hand, "two readings, two encodings");
     }
 }
