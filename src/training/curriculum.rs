@@ -55,6 +55,8 @@ struct RawCurriculum {
     step_over_clearance: Option<f64>,
     #[serde(default)]
     slide_at_edge: bool,
+    #[serde(default)]
+    body_radius: f64,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -130,6 +132,12 @@ pub struct Curriculum {
     /// (`slide_at_edge`, default false; needs `step_over_clearance`): constants
     /// `signals.slide_at_edge` of the trained model, like the bound.
     pub slide_at_edge: bool,
+    /// Beyond the paper: the robot's radius (`body_radius`, default 0: the paper's point
+    /// robot). The path-finder learns in configuration space: every training workspace's
+    /// obstacles grown by it and its room shrunk ([`Workspace::grown_by`]), as the node
+    /// grows what it perceives by `robot_radius`; starts that the body cannot stand on are
+    /// left out.
+    pub body_radius: f64,
 }
 
 /// Why a curriculum was refused.
@@ -226,8 +234,25 @@ impl Curriculum {
                     .collect::<Vec<_>>(),
             );
         }
+        if self.body_radius > 0.0 {
+            out.iter_mut().for_each(|w| for_body(w, self.body_radius));
+        }
         Ok(out)
     }
+}
+
+/// `w` as the body of radius `r` meets it ([`Workspace::grown_by`]), without the starts the
+/// body cannot stand on (inside a grown obstacle or outside the shrunk room).
+fn for_body(w: &mut RandomWorkspace, r: f64) {
+    let grown = w.workspace.grown_by(r);
+    let keep: Vec<bool> = (grown.training_starts.iter())
+        .map(|&p| grown.room.contains(p) && !grown.occupied(p))
+        .collect();
+    let mut k = keep.iter();
+    w.shortest.retain(|_| *k.next().unwrap_or(&false));
+    w.workspace = grown;
+    let mut k = keep.iter();
+    (w.workspace.training_starts).retain(|_| *k.next().unwrap_or(&false));
 }
 
 fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumError> {
@@ -267,6 +292,9 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     if raw.slide_at_edge && raw.step_over_clearance.is_none() {
         return bad("slide_at_edge", "needs step_over_clearance");
     }
+    if !(raw.body_radius.is_finite() && (0.0..1.0).contains(&raw.body_radius)) {
+        return bad("body_radius", "must lie in [0, 1)");
+    }
     let collision_cost = raw.collision_cost.unwrap_or(1.0);
     if !(collision_cost.is_finite() && (0.0..=100.0).contains(&collision_cost)) {
         return bad("collision_cost", "must lie in 0..=100");
@@ -296,6 +324,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         encoding: raw.encoding,
         step_over_clearance: raw.step_over_clearance,
         slide_at_edge: raw.slide_at_edge,
+        body_radius: raw.body_radius,
     })
 }
 
@@ -798,5 +827,39 @@ mod tests {
             ..after
         };
         assert!((timeout.value(3.0) - after.value(3.0) - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_body_radius_trains_in_configuration_space_without_starts_the_body_cannot_take() {
+        let text = |r: f64| {
+            format!(
+                "seed: 1\nhidden_units: 2\ncandidates: 1\npasses: 1\nrecovery_rounds: 0\n\
+                 qo_length_over_shortest: 1.1\nmax_start_steps: 10\nmax_total_steps: 10\n\
+                 body_radius: {r}\nworkspaces: [{}]\n",
+                concat!(env!("CARGO_MANIFEST_DIR"), "/config/workspaces/paper.yaml")
+            )
+        };
+        let plain = Curriculum::from_yaml_str(&text(0.0), "t").expect("valid");
+        let body = Curriculum::from_yaml_str(&text(0.3), "t").expect("valid");
+        let (p, b) = (
+            &plain.workspaces().expect("ws")[0],
+            &body.workspaces().expect("ws")[0],
+        );
+        assert_eq!(b.workspace.room.x0, 0.3);
+        for (o, g) in p.workspace.obstacles.iter().zip(&b.workspace.obstacles) {
+            assert_eq!(g.radius, o.radius + 0.3);
+        }
+        let lost = (p.workspace.training_starts.iter())
+            .filter(|&&s| !b.workspace.training_starts.contains(&s))
+            .count();
+        assert_eq!(
+            lost + b.workspace.training_starts.len(),
+            p.workspace.training_starts.len()
+        );
+        assert_eq!(b.shortest.len(), b.workspace.training_starts.len());
+        assert!(
+            Curriculum::from_yaml_str(&text(-0.1), "t").is_err(),
+            "negative radius"
+        );
     }
 }

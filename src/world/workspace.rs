@@ -3,7 +3,7 @@
 //! training starts of §5.2, read from YAML (SPEC.md §3) and validated.
 
 use crate::world::geometry::{Circle, Point, Room};
-use crate::world::scene::Scene;
+use crate::world::scene::{Obstacles, Scene};
 use crate::world::segment::{Segment, inside_polygon};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -219,6 +219,33 @@ impl Workspace {
             solids,
             training_starts,
         })
+    }
+
+    /// The workspace of a round body of radius `r` as a point robot's (configuration space):
+    /// every obstacle grown by `r` (circles' radii, segments' thickness) and the room's walls
+    /// moved in by `r`; solids keep their outline (their grown edges cover it). `r` = 0 keeps
+    /// every number.
+    pub fn grown_by(&self, r: f64) -> Workspace {
+        if r == 0.0 {
+            return self.clone();
+        }
+        let grown = Obstacles {
+            circles: self.obstacles.clone(),
+            segments: self.segments.clone(),
+        }
+        .grown_by(r);
+        let room = &self.room;
+        Workspace {
+            room: Room {
+                x0: room.x0 + r,
+                y0: room.y0 + r,
+                x1: room.x1 - r,
+                y1: room.y1 - r,
+            },
+            obstacles: grown.circles,
+            segments: grown.segments,
+            ..self.clone()
+        }
     }
 
     /// Circles and segments, for the encoding and the clearances.
