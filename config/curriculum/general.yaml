@@ -16,6 +16,12 @@ max_total_steps: 400000000
 step_over_clearance: 0.6 # beyond the paper: the model drives with steps of at most 0.6 x its clearance (trained without: validation 93.75 % / 0 collisions vs 92.5 % / 2.25 %)
 slide_at_edge: true     # beyond the paper: where that bound leaves no step, slide along the obstacle's edge instead of holding (validation, learning seeds 1-3: 95.8 % vs 93.75 %)
 encoding: free_ahead    # beyond the paper: r3's slot holds the free run along the line to the goal, r2's both rear quadrants (validation, learning seeds 1-3: collisions 4.5 % vs 10.75 % with the paper's)
+escape:                 # beyond the paper: after 8 steps without progress, follow the nearest obstacle's boundary until closer than where it got stuck (chosen on validation seeds 500000-500199: 100 % / 0 collisions vs 95.5 % without)
+  patience: 8
+  min_progress: 0.05
+  standoff: 0.25
+  step: 0.2
+  max_follow: 120
 workspaces:             # first the paper's workspace and its 14 training starts (§5.2) ...
   - ../workspaces/paper.yaml
 generator:              # ... then random workspaces

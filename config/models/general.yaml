@@ -1497,9 +1497,9 @@ training:
         spl: 431.6038810555603
     memory:
       starts: 494
-      goal: 454
-      collision: 9
-      spl: 445.6819377695147
+      goal: 485
+      collision: 8
+      spl: 469.68136415977614
     budget_exhausted: false
 constants:
   signals:
@@ -1548,6 +1548,12 @@ constants:
     enough_experience: 1
     deterministic_patience: 0
     max_run_steps: 3000000
+    escape:
+      patience: 8
+      min_progress: 0.05
+      standoff: 0.25
+      step: 0.2
+      max_follow: 120
   incremental:
     k_sigma: 1.0
     k_qo_length_unobstructed: 1.05

@@ -19,6 +19,7 @@ use crate::baselines::potential_field::PotentialField;
 use crate::experiments::settings::PotentialFieldSettings;
 use crate::figures::svg::{Figure, Panel, colour};
 use crate::pathfinder::agent::Agent;
+use crate::pathfinder::escape::EscapingDriver;
 use crate::pathfinder::output::displacement;
 use crate::pathfinder::paths::{Outcome, PathOptions, PathResult, generate_path_with_subgoals};
 use crate::rng::Rng;
@@ -344,6 +345,7 @@ pub fn run_shielded(
     let ws = &e.workspace;
     let mut n = ShieldCounts::default();
     let motion_of = |s: Point| drive.motion(s);
+    let mut driver = EscapingDriver::new(agent);
     let path = drive_until(
         ws,
         e.start,
@@ -351,7 +353,7 @@ pub fn run_shielded(
         &k,
         sg,
         &mut |r, g, o| {
-            let proposed = agent.decide_step(r, g, o);
+            let proposed = driver.step(r, g, o, &ws.room);
             let v = shield.shield_step(r, proposed, &motion_of, drive.period, o, &ws.room);
             n.steps += 1;
             match v.action {

@@ -141,6 +141,11 @@ pub struct StrategyConstants {
     pub deterministic_patience: usize,
     /// Steps after which a run gives up and is reported as a failure.
     pub max_run_steps: u64,
+    /// Beyond the paper (issue 24): the escape from sinks and cycles that paths which do
+    /// not learn drive with ([`crate::pathfinder::escape`]); absent (the paper's, and
+    /// every experiment of the paper): none. Not written when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub escape: Option<crate::pathfinder::escape::EscapeParams>,
 }
 
 /// A training that runs with constants of its own ([`Constants::for_phase`]).
@@ -376,8 +381,12 @@ impl Constants {
         )
     }
 
-    /// `signals.step_over_clearance` and the slide that needs it.
+    /// `signals.step_over_clearance`, the slide that needs it, and `strategy.escape`.
     fn check_step_bound(&self) -> Result<(), Refusal> {
+        if let Some(e) = self.strategy.escape {
+            e.check()
+                .map_err(|r| ("strategy.escape", format!("{e:?}"), r))?;
+        }
         let s = &self.signals;
         if let Some(v) = s.step_over_clearance
             && !(v > 0.0 && v < 1.0)

@@ -5,6 +5,7 @@
 use crate::pathfinder::agent::{Agent, Decision};
 use crate::pathfinder::constants::PathCriteria;
 use crate::pathfinder::encoding::Signals;
+use crate::pathfinder::escape::Escape;
 use crate::pathfinder::network::{StepGenerator, Units};
 use crate::pathfinder::reinforcement::{StepOutcome, reinforce};
 use crate::rng::Rng;
@@ -222,6 +223,7 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
     // X(t+1) is the encoding that the reinforcement of step t already computed.
     let mut perceived: Option<Signals> = None;
     let mut decision = Agent::blank_decision(opts.units);
+    let mut escape = escape_for(agent, &opts);
     while result.steps < opts.max_steps {
         // The path-finder's goal: the current subgoal, or the goal. A new subgoal makes the
         // previous step's encoding stale.
@@ -231,6 +233,7 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
                 let heading = sg.heading(robot, goal);
                 if sg.index != before {
                     perceived = None;
+                    escape.iter_mut().for_each(Escape::reset);
                 }
                 heading
             }
@@ -255,7 +258,14 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
             rng,
         );
         let decision: &Decision = &decision;
-        let to = decision.target;
+        let to = match escape.as_mut() {
+            Some(e) => {
+                robot
+                    + e.step(robot, target_goal, scene, &ws.room, decision.displacement)
+                        .0
+            }
+            None => decision.target,
+        };
         if dynamic {
             for o in obstacles.to_mut().iter_mut() {
                 o.center += o.velocity;
@@ -283,6 +293,13 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
         }
     }
     (result.end(), delayed)
+}
+
+/// The escape a path drives with: the model's `strategy.escape`, on paths that do not
+/// learn (learning judges the path-finder's own steps).
+fn escape_for(agent: &Agent, opts: &PathOptions) -> Option<Escape> {
+    let params = agent.constants.strategy.escape?;
+    (opts.learning == Learning::Off).then(|| Escape::new(params))
 }
 
 /// A deterministic path with no learning (what `reflex-nav run` prints).

@@ -13,6 +13,7 @@
 use crate::pathfinder::agent::Agent;
 use crate::pathfinder::constants::Encoding;
 use crate::pathfinder::constants::{Constants, PathCriteria, Phase};
+use crate::pathfinder::escape::EscapeParams;
 use crate::pathfinder::network::Principle;
 use crate::pathfinder::paths::Outcome;
 use crate::pathfinder::version::Version;
@@ -57,6 +58,8 @@ struct RawCurriculum {
     slide_at_edge: bool,
     #[serde(default)]
     body_radius: f64,
+    #[serde(default)]
+    escape: Option<EscapeParams>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -138,6 +141,10 @@ pub struct Curriculum {
     /// grows what it perceives by `robot_radius`; starts that the body cannot stand on are
     /// left out.
     pub body_radius: f64,
+    /// Beyond the paper (issue 24): the escape from sinks and cycles (`escape`, default
+    /// none): constants `strategy.escape` of the trained model, which drives with it; like
+    /// the step bound, the training runs without it and the final score is the model's.
+    pub escape: Option<EscapeParams>,
 }
 
 /// Why a curriculum was refused.
@@ -292,6 +299,11 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     if raw.slide_at_edge && raw.step_over_clearance.is_none() {
         return bad("slide_at_edge", "needs step_over_clearance");
     }
+    if let Some(e) = raw.escape
+        && let Err(reason) = e.check()
+    {
+        return bad("escape", reason);
+    }
     if !(raw.body_radius.is_finite() && (0.0..1.0).contains(&raw.body_radius)) {
         return bad("body_radius", "must lie in [0, 1)");
     }
@@ -325,6 +337,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         step_over_clearance: raw.step_over_clearance,
         slide_at_edge: raw.slide_at_edge,
         body_radius: raw.body_radius,
+        escape: raw.escape,
     })
 }
 
@@ -725,6 +738,7 @@ pub fn train_curriculum(
     // the same curriculum trained without and driven with the bound).
     c.signals.step_over_clearance = None;
     c.signals.slide_at_edge = false;
+    c.strategy.escape = None;
     let mut rng = seeded(cur.seed);
     let mut agent = Agent::fresh(version, c, &mut rng);
     let all = pairs_of(wss, 0..wss.len());
@@ -793,6 +807,7 @@ pub fn train_curriculum(
     stats.budget_exhausted = total >= cur.max_total_steps;
     agent.constants.signals.step_over_clearance = cur.step_over_clearance;
     agent.constants.signals.slide_at_edge = cur.slide_at_edge;
+    agent.constants.strategy.escape = cur.escape;
     stats.memory = score(&agent, wss, &all);
     (agent, stats)
 }

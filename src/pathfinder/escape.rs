@@ -1,0 +1,329 @@
+//! Beyond the paper (issue 24): a way out of the path-finder's sinks and cycles. A
+//! memoryless reactive policy can stop between two obstacles (its outputs cancel) or go round
+//! a loop for ever; both show as no progress towards the goal. After `patience` steps
+//! without getting `min_progress` closer than ever before, the robot follows the boundary of
+//! the obstacle nearest to it (the side whose tangent points more to the goal) at a standoff,
+//! like a Bug algorithm, until it is closer to the goal than where it got stuck and the
+//! path-finder's own step leads closer again; then the path-finder drives again. A follow
+//! that lasts `max_follow` steps turns to the other side once, then gives up (the
+//! path-finder drives, its progress counted afresh).
+//!
+//! Pure and deterministic: the caller passes in the path-finder's step and what is
+//! perceived; the memory is this struct. A model drives with it when its constants say
+//! `strategy.escape` (absent in the paper's model and every experiment of the paper); the
+//! path loop applies it to paths that do not learn ([`crate::pathfinder::paths`]), and the
+//! node to its steps.
+//!
+//! The defaults were chosen on the validation workspaces (seeds 500000–500199 of
+//! `evaluate`'s generator, never the evaluation's) by a rule stated before the runs: the
+//! highest success, then SPL, then fewer collisions, among patience 6/8/12, standoff
+//! 0.25/0.35/0.5 and step 0.2/0.25 (docs/evaluate-notes.md, "The escape").
+
+use crate::pathfinder::agent::Agent;
+use crate::world::geometry::{Point, Room};
+use crate::world::scene::{Scene, step_clearance};
+use serde::{Deserialize, Serialize};
+
+/// The escape's settings (workspace units, steps).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EscapeParams {
+    /// Steps without progress before following a boundary (default 8).
+    pub patience: usize,
+    /// What counts as progress: this much closer to the goal than the best so far
+    /// (default 0.05).
+    pub min_progress: f64,
+    /// Distance kept from the followed obstacle's edge (default 0.25).
+    pub standoff: f64,
+    /// Length of a following step (default 0.2).
+    pub step: f64,
+    /// Steps of one follow before turning to the other side (default 120).
+    pub max_follow: usize,
+}
+
+impl Default for EscapeParams {
+    fn default() -> Self {
+        EscapeParams {
+            patience: 8,
+            min_progress: 0.05,
+            standoff: 0.25,
+            step: 0.2,
+            max_follow: 120,
+        }
+    }
+}
+
+impl EscapeParams {
+    /// Why these settings cannot drive, if they cannot.
+    pub fn check(&self) -> Result<(), &'static str> {
+        let pos = |x: f64| x.is_finite() && x > 0.0;
+        if self.patience == 0 || self.max_follow == 0 {
+            return Err("patience and max_follow must be at least 1");
+        }
+        if !(pos(self.min_progress) && pos(self.standoff) && pos(self.step)) {
+            return Err("min_progress, standoff and step must be finite numbers > 0");
+        }
+        Ok(())
+    }
+}
+
+/// What the escape did with a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EscapeAction {
+    /// The path-finder's step, as proposed.
+    Reflex,
+    /// A boundary-following step in its place.
+    Follow,
+    /// Following, but no direction was free: no step.
+    Held,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Mode {
+    Reflex,
+    /// `hit`: the best distance to the goal when the follow began; `side` +1
+    /// counter-clockwise round the obstacle, −1 clockwise; `turned`: the other side tried.
+    Follow {
+        hit: f64,
+        side: f64,
+        steps: usize,
+        turned: bool,
+    },
+}
+
+/// The escape's memory over one path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Escape {
+    pub params: EscapeParams,
+    best: f64,
+    since: usize,
+    mode: Mode,
+}
+
+/// Turns tried, towards the outward normal, when a following step is not free (15° each).
+const TURNS: usize = 12;
+
+impl Escape {
+    pub fn new(params: EscapeParams) -> Escape {
+        Escape {
+            params,
+            best: f64::INFINITY,
+            since: 0,
+            mode: Mode::Reflex,
+        }
+    }
+
+    /// A new path (or a new subgoal): no memory.
+    pub fn reset(&mut self) {
+        *self = Escape::new(self.params);
+    }
+
+    /// True while following a boundary.
+    pub fn following(&self) -> bool {
+        matches!(self.mode, Mode::Follow { .. })
+    }
+
+    /// The step to take at `robot` for `goal`, given the path-finder's `proposed` step and
+    /// what is perceived.
+    pub fn step(
+        &mut self,
+        robot: Point,
+        goal: Point,
+        obstacles: Scene<'_>,
+        room: &Room,
+        proposed: Point,
+    ) -> (Point, EscapeAction) {
+        let dist = (goal - robot).norm();
+        if dist < self.best - self.params.min_progress {
+            (self.best, self.since) = (dist, 0);
+        } else {
+            self.since += 1;
+        }
+        if let Mode::Follow { hit, .. } = self.mode
+            && dist < hit - self.params.min_progress
+            && (goal - robot - proposed).norm() < dist
+        {
+            self.leave(dist);
+        }
+        if self.mode == Mode::Reflex && self.since >= self.params.patience {
+            self.mode = Mode::Follow {
+                hit: self.best,
+                side: side_towards(robot, goal, obstacles),
+                steps: 0,
+                turned: false,
+            };
+        }
+        match self.mode {
+            Mode::Reflex => (proposed, EscapeAction::Reflex),
+            Mode::Follow { .. } => self.follow(robot, obstacles, room, dist),
+        }
+    }
+
+    /// Back to the path-finder, its progress counted from `dist`.
+    fn leave(&mut self, dist: f64) {
+        (self.best, self.since, self.mode) = (dist, 0, Mode::Reflex);
+    }
+
+    /// One following step, counting it against `max_follow`.
+    fn follow(
+        &mut self,
+        robot: Point,
+        obstacles: Scene<'_>,
+        room: &Room,
+        dist: f64,
+    ) -> (Point, EscapeAction) {
+        let Mode::Follow {
+            hit,
+            side,
+            steps,
+            turned,
+        } = self.mode
+        else {
+            return (Point::zeros(), EscapeAction::Held);
+        };
+        let (side, steps, turned) = if steps < self.params.max_follow {
+            (side, steps + 1, turned)
+        } else if !turned {
+            (-side, 0, true)
+        } else {
+            self.leave(dist);
+            return (Point::zeros(), EscapeAction::Held);
+        };
+        self.mode = Mode::Follow {
+            hit,
+            side,
+            steps,
+            turned,
+        };
+        match self.boundary_step(robot, obstacles, room, side) {
+            Some(s) => (s, EscapeAction::Follow),
+            None => (Point::zeros(), EscapeAction::Held),
+        }
+    }
+
+    /// Along the nearest obstacle's boundary on `side`, steered to the standoff, turned
+    /// outwards until the step is free; None when nothing is near or no turn is free.
+    fn boundary_step(
+        &self,
+        robot: Point,
+        obstacles: Scene<'_>,
+        room: &Room,
+        side: f64,
+    ) -> Option<Point> {
+        let (nearest, edge) = obstacles.nearest_edge(robot)?;
+        let n = obstacles.outward(nearest, robot)?;
+        let tangent = Point::new(-n.y, n.x) * side;
+        let pull = ((self.params.standoff - edge) / self.params.standoff).clamp(-1.0, 1.0);
+        let dir = (tangent + n * pull).normalize();
+        let length = self.params.step.min(edge.max(0.0) + self.params.standoff);
+        (0..=TURNS).find_map(|i| {
+            let towards_n = -side * (i as f64) * std::f64::consts::PI / TURNS as f64;
+            let d = rotate(dir, towards_n) * length;
+            step_clearance(robot, robot + d, obstacles, room)
+                .filter(|c| *c > 0.0)
+                .map(|_| d)
+        })
+    }
+}
+
+/// The deterministic path-finder's step (`decide_step`) with its model's escape, for loops
+/// other than the path loop (a baseline's drive, the shield's evaluation): the same steps
+/// the path loop takes. The memory starts afresh whenever the goal it is given changes (a
+/// new subgoal).
+pub struct EscapingDriver<'a> {
+    agent: &'a Agent,
+    escape: Option<Escape>,
+    goal: Option<Point>,
+}
+
+impl<'a> EscapingDriver<'a> {
+    pub fn new(agent: &'a Agent) -> EscapingDriver<'a> {
+        EscapingDriver {
+            agent,
+            escape: agent.constants.strategy.escape.map(Escape::new),
+            goal: None,
+        }
+    }
+
+    /// The step at `robot` for `goal` among `obstacles` in `room`.
+    pub fn step(&mut self, robot: Point, goal: Point, obstacles: Scene<'_>, room: &Room) -> Point {
+        let proposed = self.agent.decide_step(robot, goal, obstacles);
+        let Some(e) = self.escape.as_mut() else {
+            return proposed;
+        };
+        if self.goal != Some(goal) {
+            e.reset();
+            self.goal = Some(goal);
+        }
+        e.step(robot, goal, obstacles, room, proposed).0
+    }
+}
+
+/// +1 when turning counter-clockwise round the nearest obstacle heads more to the goal.
+fn side_towards(robot: Point, goal: Point, obstacles: Scene<'_>) -> f64 {
+    let n = obstacles
+        .nearest_edge(robot)
+        .and_then(|(at, _)| obstacles.outward(at, robot));
+    match n {
+        Some(n) if Point::new(-n.y, n.x).dot(&(goal - robot)) < 0.0 => -1.0,
+        _ => 1.0,
+    }
+}
+
+fn rotate(v: Point, a: f64) -> Point {
+    let (s, c) = a.sin_cos();
+    Point::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::geometry::Circle;
+
+    /// A policy that pushes straight at the goal and stops at the obstacle's edge: the sink
+    /// the path-finder falls into in front of an obstacle.
+    fn push(robot: Point, goal: Point, obstacles: Scene<'_>) -> Point {
+        let d = (goal - robot).normalize() * 0.2;
+        if step_clearance(robot, robot + d, obstacles, &Room::PAPER).is_some_and(|c| c > 0.05) {
+            d
+        } else {
+            Point::zeros()
+        }
+    }
+
+    #[test]
+    fn a_robot_held_in_front_of_an_obstacle_goes_round_it_to_the_goal() {
+        let circles = [Circle::new(5.0, 5.0, 1.5)];
+        let scene = Scene::from(&circles);
+        let (mut robot, goal) = (Point::new(2.0, 5.0), Point::new(8.0, 5.0));
+        let mut esc = Escape::new(EscapeParams::default());
+        let mut followed = 0;
+        for _ in 0..400 {
+            let (s, a) = esc.step(robot, goal, scene, &Room::PAPER, push(robot, goal, scene));
+            followed += usize::from(a == EscapeAction::Follow);
+            assert!(step_clearance(robot, robot + s, scene, &Room::PAPER).is_some());
+            robot += s;
+            if (goal - robot).norm() < 0.1 {
+                break;
+            }
+        }
+        assert!((goal - robot).norm() < 0.1, "stuck at {robot:?}");
+        assert!(
+            followed > 5,
+            "it went round by following ({followed} steps)"
+        );
+    }
+
+    #[test]
+    fn progress_keeps_the_path_finder_driving() {
+        let scene = Scene::default();
+        let mut esc = Escape::new(EscapeParams::default());
+        let (mut robot, goal) = (Point::new(1.0, 1.0), Point::new(9.0, 9.0));
+        for _ in 0..30 {
+            let p = (goal - robot).normalize() * 0.2;
+            let (s, a) = esc.step(robot, goal, scene, &Room::PAPER, p);
+            assert_eq!((s, a), (p, EscapeAction::Reflex));
+            robot += s;
+        }
+    }
+}
