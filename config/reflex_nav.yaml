@@ -10,6 +10,11 @@ reflex_nav:
     control_rate_hz: 20.0                  # read-only; at most this many steps per second
     max_speed: 0.5                         # m/s
     max_angular_speed: 1.5                 # rad/s (differential drive)
+    max_accel: 0.0                         # m/s^2 speeding up; 0: unlimited (a robot: its own limit)
+    max_decel: 0.0                         # m/s^2 slowing down; 0: unlimited
+    max_angular_accel: 0.0                 # rad/s^2; 0: unlimited
+    heading_time_constant_s: 0.25          # differential: omega = heading error / this, capped
+    rotate_to_heading_min_angle: 0.785     # differential: turn in place from this heading error (rad)
     drive: holonomic                       # holonomic | differential
     cmd_vel_stamped: false                 # read-only; TwistStamped instead of Twist
     pose_timeout_s: 0.5                    # older pose => zero twist, mode stopped

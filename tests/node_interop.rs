@@ -133,11 +133,16 @@ fn differential_drive_from_odometry_with_twist_stamped() {
         let want = agent.decide(robot, Point::new(8.0, 8.0), &paper_obstacles());
         close(f(&s["displacement"][0]), want.displacement.x, "dx");
         close(f(&s["displacement"][1]), want.displacement.y, "dy");
-        // Robot facing +x (identity orientation): turn by the step's heading, drive by its
-        // projection, both per 1/20 s and capped (max_speed 0.5, max_angular_speed 1.5).
+        // Robot facing +x (identity orientation): turn by the step's heading over
+        // heading_time_constant_s (0.25 s), capped at max_angular_speed 1.5; drive at the
+        // step's speed per 1/20 s capped at max_speed 0.5, then scaled down with the heading
+        // error to 0 at rotate_to_heading_min_angle (0.785). (Issue 22: this test encoded
+        // the old law, ω = α / period and the cap after the cos factor, which was the bug.)
         let alpha = want.displacement.y.atan2(want.displacement.x);
-        let w = (alpha * 20.0).clamp(-1.5, 1.5);
-        let v = (want.displacement.norm() * 20.0 * alpha.cos().max(0.0)).min(0.5);
+        let w = (alpha / 0.25).clamp(-1.5, 1.5);
+        let c0 = 0.785f64.cos();
+        let scale = ((alpha.cos() - c0) / (1.0 - c0)).clamp(0.0, 1.0);
+        let v = (want.displacement.norm() * 20.0).min(0.5) * scale;
         let tw = &s["twist"];
         close(f(&tw[0]), v, "v");
         assert_eq!(f(&tw[1]), 0.0);

@@ -841,3 +841,84 @@ fn the_models_step_bound_says_what_it_did_to_a_step() {
     let out = step_at(&mut n, at, at, 0.0, 0.0);
     assert!(!out.step.reason.contains("model:"), "{}", out.step.reason);
 }
+
+/// An odometry message at (x, y, yaw) stamped 100 s + `t`, moving at (vx, wz) in the base
+/// frame.
+fn odom(x: f64, y: f64, yaw: f64, t: f64, vx: f64, wz: f64) -> Odometry {
+    let p = pose(x, y, yaw);
+    let mut o = Odometry {
+        header: p.header.clone(),
+        child_frame_id: "base_link".into(),
+        ..Default::default()
+    };
+    o.header.stamp = Time::from_secs_f64(100.0 + t);
+    o.pose.pose = p.pose;
+    o.twist.twist.linear.x = vx;
+    o.twist.twist.angular.z = wz;
+    o
+}
+
+/// The robot-frame velocity `out` commands: (vx, vy, wz).
+fn velocity(out: &Output) -> [f64; 3] {
+    let t = &out.twist;
+    [t.linear.x, t.linear.y, t.angular.z]
+}
+
+#[test]
+fn acceleration_limits_start_from_the_measured_twist_when_fresh_else_the_last_command() {
+    let mut n = ready(NodeParams {
+        max_accel: 1.0,
+        max_decel: 2.0,
+        ..Default::default()
+    });
+    let period = 1.0 / n.params().control_rate_hz;
+    // Measured 0.3 m/s forward: the command is 1 m/s² x 0.05 s = 0.05 m/s away from it,
+    // towards the step's velocity (0.5 m/s, capped).
+    n.on_odom(&odom(3.0, 3.0, 0.0, 0.0, 0.3, 0.0), 0.0).unwrap();
+    let out = n.tick(0.0).expect("a step");
+    let d = out.step.displacement;
+    let target = Point::new(d.x, d.y) * (0.5 / (d.x.powi(2) + d.y.powi(2)).sqrt());
+    let from = Point::new(0.3, 0.0);
+    let expected = from + (target - from).normalize() * (1.0 * period);
+    let [vx, vy, _] = velocity(&out);
+    assert!((vx - expected.x).abs() < 1e-12 && (vy - expected.y).abs() < 1e-12);
+    // Odometry now 1 s old (pose_timeout_s 0.5): the limits start from the last command.
+    let last = Point::new(vx, vy);
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 1.0);
+    let [vx, vy, _] = velocity(&out);
+    let change = (Point::new(vx, vy) - last).norm();
+    assert!((change - 1.0 * period).abs() < 1e-12, "changed by {change}");
+    // A fresh measurement of the robot standing still: 0.05 m/s from rest, however fast
+    // the last command was.
+    n.on_odom(&odom(3.0, 3.0, 0.0, 2.0, 0.0, 0.0), 2.0).unwrap();
+    let out = n.tick(2.0).expect("a step");
+    let [vx, vy, _] = velocity(&out);
+    assert!(((vx * vx + vy * vy).sqrt() - 1.0 * period).abs() < 1e-12);
+}
+
+#[test]
+fn differential_drive_decelerates_and_turns_within_its_limits_from_odometry() {
+    let mut n = ready(NodeParams {
+        drive: Drive::Differential,
+        max_accel: 1.0,
+        max_decel: 2.0,
+        max_angular_accel: 3.0,
+        ..Default::default()
+    });
+    // Facing away from the step while driving at 0.4 m/s: the law asks v = 0 and a turn at
+    // the cap; the limits give 0.4 - 2 x 0.05 and 3 x 0.05 rad/s.
+    let yaw = -3.0 * std::f64::consts::FRAC_PI_4;
+    n.on_odom(&odom(3.0, 3.0, yaw, 0.0, 0.4, 0.0), 0.0).unwrap();
+    let out = n.tick(0.0).expect("a step");
+    let [vx, vy, wz] = velocity(&out);
+    assert!((vx - 0.3).abs() < 1e-12 && vy == 0.0, "{vx}");
+    assert!((wz.abs() - 0.15).abs() < 1e-12, "{wz}");
+    // Without limits (the default) the same inputs give the law itself: stop, turn at the cap.
+    let mut n = ready(NodeParams {
+        drive: Drive::Differential,
+        ..Default::default()
+    });
+    n.on_odom(&odom(3.0, 3.0, yaw, 0.0, 0.4, 0.0), 0.0).unwrap();
+    let [vx, _, wz] = velocity(&n.tick(0.0).expect("a step"));
+    assert_eq!((vx, wz.abs()), (0.0, 1.5));
+}

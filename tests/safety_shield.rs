@@ -10,6 +10,12 @@
 //! Issue 26: at 600 Hz and more the shield held every step, naming "nothing" as the cause
 //! (a period's step, short by the speed limit, was compared with the blocked threshold).
 //! The same inputs must give the same path at any control rate.
+//!
+//! Issue 22: that collision needed the differential law of its day (the speed capped after
+//! the cos factor); it is reproduced with that law, and the node's law reaches the goal
+//! without the shield.
+
+mod common;
 
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::{Drive, NodeParams};
@@ -84,8 +90,6 @@ fn run(drive: Drive, max_speed: f64, shield: bool) -> Run {
 /// [`run`] with the model at `model` (relative to the crate root), the node at
 /// `control_rate_hz` `rate_hz` and the robot given a pose every control period.
 fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool, rate_hz: f64) -> Run {
-    let model = Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(model))
-        .unwrap_or_else(|e| panic!("{e}"));
     let params = NodeParams {
         drive,
         max_speed,
@@ -93,6 +97,15 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool, rate_hz: f
         control_rate_hz: rate_hz,
         ..Default::default()
     };
+    run_params(model, params, false)
+}
+
+/// [`run_model`] with the node's parameters given whole; with `law_before_22` the robot is
+/// driven by the differential law the node had before issue 22, from the node's steps.
+fn run_params(model: &str, params: NodeParams, law_before_22: bool) -> Run {
+    let model = Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(model))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (drive, rate_hz) = (params.drive, params.control_rate_hz);
     let mut node = NodeLogic::new(params, model);
     let ws = Workspace::paper();
     let world_drive = match drive {
@@ -128,6 +141,7 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool, rate_hz: f
         p.pose.position = wire(w.position.x, w.position.y);
         p.pose.orientation = Quaternion::from_yaw(w.heading);
         node.on_pose(&p, t).unwrap();
+        let heading = w.heading;
         let Some(out) = node.tick(t) else { continue };
         if out.step.mode == StepCommand::MODE_GOAL_REACHED {
             r.event = Event::GoalReached;
@@ -139,11 +153,17 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool, rate_hz: f
         if out.step.reason.contains("blocked:") {
             r.holds.push(out.step.reason.clone());
         }
-        let cmd = Velocity {
+        let mut cmd = Velocity {
             vx: out.twist.linear.x,
             vy: out.twist.linear.y,
             wz: out.twist.angular.z,
         };
+        if law_before_22 {
+            let d = out.step.displacement;
+            let (v, w) = (node.params().max_speed, node.params().max_angular_speed);
+            let step = Point::new(d.x, d.y);
+            cmd = common::tracking_before_22::differential(step, heading, period, v, w);
+        }
         let e = w.integrate(cmd, period);
         r.at = w.position;
         r.path.push(w.position);
@@ -163,19 +183,36 @@ fn run_model(model: &str, drive: Drive, max_speed: f64, shield: bool, rate_hz: f
     r
 }
 
+/// The fast differential robot without the shield, driven by the node's twist or by the law
+/// before issue 22.
+fn unshielded_fast_differential(law_before_22: bool) -> Run {
+    let params = NodeParams {
+        drive: Drive::Differential,
+        max_speed: 2.0,
+        safety_shield: false,
+        ..Default::default()
+    };
+    run_params(MEASURED_MODEL, params, law_before_22)
+}
+
 #[test]
 fn without_the_shield_the_fast_differential_robot_hits_the_obstacle_at_6_6() {
-    // The measurement of issue 10, reproduced: the robot stops where the collision is.
-    let r = run_model(
-        MEASURED_MODEL,
-        Drive::Differential,
-        2.0,
-        false,
-        DEFAULT_RATE_HZ,
-    );
+    // The measurement of issue 10, reproduced with the tracking law of its day (issue 22):
+    // the robot stops where the collision is.
+    let r = unshielded_fast_differential(true);
     assert_eq!(r.event, Event::Collision, "ended at {:?}", r.at);
     let to_obstacle = (r.at - Point::new(6.0, 6.0)).norm();
     assert!(to_obstacle < 0.75 + 0.1, "collided at {:?}", r.at);
+}
+
+/// Issue 22: the tracking law of issue 10's day (ω saturated by heading error / period,
+/// the speed capped after the cos factor) drove the fast robot into the obstacle at (6, 6)
+/// when the shield was off. With the default law it turns before it drives and reaches
+/// the goal even without the shield.
+#[test]
+fn the_tracking_law_alone_no_longer_drives_the_fast_differential_robot_into_6_6() {
+    let r = unshielded_fast_differential(false);
+    assert_eq!(r.event, Event::GoalReached, "ended at {:?}", r.at);
 }
 
 #[test]

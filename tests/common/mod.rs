@@ -6,6 +6,7 @@ pub mod pyenv;
 pub mod robot_peer;
 pub mod scene_bag;
 pub mod test_msgs;
+pub mod tracking_before_22;
 
 use std::path::Path;
 use std::process::Command;

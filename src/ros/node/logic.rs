@@ -15,12 +15,15 @@ use crate::pathfinder::agent::{Agent, Decision};
 use crate::pathfinder::output::StepBound;
 use crate::pathfinder::reinforcement::reinforce;
 use crate::rng::{self, Rng};
+use crate::robot::motion;
+pub use crate::robot::motion::wrap_angle;
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
 use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use crate::training::model::Model;
 use crate::training::online_learning::{OnlineLearner, Phase};
 use crate::world::geometry::{Circle, Point, Room};
 use crate::world::planner::Subgoals;
+use crate::world::simulated_world::Velocity;
 use shielding::ShieldAction;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -164,6 +167,11 @@ pub struct NodeLogic {
     online: Option<OnlineLearner>,
     /// Since when the safety shield has held the robot (None: not held).
     blocked_since: Option<f64>,
+    /// The base's velocity (robot frame) measured by `odom`'s twist.
+    measured: Option<Received<Velocity>>,
+    /// The twist of the last output (robot frame): the current velocity when no fresh
+    /// measured one is at hand.
+    last_command: Velocity,
 }
 
 impl NodeLogic {
@@ -199,6 +207,8 @@ impl NodeLogic {
             scan_obstacles: None,
             online: None,
             blocked_since: None,
+            measured: None,
+            last_command: Velocity::default(),
         }
         .with_learner()
     }
@@ -314,11 +324,19 @@ impl NodeLogic {
         }
     }
 
-    /// `odom`: its pose, like `pose`.
+    /// `odom`: its pose, like `pose`; its twist (in the base frame, `child_frame_id`) is
+    /// the measured velocity the acceleration limits start from.
     pub fn on_odom(&mut self, msg: &m::Odometry, now: f64) -> Result<(), Rejection> {
         match adapters::odometry(msg, &self.params.frame_id, 1.0) {
             Ok(p) => {
                 self.set_pose(p, now);
+                let t = &msg.twist.twist;
+                let value = Velocity {
+                    vx: t.linear.x,
+                    vy: t.linear.y,
+                    wz: t.angular.z,
+                };
+                self.measured = Some(Received { value, at: now });
                 Ok(())
             }
             Err(e) => Err(self.reject("odom", e, now)),
@@ -451,7 +469,22 @@ impl NodeLogic {
             self.last_hold = None;
         }
         self.last_output_at = Some(now);
+        self.last_command = Velocity {
+            vx: out.twist.linear.x,
+            vy: out.twist.linear.y,
+            wz: out.twist.angular.z,
+        };
         Some(out)
+    }
+
+    /// The base's current velocity (robot frame) at `now`: `odom`'s measured twist while
+    /// no older than `pose_timeout_s` (closed loop, as Nav2's velocity smoother), else the
+    /// last command sent.
+    fn current_velocity(&self, now: f64) -> Velocity {
+        match &self.measured {
+            Some(m) if now - m.at <= self.params.pose_timeout_s => m.value,
+            _ => self.last_command,
+        }
     }
 
     /// What the node sends when it shuts down at `now`: a stopped step with
@@ -774,7 +807,11 @@ impl NodeLogic {
         if let Some(note) = self.step_bound_note(&decision) {
             shielding::append(&mut step.reason, note);
         }
-        let twist = self.twist(decision.displacement / u, at.pose.yaw);
+        let twist = self.twist(
+            decision.displacement / u,
+            at.pose.yaw,
+            self.current_velocity(at.now),
+        );
         let (twist, action) = self.shield(
             at.pose.position,
             at.pose.yaw,
@@ -865,39 +902,22 @@ impl NodeLogic {
         }
     }
 
-    /// The twist that makes the step (m) in one control period, in the robot frame.
-    fn twist(&self, step_m: Point, yaw: f64) -> Twist {
+    /// The twist (robot frame) that tracks the step (m) over one control period
+    /// ([`motion`]'s laws), changed from `current` within the acceleration limits.
+    fn twist(&self, step_m: Point, yaw: f64, current: Velocity) -> Twist {
         let period = self.period();
-        let mut t = Twist::default();
-        match self.params.drive {
-            Drive::Holonomic => {
-                let v = crate::robot::safety_shield::Holonomic {
-                    period,
-                    max_speed: self.params.max_speed,
-                }
-                .velocity(step_m);
-                let (s, c) = yaw.sin_cos();
-                t.linear.x = c * v.x + s * v.y;
-                t.linear.y = -s * v.x + c * v.y;
-            }
+        let limits = self.params.motion_limits();
+        let target = match self.params.drive {
+            Drive::Holonomic => motion::holonomic(step_m, yaw, period, &limits),
             Drive::Differential => {
-                let heading = step_m.y.atan2(step_m.x);
-                let alpha = wrap_angle(heading - yaw);
-                let w = self.params.max_angular_speed;
-                t.angular.z = (alpha / period).clamp(-w, w);
-                let v = step_m.norm() / period * alpha.cos().max(0.0);
-                t.linear.x = v.min(self.params.max_speed);
+                motion::differential(step_m, yaw, period, &limits, &self.params.tracking())
             }
-        }
+        };
+        let v = motion::accelerate(current, target, period, &limits);
+        let mut t = Twist::default();
+        (t.linear.x, t.linear.y, t.angular.z) = (v.vx, v.vy, v.wz);
         t
     }
-}
-
-/// Angle in (-π, π].
-pub fn wrap_angle(a: f64) -> f64 {
-    let t = std::f64::consts::TAU;
-    let r = a.rem_euclid(t);
-    if r > std::f64::consts::PI { r - t } else { r }
 }
 
 /// Whether every number of a decision is finite (extreme but finite inputs can overflow

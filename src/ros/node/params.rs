@@ -7,6 +7,7 @@
 
 use super::param_spec::{Bound, Interval, ParamSpec, Rule, Slot, Words, slot_of};
 use crate::pathfinder::version::Version;
+use crate::robot::motion::{Limits, Tracking};
 use crate::robot::scan_obstacles::ScanParams;
 use crate::training::model::DEFAULT_MODEL;
 use crate::training::online_learning::OnlineConfig;
@@ -80,6 +81,16 @@ pub struct NodeParams {
     pub control_rate_hz: f64,
     pub max_speed: f64,
     pub max_angular_speed: f64,
+    /// m/s² while speeding up (0: unlimited).
+    pub max_accel: f64,
+    /// m/s² while slowing down, a magnitude (0: unlimited).
+    pub max_decel: f64,
+    /// rad/s² (0: unlimited).
+    pub max_angular_accel: f64,
+    /// Differential drive: ω = heading error / this (s), capped.
+    pub heading_time_constant_s: f64,
+    /// Differential drive: no forward speed at or beyond this heading error (rad).
+    pub rotate_to_heading_min_angle: f64,
     pub drive: Drive,
     pub cmd_vel_stamped: bool,
     pub pose_timeout_s: f64,
@@ -188,6 +199,26 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     param! {
         "max_angular_speed", max_angular_speed, POSITIVE, RW,
         "Cap on the angular speed of differential drive (rad/s)"
+    },
+    param! {
+        "max_accel", max_accel, NON_NEGATIVE, RW,
+        "Linear acceleration limit (m/s^2) from the current velocity (odom's twist when fresh, else the last command; 0: unlimited)"
+    },
+    param! {
+        "max_decel", max_decel, NON_NEGATIVE, RW,
+        "Linear deceleration limit (m/s^2, a magnitude; 0: unlimited); a hold still stops at once"
+    },
+    param! {
+        "max_angular_accel", max_angular_accel, NON_NEGATIVE, RW,
+        "Angular acceleration limit (rad/s^2; 0: unlimited)"
+    },
+    param! {
+        "heading_time_constant_s", heading_time_constant_s, above_up_to(0.0, 10.0), RW,
+        "Differential drive: omega = heading error / this (s), capped at max_angular_speed"
+    },
+    param! {
+        "rotate_to_heading_min_angle", rotate_to_heading_min_angle, above_up_to(0.0, std::f64::consts::PI), RW,
+        "Differential drive: the speed falls with the heading error to 0 at this angle (rad); beyond it the robot turns in place"
     },
     param! {
         "drive", drive, Rule::Any, RW,
@@ -429,6 +460,11 @@ impl Default for NodeParams {
             control_rate_hz: 20.0,
             max_speed: 0.5,
             max_angular_speed: 1.5,
+            max_accel: 0.0,
+            max_decel: 0.0,
+            max_angular_accel: 0.0,
+            heading_time_constant_s: Tracking::default().heading_time_constant,
+            rotate_to_heading_min_angle: Tracking::default().rotate_in_place_angle,
             drive: Drive::Holonomic,
             cmd_vel_stamped: false,
             pose_timeout_s: 0.5,
@@ -555,6 +591,26 @@ impl NodeParams {
             .with_file_name(format!("{stem}.learned.yaml"))
     }
 
+    /// The base's limits for [`crate::robot::motion`] (an acceleration of 0 is unlimited).
+    pub fn motion_limits(&self) -> Limits {
+        let unlimited_if_zero = |a: f64| if a == 0.0 { f64::INFINITY } else { a };
+        Limits {
+            max_speed: self.max_speed,
+            max_angular_speed: self.max_angular_speed,
+            max_accel: unlimited_if_zero(self.max_accel),
+            max_decel: unlimited_if_zero(self.max_decel),
+            max_angular_accel: unlimited_if_zero(self.max_angular_accel),
+        }
+    }
+
+    /// How differential drive steers ([`crate::robot::motion::Tracking`]).
+    pub fn tracking(&self) -> Tracking {
+        Tracking {
+            heading_time_constant: self.heading_time_constant_s,
+            rotate_in_place_angle: self.rotate_to_heading_min_angle,
+        }
+    }
+
     /// The room in model workspace units.
     pub fn room_units(&self) -> Room {
         let u = self.units_per_metre;
@@ -585,6 +641,28 @@ mod tests {
         assert_eq!(p.drive, Drive::Holonomic);
         assert_eq!(p.units_per_metre, 1.0);
         assert!(p.safety_shield);
+    }
+
+    #[test]
+    fn motion_parameters_map_to_valid_limits_with_zero_unlimited() {
+        let mut p = NodeParams::default();
+        let l = p.motion_limits();
+        assert_eq!(l, Limits::default());
+        assert_eq!(p.tracking(), Tracking::default());
+        p.set("max_decel", &ParamValue::Double(2.0), true).unwrap();
+        assert!(p.set("max_accel", &ParamValue::Double(-1.0), true).is_err());
+        assert!(
+            p.set(
+                "rotate_to_heading_min_angle",
+                &ParamValue::Double(3.5),
+                true
+            )
+            .is_err()
+        );
+        let l = p.motion_limits();
+        assert_eq!((l.max_decel, l.max_accel), (2.0, f64::INFINITY));
+        assert_eq!(l.validate(), Ok(()));
+        assert_eq!(p.tracking().validate(), Ok(()));
     }
 
     #[test]

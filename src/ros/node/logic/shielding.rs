@@ -81,7 +81,8 @@ impl NodeLogic {
             Drive::Differential => DIFFERENTIAL_HORIZON_PERIODS * self.period(),
         };
         let proposed = Point::new(step.displacement.x, step.displacement.y);
-        let motion_of = |s: Point| self.motion(&self.twist(s, yaw), yaw);
+        let current = self.current_velocity(now);
+        let motion_of = |s: Point| self.motion(&self.twist(s, yaw, current), yaw);
         let r = self.shield_settings().shield_step(
             robot_m,
             proposed,
@@ -93,7 +94,7 @@ impl NodeLogic {
         let (margin, room) = (self.params.safety_margin, self.params.room);
         let cause = |l: Option<Limiter>| cause(l, robot_m, obstacles_m, &room, margin);
         let what = cause(r.first.limiter);
-        let slid_twist = r.slid.map(|s| self.twist(s, yaw));
+        let slid_twist = r.slid.map(|s| self.twist(s, yaw, current));
         if r.action == StepAction::Held {
             let turn = slid_twist.map_or(twist.angular.z, |t| t.angular.z);
             return (
