@@ -922,3 +922,51 @@ fn differential_drive_decelerates_and_turns_within_its_limits_from_odometry() {
     let [vx, _, wz] = velocity(&n.tick(0.0).expect("a step"));
     assert_eq!((vx, wz.abs()), (0.0, 1.5));
 }
+
+/// Issue 22, point 5: with `use_sim_time`, inputs that arrived before the first `/clock`
+/// were timed at 0 (the time of a clock not yet started), so the first step at the first
+/// `/clock` (100 s) said "pose is 100.000 s old" and held the robot. They count as received
+/// at the first `/clock` now, and age from there.
+#[test]
+fn with_use_sim_time_the_first_step_after_the_first_clock_said_the_pose_was_100_s_old() {
+    let sim = NodeParams {
+        use_sim_time: true,
+        obstacles_timeout_s: 1.0,
+        ..Default::default()
+    };
+    let mut n = ready(sim.clone());
+    n.on_pose(&pose(3.0, 3.0, 0.0), 0.0).unwrap();
+    let out = n.tick(100.0).expect("a step");
+    assert_eq!(
+        out.step.mode,
+        StepCommand::MODE_DETERMINISTIC,
+        "{}",
+        out.step.reason
+    );
+    // From there they age in simulated time as any input does.
+    let out = n.tick(100.6).expect("a hold");
+    assert_eq!(out.step.mode, StepCommand::MODE_STOPPED);
+    assert!(
+        out.step.reason.contains("pose is 0.600 s old"),
+        "{}",
+        out.step.reason
+    );
+    let out = step_at(&mut n, 3.0, 3.0, 0.0, 101.5);
+    assert!(
+        out.step.reason.contains("obstacles are 1.500 s old"),
+        "{}",
+        out.step.reason
+    );
+    // On the wall clock a pose 100 s old is that old.
+    let mut n = ready(NodeParams {
+        use_sim_time: false,
+        ..sim
+    });
+    n.on_pose(&pose(3.0, 3.0, 0.0), 0.0).unwrap();
+    let out = n.tick(100.0).expect("a hold");
+    assert!(
+        out.step.reason.contains("pose is 100.000 s old"),
+        "{}",
+        out.step.reason
+    );
+}

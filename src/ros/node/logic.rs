@@ -172,6 +172,8 @@ pub struct NodeLogic {
     /// The twist of the last output (robot frame): the current velocity when no fresh
     /// measured one is at hand.
     last_command: Velocity,
+    /// With `use_sim_time`: the first tick (the first `/clock`) has happened.
+    clock_started: bool,
 }
 
 impl NodeLogic {
@@ -209,6 +211,7 @@ impl NodeLogic {
             blocked_since: None,
             measured: None,
             last_command: Velocity::default(),
+            clock_started: false,
         }
         .with_learner()
     }
@@ -440,6 +443,7 @@ impl NodeLogic {
     /// One control tick at time `now` (s). Returns what to publish, if anything: at most
     /// one output per control period; a step only for a pose not used before.
     pub fn tick(&mut self, now: f64) -> Option<Output> {
+        self.start_clock(now);
         self.plan.as_ref()?;
         if let Some(t) = self.last_output_at
             && now - t < 0.9 * self.period()
@@ -475,6 +479,23 @@ impl NodeLogic {
             wz: out.twist.angular.z,
         };
         Some(out)
+    }
+
+    /// With `use_sim_time` the node's time starts at its first tick, the first `/clock`:
+    /// inputs that arrived before it (timed at 0, the time of a clock not yet started) count
+    /// as received then. They are the newest the node has, and were sent when the
+    /// simulation's time began; timed at 0 the first step called a fresh pose 100 s old.
+    fn start_clock(&mut self, now: f64) {
+        if !self.params.use_sim_time || std::mem::replace(&mut self.clock_started, true) {
+            return;
+        }
+        let retime = |at: &mut f64| *at = at.max(now);
+        self.pose.iter_mut().for_each(|r| retime(&mut r.at));
+        self.obstacles.iter_mut().for_each(|r| retime(&mut r.at));
+        self.scan_obstacles
+            .iter_mut()
+            .for_each(|r| retime(&mut r.at));
+        self.measured.iter_mut().for_each(|r| retime(&mut r.at));
     }
 
     /// The base's current velocity (robot frame) at `now`: `odom`'s measured twist while

@@ -5,7 +5,8 @@
 //! `obstacles_timeout_s`, `transform_tolerance`), `stuck_timeout_s` and
 //! `failure_tolerance` all run in simulated time: they are measured on the one
 //! [`NodeClock`] that the logic and the log already share, so replay stays exact. Before
-//! the first `/clock` the node takes inputs but does not step, and says why on /rosout. A
+//! the first `/clock` the node takes inputs but does not step, and says why on /rosout;
+//! those inputs count as received at the first `/clock` (`NodeLogic::tick`, issue 22). A
 //! `/clock` behind the latest one (a simulation reset, a looping bag) is not followed: the
 //! node holds, says so every 2 s, and steps again once `/clock` passes its time.
 
