@@ -559,7 +559,8 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 log.info(&format!("new plan of {} waypoints", msg.poses.len()));
             },
             m = pose_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
-            m = odom_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "odom", NodeLogic::on_odom, logic, outputs, &names.odom, log).is_some(),
+            // With pose_source tf, odom gives only the measured twist: no tick on it.
+            m = odom_s.select_next_some() => ticked = take_input(m, "odom", NodeLogic::on_odom, logic, outputs, &names.odom, log).is_some() && logic.pose_from_topics(),
             m = obstacles_s.select_next_some() => {
                 take_input(m, "obstacles", NodeLogic::on_obstacles, logic, outputs, &names.obstacles, log);
             },

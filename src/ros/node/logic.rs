@@ -327,12 +327,21 @@ impl NodeLogic {
         }
     }
 
-    /// `odom`: its pose, like `pose`; its twist (in the base frame, `child_frame_id`) is
-    /// the measured velocity the acceleration limits start from.
+    /// `odom`: its pose, like `pose` (with `pose_source: topic`); its twist (in the base
+    /// frame, `child_frame_id`) is the measured velocity the acceleration limits start
+    /// from. With `pose_source: tf` only the twist is read: the pose is TF's, and odom's
+    /// header frame is then usually `odom`, not `frame_id`.
     pub fn on_odom(&mut self, msg: &m::Odometry, now: f64) -> Result<(), Rejection> {
-        match adapters::odometry(msg, &self.params.frame_id, 1.0) {
-            Ok(p) => {
-                self.set_pose(p, now);
+        let read = if self.pose_from_topics() {
+            adapters::odometry(msg, &self.params.frame_id, 1.0).map(Some)
+        } else {
+            adapters::odometry_twist(msg).map(|_| None)
+        };
+        match read {
+            Ok(pose) => {
+                if let Some(p) = pose {
+                    self.set_pose(p, now);
+                }
                 let t = &msg.twist.twist;
                 let value = Velocity {
                     vx: t.linear.x,

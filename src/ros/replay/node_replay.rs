@@ -239,7 +239,11 @@ impl NodeDriver {
                 false
             }
         };
-        let tick = accepted && !self.recorded_ticks && matches!(role, Role::Pose | Role::Odom);
+        // As the live node: with pose_source tf, odom gives only the measured twist.
+        let tick = accepted
+            && !self.recorded_ticks
+            && matches!(role, Role::Pose | Role::Odom)
+            && l.pose_from_topics();
         (accepted, if tick { self.tick(t_ns) } else { None })
     }
 }

@@ -101,6 +101,18 @@ pub fn odometry(
     units_per_metre: f64,
 ) -> Result<PoseUnits, InputError> {
     check_frame(&msg.header, frame)?;
+    odometry_twist(msg)?;
+    pose_units(
+        &msg.pose.pose,
+        msg.header.stamp,
+        "odometry",
+        units_per_metre,
+    )
+}
+
+/// The twist of an odometry message (in its `child_frame_id`, the base), if finite; its
+/// header frame is not checked (the twist does not depend on it).
+pub fn odometry_twist(msg: &Odometry) -> Result<m::Twist, InputError> {
     let t = msg.twist.twist;
     finite(
         "odometry twist",
@@ -113,12 +125,7 @@ pub fn odometry(
             t.angular.z,
         ],
     )?;
-    pose_units(
-        &msg.pose.pose,
-        msg.header.stamp,
-        "odometry",
-        units_per_metre,
-    )
+    Ok(t)
 }
 
 /// Obstacles in workspace units; velocities become units per second.

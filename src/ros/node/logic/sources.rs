@@ -147,4 +147,38 @@ mod tests {
         assert_eq!(out.step.signals, want.signals.as_array());
         assert_eq!(out.step.target.x, want.target.x);
     }
+
+    /// With `pose_source: tf` the node read no `odom` at all, so its acceleration limits
+    /// could only start from the last command: odom's twist is the measured velocity now,
+    /// in whatever header frame (`odom` on a robot); its pose is not used.
+    #[test]
+    fn with_a_tf_pose_odoms_twist_is_the_measured_velocity_and_its_pose_is_ignored() {
+        let mut n = tf_scan_node();
+        n.params.max_accel = 1.0;
+        let mut odom = m::Odometry::default();
+        odom.header.frame_id = "odom".into();
+        odom.pose.pose.position.x = 5.0;
+        odom.twist.twist.linear.x = 0.3;
+        n.on_odom(&odom, 0.0).unwrap();
+        let out = n.tick(0.0).unwrap();
+        assert!(
+            out.step.reason.contains("no pose yet from TF"),
+            "{}",
+            out.step.reason
+        );
+        n.on_tf_pose(Ok(at(3.0, 3.0, 1)), 0.1);
+        n.on_scan_circles(vec![Circle::new(6.0, 3.0, 1.0)], 0.1);
+        let out = n.tick(0.1).unwrap();
+        assert_eq!(
+            out.step.mode,
+            StepCommand::MODE_DETERMINISTIC,
+            "{}",
+            out.step.reason
+        );
+        let (vx, vy) = (out.twist.linear.x, out.twist.linear.y);
+        let change = ((vx - 0.3).powi(2) + vy.powi(2)).sqrt();
+        assert!((change - 1.0 / 20.0).abs() < 1e-12, "{vx}, {vy}");
+        odom.twist.twist.linear.x = f64::NAN;
+        assert!(n.on_odom(&odom, 0.2).is_err());
+    }
 }
