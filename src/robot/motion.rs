@@ -179,18 +179,28 @@ pub fn accelerate(current: Velocity, target: Velocity, dt: f64, limits: &Limits)
     } else {
         limits.max_decel
     };
-    let change = clamp_norm(tgt - cur, rate * dt);
-    let v = clamp_norm(cur + change, limits.max_speed);
+    let change = tgt - cur;
+    let reached = if change.norm() > rate * dt {
+        cur + change * (rate * dt / change.norm())
+    } else {
+        tgt // exactly, not cur + (tgt - cur)
+    };
+    let v = clamp_norm(reached, limits.max_speed);
     let dw = limits.max_angular_accel * dt;
+    let wz = if (target.wz - current.wz).abs() > dw {
+        current.wz + dw.copysign(target.wz - current.wz)
+    } else {
+        target.wz
+    };
     let w = limits.max_angular_speed;
     Velocity {
         vx: v.x,
         vy: v.y,
-        wz: (current.wz + (target.wz - current.wz).clamp(-dw, dw)).clamp(-w, w),
+        wz: wz.clamp(-w, w),
     }
 }
 
-/// `v` shortened to at most `max` (an infinite `max` leaves it alone).
+/// `v` shortened to at most `max`.
 fn clamp_norm(v: Point, max: f64) -> Point {
     let n = v.norm();
     if n > max { v * (max / n) } else { v }
@@ -305,8 +315,9 @@ mod tests {
         assert!((out.vx - 0.03).abs() < 1e-12 && (out.vy - 0.04).abs() < 1e-12);
         // Unlimited: the target itself; a measured speed above the cap is capped.
         let free = Limits::default();
-        let out = accelerate(v(0.1, 0.0, 0.2), v(0.5, 0.0, -1.0), PERIOD, &free);
-        assert_eq!(out, v(0.5, 0.0, -1.0));
+        // (0.1 + (0.45 - 0.1) is 0.44999999999999996: the target is taken as it is.)
+        let target = v(0.45, 0.0, 0.123456789);
+        assert_eq!(accelerate(v(0.1, 0.0, 0.3), target, PERIOD, &free), target);
         let out = accelerate(v(0.9, 0.0, 2.0), v(0.9, 0.0, 2.0), PERIOD, &l);
         assert_eq!((out.vx, out.wz), (0.5, 1.5));
     }
