@@ -15,12 +15,15 @@ use crate::pathfinder::agent::{Agent, Decision};
 use crate::pathfinder::output::StepBound;
 use crate::pathfinder::reinforcement::reinforce;
 use crate::rng::{self, Rng};
+use crate::robot::motion;
+pub use crate::robot::motion::wrap_angle;
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
 use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use crate::training::model::Model;
 use crate::training::online_learning::{OnlineLearner, Phase};
 use crate::world::geometry::{Circle, Point, Room};
 use crate::world::planner::Subgoals;
+use crate::world::simulated_world::Velocity;
 use shielding::ShieldAction;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -164,6 +167,13 @@ pub struct NodeLogic {
     online: Option<OnlineLearner>,
     /// Since when the safety shield has held the robot (None: not held).
     blocked_since: Option<f64>,
+    /// The base's velocity (robot frame) measured by `odom`'s twist.
+    measured: Option<Received<Velocity>>,
+    /// The twist of the last output (robot frame): the current velocity when no fresh
+    /// measured one is at hand.
+    last_command: Velocity,
+    /// With `use_sim_time`: the first tick (the first `/clock`) has happened.
+    clock_started: bool,
 }
 
 impl NodeLogic {
@@ -199,6 +209,9 @@ impl NodeLogic {
             scan_obstacles: None,
             online: None,
             blocked_since: None,
+            measured: None,
+            last_command: Velocity::default(),
+            clock_started: false,
         }
         .with_learner()
     }
@@ -314,11 +327,28 @@ impl NodeLogic {
         }
     }
 
-    /// `odom`: its pose, like `pose`.
+    /// `odom`: its pose, like `pose` (with `pose_source: topic`); its twist (in the base
+    /// frame, `child_frame_id`) is the measured velocity the acceleration limits start
+    /// from. With `pose_source: tf` only the twist is read: the pose is TF's, and odom's
+    /// header frame is then usually `odom`, not `frame_id`.
     pub fn on_odom(&mut self, msg: &m::Odometry, now: f64) -> Result<(), Rejection> {
-        match adapters::odometry(msg, &self.params.frame_id, 1.0) {
-            Ok(p) => {
-                self.set_pose(p, now);
+        let read = if self.pose_from_topics() {
+            adapters::odometry(msg, &self.params.frame_id, 1.0).map(Some)
+        } else {
+            adapters::odometry_twist(msg).map(|_| None)
+        };
+        match read {
+            Ok(pose) => {
+                if let Some(p) = pose {
+                    self.set_pose(p, now);
+                }
+                let t = &msg.twist.twist;
+                let value = Velocity {
+                    vx: t.linear.x,
+                    vy: t.linear.y,
+                    wz: t.angular.z,
+                };
+                self.measured = Some(Received { value, at: now });
                 Ok(())
             }
             Err(e) => Err(self.reject("odom", e, now)),
@@ -422,6 +452,7 @@ impl NodeLogic {
     /// One control tick at time `now` (s). Returns what to publish, if anything: at most
     /// one output per control period; a step only for a pose not used before.
     pub fn tick(&mut self, now: f64) -> Option<Output> {
+        self.start_clock(now);
         self.plan.as_ref()?;
         if let Some(t) = self.last_output_at
             && now - t < 0.9 * self.period()
@@ -451,7 +482,39 @@ impl NodeLogic {
             self.last_hold = None;
         }
         self.last_output_at = Some(now);
+        self.last_command = Velocity {
+            vx: out.twist.linear.x,
+            vy: out.twist.linear.y,
+            wz: out.twist.angular.z,
+        };
         Some(out)
+    }
+
+    /// With `use_sim_time` the node's time starts at its first tick, the first `/clock`:
+    /// inputs that arrived before it (timed at 0, the time of a clock not yet started) count
+    /// as received then. They are the newest the node has, and were sent when the
+    /// simulation's time began; timed at 0 the first step called a fresh pose 100 s old.
+    fn start_clock(&mut self, now: f64) {
+        if !self.params.use_sim_time || std::mem::replace(&mut self.clock_started, true) {
+            return;
+        }
+        let retime = |at: &mut f64| *at = at.max(now);
+        self.pose.iter_mut().for_each(|r| retime(&mut r.at));
+        self.obstacles.iter_mut().for_each(|r| retime(&mut r.at));
+        self.scan_obstacles
+            .iter_mut()
+            .for_each(|r| retime(&mut r.at));
+        self.measured.iter_mut().for_each(|r| retime(&mut r.at));
+    }
+
+    /// The base's current velocity (robot frame) at `now`: `odom`'s measured twist while
+    /// no older than `pose_timeout_s` (closed loop, as Nav2's velocity smoother), else the
+    /// last command sent.
+    fn current_velocity(&self, now: f64) -> Velocity {
+        match &self.measured {
+            Some(m) if now - m.at <= self.params.pose_timeout_s => m.value,
+            _ => self.last_command,
+        }
     }
 
     /// What the node sends when it shuts down at `now`: a stopped step with
@@ -774,7 +837,11 @@ impl NodeLogic {
         if let Some(note) = self.step_bound_note(&decision) {
             shielding::append(&mut step.reason, note);
         }
-        let twist = self.twist(decision.displacement / u, at.pose.yaw);
+        let twist = self.twist(
+            decision.displacement / u,
+            at.pose.yaw,
+            self.current_velocity(at.now),
+        );
         let (twist, action) = self.shield(
             at.pose.position,
             at.pose.yaw,
@@ -865,39 +932,22 @@ impl NodeLogic {
         }
     }
 
-    /// The twist that makes the step (m) in one control period, in the robot frame.
-    fn twist(&self, step_m: Point, yaw: f64) -> Twist {
+    /// The twist (robot frame) that tracks the step (m) over one control period
+    /// ([`motion`]'s laws), changed from `current` within the acceleration limits.
+    fn twist(&self, step_m: Point, yaw: f64, current: Velocity) -> Twist {
         let period = self.period();
-        let mut t = Twist::default();
-        match self.params.drive {
-            Drive::Holonomic => {
-                let v = crate::robot::safety_shield::Holonomic {
-                    period,
-                    max_speed: self.params.max_speed,
-                }
-                .velocity(step_m);
-                let (s, c) = yaw.sin_cos();
-                t.linear.x = c * v.x + s * v.y;
-                t.linear.y = -s * v.x + c * v.y;
-            }
+        let limits = self.params.motion_limits();
+        let target = match self.params.drive {
+            Drive::Holonomic => motion::holonomic(step_m, yaw, period, &limits),
             Drive::Differential => {
-                let heading = step_m.y.atan2(step_m.x);
-                let alpha = wrap_angle(heading - yaw);
-                let w = self.params.max_angular_speed;
-                t.angular.z = (alpha / period).clamp(-w, w);
-                let v = step_m.norm() / period * alpha.cos().max(0.0);
-                t.linear.x = v.min(self.params.max_speed);
+                motion::differential(step_m, yaw, period, &limits, &self.params.tracking())
             }
-        }
+        };
+        let v = motion::accelerate(current, target, period, &limits);
+        let mut t = Twist::default();
+        (t.linear.x, t.linear.y, t.angular.z) = (v.vx, v.vy, v.wz);
         t
     }
-}
-
-/// Angle in (-π, π].
-pub fn wrap_angle(a: f64) -> f64 {
-    let t = std::f64::consts::TAU;
-    let r = a.rem_euclid(t);
-    if r > std::f64::consts::PI { r - t } else { r }
 }
 
 /// Whether every number of a decision is finite (extreme but finite inputs can overflow
