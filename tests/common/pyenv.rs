@@ -1,6 +1,8 @@
-//! The Python test peers' virtual environment: `target/py-venv`, created once from the pinned
-//! `tests/py/requirements.txt` (from PyPI), behind a file lock so that parallel test binaries
-//! share it. Re-created when the requirements change.
+//! The Python test peers' virtual environments, each created once from its pinned
+//! requirements file (from PyPI), behind a file lock so that parallel test binaries share
+//! it, and re-created when the requirements change: `target/py-venv` from
+//! `tests/py/requirements.txt`, `target/py-venv-irsim` (IR-SIM's bridge) from
+//! `tests/py/requirements-irsim.txt`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -9,19 +11,33 @@ use std::sync::OnceLock;
 /// The venv's Python interpreter, creating the venv if needed.
 pub fn python() -> PathBuf {
     static PYTHON: OnceLock<PathBuf> = OnceLock::new();
-    PYTHON.get_or_init(create).clone()
+    PYTHON
+        .get_or_init(|| create("py-venv", "requirements.txt"))
+        .clone()
 }
 
-fn create() -> PathBuf {
+/// The IR-SIM venv's Python interpreter (tests/py/irsim_bridge.py), creating it if needed.
+#[allow(dead_code)] // benches include this file on its own and use only `python`
+pub fn irsim_python() -> PathBuf {
+    static PYTHON: OnceLock<PathBuf> = OnceLock::new();
+    PYTHON
+        .get_or_init(|| create("py-venv-irsim", "requirements-irsim.txt"))
+        .clone()
+}
+
+/// `target/<name>` from `tests/py/<requirements>`, under the lock `target/<name>.lock`.
+fn create(name: &str, requirements: &str) -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let target = root.join("target");
-    let venv = target.join("py-venv");
-    let requirements = root.join("tests/py/requirements.txt");
+    let venv = target.join(name);
+    let requirements = root.join("tests/py").join(requirements);
     let wanted = std::fs::read_to_string(&requirements)
         .unwrap_or_else(|e| panic!("{}: {e}", requirements.display()));
     std::fs::create_dir_all(&target).expect("create target/");
-    let lock = std::fs::File::create(target.join("py-venv.lock")).expect("create venv lock file");
-    lock.lock().expect("lock target/py-venv.lock");
+    let lock_path = target.join(format!("{name}.lock"));
+    let lock = std::fs::File::create(&lock_path).expect("create venv lock file");
+    lock.lock()
+        .unwrap_or_else(|e| panic!("lock {}: {e}", lock_path.display()));
     let marker = venv.join("installed-requirements.txt");
     let python = venv.join("bin/python");
     if std::fs::read_to_string(&marker).ok().as_deref() != Some(wanted.as_str()) {
