@@ -53,7 +53,6 @@ NODE_ARGS = ["-p", "pose_source:=tf", "-p", "obstacle_source:=scan", "-p", "driv
              "-p", "use_sim_time:=true", "-p", f"max_speed:={MAX_V}", "-p", f"max_angular_speed:={MAX_W}",
              # docs/node.md "Scan circles": 0.1 for the fit, plus the robot's radius.
              "-p", f"scan_radius_enlargement:={0.1 + RADIUS:.2f}"]
-MODE_STOPPED, MODE_GOAL_REACHED = 2, 3
 
 
 class Sim:
@@ -128,6 +127,14 @@ def at_goal(sim, world, tol):
     return math.dist(sim.pose()[:2], world.goal) <= tol
 
 
+def what_was_hit(world, sim):
+    """The kind of the obstacle nearest the robot: wall, box, circle or boundary."""
+    at = irsim_worlds.Point(*sim.pose()[:2])
+    kinds = [irsim_worlds.kind(spec) for (_, spec) in world.obstacles] + ["boundary"]
+    dists = [g.distance(at) for g in world.geometries() + [irsim_worlds.boundary()]]
+    return kinds[int(np.argmin(dists))]
+
+
 def episode_record(world, controller, outcome, sim, t, extra):
     return {"scenario": world.scenario, "seed": world.seed, "controller": controller, "outcome": outcome,
             "path_length": round(sim.path_length, 3), "sim_time": round(t, 2),
@@ -145,10 +152,12 @@ def run_dwa(world, args, workdir):
         if at_goal(sim, world, args.goal_tolerance):
             return episode_record(world, "dwa", "success", sim, t, {})
         v, w = dwa.command(sim.pose(), sim.velocity(), sim.scan_points(), world.goal)
+        speed = abs(sim.velocity()[0])
         sim.step(v, w)
         t += args.dt
         if sim.collided():
-            return episode_record(world, "dwa", "collision", sim, t, {})
+            return episode_record(world, "dwa", "collision", sim, t,
+                                  {"hit": what_was_hit(world, sim), "speed": round(speed, 3)})
     return episode_record(world, "dwa", "timeout", sim, t, {})
 
 
@@ -157,7 +166,8 @@ def run_node(world, args, workdir, link):
     import irsim_node  # DDS only where the node is the controller
     sim = Sim(world, args.dt, workdir)
     if link.others():
-        raise SystemExit(json.dumps({"error": "another node publishes cmd_vel on this domain"}))
+        raise SystemExit(json.dumps({"error": "something else publishes cmd_vel or step on this domain",
+                                     "publishers": link.others_described()}))
     log = os.path.join(args.log_dir or workdir, f"node-{world.scenario}-{world.seed}.log")
     node = irsim_node.start_node(args.node_bin, NODE_ARGS + args.node_args, log)
     try:
@@ -167,20 +177,27 @@ def run_node(world, args, workdir, link):
         result = drive_with_node(world, args, sim, link)
     finally:
         irsim_node.stop_node(node)
-        link.wait_unmatched(10.0)
+        link.wait_unmatched(60.0)  # a killed node's endpoints go when their lease ends
     return {**result, "node_log": log}
 
 
-def drive_with_node(world, args, sim, link):
+def send_goal(world, args, sim, link):
+    """The goal, every period until a step names it (at most 100), the robot standing
+    still; returns whether it was named and the simulated time after."""
     t = T0
-    confirmed = False
-    for _ in range(100):  # the goal, until a step names it; the robot stands still
+    for _ in range(100):
         link.publish(t, sim, world.goal)
-        confirmed = link.await_step(t, 0.3, goal=world.goal) is not None
+        named = link.await_step(t, 0.3, goal=world.goal) is not None
         t += args.dt
-        if confirmed:
-            break
-    start, (v, w) = t, (0.0, 0.0)
+        if named:
+            return True, t
+    return False, t
+
+
+def drive_with_node(world, args, sim, link):
+    """The episode: each period the inputs, the node's step, IR-SIM's step."""
+    confirmed, t = send_goal(world, args, sim, link)
+    start, (v, w), speed = t, (0.0, 0.0), 0.0
     outcome = "timeout" if confirmed else "goal_not_taken"
     while confirmed and t - start < args.time_limit:
         reached = link.goal_reached and at_goal(sim, world, args.goal_tolerance + 0.05)
@@ -190,12 +207,14 @@ def drive_with_node(world, args, sim, link):
         link.publish(t, sim, None)
         step = link.await_step(t, args.step_timeout)
         v, w = link.twist if step is not None else (v, w)
+        speed = abs(sim.velocity()[0])
         sim.step(v, w)
         t += args.dt
         if sim.collided():
             outcome = "collision"
             break
-    return episode_record(world, "node", outcome, sim, t - start, link.counts())
+    hit = {"hit": what_was_hit(world, sim), "speed": round(speed, 3)} if outcome == "collision" else {}
+    return episode_record(world, "node", outcome, sim, t - start, {**link.counts(), **hit})
 
 
 def summary(records, args):

@@ -21,7 +21,8 @@ from ros_msgs import (
 from robot_peer import CLOCK_QOS
 from tf_scan_peer import compose, edge, inverse, quat, stamp
 
-MODE_STOPPED, MODE_GOAL_REACHED = 2, 3
+MODE_GOAL_REACHED = 3
+CLOCK_AGAIN = 0.25  # wall seconds without the period's step before /clock is sent again
 REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
@@ -82,6 +83,9 @@ class Link:
         """Whether something else (a node not started by the bridge) is on the domain."""
         return bool(self.cmd_r.get_matched_publications() or self.step_r.get_matched_publications())
 
+    def others_described(self):
+        return [str(m) for m in self.cmd_r.get_matched_publications() + self.step_r.get_matched_publications()]
+
     def wait_matched(self, seconds):
         end = time.monotonic() + seconds
         while time.monotonic() < end and not self.matched():
@@ -120,9 +124,13 @@ class Link:
 
     def await_step(self, t, seconds, goal=None):
         """The node's step for the pose of time t (and the cmd_vel sent just before it), or
-        None after `seconds` of wall time. With `goal`: only a step whose subgoal is it."""
-        end = time.monotonic() + seconds
+        None after `seconds` of wall time (counted as late). With `goal`: only a step whose
+        subgoal is it."""
+        end, again = time.monotonic() + seconds, time.monotonic() + CLOCK_AGAIN
         while time.monotonic() < end:
+            if time.monotonic() > again:  # /clock is best effort: a lost one stalls the node
+                self.clock_w.write(Clock(clock=stamp(t)))
+                again = time.monotonic() + CLOCK_AGAIN
             self.take_side_channels()
             for st in self.step_r.take(N=100):
                 if isinstance(st, StepCommand) and self.count_step(st, t, goal):

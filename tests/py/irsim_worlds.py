@@ -132,6 +132,14 @@ def generate(scenario, seed, body):
             return World(scenario, seed, obstacles, *found)
 
 
+def kind(spec):
+    """`wall`, `box` or `circle`, from an obstacle's IR-SIM description."""
+    shape = spec["shape"]
+    if shape["name"] == "circle":
+        return "circle"
+    return "wall" if min(shape["length"], shape["width"]) <= WALL_THICKNESS else "box"
+
+
 def boundary_spec():
     return {"shape": {"name": "linestring", "vertices": [list(p) for p in boundary().coords]},
             "state": [0.0, 0.0, 0.0]}
