@@ -9,6 +9,8 @@
 //!   around it) it drives the robot to the goal without a collision.
 //! - The dynamic-window reference (`--controller dwa`, no node) reaches the goal on a few
 //!   seeded `clutter` and `walls` worlds: the measuring rig's reference must work.
+//! - The worlds keep their rules (docs/irsim.md), measured on IR-SIM's obstacles built
+//!   from the world files: start and goal 6 m apart, 0.4 m clear, the line between blocked.
 //!
 //! Domain 231 (Cyclone DDS takes domain ids up to 232 with its default ports).
 
@@ -24,6 +26,14 @@ const DOMAIN: &str = "231";
 
 /// Runs the bridge with `args`; returns its episode lines and its summary line.
 fn bridge(args: &[&str], log_dir: &Path) -> (Vec<Value>, Value) {
+    let mut lines = bridge_lines(args, log_dir);
+    let summary = lines.pop().expect("no output");
+    assert!(summary.get("summary").is_some(), "{summary}");
+    (lines, summary)
+}
+
+/// Runs the bridge with `args`; returns its JSON lines.
+fn bridge_lines(args: &[&str], log_dir: &Path) -> Vec<Value> {
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/py/irsim_bridge.py");
     let out = Command::new(pyenv::irsim_python())
         .arg(&script)
@@ -36,13 +46,10 @@ fn bridge(args: &[&str], log_dir: &Path) -> (Vec<Value>, Value) {
     let stdout = String::from_utf8_lossy(&out.stdout);
     let ctx = format!("{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
     assert!(out.status.success(), "bridge failed: {ctx}");
-    let mut lines: Vec<Value> = stdout
+    stdout
         .lines()
         .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}\n{ctx}")))
-        .collect();
-    let summary = lines.pop().unwrap_or_else(|| panic!("no output: {ctx}"));
-    assert!(summary.get("summary").is_some(), "{ctx}");
-    (lines, summary)
+        .collect()
 }
 
 fn node_log(episode: &Value) -> String {
@@ -105,6 +112,26 @@ fn the_dwa_reference_reaches_the_goal_in_clutter_and_walls_worlds() {
                 line.unwrap() >= 6.0 && path.unwrap() >= line.unwrap() - 0.3,
                 "{e}"
             );
+        }
+    }
+}
+
+#[test]
+fn the_worlds_keep_their_rules_on_irsims_own_obstacles() {
+    let dir = tempfile::tempdir().unwrap();
+    for scenario in ["clutter", "walls"] {
+        let args = ["--check-worlds", "--scenario", scenario, "--worlds", "8"];
+        let worlds = bridge_lines(&args, dir.path());
+        assert_eq!(worlds.len(), 8);
+        for w in &worlds {
+            let f = |k: &str| w[k].as_f64().unwrap_or_else(|| panic!("{k}: {w}"));
+            assert!(f("start_goal") >= 6.0, "{w}");
+            assert!(
+                f("start_clearance") >= 0.4 && f("goal_clearance") >= 0.4,
+                "{w}"
+            );
+            assert_eq!(w["line_blocked"], true, "{w}");
+            assert!(w["obstacles"].as_u64().unwrap() >= 3, "{w}");
         }
     }
 }

@@ -217,6 +217,21 @@ def drive_with_node(world, args, sim, link):
     return episode_record(world, "node", outcome, sim, t - start, {**link.counts(), **hit})
 
 
+def world_facts(world, workdir):
+    """What the world rules promise, measured on IR-SIM's own obstacles (built from the
+    world file): start to goal, the start's and the goal's clearance, whether the straight
+    line between them crosses an obstacle."""
+    sim = Sim(world, 0.1, workdir)
+    geoms = [o.geometry for o in sim.env.obstacle_list]  # the world's, then the boundary
+    start = sim.pose()[:2]
+    line = irsim_worlds.LineString([start, world.goal])
+    clear = lambda p: min(g.distance(irsim_worlds.Point(*p)) for g in geoms)
+    return {"scenario": world.scenario, "seed": world.seed, "obstacles": len(geoms),
+            "start_goal": round(math.dist(start, world.goal), 3), "start_clearance": round(clear(start), 3),
+            "goal_clearance": round(clear(world.goal), 3),
+            "line_blocked": any(g.intersects(line) for g in geoms[:-1])}
+
+
 def summary(records, args):
     n = len(records)
     rate = lambda o: round(sum(r["outcome"] == o for r in records) / n, 3) if n else None
@@ -240,9 +255,11 @@ def parse_args(argv):
     a.add_argument("--goal-tolerance", type=float, default=0.3)
     a.add_argument("--step-timeout", type=float, default=2.0,
                    help="wall seconds to wait for the node's step of a period")
+    a.add_argument("--check-worlds", action="store_true",
+                   help="print each world's facts (measured on IR-SIM's obstacles) instead of running it")
     a.add_argument("node_args", nargs="*", help="after --: more --ros-args for the node (-p name:=value)")
     args = a.parse_args(argv)
-    if args.controller == "node" and not args.node_bin:
+    if args.controller == "node" and not args.node_bin and not args.check_worlds:
         a.error("--controller node needs --node-bin")
     return args
 
@@ -250,17 +267,21 @@ def parse_args(argv):
 def main(argv):
     args = parse_args(argv)
     link = None
-    if args.controller == "node":
+    if args.controller == "node" and not args.check_worlds:
         import irsim_node
         link = irsim_node.Link(int(os.environ.get("ROS_DOMAIN_ID", "0")), ODOM_IN_MAP, LASER_ON_BASE)
     records = []
     with tempfile.TemporaryDirectory() as workdir:
         for seed in range(args.seed, args.seed + args.worlds):
             world = irsim_worlds.generate(args.scenario, seed, RADIUS + 0.1)
+            if args.check_worlds:
+                print(json.dumps(world_facts(world, workdir)), flush=True)
+                continue
             r = run_dwa(world, args, workdir) if link is None else run_node(world, args, workdir, link)
             records.append(r)
             print(json.dumps(r), flush=True)
-    print(json.dumps(summary(records, args)), flush=True)
+    if not args.check_worlds:
+        print(json.dumps(summary(records, args)), flush=True)
 
 
 if __name__ == "__main__":
