@@ -17,7 +17,8 @@ for the node's `step` for that pose (and the `cmd_vel` sent with it) and steps I
 `--dt` with the last command. /tf_static (map -> odom, base_link -> laser) goes out before
 the node starts; the goal goes out on `goal_pose` (in map) until the node's step names it.
 
-An episode ends at the goal (within --goal-tolerance of it; or when the node says goal
+An episode whose `cmd_vel` had more than one publisher at some period (another node on
+the domain) is reported as `interfered`. An episode ends at the goal (within --goal-tolerance of it; or when the node says goal
 reached within --goal-tolerance + 0.05, its pose is a period old), on a collision
 (IR-SIM's collision flag) or at --time-limit simulated seconds. One JSON line per episode,
 then one summary line.
@@ -213,6 +214,8 @@ def drive_with_node(world, args, sim, link):
         if sim.collided():
             outcome = "collision"
             break
+    if link.publishers_max > 1:  # another node's cmd_vel may have driven the robot
+        outcome = "interfered"
     hit = {"hit": what_was_hit(world, sim), "speed": round(speed, 3)} if outcome == "collision" else {}
     return episode_record(world, "node", outcome, sim, t - start, {**link.counts(), **hit})
 

@@ -72,7 +72,7 @@ class Link:
             r.take(N=1000)
         self.twist, self.goal_reached = (0.0, 0.0), False
         self.modes, self.shielded, self.rejected, self.late = {}, 0, 0, 0
-        self.scan_circles_max, self.last_reason = 0, ""
+        self.scan_circles_max, self.last_reason, self.publishers_max = 0, "", 0
 
     def matched(self):
         return bool(self.tf_w.get_matched_subscriptions() and self.clock_w.get_matched_subscriptions()
@@ -164,6 +164,7 @@ class Link:
             time.sleep(0.001)
 
     def take_side_channels(self):
+        self.publishers_max = max(self.publishers_max, len(self.cmd_r.get_matched_publications()))
         for m in self.log_r.take(N=100):
             if isinstance(m, Log) and "rejected a message" in m.msg:
                 self.rejected += 1
@@ -175,4 +176,5 @@ class Link:
         names = {0: "deterministic", 1: "learning", 2: "stopped", 3: "goal_reached", 4: "stuck"}
         return {"steps": {names.get(k, str(k)): v for (k, v) in sorted(self.modes.items())},
                 "shielded": self.shielded, "rejected": self.rejected, "late": self.late,
-                "scan_circles_max": self.scan_circles_max, "last_reason": self.last_reason}
+                "scan_circles_max": self.scan_circles_max, "last_reason": self.last_reason,
+                "cmd_vel_publishers": self.publishers_max}
