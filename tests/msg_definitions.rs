@@ -234,6 +234,11 @@ fn check(type_name: &str, shape: &Shape) {
     let text =
         msg_def::definition_text(type_name).unwrap_or_else(|| panic!("no .msg for {type_name}"));
     let def = msg_def::parse(msg_def::package_of(type_name), text).expect("parse");
+    check_fields(type_name, &def, fields);
+}
+
+/// Compares recorded fields with a parsed definition (a message, or one half of a service).
+fn check_fields(type_name: &str, def: &msg_def::MsgDefinition, fields: &[(&'static str, Shape)]) {
     let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();
     let msg_names: Vec<&str> = def.fields.iter().map(|f| f.name.as_str()).collect();
     assert_eq!(names, msg_names, "field names and order of {type_name}");
@@ -452,4 +457,114 @@ fn service_definitions_match() {
     let (treq, tresp) = trig.split_once("---").unwrap();
     assert!(msg_def::parse("std_srvs", treq).unwrap().fields.is_empty());
     assert_eq!(msg_def::parse("std_srvs", tresp).unwrap(), resp);
+}
+
+/// Checks one half (`---`-separated) of a `.srv` against the recorded struct `shape`.
+fn check_srv_half(type_name: &str, text: &str, shape: &Shape) {
+    let Shape::Struct(_, fields) = shape else {
+        panic!("{type_name}: not a struct")
+    };
+    let def = msg_def::parse(msg_def::package_of(type_name), text).expect("parse");
+    if def.fields.is_empty() {
+        // rosidl gives an empty request one placeholder byte.
+        let want = vec![("structure_needs_at_least_one_member", Shape::Prim("uint8"))];
+        assert_eq!(fields, &want, "{type_name}: empty half");
+        return;
+    }
+    check_fields(type_name, &def, fields);
+}
+
+fn check_srv(type_name: &str, text: &str, req: &Shape, resp: &Shape) {
+    let (q, r) = text.split_once("---").expect("a .srv has ---");
+    check_srv_half(&format!("{type_name}_Request"), q, req);
+    check_srv_half(&format!("{type_name}_Response"), r, resp);
+}
+
+#[test]
+fn lifecycle_and_bond_messages_match_their_definitions() {
+    use reflex_nav::ros::wire::lifecycle_messages as lm;
+    check_message(&lm::State::default());
+    check_message(&lm::Transition::default());
+    check_message(&lm::TransitionDescription::default());
+    check_message(&lm::TransitionEvent::default());
+    check_message(&lm::Status::default());
+    let empty = shape_of(&lm::EmptyRequest::default());
+    check_srv(
+        "lifecycle_msgs/srv/ChangeState",
+        include_str!("../msgs/ros2_std/lifecycle_msgs/srv/ChangeState.srv"),
+        &shape_of(&lm::ChangeStateRequest::default()),
+        &shape_of(&lm::ChangeStateResponse::default()),
+    );
+    check_srv(
+        "lifecycle_msgs/srv/GetState",
+        include_str!("../msgs/ros2_std/lifecycle_msgs/srv/GetState.srv"),
+        &empty,
+        &shape_of(&lm::GetStateResponse::default()),
+    );
+    check_srv(
+        "lifecycle_msgs/srv/GetAvailableStates",
+        include_str!("../msgs/ros2_std/lifecycle_msgs/srv/GetAvailableStates.srv"),
+        &empty,
+        &shape_of(&lm::GetAvailableStatesResponse {
+            available_states: vec![lm::State::default()],
+        }),
+    );
+    check_srv(
+        "lifecycle_msgs/srv/GetAvailableTransitions",
+        include_str!("../msgs/ros2_std/lifecycle_msgs/srv/GetAvailableTransitions.srv"),
+        &empty,
+        &shape_of(&lm::GetAvailableTransitionsResponse {
+            available_transitions: vec![lm::TransitionDescription::default()],
+        }),
+    );
+}
+
+/// The state and transition ids the node uses are the constants of the `.msg` files.
+#[test]
+fn lifecycle_ids_match_the_msg_constants() {
+    use reflex_nav::ros::node::lifecycle::{ALL_STATES, EDGES, transition as t};
+    let consts = |name: &str| -> Vec<(String, String)> {
+        let text = msg_def::definition_text(name).unwrap();
+        let def = msg_def::parse("lifecycle_msgs", text).unwrap();
+        def.constants
+            .iter()
+            .map(|c| (c.name.clone(), c.value.clone()))
+            .collect()
+    };
+    let states = consts("lifecycle_msgs/msg/State");
+    for (id, label) in ALL_STATES {
+        let hit = states
+            .iter()
+            .find(|(n, _)| n.ends_with(&format!("_{}", label.to_uppercase())));
+        assert_eq!(
+            hit.map(|(_, v)| v.clone()),
+            Some(id.to_string()),
+            "state {label}"
+        );
+    }
+    let transitions = consts("lifecycle_msgs/msg/Transition");
+    let value = |n: &str| {
+        transitions
+            .iter()
+            .find(|(k, _)| k == n)
+            .map(|(_, v)| v.clone())
+    };
+    let named = [
+        ("TRANSITION_CONFIGURE", t::CONFIGURE),
+        ("TRANSITION_CLEANUP", t::CLEANUP),
+        ("TRANSITION_ACTIVATE", t::ACTIVATE),
+        ("TRANSITION_DEACTIVATE", t::DEACTIVATE),
+        ("TRANSITION_UNCONFIGURED_SHUTDOWN", t::UNCONFIGURED_SHUTDOWN),
+        ("TRANSITION_INACTIVE_SHUTDOWN", t::INACTIVE_SHUTDOWN),
+        ("TRANSITION_ACTIVE_SHUTDOWN", t::ACTIVE_SHUTDOWN),
+        ("TRANSITION_ON_CONFIGURE_SUCCESS", t::ON_CONFIGURE_SUCCESS),
+        ("TRANSITION_ON_CLEANUP_SUCCESS", t::ON_CLEANUP_SUCCESS),
+        ("TRANSITION_ON_ACTIVATE_SUCCESS", t::ON_ACTIVATE_SUCCESS),
+        ("TRANSITION_ON_DEACTIVATE_SUCCESS", t::ON_DEACTIVATE_SUCCESS),
+        ("TRANSITION_ON_SHUTDOWN_SUCCESS", t::ON_SHUTDOWN_SUCCESS),
+    ];
+    for (n, id) in named {
+        assert_eq!(value(n), Some(id.to_string()), "{n}");
+    }
+    assert_eq!(EDGES.len(), 7);
 }

@@ -6,6 +6,7 @@
 use super::bag_log::{LogTopics, NodeClock, NodeLog, secs};
 use super::follow_path::FollowPath;
 use super::follow_path_dds::ActionEndpoints;
+use super::lifecycle_dds::{Gate, LifecycleIo, stop_output};
 use super::logic::{NodeLogic, Output, Rejection};
 use super::node_error::{NodeError, dds};
 use super::param_events::ParamEvents;
@@ -24,6 +25,7 @@ use crate::ros::wire::messages::{
 use crate::ros::wire::ros_args::Names;
 use crate::ros::wire::sim_messages::Clock;
 use futures::{FutureExt, StreamExt};
+use ros2_client::dds::rustdds::GUID;
 use ros2_client::log::LogLevel;
 use ros2_client::{Context, Node, Subscription};
 use std::time::Duration;
@@ -413,13 +415,18 @@ pub fn run(
     let rmw = std::env::var("RMW_IMPLEMENTATION").ok();
     let mappings = mappings_for(logic.params().service_mapping, rmw.as_deref());
     let services = Services::new(&ctx, names, mappings)?;
+    let lifecycle = LifecycleIo::new(&ctx, &mut node, names, mappings, logic.params())?;
     let action = ActionEndpoints::new(
         ctx.domain_participant(),
         &names.resolve("follow_path")?,
         mappings,
         logic.params().follow_path_layout,
     )?;
-    advertise_in_graph(&ctx, names, &services, &action, &log)?;
+    let managed_guids = lifecycle
+        .as_ref()
+        .map(LifecycleIo::guids)
+        .unwrap_or_default();
+    advertise_in_graph(&ctx, names, &services, &action, managed_guids, &log)?;
     let spinner = node.spinner().map_err(dds("spinner"))?;
     smol::spawn(spinner.spin()).detach();
 
@@ -433,6 +440,9 @@ pub fn run(
         mappings,
         logic.learning()
     ));
+    if lifecycle.is_some() {
+        log.info("managed: unconfigured, waiting for a lifecycle manager's transitions");
+    }
     let node_io = NodeIo {
         inputs,
         tf_scan,
@@ -443,6 +453,8 @@ pub fn run(
         action: &action,
         events: &events,
         log: &log,
+        lifecycle: lifecycle.as_ref(),
+        gate: Gate::new(logic.params(), &names.node),
     };
     smol::block_on(serve(node_io, &mut logic, shutdown));
     outputs.stop_robot(&logic, &log);
@@ -458,9 +470,12 @@ fn advertise_in_graph(
     names: &Names,
     services: &Services,
     action: &ActionEndpoints,
+    (managed_readers, managed_writers): (Vec<GUID>, Vec<GUID>),
     log: &Logger,
 ) -> Result<(), NodeError> {
     let (mut readers, mut writers) = services.guids();
+    readers.extend(managed_readers);
+    writers.extend(managed_writers);
     let (r, w) = action.guids();
     readers.extend(r);
     writers.extend(w);
@@ -498,6 +513,9 @@ struct NodeIo<'a> {
     action: &'a ActionEndpoints,
     events: &'a ParamEvents,
     log: &'a Logger,
+    /// `managed`: the lifecycle services and bond, and what the state allows.
+    lifecycle: Option<&'a LifecycleIo>,
+    gate: Gate,
 }
 
 /// The event loop: every input, request and watchdog tick goes to the logic; a pose, an
@@ -513,6 +531,8 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         action,
         events,
         log,
+        lifecycle,
+        mut gate,
     } = io;
     let mut follow: FollowPath<ReplyTo> = FollowPath::default();
     let send_goal_s = action.goals();
@@ -531,6 +551,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     let scan_s = optional(tf_scan_subs.scan.as_ref().map(|s| s.async_stream()));
     let clock_s = optional(clock_sub.as_ref().map(|s| s.async_stream()));
     let calls_s = services.calls();
+    let lifecycle_s = optional(lifecycle.map(LifecycleIo::calls));
     let mut timer = StreamExt::fuse(smol::Timer::interval(period));
     let stop = shutdown.recv().fuse();
     futures::pin_mut!(
@@ -544,6 +565,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         scan_s,
         clock_s,
         calls_s,
+        lifecycle_s,
         send_goal_s,
         cancel_goal_s,
         get_result_s,
@@ -552,10 +574,10 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     loop {
         let mut ticked = false;
         futures::select! {
-            m = goal_s.select_next_some() => if let Some(msg) = take_input(tf_scan.goal(m, logic, log, secs(outputs.clock.next())), "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
+            m = goal_s.select_next_some() => if gate.goal_topic("goal_pose", logic, log) && let Some(msg) = take_input(tf_scan.goal(m, logic, log, secs(outputs.clock.next())), "goal_pose", NodeLogic::on_goal, logic, outputs, &names.goal, log) {
                 log.info(&format!("new goal ({:.3}, {:.3})", msg.pose.position.x, msg.pose.position.y));
             },
-            m = plan_s.select_next_some() => if let Some(msg) = take_input(tf_scan.plan(m, logic, log, secs(outputs.clock.next())), "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
+            m = plan_s.select_next_some() => if gate.goal_topic("plan", logic, log) && let Some(msg) = take_input(tf_scan.plan(m, logic, log, secs(outputs.clock.next())), "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
                 log.info(&format!("new plan of {} waypoints", msg.poses.len()));
             },
             m = pose_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
@@ -581,7 +603,23 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 outputs.watch_log(log, false);
             }
             call = calls_s.select_next_some() => services.answer(call, logic, events, log),
+            call = lifecycle_s.select_next_some() => if let (Some(io), Some(st)) = (lifecycle, gate.state())
+                && let Some(why) = io.answer(call, st, log)
+            {
+                let t = outputs.clock.next();
+                let fx = follow.abort_active(&why, logic);
+                outputs.publish(stop_output(logic, &why, secs(t)), &logic.params().base_frame_id.clone(), log, t);
+                action.apply(fx, || follow.status_array(), log);
+            },
             r = send_goal_s.select_next_some() => if let Some((req, to)) = bad_request("follow_path send_goal", r, log) {
+                if !gate.accepts_goals() {
+                    log.warn(&format!("{} goal {} rejected: the managed node is not active", action.name, super::follow_path_dds::hex(&req.goal_id)));
+                    let resp = crate::ros::wire::action_messages::SendGoalResponse { accepted: false, stamp: crate::ros::wire::messages::Time::from_secs_f64(secs(outputs.clock.next())) };
+                    if let Err(e) = action.reply_goal(&to, &resp) {
+                        log.warn(&e.to_string());
+                    }
+                    continue;
+                }
                 log.info(&format!("{} goal {}: a path of {} poses", action.name, super::follow_path_dds::hex(&req.goal_id), req.goal.path.poses.len()));
                 let t = outputs.logged_follow_path_goal(&req);
                 let (resp, fx) = follow.send_goal(&req, secs(t), logic);
@@ -604,7 +642,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         }
         // With use_sim_time, nothing steps before the first /clock, nor while /clock is
         // behind the latest time it gave (a reset: the node's time stands still).
-        if ticked && !outputs.clock.waiting_for_sim_time() && !sim.is_behind() {
+        if ticked && gate.drives() && !outputs.clock.waiting_for_sim_time() && !sim.is_behind() {
             let t = outputs.clock.next();
             tf_scan.on_tick(logic, log, secs(t));
             let out = guarded_tick(logic, log, t);

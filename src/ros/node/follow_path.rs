@@ -255,6 +255,17 @@ impl<R> FollowPath<R> {
         )
     }
 
+    /// Ends the running goal, if any, ABORTED with `why` and stops the robot (a managed node
+    /// deactivated, or its bond broken; as Nav2's action server ends its goals then).
+    pub fn abort_active(&mut self, why: &str, logic: &mut NodeLogic) -> Effects<R> {
+        let mut fx = Effects::default();
+        if let Some(id) = self.active {
+            let res = result(FollowPathResult::UNKNOWN, why);
+            self.end(id, GoalStatus::ABORTED, res, logic, &mut fx);
+        }
+        fx
+    }
+
     /// `get_result`: answered now for a finished or unknown goal (status UNKNOWN), else
     /// when the goal ends.
     pub fn get_result(&mut self, req: &GetResultRequest, to: R) -> Effects<R> {

@@ -3,10 +3,13 @@
 //! ROS 2 ([`dds_task`]).
 
 pub mod bag_log;
+pub mod bond;
 pub mod dds_task;
 pub mod discovery;
 pub mod follow_path;
 pub mod follow_path_dds;
+pub mod lifecycle;
+pub mod lifecycle_dds;
 pub mod logic;
 pub mod node_error;
 pub mod param_events;

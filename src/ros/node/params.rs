@@ -115,6 +115,12 @@ pub struct NodeParams {
     /// before the goal is aborted (NO_VALID_CONTROL, TF_ERROR).
     pub failure_tolerance: f64,
     pub follow_path_layout: FollowPathLayout,
+    /// A managed (lifecycle) node: up Unconfigured, driving only while Active (`lifecycle`).
+    pub managed: bool,
+    /// Managed: `goal_pose` and `plan` drive the robot too (off: only FollowPath does).
+    pub goal_topics_when_managed: bool,
+    /// Managed: seconds between bond heartbeats while Active (0: no bond).
+    pub bond_heartbeat_period: f64,
 }
 
 /// Read-only: given at start-up only, refused at run time.
@@ -347,6 +353,18 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
         "follow_path_layout", follow_path_layout, Rule::Any, RO,
         "FollowPath goal and feedback layout: jazzy (Jazzy/Kilted) or rolling (path_handler_id, TrackingFeedback)"
     },
+    param! {
+        "managed", managed, Rule::Any, RO,
+        "A lifecycle node: up Unconfigured, driving only while Active, bonded to its lifecycle manager (false: starts driving)"
+    },
+    param! {
+        "goal_topics_when_managed", goal_topics_when_managed, Rule::Any, RW,
+        "Managed: goal_pose and plan drive the robot too (false: only FollowPath does, as in Nav2)"
+    },
+    param! {
+        "bond_heartbeat_period", bond_heartbeat_period, NON_NEGATIVE, RO,
+        "Managed: seconds between bond heartbeats while Active (0: no bond), as nav2_util's LifecycleNode"
+    },
 ];
 
 /// Looks a parameter up in the table.
@@ -453,6 +471,9 @@ impl Default for NodeParams {
             safety_ttc_s: 1.0,
             failure_tolerance: 2.0,
             follow_path_layout: FollowPathLayout::Jazzy,
+            managed: false,
+            goal_topics_when_managed: false,
+            bond_heartbeat_period: 0.1,
         }
     }
 }

@@ -6,6 +6,7 @@ pub mod action_messages;
 pub mod adapters;
 pub mod dual_service;
 pub mod endpoints;
+pub mod lifecycle_messages;
 pub mod logging;
 pub mod messages;
 pub mod msg_def;

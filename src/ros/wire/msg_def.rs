@@ -129,6 +129,26 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
         "visualization_msgs/msg/MarkerArray",
         include_str!("../../../msgs/ros2_std/visualization_msgs/msg/MarkerArray.msg"),
     ),
+    (
+        "lifecycle_msgs/msg/State",
+        include_str!("../../../msgs/ros2_std/lifecycle_msgs/msg/State.msg"),
+    ),
+    (
+        "lifecycle_msgs/msg/Transition",
+        include_str!("../../../msgs/ros2_std/lifecycle_msgs/msg/Transition.msg"),
+    ),
+    (
+        "lifecycle_msgs/msg/TransitionDescription",
+        include_str!("../../../msgs/ros2_std/lifecycle_msgs/msg/TransitionDescription.msg"),
+    ),
+    (
+        "lifecycle_msgs/msg/TransitionEvent",
+        include_str!("../../../msgs/ros2_std/lifecycle_msgs/msg/TransitionEvent.msg"),
+    ),
+    (
+        "bond/msg/Status",
+        include_str!("../../../msgs/ros2_std/bond/msg/Status.msg"),
+    ),
 ];
 
 /// The text of a known definition, by `pkg/msg/Type`.
