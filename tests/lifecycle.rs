@@ -8,7 +8,7 @@
 //! motion while Unconfigured or Inactive (FollowPath goals rejected, goal_pose ignored);
 //! goal_pose ignored while Active too (only FollowPath moves a managed node); a running
 //! goal aborted and the robot stopped on deactivate; bond heartbeats while Active, and the
-//! robot stopped when the manager's side of the bond goes silent. Domains 224 and 225.
+//! robot stopped when the manager's side of the bond goes silent. Domains 224, 225 and 226.
 
 mod common;
 
@@ -212,6 +212,44 @@ fn check_events(out: &Value) {
         (50, 12, 4),
     ];
     assert_eq!(events, want);
+}
+
+/// `goal_topics_when_managed:=true` gives goal_pose back to an active managed node; the
+/// manager's `active: false` on the bond stops the robot at once.
+#[test]
+fn goal_topics_when_managed_and_the_managers_farewell_stops_the_robot() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let node = NodeProc::start(
+        226,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            "managed:=true",
+            "-p",
+            "goal_topics_when_managed:=true",
+        ],
+        &[],
+    );
+    let out = node.peer_script("lifecycle_peer.py", "farewell", &[]);
+    assert_eq!(
+        (&out["configure"], &out["activate"]),
+        (&json!(true), &json!(true))
+    );
+    let moved = &out["goal_pose_motion"];
+    assert!(moved["moving_twists"].as_i64().unwrap() >= 5, "{moved}");
+    let stop = &out["on_farewell"];
+    assert_eq!(stop["zero_twist"], true, "{stop}");
+    assert_eq!(stop["moving_after_zero"], 0, "{stop}");
+    no_motion(
+        &out["after_farewell_motion"],
+        "after the manager's farewell",
+    );
+    assert_eq!(out["state"], json!([3, "active"]));
+    let log = node.log_text();
+    assert!(log.contains("broke the bond (active: false)"), "{log}");
 }
 
 /// Waits for `fut` at most `secs` seconds.

@@ -234,5 +234,30 @@ def scenario_manager():
     return out
 
 
+
+def scenario_farewell():
+    """Node run with goal_topics_when_managed:=true: goal_pose drives it while Active; then
+    the manager's side says `active: false` and the robot must stop."""
+    m = Manager()
+    out = {"configure": m.change(1), "activate": m.change(3)}
+    m.beating = True
+    m.run_for(0.5)
+    t0 = time.monotonic()
+    m.goal_w.write(pose(5.5, 5.0))
+    m.run_for(1.5)
+    out["goal_pose_motion"] = m.motion_since(t0)
+    m.beating = False
+    t_bye = time.monotonic()
+    m.bond_w.write(BondStatus(header=Header(stamp=stamp()), id=m.node, instance_id=m.instance,
+                              active=False, heartbeat_timeout=4.0, heartbeat_period=HEARTBEAT_PERIOD))
+    m.run_for(0.5)
+    out["on_farewell"] = m.stop_since(t_bye)
+    t0 = time.monotonic()
+    m.goal_w.write(pose(7.0, 7.0))
+    m.run_for(1.0)
+    out["after_farewell_motion"] = m.motion_since(t0)
+    out["state"] = m.state()
+    return out
+
 if __name__ == "__main__":
     print(json.dumps(globals()["scenario_" + sys.argv[1]]()))
