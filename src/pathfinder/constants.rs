@@ -145,7 +145,7 @@ pub struct StrategyConstants {
     /// not learn drive with ([`crate::pathfinder::escape`]); absent (the paper's, and
     /// every experiment of the paper): none. Not written when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub escape: Option<crate::pathfinder::escape::EscapeParams>,
+    pub escape: Option<EscapeParams>,
 }
 
 /// A training that runs with constants of its own ([`Constants::for_phase`]).
@@ -520,6 +520,49 @@ impl Encoding {
     /// files of the paper's encoding keep their bytes.
     pub fn is_paper(&self) -> bool {
         *self == Encoding::Paper
+    }
+}
+
+/// The escape's settings (workspace units, steps).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EscapeParams {
+    /// Steps without progress before following a boundary (default 8).
+    pub patience: usize,
+    /// What counts as progress: this much closer to the goal than the best so far
+    /// (default 0.05).
+    pub min_progress: f64,
+    /// Distance kept from the followed obstacle's edge (default 0.25).
+    pub standoff: f64,
+    /// Length of a following step (default 0.2).
+    pub step: f64,
+    /// Steps of one follow before turning to the other side (default 120).
+    pub max_follow: usize,
+}
+
+impl Default for EscapeParams {
+    fn default() -> Self {
+        EscapeParams {
+            patience: 8,
+            min_progress: 0.05,
+            standoff: 0.25,
+            step: 0.2,
+            max_follow: 120,
+        }
+    }
+}
+
+impl EscapeParams {
+    /// Why these settings cannot drive, if they cannot.
+    pub fn check(&self) -> Result<(), &'static str> {
+        let pos = |x: f64| x.is_finite() && x > 0.0;
+        if self.patience == 0 || self.max_follow == 0 {
+            return Err("patience and max_follow must be at least 1");
+        }
+        if !(pos(self.min_progress) && pos(self.standoff) && pos(self.step)) {
+            return Err("min_progress, standoff and step must be finite numbers > 0");
+        }
+        Ok(())
     }
 }
 

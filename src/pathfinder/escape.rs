@@ -19,53 +19,9 @@
 //! highest success, then SPL, then fewer collisions, among patience 6/8/12, standoff
 //! 0.25/0.35/0.5 and step 0.2/0.25 (docs/evaluate-notes.md, "The escape").
 
-use crate::pathfinder::agent::Agent;
+pub use crate::pathfinder::constants::EscapeParams;
 use crate::world::geometry::{Point, Room};
 use crate::world::scene::{Scene, step_clearance};
-use serde::{Deserialize, Serialize};
-
-/// The escape's settings (workspace units, steps).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct EscapeParams {
-    /// Steps without progress before following a boundary (default 8).
-    pub patience: usize,
-    /// What counts as progress: this much closer to the goal than the best so far
-    /// (default 0.05).
-    pub min_progress: f64,
-    /// Distance kept from the followed obstacle's edge (default 0.25).
-    pub standoff: f64,
-    /// Length of a following step (default 0.2).
-    pub step: f64,
-    /// Steps of one follow before turning to the other side (default 120).
-    pub max_follow: usize,
-}
-
-impl Default for EscapeParams {
-    fn default() -> Self {
-        EscapeParams {
-            patience: 8,
-            min_progress: 0.05,
-            standoff: 0.25,
-            step: 0.2,
-            max_follow: 120,
-        }
-    }
-}
-
-impl EscapeParams {
-    /// Why these settings cannot drive, if they cannot.
-    pub fn check(&self) -> Result<(), &'static str> {
-        let pos = |x: f64| x.is_finite() && x > 0.0;
-        if self.patience == 0 || self.max_follow == 0 {
-            return Err("patience and max_follow must be at least 1");
-        }
-        if !(pos(self.min_progress) && pos(self.standoff) && pos(self.step)) {
-            return Err("min_progress, standoff and step must be finite numbers > 0");
-        }
-        Ok(())
-    }
-}
 
 /// What the escape did with a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -223,39 +179,6 @@ impl Escape {
                 .filter(|c| *c > 0.0)
                 .map(|_| d)
         })
-    }
-}
-
-/// The deterministic path-finder's step (`decide_step`) with its model's escape, for loops
-/// other than the path loop (a baseline's drive, the shield's evaluation): the same steps
-/// the path loop takes. The memory starts afresh whenever the goal it is given changes (a
-/// new subgoal).
-pub struct EscapingDriver<'a> {
-    agent: &'a Agent,
-    escape: Option<Escape>,
-    goal: Option<Point>,
-}
-
-impl<'a> EscapingDriver<'a> {
-    pub fn new(agent: &'a Agent) -> EscapingDriver<'a> {
-        EscapingDriver {
-            agent,
-            escape: agent.constants.strategy.escape.map(Escape::new),
-            goal: None,
-        }
-    }
-
-    /// The step at `robot` for `goal` among `obstacles` in `room`.
-    pub fn step(&mut self, robot: Point, goal: Point, obstacles: Scene<'_>, room: &Room) -> Point {
-        let proposed = self.agent.decide_step(robot, goal, obstacles);
-        let Some(e) = self.escape.as_mut() else {
-            return proposed;
-        };
-        if self.goal != Some(goal) {
-            e.reset();
-            self.goal = Some(goal);
-        }
-        e.step(robot, goal, obstacles, room, proposed).0
     }
 }
 

@@ -9,7 +9,7 @@ use crate::pathfinder::escape::Escape;
 use crate::pathfinder::network::{StepGenerator, Units};
 use crate::pathfinder::reinforcement::{StepOutcome, reinforce};
 use crate::rng::Rng;
-use crate::world::geometry::{Circle, Point};
+use crate::world::geometry::{Circle, Point, Room};
 use crate::world::planner::Subgoals;
 use crate::world::scene::Scene;
 use crate::world::workspace::Workspace;
@@ -293,6 +293,39 @@ fn path_loop<O: FnMut(StepRecord<'_>) + ?Sized>(
         }
     }
     (result.end(), delayed)
+}
+
+/// The deterministic path-finder's step (`decide_step`) with its model's escape, for loops
+/// other than the path loop (a baseline's drive, the shield's evaluation): the same steps
+/// the path loop takes. The memory starts afresh whenever the goal it is given changes (a
+/// new subgoal).
+pub struct EscapingDriver<'a> {
+    agent: &'a Agent,
+    escape: Option<Escape>,
+    goal: Option<Point>,
+}
+
+impl<'a> EscapingDriver<'a> {
+    pub fn new(agent: &'a Agent) -> EscapingDriver<'a> {
+        EscapingDriver {
+            agent,
+            escape: agent.constants.strategy.escape.map(Escape::new),
+            goal: None,
+        }
+    }
+
+    /// The step at `robot` for `goal` among `obstacles` in `room`.
+    pub fn step(&mut self, robot: Point, goal: Point, obstacles: Scene<'_>, room: &Room) -> Point {
+        let proposed = self.agent.decide_step(robot, goal, obstacles);
+        let Some(e) = self.escape.as_mut() else {
+            return proposed;
+        };
+        if self.goal != Some(goal) {
+            e.reset();
+            self.goal = Some(goal);
+        }
+        e.step(robot, goal, obstacles, room, proposed).0
+    }
 }
 
 /// The escape a path drives with: the model's `strategy.escape`, on paths that do not
