@@ -75,6 +75,16 @@ impl Room {
         y1: 10.0,
     };
 
+    /// The room with every wall moved `by` inwards (where a round body's centre may go).
+    pub fn shrunk(&self, by: f64) -> Room {
+        Room {
+            x0: self.x0 + by,
+            y0: self.y0 + by,
+            x1: self.x1 - by,
+            y1: self.y1 - by,
+        }
+    }
+
     /// True when `p` is inside the room or on its walls.
     pub fn contains(&self, p: Point) -> bool {
         p.x >= self.x0 && p.x <= self.x1 && p.y >= self.y0 && p.y <= self.y1

@@ -187,4 +187,41 @@ mod tests {
         assert_eq!(a, b);
         assert!((a[4] - 5.0).abs() < 0.05 && a[4] != 5.0, "{a:?}");
     }
+
+    #[test]
+    fn boxes_and_polygons_of_a_workspace_file_are_seen_by_their_faces() {
+        let ws = crate::world::workspace::Workspace::from_yaml_str(
+            "room: [0, 0, 10, 10]\ngoal: [9, 9]\n\
+             boxes:\n  - {center: [5, 2], size: [2, 1]}\n  - {center: [2, 8], size: [1, 1], yaw_deg: 45}\n\
+             polygons:\n  - [[7, 4], [9, 4], [8, 6]]\n",
+            "test",
+        )
+        .expect("valid");
+        let p = LaserParams {
+            beams: 4,
+            ..Default::default()
+        };
+        // From (5, 5) facing +x: west (room wall), south (the box's top face at y = 2.5),
+        // east (the polygon's left edge from (7, 4) to (8, 6) at y = 5: x = 7.5), north.
+        let r = cast(
+            Point::new(5.0, 5.0),
+            0.0,
+            ws.scene(),
+            &ws.room,
+            &p,
+            &mut rng::seeded(0),
+        );
+        assert_eq!(r, vec![5.0, 2.5, 2.5, 5.0]);
+        // The turned box's corner points at (2, 8 − √2/2) from below.
+        let r = cast(
+            Point::new(2.0, 5.0),
+            0.0,
+            ws.scene(),
+            &ws.room,
+            &p,
+            &mut rng::seeded(0),
+        );
+        let corner = 3.0 - std::f64::consts::FRAC_1_SQRT_2;
+        assert!((f64::from(r[3]) - corner).abs() < 1e-5, "{r:?}");
+    }
 }

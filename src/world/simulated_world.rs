@@ -1,11 +1,14 @@
-//! The simulated world behind `reflex-nav sim` and the demo: a point robot in a workspace,
+//! The simulated world behind `reflex-nav sim` and the demo: a robot in a workspace,
 //! driven either by the path-finder's step targets (as in the paper's simulations) or by
-//! velocity commands integrated over time (holonomic or differential drive); obstacles and
-//! the goal move with their velocities (Fig. 14); collisions are detected on the swept
-//! segment. Pure: time and commands come in, state and events come out.
+//! velocity commands integrated over time (holonomic or differential drive, optionally
+//! within speed and acceleration limits); obstacles and the goal move with their velocities
+//! (Fig. 14); collisions are detected on the swept segment. The robot is a point (the
+//! paper's) or a round body: then collisions are judged in its configuration space, every
+//! obstacle grown by its radius and the room shrunk by it. Pure: time and commands come in,
+//! state and events come out.
 
-use crate::world::geometry::{Circle, Point};
-use crate::world::scene::{Scene, step_clearance};
+use crate::world::geometry::{Circle, Point, Room};
+use crate::world::scene::{Obstacles, Scene, step_clearance};
 use crate::world::workspace::Workspace;
 use serde::{Deserialize, Serialize};
 
@@ -38,6 +41,44 @@ pub struct Velocity {
     pub wz: f64,
 }
 
+/// Speed and acceleration limits of a velocity-driven robot (beyond the paper, whose robot
+/// jumps to each step's target). A command beyond them is clamped: first to the speeds,
+/// then to what the accelerations reach from the current velocity within the update.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotionLimits {
+    /// Largest linear speed (units/s; for a holonomic robot the norm of (vx, vy)).
+    pub max_speed: f64,
+    /// Largest angular speed (rad/s).
+    pub max_angular: f64,
+    /// Largest linear acceleration (units/s²; holonomic: the norm of the change).
+    pub max_accel: f64,
+    /// Largest angular acceleration (rad/s²).
+    pub max_angular_accel: f64,
+}
+
+impl MotionLimits {
+    /// `cmd` within the limits, starting from the body-frame velocity `now`, over `dt`.
+    pub fn apply(&self, now: Velocity, cmd: Velocity, dt: f64) -> Velocity {
+        let v = clamp_norm(Point::new(cmd.vx, cmd.vy), self.max_speed);
+        let from = Point::new(now.vx, now.vy);
+        let v = from + clamp_norm(v - from, self.max_accel * dt);
+        let w = cmd.wz.clamp(-self.max_angular, self.max_angular);
+        let dw = self.max_angular_accel * dt;
+        Velocity {
+            vx: v.x,
+            vy: v.y,
+            wz: now.wz + (w - now.wz).clamp(-dw, dw),
+        }
+    }
+}
+
+/// `v` shortened to at most `max` long.
+fn clamp_norm(v: Point, max: f64) -> Point {
+    let n = v.norm();
+    if n > max && n > 0.0 { v * (max / n) } else { v }
+}
+
 /// What happened during an update.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -62,6 +103,13 @@ pub struct World {
     pub angular: f64,
     pub time: f64,
     pub drive: Drive,
+    /// The body's radius (0: a point, the paper's robot; set after [`World::new`]).
+    pub body: f64,
+    /// Speed and acceleration limits of velocity commands (None: a command is followed at
+    /// once, as before limits existed).
+    pub limits: Option<MotionLimits>,
+    /// The body-frame velocity last applied (what the limits start from).
+    pub twist: Velocity,
     /// Seconds per workspace "step": obstacle and goal velocities are per step (as in the
     /// workspace files) and move velocity/step_period per second.
     pub step_period: f64,
@@ -90,6 +138,9 @@ impl World {
             angular: 0.0,
             time: 0.0,
             drive,
+            body: 0.0,
+            limits: None,
+            twist: Velocity::default(),
             step_period,
             goal_epsilon,
             collided: false,
@@ -121,24 +172,38 @@ impl World {
         self.time += dt;
     }
 
+    /// The obstacles grown by the body and the room shrunk by it: where the body's centre
+    /// may go (the configuration space; the workspace itself for a point).
+    pub fn configuration_space(&self) -> (Obstacles, Room) {
+        let o = self.workspace.scene().to_owned().grown_by(self.body);
+        (o, self.workspace.room.shrunk(self.body))
+    }
+
+    /// eq. 5's clearance of the body moving from its position to `to`; None on collision.
+    fn clearance_to(&self, to: Point) -> Option<f64> {
+        if self.body == 0.0 {
+            return step_clearance(
+                self.position,
+                to,
+                self.workspace.scene(),
+                &self.workspace.room,
+            );
+        }
+        let (o, room) = self.configuration_space();
+        step_clearance(self.position, to, &o, &room)
+    }
+
     /// Moves to `to` unless the segment collides; `goal` is the goal that counts as reached.
     fn move_to(&mut self, to: Point, dt: f64, goal: Point) -> Event {
         if self.collided {
-            self.velocity = Point::zeros();
-            self.angular = 0.0;
+            self.stop();
             return Event::Collision;
         }
-        match step_clearance(
-            self.position,
-            to,
-            self.workspace.scene(),
-            &self.workspace.room,
-        ) {
+        match self.clearance_to(to) {
             None => {
                 self.collided = true;
                 self.min_clearance = 0.0;
-                self.velocity = Point::zeros();
-                self.angular = 0.0;
+                self.stop();
                 Event::Collision
             }
             Some(c) => {
@@ -177,8 +242,17 @@ impl World {
         e
     }
 
-    /// Integrates a velocity command for `dt` seconds (exact for constant v and ω).
+    fn stop(&mut self) {
+        self.velocity = Point::zeros();
+        self.angular = 0.0;
+        self.twist = Velocity::default();
+    }
+
+    /// Integrates a velocity command for `dt` seconds (exact for constant v and ω), within
+    /// the limits when there are any.
     pub fn integrate(&mut self, cmd: Velocity, dt: f64) -> Event {
+        let cmd = self.limited(cmd, dt);
+        self.twist = cmd;
         let delta = self.displacement(cmd, dt);
         self.heading = wrap(self.heading + cmd.wz * dt);
         self.angular = cmd.wz;
@@ -186,6 +260,17 @@ impl World {
         let to = self.position + delta;
         let goal = self.workspace.goal;
         self.move_to(to, dt, goal)
+    }
+
+    /// The command the robot follows: `cmd` within [`World::limits`] from [`World::twist`]
+    /// (a differential robot has no sideways velocity), or `cmd` itself without limits.
+    pub fn limited(&self, cmd: Velocity, dt: f64) -> Velocity {
+        let Some(l) = self.limits else { return cmd };
+        let cmd = match self.drive {
+            Drive::Holonomic => cmd,
+            Drive::Differential => Velocity { vy: 0.0, ..cmd },
+        };
+        l.apply(self.twist, cmd, dt)
     }
 
     /// Where a velocity command held for `dt` seconds would move the robot (the world
@@ -213,8 +298,7 @@ impl World {
     pub fn reset(&mut self, start: Point) {
         self.position = start;
         self.collided = false;
-        self.velocity = Point::zeros();
-        self.angular = 0.0;
+        self.stop();
         self.min_clearance = f64::INFINITY;
         self.travelled = 0.0;
     }
@@ -321,5 +405,118 @@ mod tests {
         assert_eq!(w.step_to(Point::new(8.38, 8.0)), Event::GoalReached);
         w.reset(Point::new(7.5, 8.0));
         assert_eq!(w.step_to(Point::new(8.3, 8.0)), Event::Moving);
+    }
+
+    #[test]
+    fn a_body_collides_where_a_point_passes_and_keeps_off_the_walls() {
+        // The paper's first obstacle is centred (3, 6) with radius 0.75: a step along y = 5.1
+        // passes 0.15 from its edge.
+        let mut w = world(Drive::Holonomic);
+        w.reset(Point::new(1.0, 5.1));
+        assert_eq!(w.step_to(Point::new(2.0, 5.1)), Event::Moving);
+        assert_eq!(
+            w.step_to(Point::new(4.0, 5.1)),
+            Event::Moving,
+            "a point passes"
+        );
+        let mut w = world(Drive::Holonomic);
+        w.body = 0.2;
+        w.reset(Point::new(1.0, 5.1));
+        assert_eq!(w.step_to(Point::new(2.0, 5.1)), Event::Moving);
+        assert_eq!(w.step_to(Point::new(4.0, 5.1)), Event::Collision);
+        // The walls: 0.1 from the room's edge is out of a 0.2 body's room.
+        w.reset(Point::new(1.0, 1.0));
+        assert_eq!(w.step_to(Point::new(1.0, 0.1)), Event::Collision);
+        // A thin wall (a segment) is grown too.
+        let mut ws = Workspace::paper();
+        ws.segments = vec![crate::world::segment::Segment::new(
+            Point::new(8.0, 1.0),
+            Point::new(8.0, 3.0),
+        )];
+        let mut w = World::new(ws, Point::new(7.0, 2.0), Drive::Holonomic, 0.1, 0.05);
+        w.body = 0.2;
+        assert_eq!(w.step_to(Point::new(7.85, 2.0)), Event::Collision);
+        w.reset(Point::new(7.0, 2.0));
+        assert_eq!(w.step_to(Point::new(7.75, 2.0)), Event::Moving);
+        assert!(
+            (w.min_clearance - 0.05).abs() < 1e-12,
+            "{}",
+            w.min_clearance
+        );
+    }
+
+    fn limits() -> MotionLimits {
+        MotionLimits {
+            max_speed: 0.5,
+            max_angular: 1.5,
+            max_accel: 1.0,
+            max_angular_accel: 3.0,
+        }
+    }
+
+    #[test]
+    fn differential_drive_ramps_up_within_its_accelerations_and_speeds() {
+        let mut w = world(Drive::Differential);
+        w.heading = 0.0;
+        w.limits = Some(limits());
+        let full = Velocity {
+            vx: 2.0,
+            vy: 1.0,
+            wz: 0.0,
+        };
+        w.integrate(full, 0.1);
+        assert_eq!(
+            w.twist,
+            Velocity {
+                vx: 0.1,
+                vy: 0.0,
+                wz: 0.0
+            }
+        );
+        assert!((w.position - Point::new(1.01, 1.0)).norm() < 1e-12);
+        for _ in 0..9 {
+            w.integrate(full, 0.1);
+        }
+        assert!((w.twist.vx - 0.5).abs() < 1e-12, "capped at max_speed");
+        // Turning: 0.3 rad/s per 0.1 s up to 1.5 rad/s; braking at 1 m/s².
+        let turn = Velocity {
+            vx: 0.0,
+            vy: 0.0,
+            wz: -9.0,
+        };
+        w.integrate(turn, 0.1);
+        assert!((w.twist.wz + 0.3).abs() < 1e-12 && (w.twist.vx - 0.4).abs() < 1e-12);
+        for _ in 0..9 {
+            w.integrate(turn, 0.1);
+        }
+        assert!((w.twist.wz + 1.5).abs() < 1e-12 && w.twist.vx.abs() < 1e-12);
+    }
+
+    #[test]
+    fn holonomic_limits_bound_the_velocity_vector() {
+        let mut w = world(Drive::Holonomic);
+        w.heading = 0.0;
+        w.limits = Some(limits());
+        w.integrate(
+            Velocity {
+                vx: 3.0,
+                vy: 4.0,
+                wz: 0.0,
+            },
+            0.1,
+        );
+        // 0.1 s at 1 m/s² along (3, 4)/5.
+        assert!((w.twist.vx - 0.06).abs() < 1e-12 && (w.twist.vy - 0.08).abs() < 1e-12);
+        // Without limits a command is followed at once.
+        let mut free = world(Drive::Holonomic);
+        free.heading = 0.0;
+        let cmd = Velocity {
+            vx: 3.0,
+            vy: 4.0,
+            wz: 0.0,
+        };
+        free.integrate(cmd, 0.1);
+        assert_eq!(free.twist, cmd);
+        assert!((free.position - Point::new(1.3, 1.4)).norm() < 1e-12);
     }
 }
