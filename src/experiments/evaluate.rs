@@ -247,7 +247,7 @@ pub fn subgoals(p: &Params, ws: &Workspace, start: Point) -> Option<Subgoals> {
             max_segment: e.planner_max_segment,
             ..PlannerParams::default()
         };
-        plan(&ws.room, &ws.obstacles, start, ws.goal, &params)
+        plan(&ws.room, ws.scene(), start, ws.goal, &params)
             .ok()
             .map(|w| Subgoals::new(w, e.subgoal_tolerance))
     })

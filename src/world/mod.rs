@@ -8,6 +8,7 @@ pub mod geometry;
 pub mod laser;
 pub mod planner;
 pub mod random_workspace;
+pub mod robot_world;
 pub mod scene;
 pub mod segment;
 pub mod simulated_world;

@@ -1,10 +1,12 @@
 //! A global planner for maze-like workspaces (§1, §6): A* on an occupancy grid of the room,
-//! inflated by a safety margin, then shortened by line-of-sight. Its waypoints are the
+//! inflated by a safety margin, then shortened by line-of-sight; obstacles are circles and
+//! segments (walls, boxes' sides), and for a round robot the grid is its configuration space
+//! (every obstacle grown by its body, the room shrunk by it). Its waypoints are the
 //! subgoals that the learned reflexes follow, the paper's hybrid of symbolic planning and
 //! subsymbolic obstacle avoidance (Millán & Torras 1991b).
 
-use crate::world::geometry::{Circle, Point, Room};
-use crate::world::scene::step_clearance;
+use crate::world::geometry::{Point, Room};
+use crate::world::scene::{Scene, step_clearance};
 use serde::{Deserialize, Serialize};
 
 /// Planner settings.
@@ -18,6 +20,9 @@ pub struct PlannerParams {
     /// the distance to its goal (eq. 4), so close subgoals keep its steps short near walls of
     /// obstacles.
     pub max_segment: f64,
+    /// The robot's radius (default 0: a point); `margin` is kept beyond it.
+    #[serde(default)]
+    pub body: f64,
 }
 
 impl Default for PlannerParams {
@@ -26,6 +31,7 @@ impl Default for PlannerParams {
             resolution: 0.1,
             margin: 0.5,
             max_segment: 1.0,
+            body: 0.0,
         }
     }
 }
@@ -33,7 +39,7 @@ impl Default for PlannerParams {
 /// Why no plan was made.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum PlanError {
-    #[error("resolution, margin and max_segment must be finite and > 0")]
+    #[error("resolution, margin and max_segment must be finite and > 0, body finite and >= 0")]
     BadParams,
     #[error("the {0} is not in free space (inside an obstacle or within the margin of a wall)")]
     Blocked(&'static str),
@@ -50,7 +56,7 @@ struct Grid {
 }
 
 impl Grid {
-    fn new(room: &Room, obstacles: &[Circle], p: &PlannerParams) -> Grid {
+    fn new(room: &Room, obstacles: Scene<'_>, p: &PlannerParams) -> Grid {
         let (w, h) = room.size();
         let nx = (w / p.resolution).floor() as usize + 1;
         let ny = (h / p.resolution).floor() as usize + 1;
@@ -107,19 +113,37 @@ impl Grid {
 }
 
 /// Plans from `start` to `goal`: the waypoints after the start, the goal last. Every segment
-/// of start → waypoints keeps `margin` clearance. When the straight line already keeps it,
-/// the plan is the goal alone: free space is the reflexes' job.
-pub fn plan(
+/// of start → waypoints keeps `margin` clearance (beyond the body). When the straight line
+/// already keeps it, the plan is the goal alone: free space is the reflexes' job.
+pub fn plan<'a>(
     room: &Room,
-    obstacles: &[Circle],
+    obstacles: impl Into<Scene<'a>>,
     start: Point,
     goal: Point,
     p: &PlannerParams,
 ) -> Result<Vec<Point>, PlanError> {
     let positive = |v: f64| v.is_finite() && v > 0.0;
-    if !(positive(p.resolution) && positive(p.margin) && positive(p.max_segment)) {
+    let body_ok = p.body.is_finite() && p.body >= 0.0;
+    if !(positive(p.resolution) && positive(p.margin) && positive(p.max_segment) && body_ok) {
         return Err(PlanError::BadParams);
     }
+    let scene = obstacles.into();
+    if p.body > 0.0 {
+        let grown = scene.to_owned().grown_by(p.body);
+        return plan_in(&room.shrunk(p.body), grown.scene(), start, goal, p);
+    }
+    plan_in(room, scene, start, goal, p)
+}
+
+/// [`plan`] in the configuration space (the obstacles and room as the body's centre sees
+/// them).
+fn plan_in(
+    room: &Room,
+    obstacles: Scene<'_>,
+    start: Point,
+    goal: Point,
+    p: &PlannerParams,
+) -> Result<Vec<Point>, PlanError> {
     let clear =
         |a: Point, b: Point| step_clearance(a, b, obstacles, room).is_some_and(|d| d >= p.margin);
     if clear(start, goal) {
@@ -130,6 +154,27 @@ pub fn plan(
         .nearest_free(start)
         .ok_or(PlanError::Blocked("start"))?;
     let g = grid.nearest_free(goal).ok_or(PlanError::Blocked("goal"))?;
+    let cells = astar(&grid, s, g).ok_or(PlanError::NoRoute(p.margin))?;
+    // Line-of-sight shortening over start, cell centres, goal.
+    let mut pts: Vec<Point> = Vec::with_capacity(cells.len() + 2);
+    pts.push(start);
+    pts.extend(cells.iter().map(|&(x, y)| grid.center(x, y)));
+    pts.push(goal);
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i + 1 < pts.len() {
+        let mut j = pts.len() - 1;
+        while j > i + 1 && !(clear(pts[i], pts[j]) && (pts[j] - pts[i]).norm() <= p.max_segment) {
+            j -= 1;
+        }
+        out.push(pts[j]);
+        i = j;
+    }
+    Ok(out)
+}
+
+/// A* over the grid's free cells, 8-connected, from cell `s` to cell `g`.
+fn astar(grid: &Grid, s: (usize, usize), g: (usize, usize)) -> Option<Vec<(usize, usize)>> {
     let scale = 1000.0;
     let (cells, _) = pathfinding::directed::astar::astar(
         &s,
@@ -161,24 +206,8 @@ pub fn plan(
             (d.norm() / grid.res * scale) as u64
         },
         |&c| c == g,
-    )
-    .ok_or(PlanError::NoRoute(p.margin))?;
-    // Line-of-sight shortening over start, cell centres, goal.
-    let mut pts: Vec<Point> = Vec::with_capacity(cells.len() + 2);
-    pts.push(start);
-    pts.extend(cells.iter().map(|&(x, y)| grid.center(x, y)));
-    pts.push(goal);
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i + 1 < pts.len() {
-        let mut j = pts.len() - 1;
-        while j > i + 1 && !(clear(pts[i], pts[j]) && (pts[j] - pts[i]).norm() <= p.max_segment) {
-            j -= 1;
-        }
-        out.push(pts[j]);
-        i = j;
-    }
-    Ok(out)
+    )?;
+    Some(cells)
 }
 
 /// Follows waypoints in order: the current one is the path-finder's goal until the robot is
@@ -216,5 +245,55 @@ impl Subgoals {
         let g = self.current(robot).unwrap_or(goal);
         let last = self.index + 1 >= self.waypoints.len();
         (if last { goal } else { g }, last)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::geometry::Circle;
+    use crate::world::segment::Segment;
+
+    fn length(start: Point, w: &[Point]) -> f64 {
+        let mut at = start;
+        w.iter().fold(0.0, |l, p| {
+            let d = (p - at).norm();
+            at = *p;
+            l + d
+        })
+    }
+
+    #[test]
+    fn a_wall_blocks_the_grid_and_the_body_closes_a_narrow_gap() {
+        // A wall from the floor up to y = 9, a 1-unit gap to the ceiling: around its top.
+        let wall = [Segment::new(Point::new(5.0, 0.0), Point::new(5.0, 9.0))];
+        let scene = Scene::new(&[], &wall);
+        let (s, g) = (Point::new(2.0, 5.0), Point::new(8.0, 5.0));
+        let p = PlannerParams {
+            margin: 0.15,
+            ..PlannerParams::default()
+        };
+        let w = plan(&Room::PAPER, scene, s, g, &p).expect("around the wall");
+        assert!(w.iter().any(|q| q.y > 9.0), "{w:?}");
+        assert!(length(s, &w) > 2.0 * (9.0f64 - 5.0).hypot(3.0));
+        let mut at = s;
+        for q in &w {
+            assert!(step_clearance(at, *q, scene, &Room::PAPER).is_some_and(|c| c >= 0.15));
+            at = *q;
+        }
+        // A body of 0.4 leaves 1 − 0.8 = 0.2 < 2 × 0.15 of the gap: no route.
+        let big = PlannerParams { body: 0.4, ..p };
+        assert_eq!(
+            plan(&Room::PAPER, scene, s, g, &big),
+            Err(PlanError::NoRoute(0.15))
+        );
+        // Circles only, as before segments: a slice of them still plans.
+        let circles = [Circle::new(5.0, 5.0, 1.0)];
+        assert!(plan(&Room::PAPER, &circles, s, g, &p).is_ok());
+        let bad = PlannerParams { body: -0.1, ..p };
+        assert_eq!(
+            plan(&Room::PAPER, &circles, s, g, &bad),
+            Err(PlanError::BadParams)
+        );
     }
 }

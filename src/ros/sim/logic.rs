@@ -263,7 +263,7 @@ impl SimLogic {
         self.waypoints = match &self.settings.planner {
             Some(p) => plan(
                 &self.world.workspace.room,
-                &self.world.workspace.obstacles,
+                self.world.scene(),
                 self.world.position,
                 goal,
                 p,

@@ -214,7 +214,7 @@ impl Recording {
         }
         let w = planner::plan(
             &self.world.workspace.room,
-            self.world.obstacles(),
+            self.world.scene(),
             run.start,
             goal,
             &PlannerParams::default(),
