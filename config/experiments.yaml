@@ -54,6 +54,18 @@ evaluate:
   planner_margins: [0.5, 0.3, 0.15]  # §6 hybrid: planner clearance margins, tried in order
   planner_max_segment: 1.0   # longest segment between subgoals
   subgoal_tolerance: 0.5     # a subgoal is passed within this distance
+robot_worlds:                # issue 22: evaluate's robot worlds (src/world/robot_world.rs), runs of each kind
+  body_radius: 0.2           # the robot's radius (units are metres: the room is 10 x 10 m)
+  endpoint_clearance: 0.3    # start and goal at least this far beyond the body from every obstacle and wall
+  min_start_goal: 5.0        # start-goal distance at least this; the straight line is blocked for the body
+  free_margin: 0.05          # solvable: the planner joins start and goal this far beyond the body
+  max_draws: 200             # draws per world before giving up
+  clutter:                   # circles and boxes
+    first_seed: 2000000
+    mix: {circles: [3, 8], circle_radius: [0.2, 0.6], boxes: [2, 5], box_side: [0.3, 1.2], walls: [0, 0], wall_length: [1.5, 4.0]}
+  walls:                     # thin interior walls of 1.5-4 m, and a few boxes
+    first_seed: 3000000
+    mix: {circles: [0, 0], circle_radius: [0.2, 0.5], boxes: [0, 2], box_side: [0.4, 1.2], walls: [3, 6], wall_length: [1.5, 4.0]}
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
   # repulsion and influence: tuned on the training curriculum's workspaces (the paper's and

@@ -337,7 +337,8 @@ fn run_one(n: Name, ctx: &Ctx, runs: usize, cache: &mut Cache) -> Result<Vec<Rep
         Name::Evaluate => {
             let m = ctx.general()?;
             ex::evaluate::check_seeds(&p, m)?;
-            vec![with_bar(runs64, &|t| ex::evaluate::run(&p, m, t))]
+            // The circles' episodes, then as many of each kind of robot world.
+            vec![with_bar(3 * runs64, &|t| ex::evaluate::run(&p, m, t))]
         }
         Name::All | Name::Tune | Name::Merge => bail!("`{label}` is not a single experiment"),
     })

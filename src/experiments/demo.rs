@@ -72,6 +72,7 @@ pub fn figure(title: &str, ws: &Workspace, episodes: &[DrawnEpisode]) -> Figure 
         &ws.obstacles,
         ws.goal,
     );
+    panel.walls(&ws.segments);
     if ws.is_dynamic() {
         draw_ends(&mut panel, ws, episodes);
     }

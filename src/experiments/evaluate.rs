@@ -421,7 +421,8 @@ pub struct Row {
     pub shield: Option<ShieldCounts>,
 }
 
-fn row_name(c: Controller, model: &Model) -> String {
+/// A controller's name in the tables.
+pub fn row_name(c: Controller, model: &Model) -> String {
     match c {
         Controller::PathFinder => {
             format!("path-finder ({}, {})", model.version, model.training.kind)
@@ -431,7 +432,8 @@ fn row_name(c: Controller, model: &Model) -> String {
     }
 }
 
-/// `p.runs` random episodes, every controller with and without subgoals.
+/// `p.runs` random episodes, every controller with and without subgoals; then `p.runs` of
+/// each kind of robot world ([`super::evaluate_robot`]).
 pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
     let agent = model.to_agent();
     let unbounded = agent
@@ -500,7 +502,8 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         training: None,
         disjoint: false,
     });
-    let md = markdown(p, model, &rows, &eps, &seeds, planned);
+    let robot = super::evaluate_robot::run(p, model, &agent, &b, tick);
+    let md = markdown(p, model, &rows, &eps, &seeds, planned) + "\n\n" + &robot.markdown;
     let csv = csv(&rows);
     let svg = figure(&eps, &columns);
     let mut json = serde_json::json!({
@@ -510,6 +513,7 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
         "mean_draws": mean(&eps.iter().map(|e| e.draws as f64).collect::<Vec<_>>()),
         "rows": rows,
         "baselines": {"potential_field": b.potential_field, "dwa": b.dwa},
+        "robot_worlds": robot.json,
     });
     // The reactive metrics under the controllers' keys (the shield's rows under
     // `path_finder_shield`, their counts under `<key>_counts`); with subgoals under
@@ -537,6 +541,14 @@ pub fn run(p: &Params, model: &Model, tick: Ticker<'_>) -> Report {
             OutFile {
                 name: "evaluate.svg".into(),
                 contents: svg,
+            },
+            OutFile {
+                name: "evaluate-robot.csv".into(),
+                contents: robot.csv,
+            },
+            OutFile {
+                name: "evaluate-robot.svg".into(),
+                contents: robot.svg,
             },
         ],
     }

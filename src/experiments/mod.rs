@@ -9,6 +9,7 @@
 pub mod demo;
 pub mod dynamic;
 pub mod evaluate;
+pub mod evaluate_robot;
 pub mod generalization;
 pub mod maps;
 pub mod noise;

@@ -77,6 +77,33 @@ pub struct EvaluateSettings {
     pub subgoal_tolerance: f64,
 }
 
+/// One kind of robot world of `evaluate` (issue 22): its seeds and its obstacles.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotWorldKind {
+    /// World seeds first_seed .. first_seed + runs (src/world/robot_world.rs).
+    pub first_seed: u64,
+    pub mix: crate::world::robot_world::ObstacleMix,
+}
+
+/// `evaluate`'s robot worlds: a round body among circles, boxes and thin walls.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotWorldSettings {
+    /// The robot's radius (workspace units: metres in a 10 × 10 m room).
+    pub body_radius: f64,
+    /// Start and goal keep this much beyond the body from every obstacle and wall.
+    pub endpoint_clearance: f64,
+    pub min_start_goal: f64,
+    /// A world is solvable when the planner joins start and goal this far beyond the body.
+    pub free_margin: f64,
+    pub max_draws: usize,
+    /// Circles and boxes.
+    pub clutter: RobotWorldKind,
+    /// Thin interior walls and a few boxes.
+    pub walls: RobotWorldKind,
+}
+
 /// Gains of the Khatib potential-field baseline.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -98,6 +125,7 @@ pub struct Settings {
     pub generalization: GeneralizationSettings,
     pub dynamic: DynamicSettings,
     pub evaluate: EvaluateSettings,
+    pub robot_worlds: RobotWorldSettings,
     pub potential_field: PotentialFieldSettings,
     /// The sampling (DWA/DWB-kind) baseline of `evaluate`.
     pub dwa: crate::baselines::dwa::Dwa,
@@ -219,6 +247,9 @@ impl Settings {
                 "planner_max_segment and subgoal_tolerance must be > 0",
             );
         }
+        if let Some((key, reason)) = robot_worlds_error(&self.robot_worlds) {
+            return bad(key, reason);
+        }
         if let Err(err) = self.dwa.validate() {
             return bad(err.key, err.reason);
         }
@@ -228,6 +259,36 @@ impl Settings {
         }
         Ok(())
     }
+}
+
+/// What is wrong with the robot worlds' settings, if anything: (key, reason).
+fn robot_worlds_error(r: &RobotWorldSettings) -> Option<(&'static str, &'static str)> {
+    let nonneg = |v: f64| v.is_finite() && v >= 0.0;
+    if !(nonneg(r.body_radius) && nonneg(r.endpoint_clearance) && nonneg(r.min_start_goal)) {
+        return Some((
+            "robot_worlds.body_radius",
+            "body_radius, endpoint_clearance and min_start_goal must be >= 0",
+        ));
+    }
+    if !(r.free_margin.is_finite() && r.free_margin > 0.0) || r.max_draws == 0 {
+        return Some((
+            "robot_worlds.free_margin",
+            "free_margin must be > 0 and max_draws >= 1",
+        ));
+    }
+    for (key, k) in [
+        ("robot_worlds.clutter.mix", &r.clutter.mix),
+        ("robot_worlds.walls.mix", &r.walls.mix),
+    ] {
+        let counts = [k.circles, k.boxes, k.walls].iter().all(|c| c[0] <= c[1]);
+        let sizes = [k.circle_radius, k.box_side, k.wall_length]
+            .iter()
+            .all(|s| s[0].is_finite() && s[0] > 0.0 && s[0] <= s[1] && s[1].is_finite());
+        if !(counts && sizes) {
+            return Some((key, "needs min <= max, and sizes 0 < min <= max"));
+        }
+    }
+    None
 }
 
 #[cfg(test)]

@@ -124,6 +124,19 @@ impl Panel {
         self
     }
 
+    /// Straight obstacles (walls, boxes' sides) as thick grey lines.
+    pub fn walls(&mut self, segments: &[crate::world::segment::Segment]) -> &mut Panel {
+        for w in segments {
+            self.items.push(Item::Line {
+                points: vec![w.a, w.b],
+                stroke: "#777777".into(),
+                width: 3.0,
+                dashed: false,
+            });
+        }
+        self
+    }
+
     /// The goal as a small square.
     pub fn goal(&mut self, g: Point) -> &mut Panel {
         self.items.push(Item::Square {

@@ -1,0 +1,399 @@
+//! `evaluate`'s robot worlds (issue 22): a round body of `robot_worlds.body_radius` among
+//! circles, boxes and thin walls (src/world/robot_world.rs: *clutter* and *walls*), the
+//! path-finder against the sampling (DWA-kind) controller, each reactive and with the
+//! planner's subgoals. Both see the same obstacles: the true geometry in the body's
+//! configuration space (every obstacle grown by the body, the room shrunk by it), where the
+//! body is a point, so that the step loop, its collision judgement (eq. 5) and SPL are those
+//! of the circles' rows. The robot moves to each step's target, as in those rows.
+//!
+//! Perception: [`Sensing::TrueGeometry`] only. The laser through the node's perception
+//! (`crate::robot::scan_obstacles`) is a second variant to add there once that perception
+//! gives segments: a [`crate::pathfinder::paths::Perception`] for the path-finder and the
+//! same obstacles for the DWA controller.
+
+use super::evaluate::{Baselines, Controller, Episode, Metrics, metrics, run_controller, subgoals};
+use super::{Params, Ticker, par_runs_sharded};
+use crate::experiments::settings::{RobotWorldKind, RobotWorldSettings};
+use crate::figures::svg::{Figure, Panel, colour};
+use crate::pathfinder::agent::Agent;
+use crate::pathfinder::paths::PathResult;
+use crate::training::model::Model;
+use crate::world::robot_world::{RobotWorldSpec, configuration_space, for_seed};
+use serde::Serialize;
+use std::fmt::Write;
+
+/// What the controllers perceive of a robot world.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Sensing {
+    /// The obstacles as they are (grown by the body).
+    TrueGeometry,
+}
+
+/// The two kinds of robot worlds, in the report's order.
+pub const KINDS: [&str; 2] = ["clutter", "walls"];
+
+fn kind<'a>(s: &'a RobotWorldSettings, name: &str) -> &'a RobotWorldKind {
+    if name == "walls" {
+        &s.walls
+    } else {
+        &s.clutter
+    }
+}
+
+/// The generator of one kind of robot world, in `p`'s room.
+pub fn spec(p: &Params, name: &str) -> RobotWorldSpec {
+    let s = &p.settings.robot_worlds;
+    RobotWorldSpec {
+        room: p.workspace.room,
+        mix: kind(s, name).mix,
+        body: s.body_radius,
+        endpoint_clearance: s.endpoint_clearance,
+        min_start_goal: s.min_start_goal,
+        free_margin: s.free_margin,
+        max_draws: s.max_draws,
+    }
+}
+
+/// Episode `i` of a kind: world seed `first_seed + i`, its workspace as drawn (the true
+/// geometry; the controllers run in its configuration space).
+pub fn episode(p: &Params, name: &str, i: usize) -> Episode {
+    let s = &p.settings.robot_worlds;
+    let w = for_seed(&spec(p, name), kind(s, name).first_seed + i as u64);
+    Episode {
+        seed: w.seed,
+        start: w.workspace.training_starts[0],
+        shortest: w.shortest[0],
+        draws: w.draws,
+        workspace: w.workspace,
+    }
+}
+
+/// The controllers of a robot world's rows, in order: each reactive, then each with subgoals.
+const CONTROLLERS: [Controller; 2] = [Controller::PathFinder, Controller::Dwa];
+
+/// One episode: the rows' paths in the body's configuration space, and whether a plan was
+/// made.
+fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<PathResult>, bool) {
+    let c = Episode {
+        workspace: configuration_space(&e.workspace, p.settings.robot_worlds.body_radius),
+        ..e.clone()
+    };
+    let sg = subgoals(p, &c.workspace, c.start);
+    let mut out: Vec<PathResult> = CONTROLLERS
+        .iter()
+        .map(|k| run_controller(*k, agent, b, &c, None))
+        .collect();
+    out.extend(
+        CONTROLLERS
+            .iter()
+            .map(|k| run_controller(*k, agent, b, &c, sg.clone())),
+    );
+    (out, sg.is_some())
+}
+
+/// One row of the robot worlds' table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RobotRow {
+    pub world: String,
+    pub controller: String,
+    pub key: String,
+    pub subgoals: bool,
+    pub sensing: Sensing,
+    pub metrics: Metrics,
+}
+
+/// One kind's results: its rows, episodes, plans made, and the paths (row-major).
+struct KindRuns {
+    rows: Vec<RobotRow>,
+    eps: Vec<Episode>,
+    planned: usize,
+    paths: Vec<Vec<PathResult>>,
+}
+
+/// What the robot worlds add to `evaluate`'s report.
+pub struct RobotWorlds {
+    pub rows: Vec<RobotRow>,
+    pub markdown: String,
+    pub csv: String,
+    pub svg: String,
+    pub json: serde_json::Value,
+}
+
+fn run_kind(
+    p: &Params,
+    model: &Model,
+    agent: &Agent,
+    b: &Baselines,
+    name: &str,
+    stream: u64,
+    tick: Ticker<'_>,
+) -> KindRuns {
+    let eps: Vec<Episode> = (0..p.runs).map(|i| episode(p, name, i)).collect();
+    let runs = par_runs_sharded(p, stream, p.runs, tick, |i, _| {
+        run_episode(agent, b, p, &eps[i])
+    });
+    let paths: Vec<Vec<PathResult>> = (0..2 * CONTROLLERS.len())
+        .map(|j| runs.iter().map(|r| r.0[j].clone()).collect())
+        .collect();
+    let rows = paths
+        .iter()
+        .enumerate()
+        .map(|(j, column)| {
+            let c = CONTROLLERS[j % CONTROLLERS.len()];
+            RobotRow {
+                world: name.into(),
+                controller: super::evaluate::row_name(c, model),
+                key: c.key().into(),
+                subgoals: j >= CONTROLLERS.len(),
+                sensing: Sensing::TrueGeometry,
+                metrics: metrics(&eps, column, p),
+            }
+        })
+        .collect();
+    KindRuns {
+        rows,
+        planned: runs.iter().filter(|r| r.1).count(),
+        eps,
+        paths,
+    }
+}
+
+/// `p.runs` episodes of each kind of robot world (batches `runs1701`, `runs1702`).
+pub fn run(
+    p: &Params,
+    model: &Model,
+    agent: &Agent,
+    b: &Baselines,
+    tick: Ticker<'_>,
+) -> RobotWorlds {
+    let kinds: Vec<KindRuns> = KINDS
+        .iter()
+        .zip([1701, 1702])
+        .map(|(name, stream)| run_kind(p, model, agent, b, name, stream, tick))
+        .collect();
+    let rows: Vec<RobotRow> = kinds.iter().flat_map(|k| k.rows.clone()).collect();
+    let mut json = serde_json::json!({
+        "episodes": p.runs,
+        "settings": p.settings.robot_worlds,
+        "rows": rows,
+    });
+    for (name, k) in KINDS.iter().zip(&kinds) {
+        json[*name] = serde_json::json!({
+            "planned": k.planned,
+            "mean_draws": super::stats::mean(&k.eps.iter().map(|e| e.draws as f64).collect::<Vec<_>>()),
+        });
+    }
+    RobotWorlds {
+        markdown: markdown(p, &rows, &kinds),
+        csv: csv(&rows),
+        svg: figure(&kinds),
+        json,
+        rows,
+    }
+}
+
+fn markdown(p: &Params, rows: &[RobotRow], kinds: &[KindRuns]) -> String {
+    let s = &p.settings.robot_worlds;
+    let mix = |k: &RobotWorldKind| {
+        let m = k.mix;
+        let parts = [
+            (
+                m.circles,
+                format!(
+                    "circles of radius {}–{}",
+                    m.circle_radius[0], m.circle_radius[1]
+                ),
+            ),
+            (
+                m.boxes,
+                format!(
+                    "boxes of sides {}–{} (turned 0–90°)",
+                    m.box_side[0], m.box_side[1]
+                ),
+            ),
+            (
+                m.walls,
+                format!(
+                    "thin walls of {}–{} (any direction)",
+                    m.wall_length[0], m.wall_length[1]
+                ),
+            ),
+        ];
+        let what: Vec<String> = (parts.iter().filter(|(n, _)| n[1] > 0))
+            .map(|(n, t)| format!("{}–{} {t}", n[0], n[1]))
+            .collect();
+        format!(
+            "{}; world seeds {}–{}",
+            what.join(", "),
+            k.first_seed,
+            k.first_seed + (p.runs as u64).saturating_sub(1)
+        )
+    };
+    let planned: Vec<String> = KINDS
+        .iter()
+        .zip(kinds)
+        .map(|(n, k)| format!("{n} {} of {}", k.planned, p.runs))
+        .collect();
+    let mut md = format!(
+        "### Robot worlds (issue 22)\n\n\
+         {} worlds of each kind in the 10 × 10 room (metres), whose four sides are walls the \
+         robot sees: *clutter*: {}; *walls*: {}. A round body of radius {}: start and goal at \
+         least {} beyond it from every obstacle and wall, at least {} apart, the straight line \
+         between them blocked for the body, and the planner joining them {} beyond the body \
+         (else the world is drawn again). Both controllers see the same obstacles, the true \
+         geometry in the body's configuration space (every obstacle grown by the body, the \
+         room shrunk by it), and the robot moves to each step's target, as in the rows above; \
+         SPL's shortest path is the planner's route (A* on a 0.1 grid, shortened by line of \
+         sight). *Subgoals*: as above, planned in the configuration space (plans made: {}).\n\n\
+         | world | controller | subgoals | success | collision | timeout | SPL | length / d (successes) | min clearance (successes) | steps (successes) |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
+        p.runs,
+        mix(&s.clutter),
+        mix(&s.walls),
+        s.body_radius,
+        s.endpoint_clearance,
+        s.min_start_goal,
+        s.free_margin,
+        planned.join(", "),
+    );
+    for r in rows {
+        let m = &r.metrics;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {:.1} % | {:.1} % | {:.1} % | {:.3} | {:.3} | {:.3} | {:.1} |",
+            r.world,
+            r.controller,
+            if r.subgoals { "yes" } else { "no" },
+            100.0 * m.success,
+            100.0 * m.collision,
+            100.0 * m.timeout,
+            m.spl,
+            m.length_ratio,
+            m.min_clearance,
+            m.steps
+        );
+    }
+    md.push_str("\nMin clearance is the body's (beyond its radius).\n\n");
+    md.push_str(&targets(rows));
+    md.push_str("\n![robot worlds]({dir}/evaluate-robot.svg)\n");
+    md
+}
+
+/// Issue 22's targets for the path-finder in each kind of world.
+fn targets(rows: &[RobotRow]) -> String {
+    let mut md = String::from(
+        "Issue 22's targets for the path-finder (true geometry):\n\n\
+         | world | target | measured | met |\n|---|---|---|---|\n",
+    );
+    let find = |w: &str, key: &str, sub: bool| {
+        rows.iter()
+            .find(|r| r.world == w && r.key == key && r.subgoals == sub)
+            .map(|r| r.metrics.clone())
+            .unwrap_or_default()
+    };
+    let yes = |ok: bool| if ok { "yes" } else { "no" };
+    let pct = |x: f64| format!("{:.1} %", 100.0 * x);
+    for w in KINDS {
+        let pf = find(w, Controller::PathFinder.key(), false);
+        let sg = find(w, Controller::PathFinder.key(), true);
+        let dwa = find(w, Controller::Dwa.key(), false);
+        let n = sg.episodes as f64;
+        let lines = [
+            (
+                "reactive: success ≥ 90 %",
+                pct(pf.success),
+                pf.success >= 0.9,
+            ),
+            (
+                "reactive: collisions ≤ 2 %",
+                pct(pf.collision),
+                pf.collision <= 0.02,
+            ),
+            (
+                "reactive: success ≥ the DWA controller's",
+                format!("{} vs {}", pct(pf.success), pct(dwa.success)),
+                pf.success >= dwa.success,
+            ),
+            (
+                "subgoals: success ≥ 98 %",
+                pct(sg.success),
+                sg.success >= 0.98,
+            ),
+            (
+                "subgoals: no collision",
+                format!("{} of {}", (sg.collision * n).round(), n),
+                sg.collision == 0.0,
+            ),
+        ];
+        for (what, measured, ok) in lines {
+            let _ = writeln!(md, "| {w} | {what} | {measured} | {} |", yes(ok));
+        }
+    }
+    md
+}
+
+fn csv(rows: &[RobotRow]) -> String {
+    let mut csv = String::from(
+        "world,controller,subgoals,sensing,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps\n",
+    );
+    for r in rows {
+        let m = &r.metrics;
+        let _ = writeln!(
+            csv,
+            "{},{},{},{:?},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2}",
+            r.world,
+            r.controller,
+            r.subgoals,
+            r.sensing,
+            m.episodes,
+            m.success,
+            m.collision,
+            m.timeout,
+            m.qo,
+            m.length_ratio,
+            m.min_clearance,
+            m.spl,
+            m.steps
+        );
+    }
+    csv
+}
+
+/// The first two episodes of each kind: the path-finder's reactive path (by outcome) and
+/// the DWA controller's (grey dashed).
+fn figure(kinds: &[KindRuns]) -> String {
+    let mut f =
+        Figure::new("Robot worlds, reactive: path-finder (by outcome), sampling (grey dashed)");
+    for (name, k) in KINDS.iter().zip(kinds) {
+        for i in 0..k.eps.len().min(2) {
+            let e = &k.eps[i];
+            let w = &e.workspace;
+            let mut panel = Panel::workspace(
+                format!("{name}, seed {}", e.seed),
+                w.room,
+                &w.obstacles,
+                w.goal,
+            );
+            panel.walls(&w.segments);
+            let (ours, dwa) = (&k.paths[0][i], &k.paths[1][i]);
+            panel.path(
+                &ours.points,
+                super::maps::outcome_colour(ours.outcome),
+                false,
+            );
+            panel.path(&dwa.points, colour::ARROW, true);
+            panel.start(e.start);
+            panel.note(format!(
+                "path-finder {:?}, sampling {:?}",
+                ours.outcome, dwa.outcome
+            ));
+            f.panels.push(panel);
+        }
+    }
+    f.legend(colour::GOAL, "path-finder reaches the goal")
+        .legend(colour::COLLISION, "path-finder collides")
+        .legend(colour::TIMEOUT, "path-finder 500 steps")
+        .legend(colour::ARROW, "sampling (DWA/DWB kind)");
+    f.render()
+}
