@@ -66,6 +66,12 @@ robot_worlds:                # issue 22: evaluate's robot worlds (src/world/robo
   walls:                     # thin interior walls of 1.5-4 m, and a few boxes
     first_seed: 3000000
     mix: {circles: [0, 0], circle_radius: [0.2, 0.5], boxes: [0, 2], box_side: [0.4, 1.2], walls: [3, 6], wall_length: [1.5, 4.0]}
+  drive:                     # the differential-drive rows (src/experiments/evaluate_drive.rs): issue 22's robot
+    period: 0.1              # a command every 0.1 s
+    limits: {max_speed: 0.5, max_angular: 1.5, max_accel: 1.0, max_angular_accel: 3.0}
+    turn_gain: 2.0           # omega = turn_gain x heading error, within max_angular
+    goal_tolerance: 0.1      # reached within this distance of the goal
+    time_limit: 90.0         # simulated seconds before a timeout
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
   # repulsion and influence: tuned on the training curriculum's workspaces (the paper's and

@@ -4,14 +4,19 @@
 //! planner's subgoals. Both see the same obstacles: the true geometry in the body's
 //! configuration space (every obstacle grown by the body, the room shrunk by it), where the
 //! body is a point, so that the step loop, its collision judgement (eq. 5) and SPL are those
-//! of the circles' rows. The robot moves to each step's target, as in those rows.
+//! of the circles' rows. The robot moves to each step's target, as in those rows, or drives
+//! on a differential drive within speed and acceleration limits
+//! ([`super::evaluate_drive`]).
 //!
 //! Perception: [`Sensing::TrueGeometry`] only. The laser through the node's perception
 //! (`crate::robot::scan_obstacles`) is a second variant to add there once that perception
 //! gives segments: a [`crate::pathfinder::paths::Perception`] for the path-finder and the
 //! same obstacles for the DWA controller.
 
-use super::evaluate::{Baselines, Controller, Episode, Metrics, metrics, run_controller, subgoals};
+use super::controllers::{
+    Baselines, Controller, Episode, Metrics, metrics, row_name, run_controller, subgoals,
+};
+use super::evaluate_drive::{Stepper, drive_episode};
 use super::{Params, Ticker, par_runs_sharded};
 use crate::experiments::settings::{RobotWorldKind, RobotWorldSettings};
 use crate::figures::svg::{Figure, Panel, colour};
@@ -69,27 +74,72 @@ pub fn episode(p: &Params, name: &str, i: usize) -> Episode {
     }
 }
 
-/// The controllers of a robot world's rows, in order: each reactive, then each with subgoals.
+/// The controllers of a robot world's rows, in order: each reactive, then each with subgoals,
+/// first moving to each step's target, then on the differential drive.
 const CONTROLLERS: [Controller; 2] = [Controller::PathFinder, Controller::Dwa];
 
-/// One episode: the rows' paths in the body's configuration space, and whether a plan was
-/// made.
+/// How the robot moves: the rows' column *robot*.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Motion {
+    /// To each step's target in one step (the paper's robot, the circles' rows).
+    StepTarget,
+    /// Velocity commands on a differential drive within `robot_worlds.drive`'s limits.
+    Differential,
+}
+
+const MOTIONS: [Motion; 2] = [Motion::StepTarget, Motion::Differential];
+
+/// One episode: the rows' paths (motion, then subgoals, then controller), and whether a
+/// plan was made.
 fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<PathResult>, bool) {
+    let body = p.settings.robot_worlds.body_radius;
     let c = Episode {
-        workspace: configuration_space(&e.workspace, p.settings.robot_worlds.body_radius),
+        workspace: configuration_space(&e.workspace, body),
         ..e.clone()
     };
     let sg = subgoals(p, &c.workspace, c.start);
-    let mut out: Vec<PathResult> = CONTROLLERS
-        .iter()
-        .map(|k| run_controller(*k, agent, b, &c, None))
-        .collect();
-    out.extend(
-        CONTROLLERS
-            .iter()
-            .map(|k| run_controller(*k, agent, b, &c, sg.clone())),
-    );
+    let mut out = Vec::with_capacity(8);
+    for with in [None, sg.clone()] {
+        out.extend((CONTROLLERS.iter()).map(|k| run_controller(*k, agent, b, &c, with.clone())));
+    }
+    for with in [None, sg.clone()] {
+        out.extend(
+            CONTROLLERS
+                .iter()
+                .map(|k| driven(*k, agent, b, p, e, &c, with.clone())),
+        );
+    }
     (out, sg.is_some())
+}
+
+/// One episode of controller `k` on the differential drive: the true world `e`, the
+/// controller seeing its configuration space `c`.
+fn driven(
+    k: Controller,
+    agent: &Agent,
+    b: &Baselines,
+    p: &Params,
+    e: &Episode,
+    c: &Episode,
+    sg: Option<crate::world::planner::Subgoals>,
+) -> PathResult {
+    let r = &p.settings.robot_worlds;
+    let signals = agent.constants.signals;
+    let room = c.workspace.room;
+    let mut step: Box<Stepper<'_>> = match k {
+        Controller::Dwa => Box::new(move |x, g, o| b.dwa.displacement(x, g, o, &room, &signals)),
+        _ => Box::new(|x, g, o| agent.decide_step(x, g, o)),
+    };
+    drive_episode(
+        &e.workspace,
+        &c.workspace,
+        r.body_radius,
+        e.start,
+        &r.drive,
+        sg,
+        &mut *step,
+    )
 }
 
 /// One row of the robot worlds' table.
@@ -99,6 +149,7 @@ pub struct RobotRow {
     pub controller: String,
     pub key: String,
     pub subgoals: bool,
+    pub motion: Motion,
     pub sensing: Sensing,
     pub metrics: Metrics,
 }
@@ -133,19 +184,21 @@ fn run_kind(
     let runs = par_runs_sharded(p, stream, p.runs, tick, |i, _| {
         run_episode(agent, b, p, &eps[i])
     });
-    let paths: Vec<Vec<PathResult>> = (0..2 * CONTROLLERS.len())
+    let n = CONTROLLERS.len();
+    let paths: Vec<Vec<PathResult>> = (0..4 * n)
         .map(|j| runs.iter().map(|r| r.0[j].clone()).collect())
         .collect();
     let rows = paths
         .iter()
         .enumerate()
         .map(|(j, column)| {
-            let c = CONTROLLERS[j % CONTROLLERS.len()];
+            let c = CONTROLLERS[j % n];
             RobotRow {
                 world: name.into(),
-                controller: super::evaluate::row_name(c, model),
+                controller: row_name(c, model),
                 key: c.key().into(),
-                subgoals: j >= CONTROLLERS.len(),
+                subgoals: (j / n) % 2 == 1,
+                motion: MOTIONS[j / (2 * n)],
                 sensing: Sensing::TrueGeometry,
                 metrics: metrics(&eps, column, p),
             }
@@ -243,11 +296,16 @@ fn markdown(p: &Params, rows: &[RobotRow], kinds: &[KindRuns]) -> String {
          between them blocked for the body, and the planner joining them {} beyond the body \
          (else the world is drawn again). Both controllers see the same obstacles, the true \
          geometry in the body's configuration space (every obstacle grown by the body, the \
-         room shrunk by it), and the robot moves to each step's target, as in the rows above; \
-         SPL's shortest path is the planner's route (A* on a 0.1 grid, shortened by line of \
-         sight). *Subgoals*: as above, planned in the configuration space (plans made: {}).\n\n\
-         | world | controller | subgoals | success | collision | timeout | SPL | length / d (successes) | min clearance (successes) | steps (successes) |\n\
-         |---|---|---|---|---|---|---|---|---|---|\n",
+         room shrunk by it). *Robot*: *step target*, it moves to each step's target, as in \
+         the rows above (500 steps at most); *differential*, each step is a command every {} \
+         s by a plain tracking law (v = min(|step| / period, {} m/s) · max(0, cos e), ω = \
+         {} e within ±{} rad/s, e the heading error; not the node's law), within \
+         accelerations of {} m/s² and {} rad/s², the goal reached within {} m, {} s at most \
+         (*steps*: commands). SPL's shortest path is the planner's route (A* on a 0.1 grid, \
+         shortened by line of sight). *Subgoals*: as above, planned in the configuration \
+         space (plans made: {}).\n\n\
+         | world | robot | controller | subgoals | success | collision | timeout | SPL | length / d (successes) | min clearance (successes) | steps (successes) |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|\n",
         p.runs,
         mix(&s.clutter),
         mix(&s.walls),
@@ -255,14 +313,23 @@ fn markdown(p: &Params, rows: &[RobotRow], kinds: &[KindRuns]) -> String {
         s.endpoint_clearance,
         s.min_start_goal,
         s.free_margin,
+        s.drive.period,
+        s.drive.limits.max_speed,
+        s.drive.turn_gain,
+        s.drive.limits.max_angular,
+        s.drive.limits.max_accel,
+        s.drive.limits.max_angular_accel,
+        s.drive.goal_tolerance,
+        s.drive.time_limit,
         planned.join(", "),
     );
     for r in rows {
         let m = &r.metrics;
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {:.1} % | {:.1} % | {:.1} % | {:.3} | {:.3} | {:.3} | {:.1} |",
+            "| {} | {} | {} | {} | {:.1} % | {:.1} % | {:.1} % | {:.3} | {:.3} | {:.3} | {:.1} |",
             r.world,
+            motion_name(r.motion),
             r.controller,
             if r.subgoals { "yes" } else { "no" },
             100.0 * m.success,
@@ -280,24 +347,30 @@ fn markdown(p: &Params, rows: &[RobotRow], kinds: &[KindRuns]) -> String {
     md
 }
 
-/// Issue 22's targets for the path-finder in each kind of world.
+fn motion_name(m: Motion) -> &'static str {
+    match m {
+        Motion::StepTarget => "step target",
+        Motion::Differential => "differential",
+    }
+}
+
+/// Issue 22's targets for the path-finder in each kind of world and robot.
 fn targets(rows: &[RobotRow]) -> String {
     let mut md = String::from(
         "Issue 22's targets for the path-finder (true geometry):\n\n\
-         | world | target | measured | met |\n|---|---|---|---|\n",
+         | world | robot | target | measured | met |\n|---|---|---|---|---|\n",
     );
-    let find = |w: &str, key: &str, sub: bool| {
+    let find = |w: &str, m: Motion, key: &str, sub: bool| {
         rows.iter()
-            .find(|r| r.world == w && r.key == key && r.subgoals == sub)
+            .find(|r| r.world == w && r.motion == m && r.key == key && r.subgoals == sub)
             .map(|r| r.metrics.clone())
             .unwrap_or_default()
     };
-    let yes = |ok: bool| if ok { "yes" } else { "no" };
     let pct = |x: f64| format!("{:.1} %", 100.0 * x);
-    for w in KINDS {
-        let pf = find(w, Controller::PathFinder.key(), false);
-        let sg = find(w, Controller::PathFinder.key(), true);
-        let dwa = find(w, Controller::Dwa.key(), false);
+    for (w, m) in KINDS.iter().flat_map(|w| MOTIONS.map(|m| (*w, m))) {
+        let pf = find(w, m, Controller::PathFinder.key(), false);
+        let sg = find(w, m, Controller::PathFinder.key(), true);
+        let dwa = find(w, m, Controller::Dwa.key(), false);
         let n = sg.episodes as f64;
         let lines = [
             (
@@ -327,7 +400,12 @@ fn targets(rows: &[RobotRow]) -> String {
             ),
         ];
         for (what, measured, ok) in lines {
-            let _ = writeln!(md, "| {w} | {what} | {measured} | {} |", yes(ok));
+            let met = if ok { "yes" } else { "no" };
+            let _ = writeln!(
+                md,
+                "| {w} | {} | {what} | {measured} | {met} |",
+                motion_name(m)
+            );
         }
     }
     md
@@ -335,14 +413,15 @@ fn targets(rows: &[RobotRow]) -> String {
 
 fn csv(rows: &[RobotRow]) -> String {
     let mut csv = String::from(
-        "world,controller,subgoals,sensing,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps\n",
+        "world,motion,controller,subgoals,sensing,episodes,success,collision,timeout,qo,length_ratio,min_clearance,spl,steps\n",
     );
     for r in rows {
         let m = &r.metrics;
         let _ = writeln!(
             csv,
-            "{},{},{},{:?},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2}",
+            "{},{:?},{},{},{:?},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2}",
             r.world,
+            r.motion,
             r.controller,
             r.subgoals,
             r.sensing,

@@ -6,9 +6,11 @@
 //! i))` and results are collected in run order, so every report is the same bit for bit
 //! whatever the number of threads (D14).
 
+pub mod controllers;
 pub mod demo;
 pub mod dynamic;
 pub mod evaluate;
+pub mod evaluate_drive;
 pub mod evaluate_robot;
 pub mod generalization;
 pub mod maps;

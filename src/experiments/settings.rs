@@ -102,6 +102,8 @@ pub struct RobotWorldSettings {
     pub clutter: RobotWorldKind,
     /// Thin interior walls and a few boxes.
     pub walls: RobotWorldKind,
+    /// The differential-drive robot of the drive rows.
+    pub drive: crate::experiments::evaluate_drive::DriveSettings,
 }
 
 /// Gains of the Khatib potential-field baseline.
@@ -274,6 +276,26 @@ fn robot_worlds_error(r: &RobotWorldSettings) -> Option<(&'static str, &'static 
         return Some((
             "robot_worlds.free_margin",
             "free_margin must be > 0 and max_draws >= 1",
+        ));
+    }
+    let d = &r.drive;
+    let l = &d.limits;
+    let pos = |v: f64| v.is_finite() && v > 0.0;
+    let drive = [
+        d.period,
+        d.turn_gain,
+        d.goal_tolerance,
+        d.time_limit,
+        l.max_speed,
+    ];
+    if !(drive
+        .iter()
+        .chain(&[l.max_angular, l.max_accel, l.max_angular_accel]))
+    .all(|v| pos(*v))
+    {
+        return Some((
+            "robot_worlds.drive",
+            "every value must be a finite number > 0",
         ));
     }
     for (key, k) in [

@@ -1,0 +1,164 @@
+//! A differential-drive robot for `evaluate`'s robot worlds (issue 22): a controller's step
+//! becomes a velocity command by a plain tracking law, and the simulated world integrates it
+//! within the speed and acceleration limits, with the body's collisions judged in its
+//! configuration space ([`crate::world::simulated_world`]). The law is this evaluation's,
+//! not the node's: it slows with the heading error before it caps the speed, and turns in
+//! proportion to the error, with a limit.
+
+use crate::pathfinder::paths::{Outcome, PathResult};
+use crate::world::geometry::Point;
+use crate::world::planner::Subgoals;
+use crate::world::scene::Scene;
+use crate::world::simulated_world::{Drive, Event, MotionLimits, Velocity, World};
+use crate::world::workspace::Workspace;
+use serde::{Deserialize, Serialize};
+
+/// The differential-drive robot of the robot worlds' drive rows.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriveSettings {
+    /// Seconds between commands (a step decided, a command held).
+    pub period: f64,
+    pub limits: MotionLimits,
+    /// ω = turn_gain × heading error (rad/s per rad), within max_angular.
+    pub turn_gain: f64,
+    /// The goal is reached within this distance.
+    pub goal_tolerance: f64,
+    /// Simulated seconds before an episode is a timeout.
+    pub time_limit: f64,
+}
+
+/// The tracking law: the command that follows `step` (a displacement in the world frame)
+/// from `heading`: v = min(|step| / period, max_speed) · max(0, cos e), ω = turn_gain · e
+/// within ±max_angular, e the heading error.
+pub fn command(step: Point, heading: f64, s: &DriveSettings) -> Velocity {
+    if step.norm() == 0.0 {
+        return Velocity::default();
+    }
+    let e = wrap(step.y.atan2(step.x) - heading);
+    let w = s.limits.max_angular;
+    Velocity {
+        vx: (step.norm() / s.period).min(s.limits.max_speed) * e.cos().max(0.0),
+        vy: 0.0,
+        wz: (s.turn_gain * e).clamp(-w, w),
+    }
+}
+
+fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let r = a.rem_euclid(t);
+    if r > std::f64::consts::PI { r - t } else { r }
+}
+
+/// A controller: (robot, the goal it heads for, obstacles, room walls known to it) to a step.
+pub type Stepper<'a> = dyn FnMut(Point, Point, Scene<'_>) -> Point + 'a;
+
+/// Drives from `start` in `truth` (the true geometry; a body of radius `body`) with the
+/// controller seeing `seen` (the configuration space), heading for `subgoals` in turn when
+/// given. The path's steps are commands, its length the distance driven, its clearance the
+/// body's.
+pub fn drive_episode(
+    truth: &Workspace,
+    seen: &Workspace,
+    body: f64,
+    start: Point,
+    s: &DriveSettings,
+    mut subgoals: Option<Subgoals>,
+    controller: &mut Stepper<'_>,
+) -> PathResult {
+    let mut w = World::new(
+        truth.clone(),
+        start,
+        Drive::Differential,
+        s.period,
+        s.goal_tolerance,
+    );
+    w.body = body;
+    w.limits = Some(s.limits);
+    let ticks = (s.time_limit / s.period).ceil() as usize;
+    let mut points = vec![start];
+    let mut outcome = Outcome::Timeout;
+    for _ in 0..ticks {
+        let target = match subgoals.as_mut() {
+            Some(sg) => sg.heading(w.position, truth.goal).0,
+            None => truth.goal,
+        };
+        let step = controller(w.position, target, seen.scene());
+        let event = w.integrate(command(step, w.heading, s), s.period);
+        points.push(w.position);
+        match event {
+            Event::Moving => continue,
+            Event::Collision => outcome = Outcome::Collision,
+            Event::GoalReached => outcome = Outcome::Goal,
+        }
+        break;
+    }
+    PathResult {
+        outcome,
+        steps: points.len() - 1,
+        length: w.travelled,
+        min_clearance: if outcome == Outcome::Collision {
+            0.0
+        } else {
+            w.min_clearance
+        },
+        start_distance: (truth.goal - start).norm(),
+        points,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings() -> DriveSettings {
+        DriveSettings {
+            period: 0.1,
+            limits: MotionLimits {
+                max_speed: 0.5,
+                max_angular: 1.5,
+                max_accel: 1.0,
+                max_angular_accel: 3.0,
+            },
+            turn_gain: 2.0,
+            goal_tolerance: 0.1,
+            time_limit: 60.0,
+        }
+    }
+
+    #[test]
+    fn the_law_slows_with_the_heading_error_and_turns_within_its_limit() {
+        let s = settings();
+        let ahead = command(Point::new(2.0, 0.0), 0.0, &s);
+        assert_eq!((ahead.vx, ahead.wz), (0.5, 0.0));
+        let side = command(Point::new(0.0, 2.0), 0.0, &s);
+        assert!(side.vx.abs() < 1e-12 && side.wz == 1.5, "{side:?}");
+        let short = command(Point::new(0.02, 0.01), 0.0, &s);
+        let e = 0.5f64.atan();
+        assert!((short.vx - 0.02f64.hypot(0.01) / 0.1 * e.cos()).abs() < 1e-12);
+        assert!((short.wz - 2.0 * e).abs() < 1e-12);
+        assert_eq!(command(Point::zeros(), 1.0, &s), Velocity::default());
+    }
+
+    #[test]
+    fn straight_to_the_goal_within_the_limits_and_into_a_wall_collides() {
+        let mut ws = Workspace::paper();
+        ws.obstacles.clear();
+        let s = settings();
+        let mut to_goal = |r: Point, g: Point, _: Scene<'_>| g - r;
+        let start = Point::new(2.0, 2.0);
+        let r = drive_episode(&ws, &ws, 0.2, start, &s, None, &mut to_goal);
+        assert_eq!(r.outcome, Outcome::Goal);
+        // 8.5 units at ≤ 0.5 units/s: no sooner than 17 s.
+        assert!(r.steps as f64 * s.period >= 8.4 / 0.5, "{}", r.steps);
+        let mut walled = ws.clone();
+        walled.segments = vec![crate::world::segment::Segment::new(
+            Point::new(3.0, 5.0),
+            Point::new(5.0, 3.0),
+        )];
+        let r = drive_episode(&walled, &walled, 0.2, start, &s, None, &mut to_goal);
+        assert_eq!(r.outcome, Outcome::Collision);
+        let end = r.points.last().copied().unwrap_or(start);
+        assert!(walled.segments[0].edge_distance(end) >= 0.2, "{end:?}");
+    }
+}
