@@ -1,13 +1,15 @@
-//! Circular obstacles from a planar laser scan, the way the `obstacle_detector` package
+//! Obstacles from a planar laser scan, the way the `obstacle_detector` package
 //! (Przybyla, 2017) builds them: group consecutive points, split each group into straight
 //! segments by iterative end-point fit, merge collinear neighbours, put a circle on each
-//! short segment, and merge circles that contain or overlap each other.
+//! short segment, keep each long one as a wall ([`Detection::walls`]), and merge circles
+//! that contain or overlap each other.
 //!
-//! Pure: a scan (ranges and angles) in, segments and circles in the scan's own frame out.
+//! Pure: a scan (ranges and angles) in, walls and circles in the scan's own frame out.
 //! No ROS types: the node's adapter turns a `sensor_msgs/LaserScan` into a [`Scan`] and
-//! the circles into the global frame through TF.
+//! the obstacles into the global frame through TF.
 
 use crate::world::geometry::{Circle, Point, segment_point_distance};
+use crate::world::segment::Segment as Wall;
 
 /// The detector's parameters; the defaults are `obstacle_detector`'s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,11 +31,13 @@ pub struct ScanParams {
     /// ... if all four end points lie within this (m) of the line fitted to both
     /// (default 0.2).
     pub max_merge_spread: f64,
-    /// A segment whose circle would be at least this large (m) stays a segment (a wall);
-    /// circles merge only below it (obstacle_detector's 0.6, here 1.0).
+    /// A segment whose circle would be at least this large (m) stays a segment (a wall,
+    /// [`Detection::walls`]); circles merge only below it (obstacle_detector's 0.6, here 1.0).
     pub max_circle_radius: f64,
-    /// Added to every circle's radius (m; obstacle_detector's 0.25, here 0.1: see
-    /// [`ScanParams::default`]).
+    /// Added to every circle's radius and every wall's half-thickness (m;
+    /// obstacle_detector's 0.25, here 0.1: see [`ScanParams::default`]). The scan's own
+    /// allowance (noise, the fit); the robot's size is the node's `robot_radius`, counted
+    /// once for every source of obstacles.
     pub radius_enlargement: f64,
     /// How a short segment becomes a circle.
     pub circle_fit: CircleFit,
@@ -119,14 +123,17 @@ impl Segment {
     }
 }
 
-/// What one scan gives: segments (walls and the like) and circles, in the scan's frame.
+/// What one scan gives, in the scan's frame: every straight piece fitted (`segments`),
+/// the circles of the short ones and the long ones as walls (capsules of radius
+/// `radius_enlargement`), as obstacle_detector keeps both.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Detection {
     pub segments: Vec<Segment>,
     pub circles: Vec<Circle>,
+    pub walls: Vec<Wall>,
 }
 
-/// Segments and circles of `scan`.
+/// Segments, circles and walls of `scan`.
 pub fn detect(scan: &Scan, p: &ScanParams) -> Detection {
     let mut segments = Vec::new();
     for group in groups(scan, p) {
@@ -135,7 +142,20 @@ pub fn detect(scan: &Scan, p: &ScanParams) -> Detection {
     merge_segments(&mut segments, p);
     let mut circles: Vec<Circle> = segments.iter().filter_map(|s| circle_of(s, p)).collect();
     merge_circles(&mut circles, p);
-    Detection { segments, circles }
+    let walls = segments.iter().filter_map(|s| wall_of(s, p)).collect();
+    Detection {
+        segments,
+        circles,
+        walls,
+    }
+}
+
+/// A segment too long for a circle (its circle would be `max_circle_radius` or more) as a
+/// wall `radius_enlargement` thick on each side.
+fn wall_of(s: &Segment, p: &ScanParams) -> Option<Wall> {
+    let len = s.length();
+    (len >= 1e-9 && len / 3f64.sqrt() >= p.max_circle_radius)
+        .then(|| Wall::new(s.first, s.last).grown(p.radius_enlargement))
 }
 
 /// The scan's valid points, grouped: a point joins the group of the point before it when
@@ -160,7 +180,26 @@ fn groups(scan: &Scan, p: &ScanParams) -> Vec<Vec<Point>> {
     if !group.is_empty() {
         out.push(group);
     }
+    join_across_the_seam(scan, p, &mut out);
     out
+}
+
+/// A scan of a full turn sees round past its first beam: its last group goes on into its
+/// first when their ends are near (else a wall behind the robot, where the scan starts, would
+/// be two short pieces, circles, that change as the robot turns).
+fn join_across_the_seam(scan: &Scan, p: &ScanParams, groups: &mut Vec<Vec<Point>>) {
+    let turn = scan.angle_increment.abs() * (scan.ranges.len() as f64 + 1.5);
+    if groups.len() < 2 || turn < std::f64::consts::TAU {
+        return;
+    }
+    let (Some(&last), Some(&first)) = (groups[groups.len() - 1].last(), groups[0].first()) else {
+        return;
+    };
+    if (first - last).norm() < p.max_group_distance + first.norm() * p.distance_proportion {
+        let mut tail = groups.pop().unwrap_or_default();
+        tail.append(&mut groups[0]);
+        groups[0] = tail;
+    }
 }
 
 /// Iterative end-point fit: a group of at least `min_group_points` becomes one segment,
@@ -503,6 +542,13 @@ mod tests {
         let d = detect(&scan(&ranges, n), &ScanParams::default());
         assert!(d.circles.is_empty(), "{:?}", d.circles);
         assert_eq!(d.segments.len(), 1);
+        // Kept as a wall, as thick as the enlargement, where the face is.
+        assert_eq!(d.walls.len(), 1);
+        assert_eq!(
+            (d.walls[0].a, d.walls[0].b),
+            (d.segments[0].first, d.segments[0].last)
+        );
+        assert_eq!(d.walls[0].radius, ScanParams::default().radius_enlargement);
         let s = &d.segments[0];
         assert!((s.first.x - 2.0).abs() < 1e-6 && (s.last.x - 2.0).abs() < 1e-6);
         // Its ends are the outermost beams under ±60° (0.5° apart, 0.07 m there).
@@ -511,6 +557,32 @@ mod tests {
             "{}",
             s.length()
         );
+    }
+
+    #[test]
+    fn a_wall_behind_the_robot_where_the_scan_starts_is_one_wall_not_two_pieces() {
+        // The line x = -2 over ±60° about -π: the first and last beams both hit it.
+        let n = 720;
+        let ranges: Vec<f32> = (0..n)
+            .map(|i| {
+                let a = -PI + i as f64 * 2.0 * PI / n as f64;
+                let back = PI - a.abs(); // angle from straight behind
+                if back < PI / 3.0 {
+                    (2.0 / back.cos()) as f32
+                } else {
+                    f32::INFINITY
+                }
+            })
+            .collect();
+        let d = detect(&scan(&ranges, n), &ScanParams::default());
+        assert!(d.circles.is_empty(), "{:?}", d.circles);
+        assert_eq!(d.walls.len(), 1, "{:?}", d.walls);
+        let w = d.walls[0];
+        assert!(
+            (w.a.x + 2.0).abs() < 1e-6 && (w.b.x + 2.0).abs() < 1e-6,
+            "{w:?}"
+        );
+        assert!((w.a.y - w.b.y).abs() > 6.0, "{w:?}");
     }
 
     #[test]
