@@ -307,6 +307,11 @@ fn tf_laser_and_marker_messages_match_their_definitions() {
         intensities: vec![0.0],
         ..Default::default()
     });
+    check_message(&t::MapMetaData::default());
+    check_message(&t::OccupancyGrid {
+        data: vec![-1],
+        ..Default::default()
+    });
     check_message(&t::ColorRGBA::default());
     let marker = t::Marker {
         points: vec![Point::default()],
@@ -333,6 +338,11 @@ fn reflex_nav_messages_match_their_definitions() {
     check_message(&CircleObstacle::default());
     check_message(&CircleObstacleArray {
         obstacles: vec![CircleObstacle::default()],
+        ..Default::default()
+    });
+    check_message(&SegmentObstacle::default());
+    check_message(&SegmentObstacleArray {
+        segments: vec![SegmentObstacle::default()],
         ..Default::default()
     });
     check_message(&StepCommand::default());

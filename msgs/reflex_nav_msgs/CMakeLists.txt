@@ -11,6 +11,8 @@ find_package(std_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/CircleObstacle.msg"
   "msg/CircleObstacleArray.msg"
+  "msg/SegmentObstacle.msg"
+  "msg/SegmentObstacleArray.msg"
   "msg/StepCommand.msg"
   "msg/LearningEvent.msg"
   "msg/FollowPathSendGoal.msg"

@@ -140,7 +140,7 @@ pub fn node_params(o: &DemoOptions) -> NodeParams {
         frame_id: "map".into(),
         control_rate_hz: o.control_rate_hz,
         subgoal_tolerance: o.subgoal_tolerance,
-        room: o.workspace.room,
+        room: Some(o.workspace.room),
         ..NodeParams::default()
     };
     if let Some(s) = &o.save_model_path {
@@ -149,7 +149,7 @@ pub fn node_params(o: &DemoOptions) -> NodeParams {
     p.log_path = o.node_log.clone();
     if o.scan {
         p.pose_source = crate::ros::node::params::PoseSource::Tf;
-        p.obstacle_source = crate::ros::node::params::ObstacleSource::Scan;
+        p.obstacle_source = crate::ros::node::params::ObstacleSource::SCAN;
     }
     p
 }

@@ -48,7 +48,7 @@ use crate::pathfinder::network::StepGenerator;
 use crate::pathfinder::paths::{Outcome, PathResult};
 use crate::pathfinder::reinforcement::StepOutcome;
 use crate::rng::Rng;
-use crate::world::geometry::{Circle, Point};
+use crate::world::geometry::Point;
 use serde::Serialize;
 
 /// The settings of on-line learning (the node's `online_*` parameters).
@@ -445,14 +445,15 @@ impl OnlineLearner {
     /// The step from `robot` towards `subgoal` (`goal` is the episode's final goal); begins
     /// an episode when none is running. `None` when no episode runs (after the step limit,
     /// until a new goal): the caller drives the best model without learning.
-    pub fn decide(
+    pub fn decide<'a>(
         &mut self,
         robot: Point,
         subgoal: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: impl Into<crate::world::scene::Scene<'a>>,
         rng: &mut Rng,
     ) -> Option<Decision> {
+        let obstacles = obstacles.into();
         if self.episode.is_none() {
             if self.awaiting_goal {
                 return None;
@@ -871,6 +872,7 @@ mod tests {
     use crate::rng::seeded;
     use crate::training::model::Model;
     use crate::training::trainer::verify;
+    use crate::world::geometry::Circle;
     use crate::world::workspace::Workspace;
 
     fn shipped() -> Agent {

@@ -3,14 +3,14 @@
 //! checks (rejected ones are not), outputs as published. The control loop never waits on
 //! the disk: a full queue drops messages and counts them (in `metadata.yaml`).
 
-use super::params::{NodeParams, ObstacleSource, ParamValue, PoseSource, SPECS};
+use super::params::{NodeParams, ParamValue, PoseSource, SPECS};
 use crate::bag::{BagWriter, BagWriterOptions, QosProfile, TopicHandle, TopicSpec};
 use crate::ros::wire::messages::{
     CircleObstacleArray, FollowPathCancelGoal, FollowPathSendGoal, LearningEvent, Odometry,
     Path as PathMsg, PoseStamped, RosMessage, StepCommand, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
-use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
+use crate::ros::wire::tf_scan_messages::{LaserScan, OccupancyGrid, TFMessage};
 use ros2_client::dds::rustdds::serialization;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -200,10 +200,12 @@ pub struct LogTopics {
     pub pose: String,
     pub obstacles: String,
     pub plan: String,
-    /// Logged with `pose_source: tf` or `obstacle_source` scan or both.
+    /// Logged with `pose_source: tf` or an `obstacle_source` with scan or costmap.
     pub tf: String,
     pub tf_static: String,
     pub scan: String,
+    /// Logged with an `obstacle_source` with costmap.
+    pub costmap: String,
     pub step: String,
     pub cmd_vel: String,
     pub learning_events: String,
@@ -237,10 +239,14 @@ impl NodeLog {
         log.add::<PoseStamped>(&n.pose, QosProfile::best_effort(5))?;
         log.add::<CircleObstacleArray>(&n.obstacles, QosProfile::best_effort(5))?;
         log.add::<PathMsg>(&n.plan, QosProfile::reliable(1))?;
-        if params.pose_source == PoseSource::Tf || params.obstacle_source != ObstacleSource::Topic {
+        let src = params.obstacle_source;
+        if params.pose_source == PoseSource::Tf || src.scan || src.costmap {
             log.add::<TFMessage>(&n.tf, QosProfile::reliable(100))?;
             log.add::<TFMessage>(&n.tf_static, QosProfile::reliable(100).transient_local())?;
             log.add::<LaserScan>(&n.scan, QosProfile::best_effort(5))?;
+        }
+        if src.costmap {
+            log.add::<OccupancyGrid>(&n.costmap, QosProfile::reliable(1).transient_local())?;
         }
         log.add::<StepCommand>(&n.step, QosProfile::reliable(10))?;
         if stamped_cmd_vel {

@@ -48,6 +48,8 @@ ros2_message!(
     Path,
     CircleObstacle,
     CircleObstacleArray,
+    SegmentObstacle,
+    SegmentObstacleArray,
     StepCommand,
     LearningEvent,
     SetBoolRequest,
@@ -259,6 +261,7 @@ fn resolve_log_names(names: &Names) -> Result<LogNames, NodeError> {
         tf: names.resolve("/tf")?,
         tf_static: names.resolve("/tf_static")?,
         scan: names.resolve("scan")?,
+        costmap: names.resolve("costmap")?,
         step: names.resolve("step")?,
         cmd_vel: names.resolve("cmd_vel")?,
         learning_events: names.resolve("~/learning_events")?,
@@ -529,6 +532,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     let tf_s = optional(tf_scan_subs.tf.as_ref().map(|s| s.async_stream()));
     let tf_static_s = optional(tf_scan_subs.tf_static.as_ref().map(|s| s.async_stream()));
     let scan_s = optional(tf_scan_subs.scan.as_ref().map(|s| s.async_stream()));
+    let costmap_s = optional(tf_scan_subs.costmap.as_ref().map(|s| s.async_stream()));
     let clock_s = optional(clock_sub.as_ref().map(|s| s.async_stream()));
     let calls_s = services.calls();
     let mut timer = StreamExt::fuse(smol::Timer::interval(period));
@@ -542,6 +546,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         tf_s,
         tf_static_s,
         scan_s,
+        costmap_s,
         clock_s,
         calls_s,
         send_goal_s,
@@ -574,6 +579,10 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             m = scan_s.select_next_some() => match m {
                 Ok((msg, _)) => { let t = outputs.logged_now(&names.scan, &msg); tf_scan.on_scan(msg, logic, log, t) }
                 Err(e) => rejected(logic.on_unreadable("scan", e.to_string(), secs(outputs.clock.next())), log),
+            },
+            m = costmap_s.select_next_some() => match m {
+                Ok((msg, _)) => { let t = outputs.logged_now(&names.costmap, &msg); tf_scan.on_costmap(&msg, logic, log, t) }
+                Err(e) => rejected(logic.on_unreadable("costmap", e.to_string(), secs(outputs.clock.next())), log),
             },
             m = clock_s.select_next_some() => ticked = matches!(m, Ok((c, _)) if sim.on_clock(&c, &outputs.clock, log)),
             _ = timer.select_next_some() => {

@@ -21,6 +21,7 @@ use crate::training::model::Model;
 use crate::training::online_learning::{OnlineLearner, Phase};
 use crate::world::geometry::{Circle, Point, Room};
 use crate::world::planner::Subgoals;
+use crate::world::scene::{Obstacles, Scene};
 use shielding::ShieldAction;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -90,15 +91,15 @@ struct Received<T> {
 }
 
 /// Where a step is decided from (metres for `pose` and `obstacles_m`, workspace units for
-/// the rest).
+/// the rest). The obstacles are grown by the robot's body (configuration space).
 struct Here<'a> {
     now: f64,
     pose: &'a PoseUnits,
     robot: Point,
     subgoal: Point,
     goal: Point,
-    obstacles: &'a [Circle],
-    obstacles_m: &'a [Circle],
+    obstacles: Scene<'a>,
+    obstacles_m: Scene<'a>,
     /// Why the robot counts as stuck (`stuck_timeout_s`), if it does.
     stuck: Option<String>,
 }
@@ -158,8 +159,12 @@ pub struct NodeLogic {
     last_z: f64,
     /// Why the pose cannot be had from TF (`pose_source: tf`), until it can.
     tf_hold: Option<String>,
-    /// Metres, `frame_id`: the circles of the last scan (`obstacle_source: scan | both`).
-    scan_obstacles: Option<Received<Vec<Circle>>>,
+    /// Metres, `frame_id`: the circles and walls of the last scan, tracked
+    /// (`obstacle_source` with `scan`).
+    scan_obstacles: Option<Received<Obstacles>>,
+    /// Metres, `frame_id`: the circles and walls of the last occupancy grid
+    /// (`obstacle_source` with `costmap`).
+    costmap_obstacles: Option<Received<Obstacles>>,
     /// While learning: Fig. 5 across episodes (`online_learning`); holds the best model.
     online: Option<OnlineLearner>,
     /// Since when the safety shield has held the robot (None: not held).
@@ -197,6 +202,7 @@ impl NodeLogic {
             last_z: 0.0,
             tf_hold: None,
             scan_obstacles: None,
+            costmap_obstacles: None,
             online: None,
             blocked_since: None,
         }
@@ -399,6 +405,7 @@ impl NodeLogic {
             self.pose = None;
             self.obstacles = None;
             self.scan_obstacles = None;
+            self.costmap_obstacles = None;
             self.previous = None;
         }
         Ok(())
@@ -506,9 +513,9 @@ impl NodeLogic {
         step
     }
 
-    /// The pose and obstacles (metres) to decide from, or why not: held (a reason to
-    /// stop) or unchanged (no new pose since the last step).
-    fn fresh_inputs(&mut self, now: f64) -> Result<(Received<PoseUnits>, Vec<Circle>), Hold> {
+    /// The pose and obstacles (metres, as perceived) to decide from, or why not: held (a
+    /// reason to stop) or unchanged (no new pose since the last step).
+    fn fresh_inputs(&mut self, now: f64) -> Result<(Received<PoseUnits>, Obstacles), Hold> {
         let stop = |reason: String| Hold::Stop(StepCommand::MODE_STOPPED, reason);
         if let Some(reason) = &self.halted {
             return Err(stop(reason.clone()));
@@ -528,11 +535,11 @@ impl NodeLogic {
                 self.params.pose_timeout_s
             )));
         }
-        let obstacles_m: Vec<Circle> = match &self.obstacle_input() {
+        let obstacles_m = match &self.obstacle_input() {
             None if self.params.require_obstacles => {
                 return Err(stop(self.no_obstacles_reason()));
             }
-            None => Vec::new(),
+            None => Obstacles::default(),
             Some(o) => {
                 let oage = now - o.at;
                 if self.params.obstacles_timeout_s > 0.0 && oage > self.params.obstacles_timeout_s {
@@ -557,7 +564,7 @@ impl NodeLogic {
     fn reinforce_previous(
         &mut self,
         robot: Point,
-        obstacles: &[Circle],
+        obstacles: Scene,
         room: &Room,
         stamp: m::Time,
     ) -> Option<LearningEvent> {
@@ -618,7 +625,7 @@ impl NodeLogic {
     }
 
     fn decide_output(&mut self, now: f64) -> Option<Output> {
-        let (pose, obstacles_m) = match self.fresh_inputs(now) {
+        let (pose, perceived_m) = match self.fresh_inputs(now) {
             Ok(inputs) => inputs,
             Err(Hold::Stop(mode, reason)) => {
                 // A hold ends the running learning episode (after a collision none runs).
@@ -631,18 +638,14 @@ impl NodeLogic {
         };
         let u = self.params.units_per_metre;
         let robot = pose.value.position * u;
-        let obstacles: Vec<Circle> = obstacles_m
-            .iter()
-            .map(|c| Circle {
-                center: c.center * u,
-                radius: c.radius * u,
-                velocity: c.velocity * u,
-            })
-            .collect();
+        // The body counted once: every obstacle grown by it, the room shrunk by it.
+        let obstacles_m = perceived_m.grown_by(self.params.body_radius());
+        let obstacles = scaled(&obstacles_m, u);
         let room = self.params.room_units();
         let k = self.agent.constants.signals;
 
-        let learning_event = self.reinforce_previous(robot, &obstacles, &room, pose.value.stamp);
+        let learning_event =
+            self.reinforce_previous(robot, obstacles.scene(), &room, pose.value.stamp);
         if let Some(reason) = &self.halted {
             let mut out = self.stopped(now, StepCommand::MODE_STOPPED, reason.clone());
             out.learning = learning_event;
@@ -688,8 +691,8 @@ impl NodeLogic {
             robot,
             subgoal,
             goal,
-            obstacles: &obstacles,
-            obstacles_m: &obstacles_m,
+            obstacles: obstacles.scene(),
+            obstacles_m: obstacles_m.scene(),
             stuck,
         };
         let mut learning = learning_event;
@@ -841,7 +844,7 @@ impl NodeLogic {
         robot: Point,
         subgoal: Point,
         goal: Point,
-        obstacles: &[Circle],
+        obstacles: Scene,
     ) -> (Decision, bool, Option<Phase>) {
         if let Some(online) = self.online.as_mut().filter(|_| self.params.learning) {
             if let Some(d) = online.decide(robot, subgoal, goal, obstacles, &mut self.rng) {
@@ -890,6 +893,29 @@ impl NodeLogic {
             }
         }
         t
+    }
+}
+
+/// Obstacles in metres scaled to `u` workspace units per metre.
+fn scaled(o: &Obstacles, u: f64) -> Obstacles {
+    if u == 1.0 {
+        return o.clone();
+    }
+    Obstacles {
+        circles: (o.circles.iter())
+            .map(|c| Circle {
+                center: c.center * u,
+                radius: c.radius * u,
+                velocity: c.velocity * u,
+            })
+            .collect(),
+        segments: (o.segments.iter())
+            .map(|s| crate::world::segment::Segment {
+                a: s.a * u,
+                b: s.b * u,
+                radius: s.radius * u,
+            })
+            .collect(),
     }
 }
 

@@ -4,6 +4,7 @@
 //! `ParameterDescriptor` (with its numeric range) and the documentation's table.
 
 use crate::pathfinder::version::Version;
+use crate::robot::footprint::Footprint;
 use crate::ros::wire::param_value::{ParamValue, param_type};
 use crate::world::geometry::Room;
 use ros2_client::parameters::{NumericRange, ParameterDescriptor};
@@ -339,30 +340,62 @@ impl Slot for usize {
     }
 }
 
-/// `[x0, y0, x1, y1]`, finite, with x0 < x1 and y0 < y1.
-impl Slot for Room {
+/// `[x0, y0, x1, y1]`, finite, with x0 < x1 and y0 < y1; `[]` for no room.
+impl Slot for Option<Room> {
     const TYPE: &'static str = "double array";
     fn read(&self) -> ParamValue {
-        ParamValue::DoubleArray(vec![self.x0, self.y0, self.x1, self.y1])
+        ParamValue::DoubleArray(self.map_or_else(Vec::new, |r| vec![r.x0, r.y0, r.x1, r.y1]))
     }
-    fn parse(g: &Given, _: &Rule) -> Result<Room, ParamError> {
+    fn parse(g: &Given, _: &Rule) -> Result<Option<Room>, ParamError> {
         let ParamValue::DoubleArray(v) = g.value else {
             return Err(g.wrong("double array"));
         };
         match v.as_slice() {
-            [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => Ok(Room {
-                x0: *x0,
-                y0: *y0,
-                x1: *x1,
-                y1: *y1,
-            }),
+            [] => Ok(None),
+            [x0, y0, x1, y1] if v.iter().all(|x| x.is_finite()) && x0 < x1 && y0 < y1 => {
+                Ok(Some(Room {
+                    x0: *x0,
+                    y0: *y0,
+                    x1: *x1,
+                    y1: *y1,
+                }))
+            }
             _ => Err(g.invalid(format!(
-                "must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, got {v:?}"
+                "must be [x0, y0, x1, y1] with x0 < x1, y0 < y1, or [], got {v:?}"
             ))),
         }
     }
     fn shape() -> String {
-        "4 finite numbers, x0 < x1, y0 < y1".into()
+        "4 finite numbers, x0 < x1, y0 < y1; or []".into()
+    }
+}
+
+/// Nav2's footprint string `[[x, y], ...]`: a simple polygon; `[]` (or empty) for none.
+impl Slot for Option<Footprint> {
+    const TYPE: &'static str = "string";
+    fn read(&self) -> ParamValue {
+        ParamValue::String(
+            self.as_ref()
+                .map_or_else(|| "[]".into(), Footprint::to_nav2_string),
+        )
+    }
+    fn parse(g: &Given, _: &Rule) -> Result<Option<Footprint>, ParamError> {
+        Footprint::parse(&g.string()?).map_err(|e| g.invalid(e.to_string()))
+    }
+    fn shape() -> String {
+        "[[x, y], ...]: 3 or more corners of a simple polygon; or []".into()
+    }
+}
+
+/// A small integer (an occupancy value).
+impl Slot for i8 {
+    const TYPE: &'static str = "integer";
+    fn read(&self) -> ParamValue {
+        ParamValue::Integer(i64::from(*self))
+    }
+    fn parse(g: &Given, rule: &Rule) -> Result<i8, ParamError> {
+        let i = g.integer(rule)?;
+        i8::try_from(i).map_err(|_| g.invalid(format!("must be <= 127, got {i}")))
     }
 }
 

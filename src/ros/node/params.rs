@@ -7,6 +7,9 @@
 
 use super::param_spec::{Bound, Interval, ParamSpec, Rule, Slot, Words, slot_of};
 use crate::pathfinder::version::Version;
+use crate::robot::footprint::Footprint;
+use crate::robot::grid_obstacles::GridParams;
+use crate::robot::obstacle_tracker::TrackParams;
 use crate::robot::scan_obstacles::ScanParams;
 use crate::training::model::DEFAULT_MODEL;
 use crate::training::online_learning::OnlineConfig;
@@ -49,15 +52,33 @@ pub enum PoseSource {
     Tf,
 }
 
-/// Where the obstacles come from.
+/// Where the obstacles come from: any of three sources, whose obstacles the node takes
+/// together (`obstacle_source`: `topic`, `scan`, `costmap`, or several joined by `+`;
+/// `both` is `topic+scan`, `all` the three).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ObstacleSource {
+pub struct ObstacleSource {
     /// `obstacles` (CircleObstacleArray).
-    Topic,
-    /// Circles built from `scan` (LaserScan), see `crate::robot::scan_obstacles`.
-    Scan,
-    /// Both together.
-    Both,
+    pub topic: bool,
+    /// Circles and walls built from `scan` (LaserScan), see `crate::robot::scan_obstacles`.
+    pub scan: bool,
+    /// Circles and walls built from `costmap` (OccupancyGrid), see
+    /// `crate::robot::grid_obstacles`.
+    pub costmap: bool,
+}
+
+impl ObstacleSource {
+    pub const TOPIC: ObstacleSource = ObstacleSource::of(true, false, false);
+    pub const SCAN: ObstacleSource = ObstacleSource::of(false, true, false);
+    pub const COSTMAP: ObstacleSource = ObstacleSource::of(false, false, true);
+    pub const BOTH: ObstacleSource = ObstacleSource::of(true, true, false);
+
+    const fn of(topic: bool, scan: bool, costmap: bool) -> ObstacleSource {
+        ObstacleSource {
+            topic,
+            scan,
+            costmap,
+        }
+    }
 }
 
 /// Which `nav2_msgs/action/FollowPath` the `follow_path` action serves (docs/nav2.md).
@@ -92,8 +113,9 @@ pub struct NodeParams {
     pub subgoal_tolerance: f64,
     pub stuck_timeout_s: f64,
     pub log_path: Option<PathBuf>,
-    /// The room (m), whose walls count in the step clearance and collisions (D6).
-    pub room: Room,
+    /// The room (m), whose walls count in the step clearance and collisions (D6); None: no
+    /// walls but the perceived ones.
+    pub room: Option<Room>,
     pub service_mapping: MappingChoice,
     pub use_sim_time: bool,
     pub pose_source: PoseSource,
@@ -101,13 +123,21 @@ pub struct NodeParams {
     /// a scan may use the newest transform when stamped at most this much after it.
     pub transform_tolerance: f64,
     pub obstacle_source: ObstacleSource,
-    /// The scan → circles detector (`scan_*` parameters).
+    /// The scan → circles and walls detector (`scan_*` parameters).
     pub scan: ScanParams,
+    /// How the scan's obstacles are kept steady from scan to scan (`scan_track_*`).
+    pub scan_track: TrackParams,
+    /// The occupancy grid → obstacles converter (`costmap_*`).
+    pub costmap: GridParams,
+    /// The robot's radius (m, Nav2's `robot_radius`); unused when `footprint` is set.
+    pub robot_radius: f64,
+    /// The robot's footprint (Nav2's `footprint`), used through its circumscribed radius.
+    pub footprint: Option<Footprint>,
     /// On-line learning across episodes (`online_*`, [`crate::training::online_learning`]).
     pub online: OnlineConfig,
     /// The safety shield (issue 10 §4, `crate::robot::safety_shield`): on by default in the node.
     pub safety_shield: bool,
-    /// Clearance (m) the shield keeps from every obstacle and wall.
+    /// Clearance (m) the shield keeps from every obstacle and wall, beyond the body.
     pub safety_margin: f64,
     /// Time to collision (s) under which the shield scales the speed down (0: never).
     pub safety_ttc_s: f64,
@@ -116,6 +146,14 @@ pub struct NodeParams {
     pub failure_tolerance: f64,
     pub follow_path_layout: FollowPathLayout,
 }
+
+/// No room: walls at infinity, which no step reaches (`room: []`).
+pub const UNBOUNDED: Room = Room {
+    x0: f64::NEG_INFINITY,
+    y0: f64::NEG_INFINITY,
+    x1: f64::INFINITY,
+    y1: f64::INFINITY,
+};
 
 /// Read-only: given at start-up only, refused at run time.
 const RO: bool = true;
@@ -236,7 +274,7 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     },
     param! {
         "room", room, Rule::Any, RW,
-        "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions"
+        "Room [x0, y0, x1, y1] (m): its walls count in clearance and collisions; [] for none (only perceived walls)"
     },
     param! {
         "service_mapping", service_mapping, Rule::Any, RO,
@@ -260,7 +298,15 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     },
     param! {
         "obstacle_source", obstacle_source, Rule::Any, RO,
-        "Obstacles from `topic` (obstacles), `scan` (LaserScan -> circles) or `both`"
+        "Obstacles from `topic` (obstacles), `scan` (LaserScan -> circles and walls), `costmap` (OccupancyGrid), or several joined by + (`scan+costmap`); `both` = topic+scan, `all` = the three"
+    },
+    param! {
+        "robot_radius", robot_radius, NON_NEGATIVE, RW,
+        "The robot's radius (m): every obstacle is grown and the room shrunk by it (unused when footprint is set)"
+    },
+    param! {
+        "footprint", footprint, Rule::Any, RW,
+        "The robot's footprint polygon (m, robot frame) as Nav2 writes it, [[x, y], ...], used through its circumscribed radius; [] for none (robot_radius)"
     },
     param! {
         "scan_min_group_points", scan.min_group_points, Rule::AtLeast(2), RW,
@@ -292,7 +338,31 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     },
     param! {
         "scan_radius_enlargement", scan.radius_enlargement, NON_NEGATIVE, RW,
-        "Scan detector: added to each circle's radius (m)"
+        "Scan detector: added to each circle's radius and each wall's half-thickness (m): the scan's allowance, not the robot's size (robot_radius)"
+    },
+    param! {
+        "scan_track_match_distance", scan_track.match_distance, POSITIVE, RW,
+        "Scan tracking: a new circle (wall) within this (m) of a tracked one's centre (line) is that one"
+    },
+    param! {
+        "scan_track_smoothing", scan_track.smoothing, above_up_to(0.0, 1.0), RW,
+        "Scan tracking: weight of the newest scan in a tracked obstacle's position and size (1: no smoothing)"
+    },
+    param! {
+        "scan_track_hold_s", scan_track.hold_s, NON_NEGATIVE, RW,
+        "Scan tracking: a tracked obstacle no scan sees is kept this long (s, by the scans' stamps)"
+    },
+    param! {
+        "costmap_occupied_threshold", costmap.occupied_threshold, Rule::AtLeast(0), RW,
+        "Costmap: cells of this value or more are occupied (100: Nav2's lethal and a map's occupied; 99 adds inscribed)"
+    },
+    param! {
+        "costmap_unknown_is_occupied", costmap.unknown_is_occupied, Rule::Any, RW,
+        "Costmap: unknown cells (-1) count as occupied (else free)"
+    },
+    param! {
+        "costmap_max_circle_radius", costmap.max_circle_radius, POSITIVE, RW,
+        "Costmap: a blob of occupied cells smaller than this (m, half its box's diagonal) is one circle; larger ones give their outline as walls"
     },
     param! {
         "online_sigma_initial", online.sigma_initial, POSITIVE, RW,
@@ -333,7 +403,7 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     },
     param! {
         "safety_margin", safety_margin, NON_NEGATIVE, RW,
-        "Clearance (m) the safety shield keeps from obstacles and walls"
+        "Clearance (m) the safety shield keeps from obstacles and walls, beyond the robot's body (robot_radius, footprint)"
     },
     param! {
         "safety_ttc_s", safety_ttc_s, NON_NEGATIVE, RW,
@@ -377,9 +447,15 @@ impl Words for PoseSource {
 
 impl Words for ObstacleSource {
     const WORDS: &'static [(&'static str, Self)] = &[
-        ("topic", ObstacleSource::Topic),
-        ("scan", ObstacleSource::Scan),
-        ("both", ObstacleSource::Both),
+        ("topic", ObstacleSource::TOPIC),
+        ("scan", ObstacleSource::SCAN),
+        ("costmap", ObstacleSource::COSTMAP),
+        ("both", ObstacleSource::BOTH),
+        ("topic+scan", ObstacleSource::BOTH),
+        ("scan+costmap", ObstacleSource::of(false, true, true)),
+        ("topic+costmap", ObstacleSource::of(true, false, true)),
+        ("all", ObstacleSource::of(true, true, true)),
+        ("topic+scan+costmap", ObstacleSource::of(true, true, true)),
     ];
 }
 
@@ -440,14 +516,18 @@ impl Default for NodeParams {
             subgoal_tolerance: 0.3,
             stuck_timeout_s: 10.0,
             log_path: None,
-            room: Room::PAPER,
+            room: Some(Room::PAPER),
             service_mapping: MappingChoice::Auto,
             use_sim_time: false,
             online: OnlineConfig::default(),
             pose_source: PoseSource::Topic,
             transform_tolerance: 0.5,
-            obstacle_source: ObstacleSource::Topic,
+            obstacle_source: ObstacleSource::TOPIC,
             scan: ScanParams::default(),
+            scan_track: TrackParams::default(),
+            costmap: GridParams::default(),
+            robot_radius: 0.0,
+            footprint: None,
             safety_shield: true,
             safety_margin: 0.2,
             safety_ttc_s: 1.0,
@@ -555,14 +635,35 @@ impl NodeParams {
             .with_file_name(format!("{stem}.learned.yaml"))
     }
 
-    /// The room in model workspace units.
+    /// The body's radius (m): the footprint's circumscribed radius when a footprint is
+    /// set (as Nav2, which then ignores `robot_radius`), else `robot_radius`.
+    pub fn body_radius(&self) -> f64 {
+        self.footprint
+            .as_ref()
+            .map_or(self.robot_radius, Footprint::circumscribed_radius)
+    }
+
+    /// The room the robot's centre must stay in (m): `room` shrunk by the body's radius;
+    /// without a room, one with walls at infinity (no walls).
+    pub fn free_room(&self) -> Room {
+        let b = self.body_radius();
+        self.room.map_or(UNBOUNDED, |r| Room {
+            x0: r.x0 + b,
+            y0: r.y0 + b,
+            x1: r.x1 - b,
+            y1: r.y1 - b,
+        })
+    }
+
+    /// [`free_room`](Self::free_room) in model workspace units.
     pub fn room_units(&self) -> Room {
         let u = self.units_per_metre;
+        let r = self.free_room();
         Room {
-            x0: self.room.x0 * u,
-            y0: self.room.y0 * u,
-            x1: self.room.x1 * u,
-            y1: self.room.y1 * u,
+            x0: r.x0 * u,
+            y0: r.y0 * u,
+            x1: r.x1 * u,
+            y1: r.y1 * u,
         }
     }
 }
@@ -692,14 +793,14 @@ mod tests {
     fn tf_and_scan_parameters_are_checked_and_aliases_share_one_value() {
         let mut p = NodeParams::default();
         assert_eq!(p.pose_source, PoseSource::Topic);
-        assert_eq!(p.obstacle_source, ObstacleSource::Topic);
+        assert_eq!(p.obstacle_source, ObstacleSource::TOPIC);
         p.set("pose_source", &ParamValue::String("tf".into()), false)
             .unwrap();
         p.set("obstacle_source", &ParamValue::String("both".into()), false)
             .unwrap();
         assert_eq!(
             (p.pose_source, p.obstacle_source),
-            (PoseSource::Tf, ObstacleSource::Both)
+            (PoseSource::Tf, ObstacleSource::BOTH)
         );
         assert_eq!(
             p.set("pose_source", &ParamValue::String("topic".into()), true),

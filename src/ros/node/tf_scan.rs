@@ -1,41 +1,48 @@
-//! The node's TF and laser inputs without DDS: `/tf` and `/tf_static` into a
+//! The node's TF, laser and map inputs without DDS: `/tf` and `/tf_static` into a
 //! [`TfBuffer`], the robot's pose as `global_frame` → `robot_base_frame`, a `LaserScan`
-//! into circles in `global_frame` (waiting, as tf2's message filter does, for the
-//! transform at the scan's stamp), and goals or plans in another frame moved into
+//! into circles and walls in `global_frame` (waiting, as tf2's message filter does, for the
+//! transform at the scan's stamp; tracked from scan to scan), an `OccupancyGrid` into
+//! circles and walls in `global_frame`, and goals or plans in another frame moved into
 //! `global_frame`. The DDS task hands what comes out to [`super::logic::NodeLogic`].
 
 use super::logic::NodeLogic;
 use super::params::NodeParams;
+use crate::robot::grid_obstacles::grid_obstacles;
+use crate::robot::obstacle_tracker::ObstacleTracker;
 use crate::robot::scan_obstacles::detect;
 use crate::robot::tf_buffer::{Found, TfBuffer, TfError, frame_name};
 use crate::ros::wire::adapters::PoseUnits;
 use crate::ros::wire::messages::{self as m, Path, PoseStamped};
 use crate::ros::wire::tf_scan_adapters as ad;
-use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
-use crate::world::geometry::{Circle, Point};
+use crate::ros::wire::tf_scan_messages::{LaserScan, OccupancyGrid, TFMessage};
+use crate::world::geometry::{Circle, Point, Room};
+use crate::world::scene::Obstacles;
+use crate::world::segment::Segment;
 
-/// Circles from one scan (m, `global_frame`) and the scan's header restamped in that frame.
+/// Obstacles from one scan or grid (m, `global_frame`) and its header restamped in that
+/// frame.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ScanCircles {
-    pub circles: Vec<Circle>,
+pub struct SeenObstacles {
+    pub obstacles: Obstacles,
     pub header: m::Header,
 }
 
 /// What became of a scan.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ScanOutcome {
-    Circles(ScanCircles),
+    Obstacles(SeenObstacles),
     /// Newer than the transforms so far: kept until they reach its stamp.
     Waiting,
     Rejected(String),
 }
 
-/// The TF buffer and the one scan waiting for its transform.
+/// The TF buffer, the one scan waiting for its transform and the scan's tracked obstacles.
 #[derive(Debug)]
 pub struct TfScanInputs {
     buffer: TfBuffer,
     /// (scan, when it arrived on the node's clock).
     pending: Option<(LaserScan, f64)>,
+    tracker: ObstacleTracker,
 }
 
 impl Default for TfScanInputs {
@@ -43,6 +50,7 @@ impl Default for TfScanInputs {
         TfScanInputs {
             buffer: TfBuffer::new(TfBuffer::DEFAULT_CACHE),
             pending: None,
+            tracker: ObstacleTracker::default(),
         }
     }
 }
@@ -72,11 +80,11 @@ impl TfScanInputs {
         })
     }
 
-    /// A scan: its circles in `frame_id` if the transform at its stamp is known; kept
+    /// A scan: its obstacles in `frame_id` if the transform at its stamp is known; kept
     /// (replacing an older one) if it is newer than the transforms.
     pub fn on_scan(&mut self, msg: LaserScan, p: &NodeParams, now: f64) -> ScanOutcome {
-        match self.circles(&msg, p, 0.0) {
-            Ok(c) => ScanOutcome::Circles(c),
+        match self.scan_obstacles(&msg, p, 0.0) {
+            Ok(c) => ScanOutcome::Obstacles(c),
             Err(e) if e.is_future() => {
                 self.pending = Some((msg, now));
                 ScanOutcome::Waiting
@@ -96,8 +104,8 @@ impl TfScanInputs {
         } else {
             0.0
         };
-        match self.circles(&msg, p, tolerance) {
-            Ok(c) => Some(ScanOutcome::Circles(c)),
+        match self.scan_obstacles(&msg, p, tolerance) {
+            Ok(c) => Some(ScanOutcome::Obstacles(c)),
             Err(e) if e.is_future() && waited < p.transform_tolerance => {
                 self.pending = Some((msg, since));
                 None
@@ -106,12 +114,14 @@ impl TfScanInputs {
         }
     }
 
-    fn circles(
-        &self,
+    /// The scan's circles and walls in `frame_id` (the room's own walls left out: the
+    /// node counts them already), tracked from scan to scan.
+    fn scan_obstacles(
+        &mut self,
         msg: &LaserScan,
         p: &NodeParams,
         tolerance: f64,
-    ) -> Result<ScanCircles, TfError> {
+    ) -> Result<SeenObstacles, TfError> {
         let scan = ad::scan(msg).map_err(|e| TfError::BadEdge {
             parent: p.frame_id.clone(),
             child: msg.header.frame_id.clone(),
@@ -121,14 +131,48 @@ impl TfScanInputs {
         let f = self
             .buffer
             .at(&p.frame_id, &msg.header.frame_id, at, tolerance)?;
-        let circles = detect(&scan, &p.scan)
-            .circles
-            .into_iter()
-            .map(|c| moved(&c, &f))
-            .filter(|c| not_a_wall(c, &p.room))
-            .collect();
-        Ok(ScanCircles {
-            circles,
+        let d = detect(&scan, &p.scan);
+        let seen = Obstacles {
+            circles: (d.circles.iter())
+                .map(|c| moved(c, &f))
+                .filter(|c| p.room.is_none_or(|r| not_a_wall(c, &r)))
+                .collect(),
+            segments: (d.walls.iter())
+                .map(|w| moved_segment(w, &f))
+                .filter(|w| p.room.is_none_or(|r| !along_the_room(w, &r)))
+                .collect(),
+        };
+        Ok(SeenObstacles {
+            obstacles: self.tracker.update(&seen, at, &p.scan_track),
+            header: m::Header {
+                stamp: msg.header.stamp,
+                frame_id: p.frame_id.clone(),
+            },
+        })
+    }
+
+    /// An occupancy grid's obstacles in `frame_id`: placed by the grid's origin, and by TF
+    /// when the grid is in another frame (at its stamp within `transform_tolerance`, or the
+    /// newest transform for a zero stamp). Refused with the reason when the grid is bad or
+    /// cannot be placed.
+    pub fn on_costmap(&self, msg: &OccupancyGrid, p: &NodeParams) -> Result<SeenObstacles, String> {
+        let grid = ad::grid(msg).map_err(|e| e.to_string())?;
+        let local = grid_obstacles(&grid, &p.costmap).map_err(|e| e.to_string())?;
+        let obstacles = if frame_name(&msg.header.frame_id) == p.frame_id {
+            local
+        } else {
+            let f = self.lookup(&msg.header, p).map_err(|e| e.to_string())?;
+            Obstacles {
+                circles: local.circles.iter().map(|c| moved(c, &f)).collect(),
+                segments: local
+                    .segments
+                    .iter()
+                    .map(|s| moved_segment(s, &f))
+                    .collect(),
+            }
+        };
+        Ok(SeenObstacles {
+            obstacles,
             header: m::Header {
                 stamp: msg.header.stamp,
                 frame_id: p.frame_id.clone(),
@@ -174,13 +218,13 @@ impl TfScanInputs {
     }
 }
 
-/// What the DDS side must say or publish after a TF or scan input went to the logic.
+/// What the DDS side must say or publish after a TF, scan or grid input went to the logic.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Fed {
     /// For /rosout (throttled there).
     pub warnings: Vec<String>,
-    /// Circles of a scan that were handed to the logic, to publish.
-    pub circles: Option<ScanCircles>,
+    /// Obstacles of a scan or grid that were handed to the logic, to publish.
+    pub obstacles: Option<SeenObstacles>,
     /// The logic got a new pose from TF (a tick is due).
     pub pose: bool,
 }
@@ -214,11 +258,25 @@ impl TfScanInputs {
         fed
     }
 
-    /// `scan`: its circles to the logic, or kept for its transform.
+    /// `scan`: its obstacles to the logic, or kept for its transform.
     pub fn feed_scan(&mut self, msg: LaserScan, logic: &mut NodeLogic, now: f64) -> Fed {
         let mut fed = Fed::default();
         let o = self.on_scan(msg, logic.params(), now);
         Self::scan_outcome(o, logic, now, &mut fed);
+        fed
+    }
+
+    /// `costmap`: its obstacles to the logic; a bad or unplaceable grid is refused with the
+    /// reason and the last good obstacles kept.
+    pub fn feed_costmap(&mut self, msg: &OccupancyGrid, logic: &mut NodeLogic, now: f64) -> Fed {
+        let mut fed = Fed::default();
+        match self.on_costmap(msg, logic.params()) {
+            Ok(o) => {
+                logic.on_costmap_obstacles(o.obstacles.clone(), now);
+                fed.obstacles = Some(o);
+            }
+            Err(why) => fed.warnings.push(format!("ignored a costmap: {why}")),
+        }
         fed
     }
 
@@ -248,9 +306,9 @@ impl TfScanInputs {
 
     fn scan_outcome(o: ScanOutcome, logic: &mut NodeLogic, now: f64, fed: &mut Fed) {
         match o {
-            ScanOutcome::Circles(c) => {
-                logic.on_scan_circles(c.circles.clone(), now);
-                fed.circles = Some(c);
+            ScanOutcome::Obstacles(o) => {
+                logic.on_scan_obstacles(o.obstacles.clone(), now);
+                fed.obstacles = Some(o);
             }
             ScanOutcome::Waiting => {}
             ScanOutcome::Rejected(why) => fed.warnings.push(format!("ignored a scan: {why}")),
@@ -270,13 +328,39 @@ fn moved(c: &Circle, f: &Found) -> Circle {
     Circle::new(x, y, c.radius)
 }
 
+/// A wall of the laser's (or grid's) plane in the global frame.
+fn moved_segment(s: &Segment, f: &Found) -> Segment {
+    let at = |p: Point| {
+        let (x, y) = f.apply_xy(p.x, p.y);
+        Point::new(x, y)
+    };
+    Segment {
+        a: at(s.a),
+        b: at(s.b),
+        radius: s.radius,
+    }
+}
+
+/// How near (m) a seen wall's ends must be to one of the room's walls, or beyond it, for the
+/// seen wall to be that wall (which the node counts already, D6).
+const ROOM_WALL_TOLERANCE: f64 = 0.25;
+
+/// Whether a seen wall is the room's own: both ends beyond or within
+/// [`ROOM_WALL_TOLERANCE`] of the same wall of the room.
+fn along_the_room(w: &Segment, room: &Room) -> bool {
+    let near = |d: f64| d < ROOM_WALL_TOLERANCE;
+    let walls = |p: Point| [p.x - room.x0, room.x1 - p.x, p.y - room.y0, room.y1 - p.y];
+    let (a, b) = (walls(w.a), walls(w.b));
+    (0..4).any(|i| near(a[i]) && near(b[i]))
+}
+
 /// Whether a scan circle may be an obstacle rather than the room's own walls, which the
 /// node already counts (D6): a circle centred outside the room is a wall seen from inside (a
 /// segment's circle stands behind it), and so is one that reaches beyond a wall by more than
 /// half its radius: two walls meeting at a corner fit a circle centred near the corner
 /// (measured: (9.81, 0.02), radius 1.09, from the general model's path from (3, 3)), where
 /// an obstacle stands inside the room.
-fn not_a_wall(c: &Circle, room: &crate::world::geometry::Room) -> bool {
+fn not_a_wall(c: &Circle, room: &Room) -> bool {
     // The distance from the centre to the nearest wall (None outside the room).
     room.segment_clearance(c.center, c.center)
         .is_some_and(|to_wall| to_wall > 0.0 && to_wall >= 0.5 * c.radius)
@@ -405,15 +489,15 @@ mod tests {
             &tf(vec![edge("odom", "base_link", 2.0, 2.0, half_pi, 100.1)]),
             false,
         );
-        let Some(ScanOutcome::Circles(c)) = i.retry_pending(&p, 100.11) else {
+        let Some(ScanOutcome::Obstacles(c)) = i.retry_pending(&p, 100.11) else {
             panic!("not placed");
         };
         assert_eq!(c.header.frame_id, "map");
-        assert_eq!(c.circles.len(), 1, "{:?}", c.circles);
+        let circles = &c.obstacles.circles;
+        assert_eq!(circles.len(), 1, "{circles:?}");
         assert!(
-            (c.circles[0].center - Point::new(3.0, 3.0)).norm() < 0.1,
-            "{:?}",
-            c.circles
+            (circles[0].center - Point::new(3.0, 3.0)).norm() < 0.1,
+            "{circles:?}"
         );
         // A scan from a frame TF does not know is refused with the reason.
         let mut lost = scan;

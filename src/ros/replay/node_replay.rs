@@ -20,7 +20,7 @@ use crate::ros::wire::messages::{
     Path as PathMsg, PoseStamped, RosMessage, StepCommand, Time, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
-use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
+use crate::ros::wire::tf_scan_messages::{LaserScan, OccupancyGrid, TFMessage};
 use crate::world::geometry::{Circle, Point, Room};
 use crate::world::scene::step_clearance;
 use serde::Serialize;
@@ -35,10 +35,12 @@ pub enum Role {
     Odom,
     Obstacles,
     Plan,
-    /// `/tf`, `/tf_static`, `scan` (`pose_source: tf`, `obstacle_source` scan or both).
+    /// `/tf`, `/tf_static`, `scan`, `costmap` (`pose_source: tf`, `obstacle_source` with
+    /// scan or costmap).
     Tf,
     TfStatic,
     Scan,
+    Costmap,
     Step,
     CmdVel,
     LearningEvents,
@@ -61,6 +63,7 @@ impl Role {
             ("tf", "tf2_msgs/TFMessage") => Role::Tf,
             ("tf_static", "tf2_msgs/TFMessage") => Role::TfStatic,
             ("scan", "sensor_msgs/LaserScan") => Role::Scan,
+            ("costmap" | "map", "nav_msgs/OccupancyGrid") => Role::Costmap,
             ("step", "reflex_nav_msgs/StepCommand") => Role::Step,
             ("cmd_vel", "geometry_msgs/Twist" | "geometry_msgs/TwistStamped") => Role::CmdVel,
             ("learning_events", "reflex_nav_msgs/LearningEvent") => Role::LearningEvents,
@@ -83,6 +86,7 @@ impl Role {
                 | Role::Tf
                 | Role::TfStatic
                 | Role::Scan
+                | Role::Costmap
                 | Role::FollowPathGoal
                 | Role::FollowPathCancel
         )
@@ -185,14 +189,18 @@ impl NodeDriver {
         true
     }
 
-    /// `/tf`, `/tf_static` or `scan`, as `tf_scan_task` hands them to the logic; whether a
-    /// pose came (None: undecodable).
+    /// `/tf`, `/tf_static`, `scan` or `costmap`, as `tf_scan_task` hands them to the logic;
+    /// whether a pose came (None: undecodable).
     fn tf_scan_input(&mut self, role: Role, data: &[u8], t: f64) -> Option<bool> {
         let l = &mut self.logic;
         Some(match role {
             Role::Tf | Role::TfStatic => {
                 let m = from_cdr_bytes::<TFMessage>(data).ok()?;
                 self.tf_scan.feed_tf(&m, role == Role::TfStatic, l, t).pose
+            }
+            Role::Costmap => {
+                let m = from_cdr_bytes::<OccupancyGrid>(data).ok()?;
+                self.tf_scan.feed_costmap(&m, l, t).pose
             }
             _ => {
                 let m = from_cdr_bytes::<LaserScan>(data).ok()?;
@@ -208,7 +216,7 @@ impl NodeDriver {
             from_cdr_bytes::<M>(d)
         }
         let t = secs(t_ns);
-        if matches!(role, Role::Tf | Role::TfStatic | Role::Scan) {
+        if matches!(role, Role::Tf | Role::TfStatic | Role::Scan | Role::Costmap) {
             let pose = self.tf_scan_input(role, data, t);
             let tick = pose == Some(true) && !self.recorded_ticks;
             return (pose.is_some(), if tick { self.tick(t_ns) } else { None });
@@ -672,7 +680,7 @@ impl RunTrace {
     fn new(params: &NodeParams) -> RunTrace {
         RunTrace {
             frame: params.frame_id.clone(),
-            room: params.room,
+            room: params.free_room(),
             last_pose: None,
             obstacles: Vec::new(),
             goal: None,

@@ -90,6 +90,7 @@ fn log_topics() -> LogTopics {
         tf: "/tf".into(),
         tf_static: "/tf_static".into(),
         scan: "/scan".into(),
+        costmap: "/costmap".into(),
         step: STEP.into(),
         cmd_vel: CMD_VEL.into(),
         learning_events: LEARNING_EVENTS.into(),

@@ -225,6 +225,23 @@ pub struct CircleObstacle {
 }
 ros_message!(CircleObstacle, "reflex_nav_msgs");
 
+/// reflex_nav_msgs/msg/SegmentObstacle: the points within `radius` of the segment a–b.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct SegmentObstacle {
+    pub a: Point,
+    pub b: Point,
+    pub radius: f64,
+}
+ros_message!(SegmentObstacle, "reflex_nav_msgs");
+
+/// reflex_nav_msgs/msg/SegmentObstacleArray.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct SegmentObstacleArray {
+    pub header: Header,
+    pub segments: Vec<SegmentObstacle>,
+}
+ros_message!(SegmentObstacleArray, "reflex_nav_msgs");
+
 /// reflex_nav_msgs/msg/CircleObstacleArray.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct CircleObstacleArray {

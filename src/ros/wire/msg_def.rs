@@ -18,6 +18,14 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
         include_str!("../../../msgs/reflex_nav_msgs/msg/CircleObstacleArray.msg"),
     ),
     (
+        "reflex_nav_msgs/msg/SegmentObstacle",
+        include_str!("../../../msgs/reflex_nav_msgs/msg/SegmentObstacle.msg"),
+    ),
+    (
+        "reflex_nav_msgs/msg/SegmentObstacleArray",
+        include_str!("../../../msgs/reflex_nav_msgs/msg/SegmentObstacleArray.msg"),
+    ),
+    (
         "reflex_nav_msgs/msg/StepCommand",
         include_str!("../../../msgs/reflex_nav_msgs/msg/StepCommand.msg"),
     ),
@@ -108,6 +116,14 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
     (
         "sensor_msgs/msg/LaserScan",
         include_str!("../../../msgs/ros2_std/sensor_msgs/msg/LaserScan.msg"),
+    ),
+    (
+        "nav_msgs/msg/MapMetaData",
+        include_str!("../../../msgs/ros2_std/nav_msgs/msg/MapMetaData.msg"),
+    ),
+    (
+        "nav_msgs/msg/OccupancyGrid",
+        include_str!("../../../msgs/ros2_std/nav_msgs/msg/OccupancyGrid.msg"),
     ),
     (
         "sensor_msgs/msg/CompressedImage",

@@ -1,14 +1,23 @@
-//! TF and laser messages ↔ the pure core's types: `TransformStamped` → [`Edge`],
-//! `LaserScan` → [`Scan`], circles → `CircleObstacleArray` and RViz markers. Conversion
-//! only; checks of values are the core's (the buffer refuses bad edges, the detector
-//! ignores bad beams) except what makes a scan unreadable as a whole.
+//! TF, laser and map messages ↔ the pure core's types: `TransformStamped` → [`Edge`],
+//! `LaserScan` → [`Scan`], `OccupancyGrid` → [`Grid`], circles → `CircleObstacleArray`,
+//! circles and walls → RViz markers. Conversion only; checks of values are the core's (the
+//! buffer refuses bad edges, the detector ignores bad beams, the grid converter refuses a
+//! bad grid) except what makes a message unreadable as a whole.
 
 use super::adapters::InputError;
-use super::messages::{CircleObstacle, CircleObstacleArray, Header, Point, Pose, Vector3};
-use super::tf_scan_messages::{ColorRGBA, LaserScan, Marker, MarkerArray, TransformStamped};
+use super::messages::{
+    CircleObstacle, CircleObstacleArray, Header, Point, Pose, SegmentObstacle,
+    SegmentObstacleArray, Vector3,
+};
+use super::tf_scan_messages::{
+    ColorRGBA, LaserScan, Marker, MarkerArray, OccupancyGrid, TransformStamped,
+};
+use crate::robot::grid_obstacles::Grid;
 use crate::robot::scan_obstacles::Scan;
 use crate::robot::tf_buffer::Edge;
-use crate::world::geometry::Circle;
+use crate::world::geometry::{Circle, Point as P2};
+use crate::world::scene::Obstacles;
+use crate::world::segment::Segment;
 
 /// A TF edge: the header's frame is the parent.
 pub fn edge(t: &TransformStamped) -> Edge {
@@ -51,6 +60,25 @@ pub fn scan(msg: &LaserScan) -> Result<Scan<'_>, InputError> {
     })
 }
 
+/// The grid's cells for the converter (which checks sizes and numbers); a grid without a
+/// frame cannot be placed at all.
+pub fn grid(msg: &OccupancyGrid) -> Result<Grid<'_>, InputError> {
+    if msg.header.frame_id.trim_start_matches('/').is_empty() {
+        return Err(InputError::EmptyFrame {
+            expected: "the grid's frame".into(),
+        });
+    }
+    let o = &msg.info.origin;
+    Ok(Grid {
+        width: msg.info.width as usize,
+        height: msg.info.height as usize,
+        resolution: f64::from(msg.info.resolution),
+        origin: P2::new(o.position.x, o.position.y),
+        origin_yaw: o.orientation.yaw(),
+        data: &msg.data,
+    })
+}
+
 /// Circles (m) as a `CircleObstacleArray` under `header`.
 pub fn circles_message(circles: &[Circle], header: &Header) -> CircleObstacleArray {
     CircleObstacleArray {
@@ -70,18 +98,50 @@ pub fn circles_message(circles: &[Circle], header: &Header) -> CircleObstacleArr
     }
 }
 
-/// Circles (m) as RViz cylinders (0.2 m tall, orange), after a DELETEALL that clears the
-/// previous scan's.
-pub fn markers(circles: &[Circle], header: &Header) -> MarkerArray {
+/// Walls (m) as a `SegmentObstacleArray` under `header`.
+pub fn segments_message(segments: &[Segment], header: &Header) -> SegmentObstacleArray {
+    let at = |p: P2| Point {
+        x: p.x,
+        y: p.y,
+        z: 0.0,
+    };
+    SegmentObstacleArray {
+        header: header.clone(),
+        segments: (segments.iter())
+            .map(|s| SegmentObstacle {
+                a: at(s.a),
+                b: at(s.b),
+                radius: s.radius,
+            })
+            .collect(),
+    }
+}
+
+/// Circles (m) as RViz cylinders (0.2 m tall, orange) and walls as one line list (as
+/// wide as they are thick, at least 2 cm; red), in namespace `ns`, after a DELETEALL that
+/// clears the previous ones.
+pub fn markers(obstacles: &Obstacles, header: &Header, ns: &str) -> MarkerArray {
     let clear = Marker {
         header: header.clone(),
-        ns: "scan_obstacles".into(),
+        ns: ns.into(),
         action: Marker::DELETEALL,
         ..Default::default()
     };
-    let cylinders = circles.iter().enumerate().map(|(i, c)| Marker {
+    let cylinders = (obstacles.circles.iter().enumerate()).map(|(i, c)| cylinder(i, c, header, ns));
+    let n = obstacles.circles.len();
+    let walls = walls_marker(obstacles, header, n, ns);
+    MarkerArray {
+        markers: std::iter::once(clear)
+            .chain(cylinders)
+            .chain(walls)
+            .collect(),
+    }
+}
+
+fn cylinder(i: usize, c: &Circle, header: &Header, ns: &str) -> Marker {
+    Marker {
         header: header.clone(),
-        ns: "scan_obstacles".into(),
+        ns: ns.into(),
         id: i as i32,
         type_: Marker::CYLINDER,
         action: Marker::ADD,
@@ -105,8 +165,40 @@ pub fn markers(circles: &[Circle], header: &Header) -> MarkerArray {
             a: 0.6,
         },
         ..Default::default()
-    });
-    MarkerArray {
-        markers: std::iter::once(clear).chain(cylinders).collect(),
     }
+}
+
+/// The walls as one LINE_LIST marker (none without walls), id `id`.
+fn walls_marker(obstacles: &Obstacles, header: &Header, id: usize, ns: &str) -> Option<Marker> {
+    let s = &obstacles.segments;
+    if s.is_empty() {
+        return None;
+    }
+    let at = |p: P2| Point {
+        x: p.x,
+        y: p.y,
+        z: 0.1,
+    };
+    let width = s.iter().map(|w| 2.0 * w.radius).fold(0.02, f64::max);
+    Some(Marker {
+        header: header.clone(),
+        ns: ns.into(),
+        id: id as i32,
+        type_: Marker::LINE_LIST,
+        action: Marker::ADD,
+        pose: Pose::default(),
+        scale: Vector3 {
+            x: width,
+            y: 0.0,
+            z: 0.0,
+        },
+        color: ColorRGBA {
+            r: 0.9,
+            g: 0.1,
+            b: 0.1,
+            a: 0.8,
+        },
+        points: s.iter().flat_map(|w| [at(w.a), at(w.b)]).collect(),
+        ..Default::default()
+    })
 }

@@ -1,10 +1,11 @@
-//! Messages of a robot's TF and laser: tf2_msgs/TFMessage (and the geometry_msgs
-//! transforms in it), sensor_msgs/LaserScan, and visualization_msgs/MarkerArray (Jazzy
-//! layout) for showing the circles built from a scan in RViz. Plain serde structs, field
+//! Messages of a robot's TF, laser and maps: tf2_msgs/TFMessage (and the geometry_msgs
+//! transforms in it), sensor_msgs/LaserScan, nav_msgs/OccupancyGrid (Nav2's costmaps, a
+//! map), and visualization_msgs/MarkerArray (Jazzy layout) for showing the obstacles built
+//! from a scan in RViz. Plain serde structs, field
 //! for field as the `.msg` files under `msgs/ros2_std` (checked by
 //! `tests/msg_definitions.rs`).
 
-use super::messages::{Header, Point, Pose, Quaternion, RosMessage, Vector3};
+use super::messages::{Header, Point, Pose, Quaternion, RosMessage, Time, Vector3};
 use serde::{Deserialize, Serialize};
 
 macro_rules! ros_message {
@@ -63,6 +64,29 @@ pub struct LaserScan {
     pub intensities: Vec<f32>,
 }
 ros_message!(LaserScan, "sensor_msgs");
+
+/// nav_msgs/msg/MapMetaData: an occupancy grid's size and place.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct MapMetaData {
+    pub map_load_time: Time,
+    /// Cell size (m).
+    pub resolution: f32,
+    pub width: u32,
+    pub height: u32,
+    /// Cell (0, 0)'s outer corner in the header's frame.
+    pub origin: Pose,
+}
+ros_message!(MapMetaData, "nav_msgs");
+
+/// nav_msgs/msg/OccupancyGrid: row-major cells from the origin, 0–100 occupancy, −1
+/// unknown.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct OccupancyGrid {
+    pub header: Header,
+    pub info: MapMetaData,
+    pub data: Vec<i8>,
+}
+ros_message!(OccupancyGrid, "nav_msgs");
 
 /// std_msgs/msg/ColorRGBA.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -127,6 +151,7 @@ ros_message!(Marker, "visualization_msgs");
 
 impl Marker {
     pub const CYLINDER: i32 = 3;
+    pub const LINE_LIST: i32 = 5;
     pub const ADD: i32 = 0;
     pub const DELETEALL: i32 = 3;
 }

@@ -7,7 +7,8 @@
 use super::{Drive, NodeLogic, StepCommand, Twist};
 use crate::robot::safety_shield::{Limiter, Motion, Shield, StepAction};
 use crate::ros::wire::adapters;
-use crate::world::geometry::{Circle, Point, Room};
+use crate::world::geometry::{Point, Room};
+use crate::world::scene::Scene;
 
 /// What the shield did to a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,7 +68,7 @@ impl NodeLogic {
         &mut self,
         robot_m: Point,
         yaw: f64,
-        obstacles_m: &[Circle],
+        obstacles_m: Scene,
         step: &mut StepCommand,
         twist: Twist,
         now: f64,
@@ -88,9 +89,9 @@ impl NodeLogic {
             &motion_of,
             horizon,
             obstacles_m,
-            &self.params.room,
+            &self.params.free_room(),
         );
-        let (margin, room) = (self.params.safety_margin, self.params.room);
+        let (margin, room) = (self.params.safety_margin, self.params.free_room());
         let cause = |l: Option<Limiter>| cause(l, robot_m, obstacles_m, &room, margin);
         let what = cause(r.first.limiter);
         let slid_twist = r.slid.map(|s| self.twist(s, yaw));
@@ -187,7 +188,7 @@ impl NodeLogic {
 fn cause(
     limiter: Option<Limiter>,
     robot_m: Point,
-    obstacles_m: &[Circle],
+    obstacles_m: Scene,
     room: &Room,
     margin: f64,
 ) -> String {

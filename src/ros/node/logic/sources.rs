@@ -2,9 +2,10 @@
 //! topics, or TF and the laser through `super::super::tf_scan`, whose results come in here.
 
 use super::{NodeLogic, Received};
-use crate::ros::node::params::{ObstacleSource, PoseSource};
+use crate::ros::node::params::PoseSource;
 use crate::ros::wire::adapters::PoseUnits;
 use crate::world::geometry::Circle;
+use crate::world::scene::Obstacles;
 
 impl NodeLogic {
     /// The robot's pose from TF, or why there is none: a missing or stale transform stops
@@ -19,10 +20,27 @@ impl NodeLogic {
         }
     }
 
-    /// The circles (m, `frame_id`) of a scan.
-    pub fn on_scan_circles(&mut self, circles: Vec<Circle>, now: f64) {
+    /// The obstacles (m, `frame_id`) of a scan: circles and walls.
+    pub fn on_scan_obstacles(&mut self, obstacles: Obstacles, now: f64) {
         self.scan_obstacles = Some(Received {
-            value: circles,
+            value: obstacles,
+            at: now,
+        });
+    }
+
+    /// The circles (m, `frame_id`) of a scan without walls.
+    pub fn on_scan_circles(&mut self, circles: Vec<Circle>, now: f64) {
+        let obstacles = Obstacles {
+            circles,
+            segments: Vec::new(),
+        };
+        self.on_scan_obstacles(obstacles, now);
+    }
+
+    /// The obstacles (m, `frame_id`) of an occupancy grid (`costmap`).
+    pub fn on_costmap_obstacles(&mut self, obstacles: Obstacles, now: f64) {
+        self.costmap_obstacles = Some(Received {
+            value: obstacles,
             at: now,
         });
     }
@@ -32,19 +50,33 @@ impl NodeLogic {
         self.params.pose_source == PoseSource::Topic
     }
 
-    /// The obstacles of `obstacle_source`: with `both`, the union, as old as the older.
-    pub(super) fn obstacle_input(&self) -> Option<Received<Vec<Circle>>> {
-        match self.params.obstacle_source {
-            ObstacleSource::Topic => self.obstacles.clone(),
-            ObstacleSource::Scan => self.scan_obstacles.clone(),
-            ObstacleSource::Both => match (&self.obstacles, &self.scan_obstacles) {
-                (Some(a), Some(b)) => Some(Received {
-                    value: a.value.iter().chain(&b.value).copied().collect(),
-                    at: a.at.min(b.at),
-                }),
-                (a, b) => a.clone().or_else(|| b.clone()),
+    /// The obstacles of `obstacle_source`: the union of the sources heard from so far (m,
+    /// unscaled, not grown), as old as the oldest of them; None before any.
+    pub(super) fn obstacle_input(&self) -> Option<Received<Obstacles>> {
+        let src = self.params.obstacle_source;
+        let topic = self.obstacles.as_ref().map(|o| Received {
+            value: Obstacles {
+                circles: o.value.clone(),
+                segments: Vec::new(),
             },
+            at: o.at,
+        });
+        let inputs = [
+            (src.topic, topic.as_ref()),
+            (src.scan, self.scan_obstacles.as_ref()),
+            (src.costmap, self.costmap_obstacles.as_ref()),
+        ];
+        let mut out: Option<Received<Obstacles>> = None;
+        for r in inputs.into_iter().filter_map(|(on, r)| r.filter(|_| on)) {
+            let o = out.get_or_insert_with(|| Received {
+                value: Obstacles::default(),
+                at: r.at,
+            });
+            o.value.circles.extend_from_slice(&r.value.circles);
+            o.value.segments.extend_from_slice(&r.value.segments);
+            o.at = o.at.min(r.at);
         }
+        out
     }
 
     pub(super) fn no_pose_reason(&self) -> String {
@@ -58,10 +90,20 @@ impl NodeLogic {
     }
 
     pub(super) fn no_obstacles_reason(&self) -> String {
-        match self.params.obstacle_source {
-            ObstacleSource::Topic => "no obstacle message yet on `obstacles`".into(),
-            ObstacleSource::Scan => "no scan yet on `scan`".into(),
-            ObstacleSource::Both => "no obstacle message yet on `obstacles` or `scan`".into(),
+        let src = self.params.obstacle_source;
+        let topics = [
+            (src.topic, "`obstacles`"),
+            (src.scan, "`scan`"),
+            (src.costmap, "`costmap`"),
+        ];
+        let on: Vec<&str> = (topics.iter())
+            .filter(|(on, _)| *on)
+            .map(|(_, t)| *t)
+            .collect();
+        match on.as_slice() {
+            ["`scan`"] => "no scan yet on `scan`".into(),
+            ["`costmap`"] => "no occupancy grid yet on `costmap`".into(),
+            _ => format!("no obstacle message yet on {}", on.join(" or ")),
         }
     }
 }
@@ -69,7 +111,7 @@ impl NodeLogic {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ros::node::params::NodeParams;
+    use crate::ros::node::params::{NodeParams, ObstacleSource};
     use crate::ros::wire::messages::{self as m, StepCommand};
     use crate::training::model::{Model, SHIPPED_MODEL};
     use crate::world::geometry::Point;
@@ -78,7 +120,7 @@ mod tests {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_MODEL);
         let params = NodeParams {
             pose_source: PoseSource::Tf,
-            obstacle_source: ObstacleSource::Scan,
+            obstacle_source: ObstacleSource::SCAN,
             ..NodeParams::default()
         };
         let mut n = NodeLogic::new(params, Model::load(&path).unwrap());
