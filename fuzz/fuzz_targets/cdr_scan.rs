@@ -1,10 +1,10 @@
-//! CDR of `scan` (LaserScan) through the node's decoder, TF lookup and scan → circles
-//! detector, then the node's logic (`obstacle_source: both`) and a control tick. The laser
-//! is on /tf_static at (3, 3) in `map`, turned 0.5 rad; a scan stamped after the newest
-//! transform waits for it and is retried once the tolerance has passed, as the DDS task
-//! does. Asserts: every circle is finite with a positive radius, inside the room; the
-//! step and twist as in `reflex_nav_fuzz::cdr`; an accepted scan reads back from its log
-//! copy.
+//! CDR of `scan` (LaserScan) through the node's decoder, TF lookup, scan → circles and
+//! walls detector and tracker, then the node's logic (`obstacle_source: both`) and a
+//! control tick. The laser is on /tf_static at (3, 3) in `map`, turned 0.5 rad; a scan
+//! stamped after the newest transform waits for it and is retried once the tolerance has
+//! passed, as the DDS task does. Asserts: every circle is finite with a positive radius,
+//! inside the room; every wall finite; the step and twist as in `reflex_nav_fuzz::cdr`; an
+//! accepted scan reads back from its log copy.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use reflex_nav::ros::node::bag_log::{cdr_bytes, from_cdr_bytes};
@@ -20,7 +20,7 @@ fn primed() -> &'static NodeLogic {
     static LOGIC: OnceLock<NodeLogic> = OnceLock::new();
     LOGIC.get_or_init(|| {
         primed_with(NodeParams {
-            obstacle_source: ObstacleSource::Both,
+            obstacle_source: ObstacleSource::BOTH,
             ..NodeParams::default()
         })
     })
@@ -53,9 +53,13 @@ fuzz_target!(|data: &[u8]| {
             .retry_pending(&params, later)
             .unwrap_or(ScanOutcome::Rejected("still waiting".into()));
     }
-    if let ScanOutcome::Circles(c) = outcome {
-        let room = &params.room;
-        for k in &c.circles {
+    if let ScanOutcome::Obstacles(c) = outcome {
+        let room = params.room.expect("the default room");
+        for w in &c.obstacles.segments {
+            let ends = [w.a.x, w.a.y, w.b.x, w.b.y, w.radius];
+            assert!(ends.iter().all(|v| v.is_finite()), "non-finite wall {w:?}");
+        }
+        for k in &c.obstacles.circles {
             assert!(
                 k.center.x.is_finite() && k.center.y.is_finite() && k.radius.is_finite(),
                 "non-finite circle {k:?}"
@@ -69,7 +73,7 @@ fuzz_target!(|data: &[u8]| {
                 "circle outside the room {k:?}"
             );
         }
-        logic.on_scan_circles(c.circles, now);
+        logic.on_scan_obstacles(c.obstacles, now);
     }
     let _ = logic.on_pose(&pose(3.2, 3.1, 1), now);
     let max_speed = logic.params().max_speed;

@@ -180,9 +180,6 @@ impl TfScanIo {
     /// `scan` ([`TfScanInputs::feed_scan`]).
     pub fn on_scan(&mut self, msg: LaserScan, logic: &mut NodeLogic, log: &Logger, now: f64) {
         let fed = self.inputs.feed_scan(msg, logic, now);
-        if let (Some(o), Some(out)) = (&fed.obstacles, &self.scan_out) {
-            out.publish(o, "scan_obstacles");
-        }
         self.done(fed, log, now);
     }
 
@@ -194,17 +191,21 @@ impl TfScanIo {
         log: &Logger,
         now: f64,
     ) {
-        let fed = self.inputs.feed_costmap(msg, logic, now);
-        if let (Some(o), Some(out)) = (&fed.obstacles, &self.costmap_out) {
-            out.publish(o, "costmap_obstacles");
+        let mut fed = self.inputs.feed_costmap(msg, logic, now);
+        if let (Some(o), Some(out)) = (fed.obstacles.take(), &self.costmap_out) {
+            out.publish(&o, "costmap_obstacles");
         }
         self.done(fed, log, now);
     }
 
-    /// Reports what went wrong; whether a pose came.
+    /// Reports what went wrong and publishes a scan's obstacles (handed to the logic on
+    /// `scan`, or on `/tf` for a scan that waited for its transform); whether a pose came.
     fn done(&mut self, fed: Fed, log: &Logger, now: f64) -> bool {
         if let Some(w) = fed.warnings.first() {
             self.report(log, w, now);
+        }
+        if let (Some(o), Some(out)) = (&fed.obstacles, &self.scan_out) {
+            out.publish(o, "scan_obstacles");
         }
         fed.pose
     }
