@@ -202,3 +202,38 @@ fn walls_marker(obstacles: &Obstacles, header: &Header, id: usize, ns: &str) -> 
         ..Default::default()
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markers_draw_circles_as_cylinders_and_walls_as_one_line_list() {
+        let o = Obstacles {
+            circles: vec![Circle::new(1.0, 2.0, 0.5)],
+            segments: vec![Segment::new(P2::new(0.0, 0.0), P2::new(3.0, 0.0)).grown(0.1)],
+        };
+        let h = Header {
+            frame_id: "map".into(),
+            ..Default::default()
+        };
+        let m = markers(&o, &h, "scan_obstacles");
+        let kinds: Vec<(i32, i32)> = m.markers.iter().map(|k| (k.type_, k.action)).collect();
+        assert_eq!(
+            kinds,
+            vec![
+                (0, Marker::DELETEALL),
+                (Marker::CYLINDER, Marker::ADD),
+                (Marker::LINE_LIST, Marker::ADD)
+            ]
+        );
+        let line = &m.markers[2];
+        assert_eq!((line.points.len(), line.points[1].x), (2, 3.0));
+        assert!((line.scale.x - 0.2).abs() < 1e-12);
+        assert_eq!(line.id, 1);
+        let s = segments_message(&o.segments, &h);
+        assert_eq!((s.segments[0].b.x, s.segments[0].radius), (3.0, 0.1));
+        let none = markers(&Obstacles::default(), &h, "scan_obstacles");
+        assert_eq!(none.markers.len(), 1, "only the DELETEALL");
+    }
+}
