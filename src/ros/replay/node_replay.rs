@@ -903,6 +903,57 @@ mod tests {
     }
 
     #[test]
+    fn a_logged_costmap_under_nav2s_name_is_replayed_into_the_logic() {
+        use crate::ros::node::params::{ObstacleSource, PoseSource};
+        use crate::ros::wire::tf_scan_messages::{Transform, TransformStamped};
+        let role = Role::of("/local_costmap/costmap", "nav_msgs/msg/OccupancyGrid");
+        assert_eq!(role, Some(Role::Costmap));
+        assert!(Role::Costmap.is_input());
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(crate::training::model::DEFAULT_MODEL);
+        let model = crate::training::model::Model::load(&path).expect("model");
+        let params = NodeParams {
+            pose_source: PoseSource::Tf,
+            obstacle_source: ObstacleSource::COSTMAP,
+            ..NodeParams::default()
+        };
+        let mut d = NodeDriver::with_recorded_ticks(NodeLogic::new(params, model));
+        let mut goal = PoseStamped::default();
+        goal.header.frame_id = "map".into();
+        goal.pose.position.x = 8.0;
+        goal.pose.position.y = 8.0;
+        let t = 1_000_000_000;
+        d.input(Role::Goal, &cdr_bytes(&goal).unwrap_or_default(), t);
+        let mut grid = OccupancyGrid::default();
+        grid.header.frame_id = "map".into();
+        grid.info.resolution = 0.1;
+        (grid.info.width, grid.info.height) = (2, 1);
+        grid.data = vec![100, 0];
+        let (taken, _) = d.input(Role::Costmap, &cdr_bytes(&grid).unwrap_or_default(), t);
+        assert!(taken);
+        let mut edge = TransformStamped {
+            child_frame_id: "base_link".into(),
+            transform: Transform::default(),
+            ..Default::default()
+        };
+        edge.header.frame_id = "map".into();
+        edge.header.stamp = Time { sec: 1, nanosec: 0 };
+        edge.transform.translation.x = 3.0;
+        edge.transform.translation.y = 3.0;
+        let tf = TFMessage {
+            transforms: vec![edge],
+        };
+        d.input(Role::Tf, &cdr_bytes(&tf).unwrap_or_default(), t + 1);
+        let out = d.tick(t + 2).expect("a step");
+        assert_eq!(
+            out.step.mode,
+            StepCommand::MODE_DETERMINISTIC,
+            "{}",
+            out.step.reason
+        );
+    }
+
+    #[test]
     fn a_step_received_after_the_next_pose_goes_back_before_it() {
         let msgs = vec![
             msg("/pose", &pose(1), 100),
