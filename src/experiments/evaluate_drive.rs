@@ -6,8 +6,8 @@
 //! proportion to the error, with a limit.
 
 use crate::pathfinder::paths::{Outcome, PathResult};
-use crate::world::geometry::Point;
 use crate::robot::motion;
+use crate::world::geometry::Point;
 use crate::world::planner::Subgoals;
 use crate::world::scene::Scene;
 use crate::world::simulated_world::{Drive, Event, MotionLimits, Velocity, World};
@@ -138,7 +138,10 @@ mod tests {
         let e = 0.5f64.atan();
         let scale = (e.cos() - 0.785f64.cos()) / (1.0 - 0.785f64.cos());
         assert!((short.vx - 0.02f64.hypot(0.01) / 0.1 * scale).abs() < 1e-12);
-        assert!((short.wz - (e / 0.25).min(1.5)).abs() < 1e-12, "capped at 1.5 rad/s");
+        assert!(
+            (short.wz - (e / 0.25).min(1.5)).abs() < 1e-12,
+            "capped at 1.5 rad/s"
+        );
         assert_eq!(command(Point::zeros(), 1.0, &s), Velocity::default());
     }
 

@@ -1,7 +1,12 @@
 //! What a real robot needs around the path-finder, with no middleware: a TF buffer,
-//! circular obstacles from a laser scan, a safety shield, and the motion that tracks a step.
+//! obstacles (circles and walls) from a laser scan or an occupancy grid, kept steady from
+//! one scan to the next, the robot's footprint, a safety shield, and the motion that tracks
+//! a step.
 
+pub mod footprint;
+pub mod grid_obstacles;
 pub mod motion;
+pub mod obstacle_tracker;
 pub mod safety_shield;
 pub mod scan_obstacles;
 pub mod tf_buffer;

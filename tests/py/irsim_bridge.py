@@ -52,8 +52,11 @@ BEAMS, RANGE_MIN, RANGE_MAX, RANGE_NOISE = 360, 0.05, 6.0, 0.01
 T0 = 100.0  # the simulated time of each world's first period (s)
 NODE_ARGS = ["-p", "pose_source:=tf", "-p", "obstacle_source:=scan", "-p", "drive:=differential",
              "-p", "use_sim_time:=true", "-p", f"max_speed:={MAX_V}", "-p", f"max_angular_speed:={MAX_W}",
-             # docs/node.md "Scan circles": 0.1 for the fit, plus the robot's radius.
-             "-p", f"scan_radius_enlargement:={0.1 + RADIUS:.2f}"]
+             # docs/node.md "On a robot": the body, no room but what is seen, the base's
+             # limits (the scan's own enlargement stays the default 0.1).
+             "-p", f"robot_radius:={RADIUS}", "-p", "room:=[]",
+             "-p", f"max_accel:={ACCEL_V}", "-p", f"max_decel:={ACCEL_V}",
+             "-p", f"max_angular_accel:={ACCEL_W}"]
 
 
 class Sim:

@@ -20,7 +20,7 @@ use crate::ros::wire::messages::{
     Path as PathMsg, PoseStamped, RosMessage, StepCommand, Time, Twist, TwistStamped,
 };
 use crate::ros::wire::schema::ros2msg_schema;
-use crate::ros::wire::tf_scan_messages::{LaserScan, TFMessage};
+use crate::ros::wire::tf_scan_messages::{LaserScan, OccupancyGrid, TFMessage};
 use crate::world::geometry::{Circle, Point, Room};
 use crate::world::scene::step_clearance;
 use serde::Serialize;
@@ -35,10 +35,12 @@ pub enum Role {
     Odom,
     Obstacles,
     Plan,
-    /// `/tf`, `/tf_static`, `scan` (`pose_source: tf`, `obstacle_source` scan or both).
+    /// `/tf`, `/tf_static`, `scan`, `costmap` (`pose_source: tf`, `obstacle_source` with
+    /// scan or costmap).
     Tf,
     TfStatic,
     Scan,
+    Costmap,
     Step,
     CmdVel,
     LearningEvents,
@@ -61,6 +63,7 @@ impl Role {
             ("tf", "tf2_msgs/TFMessage") => Role::Tf,
             ("tf_static", "tf2_msgs/TFMessage") => Role::TfStatic,
             ("scan", "sensor_msgs/LaserScan") => Role::Scan,
+            ("costmap" | "map", "nav_msgs/OccupancyGrid") => Role::Costmap,
             ("step", "reflex_nav_msgs/StepCommand") => Role::Step,
             ("cmd_vel", "geometry_msgs/Twist" | "geometry_msgs/TwistStamped") => Role::CmdVel,
             ("learning_events", "reflex_nav_msgs/LearningEvent") => Role::LearningEvents,
@@ -83,6 +86,7 @@ impl Role {
                 | Role::Tf
                 | Role::TfStatic
                 | Role::Scan
+                | Role::Costmap
                 | Role::FollowPathGoal
                 | Role::FollowPathCancel
         )
@@ -185,14 +189,18 @@ impl NodeDriver {
         true
     }
 
-    /// `/tf`, `/tf_static` or `scan`, as `tf_scan_task` hands them to the logic; whether a
-    /// pose came (None: undecodable).
+    /// `/tf`, `/tf_static`, `scan` or `costmap`, as `tf_scan_task` hands them to the logic;
+    /// whether a pose came (None: undecodable).
     fn tf_scan_input(&mut self, role: Role, data: &[u8], t: f64) -> Option<bool> {
         let l = &mut self.logic;
         Some(match role {
             Role::Tf | Role::TfStatic => {
                 let m = from_cdr_bytes::<TFMessage>(data).ok()?;
                 self.tf_scan.feed_tf(&m, role == Role::TfStatic, l, t).pose
+            }
+            Role::Costmap => {
+                let m = from_cdr_bytes::<OccupancyGrid>(data).ok()?;
+                self.tf_scan.feed_costmap(&m, l, t).pose
             }
             _ => {
                 let m = from_cdr_bytes::<LaserScan>(data).ok()?;
@@ -208,7 +216,7 @@ impl NodeDriver {
             from_cdr_bytes::<M>(d)
         }
         let t = secs(t_ns);
-        if matches!(role, Role::Tf | Role::TfStatic | Role::Scan) {
+        if matches!(role, Role::Tf | Role::TfStatic | Role::Scan | Role::Costmap) {
             let pose = self.tf_scan_input(role, data, t);
             let tick = pose == Some(true) && !self.recorded_ticks;
             return (pose.is_some(), if tick { self.tick(t_ns) } else { None });
@@ -676,7 +684,7 @@ impl RunTrace {
     fn new(params: &NodeParams) -> RunTrace {
         RunTrace {
             frame: params.frame_id.clone(),
-            room: params.room,
+            room: params.free_room(),
             last_pose: None,
             obstacles: Vec::new(),
             goal: None,
@@ -896,6 +904,57 @@ mod tests {
         let mut s = StepCommand::default();
         s.header.stamp = Time { sec, nanosec: 0 };
         s
+    }
+
+    #[test]
+    fn a_logged_costmap_under_nav2s_name_is_replayed_into_the_logic() {
+        use crate::ros::node::params::{ObstacleSource, PoseSource};
+        use crate::ros::wire::tf_scan_messages::{Transform, TransformStamped};
+        let role = Role::of("/local_costmap/costmap", "nav_msgs/msg/OccupancyGrid");
+        assert_eq!(role, Some(Role::Costmap));
+        assert!(Role::Costmap.is_input());
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(crate::training::model::DEFAULT_MODEL);
+        let model = crate::training::model::Model::load(&path).expect("model");
+        let params = NodeParams {
+            pose_source: PoseSource::Tf,
+            obstacle_source: ObstacleSource::COSTMAP,
+            ..NodeParams::default()
+        };
+        let mut d = NodeDriver::with_recorded_ticks(NodeLogic::new(params, model));
+        let mut goal = PoseStamped::default();
+        goal.header.frame_id = "map".into();
+        goal.pose.position.x = 8.0;
+        goal.pose.position.y = 8.0;
+        let t = 1_000_000_000;
+        d.input(Role::Goal, &cdr_bytes(&goal).unwrap_or_default(), t);
+        let mut grid = OccupancyGrid::default();
+        grid.header.frame_id = "map".into();
+        grid.info.resolution = 0.1;
+        (grid.info.width, grid.info.height) = (2, 1);
+        grid.data = vec![100, 0];
+        let (taken, _) = d.input(Role::Costmap, &cdr_bytes(&grid).unwrap_or_default(), t);
+        assert!(taken);
+        let mut edge = TransformStamped {
+            child_frame_id: "base_link".into(),
+            transform: Transform::default(),
+            ..Default::default()
+        };
+        edge.header.frame_id = "map".into();
+        edge.header.stamp = Time { sec: 1, nanosec: 0 };
+        edge.transform.translation.x = 3.0;
+        edge.transform.translation.y = 3.0;
+        let tf = TFMessage {
+            transforms: vec![edge],
+        };
+        d.input(Role::Tf, &cdr_bytes(&tf).unwrap_or_default(), t + 1);
+        let out = d.tick(t + 2).expect("a step");
+        assert_eq!(
+            out.step.mode,
+            StepCommand::MODE_DETERMINISTIC,
+            "{}",
+            out.step.reason
+        );
     }
 
     #[test]
