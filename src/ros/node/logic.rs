@@ -12,6 +12,7 @@
 
 use super::params::{Drive, NodeParams, ParamError, ParamValue};
 use crate::pathfinder::agent::{Agent, Decision};
+use crate::pathfinder::escape::{Escape, EscapeAction, EscapeParams};
 use crate::pathfinder::output::StepBound;
 use crate::pathfinder::reinforcement::reinforce;
 use crate::rng::{self, Rng};
@@ -179,6 +180,10 @@ pub struct NodeLogic {
     last_command: Velocity,
     /// With `use_sim_time`: the first tick (the first `/clock`) has happened.
     clock_started: bool,
+    /// The escape's memory (workspace units) and the subgoal it is for.
+    escape: Option<(Escape, Point)>,
+    /// The last step was the escape's, not the path-finder's.
+    escaping: bool,
 }
 
 impl NodeLogic {
@@ -207,6 +212,8 @@ impl NodeLogic {
             goal_reached: false,
             latched_away: false,
             progress: None,
+            escape: None,
+            escaping: false,
             rejections: BTreeMap::new(),
             learning_steps: 0,
             last_z: 0.0,
@@ -837,6 +844,12 @@ impl NodeLogic {
             step.mode = StepCommand::MODE_STUCK;
             step.reason = why.clone();
         }
+        if self.escaping {
+            shielding::append(
+                &mut step.reason,
+                "escape: following the nearest obstacle's boundary (no progress)".into(),
+            );
+        }
         if let Some(note) = self.step_bound_note(&decision) {
             shielding::append(&mut step.reason, note);
         }
@@ -919,7 +932,49 @@ impl NodeLogic {
             }
             return (online.best().decide(robot, subgoal, obstacles), false, None);
         }
-        (self.agent.decide(robot, subgoal, obstacles), false, None)
+        let mut d = self.agent.decide(robot, subgoal, obstacles);
+        self.escaping = false;
+        if let Some(step) = self.escape_step(robot, subgoal, obstacles, d.displacement) {
+            d.displacement = step;
+            d.target = robot + step;
+        }
+        (d, false, None)
+    }
+
+    /// The model's escape (`strategy.escape`, issue 24) on the deterministic step, with
+    /// `escape_patience_s` and `stuck`'s clock in ticks: the step to take in place of
+    /// `proposed` while following a boundary; None when the escape is off or the
+    /// path-finder drives.
+    fn escape_step(
+        &mut self,
+        robot: Point,
+        subgoal: Point,
+        obstacles: Scene,
+        proposed: Point,
+    ) -> Option<Point> {
+        let model = self.agent.constants.strategy.escape?;
+        if self.params.escape_patience_s <= 0.0 {
+            return None;
+        }
+        let ticks = (self.params.escape_patience_s * self.params.control_rate_hz).ceil();
+        let scale = ticks / model.patience as f64;
+        let params = EscapeParams {
+            patience: ticks as usize,
+            max_follow: (model.max_follow as f64 * scale).ceil() as usize,
+            ..model
+        };
+        let fresh = self
+            .escape
+            .as_ref()
+            .is_none_or(|(e, g)| e.params != params || *g != subgoal);
+        if fresh {
+            self.escape = Some((Escape::new(params), subgoal));
+        }
+        let room = self.params.room_units();
+        let (e, _) = self.escape.as_mut()?;
+        let (step, action) = e.step(robot, subgoal, obstacles, &room, proposed);
+        self.escaping = action != EscapeAction::Reflex;
+        self.escaping.then_some(step)
     }
 
     /// How long (s) the robot has made no progress towards the subgoal, now `dist_m` from

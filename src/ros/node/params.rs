@@ -123,6 +123,9 @@ pub struct NodeParams {
     pub seed: u64,
     pub subgoal_tolerance: f64,
     pub stuck_timeout_s: f64,
+    /// With a model that has `strategy.escape`: no progress for this long (s) and the robot
+    /// follows the nearest obstacle's boundary (0: never).
+    pub escape_patience_s: f64,
     pub log_path: Option<PathBuf>,
     /// The room (m), whose walls count in the step clearance and collisions (D6); None: no
     /// walls but the perceived ones.
@@ -303,6 +306,10 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     param! {
         "stuck_timeout_s", stuck_timeout_s, NON_NEGATIVE, RW,
         "No progress for this long is reported as stuck (0: never)"
+    },
+    param! {
+        "escape_patience_s", escape_patience_s, NON_NEGATIVE, RW,
+        "With a model that has strategy.escape (the default model): after this long without progress the robot follows the nearest obstacle's boundary until closer to the goal than where it got stuck (0: never)"
     },
     param! {
         "log_path", log_path, Rule::Any, RO,
@@ -569,6 +576,7 @@ impl Default for NodeParams {
             seed: 0,
             subgoal_tolerance: 0.3,
             stuck_timeout_s: 10.0,
+            escape_patience_s: 3.0,
             log_path: None,
             room: Some(Room::PAPER),
             service_mapping: MappingChoice::Auto,
