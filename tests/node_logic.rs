@@ -970,3 +970,44 @@ fn with_use_sim_time_the_first_step_after_the_first_clock_said_the_pose_was_100_
         out.step.reason
     );
 }
+
+/// Issue 22: the shield's margin allowed for no stopping distance, so a robot that could
+/// only slow down at `max_decel` overran its held target into a wall. It now keeps
+/// `safety_margin` plus v² / 2·max_decel at the measured speed v.
+#[test]
+fn the_shield_keeps_the_stopping_distance_at_the_measured_speed_beyond_its_margin() {
+    let near = |max_decel: f64| {
+        let mut n = node(NodeParams {
+            max_decel,
+            ..Default::default()
+        });
+        n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+        // The edge of a disc 0.5 m ahead on the line to the goal.
+        let c = 3.0 + 1.0 / 2f64.sqrt();
+        n.on_obstacles(&obstacles(&[(c, c, 0.5)]), 0.0).unwrap();
+        n.on_odom(&odom(3.0, 3.0, 0.0, 0.0, 0.8, 0.0), 0.0).unwrap();
+        step_at(&mut n, 3.0, 3.0, 0.0, 0.0)
+    };
+    // The speed towards the disc (the robot faces +x: its frame is the map's).
+    let towards = |o: &Output| {
+        let [vx, vy, _] = velocity(o);
+        (vx + vy) / 2f64.sqrt()
+    };
+    // Without a deceleration limit the 0.2 m margin is 0.3 m away: the robot drives on.
+    let free = near(0.0);
+    assert!(
+        towards(&free) > 0.05,
+        "{}: {:?}",
+        free.step.reason,
+        velocity(&free)
+    );
+    // At 0.8 m/s with 1 m/s²: 0.32 m to stop, 0.52 m kept: the robot, inside that, may only
+    // move away.
+    let kept = near(1.0);
+    assert!(
+        towards(&kept) <= 1e-9,
+        "{}: {:?}",
+        kept.step.reason,
+        velocity(&kept)
+    );
+}

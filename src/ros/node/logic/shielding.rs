@@ -51,10 +51,18 @@ impl NodeLogic {
         }
     }
 
-    /// The shield's settings (`safety_margin`, `safety_ttc_s`).
-    fn shield_settings(&self) -> Shield {
+    /// The shield's settings (`safety_ttc_s`, and `safety_margin` plus the distance the
+    /// robot needs to stop from its current `speed` at `max_decel`, v² / 2a, issue 22: a
+    /// margin kept only at the edge lets a robot that cannot stop at once overrun it).
+    fn shield_settings(&self, speed: f64) -> Shield {
+        let decel = self.params.max_decel;
+        let stopping = if decel > 0.0 {
+            speed * speed / (2.0 * decel)
+        } else {
+            0.0
+        };
         Shield {
-            margin: self.params.safety_margin,
+            margin: self.params.safety_margin + stopping,
             ttc_s: self.params.safety_ttc_s,
         }
     }
@@ -83,8 +91,9 @@ impl NodeLogic {
         };
         let proposed = Point::new(step.displacement.x, step.displacement.y);
         let current = self.current_velocity(now);
+        let settings = self.shield_settings(current.vx.hypot(current.vy));
         let motion_of = |s: Point| self.motion(&self.twist(s, yaw, current), yaw);
-        let r = self.shield_settings().shield_step(
+        let r = settings.shield_step(
             robot_m,
             proposed,
             &motion_of,
@@ -92,7 +101,7 @@ impl NodeLogic {
             obstacles_m,
             &self.params.free_room(),
         );
-        let (margin, room) = (self.params.safety_margin, self.params.free_room());
+        let (margin, room) = (settings.margin, self.params.free_room());
         let cause = |l: Option<Limiter>| cause(l, robot_m, obstacles_m, &room, margin);
         let what = cause(r.first.limiter);
         let slid_twist = r.slid.map(|s| self.twist(s, yaw, current));
