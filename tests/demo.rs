@@ -217,7 +217,11 @@ fn a_timeout_at_the_step_limit_is_learnt_from_not_taken_for_an_interruption() {
     let model = Model::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let ws = workspace("changed");
     let start = Point::new(9.0, 1.0);
-    let own = run_path(&model.to_agent(), &ws, start, 500);
+    // A learning node drives without the model's escape (learning judges the path-finder's
+    // own steps): the model alone times out there.
+    let mut alone = model.to_agent();
+    alone.constants.strategy.escape = None;
+    let own = run_path(&alone, &ws, start, 500);
     assert_eq!(
         own.outcome,
         Outcome::Timeout,
