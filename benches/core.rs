@@ -1,5 +1,6 @@
-//! Speed of the core: one decision (encode + forward pass) at 3, 100 and 10,000 obstacles,
-//! one learning step, and one whole path. `cargo bench --bench core`.
+//! Speed of the core: one decision (encode + forward pass) at 3, 100 and 10,000 obstacles
+//! and among 200 walls (segments, reading S1; issue 22's target ≤ 20 µs), one learning step,
+//! and one whole path. `cargo bench --bench core`.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use reflex_nav::pathfinder::agent::Agent;
@@ -11,6 +12,8 @@ use reflex_nav::pathfinder::version::Version;
 use reflex_nav::rng::{Rng, seeded};
 use reflex_nav::training::model::Model;
 use reflex_nav::world::geometry::{Circle, Point};
+use reflex_nav::world::scene::Scene;
+use reflex_nav::world::segment::Segment;
 use reflex_nav::world::workspace::Workspace;
 use std::hint::black_box;
 
@@ -56,6 +59,15 @@ fn decision(c: &mut Criterion) {
             })
         });
     }
+    // 200 walls (a costmap's outline is many short ones): the default model's decision.
+    let walls: Vec<Segment> = obstacles(200, &mut rng)
+        .iter()
+        .map(|c| Segment::new(c.center, c.center + Point::new(c.radius, 0.5)).grown(0.2))
+        .collect();
+    g.bench_function(BenchmarkId::new("shipped_hidden_walls", 200), |b| {
+        let scene = Scene::new(&[], &walls);
+        b.iter(|| hidden.decide(black_box(Point::new(3.0, 3.0)), Point::new(8.0, 8.0), scene))
+    });
     g.finish();
 }
 
