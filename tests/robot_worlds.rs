@@ -5,7 +5,6 @@
 use reflex_nav::rng::seeded;
 use reflex_nav::world::laser::{LaserParams, cast};
 use reflex_nav::world::planner::{PlannerParams, plan};
-use reflex_nav::world::robot_world::configuration_space;
 use reflex_nav::world::scene::step_clearance;
 use reflex_nav::world::workspace::Workspace;
 use std::path::Path;
@@ -20,7 +19,7 @@ fn the_office_is_solvable_for_a_body_from_every_start() {
     let ws = office();
     assert_eq!(ws.solids.len(), 7, "the furniture boxes");
     let body = 0.2;
-    let c = configuration_space(&ws, body);
+    let c = ws.grown_by(body);
     let p = PlannerParams {
         body,
         margin: 0.1,

@@ -23,7 +23,7 @@ use crate::figures::svg::{Figure, Panel, colour};
 use crate::pathfinder::agent::Agent;
 use crate::pathfinder::paths::{EscapingDriver, PathResult};
 use crate::training::model::Model;
-use crate::world::robot_world::{RobotWorldSpec, configuration_space, for_seed};
+use crate::world::robot_world::{RobotWorldSpec, for_seed};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -95,7 +95,7 @@ const MOTIONS: [Motion; 2] = [Motion::StepTarget, Motion::Differential];
 fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<PathResult>, bool) {
     let body = p.settings.robot_worlds.body_radius;
     let c = Episode {
-        workspace: configuration_space(&e.workspace, body),
+        workspace: e.workspace.grown_by(body),
         ..e.clone()
     };
     let sg = subgoals(p, &c.workspace, c.start);

@@ -81,18 +81,6 @@ pub fn for_seed(spec: &RobotWorldSpec, seed: u64) -> RandomWorkspace {
     }
 }
 
-/// The workspace as the body's centre sees it: every obstacle grown by `body`, the room
-/// shrunk by it (the outlines of boxes are kept: their edges, grown, enclose them).
-pub fn configuration_space(ws: &Workspace, body: f64) -> Workspace {
-    let grown = ws.scene().to_owned().grown_by(body);
-    Workspace {
-        room: ws.room.shrunk(body),
-        obstacles: grown.circles,
-        segments: grown.segments,
-        ..ws.clone()
-    }
-}
-
 /// A workspace with the room's four sides as walls, then `segments`; goal and starts unset.
 fn world(
     spec: &RobotWorldSpec,
@@ -273,7 +261,7 @@ mod tests {
                 assert!(w.draws < s.max_draws, "seed {seed}: no usable draw");
                 let ws = &w.workspace;
                 let (start, goal) = (ws.training_starts[0], ws.goal);
-                let c = configuration_space(ws, 0.2);
+                let c = ws.grown_by(0.2);
                 for p in [start, goal] {
                     assert!(c.scene().clearance(p) >= 0.3, "{p:?}");
                     assert!(!ws.occupied(p));
@@ -305,10 +293,10 @@ mod tests {
     #[test]
     fn the_configuration_space_grows_obstacles_and_shrinks_the_room() {
         let w = for_seed(&spec(false), 3).workspace;
-        let c = configuration_space(&w, 0.2);
+        let c = w.grown_by(0.2);
         assert_eq!(c.room, Room::PAPER.shrunk(0.2));
         assert!(c.segments.iter().all(|s| s.radius == 0.2));
         assert!((c.obstacles.iter().zip(&w.obstacles)).all(|(g, o)| g.radius == o.radius + 0.2));
-        assert_eq!(configuration_space(&w, 0.0), w);
+        assert_eq!(w.grown_by(0.0), w);
     }
 }

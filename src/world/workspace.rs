@@ -3,7 +3,7 @@
 //! training starts of §5.2, read from YAML (SPEC.md §3) and validated.
 
 use crate::world::geometry::{Circle, Point, Room};
-use crate::world::scene::{Obstacles, Scene};
+use crate::world::scene::Scene;
 use crate::world::segment::{Segment, inside_polygon};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -229,19 +229,9 @@ impl Workspace {
         if r == 0.0 {
             return self.clone();
         }
-        let grown = Obstacles {
-            circles: self.obstacles.clone(),
-            segments: self.segments.clone(),
-        }
-        .grown_by(r);
-        let room = &self.room;
+        let grown = self.scene().to_owned().grown_by(r);
         Workspace {
-            room: Room {
-                x0: room.x0 + r,
-                y0: room.y0 + r,
-                x1: room.x1 - r,
-                y1: room.y1 - r,
-            },
+            room: self.room.shrunk(r),
             obstacles: grown.circles,
             segments: grown.segments,
             ..self.clone()

@@ -732,12 +732,7 @@ impl NodeParams {
     /// without a room, one with walls at infinity (no walls).
     pub fn free_room(&self) -> Room {
         let b = self.body_radius();
-        self.room.map_or(UNBOUNDED, |r| Room {
-            x0: r.x0 + b,
-            y0: r.y0 + b,
-            x1: r.x1 - b,
-            y1: r.y1 - b,
-        })
+        self.room.map_or(UNBOUNDED, |r| r.shrunk(b))
     }
 
     /// [`free_room`](Self::free_room) in model workspace units.
