@@ -163,6 +163,19 @@ pub fn holonomic(step: Point, yaw: f64, period: f64, limits: &Limits) -> Velocit
     }
 }
 
+/// Turning in place by `yaw_error` (rad, wanted heading − heading, wrapped): no linear
+/// speed, ω = `yaw_error` / τ capped at `max_angular_speed`, as [`differential`] steers;
+/// before acceleration limits. Used for a goal's final heading, which Nav2's goal checkers
+/// require and its controllers reach by rotating in place.
+pub fn turn_in_place(yaw_error: f64, limits: &Limits, tracking: &Tracking) -> Velocity {
+    let w = limits.max_angular_speed;
+    Velocity {
+        vx: 0.0,
+        vy: 0.0,
+        wz: (yaw_error / tracking.heading_time_constant).clamp(-w, w),
+    }
+}
+
 /// `target` reached from `current` within the acceleration limits over `dt` s, then within
 /// the velocity caps (a measured speed above a cap is not kept). The linear part changes
 /// as one vector: by at most `max_accel` · dt when the target is faster than the current
@@ -219,6 +232,15 @@ mod tests {
 
     fn limits() -> Limits {
         Limits::default()
+    }
+
+    #[test]
+    fn turning_in_place_has_no_linear_speed_and_a_capped_omega() {
+        let t = Tracking::default();
+        let v = turn_in_place(0.1, &limits(), &t);
+        assert_eq!((v.vx, v.vy), (0.0, 0.0));
+        assert!((v.wz - 0.4).abs() < 1e-12, "{v:?}");
+        assert_eq!(turn_in_place(-PI, &limits(), &t).wz, -1.5);
     }
 
     #[test]
