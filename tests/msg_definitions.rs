@@ -296,6 +296,7 @@ fn standard_messages_match_their_definitions() {
         poses: vec![PoseStamped::default()],
         ..Default::default()
     });
+    check_message(&SpeedLimit::default());
 }
 
 #[test]

@@ -214,11 +214,13 @@ pub struct LogTopics {
     pub follow_path: Option<FollowPathLogTopics>,
 }
 
-/// Where the node logs the FollowPath requests it took.
+/// Where the node logs the FollowPath requests it took, and the speed limits (what it
+/// takes as Nav2's controller_server).
 #[derive(Debug, Clone)]
 pub struct FollowPathLogTopics {
     pub send_goal: String,
     pub cancel_goal: String,
+    pub speed_limit: String,
 }
 
 impl NodeLog {
@@ -258,6 +260,10 @@ impl NodeLog {
         if let Some(fp) = &n.follow_path {
             log.add::<FollowPathSendGoal>(&fp.send_goal, QosProfile::reliable(10))?;
             log.add::<FollowPathCancelGoal>(&fp.cancel_goal, QosProfile::reliable(10))?;
+            log.add::<crate::ros::wire::messages::SpeedLimit>(
+                &fp.speed_limit,
+                QosProfile::reliable(10),
+            )?;
         }
         Ok(log)
     }

@@ -238,6 +238,8 @@ struct Inputs {
     pose: Subscription<PoseStamped>,
     obstacles: Subscription<CircleObstacleArray>,
     plan: Subscription<Path>,
+    /// nav2_msgs/SpeedLimit, as controller_server subscribes to it (QoS depth 10, reliable).
+    speed_limit: Subscription<crate::ros::wire::messages::SpeedLimit>,
 }
 
 impl Inputs {
@@ -248,6 +250,7 @@ impl Inputs {
             pose: subscribe(node, names, "pose", best_effort(5))?,
             obstacles: subscribe(node, names, "obstacles", best_effort(5))?,
             plan: subscribe(node, names, "plan", reliable(1))?,
+            speed_limit: subscribe(node, names, "speed_limit", reliable(10))?,
         })
     }
 }
@@ -270,6 +273,7 @@ fn resolve_log_names(names: &Names) -> Result<LogNames, NodeError> {
         follow_path: Some(super::bag_log::FollowPathLogTopics {
             send_goal: names.resolve("~/follow_path_goal")?,
             cancel_goal: names.resolve("~/follow_path_cancel")?,
+            speed_limit: names.resolve("speed_limit")?,
         }),
     })
 }
@@ -355,10 +359,17 @@ impl Outputs {
 
 /// What the node rejected, per subscribed topic, for the log at shutdown.
 fn rejection_summary(logic: &NodeLogic) -> String {
-    let counts: Vec<String> = ["goal_pose", "pose", "odom", "obstacles", "plan"]
-        .iter()
-        .map(|t| format!("{t} {}", logic.rejected(t)))
-        .collect();
+    let counts: Vec<String> = [
+        "goal_pose",
+        "pose",
+        "odom",
+        "obstacles",
+        "plan",
+        "speed_limit",
+    ]
+    .iter()
+    .map(|t| format!("{t} {}", logic.rejected(t)))
+    .collect();
     format!("rejected inputs: {}", counts.join(", "))
 }
 
@@ -548,6 +559,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
     let pose_s = inputs.pose.async_stream();
     let obstacles_s = inputs.obstacles.async_stream();
     let plan_s = inputs.plan.async_stream();
+    let speed_limit_s = inputs.speed_limit.async_stream();
     // TF and scan streams when subscribed (`pose_source`, `obstacle_source`), else never.
     let tf_s = optional(tf_scan_subs.tf.as_ref().map(|s| s.async_stream()));
     let tf_static_s = optional(tf_scan_subs.tf_static.as_ref().map(|s| s.async_stream()));
@@ -564,6 +576,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         pose_s,
         obstacles_s,
         plan_s,
+        speed_limit_s,
         tf_s,
         tf_static_s,
         scan_s,
@@ -584,6 +597,12 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             },
             m = plan_s.select_next_some() => if gate.goal_topic("plan", logic, log) && let Some(msg) = take_input(tf_scan.plan(m, logic, log, secs(outputs.clock.next())), "plan", NodeLogic::on_plan, logic, outputs, &names.plan, log) {
                 log.info(&format!("new plan of {} waypoints", msg.poses.len()));
+            },
+            m = speed_limit_s.select_next_some() => {
+                let logged_as = names.follow_path.as_ref().map_or("speed_limit", |f| f.speed_limit.as_str());
+                if take_input(m, "speed_limit", NodeLogic::on_speed_limit, logic, outputs, logged_as, log).is_some() {
+                    log.info(&format!("speed limit: max_speed now {:.3} m/s", logic.max_speed_now()));
+                }
             },
             m = pose_s.select_next_some() => ticked = logic.pose_from_topics() && take_input(m, "pose", NodeLogic::on_pose, logic, outputs, &names.pose, log).is_some(),
             // With pose_source tf, odom gives only the measured twist: no tick on it.

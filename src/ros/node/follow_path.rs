@@ -5,11 +5,34 @@
 //! A goal's path becomes the plan (its poses are the subgoals, as on `plan`); a new goal
 //! preempts the running one (ended aborted, as Nav2's controller_server does); cancel stops
 //! the robot and ends the goal canceled. Results follow Nav2's codes: NONE at the goal,
-//! FAILED_TO_MAKE_PROGRESS when stuck, NO_VALID_CONTROL when the shield holds longer than
-//! `failure_tolerance`, INVALID_PATH for an empty or bad path, TF_ERROR when no usable pose
-//! has been had for `failure_tolerance`.
+//! FAILED_TO_MAKE_PROGRESS from the progress checker, NO_VALID_CONTROL when the shield
+//! holds longer than `failure_tolerance`, INVALID_PATH for an empty or bad path, TF_ERROR
+//! when no usable pose has been had for `failure_tolerance`, INVALID_CONTROLLER (or UNKNOWN)
+//! for ids the node does not answer to.
+//!
+//! The checkers as nav2_controller's controller_server.cpp runs them:
+//! - Progress ([`ProgressChecker`], SimpleProgressChecker): checked on every tick of a
+//!   running goal; reset when a goal starts with none running (`computeControl`), not when
+//!   a goal preempts the running one with the same checker (`updateGlobalPath` resets it
+//!   only on a change of checker). bt_navigator re-sends the path about once a second, so
+//!   a reset per goal would never let FAILED_TO_MAKE_PROGRESS fire.
+//! - Goal (SimpleGoalChecker, in the logic: `NodeLogic::check_goal_at`): the path's last
+//!   pose, position and heading; a fresh checker with every path (`setPlannerPath`). Once
+//!   at the position the robot turns in place to the heading.
+//! - Ids (`findControllerId`, `findGoalCheckerId`, `findProgressCheckerId`): an empty id is
+//!   the node's own (one plugin of each loaded). For a goal that starts with none running,
+//!   an unknown controller id ends it INVALID_CONTROLLER (101) and an unknown checker id
+//!   UNKNOWN (100, Nav2's ControllerException). A preempting goal with any unknown id ends
+//!   INVALID_CONTROLLER with Kilted's message ("Terminating action, invalid ... requested.";
+//!   Jazzy sends error code 0 and no message); the goal it preempts has ended all the same
+//!   (`accept_pending_goal` aborts it first) and the robot stops (Nav2 keeps driving the
+//!   old path with no goal to report to: not copied).
+//! - The clocks of TF_ERROR and NO_VALID_CONTROL (`failure_tolerance`) run on across
+//!   preemptions too (controller_server sets `last_valid_cmd_time_` only in
+//!   `computeControl`).
 
 use super::logic::{NodeLogic, Output, PathTracking};
+use crate::robot::progress_checker::ProgressChecker;
 use crate::ros::wire::action_messages::{
     CancelGoalRequest, CancelGoalResponse, FeedbackMessage, FollowPathFeedback, FollowPathResult,
     GetResultRequest, GetResultResponse, GoalId, GoalInfo, GoalStatus, GoalStatusArray,
@@ -97,6 +120,8 @@ pub struct FollowPath<R> {
     active: Option<GoalId>,
     /// Since when the running goal has had no usable pose.
     no_pose_since: Option<f64>,
+    /// The progress checker (its parameters from the node's on every tick).
+    progress: ProgressChecker,
 }
 
 impl<R> Default for FollowPath<R> {
@@ -105,8 +130,51 @@ impl<R> Default for FollowPath<R> {
             goals: Vec::new(),
             active: None,
             no_pose_since: None,
+            progress: ProgressChecker::default(),
         }
     }
+}
+
+/// Why a goal's ids are refused: (error code, message), as controller_server answers a
+/// goal that starts with none running (`preempting` false) or one that preempts.
+fn check_ids(
+    goal: &crate::ros::wire::action_messages::FollowPathGoal,
+    logic: &NodeLogic,
+    preempting: bool,
+) -> Result<(), (u16, String)> {
+    let p = logic.params();
+    let known = |asked: &str, ours: &str| asked.is_empty() || asked == ours;
+    let checks = [
+        ("controller", &goal.controller_id, &p.controller_id),
+        ("goal checker", &goal.goal_checker_id, &p.goal_checker_id),
+        (
+            "progress checker",
+            &goal.progress_checker_id,
+            &p.progress_checker_id,
+        ),
+    ];
+    let Some((what, asked, ours)) = checks.into_iter().find(|(_, a, o)| !known(a, o)) else {
+        return Ok(());
+    };
+    let available = if ours.is_empty() {
+        "(none)"
+    } else {
+        ours.as_str()
+    };
+    if preempting {
+        return Err((
+            FollowPathResult::INVALID_CONTROLLER,
+            format!("Terminating action, invalid {what} {asked} requested. Available: {available}"),
+        ));
+    }
+    let code = match what {
+        "controller" => FollowPathResult::INVALID_CONTROLLER,
+        _ => FollowPathResult::UNKNOWN,
+    };
+    Err((
+        code,
+        format!("Failed to find {what} name: {asked}. Available: {available}"),
+    ))
 }
 
 fn terminal(status: i8) -> bool {
@@ -197,8 +265,9 @@ impl<R> FollowPath<R> {
         }
     }
 
-    /// `send_goal`: accepted always (as Nav2); a bad path ends at once with INVALID_PATH; a
-    /// running goal is preempted.
+    /// `send_goal`: accepted always (as Nav2); a bad path ends at once with INVALID_PATH,
+    /// unknown ids with INVALID_CONTROLLER or UNKNOWN ([`check_ids`]); a running goal is
+    /// preempted, its progress checker and failure clocks kept.
     pub fn send_goal(
         &mut self,
         req: &SendGoalRequest,
@@ -207,6 +276,8 @@ impl<R> FollowPath<R> {
     ) -> (SendGoalResponse, Effects<R>) {
         let mut fx = Effects::default();
         let stamp = Time::from_secs_f64(now);
+        let preempting = self.active.is_some();
+        let kept = (self.no_pose_since, logic.held_since());
         if let Some(old) = self.active {
             self.end(
                 old,
@@ -229,11 +300,25 @@ impl<R> FollowPath<R> {
         });
         self.forget_old();
         fx.status_changed = true;
+        if let Err((code, msg)) = check_ids(&req.goal, logic, preempting) {
+            logic.halt("FollowPath goal with an unknown controller or checker id");
+            self.end(
+                req.goal_id,
+                GoalStatus::ABORTED,
+                result(code, &msg),
+                logic,
+                &mut fx,
+            );
+            return (
+                SendGoalResponse {
+                    accepted: true,
+                    stamp,
+                },
+                fx,
+            );
+        }
         match logic.on_plan(&req.goal.path, now) {
-            Ok(()) => {
-                self.active = Some(req.goal_id);
-                self.no_pose_since = None;
-            }
+            Ok(()) => self.start(req, preempting, kept, logic),
             Err(r) => {
                 logic.halt("FollowPath goal with an invalid path");
                 let msg = format!("invalid path: {}", r.error);
@@ -253,6 +338,31 @@ impl<R> FollowPath<R> {
             },
             fx,
         )
+    }
+
+    /// Runs goal `req`, whose path the logic has taken: the goal checker at its last pose;
+    /// the progress checker reset unless it preempts a running goal, whose failure clocks
+    /// (`kept`: no pose since, shield hold since) go on.
+    fn start(
+        &mut self,
+        req: &SendGoalRequest,
+        preempting: bool,
+        kept: (Option<f64>, Option<f64>),
+        logic: &mut NodeLogic,
+    ) {
+        self.active = Some(req.goal_id);
+        if let Some(last) = req.goal.path.poses.last() {
+            let p = last.pose.position;
+            let at = crate::world::geometry::Point::new(p.x, p.y);
+            logic.check_goal_at(at, last.pose.orientation.yaw());
+        }
+        if preempting {
+            self.no_pose_since = kept.0;
+            logic.keep_held_since(kept.1);
+        } else {
+            self.no_pose_since = None;
+            self.progress.reset();
+        }
     }
 
     /// Ends the running goal, if any, ABORTED with `why` and stops the robot (a managed node
@@ -353,8 +463,11 @@ impl<R> FollowPath<R> {
             return fx;
         };
         let tolerance = logic.params().failure_tolerance;
-        match logic.pose_problem(now) {
-            None => self.no_pose_since = None,
+        let posed = match logic.pose_problem(now) {
+            None => {
+                self.no_pose_since = None;
+                true
+            }
             Some(why) if now - *self.no_pose_since.get_or_insert(now) > tolerance => {
                 let msg = format!("no usable robot pose for more than {tolerance} s: {why}");
                 self.end(
@@ -366,7 +479,17 @@ impl<R> FollowPath<R> {
                 );
                 return fx;
             }
-            Some(_) => {}
+            Some(_) => false,
+        };
+        // As controller_server: the goal check first, then the progress check, with a pose.
+        let reached = out.is_some_and(|o| o.step.mode == StepCommand::MODE_GOAL_REACHED);
+        if posed
+            && !reached
+            && let Some(msg) = self.no_progress(logic, now)
+        {
+            let res = result(FollowPathResult::FAILED_TO_MAKE_PROGRESS, &msg);
+            self.end(id, GoalStatus::ABORTED, res, logic, &mut fx);
+            return fx;
         }
         let Some(out) = out else {
             return fx;
@@ -393,10 +516,6 @@ impl<R> FollowPath<R> {
             StepCommand::MODE_GOAL_REACHED => {
                 Some((GoalStatus::SUCCEEDED, result(FollowPathResult::NONE, "")))
             }
-            StepCommand::MODE_STUCK => Some((
-                GoalStatus::ABORTED,
-                result(FollowPathResult::FAILED_TO_MAKE_PROGRESS, &out.step.reason),
-            )),
             _ => match logic.blocked_for(now) {
                 Some(t) if t > tolerance => Some((
                     GoalStatus::ABORTED,
@@ -415,6 +534,25 @@ impl<R> FollowPath<R> {
             self.end(id, status, res, logic, &mut fx);
         }
         fx
+    }
+
+    /// The progress checker at the robot's last pose (with a progress checker id, the
+    /// node's parameters): why the goal fails, if it does.
+    fn no_progress(&mut self, logic: &NodeLogic, now: f64) -> Option<String> {
+        let p = logic.params();
+        if p.progress_checker_id.is_empty() {
+            return None;
+        }
+        self.progress.params = p.progress;
+        let at = logic.robot_position()?;
+        if self.progress.check(at, now) {
+            return None;
+        }
+        Some(format!(
+            "Failed to make progress: moved less than required_movement_radius {} m in \
+             movement_time_allowance {} s",
+            p.progress.required_movement_radius, p.progress.movement_time_allowance
+        ))
     }
 }
 
@@ -547,6 +685,125 @@ mod tests {
         assert_eq!(answered.len(), 1);
         assert_eq!(answered[0].0, 7);
         assert!(fx.iter().filter(|f| f.feedback.is_some()).count() > 100);
+    }
+
+    fn with_ids(
+        mut g: SendGoalRequest,
+        controller: &str,
+        goal: &str,
+        progress: &str,
+    ) -> SendGoalRequest {
+        g.goal.controller_id = controller.into();
+        g.goal.goal_checker_id = goal.into();
+        g.goal.progress_checker_id = progress.into();
+        g
+    }
+
+    /// Regression: every new goal reset stuck detection, and bt_navigator re-sends the path
+    /// about once a second, so FAILED_TO_MAKE_PROGRESS never fired.
+    #[test]
+    fn a_path_re_sent_every_second_does_not_reset_the_progress_checker() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        let mut ends = Vec::new();
+        for k in 0..14u8 {
+            let t0 = f64::from(k);
+            let (_, fx) = fp.send_goal(&goal(k + 1, &[(8.0, 8.0)]), t0, &mut n);
+            ends.extend(fx.ended.iter().map(|(_, s, r)| (t0, *s, r.error_code)));
+            for f in hold_at(&mut fp, &mut n, (2.0, 2.0), t0, 1.0) {
+                ends.extend(f.ended.iter().map(|(_, s, r)| (t0, *s, r.error_code)));
+            }
+            if fp.active().is_none() {
+                break;
+            }
+        }
+        let last = ends.last().copied().expect("an end");
+        assert_eq!((last.1, last.2), (GoalStatus::ABORTED, 105), "{ends:?}");
+        // The baseline is the first tick (t = 0): 105 just after 10 s, in goal 11.
+        assert_eq!(last.0, 10.0, "{ends:?}");
+        assert!(
+            ends[..ends.len() - 1]
+                .iter()
+                .all(|e| e.2 == FollowPathResult::NONE)
+        );
+        // A goal after that one ended starts a new baseline.
+        fp.send_goal(&goal(40, &[(8.0, 8.0)]), 12.0, &mut n);
+        assert!(ended(&hold_at(&mut fp, &mut n, (2.0, 2.0), 12.0, 9.0)).is_empty());
+    }
+
+    #[test]
+    fn the_goal_checker_turns_in_place_to_the_last_poses_heading_then_succeeds() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        let mut req = goal(7, &[(3.0, 3.0)]);
+        let heading = std::f64::consts::FRAC_PI_2;
+        req.goal.path.poses[0].pose.orientation = Quaternion::from_yaw(heading);
+        fp.send_goal(&req, 0.0, &mut n);
+        // 0.2 m from the goal (within xy_goal_tolerance), facing +x: the robot turns, ω only.
+        let (mut yaw, mut t, mut turned) = (0.0f64, 0.0, 0);
+        let end = loop {
+            let mut p = pose(3.2, 3.0, t);
+            p.pose.orientation = Quaternion::from_yaw(yaw);
+            n.on_pose(&p, t).unwrap();
+            let out = n.tick(t).expect("an output every tick");
+            let fx = fp.on_tick(Some(&out), t, &mut n);
+            if let Some(e) = fx.ended.first() {
+                break (e.1, e.2.error_code, yaw);
+            }
+            let tw = out.twist;
+            assert_eq!((tw.linear.x, tw.linear.y), (0.0, 0.0), "{out:?}");
+            assert!(tw.angular.z > 0.0 && tw.angular.z <= 1.5, "{out:?}");
+            yaw += tw.angular.z * 0.05;
+            turned += 1;
+            t += 0.05;
+            assert!(t < 5.0, "never reached");
+        };
+        assert_eq!((end.0, end.1), (GoalStatus::SUCCEEDED, 0));
+        assert!((heading - end.2).abs() <= 0.25, "{end:?}");
+        assert!(turned > 5, "it turned before succeeding");
+    }
+
+    #[test]
+    fn unknown_ids_end_the_goal_101_or_100_and_a_preempting_one_101() {
+        let mut n = node();
+        let mut fp = FollowPath::<u8>::default();
+        let path = [(8.0, 8.0)];
+        let first = |fp: &mut FollowPath<u8>, n: &mut NodeLogic, g| {
+            let (resp, fx) = fp.send_goal(&g, 0.0, n);
+            assert!(resp.accepted);
+            let (_, s, r) = fx.ended.last().cloned().expect("ended");
+            (s, r.error_code, r.error_msg)
+        };
+        let e = first(&mut fp, &mut n, with_ids(goal(1, &path), "DWB", "", ""));
+        assert_eq!((e.0, e.1), (GoalStatus::ABORTED, 101));
+        assert!(e.2.contains("DWB") && e.2.contains("FollowPath"), "{}", e.2);
+        let e = first(&mut fp, &mut n, with_ids(goal(2, &path), "", "precise", ""));
+        assert_eq!((e.1, e.2.contains("precise")), (100, true), "{}", e.2);
+        let e = first(&mut fp, &mut n, with_ids(goal(3, &path), "", "", "other"));
+        assert_eq!(e.1, 100);
+        // Empty ids and the node's own are accepted.
+        let ok = with_ids(
+            goal(4, &path),
+            "FollowPath",
+            "general_goal_checker",
+            "progress_checker",
+        );
+        let (_, fx) = fp.send_goal(&ok, 0.0, &mut n);
+        assert!(fx.ended.is_empty() && fp.active() == Some([4; 16]));
+        // Preempting with an unknown id: the running goal ends (preempted), the new one 101.
+        let (_, fx) = fp.send_goal(&with_ids(goal(5, &path), "", "precise", ""), 1.0, &mut n);
+        let codes: Vec<_> = fx
+            .ended
+            .iter()
+            .map(|(id, s, r)| (id[0], *s, r.error_code))
+            .collect();
+        assert_eq!(
+            codes,
+            vec![(4, GoalStatus::ABORTED, 0), (5, GoalStatus::ABORTED, 101)]
+        );
+        assert_eq!(fp.active(), None);
+        let out = hold_at(&mut fp, &mut n, (2.0, 2.0), 1.0, 0.2);
+        assert!(out.iter().all(|f| f.ended.is_empty()));
     }
 
     #[test]

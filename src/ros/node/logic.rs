@@ -30,6 +30,7 @@ use shielding::ShieldAction;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+mod final_approach;
 mod goal_hooks;
 pub use goal_hooks::PathTracking;
 mod shielding;
@@ -184,6 +185,10 @@ pub struct NodeLogic {
     escape: Option<(Escape, Point)>,
     /// The last step was the escape's, not the path-finder's.
     escaping: bool,
+    /// A FollowPath goal's last pose and goal checker (None: the model's `goal_epsilon`).
+    final_goal: Option<final_approach::FinalGoal>,
+    /// The last good `speed_limit` (None: none heard).
+    speed_limit: Option<crate::robot::speed_limit::SpeedLimit>,
 }
 
 impl NodeLogic {
@@ -225,6 +230,8 @@ impl NodeLogic {
             measured: None,
             last_command: Velocity::default(),
             clock_started: false,
+            final_goal: None,
+            speed_limit: None,
         }
         .with_learner()
     }
@@ -279,6 +286,7 @@ impl NodeLogic {
 
     fn set_plan(&mut self, waypoints: Vec<Point>) {
         self.plan = Some(Subgoals::new(waypoints, self.params.subgoal_tolerance));
+        self.final_goal = None;
         self.halted = None;
         self.goal_reached = false;
         if std::mem::take(&mut self.latched_away) {
@@ -723,9 +731,15 @@ impl NodeLogic {
         }
 
         // Goal and subgoals.
-        let plan = self.plan.as_mut()?;
+        let plan = self.plan.as_ref()?;
         let goal = plan.waypoints[plan.waypoints.len() - 1] * u;
-        if self.goal_reached || (goal - robot).norm() < k.goal_epsilon {
+        if let Some(mut out) = self.final_approach(&pose.value, now) {
+            out.learning = learning_event;
+            return Some(out);
+        }
+        if self.final_goal.is_none()
+            && (self.goal_reached || (goal - robot).norm() < k.goal_epsilon)
+        {
             self.goal_reached = true;
             self.latched_away = (goal - robot).norm() >= k.goal_epsilon;
             let mut out = self.stopped(
@@ -736,6 +750,7 @@ impl NodeLogic {
             out.learning = learning_event;
             return Some(out);
         }
+        let plan = self.plan.as_mut()?;
         plan.tolerance = self.params.subgoal_tolerance;
         let before = plan.index;
         let subgoal = plan.current(robot / u)? * u;
@@ -994,7 +1009,7 @@ impl NodeLogic {
     /// ([`motion`]'s laws), changed from `current` within the acceleration limits.
     fn twist(&self, step_m: Point, yaw: f64, current: Velocity) -> Twist {
         let period = self.period();
-        let limits = self.params.motion_limits();
+        let limits = self.limits();
         let target = match self.params.drive {
             Drive::Holonomic => motion::holonomic(step_m, yaw, period, &limits),
             Drive::Differential => {

@@ -8,9 +8,11 @@
 use super::param_spec::{Bound, Interval, ParamSpec, Rule, Slot, Words, slot_of};
 use crate::pathfinder::version::Version;
 use crate::robot::footprint::Footprint;
+use crate::robot::goal_checker::GoalParams;
 use crate::robot::grid_obstacles::GridParams;
 use crate::robot::motion::{Limits, Tracking};
 use crate::robot::obstacle_tracker::TrackParams;
+use crate::robot::progress_checker::ProgressParams;
 use crate::robot::scan_obstacles::ScanParams;
 use crate::training::model::DEFAULT_MODEL;
 use crate::training::online_learning::OnlineConfig;
@@ -165,6 +167,21 @@ pub struct NodeParams {
     pub goal_topics_when_managed: bool,
     /// Managed: seconds between bond heartbeats while Active (0: no bond).
     pub bond_heartbeat_period: f64,
+    /// FollowPath: the `controller_id` the node answers to; default `FollowPath` (Nav2's
+    /// bringup and default behaviour trees).
+    pub controller_id: String,
+    /// FollowPath: the `goal_checker_id` it answers to; default `general_goal_checker`
+    /// (nav2_bringup's nav2_params.yaml).
+    pub goal_checker_id: String,
+    /// FollowPath: the `progress_checker_id` it answers to; default `progress_checker`;
+    /// empty: no progress checker (as controller_server with none loaded).
+    pub progress_checker_id: String,
+    /// FollowPath: Nav2's SimpleProgressChecker (`required_movement_radius` 0.5 m,
+    /// `movement_time_allowance` 10 s).
+    pub progress: ProgressParams,
+    /// FollowPath: Nav2's SimpleGoalChecker (`xy_goal_tolerance` 0.25 m,
+    /// `yaw_goal_tolerance` 0.25 rad, `stateful` true).
+    pub goal_check: GoalParams,
 }
 
 /// No room: walls at infinity, which no step reaches (`room: []`).
@@ -473,6 +490,38 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
         "bond_heartbeat_period", bond_heartbeat_period, NON_NEGATIVE, RO,
         "Managed: seconds between bond heartbeats while Active (0: no bond), as nav2_util's LifecycleNode"
     },
+    param! {
+        "controller_id", controller_id, Rule::NonEmpty, RW,
+        "FollowPath: the controller_id goals may name (empty in a goal: this one); another id ends the goal INVALID_CONTROLLER (101)"
+    },
+    param! {
+        "goal_checker_id", goal_checker_id, Rule::NonEmpty, RW,
+        "FollowPath: the goal_checker_id goals may name (empty in a goal: this one); another id ends the goal aborted, as controller_server does"
+    },
+    param! {
+        "progress_checker_id", progress_checker_id, Rule::Any, RW,
+        "FollowPath: the progress_checker_id goals may name (empty in a goal: this one); empty here: no progress checking"
+    },
+    param! {
+        "required_movement_radius", progress.required_movement_radius, NON_NEGATIVE, RW,
+        "FollowPath progress checker (Nav2's SimpleProgressChecker): metres the robot must move within movement_time_allowance"
+    },
+    param! {
+        "movement_time_allowance", progress.movement_time_allowance, NON_NEGATIVE, RW,
+        "FollowPath progress checker: seconds to move required_movement_radius before the goal ends FAILED_TO_MAKE_PROGRESS (105); kept across preempting goals"
+    },
+    param! {
+        "xy_goal_tolerance", goal_check.xy_goal_tolerance, NON_NEGATIVE, RW,
+        "FollowPath goal checker (Nav2's SimpleGoalChecker): metres from the path's last pose that count as there"
+    },
+    param! {
+        "yaw_goal_tolerance", goal_check.yaw_goal_tolerance, Rule::Real(Interval { lo: Bound::Closed(0.0), hi: Bound::Closed(std::f64::consts::PI) }), RW,
+        "FollowPath goal checker: radians from the last pose's heading that count as there; the robot turns in place to it"
+    },
+    param! {
+        "stateful", goal_check.stateful, Rule::Any, RW,
+        "FollowPath goal checker: once within xy_goal_tolerance, only the heading is checked"
+    },
 ];
 
 /// Looks a parameter up in the table.
@@ -598,6 +647,11 @@ impl Default for NodeParams {
             managed: false,
             goal_topics_when_managed: false,
             bond_heartbeat_period: 0.1,
+            controller_id: "FollowPath".into(),
+            goal_checker_id: "general_goal_checker".into(),
+            progress_checker_id: "progress_checker".into(),
+            progress: ProgressParams::default(),
+            goal_check: GoalParams::default(),
         }
     }
 }

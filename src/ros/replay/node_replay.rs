@@ -47,6 +47,8 @@ pub enum Role {
     /// The FollowPath goals and cancel requests the node took (its log of the action).
     FollowPathGoal,
     FollowPathCancel,
+    /// nav2_msgs/SpeedLimit.
+    SpeedLimit,
 }
 
 impl Role {
@@ -71,6 +73,7 @@ impl Role {
             ("follow_path_cancel", "reflex_nav_msgs/FollowPathCancelGoal") => {
                 Role::FollowPathCancel
             }
+            ("speed_limit", "nav2_msgs/SpeedLimit") => Role::SpeedLimit,
             _ => return None,
         })
     }
@@ -89,6 +92,7 @@ impl Role {
                 | Role::Costmap
                 | Role::FollowPathGoal
                 | Role::FollowPathCancel
+                | Role::SpeedLimit
         )
     }
 }
@@ -237,6 +241,11 @@ impl NodeDriver {
                 dec::<CircleObstacleArray>(data).map(|m| l.on_obstacles(&m, t)),
             ),
             Role::Plan => ("plan", dec::<PathMsg>(data).map(|m| l.on_plan(&m, t))),
+            Role::SpeedLimit => (
+                "speed_limit",
+                dec::<crate::ros::wire::messages::SpeedLimit>(data)
+                    .map(|m| l.on_speed_limit(&m, t)),
+            ),
             _ => return (false, None),
         };
         let accepted = match r {

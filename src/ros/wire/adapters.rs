@@ -29,6 +29,9 @@ pub enum InputError {
     EmptyPlan,
     #[error("cannot decode the message: {0}")]
     Unreadable(String),
+    /// A `speed_limit` that is not a speed (`robot::speed_limit`'s reason).
+    #[error("{0}; the last good speed limit is kept")]
+    BadSpeedLimit(String),
 }
 
 /// Checks that `header` is in `frame` (a leading `/` is ignored on both, as tf2 does).

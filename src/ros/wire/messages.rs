@@ -216,6 +216,16 @@ pub struct Path {
 }
 ros_message!(Path, "nav_msgs");
 
+/// nav2_msgs/msg/SpeedLimit: the speed filter's limit, a percentage of the maximum speed
+/// or m/s (0: no limit).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct SpeedLimit {
+    pub header: Header,
+    pub percentage: bool,
+    pub speed_limit: f64,
+}
+ros_message!(SpeedLimit, "nav2_msgs");
+
 /// reflex_nav_msgs/msg/CircleObstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct CircleObstacle {

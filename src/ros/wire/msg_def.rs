@@ -94,6 +94,10 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
         include_str!("../../../msgs/ros2_std/nav_msgs/msg/Path.msg"),
     ),
     (
+        "nav2_msgs/msg/SpeedLimit",
+        include_str!("../../../msgs/ros2_std/nav2_msgs/msg/SpeedLimit.msg"),
+    ),
+    (
         "builtin_interfaces/msg/Duration",
         include_str!("../../../msgs/ros2_std/builtin_interfaces/msg/Duration.msg"),
     ),

@@ -29,6 +29,23 @@ impl NodeLogic {
         }
     }
 
+    /// The last pose's position (m, `frame_id`), if any.
+    pub fn robot_position(&self) -> Option<crate::world::geometry::Point> {
+        self.pose.as_ref().map(|p| p.value.position)
+    }
+
+    /// Since when the safety shield has held the robot (None: not held); with
+    /// [`NodeLogic::keep_held_since`], a preempting FollowPath goal keeps the hold's clock,
+    /// as controller_server keeps `last_valid_cmd_time_` across preemptions.
+    pub fn held_since(&self) -> Option<f64> {
+        self.blocked_since
+    }
+
+    /// Restores the hold's clock read by [`NodeLogic::held_since`].
+    pub fn keep_held_since(&mut self, since: Option<f64>) {
+        self.blocked_since = since;
+    }
+
     /// Metres left along the plan from the last pose: to the current subgoal, then along
     /// the remaining waypoints (None without a plan or a pose).
     pub fn distance_to_goal(&self) -> Option<f64> {
