@@ -5,6 +5,11 @@
 //! (aborted, as Nav2's controller_server); an empty path ends INVALID_PATH (103); the status
 //! topic is transient local. The same in Rolling's layout (`follow_path_layout:=rolling`,
 //! the peer's `--rolling`): goals with `path_handler_id`, feedback a TrackingFeedback.
+//! Nav2's checkers and speed limits (scenario `checkers`): a bt_navigator stand-in re-sending
+//! the path every second; a robot that cannot move ends FAILED_TO_MAKE_PROGRESS (105) within
+//! `movement_time_allowance`; a goal reached within the goal checker's tolerances, its last
+//! pose's heading too; an unknown controller id answered INVALID_CONTROLLER (101); speed
+//! limits of NaN and -1 refused, 40 % obeyed.
 
 mod common;
 
@@ -169,6 +174,92 @@ fn check_follow_path(out: &Value) {
     assert_eq!(i(&st["cancel"]), CANCELED);
     assert_eq!(i(&st["preempted"]), ABORTED);
     assert_eq!(i(&st["empty"]), ABORTED);
+}
+
+/// The progress checker's allowance in the checkers scenario (s; Nav2's default is 10).
+const ALLOWANCE: f64 = 4.0;
+
+#[test]
+fn follow_path_has_nav2s_progress_and_goal_checkers_ids_and_speed_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let model_path = trained_model(dir.path());
+    let node = NodeProc::start(
+        201,
+        dir.path(),
+        &[
+            "-p",
+            &format!("model_path:={}", model_path.display()),
+            "-p",
+            "drive:=differential",
+            "-p",
+            &format!("movement_time_allowance:={ALLOWANCE}"),
+        ],
+        &[],
+    );
+    let out = action_peer(&node, "checkers");
+    let f = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+
+    let bad = &out["unknown_controller"];
+    assert_eq!(
+        (i(&bad["status"]), i(&bad["error_code"])),
+        (ABORTED, 101),
+        "{bad}"
+    );
+    assert!(bad["error_msg"].as_str().unwrap().contains("DWB"), "{bad}");
+
+    // Every goal but the last preempted (NONE); the last reached within 0.25 m and 0.25 rad
+    // of its pose, facing +y, after turning in place (the approach headed about -0.6 rad).
+    let heading = &out["heading"];
+    let ends = heading["ends"].as_array().unwrap();
+    let last = ends.last().unwrap();
+    assert_eq!(
+        (i(&last["status"]), i(&last["error_code"])),
+        (SUCCEEDED, 0),
+        "{heading}"
+    );
+    assert!(ends.len() >= 3, "the path was re-sent: {heading}");
+    assert!(
+        ends[..ends.len() - 1]
+            .iter()
+            .all(|e| i(&e["error_code"]) == 0)
+    );
+    // The peer's pose may be one control period (0.05 s at 0.5 m/s, 1.5 rad/s) past the
+    // last one the node checked.
+    let at = heading["at"].as_array().unwrap();
+    let (x, y, yaw) = (f(&at[0]), f(&at[1]), f(&at[2]));
+    assert!((x - 4.2).hypot(y - 2.2) <= 0.25 + 0.025, "{heading}");
+    let off = std::f64::consts::FRAC_PI_2 - yaw;
+    assert!(
+        off.sin().atan2(off.cos()).abs() <= 0.25 + 0.075,
+        "{heading}"
+    );
+    assert!(f(&heading["turned"]) > 0.5, "{heading}");
+
+    // max_speed 0.5 m/s; NaN and -1 change nothing; 40 % caps it at 0.2 m/s.
+    let speed = &out["speed"];
+    assert!(f(&speed["none"]) > 0.45, "{speed}");
+    assert!(f(&speed["bad"]) > 0.45, "{speed}");
+    assert!(f(&speed["percent_40"]) <= 0.2 + 1e-6, "{speed}");
+    assert!(f(&speed["percent_40"]) > 0.15, "{speed}");
+    let log = node.log_text();
+    assert!(log.contains("speed_limit NaN is not finite"), "{log}");
+    assert!(log.contains("speed_limit -1 is below zero"), "{log}");
+
+    // The robot cannot move; the path is re-sent every second: 105 after the allowance.
+    let stuck = &out["stuck"];
+    let ends = stuck["ends"].as_array().unwrap();
+    let last = ends.last().unwrap();
+    assert_eq!(
+        (i(&last["status"]), i(&last["error_code"])),
+        (ABORTED, 105),
+        "{stuck}"
+    );
+    assert!(ends.len() >= 4, "re-sent all the while: {stuck}");
+    let elapsed = f(&stuck["elapsed"]);
+    assert!(
+        (ALLOWANCE..ALLOWANCE + 1.0).contains(&elapsed),
+        "105 after {elapsed} s, movement_time_allowance {ALLOWANCE}: {stuck}"
+    );
 }
 
 #[test]

@@ -113,6 +113,14 @@ class Path(IdlStruct, typename="nav_msgs::msg::dds_::Path_"):
 
 @dataclass
 @annotate.final
+class SpeedLimit(IdlStruct, typename="nav2_msgs::msg::dds_::SpeedLimit_"):
+    header: Header = field(default_factory=Header)
+    percentage: bool = False
+    speed_limit: float64 = 0.0
+
+
+@dataclass
+@annotate.final
 class CircleObstacle(IdlStruct, typename="reflex_nav_msgs::msg::dds_::CircleObstacle_"):
     center: Point = field(default_factory=Point)
     radius: float64 = 0.0
