@@ -3,7 +3,7 @@
 //! and a LaserScan stamped with it; the node runs with `use_sim_time:=true` on TF and the
 //! scan. Checked: no step before the first `/clock` (and the node says it waits); step
 //! stamps in simulated time; `transform_tolerance`, `failure_tolerance` (FollowPath
-//! TF_ERROR) and `stuck_timeout_s` (FAILED_TO_MAKE_PROGRESS) measured in simulated seconds,
+//! TF_ERROR) and `movement_time_allowance` (FAILED_TO_MAKE_PROGRESS) measured in simulated seconds,
 //! so 2.5 times as long in wall time. A /clock that goes back is reported and the node holds. And a sim-time run's `log_path` bag replays step for
 //! step. Domains 214, 220, 221.
 
@@ -44,7 +44,7 @@ fn with_use_sim_time_stamps_and_timeouts_follow_clock_not_the_wall() {
         "obstacle_source:=scan",
         "drive:=holonomic",
         "failure_tolerance:=1.0",
-        "stuck_timeout_s:=2.0",
+        "movement_time_allowance:=2.0",
     ];
     let (v, log) = run_with(dir.path(), 214, "sim_time", &params);
     let ctx = format!("{v}\nnode log:\n{log}");
@@ -98,7 +98,8 @@ fn with_use_sim_time_stamps_and_timeouts_follow_clock_not_the_wall() {
     );
     assert!(wall > 3.0, "TF_ERROR after {wall} s of wall time: {ctx}");
 
-    // Wheels blocked: FAILED_TO_MAKE_PROGRESS after stuck_timeout_s (2 s) of /clock, 5 s wall.
+    // Wheels blocked: FAILED_TO_MAKE_PROGRESS after movement_time_allowance (2 s) of /clock,
+    // 5 s wall.
     let stuck = &v["stuck"];
     assert_eq!(
         (i(&stuck["status"]), i(&stuck["error_code"])),

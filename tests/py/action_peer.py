@@ -69,6 +69,7 @@ class Peer:
         self.seq = 0
         self.x, self.y, self.yaw = 3.0, 3.0, 0.0
         self.frozen = False  # a robot that cannot move: its pose never changes
+        self.max_wz = 0.0  # the highest angular speed commanded
         self.results = {}  # get_result replies by seq, taken while ticking
         self.twist = Twist()
         self.twists = []
@@ -106,7 +107,8 @@ class Peer:
         for t in self.cmd_r.take(N=50):
             if isinstance(t, Twist):
                 self.twist = t
-                self.twists.append((time.monotonic(), t.linear.x, t.linear.y, t.angular.z))
+                self.twists.append((time.monotonic(), t.linear.x, t.linear.y))
+                self.max_wz = max(self.max_wz, t.angular.z)
         if not self.frozen:
             # The twist is in the robot's frame.
             c, s = math.cos(self.yaw), math.sin(self.yaw)
@@ -209,7 +211,7 @@ class Peer:
         """Runs `seconds`; the highest commanded linear speed after the first `skip` s."""
         start = time.monotonic()
         self.run_for(seconds)
-        return max((math.hypot(vx, vy) for (t, vx, vy, _) in self.twists if t > start + skip), default=0.0)
+        return max((math.hypot(vx, vy) for (t, vx, vy) in self.twists if t > start + skip), default=0.0)
 
     def run_for(self, seconds):
         end = time.monotonic() + seconds
@@ -233,7 +235,7 @@ def scenario_follow_path():
     t_cancel = time.monotonic()
     r2 = p.result(g2)
     p.run_for(1.0)
-    after = [[vx, vy] for (t, vx, vy, _) in p.twists if t > t_cancel + 0.3]
+    after = [[vx, vy] for (t, vx, vy) in p.twists if t > t_cancel + 0.3]
     out["cancel"] = {"accepted": acc, **c, **r2, "id": bytes(g2).hex(), "twists_after": after,
                      "feedback": len(p.feedback.get(bytes(g2), []))}
     # 3. Preemption: a goal, then another one at once.
@@ -276,7 +278,7 @@ def scenario_checkers():
     # 2. To (4.2, 2.2), approached heading about -0.6 rad; its last pose faces +y.
     out["heading"] = p.bt_navigator([(4.2, 2.2)], math.pi / 2)
     out["heading"].update(at=[p.x, p.y, p.yaw],
-                          turned=max((w for (_, _, _, w) in p.twists), default=0.0))
+                          turned=p.max_wz)
     # 3. Speed limits while a goal runs: NaN and -1 refused (the speed unchanged), 40 % obeyed.
     g, _ = p.send_goal([(4.2, 5.2)])
     speeds = {"none": p.top_speed(1.5, 0.5)}

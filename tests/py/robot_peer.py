@@ -358,7 +358,7 @@ def scenario_sim_time():
     out["tf_stops"] = {**r2, "wall_after": r2["wall"] - w_stop, "clock_after": r2["clock"] - c_stop,
                        "first_stop": None if s is None else {"reason": s["reason"], "wall_after": s["wall"] - w_stop,
                                                              "clock_after": s["clock"] - c_stop}}
-    # 4. /tf back, the wheels blocked: no progress for stuck_timeout_s of simulated time.
+    # 4. /tf back, the wheels blocked: no progress for movement_time_allowance of simulated time.
     robot.publish_tf, robot.wheels_blocked = True, True
     g3, _ = client.send_goal([(3.0, 8.0)])
     w_start, c_start = time.monotonic(), clock.now()
