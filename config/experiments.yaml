@@ -73,6 +73,11 @@ robot_worlds:                # issue 22: evaluate's robot worlds (src/world/robo
     rotate_in_place_angle: 0.785 # and no forward speed from 45 deg of heading error on (turn in place first)
     goal_tolerance: 0.1      # reached within this distance of the goal
     time_limit: 90.0         # simulated seconds before a timeout
+    node:                    # the rows "as the node drives": the node's shield and escape, its defaults
+      safety_margin: 0.2     # safety_margin (m beyond the body)
+      safety_ttc_s: 1.0      # safety_ttc_s
+      max_decel: 1.0         # the base's deceleration (m/s^2): the shield's stopping distance v^2 / 2a
+      escape_patience_s: 3.0 # escape_patience_s
 potential_field:             # Khatib (1986) artificial potential field baseline
   attraction: 1.0            # conic well: unit force towards the goal
   # repulsion and influence: tuned on the training curriculum's workspaces (the paper's and

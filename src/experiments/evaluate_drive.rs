@@ -7,6 +7,8 @@
 
 use crate::pathfinder::paths::{Outcome, PathResult};
 use crate::robot::motion;
+use crate::robot::safety_shield::Shield;
+use crate::robot::shielded_command::{self, CommandParams};
 use crate::world::geometry::Point;
 use crate::world::planner::Subgoals;
 use crate::world::scene::Scene;
@@ -31,6 +33,51 @@ pub struct DriveSettings {
     pub goal_tolerance: f64,
     /// Simulated seconds before an episode is a timeout.
     pub time_limit: f64,
+    /// The rows *as the node drives*: the node's shield and escape with its defaults.
+    pub node: NodeDriveSettings,
+}
+
+/// What the node puts between the path-finder's step and the base, with the node's
+/// defaults (`safety_margin` 0.2 m, `safety_ttc_s` 1 s, `escape_patience_s` 3 s; the
+/// base's `max_decel` here that of the simulated robot).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NodeDriveSettings {
+    /// The shield's clearance beyond the body (the node's `safety_margin`).
+    pub safety_margin: f64,
+    /// The shield's time to collision (s; `safety_ttc_s`).
+    pub safety_ttc_s: f64,
+    /// The deceleration the shield's stopping distance v² / 2a counts on (m/s²; `max_decel`).
+    pub max_decel: f64,
+    /// Seconds without progress before the escape follows a boundary (`escape_patience_s`).
+    pub escape_patience_s: f64,
+}
+
+impl DriveSettings {
+    /// The node's command settings for this robot ([`shielded_command::command`]): its
+    /// limits, tracking law and, with `shield`, the node's shield.
+    pub fn command_params(&self, shield: bool) -> CommandParams {
+        let n = &self.node;
+        CommandParams {
+            drive: Drive::Differential,
+            period: self.period,
+            limits: motion::Limits {
+                max_speed: self.limits.max_speed,
+                max_angular_speed: self.limits.max_angular,
+                max_accel: self.limits.max_accel,
+                max_decel: n.max_decel,
+                max_angular_accel: self.limits.max_angular_accel,
+            },
+            tracking: motion::Tracking {
+                heading_time_constant: self.heading_time_constant,
+                rotate_in_place_angle: self.rotate_in_place_angle,
+            },
+            shield: shield.then_some(Shield {
+                margin: n.safety_margin,
+                ttc_s: n.safety_ttc_s,
+            }),
+        }
+    }
 }
 
 /// The tracking law: the node's ([`motion::differential`]), the command that follows
@@ -55,14 +102,18 @@ pub type Stepper<'a> = dyn FnMut(Point, Point, Scene<'_>) -> Point + 'a;
 
 /// Drives from `start` in `truth` (the true geometry; a body of radius `body`) with the
 /// controller seeing `seen` (the configuration space), heading for `subgoals` in turn when
-/// given. The path's steps are commands, its length the distance driven, its clearance the
-/// body's.
+/// given. Each step becomes a command by the tracking law alone ([`command`]; `node` None)
+/// or as the node makes it (`node`: [`shielded_command::command`], its shield on what the
+/// controller sees, from the base's current velocity). The path's steps are commands, its
+/// length the distance driven, its clearance the body's.
+#[allow(clippy::too_many_arguments)]
 pub fn drive_episode(
     truth: &Workspace,
     seen: &Workspace,
     body: f64,
     start: Point,
     s: &DriveSettings,
+    node: Option<&CommandParams>,
     mut subgoals: Option<Subgoals>,
     controller: &mut Stepper<'_>,
 ) -> PathResult {
@@ -84,7 +135,23 @@ pub fn drive_episode(
             None => truth.goal,
         };
         let step = controller(w.position, target, seen.scene());
-        let event = w.integrate(command(step, w.heading, s), s.period);
+        let cmd = match node {
+            None => command(step, w.heading, s),
+            Some(p) => {
+                let room = seen.room;
+                let c = shielded_command::command(
+                    p,
+                    w.position,
+                    w.heading,
+                    step,
+                    w.twist,
+                    seen.scene(),
+                    &room,
+                );
+                c.velocity
+            }
+        };
+        let event = w.integrate(cmd, s.period);
         points.push(w.position);
         match event {
             Event::Moving => continue,
@@ -124,6 +191,12 @@ mod tests {
             rotate_in_place_angle: 0.785,
             goal_tolerance: 0.1,
             time_limit: 60.0,
+            node: NodeDriveSettings {
+                safety_margin: 0.2,
+                safety_ttc_s: 1.0,
+                max_decel: 1.0,
+                escape_patience_s: 3.0,
+            },
         }
     }
 
@@ -152,7 +225,7 @@ mod tests {
         let s = settings();
         let mut to_goal = |r: Point, g: Point, _: Scene<'_>| g - r;
         let start = Point::new(2.0, 2.0);
-        let r = drive_episode(&ws, &ws, 0.2, start, &s, None, &mut to_goal);
+        let r = drive_episode(&ws, &ws, 0.2, start, &s, None, None, &mut to_goal);
         assert_eq!(r.outcome, Outcome::Goal);
         // 8.5 units at ≤ 0.5 units/s: no sooner than 17 s.
         assert!(r.steps as f64 * s.period >= 8.4 / 0.5, "{}", r.steps);
@@ -161,7 +234,7 @@ mod tests {
             Point::new(3.0, 5.0),
             Point::new(5.0, 3.0),
         )];
-        let r = drive_episode(&walled, &walled, 0.2, start, &s, None, &mut to_goal);
+        let r = drive_episode(&walled, &walled, 0.2, start, &s, None, None, &mut to_goal);
         assert_eq!(r.outcome, Outcome::Collision);
         let end = r.points.last().copied().unwrap_or(start);
         assert!(walled.segments[0].edge_distance(end) >= 0.2, "{end:?}");

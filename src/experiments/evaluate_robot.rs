@@ -21,6 +21,7 @@ use super::{Params, Ticker, par_runs_sharded};
 use crate::experiments::settings::{RobotWorldKind, RobotWorldSettings};
 use crate::figures::svg::{Figure, Panel, colour};
 use crate::pathfinder::agent::Agent;
+use crate::pathfinder::escape::EscapeParams;
 use crate::pathfinder::paths::{EscapingDriver, PathResult};
 use crate::training::model::Model;
 use crate::world::robot_world::{RobotWorldSpec, for_seed};
@@ -74,24 +75,64 @@ pub fn episode(p: &Params, name: &str, i: usize) -> Episode {
     }
 }
 
-/// The controllers of a robot world's rows, in order: each reactive, then each with subgoals,
-/// first moving to each step's target, then on the differential drive.
-const CONTROLLERS: [Controller; 2] = [Controller::PathFinder, Controller::Dwa];
-
 /// How the robot moves: the rows' column *robot*.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Motion {
     /// To each step's target in one step (the paper's robot, the circles' rows).
     StepTarget,
-    /// Velocity commands on a differential drive within `robot_worlds.drive`'s limits.
+    /// Velocity commands on a differential drive within `robot_worlds.drive`'s limits, by
+    /// the node's tracking law alone: the controller's own steps, no shield, no escape.
     Differential,
+    /// The same robot driven as `reflex-nav node` drives it by default: the path-finder's
+    /// step with the node's escape, the tracking law's twist through the node's shield
+    /// ([`crate::robot::shielded_command::command`], `robot_worlds.drive.node`).
+    DifferentialNode,
 }
 
-const MOTIONS: [Motion; 2] = [Motion::StepTarget, Motion::Differential];
+/// One row of a kind: how the robot moves, which controller, with subgoals or not.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Variant {
+    motion: Motion,
+    controller: Controller,
+    subgoals: bool,
+}
 
-/// One episode: the rows' paths (motion, then subgoals, then controller), and whether a
-/// plan was made.
+/// The rows of each kind, in the report's order: per motion, reactive then with subgoals,
+/// the path-finder then the DWA controller (the node's drive is the path-finder's only).
+const VARIANTS: [Variant; 10] = {
+    use Controller::{Dwa, PathFinder};
+    use Motion::{Differential, DifferentialNode, StepTarget};
+    [
+        v(StepTarget, PathFinder, false),
+        v(StepTarget, Dwa, false),
+        v(StepTarget, PathFinder, true),
+        v(StepTarget, Dwa, true),
+        v(Differential, PathFinder, false),
+        v(Differential, Dwa, false),
+        v(Differential, PathFinder, true),
+        v(Differential, Dwa, true),
+        v(DifferentialNode, PathFinder, false),
+        v(DifferentialNode, PathFinder, true),
+    ]
+};
+
+const fn v(motion: Motion, controller: Controller, subgoals: bool) -> Variant {
+    Variant {
+        motion,
+        controller,
+        subgoals,
+    }
+}
+
+/// The motions of the rows, in order.
+const MOTIONS: [Motion; 3] = [
+    Motion::StepTarget,
+    Motion::Differential,
+    Motion::DifferentialNode,
+];
+
+/// One episode: the rows' paths (in [`VARIANTS`]' order), and whether a plan was made.
 fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<PathResult>, bool) {
     let body = p.settings.robot_worlds.body_radius;
     let c = Episode {
@@ -99,24 +140,24 @@ fn run_episode(agent: &Agent, b: &Baselines, p: &Params, e: &Episode) -> (Vec<Pa
         ..e.clone()
     };
     let sg = subgoals(p, &c.workspace, c.start);
-    let mut out = Vec::with_capacity(8);
-    for with in [None, sg.clone()] {
-        out.extend((CONTROLLERS.iter()).map(|k| run_controller(*k, agent, b, &c, with.clone())));
-    }
-    for with in [None, sg.clone()] {
-        out.extend(
-            CONTROLLERS
-                .iter()
-                .map(|k| driven(*k, agent, b, p, e, &c, with.clone())),
-        );
-    }
+    let out = (VARIANTS.iter())
+        .map(|v| {
+            let with = if v.subgoals { sg.clone() } else { None };
+            match v.motion {
+                Motion::StepTarget => run_controller(v.controller, agent, b, &c, with),
+                m => driven(v.controller, m, agent, b, p, e, &c, with),
+            }
+        })
+        .collect();
     (out, sg.is_some())
 }
 
-/// One episode of controller `k` on the differential drive: the true world `e`, the
-/// controller seeing its configuration space `c`.
+/// One episode of controller `k` on the differential drive, `motion` saying how its steps
+/// become commands: the true world `e`, the controller seeing its configuration space `c`.
+#[allow(clippy::too_many_arguments)]
 fn driven(
     k: Controller,
+    motion: Motion,
     agent: &Agent,
     b: &Baselines,
     p: &Params,
@@ -127,19 +168,29 @@ fn driven(
     let r = &p.settings.robot_worlds;
     let signals = agent.constants.signals;
     let room = c.workspace.room;
+    let as_node = motion == Motion::DifferentialNode;
+    let escape = if as_node {
+        let rate = 1.0 / r.drive.period;
+        let patience = r.drive.node.escape_patience_s;
+        (agent.constants.strategy.escape).and_then(|m| EscapeParams::in_ticks(m, patience, rate))
+    } else {
+        None
+    };
     let mut step: Box<Stepper<'_>> = match k {
         Controller::Dwa => Box::new(move |x, g, o| b.dwa.displacement(x, g, o, &room, &signals)),
         _ => {
-            let mut driver = EscapingDriver::new(agent);
+            let mut driver = EscapingDriver::with_escape(agent, escape);
             Box::new(move |x, g, o| driver.step(x, g, o, &room))
         }
     };
+    let node = as_node.then(|| r.drive.command_params(true));
     drive_episode(
         &e.workspace,
         &c.workspace,
         r.body_radius,
         e.start,
         &r.drive,
+        node.as_ref(),
         sg,
         &mut *step,
     )
@@ -187,24 +238,18 @@ fn run_kind(
     let runs = par_runs_sharded(p, stream, p.runs, tick, |i, _| {
         run_episode(agent, b, p, &eps[i])
     });
-    let n = CONTROLLERS.len();
-    let paths: Vec<Vec<PathResult>> = (0..4 * n)
+    let paths: Vec<Vec<PathResult>> = (0..VARIANTS.len())
         .map(|j| runs.iter().map(|r| r.0[j].clone()).collect())
         .collect();
-    let rows = paths
-        .iter()
-        .enumerate()
-        .map(|(j, column)| {
-            let c = CONTROLLERS[j % n];
-            RobotRow {
-                world: name.into(),
-                controller: row_name(c, model),
-                key: c.key().into(),
-                subgoals: (j / n) % 2 == 1,
-                motion: MOTIONS[j / (2 * n)],
-                sensing: Sensing::TrueGeometry,
-                metrics: metrics(&eps, column, p),
-            }
+    let rows = (VARIANTS.iter().zip(&paths))
+        .map(|(v, column)| RobotRow {
+            world: name.into(),
+            controller: row_name(v.controller, model),
+            key: v.controller.key().into(),
+            subgoals: v.subgoals,
+            motion: v.motion,
+            sensing: Sensing::TrueGeometry,
+            metrics: metrics(&eps, column, p),
         })
         .collect();
     KindRuns {
@@ -356,6 +401,7 @@ fn motion_name(m: Motion) -> &'static str {
     match m {
         Motion::StepTarget => "step target",
         Motion::Differential => "differential",
+        Motion::DifferentialNode => "differential, as the node",
     }
 }
 
@@ -375,7 +421,13 @@ fn targets(rows: &[RobotRow]) -> String {
     for (w, m) in KINDS.iter().flat_map(|w| MOTIONS.map(|m| (*w, m))) {
         let pf = find(w, m, Controller::PathFinder.key(), false);
         let sg = find(w, m, Controller::PathFinder.key(), true);
-        let dwa = find(w, m, Controller::Dwa.key(), false);
+        // The node's drive has no DWA row of its own: the DWA on the same robot's.
+        let dwa_motion = if m == Motion::DifferentialNode {
+            Motion::Differential
+        } else {
+            m
+        };
+        let dwa = find(w, dwa_motion, Controller::Dwa.key(), false);
         let n = sg.episodes as f64;
         let lines = [
             (

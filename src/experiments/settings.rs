@@ -299,6 +299,18 @@ fn robot_worlds_error(r: &RobotWorldSettings) -> Option<(&'static str, &'static 
             "every value must be a finite number > 0",
         ));
     }
+    let n = &d.node;
+    let non_negative = |v: f64| v.is_finite() && v >= 0.0;
+    if !(non_negative(n.safety_margin)
+        && non_negative(n.safety_ttc_s)
+        && non_negative(n.escape_patience_s)
+        && pos(n.max_decel))
+    {
+        return Some((
+            "robot_worlds.drive.node",
+            "safety_margin, safety_ttc_s and escape_patience_s must be >= 0, max_decel > 0",
+        ));
+    }
     for (key, k) in [
         ("robot_worlds.clutter.mix", &r.clutter.mix),
         ("robot_worlds.walls.mix", &r.walls.mix),

@@ -540,6 +540,25 @@ pub struct EscapeParams {
     pub max_follow: usize,
 }
 
+impl EscapeParams {
+    /// The model's escape for a robot that decides `rate_hz` times a second and may make no
+    /// progress for `patience_s` seconds (the node's `escape_patience_s`, default 3):
+    /// `patience` in ticks, `max_follow` scaled alike. None when `patience_s` is not > 0
+    /// (the escape off).
+    pub fn in_ticks(model: EscapeParams, patience_s: f64, rate_hz: f64) -> Option<EscapeParams> {
+        if patience_s.is_nan() || patience_s <= 0.0 {
+            return None;
+        }
+        let ticks = (patience_s * rate_hz).ceil();
+        let scale = ticks / model.patience as f64;
+        Some(EscapeParams {
+            patience: ticks as usize,
+            max_follow: (model.max_follow as f64 * scale).ceil() as usize,
+            ..model
+        })
+    }
+}
+
 impl Default for EscapeParams {
     fn default() -> Self {
         EscapeParams {

@@ -5,7 +5,7 @@
 use crate::pathfinder::agent::{Agent, Decision};
 use crate::pathfinder::constants::PathCriteria;
 use crate::pathfinder::encoding::Signals;
-use crate::pathfinder::escape::Escape;
+use crate::pathfinder::escape::{Escape, EscapeParams};
 use crate::pathfinder::network::{StepGenerator, Units};
 use crate::pathfinder::reinforcement::{StepOutcome, reinforce};
 use crate::rng::Rng;
@@ -307,9 +307,15 @@ pub struct EscapingDriver<'a> {
 
 impl<'a> EscapingDriver<'a> {
     pub fn new(agent: &'a Agent) -> EscapingDriver<'a> {
+        EscapingDriver::with_escape(agent, agent.constants.strategy.escape)
+    }
+
+    /// With these escape settings (None: the path-finder alone), e.g. the node's
+    /// ([`EscapeParams::in_ticks`]).
+    pub fn with_escape(agent: &'a Agent, escape: Option<EscapeParams>) -> EscapingDriver<'a> {
         EscapingDriver {
             agent,
-            escape: agent.constants.strategy.escape.map(Escape::new),
+            escape: escape.map(Escape::new),
             goal: None,
         }
     }

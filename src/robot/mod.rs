@@ -9,4 +9,5 @@ pub mod motion;
 pub mod obstacle_tracker;
 pub mod safety_shield;
 pub mod scan_obstacles;
+pub mod shielded_command;
 pub mod tf_buffer;

@@ -16,8 +16,8 @@ use crate::pathfinder::escape::{Escape, EscapeAction, EscapeParams};
 use crate::pathfinder::output::StepBound;
 use crate::pathfinder::reinforcement::reinforce;
 use crate::rng::{self, Rng};
-use crate::robot::motion;
 pub use crate::robot::motion::wrap_angle;
+use crate::robot::shielded_command;
 use crate::ros::wire::adapters::{self, InputError, PoseUnits};
 use crate::ros::wire::messages::{self as m, LearningEvent, StepCommand, Twist};
 use crate::training::model::Model;
@@ -953,16 +953,11 @@ impl NodeLogic {
         proposed: Point,
     ) -> Option<Point> {
         let model = self.agent.constants.strategy.escape?;
-        if self.params.escape_patience_s <= 0.0 {
-            return None;
-        }
-        let ticks = (self.params.escape_patience_s * self.params.control_rate_hz).ceil();
-        let scale = ticks / model.patience as f64;
-        let params = EscapeParams {
-            patience: ticks as usize,
-            max_follow: (model.max_follow as f64 * scale).ceil() as usize,
-            ..model
-        };
+        let params = EscapeParams::in_ticks(
+            model,
+            self.params.escape_patience_s,
+            self.params.control_rate_hz,
+        )?;
         let fresh = self
             .escape
             .as_ref()
@@ -993,15 +988,7 @@ impl NodeLogic {
     /// The twist (robot frame) that tracks the step (m) over one control period
     /// ([`motion`]'s laws), changed from `current` within the acceleration limits.
     fn twist(&self, step_m: Point, yaw: f64, current: Velocity) -> Twist {
-        let period = self.period();
-        let limits = self.params.motion_limits();
-        let target = match self.params.drive {
-            Drive::Holonomic => motion::holonomic(step_m, yaw, period, &limits),
-            Drive::Differential => {
-                motion::differential(step_m, yaw, period, &limits, &self.params.tracking())
-            }
-        };
-        let v = motion::accelerate(current, target, period, &limits);
+        let v = shielded_command::track(&self.command_params(), step_m, yaw, current);
         let mut t = Twist::default();
         (t.linear.x, t.linear.y, t.angular.z) = (v.vx, v.vy, v.wz);
         t

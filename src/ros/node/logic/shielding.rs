@@ -5,10 +5,12 @@
 //! logic, reproduces them.
 
 use super::{Drive, NodeLogic, StepCommand, Twist};
-use crate::robot::safety_shield::{Limiter, Motion, Shield, StepAction};
+use crate::robot::safety_shield::{Limiter, Shield, StepAction};
+use crate::robot::shielded_command::{self, CommandParams};
 use crate::ros::wire::adapters;
 use crate::world::geometry::{Point, Room};
 use crate::world::scene::Scene;
+use crate::world::simulated_world::{Drive as SimDrive, Velocity};
 
 /// What the shield did to a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -23,47 +25,29 @@ pub enum ShieldAction {
     Held,
 }
 
-/// A differential robot's twist is checked over this many control periods (the arc it draws
-/// until a command after the next one would correct it); a holonomic step over one.
-pub const DIFFERENTIAL_HORIZON_PERIODS: f64 = 2.0;
-
 impl NodeLogic {
     /// How long (s) the shield has held the robot without a break, at `now`.
     pub fn blocked_for(&self, now: f64) -> Option<f64> {
         self.blocked_since.map(|t| now - t)
     }
 
-    /// The motion `twist` (robot frame) draws from a robot heading `yaw`, in the map frame.
-    fn motion(&self, twist: &Twist, yaw: f64) -> Motion {
-        match self.params.drive {
-            Drive::Holonomic => {
-                let (s, c) = yaw.sin_cos();
-                let (x, y) = (twist.linear.x, twist.linear.y);
-                Motion::Straight {
-                    velocity: Point::new(c * x - s * y, s * x + c * y),
-                }
-            }
-            Drive::Differential => Motion::Arc {
-                yaw,
-                v: twist.linear.x,
-                w: twist.angular.z,
+    /// How the node makes a command ([`shielded_command::command`]): its drive, period,
+    /// limits, tracking law and shield (`safety_margin`, `safety_ttc_s`; None when
+    /// `safety_shield` is off).
+    pub(super) fn command_params(&self) -> CommandParams {
+        let p = &self.params;
+        CommandParams {
+            drive: match p.drive {
+                Drive::Holonomic => SimDrive::Holonomic,
+                Drive::Differential => SimDrive::Differential,
             },
-        }
-    }
-
-    /// The shield's settings (`safety_ttc_s`, and `safety_margin` plus the distance the
-    /// robot needs to stop from its current `speed` at `max_decel`, v² / 2a, issue 22: a
-    /// margin kept only at the edge lets a robot that cannot stop at once overrun it).
-    fn shield_settings(&self, speed: f64) -> Shield {
-        let decel = self.params.max_decel;
-        let stopping = if decel > 0.0 {
-            speed * speed / (2.0 * decel)
-        } else {
-            0.0
-        };
-        Shield {
-            margin: self.params.safety_margin + stopping,
-            ttc_s: self.params.safety_ttc_s,
+            period: self.period(),
+            limits: p.motion_limits(),
+            tracking: p.tracking(),
+            shield: p.safety_shield.then_some(Shield {
+                margin: p.safety_margin,
+                ttc_s: p.safety_ttc_s,
+            }),
         }
     }
 
@@ -85,39 +69,32 @@ impl NodeLogic {
             self.blocked_since = None;
             return (twist, ShieldAction::Kept);
         }
-        let horizon = match self.params.drive {
-            Drive::Holonomic => self.period(),
-            Drive::Differential => DIFFERENTIAL_HORIZON_PERIODS * self.period(),
-        };
         let proposed = Point::new(step.displacement.x, step.displacement.y);
         let current = self.current_velocity(now);
-        let settings = self.shield_settings(current.vx.hypot(current.vy));
-        let motion_of = |s: Point| self.motion(&self.twist(s, yaw, current), yaw);
-        let r = settings.shield_step(
+        let room = self.params.free_room();
+        let c = shielded_command::command(
+            &self.command_params(),
             robot_m,
+            yaw,
             proposed,
-            &motion_of,
-            horizon,
+            current,
             obstacles_m,
-            &self.params.free_room(),
+            &room,
         );
-        let (margin, room) = (settings.margin, self.params.free_room());
+        let (Some(r), Some(settings)) = (c.shielded, c.settings) else {
+            return (twist, ShieldAction::Kept);
+        };
+        let margin = settings.margin;
         let cause = |l: Option<Limiter>| cause(l, robot_m, obstacles_m, &room, margin);
         let what = cause(r.first.limiter);
-        let slid_twist = r.slid.map(|s| self.twist(s, yaw, current));
         if r.action == StepAction::Held {
-            let turn = slid_twist.map_or(twist.angular.z, |t| t.angular.z);
-            return (
-                self.hold(robot_m, step, turn, &what, now),
-                ShieldAction::Held,
-            );
+            self.hold(robot_m, step, c.velocity.wz, &what, now);
+            return (to_twist(c.velocity), ShieldAction::Held);
         }
         self.blocked_since = None;
-        let mut twist = twist;
         let said = step.reason.len(); // what the shield adds comes after
-        if let (true, Some(t)) = (r.slid_taken, slid_twist) {
+        if r.slid_taken && c.slid_velocity.is_some() {
             append(&mut step.reason, format!("shield: sliding along {what}"));
-            twist = t;
         }
         // A robot that follows step targets moves the whole step, not one period of the
         // twist: its segment must keep the margin too (issue 10 §4).
@@ -148,28 +125,17 @@ impl NodeLogic {
                 1.0,
             );
         }
-        let mut t = twist;
-        t.linear.x *= k;
-        t.linear.y *= k;
-        t.angular.z *= k;
         let action = match r.action {
             StepAction::Kept => ShieldAction::Kept,
             _ if r.slid_taken => ShieldAction::Slid,
             _ => ShieldAction::Changed,
         };
-        (t, action)
+        (to_twist(c.velocity), action)
     }
 
     /// Holds the robot: zero step, `MODE_STOPPED` (unless stuck), reason `blocked`; a
-    /// differential robot turns in place at `turn`. Returns the twist.
-    fn hold(
-        &mut self,
-        robot_m: Point,
-        step: &mut StepCommand,
-        turn: f64,
-        what: &str,
-        now: f64,
-    ) -> Twist {
+    /// differential robot turns in place at `turn` (the command says so).
+    fn hold(&mut self, robot_m: Point, step: &mut StepCommand, turn: f64, what: &str, now: f64) {
         self.blocked_since.get_or_insert(now);
         self.previous = None;
         step.displacement = Default::default();
@@ -184,12 +150,14 @@ impl NodeLogic {
             step.mode = StepCommand::MODE_STOPPED;
         }
         append(&mut step.reason, note);
-        let mut held = Twist::default();
-        if turning {
-            held.angular.z = turn;
-        }
-        held
     }
+}
+
+/// A command as a `Twist`.
+fn to_twist(v: Velocity) -> Twist {
+    let mut t = Twist::default();
+    (t.linear.x, t.linear.y, t.angular.z) = (v.vx, v.vy, v.wz);
+    t
 }
 
 /// What limits a step, for its reason: which obstacle or wall and how near the robot at
