@@ -6,7 +6,8 @@
 //! body is a point, so that the step loop, its collision judgement (eq. 5) and SPL are those
 //! of the circles' rows. The robot moves to each step's target, as in those rows, or drives
 //! on a differential drive within speed and acceleration limits
-//! ([`super::evaluate_drive`]).
+//! ([`super::evaluate_drive`]), by the tracking law alone or as the node drives (its
+//! escape and shield).
 //!
 //! Perception: [`Sensing::TrueGeometry`] only. The laser through the node's perception
 //! (`crate::robot::scan_obstacles`) is a second variant to add there once that perception
@@ -350,7 +351,14 @@ fn markdown(p: &Params, rows: &[RobotRow], kinds: &[KindRuns]) -> String {
          scaled by (cos e − cos e₀)/(1 − cos e₀) ≥ 0, ω = e / {} s within ±{} rad/s, e the \
          heading error, e₀ = {} rad: it turns in place first), within \
          accelerations of {} m/s² and {} rad/s², the goal reached within {} m, {} s at most \
-         (*steps*: commands). SPL's shortest path is the planner's route (A* on a 0.1 grid, \
+         (*steps*: commands), the controller's own steps alone (no shield, no escape); \
+         *differential, as the node*: the same robot driven as `reflex-nav node` drives it by \
+         default, through the node's own code (src/robot/shielded_command.rs): the \
+         path-finder's step with the model's escape after {} s without progress \
+         (`escape_patience_s`), the tracking law's twist through the node's safety shield \
+         (`safety_margin` {} beyond the body plus the stopping distance v² / 2 · {} m/s², \
+         `safety_ttc_s` {} s, each twist checked over two periods; a slowed robot keeps its \
+         turn rate where the slowed arc passes the shield). SPL's shortest path is the planner's route (A* on a 0.1 grid, \
          shortened by line of sight). *Subgoals*: as above, planned in the configuration \
          space (plans made: {}).\n\n\
          | world | robot | controller | subgoals | success | collision | timeout | SPL | length / d (successes) | min clearance (successes) | steps (successes) |\n\
@@ -371,6 +379,10 @@ fn markdown(p: &Params, rows: &[RobotRow], kinds: &[KindRuns]) -> String {
         s.drive.limits.max_angular_accel,
         s.drive.goal_tolerance,
         s.drive.time_limit,
+        s.drive.node.escape_patience_s,
+        s.drive.node.safety_margin,
+        s.drive.node.max_decel,
+        s.drive.node.safety_ttc_s,
         planned.join(", "),
     );
     for r in rows {
