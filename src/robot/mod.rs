@@ -11,5 +11,6 @@ pub mod obstacle_tracker;
 pub mod progress_checker;
 pub mod safety_shield;
 pub mod scan_obstacles;
+pub mod shielded_command;
 pub mod speed_limit;
 pub mod tf_buffer;
