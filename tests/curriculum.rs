@@ -411,3 +411,71 @@ fn a_shield_that_never_acts_gives_the_path_finders_own_paths() {
     }
     assert!(compared >= 20, "{compared}");
 }
+
+/// A tiny curriculum of robot worlds only (issue 22): 2 clutter and 2 walls worlds.
+const TINY_ROBOT: &str = "seed: 3
+hidden_units: 4
+candidates: 2
+passes: 1
+recovery_rounds: 0
+qo_length_over_shortest: 1.1
+max_start_steps: 2000
+max_total_steps: 12000
+robot_worlds:
+  room: [0.0, 0.0, 10.0, 10.0]
+  body: 0.2
+  endpoint_clearance: 0.3
+  min_start_goal: 5.0
+  free_margin: 0.05
+  max_draws: 200
+  kinds:
+    - mix: {circles: [3, 8], circle_radius: [0.2, 0.6], boxes: [2, 5], box_side: [0.3, 1.2], walls: [0, 0], wall_length: [1.5, 4.0]}
+      seeds: [2100000, 2]
+    - mix: {circles: [0, 0], circle_radius: [0.2, 0.5], boxes: [0, 2], box_side: [0.4, 1.2], walls: [3, 6], wall_length: [1.5, 4.0]}
+      seeds: [3100000, 2]
+";
+
+/// `robot_worlds`: the kinds interleaved, each world in the body's configuration space with
+/// its walls as (grown) segments, as `evaluate`'s robot rows see it; the same model bytes on
+/// one and two threads; the seeds recorded, and a model trained on the robot rows' seeds
+/// refused by `evaluate`.
+#[test]
+fn a_curriculums_robot_worlds_are_learnt_in_configuration_space_deterministically() {
+    use reflex_nav::world::robot_world;
+    let cur = Curriculum::from_yaml_str(TINY_ROBOT, "r.yaml").expect("valid");
+    let wss = cur.workspaces().expect("workspaces");
+    let seeds: Vec<u64> = wss.iter().map(|w| w.seed).collect();
+    assert_eq!(seeds, [2100000, 3100000, 2100001, 3100001]);
+    let p = Params::paper(200, 1);
+    let walls = reflex_nav::experiments::evaluate_robot::spec(&p, "walls");
+    let drawn = robot_world::for_seed(&walls, 3100000).workspace;
+    assert_eq!(wss[1].workspace, drawn.grown_by(0.2));
+    assert!(wss[1].workspace.segments.len() > drawn.solids.len() * 4 + 4);
+    assert!(wss[1].workspace.segments.iter().all(|s| s.radius == 0.2));
+    let file = tmp("tiny-robot.yaml");
+    std::fs::write(&file, TINY_ROBOT).expect("write curriculum");
+    let out = tmp("tiny-robot-model.yaml");
+    let ra = train(&file, &out, "1");
+    let ba = std::fs::read(&out).expect("a model");
+    let rb = train(&file, &out, "2");
+    assert!(ra.status.code().is_some_and(|c| c == 0 || c == 2), "{ra:?}");
+    assert_eq!(ra.stdout, rb.stdout, "the --json statistics differ");
+    assert_eq!(Some(ba), std::fs::read(&out).ok(), "model bytes differ");
+    let mut m = Model::load(&out).expect("model loads");
+    let st = m.training.curriculum.clone().expect("statistics");
+    assert_eq!(st.robot_world_seeds, [[2100000, 2], [3100000, 2]]);
+    assert_eq!((st.workspace_seeds, st.memory.starts), (None, 4));
+    assert!(evaluate::check_seeds(&p, &m).is_ok());
+    if let Some(c) = m.training.curriculum.as_mut() {
+        c.robot_world_seeds = vec![[2999990, 20]];
+    }
+    let e = evaluate::check_seeds(&p, &m).err().map(|e| e.to_string());
+    assert!(e.is_some_and(|e| e.contains("robot-world seeds")));
+    let m = refused(&format!("{TINY_ROBOT}body_radius: 0.3\n"));
+    assert!(m.contains("robot_worlds.body"), "two bodies: {m}");
+    let m = refused(&TINY_ROBOT.replace("  body: 0.2", "  body: 0.2\n  lidar: 1"));
+    assert!(m.contains("lidar"), "{m}");
+    let m = refused(&TINY_ROBOT.replace("seeds: [3100000, 2]", "seeds: [3100000, 0]"));
+    assert!(m.contains("robot_worlds.kinds.seeds"), "{m}");
+    assert!(refused(&format!("{TINY_ROBOT}body_radius: 0.2\n")).is_empty());
+}

@@ -19,6 +19,7 @@ use crate::pathfinder::paths::{EscapingDriver, PathResult};
 use crate::rng::Rng;
 use crate::robot::safety_shield::{Holonomic, Shield, StepAction};
 use crate::training::model::Model;
+use crate::training::robot_curriculum;
 use crate::world::geometry::Point;
 use crate::world::planner::Subgoals;
 use crate::world::random_workspace::{GeneratorSpec, RandomWorkspace, draw, for_seed};
@@ -96,6 +97,28 @@ pub enum EvaluateError {
          evaluation's {1:?}: held-out data must never be trained on"
     )]
     SeedsOverlap([u64; 2], [u64; 2]),
+    #[error(
+        "the model was trained on robot-world seeds {0:?} ([first, count]), which overlap the \
+         evaluation's robot worlds {1:?}: held-out data must never be trained on"
+    )]
+    RobotSeedsOverlap([u64; 2], [u64; 2]),
+}
+
+/// The model's robot-world training seeds against the robot rows' (issue 22; each range
+/// against every kind's, the kinds sharing one seed space).
+fn check_robot_seeds(p: &Params, model: &Model) -> Result<(), EvaluateError> {
+    let r = &p.settings.robot_worlds;
+    let evaluation = [r.clutter.first_seed, r.walls.first_seed].map(|f| [f, p.runs as u64]);
+    let curriculum = model.training.curriculum.as_ref();
+    for t in curriculum.iter().flat_map(|c| &c.robot_world_seeds) {
+        if let Some(e) = evaluation
+            .iter()
+            .find(|e| robot_curriculum::overlap(*t, **e))
+        {
+            return Err(EvaluateError::RobotSeedsOverlap(*t, *e));
+        }
+    }
+    Ok(())
 }
 
 /// The evaluation's and the training's seed ranges; an error when they overlap.
@@ -106,6 +129,7 @@ pub fn check_seeds(p: &Params, model: &Model) -> Result<Seeds, EvaluateError> {
         .curriculum
         .as_ref()
         .and_then(|c| c.workspace_seeds);
+    check_robot_seeds(p, model)?;
     let disjoint = training.is_none_or(|t| {
         let (a0, a1) = (t[0], t[0].saturating_add(t[1]));
         let (b0, b1) = (evaluation[0], evaluation[0].saturating_add(evaluation[1]));

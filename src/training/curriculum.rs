@@ -18,6 +18,7 @@ use crate::pathfinder::network::Principle;
 use crate::pathfinder::paths::Outcome;
 use crate::pathfinder::version::Version;
 use crate::rng::{derive_seed, seeded};
+use crate::training::robot_curriculum::{RawRobotWorlds, RobotWorlds};
 use crate::training::trainer::{
     Progress, Reinit, Task, deterministic_phase, discover_stable_qo_path, start_criteria, verify,
 };
@@ -60,6 +61,8 @@ struct RawCurriculum {
     body_radius: f64,
     #[serde(default)]
     escape: Option<EscapeParams>,
+    #[serde(default)]
+    robot_worlds: Option<RawRobotWorlds>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -145,6 +148,10 @@ pub struct Curriculum {
     /// none): constants `strategy.escape` of the trained model, which drives with it; like
     /// the step bound, the training runs without it and the final score is the model's.
     pub escape: Option<EscapeParams>,
+    /// Beyond the paper (issue 22): robot worlds after the other workspaces (`robot_worlds`,
+    /// default none: today's curriculum bit for bit), each in its body's configuration
+    /// space ([`crate::training::robot_curriculum`]).
+    pub robot_worlds: Option<RobotWorlds>,
 }
 
 /// Why a curriculum was refused.
@@ -244,6 +251,10 @@ impl Curriculum {
         if self.body_radius > 0.0 {
             out.iter_mut().for_each(|w| for_body(w, self.body_radius));
         }
+        // Drawn for their body and grown by it once (`body_radius`, if set, is the same).
+        if let Some(r) = &self.robot_worlds {
+            out.extend(r.workspaces());
+        }
         Ok(out)
     }
 }
@@ -313,10 +324,24 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
     }
     let files = raw.workspaces.unwrap_or_default();
     let generator = raw.generator.map(|g| generator(g, origin)).transpose()?;
-    if files.is_empty() && generator.is_none() {
+    let robot_worlds = match raw
+        .robot_worlds
+        .map(crate::training::robot_curriculum::validate)
+    {
+        Some(Err((key, reason))) => return bad(key, &reason),
+        Some(Ok(r)) => Some(r),
+        None => None,
+    };
+    if files.is_empty() && generator.is_none() && robot_worlds.is_none() {
         return bad(
             "generator",
-            "give a `generator`, a list of `workspaces`, or both",
+            "give a `generator`, a list of `workspaces`, `robot_worlds`, or several",
+        );
+    }
+    if (robot_worlds.as_ref()).is_some_and(|r| raw.body_radius > 0.0 && r.body != raw.body_radius) {
+        return bad(
+            "robot_worlds.body",
+            "one body: must equal body_radius when both are set",
         );
     }
     let source = Source { files, generator };
@@ -338,6 +363,7 @@ fn validate(raw: RawCurriculum, origin: &str) -> Result<Curriculum, CurriculumEr
         slide_at_edge: raw.slide_at_edge,
         body_radius: raw.body_radius,
         escape: raw.escape,
+        robot_worlds,
     })
 }
 
@@ -561,6 +587,10 @@ pub struct CurriculumStats {
     pub workspaces: Vec<WorkspaceReport>,
     /// Passes 2, 3, ... over every training start.
     pub passes: Vec<PassReport>,
+    /// The robot worlds' seeds [first, count], one range per kind (`robot_worlds`; none
+    /// without, and then not written: the model files from before stay byte for byte).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub robot_world_seeds: Vec<[u64; 2]>,
     /// The final path-finder on every training start.
     pub memory: Score,
     pub budget_exhausted: bool,
@@ -745,6 +775,7 @@ pub fn train_curriculum(
     progress.message("phase 1: the two-layer path-finder on the unobstructed starts");
     let mut stats = CurriculumStats {
         workspace_seeds: cur.source.generator.map(|(_, s)| [s.0, s.1]),
+        robot_world_seeds: (cur.robot_worlds.iter()).flat_map(|r| r.seeds()).collect(),
         phase1_steps: phase1(&mut agent, cur, wss, &all),
         hidden_units: cur.hidden_units,
         candidates: cur.candidates,
