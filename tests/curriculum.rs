@@ -478,4 +478,11 @@ fn a_curriculums_robot_worlds_are_learnt_in_configuration_space_deterministicall
     let m = refused(&TINY_ROBOT.replace("seeds: [3100000, 2]", "seeds: [3100000, 0]"));
     assert!(m.contains("robot_worlds.kinds.seeds"), "{m}");
     assert!(refused(&format!("{TINY_ROBOT}body_radius: 0.2\n")).is_empty());
+    // The shipped robot model was trained on its curriculum's seeds, none of them evaluated.
+    let robot = Model::load(&root().join("config/models/robot.yaml")).expect("robot model");
+    let cur = Curriculum::load(&root().join("config/curriculum/robot.yaml")).expect("loads");
+    let st = robot.training.curriculum.as_ref().expect("statistics");
+    let want: Vec<[u64; 2]> = cur.robot_worlds.iter().flat_map(|r| r.seeds()).collect();
+    assert_eq!(st.robot_world_seeds, want);
+    assert!(evaluate::check_seeds(&p, &robot).is_ok());
 }
