@@ -253,6 +253,10 @@ fn check_fields(type_name: &str, def: &msg_def::MsgDefinition, fields: &[(&'stat
             (k, s) => panic!("{type_name}.{name}: .msg has {k:?}, Rust has {s:?}"),
         };
         match (&want.base, elem.as_ref_shape()) {
+            // A `byte` is an octet: serde sees the u8 that carries it.
+            (BaseType::Primitive(p), Shape::Prim(q)) if p == "byte" => {
+                assert_eq!(*q, "uint8", "{type_name}.{name}")
+            }
             (BaseType::Primitive(p), Shape::Prim(q)) => assert_eq!(p, q, "{type_name}.{name}"),
             (BaseType::Message(m), s @ Shape::Struct(..)) => check(m, s),
             (b, s) => panic!("{type_name}.{name}: .msg has {b:?}, Rust has {s:?}"),
@@ -336,6 +340,35 @@ fn tf_laser_and_marker_messages_match_their_definitions() {
     check_message(&t::MarkerArray {
         markers: vec![marker],
     });
+}
+
+#[test]
+fn diagnostic_messages_match_their_definitions() {
+    use reflex_nav::ros::wire::diagnostic_messages as d;
+    check_message(&d::KeyValue::default());
+    let status = d::DiagnosticStatus {
+        values: vec![d::KeyValue::default()],
+        ..Default::default()
+    };
+    check_message(&status);
+    check_message(&d::DiagnosticArray {
+        status: vec![status],
+        ..Default::default()
+    });
+    let text = msg_def::definition_text("diagnostic_msgs/msg/DiagnosticStatus").unwrap();
+    let def = msg_def::parse("diagnostic_msgs", text).unwrap();
+    let consts: Vec<(&str, &str)> = (def.constants.iter())
+        .map(|c| (c.name.as_str(), c.value.as_str()))
+        .collect();
+    let want = [
+        ("OK", d::DiagnosticStatus::OK),
+        ("WARN", d::DiagnosticStatus::WARN),
+        ("ERROR", d::DiagnosticStatus::ERROR),
+        ("STALE", d::DiagnosticStatus::STALE),
+    ];
+    let want: Vec<(&str, String)> = want.iter().map(|(n, v)| (*n, v.to_string())).collect();
+    let got: Vec<(&str, String)> = consts.iter().map(|(n, v)| (*n, v.to_string())).collect();
+    assert_eq!(got, want);
 }
 
 #[test]

@@ -10,6 +10,7 @@ pub mod critic;
 pub mod encode_line;
 pub mod encoding;
 pub mod escape;
+pub mod lookahead;
 pub mod network;
 pub mod output;
 pub mod paths;

@@ -14,6 +14,7 @@ use super::params::{MappingChoice, SPECS};
 use super::services::{Services, bad_request, reply};
 use super::sim_time::SimTime;
 use super::tf_scan_task::{TfScanIo, TfScanSubs};
+use super::visible::Visible;
 use crate::ros::wire::action_messages::{CancelGoalRequest, SendGoalRequest};
 use crate::ros::wire::dual_service::{Mappings, ReplyTo};
 use crate::ros::wire::endpoints::{Publisher, advertise, best_effort, join, reliable, subscribe};
@@ -412,6 +413,7 @@ pub fn run(
     let p = logic.params();
     let sim_time = SimTime::new(&mut node, names, p.use_sim_time, p.control_rate_hz)?;
     let mut outputs = Outputs::advertise(&mut node, names, &logic)?;
+    let visible = Visible::advertise(&mut node, names)?;
     let events = ParamEvents::advertise(&ctx, &mut node, names)?;
     let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
     events.publish(&all, &logic, true);
@@ -458,6 +460,7 @@ pub fn run(
         log: &log,
         lifecycle: lifecycle.as_ref(),
         gate: Gate::new(logic.params(), &names.node),
+        visible,
     };
     smol::block_on(serve(node_io, &mut logic, shutdown));
     outputs.stop_robot(&logic, &log);
@@ -519,6 +522,8 @@ struct NodeIo<'a> {
     /// `managed`: the lifecycle services and bond, and what the state allows.
     lifecycle: Option<&'a LifecycleIo>,
     gate: Gate,
+    /// `local_plan`, `received_global_plan`, `~/step_markers`, `/diagnostics`.
+    visible: Visible,
 }
 
 /// The event loop: every input, request and watchdog tick goes to the logic; a pose, an
@@ -536,6 +541,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         log,
         lifecycle,
         mut gate,
+        mut visible,
     } = io;
     let mut follow: FollowPath<ReplyTo> = FollowPath::default();
     let send_goal_s = action.goals();
@@ -658,11 +664,15 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
             let out = guarded_tick(logic, log, t);
             let fx = follow.on_tick(out.as_ref(), secs(t), logic);
             if let Some(out) = out {
+                // Shown after the command went out: the look-ahead adds no latency to it.
+                let step = out.step.clone();
                 let base = logic.params().base_frame_id.clone();
                 outputs.publish(out, &base, log, t);
+                visible.on_step(logic, &step);
             }
             action.apply(fx, || follow.status_array(), log);
         }
+        visible.after_event(logic, secs(outputs.clock.next()));
     }
 }
 

@@ -27,6 +27,7 @@ use crate::world::planner::Subgoals;
 use crate::world::scene::{Obstacles, Scene};
 use crate::world::simulated_world::Velocity;
 use shielding::ShieldAction;
+pub use shielding::{ShieldVerdict, VerdictKind};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -34,6 +35,8 @@ mod goal_hooks;
 pub use goal_hooks::PathTracking;
 mod shielding;
 mod sources;
+mod visible;
+pub use visible::Health;
 
 /// Shortest interval between two reports of rejected messages on one topic (s).
 pub const REJECT_REPORT_PERIOD_S: f64 = 1.0;
@@ -184,6 +187,10 @@ pub struct NodeLogic {
     escape: Option<(Escape, Point)>,
     /// The last step was the escape's, not the path-finder's.
     escaping: bool,
+    /// When the goal or plan was last accepted (s).
+    plan_at: Option<f64>,
+    /// What the shield did to the last step decided (None: no step was decided).
+    shield_verdict: Option<ShieldVerdict>,
 }
 
 impl NodeLogic {
@@ -225,6 +232,8 @@ impl NodeLogic {
             measured: None,
             last_command: Velocity::default(),
             clock_started: false,
+            plan_at: None,
+            shield_verdict: None,
         }
         .with_learner()
     }
@@ -298,6 +307,7 @@ impl NodeLogic {
         match adapters::pose_stamped(msg, &self.params.frame_id, 1.0, "goal") {
             Ok(g) => {
                 self.set_plan(vec![g.position]);
+                self.plan_at = Some(now);
                 Ok(())
             }
             Err(e) => Err(self.reject("goal_pose", e, now)),
@@ -309,6 +319,7 @@ impl NodeLogic {
         match adapters::plan(msg, &self.params.frame_id, 1.0) {
             Ok(w) => {
                 self.set_plan(w);
+                self.plan_at = Some(now);
                 Ok(())
             }
             Err(e) => Err(self.reject("plan", e, now)),
@@ -695,6 +706,7 @@ impl NodeLogic {
     }
 
     fn decide_output(&mut self, now: f64) -> Option<Output> {
+        self.shield_verdict = None;
         let (pose, perceived_m) = match self.fresh_inputs(now) {
             Ok(inputs) => inputs,
             Err(Hold::Stop(mode, reason)) => {

@@ -19,3 +19,4 @@ pub mod services;
 pub mod sim_time;
 pub mod tf_scan;
 pub mod tf_scan_task;
+pub mod visible;

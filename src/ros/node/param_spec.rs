@@ -57,6 +57,8 @@ pub enum Rule {
     Real(Interval),
     /// An integer of at least this.
     AtLeast(i64),
+    /// An integer from the first to the second, both included.
+    IntIn(i64, i64),
 }
 
 impl Rule {
@@ -78,6 +80,7 @@ impl Rule {
             Rule::NonEmpty | Rule::Frame => "non-empty".into(),
             Rule::Real(i) => i.text(),
             Rule::AtLeast(n) => format!(">= {n}"),
+            Rule::IntIn(lo, hi) => format!(">= {lo}, <= {hi}"),
         }
     }
 
@@ -93,6 +96,11 @@ impl Rule {
             Rule::AtLeast(n) => NumericRange::IntegerRange {
                 from_value: *n,
                 to_value: i64::MAX,
+                step: 1,
+            },
+            Rule::IntIn(lo, hi) => NumericRange::IntegerRange {
+                from_value: *lo,
+                to_value: *hi,
                 step: 1,
             },
             _ => NumericRange::NotSpecified,
@@ -203,6 +211,9 @@ impl Given<'_> {
         match (self.value, rule) {
             (ParamValue::Integer(i), Rule::AtLeast(n)) if i < n => {
                 Err(self.invalid(format!("must be >= {n}, got {i}")))
+            }
+            (ParamValue::Integer(i), Rule::IntIn(lo, hi)) if i < lo || i > hi => {
+                Err(self.invalid(format!("must be >= {lo}, <= {hi}, got {i}")))
             }
             (ParamValue::Integer(i), _) => Ok(*i),
             _ => Err(self.wrong("integer")),
@@ -582,5 +593,19 @@ mod tests {
         assert_eq!(usize::parse(&given(&ParamValue::Integer(2)), &r), Ok(2));
         let e = u64::parse(&given(&ParamValue::Double(2.0)), &r).unwrap_err();
         assert!(matches!(e, ParamError::WrongType { .. }));
+    }
+
+    #[test]
+    fn integers_outside_a_closed_range_are_refused() {
+        let r = Rule::IntIn(0, 200);
+        let e = usize::parse(&given(&ParamValue::Integer(201)), &r).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "parameter `x`: must be >= 0, <= 200, got 201"
+        );
+        let e = usize::parse(&given(&ParamValue::Integer(-1)), &r).unwrap_err();
+        assert_eq!(e.to_string(), "parameter `x`: must be >= 0, <= 200, got -1");
+        assert_eq!(usize::parse(&given(&ParamValue::Integer(200)), &r), Ok(200));
+        assert_eq!(usize::parse(&given(&ParamValue::Integer(0)), &r), Ok(0));
     }
 }

@@ -126,6 +126,9 @@ pub struct NodeParams {
     /// With a model that has `strategy.escape`: no progress for this long (s) and the robot
     /// follows the nearest obstacle's boundary (0: never).
     pub escape_patience_s: f64,
+    /// Steps of the deterministic path-finder rolled forward from the step taken, shown on
+    /// `local_plan` (0: no local plan).
+    pub local_plan_steps: usize,
     pub log_path: Option<PathBuf>,
     /// The room (m), whose walls count in the step clearance and collisions (D6); None: no
     /// walls but the perceived ones.
@@ -310,6 +313,10 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     param! {
         "escape_patience_s", escape_patience_s, NON_NEGATIVE, RW,
         "With a model that has strategy.escape (the default model): after this long without progress the robot follows the nearest obstacle's boundary until closer to the goal than where it got stuck (0: never)"
+    },
+    param! {
+        "local_plan_steps", local_plan_steps, Rule::IntIn(0, 200), RW,
+        "Steps the deterministic path-finder would take next, from the step taken, published on local_plan each step (0: none)"
     },
     param! {
         "log_path", log_path, Rule::Any, RO,
@@ -577,6 +584,7 @@ impl Default for NodeParams {
             subgoal_tolerance: 0.3,
             stuck_timeout_s: 10.0,
             escape_patience_s: 3.0,
+            local_plan_steps: 20,
             log_path: None,
             room: Some(Room::PAPER),
             service_mapping: MappingChoice::Auto,
@@ -970,7 +978,7 @@ mod tests {
     #[test]
     fn numeric_parameters_have_a_numeric_rule_and_describe_its_range() {
         for s in SPECS {
-            let numeric = matches!(s.rule, Rule::Real(_) | Rule::AtLeast(_));
+            let numeric = matches!(s.rule, Rule::Real(_) | Rule::AtLeast(_) | Rule::IntIn(..));
             let is_number = matches!(s.type_name(), "double" | "integer");
             assert_eq!(numeric, is_number, "{}", s.name);
             let real = matches!(s.rule, Rule::Real(_));
@@ -995,6 +1003,12 @@ mod tests {
         };
         assert_eq!((r.from_value, r.to_value, r.step), (2, i64::MAX, 1));
         assert!(!group.read_only);
+        let steps = raw("local_plan_steps");
+        let [r] = steps.integer_range.as_slice() else {
+            panic!("one range")
+        };
+        assert_eq!((r.from_value, r.to_value, r.step), (0, 200, 1));
+        assert_eq!(steps.additional_constraints, ">= 0, <= 200");
         let frame = raw("frame_id");
         assert!(frame.floating_point_range.is_empty() && frame.integer_range.is_empty());
         assert_eq!(frame.description, spec("frame_id").unwrap().description);

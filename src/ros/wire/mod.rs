@@ -4,6 +4,7 @@
 
 pub mod action_messages;
 pub mod adapters;
+pub mod diagnostic_messages;
 pub mod dual_service;
 pub mod endpoints;
 pub mod lifecycle_messages;

@@ -146,6 +146,18 @@ pub const DEFINITIONS: &[(&str, &str)] = &[
         include_str!("../../../msgs/ros2_std/visualization_msgs/msg/MarkerArray.msg"),
     ),
     (
+        "diagnostic_msgs/msg/KeyValue",
+        include_str!("../../../msgs/ros2_std/diagnostic_msgs/msg/KeyValue.msg"),
+    ),
+    (
+        "diagnostic_msgs/msg/DiagnosticStatus",
+        include_str!("../../../msgs/ros2_std/diagnostic_msgs/msg/DiagnosticStatus.msg"),
+    ),
+    (
+        "diagnostic_msgs/msg/DiagnosticArray",
+        include_str!("../../../msgs/ros2_std/diagnostic_msgs/msg/DiagnosticArray.msg"),
+    ),
+    (
         "lifecycle_msgs/msg/State",
         include_str!("../../../msgs/ros2_std/lifecycle_msgs/msg/State.msg"),
     ),

@@ -150,9 +150,12 @@ pub struct Marker {
 ros_message!(Marker, "visualization_msgs");
 
 impl Marker {
+    pub const ARROW: i32 = 0;
     pub const CYLINDER: i32 = 3;
     pub const LINE_LIST: i32 = 5;
+    pub const TEXT_VIEW_FACING: i32 = 9;
     pub const ADD: i32 = 0;
+    pub const DELETE: i32 = 2;
     pub const DELETEALL: i32 = 3;
 }
 

@@ -23,6 +23,44 @@ pub enum ShieldAction {
     Held,
 }
 
+/// What the shield did to the last step, in words a display shows (`~/step_markers`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VerdictKind {
+    /// The shield is off (`safety_shield: false`).
+    Off,
+    /// The step went out as proposed.
+    Passed,
+    /// Slowed by the time to collision (same step).
+    Slowed,
+    /// Shortened so that the whole step keeps the margin.
+    Shortened,
+    /// Slid along what blocked it.
+    Slid,
+    /// Held: zero step.
+    Held,
+}
+
+impl VerdictKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            VerdictKind::Off => "shield off",
+            VerdictKind::Passed => "passed",
+            VerdictKind::Slowed => "slowed",
+            VerdictKind::Shortened => "shortened",
+            VerdictKind::Slid => "slid",
+            VerdictKind::Held => "held",
+        }
+    }
+}
+
+/// The shield's verdict on the last step: the strongest thing it did, and its own notes in
+/// the step's reason (the cause; empty when it passed the step).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ShieldVerdict {
+    pub kind: VerdictKind,
+    pub cause: String,
+}
+
 /// A differential robot's twist is checked over this many control periods (the arc it draws
 /// until a command after the next one would correct it); a holonomic step over one.
 pub const DIFFERENTIAL_HORIZON_PERIODS: f64 = 2.0;
@@ -83,6 +121,7 @@ impl NodeLogic {
     ) -> (Twist, ShieldAction) {
         if !self.params.safety_shield {
             self.blocked_since = None;
+            self.note_verdict(VerdictKind::Off, "");
             return (twist, ShieldAction::Kept);
         }
         let horizon = match self.params.drive {
@@ -105,16 +144,15 @@ impl NodeLogic {
         let cause = |l: Option<Limiter>| cause(l, robot_m, obstacles_m, &room, margin);
         let what = cause(r.first.limiter);
         let slid_twist = r.slid.map(|s| self.twist(s, yaw, current));
+        let said = step.reason.len(); // what the shield adds comes after
         if r.action == StepAction::Held {
             let turn = slid_twist.map_or(twist.angular.z, |t| t.angular.z);
-            return (
-                self.hold(robot_m, step, turn, &what, now),
-                ShieldAction::Held,
-            );
+            let held = self.hold(robot_m, step, turn, &what, now);
+            self.note_verdict(VerdictKind::Held, &step.reason[said..]);
+            return (held, ShieldAction::Held);
         }
         self.blocked_since = None;
         let mut twist = twist;
-        let said = step.reason.len(); // what the shield adds comes after
         if let (true, Some(t)) = (r.slid_taken, slid_twist) {
             append(&mut step.reason, format!("shield: sliding along {what}"));
             twist = t;
@@ -157,7 +195,21 @@ impl NodeLogic {
             _ if r.slid_taken => ShieldAction::Slid,
             _ => ShieldAction::Changed,
         };
+        let shortened = r.segment.is_some_and(|s| s.fraction < 1.0);
+        let kind = match (action, shortened, k < 1.0) {
+            (ShieldAction::Slid, _, _) => VerdictKind::Slid,
+            (_, true, _) => VerdictKind::Shortened,
+            (_, _, true) => VerdictKind::Slowed,
+            _ => VerdictKind::Passed,
+        };
+        self.note_verdict(kind, &step.reason[said..]);
         (t, action)
+    }
+
+    /// Keeps the shield's verdict on this step; `notes` is what it added to the reason.
+    fn note_verdict(&mut self, kind: VerdictKind, notes: &str) {
+        let cause = notes.trim_start_matches("; ").to_string();
+        self.shield_verdict = Some(ShieldVerdict { kind, cause });
     }
 
     /// Holds the robot: zero step, `MODE_STOPPED` (unless stuck), reason `blocked`; a
