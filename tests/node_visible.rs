@@ -222,3 +222,104 @@ fn with_the_pose_from_tf_diagnostics_give_the_transforms_age() {
     assert_eq!(s.level, DiagnosticStatus::ERROR);
     assert!(s.message.contains("no pose from TF: no chain"), "{s:?}");
 }
+
+mod common;
+
+use common::node_proc::NodeProc;
+use serde_json::Value;
+
+fn xy(v: &Value) -> (f64, f64) {
+    (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
+}
+
+/// A Cyclone DDS peer (tests/py/visible_peer.py) drives the node and reads what RViz and
+/// rqt_robot_monitor would: every local plan starts at the pose sent and its first step is
+/// the step published; the goal and the plan are republished; the last markers are the last
+/// step's arrow and verdict; /diagnostics is OK while driving and ERROR once the poses stop.
+/// Domain 204.
+#[test]
+fn a_cyclone_peer_sees_the_local_plan_the_followed_plan_the_step_and_diagnostics() {
+    let dir = tempfile::tempdir().unwrap();
+    let node = NodeProc::start(204, dir.path(), &[], &[]);
+    let v = node.peer_script("visible_peer.py", "drive", &["--steps", "20"]);
+    let log = node.log_text();
+    let steps = v["steps"].as_array().unwrap();
+    let mut moving = 0;
+    for s in steps {
+        let plan = s["plan"]
+            .as_array()
+            .unwrap_or_else(|| panic!("no local plan for {s}\n{log}"));
+        assert_eq!(s["plan_frame"], "map");
+        assert_eq!(xy(&plan[0]), xy(&s["sent"]), "{s}");
+        if s["mode"] == 0 && xy(&s["target"]) != xy(&s["sent"]) {
+            moving += 1;
+            assert_eq!(xy(&plan[1]), xy(&s["target"]), "{s}");
+            assert!(plan.len() >= 3, "a look-ahead after the step: {s}");
+        } else {
+            assert_eq!(
+                plan.len(),
+                1,
+                "a step that does not move: the pose alone: {s}"
+            );
+        }
+    }
+    assert!(moving >= 10, "{v}");
+    let goals = v["global_goal"].as_array().unwrap();
+    assert!(
+        goals.iter().all(|g| g.as_array().unwrap().len() == 1),
+        "{v}"
+    );
+    assert_eq!(
+        xy(&goals.last().expect("the goal republished")[0]),
+        (8.0, 8.0)
+    );
+    let plan: Vec<(f64, f64)> = v["global_plan"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(xy)
+        .collect();
+    assert_eq!(
+        (plan, &v["global_frame"]),
+        (vec![(2.0, 8.0), (8.0, 8.0)], &Value::from("map"))
+    );
+    let m = v["markers"].as_array().unwrap();
+    assert_eq!(
+        (
+            m[0]["ns"].as_str(),
+            m[0]["id"].as_i64(),
+            m[0]["type"].as_i64()
+        ),
+        (Some("step"), Some(0), Some(0))
+    );
+    assert_eq!(xy(&m[0]["points"][1]), xy(&v["last_target"]), "{v}");
+    assert_eq!(m[1]["type"], 9);
+    assert!(
+        m[1]["text"].as_str().unwrap().starts_with("shield: "),
+        "{v}"
+    );
+    let driving = v["diagnostics_driving"].as_array().unwrap();
+    let d = &driving.last().expect("diagnostics while driving")[0];
+    assert_eq!(
+        (d["name"].as_str(), d["level"].as_i64()),
+        (Some("reflex_nav: path-finder"), Some(0)),
+        "{d}"
+    );
+    assert_eq!(
+        (d["hardware_id"].as_str(), d["values"]["mode"].as_str()),
+        (Some(""), Some("deterministic"))
+    );
+    let rate: f64 = d["values"]["step rate (Hz)"]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(rate > 3.0 && rate <= 21.0, "{d}");
+    let stopped = v["diagnostics_stopped"].as_array().unwrap();
+    let d = &stopped.last().expect("diagnostics after the poses stopped")[0];
+    assert_eq!(d["level"], 2, "{d}");
+    assert!(
+        d["message"].as_str().unwrap().starts_with("pose is "),
+        "{d}"
+    );
+}
