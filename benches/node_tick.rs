@@ -1,12 +1,14 @@
 //! Cost of the node's work per pose without DDS: `NodeLogic::on_pose` + `tick` (checks,
 //! unit conversion, reinforcement of the previous step, encoding, step, twist) at 3 and
-//! 1,000 obstacles, deterministic and learning. `cargo bench --bench node_tick`.
+//! 1,000 obstacles, deterministic and learning; and the local plan the node publishes after
+//! each step (`local_plan_steps` 20: the deterministic look-ahead from the step taken) at 3
+//! and 1,000 obstacles. `cargo bench --bench node_tick`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use reflex_nav::ros::node::logic::NodeLogic;
 use reflex_nav::ros::node::params::NodeParams;
 use reflex_nav::ros::wire::messages::*;
-use reflex_nav::training::model::{Model, SHIPPED_MODEL};
+use reflex_nav::training::model::{DEFAULT_MODEL, Model, SHIPPED_MODEL};
 use std::hint::black_box;
 use std::path::Path;
 
@@ -86,9 +88,35 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
+/// The look-ahead of the local plan (`local_plan_steps` 20) of the node's default model from
+/// the robot's pose, which the
+/// node computes after each step while `local_plan` has a subscriber (after the command went
+/// out, so not in the pose → command latency, but on the thread of the next tick).
+fn bench_local_plan(c: &mut Criterion) {
+    let model = Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(DEFAULT_MODEL))
+        .expect("default model");
+    let mut g = c.benchmark_group("node_local_plan");
+    for n in [3usize, 1000] {
+        let mut logic = NodeLogic::new(NodeParams::default(), model.clone());
+        logic.on_goal(&pose(8.0, 8.0), 0.0).expect("goal");
+        logic.on_obstacles(&obstacles(n), 0.0).expect("obstacles");
+        let at = reflex_nav::world::geometry::Point::new(3.0, 3.0);
+        let ahead = logic.local_plan(at, 20);
+        eprintln!(
+            "node_local_plan/{n}: {} steps, {:?}",
+            ahead.points.len(),
+            ahead.end
+        );
+        g.bench_with_input(BenchmarkId::new("steps_20", n), &n, |b, _| {
+            b.iter(|| black_box(logic.local_plan(at, 20)))
+        });
+    }
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(2)).warm_up_time(std::time::Duration::from_millis(500));
-    targets = bench
+    targets = bench, bench_local_plan
 }
 criterion_main!(benches);

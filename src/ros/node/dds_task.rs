@@ -461,6 +461,7 @@ pub fn run(
         lifecycle: lifecycle.as_ref(),
         gate: Gate::new(logic.params(), &names.node),
         visible,
+        node: &node,
     };
     smol::block_on(serve(node_io, &mut logic, shutdown));
     outputs.stop_robot(&logic, &log);
@@ -524,6 +525,8 @@ struct NodeIo<'a> {
     gate: Gate,
     /// `local_plan`, `received_global_plan`, `~/step_markers`, `/diagnostics`.
     visible: Visible,
+    /// For the publishers' matched readers.
+    node: &'a Node,
 }
 
 /// The event loop: every input, request and watchdog tick goes to the logic; a pose, an
@@ -542,6 +545,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
         lifecycle,
         mut gate,
         mut visible,
+        node,
     } = io;
     let mut follow: FollowPath<ReplyTo> = FollowPath::default();
     let send_goal_s = action.goals();
@@ -668,7 +672,7 @@ async fn serve(io: NodeIo<'_>, logic: &mut NodeLogic, shutdown: smol::channel::R
                 let step = out.step.clone();
                 let base = logic.params().base_frame_id.clone();
                 outputs.publish(out, &base, log, t);
-                visible.on_step(logic, &step);
+                visible.on_step(node, logic, &step);
             }
             action.apply(fx, || follow.status_array(), log);
         }

@@ -2,7 +2,7 @@
 //!
 //! - `local_plan` (nav_msgs/Path): the robot's pose, the step taken, then the steps the
 //!   deterministic path-finder would take next from there (`local_plan_steps`), on every
-//!   step; Nav2's controllers (DWB) publish theirs under this name;
+//!   step while someone reads it; Nav2's controllers (DWB) publish theirs under this name;
 //! - `received_global_plan` (nav_msgs/Path): the goal or plan followed, once each time one is
 //!   accepted (`goal_pose`, `plan` or a FollowPath goal), as Nav2's controllers republish
 //!   the path controller_server hands them;
@@ -70,8 +70,10 @@ impl Visible {
         })
     }
 
-    /// After a tick that published `step`: the local plan and the step's markers.
-    pub fn on_step(&mut self, logic: &NodeLogic, step: &StepCommand) {
+    /// After a tick that published `step`: the local plan (only while `local_plan` has a
+    /// reader, as Nav2's DWB: its look-ahead costs 20 steps of the path-finder) and the
+    /// step's markers. `node`: the node of the publishers.
+    pub fn on_step(&mut self, node: &Node, logic: &NodeLogic, step: &StepCommand) {
         self.steps += 1;
         self.last_step = Some((step.mode, step.reason.clone()));
         let verdict = logic.shield_verdict();
@@ -82,7 +84,7 @@ impl Visible {
             return;
         };
         let steps = logic.params().local_plan_steps;
-        if steps > 0 {
+        if steps > 0 && self.local_plan.subscription_count(node) > 0 {
             let points = local_plan_points(logic, pose, step, steps);
             let _ = self.local_plan.publish(path_message(&points, &step.header));
         }

@@ -93,6 +93,11 @@ impl<M: serde::Serialize> Publisher<M> {
     pub fn guid(&self) -> ros2_client::dds::rustdds::GUID {
         self.0.guid()
     }
+
+    /// How many readers this publisher of `node` is matched with now.
+    pub fn subscription_count(&self, node: &Node) -> usize {
+        self.0.get_subscription_count(node)
+    }
 }
 
 /// The context options for `domain_id` with SROS2 as the environment and `--enclave` ask
