@@ -48,6 +48,11 @@ pub struct DemoArgs {
     /// Run the starts this many times in turn (with --learning: learning goes on).
     #[arg(long, default_value_t = 1)]
     rounds: usize,
+    /// With --learning: the node's online_relearn_steps, steps of re-learning from a start
+    /// where the best model failed, in its simulation of the obstacles it perceived (0: the
+    /// on-line rule alone).
+    #[arg(long, default_value_t = 50_000)]
+    relearn_steps: u64,
     /// Another workspace file instead.
     #[arg(long, conflicts_with_all = ["maze", "dynamic", "moving_goal"])]
     workspace: Option<PathBuf>,
@@ -209,6 +214,7 @@ fn demo_options(a: &DemoArgs, ws: &Workspace, name: &str) -> Result<(DemoOptions
     o.domain_id = domain_id;
     o.planner = a.maze.then(PlannerParams::default);
     o.learning = a.learning;
+    o.relearn_steps = if a.learning { a.relearn_steps } else { 0 };
     o.scan = a.scan;
     o.control_rate_hz = a.rate;
     o.max_steps = a.max_steps;

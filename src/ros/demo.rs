@@ -42,6 +42,8 @@ pub struct DemoOptions {
     pub planner: Option<PlannerParams>,
     /// Switch the node to on-line learning (`~/set_learning`) before the first episode.
     pub learning: bool,
+    /// The node's `online_relearn_steps` (default 0: none).
+    pub relearn_steps: u64,
     pub control_rate_hz: f64,
     pub max_steps: usize,
     /// Times the starts are run in turn (more than one shows on-line learning at work).
@@ -75,6 +77,7 @@ impl DemoOptions {
             domain_id: 0,
             planner: None,
             learning: false,
+            relearn_steps: 0,
             control_rate_hz: 50.0,
             max_steps: 500,
             rounds: 1,
@@ -147,6 +150,7 @@ pub fn node_params(o: &DemoOptions) -> NodeParams {
         p.save_model_path = s.clone();
     }
     p.log_path = o.node_log.clone();
+    p.online.relearn_steps = o.relearn_steps;
     if o.scan {
         p.pose_source = crate::ros::node::params::PoseSource::Tf;
         p.obstacle_source = crate::ros::node::params::ObstacleSource::SCAN;

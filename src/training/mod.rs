@@ -5,4 +5,5 @@
 pub mod curriculum;
 pub mod model;
 pub mod online_learning;
+pub mod relearn;
 pub mod trainer;

@@ -48,6 +48,7 @@ use crate::pathfinder::network::StepGenerator;
 use crate::pathfinder::paths::{Outcome, PathResult};
 use crate::pathfinder::reinforcement::StepOutcome;
 use crate::rng::Rng;
+use crate::training::relearn::{Baseline, CheckSet, Limits, Perceived, relearn, score_from};
 use crate::world::geometry::Point;
 use serde::Serialize;
 
@@ -72,6 +73,17 @@ pub struct OnlineConfig {
     pub learn_below: f64,
     /// Situations remembered (the oldest is forgotten first).
     pub max_situations: usize,
+    /// Steps of re-learning in the internal simulation after an episode in which the best
+    /// model failed ([`crate::training::relearn`], beyond the paper's on-line rule); 0 (the
+    /// default): none, the on-line rule alone.
+    pub relearn_steps: u64,
+    /// Re-learnings of one situation at most (default 3).
+    pub relearn_tries: usize,
+    /// Re-learning's path length criterion: a path shorter than this × the start's distance
+    /// to the goal (and the qo clearance) counts (default 3; the paper's acceptable: 1.5).
+    pub relearn_length: f64,
+    /// The room of the internal simulation, in model units (None, the default: no walls).
+    pub room: Option<crate::world::geometry::Room>,
 }
 
 impl Default for OnlineConfig {
@@ -85,6 +97,10 @@ impl Default for OnlineConfig {
             probation_episodes: 20,
             learn_below: 0.5,
             max_situations: 64,
+            relearn_steps: 0,
+            relearn_tries: 3,
+            relearn_length: 3.0,
+            room: None,
         }
     }
 }
@@ -200,6 +216,11 @@ pub struct OnlineStats {
     pub promotions: u64,
     pub reverts: u64,
     pub reinitialisations: u64,
+    /// Re-learnings run in the internal simulation, their steps, and how many replaced the
+    /// best model.
+    pub relearn_runs: u64,
+    pub relearn_steps: u64,
+    pub relearn_promotions: u64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -218,6 +239,8 @@ struct Situation {
     deterministic_failures: usize,
     stochastic_failures: usize,
     alternations: usize,
+    /// Re-learnings run here.
+    relearns: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -269,6 +292,20 @@ pub struct OnlineLearner {
     awaiting_goal: bool,
     stats: OnlineStats,
     notes: Vec<String>,
+    /// What re-learning knows: the perceived obstacles, the check set, the situation due.
+    relearning: Relearning,
+}
+
+/// The state of re-learning in the internal simulation ([`crate::training::relearn`]).
+#[derive(Clone, Debug, Default)]
+struct Relearning {
+    perceived: Perceived,
+    /// Built at the first re-learning.
+    check: Option<CheckSet>,
+    /// The best model's scores on the check set (None: to be computed).
+    check_best: Option<Vec<f64>>,
+    /// The situation whose episode failed, to be re-learnt before the next decision.
+    due: Option<usize>,
 }
 
 impl OnlineLearner {
@@ -286,6 +323,7 @@ impl OnlineLearner {
             awaiting_goal: false,
             stats: OnlineStats::default(),
             notes: Vec::new(),
+            relearning: Relearning::default(),
         }
     }
 
@@ -384,6 +422,7 @@ impl OnlineLearner {
             deterministic_failures: 0,
             stochastic_failures: 0,
             alternations: 0,
+            relearns: 0,
         });
         self.situations.len() - 1
     }
@@ -454,6 +493,10 @@ impl OnlineLearner {
         rng: &mut Rng,
     ) -> Option<Decision> {
         let obstacles = obstacles.into();
+        if self.config.relearn_steps > 0 {
+            self.relearn_pending(rng);
+            self.perceive(goal, obstacles);
+        }
         if self.episode.is_none() {
             if self.awaiting_goal {
                 return None;
@@ -616,6 +659,7 @@ impl OnlineLearner {
         if ending.by_shield() {
             note.push_str("; the best model drives on, without learning, until a new goal");
         }
+        self.mark_for_relearning(ep.situation, ending);
         let report = EpisodeReport {
             index: self.stats.episodes,
             situation: ep.situation,
@@ -831,6 +875,122 @@ impl OnlineLearner {
         self.pending = false;
         self.refused = false;
         self.probation = None;
+    }
+}
+
+/// The internal simulation's room when none is configured: walls at infinity.
+const NO_WALLS: crate::world::geometry::Room = crate::world::geometry::Room {
+    x0: f64::NEG_INFINITY,
+    y0: f64::NEG_INFINITY,
+    x1: f64::INFINITY,
+    y1: f64::INFINITY,
+};
+
+/// Obstacles kept for the internal simulation, at most.
+const MAX_PERCEIVED: usize = 256;
+
+/// Re-learning in the internal simulation ([`crate::training::relearn`]; on when
+/// `relearn_steps` > 0).
+impl OnlineLearner {
+    /// The obstacles perceived, for the internal simulation (forgotten when the goal changes).
+    fn perceive(&mut self, goal: Point, obstacles: crate::world::scene::Scene) {
+        let p = &mut self.relearning.perceived;
+        let r = self.config.situation_radius;
+        if p.goal.is_none_or(|g| (g - goal).norm() > r) {
+            *p = Perceived {
+                goal: Some(goal),
+                ..Perceived::default()
+            };
+        }
+        p.add(obstacles, MAX_PERCEIVED);
+    }
+
+    /// After an episode where the best model fails: that situation is re-learnt next.
+    fn mark_for_relearning(&mut self, s: usize, ending: Ending) {
+        let sit = &self.situations[s];
+        let fails = sit.best_score.is_some_and(|b| b < GOAL_SCORE);
+        let on = self.config.relearn_steps > 0 && ending != Ending::Interrupted;
+        if on && fails && sit.relearns < self.config.relearn_tries {
+            self.relearning.due = Some(s);
+        }
+    }
+
+    /// Runs the re-learning due (after an episode in which the best model failed), if any:
+    /// `relearn_steps` steps of Fig. 5 from that start in the perceived obstacles. What it
+    /// did, also in the notes. Called before the next decision at the latest.
+    pub fn relearn_pending(&mut self, rng: &mut Rng) -> Option<String> {
+        if self.episode.is_some() || self.config.relearn_steps == 0 {
+            return None;
+        }
+        let s = self.relearning.due.take()?;
+        let note = self.relearn_situation(s, rng);
+        self.notes.push(format!(
+            "learning: situation {s} re-learnt in the internal simulation: {note}"
+        ));
+        Some(note)
+    }
+
+    fn relearn_situation(&mut self, s: usize, rng: &mut Rng) -> String {
+        self.situations[s].relearns += 1;
+        let (start, goal) = (self.situations[s].start, self.situations[s].goal);
+        let r = self.config.situation_radius;
+        let others: Vec<Point> = (self.situations.iter().enumerate())
+            .filter(|(i, o)| *i != s && (o.goal - goal).norm() <= r)
+            .map(|(_, o)| o.start)
+            .collect();
+        let room = self.config.room.unwrap_or(NO_WALLS);
+        let ws = self.relearning.perceived.workspace(room, goal, Vec::new());
+        if score_from(&self.best, &ws, start) >= GOAL_SCORE {
+            return "the best model reaches the goal there in the perceived obstacles: nothing \
+                    to re-learn"
+                .into();
+        }
+        let rl = &mut self.relearning;
+        let check = rl.check.get_or_insert_with(CheckSet::standard);
+        let check_best = rl
+            .check_best
+            .get_or_insert_with(|| check.scores(&self.best));
+        let seen: Vec<f64> = others
+            .iter()
+            .map(|o| score_from(&self.best, &ws, *o))
+            .collect();
+        let base = Baseline {
+            best: &self.best,
+            others: &seen,
+            check: check_best,
+        };
+        let limits = Limits {
+            steps: self.config.relearn_steps,
+            length: self.config.relearn_length,
+        };
+        let out = relearn(base, &ws, start, &others, check, limits, rng);
+        self.stats.relearn_runs += 1;
+        self.stats.relearn_steps += out.steps;
+        let done = format!("{} steps, {} stable path(s)", out.steps, out.successes);
+        match out.agent {
+            Some(a) => {
+                self.promote_relearnt(a);
+                format!("{done}: it reaches the goal and is no worse elsewhere: the new best model")
+            }
+            None if out.refused.is_empty() => format!("{done}: the best model stays"),
+            None => format!("{done}: refused ({}): the best model stays", out.refused),
+        }
+    }
+
+    /// A re-learnt path-finder becomes the best model (and the learner); every situation's
+    /// score is measured again by it.
+    fn promote_relearnt(&mut self, agent: Agent) {
+        self.best = agent;
+        self.restore_best();
+        for sit in &mut self.situations {
+            sit.best_score = None;
+            sit.status = Status::Deterministic;
+            sit.deterministic_failures = 0;
+            sit.stochastic_failures = 0;
+            sit.alternations = 0;
+        }
+        self.relearning.check_best = None;
+        self.stats.relearn_promotions += 1;
     }
 }
 

@@ -661,6 +661,10 @@ impl NodeLogic {
                     }
                     None => online.learn(&prev.decision, &outcome, prev.from, to),
                 };
+                if report.is_some() {
+                    // The robot stands at the episode's end: re-learn there if it failed.
+                    online.relearn_pending(&mut self.rng);
+                }
                 let note = online.take_notes().join("; ");
                 let phase = report.as_ref().map(|r| r.phase).or(online.phase());
                 self.learning_steps += 1;

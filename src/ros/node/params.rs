@@ -438,6 +438,18 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
         "On-line learning: learn a situation only while the best model's episode score there is below this (0.5: collisions and step limits; 1: also goals without a qo-path)"
     },
     param! {
+        "online_relearn_steps", online.relearn_steps, Rule::AtLeast(0), RW,
+        "On-line learning: after an episode where the best model failed, steps of Fig. 5 re-learning from that start in the node's simulation of the obstacles it perceived (0: none, the on-line rule alone; reflex-nav demo --learning: 50000)"
+    },
+    param! {
+        "online_relearn_tries", online.relearn_tries, Rule::AtLeast(1), RW,
+        "On-line learning: re-learnings of one situation at most"
+    },
+    param! {
+        "online_relearn_length", online.relearn_length, POSITIVE, RW,
+        "On-line learning: re-learning counts a path shorter than this x the start's distance to the goal (with the qo clearance)"
+    },
+    param! {
         "use_sim_time", use_sim_time, Rule::Any, RO,
         "Time from /clock: stamps, timeouts and the watchdog in simulated time; no step before the first /clock"
     },
@@ -681,9 +693,12 @@ impl NodeParams {
         Ok(())
     }
 
-    /// The settings of on-line learning.
+    /// The settings of on-line learning, with the room of its internal simulation.
     pub fn online_config(&self) -> OnlineConfig {
-        self.online
+        OnlineConfig {
+            room: Some(self.room_units()),
+            ..self.online
+        }
     }
 
     /// The path ~/save_model writes to.
