@@ -5,5 +5,6 @@
 pub mod curriculum;
 pub mod model;
 pub mod online_learning;
+pub mod relearn;
 pub mod robot_curriculum;
 pub mod trainer;
