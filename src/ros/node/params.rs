@@ -542,6 +542,53 @@ pub enum ParamsFileError {
     },
 }
 
+/// The node sections of a params file under `key`, named by their path: rcl reads nested
+/// keys as namespaces (`robot1: reflex_nav: ros__parameters:` is `robot1/reflex_nav`), the
+/// layout Nav2's `RewrittenYaml(root_key=namespace)` writes for namespaced bringup.
+fn node_sections<'a>(
+    key: String,
+    value: &'a serde_yaml::Value,
+    out: &mut Vec<(String, &'a serde_yaml::Value)>,
+) {
+    let Some(map) = value.as_mapping() else {
+        return;
+    };
+    if map.contains_key("ros__parameters") {
+        out.push((key, value));
+        return;
+    }
+    for (k, v) in map {
+        if let Some(k) = k.as_str() {
+            node_sections(format!("{}/{k}", key.trim_end_matches('/')), v, out);
+        }
+    }
+}
+
+/// Whether a section addresses the node: its bare name (in any namespace), or its fully
+/// qualified name as rcl matches it, `*` standing for one name and `**` for any number
+/// (`/**`, `robot1/*`).
+fn section_matches(section: &str, node_name: &str, fq_name: &str) -> bool {
+    let section = section.trim_start_matches('/');
+    if section == node_name {
+        return true;
+    }
+    let pattern: Vec<&str> = section.split('/').collect();
+    let name: Vec<&str> = fq_name.trim_start_matches('/').split('/').collect();
+    glob(&pattern, &name)
+}
+
+/// rcl's node-name wildcards on `/`-separated names.
+fn glob(pattern: &[&str], name: &[&str]) -> bool {
+    match (pattern.first(), name.first()) {
+        (None, None) => true,
+        (Some(&"**"), _) => {
+            glob(&pattern[1..], name) || (!name.is_empty() && glob(pattern, &name[1..]))
+        }
+        (Some(p), Some(n)) if *p == "*" || p == n => glob(&pattern[1..], &name[1..]),
+        _ => false,
+    }
+}
+
 /// One node's section of a params file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -655,14 +702,12 @@ impl NodeParams {
         let top: BTreeMap<String, serde_yaml::Value> =
             serde_yaml::from_str(text).map_err(|e| layout(e.to_string()))?;
         let fq_trim = fq_name.trim_start_matches('/');
-        let mut sections: Vec<(&String, &serde_yaml::Value)> = top
-            .iter()
-            .filter(|(k, _)| {
-                let k = k.trim_start_matches('/');
-                k == "**" || k == node_name || k == fq_trim
-            })
-            .collect();
-        sections.sort_by_key(|(k, _)| !k.contains("**"));
+        let mut sections = Vec::new();
+        for (k, v) in &top {
+            node_sections(k.clone(), v, &mut sections);
+        }
+        sections.retain(|(k, _)| section_matches(k, node_name, fq_trim));
+        sections.sort_by_key(|(k, _)| !k.contains('*'));
         for (section, value) in sections {
             let raw: RawSection = serde_yaml::from_value(value.clone())
                 .map_err(|e| layout(format!("section `{section}`: {e}")))?;
@@ -874,6 +919,42 @@ mod tests {
             .apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/reflex_nav")
             .unwrap_err();
         assert!(matches!(e, ParamsFileError::Layout { .. }), "{e}");
+    }
+
+    #[test]
+    fn a_namespaced_params_file_was_ignored_because_nested_sections_were_not_read() {
+        // RewrittenYaml(root_key='robot1') nests every section under the namespace.
+        let text = "robot1:\n  /**:\n    ros__parameters:\n      max_speed: 0.2\n  reflex_nav:\n    ros__parameters:\n      frame_id: odom\n  local_costmap:\n    local_costmap:\n      ros__parameters:\n        bogus: 1\nrobot2:\n  reflex_nav:\n    ros__parameters:\n      frame_id: elsewhere\n";
+        let mut p = NodeParams::default();
+        p.apply_file_text(
+            text,
+            Path::new("f.yaml"),
+            "reflex_nav",
+            "/robot1/reflex_nav",
+        )
+        .unwrap();
+        assert_eq!(p.frame_id, "odom");
+        assert_eq!(
+            p.max_speed, 0.2,
+            "robot1/** applies to /robot1/reflex_nav, as in rcl"
+        );
+        let mut q = NodeParams::default();
+        q.apply_file_text(
+            text,
+            Path::new("f.yaml"),
+            "reflex_nav",
+            "/robot2/reflex_nav",
+        )
+        .unwrap();
+        assert_eq!((q.frame_id.as_str(), q.max_speed), ("elsewhere", 0.5));
+        let bad = "robot1:\n  reflex_nav:\n    ros__parameters:\n      max_sped: 1\n";
+        let e = NodeParams::default()
+            .apply_file_text(bad, Path::new("f.yaml"), "reflex_nav", "/robot1/reflex_nav")
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "f.yaml: key `robot1/reflex_nav.ros__parameters.max_sped`: no parameter `max_sped`"
+        );
     }
 
     #[test]
