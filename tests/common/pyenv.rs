@@ -2,7 +2,8 @@
 //! requirements file (from PyPI), behind a file lock so that parallel test binaries share
 //! it, and re-created when the requirements change: `target/py-venv` from
 //! `tests/py/requirements.txt`, `target/py-venv-irsim` (IR-SIM's bridge) from
-//! `tests/py/requirements-irsim.txt`.
+//! `tests/py/requirements-irsim.txt`, `target/py-venv-colcon` (colcon, colcon-ros-cargo,
+//! catkin_pkg) from `tests/py/requirements-colcon.txt`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -22,6 +23,16 @@ pub fn irsim_python() -> PathBuf {
     static PYTHON: OnceLock<PathBuf> = OnceLock::new();
     PYTHON
         .get_or_init(|| create("py-venv-irsim", "requirements-irsim.txt"))
+        .clone()
+}
+
+/// The colcon venv's Python interpreter (tests/colcon_package.rs), creating it if needed;
+/// its `bin/` has `colcon` and `cargo-ament-build`.
+#[allow(dead_code)] // only tests/colcon_package.rs uses it
+pub fn colcon_python() -> PathBuf {
+    static PYTHON: OnceLock<PathBuf> = OnceLock::new();
+    PYTHON
+        .get_or_init(|| create("py-venv-colcon", "requirements-colcon.txt"))
         .clone()
 }
 
