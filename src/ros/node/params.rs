@@ -559,9 +559,17 @@ fn node_sections<'a>(
     }
     for (k, v) in map {
         if let Some(k) = k.as_str() {
-            node_sections(format!("{}/{k}", key.trim_end_matches('/')), v, out);
+            let path = format!(
+                "{}/{}",
+                key.trim_end_matches('/'),
+                k.trim_start_matches('/')
+            );
+            node_sections(path, v, out);
         }
     }
+    // Also a candidate itself: a section of this node without `ros__parameters` is refused
+    // (Layout), not taken for a namespace.
+    out.push((key, value));
 }
 
 /// Whether a section addresses the node: its bare name (in any namespace), or its fully
