@@ -15,7 +15,7 @@ use crate::pathfinder::constants::Encoding;
 use crate::pathfinder::constants::{Constants, PathCriteria, Phase};
 use crate::pathfinder::escape::EscapeParams;
 use crate::pathfinder::network::Principle;
-use crate::pathfinder::paths::Outcome;
+use crate::pathfinder::paths::{Outcome, PathResult};
 use crate::pathfinder::version::Version;
 use crate::rng::{derive_seed, seeded};
 use crate::training::trainer::{
@@ -457,18 +457,29 @@ fn criteria(cur: &Curriculum, ws: &Workspace, p: &Pair, c: &Constants) -> PathCr
 }
 
 fn score(agent: &Agent, wss: &[RandomWorkspace], pairs: &[Pair]) -> Score {
-    let per: Vec<(Outcome, f64)> = pairs
+    score_of(pairs, &verified(agent, wss, pairs))
+}
+
+/// Every start's verification by `agent`, in `pairs`' order. A verification is a pure
+/// function of the agent (deterministic units, no learning), so one set serves the score,
+/// the qo flags and the recovery's check of the same agent: computed once, not per use.
+fn verified(agent: &Agent, wss: &[RandomWorkspace], pairs: &[Pair]) -> Vec<PathResult> {
+    pairs
         .par_iter()
-        .map(|p| {
-            let r = verify(agent, &wss[p.ws].workspace, p.start);
-            let spl = if r.outcome == Outcome::Goal {
-                p.shortest / r.length.max(p.shortest)
-            } else {
-                0.0
-            };
-            (r.outcome, spl)
-        })
-        .collect();
+        .map(|p| verify(agent, &wss[p.ws].workspace, p.start))
+        .collect()
+}
+
+/// [`score`] from the starts' verifications (`paths[i]` of `pairs[i]`), summed in order.
+fn score_of(pairs: &[Pair], paths: &[PathResult]) -> Score {
+    let per = pairs.iter().zip(paths).map(|(p, r)| {
+        let spl = if r.outcome == Outcome::Goal {
+            p.shortest / r.length.max(p.shortest)
+        } else {
+            0.0
+        };
+        (r.outcome, spl)
+    });
     let mut s = Score {
         starts: pairs.len(),
         ..Score::default()
@@ -516,6 +527,7 @@ fn relearn_pass(
     all: &[Pair],
     pass: usize,
     total: &mut u64,
+    known: &mut Option<Vec<PathResult>>,
     progress: &mut dyn Progress,
 ) -> PassReport {
     let c = agent.constants;
@@ -528,15 +540,18 @@ fn relearn_pass(
     };
     for (i, p) in all.iter().enumerate() {
         let ws = &wss[p.ws].workspace;
-        if *total >= cur.max_total_steps || verify(agent, ws, p.start).qo(&criteria(cur, ws, p, &c))
-        {
+        // Start i's verification by the current agent is the i-th of the memory's (`all`).
+        let paths = known.get_or_insert_with(|| verified(agent, wss, all));
+        if *total >= cur.max_total_steps || paths[i].qo(&criteria(cur, ws, p, &c)) {
             continue;
         }
         progress.message(&format!("pass {pass}: start {}/{}", i + 1, all.len()));
         rep.learned += 1;
         let stream = derive_seed(derive_seed(cur.seed, 1 + pass as u64), i as u64);
         let budget = cur.max_total_steps - *total;
-        let (kept, steps) = learn_start(agent, cur, wss, all, *p, budget, stream);
+        let (kept, steps, paths) =
+            learn_start(agent, cur, wss, all, *p, budget, stream, known.take());
+        *known = Some(paths);
         if let Some(a) = kept {
             *agent = a;
             rep.kept += 1;
@@ -545,7 +560,8 @@ fn relearn_pass(
         *total += steps;
         progress.steps(*total);
     }
-    rep.memory = score(agent, wss, all);
+    let paths = known.get_or_insert_with(|| verified(agent, wss, all));
+    rep.memory = score_of(all, paths);
     rep
 }
 
@@ -566,25 +582,25 @@ pub struct CurriculumStats {
     pub budget_exhausted: bool,
 }
 
-/// Which memory starts have a qo-path now.
+/// Which memory starts have a qo-path, from their verifications (`paths[i]` of `memory[i]`).
 fn qo_flags(
-    agent: &Agent,
+    c: &Constants,
     cur: &Curriculum,
     wss: &[RandomWorkspace],
     memory: &[Pair],
+    paths: &[PathResult],
 ) -> Vec<bool> {
-    let c = agent.constants;
     memory
-        .par_iter()
-        .map(|p| {
-            let ws = &wss[p.ws].workspace;
-            verify(agent, ws, p.start).qo(&criteria(cur, ws, p, &c))
-        })
+        .iter()
+        .zip(paths)
+        .map(|(p, r)| r.qo(&criteria(cur, &wss[p.ws].workspace, p, c)))
         .collect()
 }
 
 /// §5.2's recovery: the memory starts that had a qo-path before this start's learning and
 /// lost it get deterministic phases (delayed learning), for `recovery_rounds` rounds.
+/// Returns the memory's verifications by `a` as it ends, when its last check was of that
+/// agent (no deterministic phase after it), for the caller's score.
 #[allow(clippy::too_many_arguments)]
 fn recover(
     a: &mut Agent,
@@ -595,16 +611,11 @@ fn recover(
     task: &Task,
     st: &mut crate::training::trainer::RunStats,
     rng: &mut crate::rng::Rng,
-) {
+) -> Option<Vec<PathResult>> {
     let c = a.constants;
     for _ in 0..cur.recovery_rounds {
-        let now = memory
-            .iter()
-            .map(|p| {
-                let ws = &wss[p.ws].workspace;
-                verify(a, ws, p.start).qo(&criteria(cur, ws, p, &c))
-            })
-            .collect::<Vec<bool>>();
+        let paths = verified(a, wss, memory);
+        let now = qo_flags(&c, cur, wss, memory, &paths);
         let broken: Vec<&Pair> = memory
             .iter()
             .zip(was_qo.iter().zip(&now))
@@ -612,7 +623,7 @@ fn recover(
             .map(|(p, _)| p)
             .collect();
         if broken.is_empty() || st.steps >= task.max_steps {
-            return;
+            return Some(paths);
         }
         for p in broken {
             let ws = &wss[p.ws].workspace;
@@ -625,10 +636,14 @@ fn recover(
             deterministic_phase(a, ws, &t, st, rng);
         }
     }
+    None
 }
 
 /// One new start: `candidates` Fig. 5 runs from `agent`; the best by the memory's score if
-/// it is at least as good as `agent`'s, with the steps of all runs.
+/// it is at least as good as `agent`'s, with the steps of all runs, and the memory's
+/// verifications by the agent the caller keeps (the best, or `agent`). `known`: `agent`'s
+/// verifications of `memory` when the caller has them (from the previous start).
+#[allow(clippy::too_many_arguments)]
 fn learn_start(
     agent: &Agent,
     cur: &Curriculum,
@@ -637,7 +652,8 @@ fn learn_start(
     p: Pair,
     max_steps: u64,
     stream: u64,
-) -> (Option<Agent>, u64) {
+    known: Option<Vec<PathResult>>,
+) -> (Option<Agent>, u64, Vec<PathResult>) {
     let ws = &wss[p.ws].workspace;
     let c = agent.constants;
     let task = Task {
@@ -646,18 +662,20 @@ fn learn_start(
         enough_experience: c.incremental.enough_experience,
         max_steps: max_steps.min(cur.max_start_steps),
     };
-    let before = score(agent, wss, memory).value(cur.collision_cost);
-    let was_qo = qo_flags(agent, cur, wss, memory);
-    let runs: Vec<(Agent, u64, f64)> = (0..cur.candidates)
+    let paths = known.unwrap_or_else(|| verified(agent, wss, memory));
+    let before = score_of(memory, &paths).value(cur.collision_cost);
+    let was_qo = qo_flags(&c, cur, wss, memory, &paths);
+    let runs: Vec<(Agent, u64, f64, Vec<PathResult>)> = (0..cur.candidates)
         .into_par_iter()
         .map(|i| {
             let mut a = agent.clone();
             let mut rng = seeded(derive_seed(stream, i as u64));
             let mut st =
                 discover_stable_qo_path(&mut a, ws, &task, Reinit::Restore(agent), &mut rng);
-            recover(&mut a, cur, wss, memory, &was_qo, &task, &mut st, &mut rng);
-            let v = score(&a, wss, memory).value(cur.collision_cost);
-            (a, st.steps, v)
+            let last = recover(&mut a, cur, wss, memory, &was_qo, &task, &mut st, &mut rng);
+            let paths = last.unwrap_or_else(|| verified(&a, wss, memory));
+            let v = score_of(memory, &paths).value(cur.collision_cost);
+            (a, st.steps, v, paths)
         })
         .collect();
     let steps = runs.iter().map(|r| r.1).sum();
@@ -665,7 +683,10 @@ fn learn_start(
         .into_iter()
         .reduce(|b, r| if r.2 > b.2 { r } else { b })
         .filter(|b| b.2 >= before && b.0 != *agent);
-    (best.map(|b| b.0), steps)
+    match best {
+        Some(b) => (Some(b.0), steps, b.3),
+        None => (None, steps, paths),
+    }
 }
 
 /// Phase 1 (two-layer, §5.1–5.2) on the unobstructed starts, in order, until one budget.
@@ -756,8 +777,12 @@ pub fn train_curriculum(
     // silent where no obstacle is perceived, so learning an obstructed start cannot break
     // the unobstructed ones.
     agent.add_hidden_layer(cur.principle, &mut rng);
+    // The memory's verifications by the current agent, carried from start to start while
+    // the memory stays the same (within a workspace, and the passes' `all`).
+    let mut known: Option<Vec<PathResult>> = None;
     for w in 0..wss.len() {
         let memory = pairs_of(wss, 0..w + 1);
+        known = None;
         let ws = &wss[w].workspace;
         let mut rep = WorkspaceReport {
             seed: wss[w].seed,
@@ -787,7 +812,9 @@ pub fn train_curriculum(
             rep.learned += 1;
             let stream = derive_seed(derive_seed(cur.seed, 2), (w * 1000 + j) as u64);
             let budget = cur.max_total_steps - total;
-            let (kept, steps) = learn_start(&agent, cur, wss, &memory, p, budget, stream);
+            let (kept, steps, paths) =
+                learn_start(&agent, cur, wss, &memory, p, budget, stream, known.take());
+            known = Some(paths);
             if let Some(a) = kept {
                 agent = a;
                 rep.kept += 1;
@@ -796,11 +823,15 @@ pub fn train_curriculum(
             total += steps;
             progress.steps(total);
         }
-        rep.memory = score(&agent, wss, &memory);
+        let paths = known.get_or_insert_with(|| verified(&agent, wss, &memory));
+        rep.memory = score_of(&memory, paths);
         stats.workspaces.push(rep);
     }
+    // The last workspace's memory is `all`: its verifications carry into the passes.
     for pass in 2..=cur.passes {
-        let rep = relearn_pass(&mut agent, cur, wss, &all, pass, &mut total, progress);
+        let rep = relearn_pass(
+            &mut agent, cur, wss, &all, pass, &mut total, &mut known, progress,
+        );
         stats.passes.push(rep);
     }
     stats.total_steps = total;

@@ -332,9 +332,17 @@ pub fn start_criteria(ws: &Workspace, start: Point, c: &Constants) -> PathCriter
 }
 
 /// Verifies a start: a deterministic path without learning, judged by the qo-criterion. Its
-/// steps are not counted (§5.2).
+/// steps are not counted (§5.2). The path's points are not kept (no caller judges by them;
+/// [`crate::pathfinder::paths::run_path`] records them): the same outcome, length and
+/// clearance, without growing a vector per step.
 pub fn verify(agent: &Agent, ws: &Workspace, start: Point) -> PathResult {
-    crate::pathfinder::paths::run_path(agent, ws, start, agent.constants.strategy.max_path_steps)
+    let mut a = agent.clone();
+    let opts = PathOptions {
+        record: false,
+        ..PathOptions::deterministic(agent.constants.strategy.max_path_steps)
+    };
+    // Deterministic units draw nothing: the generator is there for the signature only.
+    generate_path(&mut a, ws, start, opts, &mut crate::rng::seeded(0)).0
 }
 
 /// Progress of a long training, for a progress bar.
