@@ -520,6 +520,7 @@ pub struct PassReport {
 
 /// Pass `pass` ≥ 2: every training start without a qo-path is learnt again, the memory being
 /// every training start.
+#[allow(clippy::too_many_arguments)] // the pass's state, and the memory's verifications
 fn relearn_pass(
     agent: &mut Agent,
     cur: &Curriculum,
