@@ -1011,3 +1011,49 @@ fn the_shield_keeps_the_stopping_distance_at_the_measured_speed_beyond_its_margi
         velocity(&kept)
     );
 }
+
+/// Regression (Nav2 recipe): after a FollowPath goal ended, a managed node answered every
+/// new pose with a zero twist, interleaved with behavior_server's recoveries on the same
+/// `cmd_vel_nav`. Now it says its stop once and then nothing until the next goal; the
+/// self-starting node keeps answering each new pose.
+#[test]
+fn a_managed_node_is_silent_after_its_goal_ended_so_recoveries_are_not_interleaved() {
+    let silent_after_halt = |managed: bool| {
+        let mut n = ready(NodeParams {
+            managed,
+            ..Default::default()
+        });
+        let first = step_at(&mut n, 1.5, 1.5, 0.0, 0.0);
+        assert_eq!(first.step.mode, StepCommand::MODE_DETERMINISTIC);
+        n.halt("FollowPath goal ended");
+        let mut outputs = Vec::new();
+        for i in 1..=40 {
+            let t = 0.05 * f64::from(i);
+            let mut p = pose(1.5, 1.5, 0.0);
+            p.header.stamp = Time {
+                sec: 100,
+                nanosec: (t * 1e9).round() as u32,
+            };
+            n.on_pose(&p, t).unwrap();
+            outputs.extend(n.tick(t));
+        }
+        assert!(outputs.iter().all(|o| o.twist == Twist::default()));
+        assert!(
+            outputs
+                .iter()
+                .all(|o| o.step.mode == StepCommand::MODE_STOPPED)
+        );
+        outputs.len()
+    };
+    assert_eq!(silent_after_halt(true), 1, "one stop, then nothing");
+    assert!(silent_after_halt(false) > 10, "a stop for each new pose");
+    // A new goal drives again.
+    let mut n = ready(NodeParams {
+        managed: true,
+        ..Default::default()
+    });
+    n.halt("FollowPath goal ended");
+    n.on_goal(&pose(8.0, 8.0, 0.0), 0.0).unwrap();
+    let out = step_at(&mut n, 1.5, 1.5, 0.0, 0.1);
+    assert_eq!(out.step.mode, StepCommand::MODE_DETERMINISTIC);
+}

@@ -482,6 +482,14 @@ impl NodeLogic {
         1.0 / self.params.control_rate_hz
     }
 
+    /// A managed node halted (its FollowPath goal ended) says its stop once and then nothing
+    /// until the next goal, as controller_server publishes one zero twist when a goal ends:
+    /// behavior_server's recoveries (spin, back up) drive on the same `cmd_vel_nav` then,
+    /// and a stop per pose would be interleaved with them.
+    fn quiet_after_halt(&self) -> bool {
+        self.params.managed && self.halted.is_some()
+    }
+
     /// One control tick at time `now` (s). Returns what to publish, if anything: at most
     /// one output per control period; a step only for a pose not used before.
     pub fn tick(&mut self, now: f64) -> Option<Output> {
@@ -502,11 +510,12 @@ impl NodeLogic {
                 .chars()
                 .filter(|c| !c.is_ascii_digit() && *c != '.')
                 .collect();
+            let quiet = self.quiet_after_halt();
             if let Some((m, c, s, t)) = &self.last_hold
                 && *m == mode
                 && *c == cause
-                && *s == seq
-                && now - t < HOLD_REPEAT_PERIOD_S
+                && (*s == seq || quiet)
+                && (now - t < HOLD_REPEAT_PERIOD_S || quiet)
             {
                 return None;
             }
