@@ -8,6 +8,14 @@
 //! that lasts `max_follow` steps turns to the other side once, then gives up (the
 //! path-finder drives, its progress counted afresh).
 //!
+//! The boundary followed is the one the follow began at (issue 22: following whichever
+//! boundary was nearest each step carried the robot from the interior wall it was stuck at
+//! onto the room's sides, round the room away from the goal). It is remembered by the
+//! obstacle and the point of its edge last followed, so that a scene perceived afresh each
+//! tick still names it; another obstacle takes over only where it blocks the follow: nearer
+//! than the standoff and than the boundary followed (a box's next side, a wall joined to
+//! another).
+//!
 //! Pure and deterministic: the caller passes in the path-finder's step and what is
 //! perceived; the memory is this struct. A model drives with it when its constants say
 //! `strategy.escape` (absent in the paper's model and every experiment of the paper); the
@@ -21,7 +29,7 @@
 
 pub use crate::pathfinder::constants::EscapeParams;
 use crate::world::geometry::{Point, Room};
-use crate::world::scene::{Scene, step_clearance};
+use crate::world::scene::{ObstacleRef, Scene, step_clearance};
 
 /// What the escape did with a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,13 +46,23 @@ pub enum EscapeAction {
 enum Mode {
     Reflex,
     /// `hit`: the best distance to the goal when the follow began; `side` +1
-    /// counter-clockwise round the obstacle, −1 clockwise; `turned`: the other side tried.
+    /// counter-clockwise round the obstacle, −1 clockwise; `turned`: the other side tried;
+    /// `along`: the boundary followed (None: none yet, the nearest is taken).
     Follow {
         hit: f64,
         side: f64,
         steps: usize,
         turned: bool,
+        along: Option<Along>,
     },
+}
+
+/// The boundary followed: its obstacle and the point of its edge nearest to the robot at
+/// the last following step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Along {
+    at: ObstacleRef,
+    contact: Point,
 }
 
 /// The escape's memory over one path.
@@ -79,6 +97,14 @@ impl Escape {
         matches!(self.mode, Mode::Follow { .. })
     }
 
+    /// The obstacle whose boundary is being followed, if any.
+    pub fn followed(&self) -> Option<ObstacleRef> {
+        match self.mode {
+            Mode::Follow { along, .. } => along.map(|a| a.at),
+            Mode::Reflex => None,
+        }
+    }
+
     /// The step to take at `robot` for `goal`, given the path-finder's `proposed` step and
     /// what is perceived.
     pub fn step(
@@ -107,6 +133,7 @@ impl Escape {
                 side: side_towards(robot, goal, obstacles),
                 steps: 0,
                 turned: false,
+                along: None,
             };
         }
         match self.mode {
@@ -133,6 +160,7 @@ impl Escape {
             side,
             steps,
             turned,
+            along,
         } = self.mode
         else {
             return (Point::zeros(), EscapeAction::Held);
@@ -145,29 +173,72 @@ impl Escape {
             self.leave(dist);
             return (Point::zeros(), EscapeAction::Held);
         };
+        let at = self.boundary(robot, obstacles, along);
+        let step = at.and_then(|at| self.boundary_step(robot, obstacles, room, side, at));
         self.mode = Mode::Follow {
             hit,
             side,
             steps,
             turned,
+            along: step.map(|(_, a)| a).or(along),
         };
-        match self.boundary_step(robot, obstacles, room, side) {
-            Some(s) => (s, EscapeAction::Follow),
+        match step {
+            Some((s, _)) => (s, EscapeAction::Follow),
             None => (Point::zeros(), EscapeAction::Held),
         }
     }
 
-    /// Along the nearest obstacle's boundary on `side`, steered to the standoff, turned
-    /// outwards until the step is free; None when nothing is near or no turn is free.
+    /// The boundary to follow now: the one followed (found again by its edge point, the
+    /// scene may be perceived afresh), unless another obstacle blocks the follow, nearer to
+    /// the robot than the standoff and than it; the nearest when none is followed yet or
+    /// it is gone.
+    fn boundary(
+        &self,
+        robot: Point,
+        obstacles: Scene<'_>,
+        along: Option<Along>,
+    ) -> Option<ObstacleRef> {
+        let (nearest, d) = obstacles.nearest_edge(robot)?;
+        let Some(at) = along.and_then(|a| self.found_again(obstacles, a)) else {
+            return Some(nearest);
+        };
+        let edge = obstacles.edge_distance(at, robot)?;
+        Some(if d < self.params.standoff && d < edge {
+            nearest
+        } else {
+            at
+        })
+    }
+
+    /// The remembered obstacle if its edge still passes within the standoff of the point
+    /// last followed, else the obstacle whose edge does, nearest; None if none does.
+    fn found_again(&self, obstacles: Scene<'_>, a: Along) -> Option<ObstacleRef> {
+        let near = |d: f64| d.abs() <= self.params.standoff;
+        if obstacles.edge_distance(a.at, a.contact).is_some_and(near) {
+            return Some(a.at);
+        }
+        obstacles
+            .nearest_edge(a.contact)
+            .filter(|(_, d)| near(*d))
+            .map(|(at, _)| at)
+    }
+
+    /// Along obstacle `at`'s boundary on `side`, steered to the standoff, turned outwards
+    /// until the step is free, with the boundary point followed; None when no turn is free.
     fn boundary_step(
         &self,
         robot: Point,
         obstacles: Scene<'_>,
         room: &Room,
         side: f64,
-    ) -> Option<Point> {
-        let (nearest, edge) = obstacles.nearest_edge(robot)?;
-        let n = obstacles.outward(nearest, robot)?;
+        at: ObstacleRef,
+    ) -> Option<(Point, Along)> {
+        let edge = obstacles.edge_distance(at, robot)?;
+        let n = obstacles.outward(at, robot)?;
+        let along = Along {
+            at,
+            contact: robot - n * edge,
+        };
         let tangent = Point::new(-n.y, n.x) * side;
         let pull = ((self.params.standoff - edge) / self.params.standoff).clamp(-1.0, 1.0);
         let dir = (tangent + n * pull).normalize();
@@ -177,7 +248,7 @@ impl Escape {
             let d = rotate(dir, towards_n) * length;
             step_clearance(robot, robot + d, obstacles, room)
                 .filter(|c| *c > 0.0)
-                .map(|_| d)
+                .map(|_| (d, along))
         })
     }
 }
@@ -202,6 +273,7 @@ fn rotate(v: Point, a: f64) -> Point {
 mod tests {
     use super::*;
     use crate::world::geometry::Circle;
+    use crate::world::segment::Segment;
 
     /// A policy that pushes straight at the goal and stops at the obstacle's edge: the sink
     /// the path-finder falls into in front of an obstacle.
@@ -248,5 +320,44 @@ mod tests {
             assert_eq!((s, a), (p, EscapeAction::Reflex));
             robot += s;
         }
+    }
+
+    #[test]
+    fn a_follow_keeps_to_the_wall_it_hit_when_the_room_side_is_nearer() {
+        // Issue 22: held in front of an interior wall, the escape follows it; a room side
+        // nearer than the wall but beyond the standoff does not take over, one within the
+        // standoff (it blocks the follow) does.
+        let walls = [
+            Segment::new(Point::new(5.0, 3.0), Point::new(5.0, 7.0)),
+            Segment::new(Point::new(0.0, 1.0), Point::new(10.0, 1.0)),
+        ];
+        let scene = Scene::new(&[], &walls);
+        let goal = Point::new(8.0, 5.0);
+        let mut esc = Escape::new(EscapeParams::default());
+        let at = |esc: &mut Escape, robot: Point| {
+            let (s, _) = esc.step(robot, goal, scene, &Room::PAPER, Point::zeros());
+            (s, esc.followed())
+        };
+        for _ in 0..=EscapeParams::default().patience {
+            at(&mut esc, Point::new(4.6, 5.0));
+        }
+        assert_eq!(esc.followed(), Some(ObstacleRef::Segment(0)));
+        let robot = Point::new(4.0, 2.0);
+        let (s, followed) = at(&mut esc, robot);
+        assert_eq!(
+            followed,
+            Some(ObstacleRef::Segment(0)),
+            "the room side is nearer"
+        );
+        assert!(
+            s.dot(&(Point::new(5.0, 3.0) - robot)) > 0.0,
+            "back to the wall: {s:?}"
+        );
+        let (_, followed) = at(&mut esc, Point::new(4.0, 1.2));
+        assert_eq!(
+            followed,
+            Some(ObstacleRef::Segment(1)),
+            "within the standoff"
+        );
     }
 }
