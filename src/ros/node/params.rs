@@ -126,7 +126,7 @@ pub struct NodeParams {
     pub subgoal_tolerance: f64,
     pub stuck_timeout_s: f64,
     /// With a model that has `strategy.escape`: no progress for this long (s) and the robot
-    /// follows the nearest obstacle's boundary (0: never).
+    /// follows the boundary of the obstacle nearest then (0: never).
     pub escape_patience_s: f64,
     /// Steps of the deterministic path-finder rolled forward from the step taken, shown on
     /// `local_plan` (0: no local plan).
@@ -329,7 +329,7 @@ pub const SPECS: &[ParamSpec<NodeParams>] = &[
     },
     param! {
         "escape_patience_s", escape_patience_s, NON_NEGATIVE, RW,
-        "With a model that has strategy.escape (the default model): after this long without progress the robot follows the nearest obstacle's boundary until closer to the goal than where it got stuck (0: never)"
+        "With a model that has strategy.escape (the default model): after this long without progress the robot follows the boundary of the obstacle nearest then, keeping to it, until closer to the goal than where it got stuck (0: never)"
     },
     param! {
         "local_plan_steps", local_plan_steps, Rule::IntIn(0, 200), RW,
