@@ -14,7 +14,7 @@ use crate::pathfinder::paths::{Outcome, PathResult, run_path};
 use crate::rng::Rng;
 use crate::training::trainer::{Reinit, Task, discover_stable_qo_path};
 use crate::world::geometry::{Circle, Point, Room};
-use crate::world::random_workspace::GeneratorSpec;
+use crate::world::random_workspace::evaluation_spec;
 use crate::world::scene::Scene;
 use crate::world::segment::Segment;
 use crate::world::workspace::Workspace;
@@ -118,24 +118,6 @@ pub struct CheckSet {
 /// The first seed of the check set's random workspaces.
 pub const CHECK_SEEDS: std::ops::Range<u64> = 700_000..700_064;
 
-/// The evaluation's generator as config/experiments.yaml's `evaluate` ships it, in `room`,
-/// with `starts` starts per workspace (copied: the core's training may not read the
-/// experiments' settings; tests/online_repair.rs checks it against them).
-pub fn evaluation_generator(room: Room, starts: usize) -> GeneratorSpec {
-    GeneratorSpec {
-        room,
-        obstacles: [3, 12],
-        radius: [0.3, 1.0],
-        min_endpoint_clearance: 0.5,
-        min_start_goal: 3.0,
-        starts,
-        free_margin: 0.05,
-        grid: 0.1,
-        max_draws: 1000,
-        blocked: None,
-    }
-}
-
 impl CheckSet {
     pub fn standard() -> CheckSet {
         let paper = Workspace::paper();
@@ -144,7 +126,7 @@ impl CheckSet {
             .iter()
             .map(|s| (paper.clone(), *s))
             .collect();
-        let spec = evaluation_generator(paper.room, 1);
+        let spec = evaluation_spec(paper.room, 1);
         for seed in CHECK_SEEDS {
             let w = crate::world::random_workspace::for_seed(&spec, seed).workspace;
             if let Some(s) = w.training_starts.first().copied() {
@@ -287,7 +269,7 @@ mod tests {
     /// Validation workspace 600461 of the evaluation's generator with 4 starts (the first
     /// measurement of docs/online-learning.md): the default model fails from start 0 alone.
     fn failing_workspace() -> Workspace {
-        let spec = evaluation_generator(Workspace::paper().room, 4);
+        let spec = evaluation_spec(Workspace::paper().room, 4);
         crate::world::random_workspace::for_seed(&spec, 600_461).workspace
     }
 

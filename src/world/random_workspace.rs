@@ -362,23 +362,30 @@ impl Grid {
     }
 }
 
+/// The evaluation's generator as config/experiments.yaml's `evaluate` ships it, in `room`,
+/// with `starts` starts per workspace (copied: the core may not read the experiments'
+/// settings; tests/online_repair.rs checks it against them).
+pub fn evaluation_spec(room: Room, starts: usize) -> GeneratorSpec {
+    GeneratorSpec {
+        room,
+        obstacles: [3, 12],
+        radius: [0.3, 1.0],
+        min_endpoint_clearance: 0.5,
+        min_start_goal: 3.0,
+        starts,
+        free_margin: 0.05,
+        grid: 0.1,
+        max_draws: 1000,
+        blocked: None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn spec(starts: usize) -> GeneratorSpec {
-        GeneratorSpec {
-            room: Room::PAPER,
-            obstacles: [3, 12],
-            radius: [0.3, 1.0],
-            min_endpoint_clearance: 0.5,
-            min_start_goal: 3.0,
-            starts,
-            free_margin: 0.05,
-            grid: 0.1,
-            max_draws: 1000,
-            blocked: None,
-        }
+        evaluation_spec(Room::PAPER, starts)
     }
 
     #[test]

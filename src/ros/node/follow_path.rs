@@ -559,34 +559,8 @@ impl<R> FollowPath<R> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ros::node::params::NodeParams;
-    use crate::ros::wire::messages::{Header, Path, Point, PoseStamped, Quaternion};
-
-    fn node() -> NodeLogic {
-        let model = crate::training::model::Model::load(std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/config/models/paper.yaml"
-        )))
-        .unwrap();
-        let params = NodeParams {
-            require_obstacles: false,
-            ..Default::default()
-        };
-        NodeLogic::new(params, model)
-    }
-
-    fn pose(x: f64, y: f64, t: f64) -> PoseStamped {
-        let mut p = PoseStamped {
-            header: Header {
-                stamp: Time::from_secs_f64(1000.0 + t),
-                frame_id: "map".into(),
-            },
-            ..Default::default()
-        };
-        p.pose.position = Point { x, y, z: 0.0 };
-        p.pose.orientation = Quaternion::from_yaw(0.0);
-        p
-    }
+    use crate::ros::node::test_support::{paper_node as node, pose_at as pose};
+    use crate::ros::wire::messages::{Path, Quaternion};
 
     fn goal(id: u8, points: &[(f64, f64)]) -> SendGoalRequest {
         SendGoalRequest {

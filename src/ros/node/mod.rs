@@ -17,6 +17,8 @@ pub mod param_spec;
 pub mod params;
 pub mod services;
 pub mod sim_time;
+#[cfg(test)]
+mod test_support;
 pub mod tf_scan;
 pub mod tf_scan_task;
 pub mod visible;

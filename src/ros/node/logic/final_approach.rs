@@ -110,34 +110,8 @@ impl NodeLogic {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ros::node::params::NodeParams;
-    use crate::ros::wire::messages::{Header, Path, PoseStamped, Quaternion, Time};
-
-    fn node() -> NodeLogic {
-        let model = crate::training::model::Model::load(std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/config/models/paper.yaml"
-        )))
-        .unwrap();
-        let params = NodeParams {
-            require_obstacles: false,
-            ..Default::default()
-        };
-        NodeLogic::new(params, model)
-    }
-
-    fn pose(x: f64, y: f64, t: f64) -> PoseStamped {
-        let mut p = PoseStamped {
-            header: Header {
-                stamp: Time::from_secs_f64(1000.0 + t),
-                frame_id: "map".into(),
-            },
-            ..Default::default()
-        };
-        (p.pose.position.x, p.pose.position.y) = (x, y);
-        p.pose.orientation = Quaternion::from_yaw(0.0);
-        p
-    }
+    use crate::ros::node::test_support::{paper_node as node, pose_at as pose};
+    use crate::ros::wire::messages::Path;
 
     fn limit(percentage: bool, speed_limit: f64) -> m::SpeedLimit {
         m::SpeedLimit {
